@@ -1,0 +1,1 @@
+"""The rdsl language aspects, one module per concern."""

@@ -1,0 +1,1 @@
+"""The attribute engine: syn, inh, coll, circular, nta, memoisation, flush, tracing."""

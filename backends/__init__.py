@@ -1,0 +1,1 @@
+"""Back ends: the lowered program form, the trace interpreter, PyBullet, C++."""

@@ -1,0 +1,3 @@
+from rdsl.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""URDF/SRDF loading, the robot library (yumi, panda) and kinematics."""
