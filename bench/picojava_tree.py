@@ -244,6 +244,21 @@ def count_uses(spec: Spec) -> int:
     return total
 
 
+def count_variable_uses(spec: Spec) -> int:
+    """The IdUses inside statements (what `generate`'s `min_uses` counts)."""
+    type_uses = sum(
+        1
+        for node in iter_nodes(spec)
+        if node[0] == "VarDecl"
+        for part in iter_nodes(node[2])
+        if part[0] in ("Use", "Dot")
+    )
+    superclass_uses = sum(
+        1 for node in iter_nodes(spec) if node[0] == "ClassDecl" and node[2] is not None
+    )
+    return count_uses(spec) - type_uses - superclass_uses
+
+
 def dumps(spec: Spec) -> str:
     """The spec as compact JSON (how the bench hands it to the pASTadd subprocess)."""
     return json.dumps(spec, separators=(",", ":"))
