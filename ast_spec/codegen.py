@@ -32,6 +32,7 @@ import argparse
 import builtins
 import importlib
 import sys
+import textwrap
 from collections.abc import Sequence
 from pathlib import Path, PurePath
 
@@ -46,6 +47,8 @@ from rdsl.ast_spec.grammar import (
 from rdsl.ast_spec.source import Diagnostic, error, render_all_text
 
 _INDENT = "    "
+#: Docstring text width: with the class indentation and quotes, lines stay within 100.
+_DOC_WIDTH = 90
 
 
 def _token_type_problem(type_name: str) -> str | None:
@@ -86,6 +89,28 @@ def _docstring(text: str, indent: str = "") -> str:
     out.extend((indent + line) if line.strip() else "" for line in lines[1:])
     out.append(f'{indent}"""')
     return "\n".join(out)
+
+
+def _fit(text: str, width: int) -> list[str]:
+    """`text`'s lines, each longer than `width` wrapped at spaces (indentation kept)."""
+    out: list[str] = []
+    for line in text.splitlines():
+        if len(line) <= width:
+            out.append(line)
+            continue
+        indent = line[: len(line) - len(line.lstrip())]
+        out.extend(textwrap.wrap(line, width, initial_indent="", subsequent_indent=indent + "  ",
+                                 break_long_words=False, break_on_hyphens=False) or [""])
+    return out
+
+
+def _class_doc(t: TypeDecl) -> str:
+    """A class docstring: the comment above the production, then the production itself."""
+    production = _fit(f"`{t.render()}`", _DOC_WIDTH)
+    production = [production[0], *("  " + p.strip() for p in production[1:])]
+    if not t.doc:
+        return "\n".join(production)
+    return "\n".join([*_fit(t.doc, _DOC_WIDTH), "", *production])
 
 
 def _string_chunks(text: str, width: int = 72) -> list[str]:
@@ -142,7 +167,7 @@ class _Writer:
         self.emit()
         self.emit()
         self.emit(f"class {t.name}({base}):")
-        self.emit(_docstring(f"`{t.render()}`", _INDENT))
+        self.emit(_docstring(_class_doc(t), _INDENT))
         self.emit()
         self.emit(f"{_INDENT}__slots__ = {_str_tuple([c.accessor for c in own_tokens])}")
         if not t.abstract:

@@ -128,6 +128,7 @@ class TypeDecl:
     components: tuple[Component, ...]
     span: Span
     super_span: Span | None = None
+    doc: str = ""
 
     def render(self) -> str:
         """The production in `.ast` syntax (own components only)."""
@@ -206,10 +207,33 @@ _PUNCT = ("::=", ":", ";", "*", "[", "]", "<", ">", "/", ".")
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
-def _lex(text: str, filename: str, diags: list[Diagnostic]) -> tuple[list[_Tok], str]:
-    """Tokens of `text`, and the doc comment (the comments before the first token)."""
+@attrs.frozen
+class _Comment:
+    """A comment: its lines (markers stripped), where it starts and ends, and whether a
+    token precedes it on its first line (a trailing comment documents nothing below it)."""
+
+    lines: tuple[str, ...]
+    line: int
+    end_line: int
+    trailing: bool
+
+
+def _comment_lines(body: str, block: bool) -> tuple[str, ...]:
+    """The text of a comment, markers and one separating space removed, indentation kept."""
+    def unspace(s: str) -> str:
+        return (s[1:] if s.startswith(" ") else s).rstrip()
+
+    if not block:
+        return (unspace(body),)
+    return tuple(unspace(s.strip().removeprefix("*")) if s.strip().startswith("*")
+                 else s.strip() for s in body.splitlines())
+
+
+def _lex(text: str, filename: str,
+         diags: list[Diagnostic]) -> tuple[list[_Tok], list[_Comment]]:
+    """The tokens of `text` (ending with an `eof` token), and its comments."""
     toks: list[_Tok] = []
-    doc_lines: list[str] = []
+    comments: list[_Comment] = []
     i, line, col = 0, 1, 1
     n = len(text)
 
@@ -222,6 +246,9 @@ def _lex(text: str, filename: str, diags: list[Diagnostic]) -> tuple[list[_Tok],
                 col += 1
         i += k
 
+    def trailing() -> bool:
+        return bool(toks) and toks[-1].span.end_line == line
+
     while i < n:
         ch = text[i]
         if ch in " \t\r\n\f":
@@ -229,8 +256,8 @@ def _lex(text: str, filename: str, diags: list[Diagnostic]) -> tuple[list[_Tok],
         elif text.startswith("//", i):
             end = text.find("\n", i)
             end = n if end < 0 else end
-            if not toks:
-                doc_lines.append(text[i + 2 : end].strip())
+            comments.append(_Comment(_comment_lines(text[i + 2 : end], False), line, line,
+                                     trailing()))
             advance(end - i)
         elif text.startswith("/*", i):
             end = text.find("*/", i + 2)
@@ -239,10 +266,10 @@ def _lex(text: str, filename: str, diags: list[Diagnostic]) -> tuple[list[_Tok],
                                    "grammar-syntax", "unterminated /* comment"))
                 advance(n - i)
                 break
-            if not toks:
-                body = text[i + 2 : end]
-                doc_lines.extend(s.strip().lstrip("*").strip() for s in body.splitlines())
+            first, is_trailing = line, trailing()
+            body = text[i + 2 : end]
             advance(end + 2 - i)
+            comments.append(_Comment(_comment_lines(body, True), first, line, is_trailing))
         else:
             m = _IDENT.match(text, i)
             if m:
@@ -260,8 +287,28 @@ def _lex(text: str, filename: str, diags: list[Diagnostic]) -> tuple[list[_Tok],
                                    f"unexpected character {ch!r}"))
                 advance(1)
     toks.append(_Tok("eof", "", Span.point(filename, line, col)))
-    doc = "\n".join(doc_lines).strip()
-    return toks, doc
+    return toks, comments
+
+
+def _file_doc(comments: list[_Comment], toks: list[_Tok]) -> str:
+    """The comments before the first token: the grammar's documentation."""
+    first_line = toks[0].span.line if toks[0].kind != "eof" else None
+    lines = [ln for c in comments
+             if first_line is None or c.end_line < first_line
+             for ln in c.lines]
+    return "\n".join(lines).strip()
+
+
+def _decl_doc(comments: list[_Comment], line: int) -> str:
+    """The comment block directly above `line` (no blank line between), if any."""
+    by_end = {c.end_line: c for c in comments if not c.trailing}
+    block: list[_Comment] = []
+    expected = line if line in by_end else line - 1
+    while expected in by_end:
+        c = by_end[expected]
+        block.append(c)
+        expected = c.line - 1
+    return "\n".join(ln for c in reversed(block) for ln in c.lines).strip()
 
 
 # --------------------------------------------------------------------------- parsing
@@ -525,8 +572,10 @@ def _check_component_names(d: TypeDecl, by_name: dict[str, TypeDecl], cyclic: se
 def parse_grammar(text: str, filename: str) -> Grammar:
     """Read and check one `.ast` file; raise `GrammarError` with all problems found."""
     diags: list[Diagnostic] = []
-    toks, doc = _lex(text, filename, diags)
-    decls = _Parser(toks).productions(diags)
+    toks, comments = _lex(text, filename, diags)
+    decls = [attrs.evolve(d, doc=_decl_doc(comments, d.span.line))
+             for d in _Parser(toks).productions(diags)]
+    doc = _file_doc(comments, toks)
     kept = _check(decls, diags)
     if diags:
         raise GrammarError(diags)

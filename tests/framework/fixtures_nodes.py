@@ -383,7 +383,10 @@ class Expr(Node):
 
 
 class IntLit(Expr):
-    """`IntLit : Expr ::= <Value:int>;`"""
+    """literals
+
+    `IntLit : Expr ::= <Value:int>;`
+    """
 
     __slots__ = ("value",)
     __match_args__ = ("value",)
@@ -632,7 +635,10 @@ class Call(Expr):
 
 
 class CheckedCall(Call):
-    """`CheckedCall : Call ::= [Fallback:Expr] /Resolved:FuncDecl/;`"""
+    """a concrete type extended by another: CheckedCall adds a component after Call's
+
+    `CheckedCall : Call ::= [Fallback:Expr] /Resolved:FuncDecl/;`
+    """
 
     __slots__ = ()
     __match_args__ = ("callee", "args_list", "fallback")
