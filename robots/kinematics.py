@@ -1,0 +1,190 @@
+"""Forward and inverse kinematics of one component's chain, with pinocchio.
+
+`ChainKinematics(robot, group)` builds, once, a pinocchio model reduced to the group's
+actuated joints (every other joint locked at its start-state value) and the group's tool
+centre point frame (LANGUAGE.md A4). Poses are 4x4 homogeneous matrices of the TCP in the
+robot's base frame (the URDF root link), joint vectors are numpy arrays in the group's JVector
+order, SI units.
+
+Inverse kinematics (`ik`) is a damped least-squares (Levenberg-Marquardt) iteration on the
+6-D error [position; orientation], with the damping growing with the squared error so that
+it is Gauss-Newton near the solution; joint limits are respected by projecting every step
+into them; the redundant degrees of freedom are resolved by a pull toward `rest`, projected
+into the null space of the task, so that equal inputs give equal joint vectors. If the
+iteration from `seed` does not converge, it restarts from `rest` and then from a fixed list
+of configurations spread over the joint space (drawn once from a fixed-seed generator), so
+the result is deterministic. Success means a position error under 0.1 mm and an orientation
+error under 0.1 degree (`IkResult.ok`); the caller reports failures.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import attrs
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+from rdsl.robots.model import RobotModel
+from rdsl.robots.xmltree import parse_xml_file
+
+FloatArray = npt.NDArray[np.float64]
+
+POSITION_TOLERANCE_M = 1e-4
+"""IK succeeds below this position error: 0.1 mm."""
+ORIENTATION_TOLERANCE_RAD = math.radians(0.1)
+"""IK succeeds below this orientation error: 0.1 degree."""
+
+
+@attrs.frozen
+class IkResult:
+    """The joint vector found (JVector order, SI), its remaining errors, and whether it is ok."""
+
+    q: FloatArray
+    position_error_m: float
+    orientation_error_rad: float
+    iterations: int
+    ok: bool
+
+
+class ChainKinematics:
+    """FK and IK of one group's tool centre point; build once per group and reuse.
+
+    Not thread-safe (it keeps one pinocchio Data workspace); create one per thread.
+    """
+
+    def __init__(
+        self,
+        robot: RobotModel,
+        group: str,
+        *,
+        max_iterations: int = 80,
+        restarts: int = 24,
+    ) -> None:
+        g = robot.groups[group]
+        if g.tcp_link is None:
+            raise ValueError(f"group {group!r} has no tool centre point (not a single chain)")
+        data, _ = parse_xml_file(Path(robot.urdf_path))  # safe parse before pinocchio sees it
+        full = pin.buildModelFromXML(data.decode("utf-8"))
+        start = robot.start_configuration(robot.default_start_state or "")
+        q_ref = pin.neutral(full)
+        for jid in range(1, full.njoints):
+            name = full.names[jid]
+            if name in start and full.joints[jid].nq == 1:
+                q_ref[full.joints[jid].idx_q] = start[name]
+        keep = set(g.joints)
+        lock = [jid for jid in range(1, full.njoints) if full.names[jid] not in keep]
+        self.model = pin.buildReducedModel(full, lock, q_ref) if lock else full
+        self.data = self.model.createData()
+        order = [self.model.names[jid] for jid in range(1, self.model.njoints)]
+        if sorted(order) != sorted(g.joints) or self.model.nq != len(g.joints):
+            raise ValueError(f"group {group!r}: joints {g.joints} are not all 1-DoF URDF joints")
+        # pinocchio orders joints depth first, as the group does for a chain; map anyway.
+        self._perm = np.array([order.index(j) for j in g.joints])
+        self.group = group
+        self.joint_names: tuple[str, ...] = g.joints
+        self.tcp_link: str = g.tcp_link
+        self.frame_id = self.model.getFrameId(g.tcp_link)
+        self.lower: FloatArray = np.array([robot.joints[j].lower for j in g.joints])
+        self.upper: FloatArray = np.array([robot.joints[j].upper for j in g.joints])
+        self.max_iterations = max_iterations
+        finite_lo = np.where(np.isfinite(self.lower), self.lower, -math.pi)
+        finite_hi = np.where(np.isfinite(self.upper), self.upper, math.pi)
+        rng = np.random.default_rng(20261212)
+        self._restart_seeds: list[FloatArray] = [
+            rng.uniform(finite_lo, finite_hi) for _ in range(restarts)
+        ]
+
+    @property
+    def dof(self) -> int:
+        return len(self.joint_names)
+
+    def _to_pin(self, q: FloatArray) -> FloatArray:
+        out = np.empty(self.dof)
+        out[self._perm] = q
+        return out
+
+    def fk(self, q: Sequence[float] | FloatArray) -> FloatArray:
+        """The TCP pose (4x4) in the base frame for joint values `q` (JVector order, SI)."""
+        qp = self._to_pin(np.asarray(q, dtype=float))
+        pin.forwardKinematics(self.model, self.data, qp)
+        pin.updateFramePlacement(self.model, self.data, self.frame_id)
+        return np.array(self.data.oMf[self.frame_id].homogeneous)
+
+    def clamp(self, q: Sequence[float] | FloatArray) -> FloatArray:
+        return np.clip(np.asarray(q, dtype=float), self.lower, self.upper)
+
+    def ik(
+        self,
+        target: FloatArray,
+        seed: Sequence[float] | FloatArray,
+        rest: Sequence[float] | FloatArray | None = None,
+    ) -> IkResult:
+        """Joint values that put the TCP at `target` (4x4), starting at `seed`.
+
+        `rest` (default: `seed`) is where the redundant freedom is pulled. Deterministic.
+        """
+        t = np.asarray(target, dtype=float)
+        p_target = np.ascontiguousarray(t[:3, 3])
+        r_target = np.ascontiguousarray(t[:3, :3])
+        seed_q = self.clamp(seed)
+        rest_q = self.clamp(rest) if rest is not None else seed_q
+        total = 0
+        best: IkResult | None = None
+        for start in (seed_q, rest_q, *self._restart_seeds):
+            result = self._solve(p_target, r_target, start, rest_q)
+            total += result.iterations
+            if best is None or _score(result) < _score(best):
+                best = result
+            if result.ok:
+                break
+        assert best is not None
+        return attrs.evolve(best, iterations=total)
+
+    def _solve(
+        self, p_target: FloatArray, r_target: FloatArray, start: FloatArray, rest: FloatArray
+    ) -> IkResult:
+        model, data, fid = self.model, self.data, self.frame_id
+        perm, lower, upper = self._perm, self.lower, self.upper
+        q = self._to_pin(start)
+        rest_p = self._to_pin(rest)
+        lo, hi = self._to_pin(lower), self._to_pin(upper)
+        eye6 = np.eye(6)
+        e = np.empty(6)
+        pos_err = rot_err = math.inf
+        stalled = 0
+        previous = math.inf
+        for iteration in range(1, self.max_iterations + 1):
+            jac = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)
+            placement = data.oMf[fid]
+            rot = placement.rotation
+            e[:3] = p_target - placement.translation
+            e[3:] = rot @ pin.log3(rot.T @ r_target)
+            pos_err = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+            rot_err = math.sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5])
+            if pos_err < POSITION_TOLERANCE_M and rot_err < ORIENTATION_TOLERANCE_RAD:
+                return IkResult(q[perm], pos_err, rot_err, iteration - 1, True)
+            err2 = pos_err * pos_err + rot_err * rot_err
+            if err2 > previous * 0.98:
+                stalled += 1
+                if stalled >= 8:
+                    break
+            else:
+                stalled = 0
+            previous = min(previous, err2)
+            damping = 1e-6 + 0.05 * err2
+            solved = np.linalg.solve(jac @ jac.T + damping * eye6, np.column_stack((e, jac)))
+            dq = jac.T @ solved[:, 0]
+            pull = 0.1 * (rest_p - q)
+            dq += pull - jac.T @ (solved[:, 1:] @ pull)
+            step = float(np.abs(dq).max())
+            if step > 0.4:
+                dq *= 0.4 / step
+            q = np.minimum(np.maximum(q + dq, lo), hi)
+        return IkResult(q[perm], pos_err, rot_err, iteration, False)
+
+
+def _score(result: IkResult) -> tuple[bool, float]:
+    return (not result.ok, result.position_error_m + 0.1 * result.orientation_error_rad)

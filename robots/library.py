@@ -1,0 +1,74 @@
+"""The robot library: `load_robot("yumi" | "panda")` and `load_robot_files(urdf, srdf)`.
+
+Both return a resolved `RobotModel` or raise `RobotLoadError` whose diagnostics name the file
+and line of every problem (codes: see `rdsl.robots.errors`: robot-file, robot-xml,
+robot-xml-forbidden, robot-urdf, robot-missing-limits, robot-srdf, robot-unknown-joint,
+robot-unknown-link, robot-unknown-group, robot-state-joint, robot-state-limits,
+robot-unknown).
+
+- yumi: `robots/yumi/yumi.urdf` and `yumi.srdf`, written in this project; start state `home`.
+- panda: PyBullet's `pybullet_data/franka_panda/panda.urdf` (found at run time, meshes not
+  copied) with `robots/panda/panda.srdf`; start state `ready`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from rdsl.robots.errors import RobotLoadError, robot_error
+from rdsl.robots.model import RobotModel
+from rdsl.robots.resolve import resolve_model
+from rdsl.robots.srdf import read_srdf
+from rdsl.robots.urdf import read_urdf
+
+ROBOT_NAMES: tuple[str, ...] = ("yumi", "panda")
+"""The robots `--robot` accepts; the first is the default."""
+
+_HERE = Path(__file__).resolve().parent
+_START_STATES = {"yumi": "home", "panda": "ready"}
+
+
+def robot_files(name: str) -> tuple[Path, Path]:
+    """The (URDF, SRDF) paths of a library robot; `RobotLoadError` for an unknown name."""
+    if name == "yumi":
+        return _HERE / "yumi" / "yumi.urdf", _HERE / "yumi" / "yumi.srdf"
+    if name == "panda":
+        import pybullet_data
+
+        urdf = Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf"
+        return urdf, _HERE / "panda" / "panda.srdf"
+    raise RobotLoadError([robot_error(
+        name, 1, 1, "robot-unknown",
+        f"unknown robot {name!r}; the library has {', '.join(ROBOT_NAMES)} "
+        "(use --urdf and --srdf for any other robot)",
+    )])
+
+
+def load_robot(name: str) -> RobotModel:
+    """A robot of the library by name ("yumi" or "panda")."""
+    urdf, srdf = robot_files(name)
+    return load_robot_files(urdf, srdf, default_start_state=_START_STATES[name])
+
+
+def load_robot_files(
+    urdf: Path, srdf: Path, default_start_state: str | None = None
+) -> RobotModel:
+    """Any robot from a URDF and an SRDF file.
+
+    `default_start_state` defaults to `home` if the SRDF has such a state, else its first
+    group_state. URDF problems are reported before SRDF ones, and URDF and SRDF are both
+    read so that both files' problems appear in one error when both are broken.
+    """
+    problems = []
+    urdf_doc = srdf_doc = None
+    try:
+        urdf_doc = read_urdf(Path(urdf))
+    except RobotLoadError as exc:
+        problems.extend(exc.diagnostics)
+    try:
+        srdf_doc = read_srdf(Path(srdf))
+    except RobotLoadError as exc:
+        problems.extend(exc.diagnostics)
+    if urdf_doc is None or srdf_doc is None:
+        raise RobotLoadError(problems)
+    return resolve_model(urdf_doc, srdf_doc, default_start_state)
