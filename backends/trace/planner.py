@@ -1,0 +1,163 @@
+"""Motion planners: how the trace back end turns a motion request into targets and a duration.
+
+A `MotionPlanner` is the time model of DESIGN.md: `unit` (here: every motion takes 1 s, no
+inverse kinematics) or `model` (IK and ruckig trajectories, in the PyBullet back end). The
+runner asks it once per motion, in program order, with the joint values where the previous
+motion of those joints ended; it answers with SI targets and a duration, or raises
+`PlanningError` with a message that the runner turns into a `FILE:LINE:COL` diagnostic.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Literal, Protocol
+
+import attrs
+from rdsl.backends.lowered import CVectorValue, JVectorValue
+from rdsl.robots.poses import Pose6, cvector_to_matrix, matrix_to_si
+
+JointKind = Literal["revolute", "continuous", "prismatic"]
+LIMIT_TOL = 1e-9
+"""Slack (radians or metres) on joint limits, so a limit written in degrees is reachable."""
+
+
+class PlanningError(Exception):
+    """The motion cannot be planned (a value outside joint limits, an unreachable pose, ...).
+
+    `code` is the diagnostic code; the message names the offending value, not the position.
+    """
+
+    def __init__(self, message: str, code: str = "planning-failed") -> None:
+        super().__init__(message)
+        self.message = message
+        self.code = code
+
+
+@attrs.frozen
+class JointSpec:
+    """What a planner needs to know of one joint: its kind and limits in SI (radians/metres)."""
+
+    name: str
+    kind: JointKind
+    lower: float | None = None
+    upper: float | None = None
+
+
+@attrs.frozen
+class PlanRequest:
+    """One motion to plan. `target` is a CVector already mapped by the current Transformation,
+    a JVector (user units: degrees / metres per joint), or None for a named state."""
+
+    component: str
+    kind: Literal["moveTo", "state"]
+    joints: tuple[str, ...]
+    start_joints: tuple[float | None, ...]  # SI; None where unknown (after an unsolved move)
+    target: CVectorValue | JVectorValue | None
+    state: str | None = None
+
+
+@attrs.frozen
+class PlannedMotion:
+    """A planner's answer: SI joint targets (or None), the SI target pose (or None), seconds."""
+
+    target_joints: tuple[float, ...] | None
+    target_pose: Pose6 | None
+    duration: float
+
+
+class MotionPlanner(Protocol):
+    """The time model the runner consults; `time_model` is written to the trace."""
+
+    @property
+    def time_model(self) -> str: ...
+
+    def plan(self, request: PlanRequest) -> PlannedMotion:
+        """Plan one motion, or raise PlanningError."""
+        ...
+
+
+def _describe_joint_value(spec: JointSpec, si: float) -> str:
+    if spec.kind == "prismatic":
+        return f"{si:g} m"
+    return f"{math.degrees(si):g} deg"
+
+
+def jvector_to_si(value: JVectorValue, joints: tuple[str, ...],
+                  specs: Mapping[str, JointSpec]) -> tuple[float, ...]:
+    """A JVector (degrees for revolute, metres for prismatic joints) to SI joint values.
+
+    Raises PlanningError for a length mismatch, an unknown joint, a non-finite value or a value
+    outside the joint's limits (A9: a run-time error naming the value).
+    """
+    if len(value.values) != len(joints):
+        raise PlanningError(
+            f"the JVector has {len(value.values)} values but the component has "
+            f"{len(joints)} joints ({', '.join(joints)})", "jvector-length")
+    result: list[float] = []
+    for joint, user_value in zip(joints, value.values, strict=True):
+        spec = specs.get(joint)
+        if spec is None:
+            raise PlanningError(f"no joint type is known for joint '{joint}'", "unknown-joint")
+        if not math.isfinite(user_value):
+            raise PlanningError(f"joint '{joint}' target {user_value} is not finite",
+                                "joint-out-of-limits")
+        si = float(user_value) if spec.kind == "prismatic" else math.radians(user_value)
+        if spec.kind != "continuous" and (
+            (spec.lower is not None and si < spec.lower - LIMIT_TOL)
+            or (spec.upper is not None and si > spec.upper + LIMIT_TOL)
+        ):
+            low = "-inf" if spec.lower is None else _describe_joint_value(spec, spec.lower)
+            high = "inf" if spec.upper is None else _describe_joint_value(spec, spec.upper)
+            raise PlanningError(
+                f"joint '{joint}' target {_describe_joint_value(spec, si)} is outside its "
+                f"limits [{low}, {high}]", "joint-out-of-limits")
+        result.append(si)
+    return tuple(result)
+
+
+def cvector_pose_si(value: CVectorValue) -> Pose6:
+    """A (transformed) CVector as the trace writes it: metres and canonical radians."""
+    if not all(math.isfinite(v) for v in value.values):
+        raise PlanningError(f"the pose {list(value.values)} is not finite", "unreachable-pose")
+    return matrix_to_si(cvector_to_matrix(value.values))
+
+
+@attrs.frozen
+class UnitPlanner:
+    """The `unit` time model: every motion takes exactly `duration` (1 s); no kinematics.
+
+    JVector targets are converted with the given joint kinds and checked against their limits;
+    CVector targets give `target_pose` and no `target_joints`; named states give the SRDF
+    joint values when `states[component][state]` is known (joints the state omits keep their
+    start value), else no `target_joints`.
+    """
+
+    joints: Mapping[str, JointSpec] = attrs.field(factory=dict)
+    states: Mapping[str, Mapping[str, Mapping[str, float]]] = attrs.field(factory=dict)
+    duration: float = 1.0
+
+    @property
+    def time_model(self) -> str:
+        return "unit"
+
+    def plan(self, request: PlanRequest) -> PlannedMotion:
+        target = request.target
+        if isinstance(target, JVectorValue):
+            values = jvector_to_si(target, request.joints, self.joints)
+            return PlannedMotion(values, None, self.duration)
+        if isinstance(target, CVectorValue):
+            return PlannedMotion(None, cvector_pose_si(target), self.duration)
+        return PlannedMotion(self._state_joints(request), None, self.duration)
+
+    def _state_joints(self, request: PlanRequest) -> tuple[float, ...] | None:
+        state = self.states.get(request.component, {}).get(request.state or "")
+        if state is None:
+            return None
+        values: list[float] = []
+        for joint, start in zip(request.joints, request.start_joints, strict=True):
+            value = state.get(joint, start)
+            if value is None:
+                return None
+            values.append(float(value))
+        return tuple(values)

@@ -1,0 +1,50 @@
+"""The terminal summary of a run (rich): one row per component, then the totals.
+
+Per component: motions, busy time (sum of durations), first start, last end and the share of
+the makespan it was moving — the figure that shows whether the arms really moved together.
+"""
+
+from __future__ import annotations
+
+import io
+
+from rdsl.backends.trace.trace_format import Trace
+from rich.console import Console
+from rich.table import Table
+
+
+def summary_table(trace: Trace) -> Table:
+    """The rich Table of the summary (for a caller that prints to its own console)."""
+    table = Table(title=f"{trace.robot} — {trace.time_model} time model, "
+                        f"makespan {trace.makespan:.3f} s")
+    for header in ("component", "motions", "busy [s]", "first start [s]", "last end [s]",
+                   "busy share"):
+        table.add_column(header, justify="left" if header == "component" else "right")
+    components: list[str] = []
+    for m in trace.motions:
+        if m.component not in components:
+            components.append(m.component)
+    for name in components:
+        mine = [m for m in trace.motions if m.component == name]
+        busy = sum(m.end - m.start for m in mine)
+        share = busy / trace.makespan if trace.makespan > 0 else 0.0
+        table.add_row(name, str(len(mine)), f"{busy:.3f}", f"{min(m.start for m in mine):.3f}",
+                      f"{max(m.end for m in mine):.3f}", f"{share:.0%}")
+    table.caption = (f"{len(trace.motions)} motions, {len(trace.syncs)} syncs, "
+                     f"{len(trace.events)} events"
+                     + "".join(f"; {e.kind} at {e.time:g} s (line {e.line})"
+                               for e in trace.events[:3]))
+    return table
+
+
+def render_summary(trace: Trace, width: int = 100) -> str:
+    """The summary as plain text (no colour codes), e.g. for logs and tests."""
+    buffer = io.StringIO()
+    Console(file=buffer, width=width, color_system=None, force_terminal=False).print(
+        summary_table(trace))
+    return buffer.getvalue()
+
+
+def print_summary(trace: Trace, console: Console | None = None) -> None:
+    """Print the summary on `console` (default: a rich Console on stdout)."""
+    (console or Console()).print(summary_table(trace))

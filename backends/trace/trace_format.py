@@ -1,0 +1,260 @@
+"""The trace JSON of DESIGN.md (`--trace`, `trace.json`): data classes, writer, reader, checks.
+
+```
+{ "robot", "time_model": "unit|model|physics", "makespan",
+  "motions": [{ "id", "component", "kind", "line", "col", "joints", "target_joints",
+                "target_pose", "reached_pose", "start", "end", "after",
+                "planned_start", "planned_end" }],
+  "syncs":   [{ "line", "components", "time" }],
+  "events":  [{ "time", "kind", "line", ...kind-specific fields such as "links" }] }
+```
+Poses are `[x, y, z, roll, pitch, yaw]` in metres and radians; joint values radians/metres.
+`parse_trace` checks every field and reports the first problem with its JSON path.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import attrs
+
+TIME_MODELS = ("unit", "model", "physics")
+
+
+class TraceFormatError(ValueError):
+    """A trace document does not follow the format; the message starts with the JSON path."""
+
+
+@attrs.frozen
+class TraceMotion:
+    id: int
+    component: str
+    kind: str
+    line: int
+    col: int
+    joints: tuple[str, ...]
+    target_joints: tuple[float, ...] | None
+    target_pose: tuple[float, ...] | None
+    reached_pose: tuple[float, ...] | None
+    start: float
+    end: float
+    after: tuple[int, ...]
+    planned_start: float
+    planned_end: float
+
+
+@attrs.frozen
+class TraceSync:
+    line: int
+    components: tuple[str, ...]
+    time: float
+
+
+@attrs.frozen
+class TraceEvent:
+    """Something that happened at `time` (a collision, the time limit, ...); `links` for
+    collisions, `message` for a human-readable note."""
+
+    time: float
+    kind: str
+    line: int
+    links: tuple[str, ...] | None = None
+    message: str | None = None
+
+
+@attrs.frozen
+class Trace:
+    robot: str
+    time_model: str
+    makespan: float
+    motions: tuple[TraceMotion, ...] = ()
+    syncs: tuple[TraceSync, ...] = ()
+    events: tuple[TraceEvent, ...] = ()
+
+
+# --- writing -------------------------------------------------------------------------------
+
+
+def _opt_list(values: Sequence[Any] | None) -> list[Any] | None:
+    return None if values is None else list(values)
+
+
+def trace_to_json(trace: Trace) -> dict[str, Any]:
+    """The JSON object of a trace, keys in the documented order."""
+    return {
+        "robot": trace.robot,
+        "time_model": trace.time_model,
+        "makespan": trace.makespan,
+        "motions": [
+            {
+                "id": m.id, "component": m.component, "kind": m.kind, "line": m.line,
+                "col": m.col, "joints": list(m.joints), "target_joints": _opt_list(m.target_joints),
+                "target_pose": _opt_list(m.target_pose), "reached_pose": _opt_list(m.reached_pose),
+                "start": m.start, "end": m.end, "after": list(m.after),
+                "planned_start": m.planned_start, "planned_end": m.planned_end,
+            }
+            for m in trace.motions
+        ],
+        "syncs": [
+            {"line": s.line, "components": list(s.components), "time": s.time}
+            for s in trace.syncs
+        ],
+        "events": [
+            {"time": e.time, "kind": e.kind, "line": e.line,
+             **({} if e.links is None else {"links": list(e.links)}),
+             **({} if e.message is None else {"message": e.message})}
+            for e in trace.events
+        ],
+    }
+
+
+def dumps(trace: Trace) -> str:
+    """The trace as JSON text (no NaN or infinity: JSON has none)."""
+    return json.dumps(trace_to_json(trace), indent=2, allow_nan=False) + "\n"
+
+
+def write_trace(trace: Trace, path: str | Path) -> None:
+    Path(path).write_text(dumps(trace), encoding="utf-8")
+
+
+# --- reading and checking ------------------------------------------------------------------
+
+
+def _fail(path: str, expected: str, got: object) -> TraceFormatError:
+    return TraceFormatError(f"{path}: expected {expected}, got {json.dumps(got)[:60]}")
+
+
+def _obj(data: object, path: str, keys: Sequence[str], optional: Sequence[str] = ()
+         ) -> Mapping[str, Any]:
+    if not isinstance(data, dict):
+        raise _fail(path, "an object", data)
+    missing = [k for k in keys if k not in data]
+    if missing:
+        raise TraceFormatError(f"{path}: missing field '{missing[0]}'")
+    unknown = sorted(set(data) - set(keys) - set(optional))
+    if unknown:
+        raise TraceFormatError(f"{path}: unknown field '{unknown[0]}'")
+    return data
+
+
+def _str(data: object, path: str) -> str:
+    if not isinstance(data, str):
+        raise _fail(path, "a string", data)
+    return data
+
+
+def _int(data: object, path: str) -> int:
+    if not isinstance(data, int) or isinstance(data, bool):
+        raise _fail(path, "an integer", data)
+    return data
+
+
+def _num(data: object, path: str) -> float:
+    if not isinstance(data, int | float) or isinstance(data, bool) or not math.isfinite(data):
+        raise _fail(path, "a finite number", data)
+    return float(data)
+
+
+def _list(data: object, path: str) -> list[Any]:
+    if not isinstance(data, list):
+        raise _fail(path, "a list", data)
+    return data
+
+
+def _nums(data: object, path: str, size: int | None = None) -> tuple[float, ...] | None:
+    if data is None:
+        return None
+    values = tuple(_num(v, f"{path}[{i}]") for i, v in enumerate(_list(data, path)))
+    if size is not None and len(values) != size:
+        raise _fail(path, f"{size} numbers", data)
+    return values
+
+
+_MOTION_KEYS = ("id", "component", "kind", "line", "col", "joints", "target_joints",
+                "target_pose", "reached_pose", "start", "end", "after", "planned_start",
+                "planned_end")
+
+
+def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
+    d = _obj(data, path, _MOTION_KEYS)
+    joints = tuple(_str(j, f"{path}.joints[{i}]") for i, j in enumerate(_list(d["joints"],
+                                                                              f"{path}.joints")))
+    m = TraceMotion(
+        id=_int(d["id"], f"{path}.id"), component=_str(d["component"], f"{path}.component"),
+        kind=_str(d["kind"], f"{path}.kind"), line=_int(d["line"], f"{path}.line"),
+        col=_int(d["col"], f"{path}.col"), joints=joints,
+        target_joints=_nums(d["target_joints"], f"{path}.target_joints", len(joints)),
+        target_pose=_nums(d["target_pose"], f"{path}.target_pose", 6),
+        reached_pose=_nums(d["reached_pose"], f"{path}.reached_pose", 6),
+        start=_num(d["start"], f"{path}.start"), end=_num(d["end"], f"{path}.end"),
+        after=tuple(_int(a, f"{path}.after[{i}]") for i, a in enumerate(_list(d["after"],
+                                                                           f"{path}.after"))),
+        planned_start=_num(d["planned_start"], f"{path}.planned_start"),
+        planned_end=_num(d["planned_end"], f"{path}.planned_end"),
+    )
+    if m.id in earlier:
+        raise TraceFormatError(f"{path}.id: motion id {m.id} appears twice")
+    for i, a in enumerate(m.after):
+        if a not in earlier:
+            raise TraceFormatError(f"{path}.after[{i}]: {a} is not the id of an earlier motion")
+    if m.end < m.start or m.planned_end < m.planned_start:
+        raise TraceFormatError(f"{path}: a motion cannot end before it starts")
+    return m
+
+
+def parse_trace(data: object) -> Trace:
+    """A trace from its JSON object, checked field by field (TraceFormatError otherwise)."""
+    d = _obj(data, "trace", ("robot", "time_model", "makespan", "motions", "syncs", "events"))
+    time_model = _str(d["time_model"], "trace.time_model")
+    if time_model not in TIME_MODELS:
+        raise _fail("trace.time_model", " or ".join(TIME_MODELS), time_model)
+    earlier: set[int] = set()
+    motions = []
+    for i, raw in enumerate(_list(d["motions"], "trace.motions")):
+        motions.append(_motion(raw, f"trace.motions[{i}]", earlier))
+        earlier.add(motions[-1].id)
+    syncs = []
+    for i, raw in enumerate(_list(d["syncs"], "trace.syncs")):
+        p = f"trace.syncs[{i}]"
+        s = _obj(raw, p, ("line", "components", "time"))
+        syncs.append(TraceSync(
+            _int(s["line"], f"{p}.line"),
+            tuple(_str(c, f"{p}.components[{j}]")
+                  for j, c in enumerate(_list(s["components"], f"{p}.components"))),
+            _num(s["time"], f"{p}.time")))
+    events = []
+    for i, raw in enumerate(_list(d["events"], "trace.events")):
+        p = f"trace.events[{i}]"
+        e = _obj(raw, p, ("time", "kind", "line"), ("links", "message"))
+        links = None if "links" not in e else tuple(
+            _str(x, f"{p}.links[{j}]") for j, x in enumerate(_list(e["links"], f"{p}.links")))
+        message = None if "message" not in e else _str(e["message"], f"{p}.message")
+        events.append(TraceEvent(_num(e["time"], f"{p}.time"), _str(e["kind"], f"{p}.kind"),
+                                 _int(e["line"], f"{p}.line"), links, message))
+    makespan = _num(d["makespan"], "trace.makespan")
+    if makespan < 0:
+        raise _fail("trace.makespan", "a number >= 0", makespan)
+    return Trace(_str(d["robot"], "trace.robot"), time_model, makespan, tuple(motions),
+                 tuple(syncs), tuple(events))
+
+
+def loads(text: str) -> Trace:
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise TraceFormatError(f"trace: not JSON ({err})") from None
+    return parse_trace(data)
+
+
+def read_trace(path: str | Path) -> Trace:
+    """Read and check a trace file; TraceFormatError names the file and the problem."""
+    try:
+        return loads(Path(path).read_text(encoding="utf-8"))
+    except TraceFormatError as err:
+        raise TraceFormatError(f"{path}: {err}") from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise TraceFormatError(f"{path}: cannot read ({err})") from None
