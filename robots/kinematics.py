@@ -38,7 +38,7 @@ ORIENTATION_TOLERANCE_RAD = math.radians(0.1)
 """IK succeeds below this orientation error: 0.1 degree."""
 
 
-@attrs.frozen
+@attrs.frozen(eq=False)
 class IkResult:
     """The joint vector found (JVector order, SI), its remaining errors, and whether it is ok."""
 
@@ -53,6 +53,13 @@ class ChainKinematics:
     """FK and IK of one group's tool centre point; build once per group and reuse.
 
     Not thread-safe (it keeps one pinocchio Data workspace); create one per thread.
+
+    Tuning (defaults chosen with `bench/ik_bench.py` on the YuMi arms): `max_iterations` per
+    attempt; `restarts` extra starting points after `seed` and `rest`; `pull_gain`, the
+    fraction of the way to `rest` that each step moves in the task's null space;
+    `damping_gain`, the Levenberg-Marquardt damping per squared error; `max_step`, the
+    largest joint change of one step (rad or m). An attempt also stops after 10 steps that
+    do not reduce the error by 2 %.
     """
 
     def __init__(
@@ -62,6 +69,9 @@ class ChainKinematics:
         *,
         max_iterations: int = 80,
         restarts: int = 24,
+        pull_gain: float = 0.02,
+        damping_gain: float = 0.01,
+        max_step: float = 1.0,
     ) -> None:
         g = robot.groups[group]
         if g.tcp_link is None:
@@ -90,6 +100,9 @@ class ChainKinematics:
         self.lower: FloatArray = np.array([robot.joints[j].lower for j in g.joints])
         self.upper: FloatArray = np.array([robot.joints[j].upper for j in g.joints])
         self.max_iterations = max_iterations
+        self.pull_gain = pull_gain
+        self.damping_gain = damping_gain
+        self.max_step = max_step
         finite_lo = np.where(np.isfinite(self.lower), self.lower, -math.pi)
         finite_hi = np.where(np.isfinite(self.upper), self.upper, math.pi)
         rng = np.random.default_rng(20261212)
@@ -151,7 +164,6 @@ class ChainKinematics:
         q = self._to_pin(start)
         rest_p = self._to_pin(rest)
         lo, hi = self._to_pin(lower), self._to_pin(upper)
-        eye6 = np.eye(6)
         e = np.empty(6)
         pos_err = rot_err = math.inf
         stalled = 0
@@ -169,21 +181,39 @@ class ChainKinematics:
             err2 = pos_err * pos_err + rot_err * rot_err
             if err2 > previous * 0.98:
                 stalled += 1
-                if stalled >= 8:
+                if stalled >= 10:
                     break
             else:
                 stalled = 0
             previous = min(previous, err2)
-            damping = 1e-6 + 0.05 * err2
-            solved = np.linalg.solve(jac @ jac.T + damping * eye6, np.column_stack((e, jac)))
-            dq = jac.T @ solved[:, 0]
-            pull = 0.1 * (rest_p - q)
-            dq += pull - jac.T @ (solved[:, 1:] @ pull)
+            damping = 1e-6 + self.damping_gain * err2
+            pull = self.pull_gain * (rest_p - q)
+            dq = _step(jac, e, damping, pull)
+            # Joints at a limit that the step pushes further out are taken out of the
+            # problem (their Jacobian columns zeroed) and the step is solved again.
+            blocked = ((q <= lo) & (dq < 0.0)) | ((q >= hi) & (dq > 0.0))
+            if blocked.any():
+                jac = jac.copy()
+                jac[:, blocked] = 0.0
+                pull[blocked] = 0.0
+                dq = _step(jac, e, damping, pull)
+                dq[blocked] = 0.0
             step = float(np.abs(dq).max())
-            if step > 0.4:
-                dq *= 0.4 / step
+            if step > self.max_step:
+                dq *= self.max_step / step
             q = np.minimum(np.maximum(q + dq, lo), hi)
         return IkResult(q[perm], pos_err, rot_err, iteration, False)
+
+
+def _step(jac: FloatArray, e: FloatArray, damping: float, pull: FloatArray) -> FloatArray:
+    """The damped least-squares step toward `e`, plus `pull` projected into the null space."""
+    solved = np.linalg.solve(jac @ jac.T + damping * _EYE6, np.column_stack((e, jac)))
+    dq: FloatArray = jac.T @ solved[:, 0]
+    dq += pull - jac.T @ (solved[:, 1:] @ pull)
+    return dq
+
+
+_EYE6 = np.eye(6)
 
 
 def _score(result: IkResult) -> tuple[bool, float]:
