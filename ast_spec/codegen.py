@@ -124,13 +124,6 @@ def _string_chunks(text: str, width: int = 72) -> list[str]:
     return chunks or ["''"]
 
 
-def _str_tuple(items: Sequence[str]) -> str:
-    """A tuple of string literals as Python source: `()`, `("a",)`, `("a", "b")`."""
-    if len(items) == 1:
-        return f'("{items[0]}",)'
-    return "(" + ", ".join(f'"{i}"' for i in items) + ")"
-
-
 def _annotation(c: Component) -> str:
     if c.kind == "list":
         return f"List[{c.type_name}]"
@@ -156,6 +149,20 @@ class _Writer:
     def emit(self, line: str = "") -> None:
         self.lines.append(line)
 
+    def call(self, indent: str, prefix: str, args: Sequence[str], suffix: str = "",
+             is_tuple: bool = False) -> None:
+        """`prefix(args)suffix` on one line if it fits in 100 columns, else one argument a
+        line with trailing commas, as formatters write it. `is_tuple`: a tuple display
+        (`("a",)` for one element)."""
+        trailer = "," if is_tuple and len(args) == 1 else ""
+        line = f"{indent}{prefix}({', '.join(args)}{trailer}){suffix}"
+        if len(line) <= 100:
+            self.emit(line)
+            return
+        self.emit(f"{indent}{prefix}(")
+        self.lines.extend(f"{indent}{_INDENT}{a}," for a in args)
+        self.emit(f"{indent}){suffix}")
+
     def klass(self, t: TypeDecl) -> None:
         g = self.grammar
         comps = g.all_components(t.name)
@@ -169,23 +176,25 @@ class _Writer:
         self.emit(f"class {t.name}({base}):")
         self.emit(_docstring(_class_doc(t), _INDENT))
         self.emit()
-        self.emit(f"{_INDENT}__slots__ = {_str_tuple([c.accessor for c in own_tokens])}")
+        self.call(_INDENT, "__slots__ = ", [f'"{c.accessor}"' for c in own_tokens],
+                  is_tuple=True)
         if not t.abstract:
-            self.emit(f"{_INDENT}__match_args__ = {_str_tuple([c.accessor for c in args])}")
+            self.call(_INDENT, "__match_args__ = ", [f'"{c.accessor}"' for c in args],
+                      is_tuple=True)
         child_specs = [c for c in comps if c.kind != "token"]
         if child_specs:
             self.emit(f"{_INDENT}__ast_children__: ClassVar[tuple[ChildSpec, ...]] = (")
             for c in child_specs:
-                kind = c.kind
-                self.emit(f'{_INDENT * 2}ChildSpec("{c.name}", "{c.accessor}", '
-                          f'"{c.type_name}", "{kind}", "{c.shape}"),')
+                self.call(_INDENT * 2, "ChildSpec", [f'"{v}"' for v in (
+                    c.name, c.accessor, c.type_name, c.kind, c.shape)], ",")
             self.emit(f"{_INDENT})")
         else:
             self.emit(f"{_INDENT}__ast_children__: ClassVar[tuple[ChildSpec, ...]] = ()")
         if tokens:
             self.emit(f"{_INDENT}__ast_tokens__: ClassVar[tuple[TokenSpec, ...]] = (")
             for c in tokens:
-                self.emit(f'{_INDENT * 2}TokenSpec("{c.name}", "{c.accessor}", "{c.type_name}"),')
+                self.call(_INDENT * 2, "TokenSpec",
+                          [f'"{v}"' for v in (c.name, c.accessor, c.type_name)], ",")
             self.emit(f"{_INDENT})")
         else:
             self.emit(f"{_INDENT}__ast_tokens__: ClassVar[tuple[TokenSpec, ...]] = ()")
@@ -242,9 +251,16 @@ class _Writer:
                 continue
             a = c.accessor
             self.used.add("_bad_child")
-            self.emit(f"{ind}if not isinstance({a}, {c.type_name}) or {a}.parent is not None:")
-            self.emit(f'{ind}{_INDENT}raise _bad_child("{t.name}", "{c.name}", {a}, '
-                      f"{c.type_name})")
+            test = f"not isinstance({a}, {c.type_name}) or {a}.parent is not None"
+            if len(f"{ind}if {test}:") <= 100:
+                self.emit(f"{ind}if {test}:")
+            else:
+                self.emit(f"{ind}if (")
+                self.emit(f"{ind}{_INDENT}not isinstance({a}, {c.type_name})")
+                self.emit(f"{ind}{_INDENT}or {a}.parent is not None")
+                self.emit(f"{ind}):")
+            self.call(ind + _INDENT, "raise _bad_child",
+                      [f'"{t.name}"', f'"{c.name}"', a, c.type_name])
             self.emit(f"{ind}{a}.parent = self")
             self.emit(f'{ind}{a}._slot = "{c.name}"')
             self.emit(f"{ind}{a}._index = {i}")
@@ -252,20 +268,23 @@ class _Writer:
         for i, c in enumerate(kids):
             if c.kind == "one":
                 items.append(c.accessor)
-            elif c.kind == "list":
-                self.used.add("_make_list")
-                items.append(f'_make_list(self, {c.accessor}, {c.type_name}, "{c.name}", {i})')
             else:
-                self.used.add("_make_opt")
-                items.append(f'_make_opt(self, {c.accessor}, {c.type_name}, "{c.name}", {i})')
-        one_line = f"{ind}self._kids = [{', '.join(items)}]"
-        if len(one_line) <= 100:
-            self.emit(one_line)
-        else:
-            self.emit(f"{ind}self._kids = [")
-            for item in items:
+                helper = "_make_list" if c.kind == "list" else "_make_opt"
+                self.used.add(helper)
+                items.append(f'{helper}(self, {c.accessor}, {c.type_name}, "{c.name}", {i})')
+        line = f"{ind}self._kids = [{', '.join(items)}]"
+        if len(line) <= 100:
+            self.emit(line)
+            return
+        self.emit(f"{ind}self._kids = [")
+        for i, (c, item) in enumerate(zip(kids, items, strict=True)):
+            if len(f"{ind}{_INDENT}{item},") <= 100:
                 self.emit(f"{ind}{_INDENT}{item},")
-            self.emit(f"{ind}]")
+            else:
+                helper = item.split("(", 1)[0]
+                self.call(ind + _INDENT, helper,
+                          ["self", c.accessor, c.type_name, f'"{c.name}"', str(i)], ",")
+        self.emit(f"{ind}]")
 
     def accessor(self, c: Component, index: int) -> None:
         ann = _annotation(c)
