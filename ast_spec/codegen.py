@@ -338,11 +338,15 @@ def generate_source(grammar: Grammar, module_doc: str | None = None) -> str:
                      for c in t.components if c.kind == "token" and "." in c.type_name})
     if "Iterable" in w.used:
         out.append("from collections.abc import Iterable")
-    out.append("from typing import TYPE_CHECKING, ClassVar" if dotted
-               else "from typing import ClassVar")
-    out.append("")
+    typing_names = (["TYPE_CHECKING"] if dotted else []) + (["ClassVar"] if grammar.types else [])
+    if typing_names:
+        out.append(f"from typing import {', '.join(typing_names)}")
+    if typing_names or "Iterable" in w.used:
+        out.append("")
     out.append("from rdsl.ast_spec.grammar import Grammar, parse_grammar")
-    w.used.update(("Node", "ChildSpec", "TokenSpec"))  # in every module's annotations
+    w.used.add("Node")  # NODE_CLASSES's annotation
+    if grammar.types:
+        w.used.update(("ChildSpec", "TokenSpec"))  # every class's ClassVar annotations
     names: list[str] = [n for n in ("ChildSpec", "List", "Node", "Opt", "TokenSpec")
                         if n in w.used]
     helpers = ["_bad_child", "_bind_node_classes", "_make_list", "_make_opt"]

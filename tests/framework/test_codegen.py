@@ -3,6 +3,7 @@ attributes and signatures, determinism, the up-to-date check, and the command li
 
 from __future__ import annotations
 
+import ast
 import inspect
 import subprocess
 import sys
@@ -227,3 +228,14 @@ def test_python_dash_m_entry_point(tmp_path: Path) -> None:
         [sys.executable, "-m", "rdsl.ast_spec.codegen", str(tmp_path / "nope.ast"), "-o",
          str(out)], capture_output=True, text=True, check=False)
     assert bad.returncode == 1 and "Traceback" not in bad.stderr
+
+
+@pytest.mark.parametrize("text", ["", "abstract A;", "A;", "A ::= <T:fractions.Fraction>;",
+                                  "A ::= B*; B;", "A ::= [A];", GRAMMAR])
+def test_every_import_of_a_generated_module_is_used(text: str) -> None:
+    tree = ast.parse(generate_source(parse_grammar(text, "u.ast")))
+    imported = {alias.asname or alias.name.split(".")[0]
+                for node in ast.walk(tree) if isinstance(node, ast.Import | ast.ImportFrom)
+                for alias in node.names} - {"annotations"}
+    used = {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
+    assert imported and imported <= used
