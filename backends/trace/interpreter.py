@@ -17,6 +17,7 @@ Run-time errors raise `RunError` with a `FILE:LINE:COL` diagnostic.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Generator, Iterator
 from typing import Literal, TypeAlias
 
@@ -73,10 +74,13 @@ class SyncEvent:
 
 @attrs.frozen
 class IterationEvent:
-    """An iteration of the `repeat` at `loc` begins (`forever`: a `repeat` without count)."""
+    """Iteration `index` (from 0) of the `repeat` at `loc` begins; `forever`: no count.
+
+    Everything issued between iteration k and k + 1 of one loop is that loop's k-th body."""
 
     loc: Loc
     forever: bool
+    index: int
 
 
 @attrs.frozen
@@ -207,7 +211,9 @@ class Interpreter:
                 raise self._error(m.loc, "missing-target", f"{m.component}.moveTo has no target")
             value = yield from self._eval(m.target, env)
             if isinstance(value, CVectorValue):
-                written, target = value, tf.apply_cvector(env.transformation, value)
+                mapped = value if env.transformation is tf.IDENTITY else tf.apply_cvector(
+                    env.transformation, value)
+                written, target = value, mapped
             elif isinstance(value, JVectorValue):
                 written = target = value  # joint targets are not transformed (A5)
             else:
@@ -219,8 +225,8 @@ class Interpreter:
 
     def _repeat(self, r: ir.Repeat, env: _Env) -> _Stmts:
         if r.count is None:
-            while True:
-                yield IterationEvent(r.loc, True)
+            for index in itertools.count():
+                yield IterationEvent(r.loc, True, index)
                 returned = yield from self._block(r.body, env)
                 if returned is not None:
                     return returned
@@ -231,8 +237,8 @@ class Interpreter:
         if count < 0:
             raise self._error(r.count.loc, "negative-repeat-count",
                               f"the repeat count is {count}; it must be >= 0")
-        for _ in range(count):
-            yield IterationEvent(r.loc, False)
+        for index in range(count):
+            yield IterationEvent(r.loc, False, index)
             returned = yield from self._block(r.body, env)
             if returned is not None:
                 return returned

@@ -2,12 +2,14 @@
 
 It pulls the interpreter's events in program order, asks the planner for each motion's
 targets and duration (starting from where the previous motion of those joints ended),
-places the motion by the A9 rules (`schedule`), and records the trace. Time limit: a motion
-that would start at or after `max_time`, and a sync releasing after it, are not executed;
-once a whole `repeat` iteration issued motions and none of them ran, the program is past the
-limit and the run stops (a `time-limit` event records it). A `repeat` forever without
-`max_time` is cut at `DEFAULT_FOREVER_LIMIT` seconds; a forever loop that issues no motion
-for `MAX_IDLE_ITERATIONS` iterations is stopped too (an `idle-loop` event).
+places the motion by the A9 rules (`schedule`), and records the trace.
+
+Time limit: a motion that would start at or after `max_time`, and a sync releasing after
+it, are not executed (a `time-limit` event records the first motion not run). A `repeat`
+forever ends the run once one of its iterations issued motions and none of them ran (all
+later ones would start later still), or after `MAX_IDLE_ITERATIONS` iterations that issued
+no motion (an `idle-loop` event). Without `max_time`, a program with a `repeat` forever is
+limited to `DEFAULT_FOREVER_LIMIT` seconds.
 """
 
 from __future__ import annotations
@@ -82,8 +84,8 @@ class _Recorder:
                             f"{planned.duration}")
         return planned
 
-    def motion(self, event: MotionEvent) -> bool:
-        """Plan and place one motion; True if it runs (starts before the time limit)."""
+    def motion(self, event: MotionEvent) -> None:
+        """Plan and place one motion; record it if it starts before the time limit."""
         planned = self._plan(event)
         motion_id = self.issued
         self.issued += 1
@@ -97,14 +99,13 @@ class _Recorder:
                 self.stop("time-limit", event.loc,
                           f"{event.describe()} and later motions start after the time limit "
                           f"and were not run")
-            return False
+            return
         self.motions.append(TraceMotion(
             id=motion_id, component=event.component, kind=event.kind, line=event.loc.line,
             col=event.loc.col, joints=event.joints, target_joints=targets,
             target_pose=planned.target_pose, reached_pose=None, start=placement.start,
             end=placement.end, after=placement.after, planned_start=placement.start,
             planned_end=placement.end))
-        return True
 
     def sync(self, event: SyncEvent) -> None:
         time, self.schedule = place_sync(self.schedule, event.components)
@@ -115,6 +116,32 @@ class _Recorder:
         time = self.limit if self.limit is not None else max(
             (m.end for m in self.motions), default=0.0)
         self.events.append(TraceEvent(time, kind, loc.line, message=message))
+
+
+@attrs.define
+class _LoopWatch:
+    """Watches the iterations of one `repeat` forever, to end the run when it can do no more.
+
+    After a whole iteration that issued motions of which none started before the time
+    limit, the next iterations cannot run anything either (every queue only grows later):
+    "past the limit". After MAX_IDLE_ITERATIONS iterations issuing no motion: "idle".
+    """
+
+    issued_at_start: int = 0
+    ran_at_start: int = 0
+    idle: int = 0
+
+    def iteration(self, index: int, issued: int, ran: int) -> str:
+        verdict = "go on"
+        if index > 0:
+            issued_in_body, ran_in_body = issued - self.issued_at_start, ran - self.ran_at_start
+            self.idle = self.idle + 1 if issued_in_body == 0 else 0
+            if issued_in_body and not ran_in_body:
+                verdict = "past the limit"
+            elif self.idle >= MAX_IDLE_ITERATIONS:
+                verdict = "idle"
+        self.issued_at_start, self.ran_at_start = issued, ran
+        return verdict
 
 
 def run_trace(
@@ -134,27 +161,24 @@ def run_trace(
         limit = DEFAULT_FOREVER_LIMIT
     rec = _Recorder(program, planner, limit, dict(start_joints or {}))
     events = program_events(program)
-    issued_in_iteration = ran_in_iteration = idle_iterations = 0
+    loops: dict[Loc, _LoopWatch] = {}
     try:
         for event in events:
             if isinstance(event, MotionEvent):
-                issued_in_iteration += 1
-                ran_in_iteration += rec.motion(event)
+                rec.motion(event)
             elif isinstance(event, SyncEvent):
                 rec.sync(event)
             elif isinstance(event, WarningEvent):
                 if event.diagnostic not in rec.warnings:
                     rec.warnings.append(event.diagnostic)
-            elif isinstance(event, IterationEvent):
-                if issued_in_iteration and not ran_in_iteration:
-                    break  # past the time limit: nothing more can run
-                idle_iterations = idle_iterations + 1 if issued_in_iteration == 0 else 0
-                if event.forever and idle_iterations > MAX_IDLE_ITERATIONS:
-                    rec.stop("idle-loop", event.loc,
-                             f"stopped a repeat that issued no motion in "
-                             f"{MAX_IDLE_ITERATIONS} iterations")
+            elif isinstance(event, IterationEvent) and event.forever:
+                watch = loops.setdefault(event.loc, _LoopWatch())
+                verdict = watch.iteration(event.index, rec.issued, len(rec.motions))
+                if verdict == "idle":
+                    rec.stop("idle-loop", event.loc, f"stopped a repeat that issued no motion "
+                                                     f"in {MAX_IDLE_ITERATIONS} iterations")
+                if verdict != "go on":
                     break
-                issued_in_iteration = ran_in_iteration = 0
     except RunError as err:
         raise RunError(err.diagnostic, rec.trace()) from None
     finally:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from rdsl.backends.trace import Trace, run_trace
+from rdsl.backends.trace.runner import DEFAULT_FOREVER_LIMIT
 from trace_builders import cv, jv, move, num, program, repeat, state, sync, unit_planner
 
 HOME = jv(0, -130, 30, 0, 40, 0, 135)
@@ -150,3 +151,28 @@ def test_unit_planner_targets_in_si() -> None:
         1.570796326795, -1.570796326795, 0.0, 0.0, 0.785398163397, 0.0, 2.792526803191]
     assert gripper.target_joints == (0.025,)
     assert unknown_state.target_joints is None and unknown_state.kind == "state"
+
+
+def test_time_limit_inside_an_earlier_loop_does_not_cut_later_free_components() -> None:
+    # left_arm is far past the limit before the loop; the loop's right_arm motions still run
+    prog = program(*(move("left_arm", A, i) for i in range(1, 5)),
+                   repeat(num(3), move("right_arm", B, 6), line=5))
+    trace = run_trace(prog, unit_planner(), max_time=2.0).trace
+    assert [(m.component, m.start) for m in trace.motions] == [
+        ("left_arm", 0.0), ("left_arm", 1.0), ("right_arm", 0.0), ("right_arm", 1.0)]
+
+
+def test_repeat_forever_of_one_component_keeps_the_others_running() -> None:
+    # forever: left_arm moves twice per iteration, right_arm once: both are run up to the limit
+    prog = program(repeat(None, move("left_arm", A, 2), move("left_arm", A, 3),
+                          move("right_arm", B, 4), line=1))
+    trace = run_trace(prog, unit_planner(), max_time=4.0).trace
+    assert [m.start for m in trace.motions if m.component == "left_arm"] == [0, 1, 2, 3]
+    assert [m.start for m in trace.motions if m.component == "right_arm"] == [0, 1, 2, 3]
+
+
+def test_repeat_forever_without_max_time_uses_the_default_limit() -> None:
+    trace = run_trace(program(repeat(None, move("left_arm", A, 2), line=1)), unit_planner()
+                      ).trace
+    assert len(trace.motions) == DEFAULT_FOREVER_LIMIT
+    assert trace.events[0].kind == "time-limit" and trace.events[0].time == DEFAULT_FOREVER_LIMIT
