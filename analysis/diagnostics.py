@@ -1,0 +1,37 @@
+"""Error reporting, kept apart from the analyses that find the problems (mypy style).
+
+Every analysis module contributes the problems of its concern to the collection attribute
+`problems` on the `Compilation` root; `diagnostics(root)` returns them sorted by position
+(LANGUAGE.md A10: all of them, in one run). `did_you_mean` is the one suggestion helper.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+from rdsl.ast_spec.rdsl_nodes import Compilation
+from rdsl.ast_spec.source import Diagnostic, sort_diagnostics
+from rdsl.aspects import Aspect
+
+aspect = Aspect(__name__)
+
+problems = aspect.coll("problems", on=Compilation, initial=list, add=list.append)
+"""Every diagnostic of the analysed program, in survey order (unsorted)."""
+
+
+def diagnostics(root: Compilation) -> list[Diagnostic]:
+    """All diagnostics of the program, sorted by position, duplicates removed."""
+    return sort_diagnostics(problems(root))
+
+
+def did_you_mean(name: str, candidates: Iterable[str]) -> str | None:
+    """The closest candidate to a misspelt `name`, or None when nothing is close."""
+    matches = difflib.get_close_matches(name, sorted(set(candidates)), n=1, cutoff=0.6)
+    return matches[0] if matches else None
+
+
+def suggestion(name: str, candidates: Iterable[str]) -> str:
+    """`"; did you mean 'x'?"` or "" — appended to an unknown-name message."""
+    close = did_you_mean(name, candidates)
+    return f"; did you mean '{close}'?" if close else ""

@@ -1,0 +1,61 @@
+"""The rdsl language: the node classes woven with every analysis aspect, and `analyse`.
+
+Weaving runs once, on first use (its static checks run before any tree exists). The order
+of the modules below is the reading order of the language's concerns.
+"""
+
+from __future__ import annotations
+
+import functools
+
+from rdsl.ast_spec import rdsl_nodes
+from rdsl.ast_spec.rdsl_nodes import Compilation, Program
+from rdsl.ast_spec.source import Diagnostic
+from rdsl.aspects import Language, weave
+from rdsl.robots.model import RobotModel
+
+
+@functools.cache
+def language() -> Language:
+    """The woven rdsl language (idempotent: the weave happens on the first call)."""
+    from rdsl.analysis import (
+        components,
+        constants,
+        definite_assignment,
+        diagnostics,
+        function_lookup,
+        joint_targets,
+        name_binding,
+        placement,
+        predefined,
+        robot,
+        types,
+    )
+
+    return weave(
+        rdsl_nodes,
+        robot,
+        diagnostics,
+        name_binding,
+        placement,
+        components,
+        predefined,
+        function_lookup,
+        types,
+        constants,
+        joint_targets,
+        definite_assignment,
+    )
+
+
+def analyse(program: Program, model: RobotModel, file: str) -> Compilation:
+    """Root `program` in a `Compilation` for `model`; attributes then evaluate on demand."""
+    language()
+    return Compilation(program, model, file, span=program.span)
+
+
+def diagnostics(root: Compilation) -> list[Diagnostic]:
+    """Every diagnostic of the analysed program, sorted by position."""
+    from rdsl.analysis import diagnostics as diagnostics_
+
+    return diagnostics_.diagnostics(root)
