@@ -2,7 +2,8 @@
 
 Public API: `run_trace(program, planner, max_time=None, *, start_joints=None) -> TraceResult`,
 `RunError`, the planner protocol (`MotionPlanner`, `PlanRequest`, `PlannedMotion`,
-`PlanningError`, `JointSpec`, `UnitPlanner`, `jvector_to_si`), the trace format
+`PlanningError`, `JointSpec`, `UnitPlanner`, `jvector_to_si`, `joint_specs(model)`,
+`unit_planner_for(model)`), the trace format
 (`Trace`, `write_trace`, `read_trace`, ...), `timeline_svg` and `render_summary`.
 """
 
@@ -14,7 +15,9 @@ from rdsl.backends.trace.planner import (
     PlanningError,
     PlanRequest,
     UnitPlanner,
+    joint_specs,
     jvector_to_si,
+    unit_planner_for,
 )
 from rdsl.backends.trace.runner import TraceResult, run_trace
 from rdsl.backends.trace.summary import print_summary, render_summary
@@ -34,6 +37,7 @@ from rdsl.backends.trace.trace_format import (
 __all__ = [
     "JointSpec", "MotionPlanner", "PlanRequest", "PlannedMotion", "PlanningError", "RunError",
     "Trace", "TraceEvent", "TraceFormatError", "TraceMotion", "TraceResult", "TraceSync",
-    "UnitPlanner", "dumps", "jvector_to_si", "loads", "print_summary", "read_trace",
-    "render_summary", "run_trace", "timeline_svg", "write_timeline", "write_trace",
+    "UnitPlanner", "dumps", "joint_specs", "jvector_to_si", "loads", "print_summary",
+    "read_trace", "render_summary", "run_trace", "timeline_svg", "unit_planner_for",
+    "write_timeline", "write_trace",
 ]

@@ -11,11 +11,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import Literal, Protocol
+from typing import TYPE_CHECKING, Literal, Protocol, cast
 
 import attrs
 from rdsl.backends.lowered import CVectorValue, JVectorValue
 from rdsl.robots.poses import Pose6, cvector_to_matrix, matrix_to_si
+
+if TYPE_CHECKING:
+    from rdsl.robots.model import RobotModel
 
 JointKind = Literal["revolute", "continuous", "prismatic"]
 LIMIT_TOL = 1e-9
@@ -161,3 +164,21 @@ class UnitPlanner:
                 return None
             values.append(float(value))
         return tuple(values)
+
+
+def joint_specs(model: RobotModel) -> dict[str, JointSpec]:
+    """The JointSpec of every actuated joint of a robot model (infinite limits become None)."""
+    specs: dict[str, JointSpec] = {}
+    for name, joint in model.joints.items():
+        if joint.is_actuated:
+            kind = cast(JointKind, joint.type)
+            lower = joint.lower if math.isfinite(joint.lower) else None
+            upper = joint.upper if math.isfinite(joint.upper) else None
+            specs[name] = JointSpec(name, kind, lower, upper)
+    return specs
+
+
+def unit_planner_for(model: RobotModel) -> UnitPlanner:
+    """The `unit` time model for a robot: its joint kinds and limits and its SRDF states."""
+    states = {name: group.states for name, group in model.groups.items()}
+    return UnitPlanner(joint_specs(model), states)

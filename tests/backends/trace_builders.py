@@ -2,7 +2,8 @@
 
 The joint names are the YuMi's; the limits are the published YuMi IRB 14000 joint ranges
 (degrees: 1 and 7 +-168.5, 2 -143.5..43.5, 3 -123.5..80, 4 +-290, 5 -88..138, 6 +-229),
-converted to radians; grippers are prismatic 0..25 mm.
+converted to radians; grippers are prismatic 0..25 mm. Arms list their joints in chain order
+1, 2, 7, 3, 4, 5, 6, as the YuMi's URDF does.
 """
 
 from __future__ import annotations
@@ -15,8 +16,9 @@ from rdsl.backends.trace import JointSpec, UnitPlanner
 from rdsl.robots.transformation import Transformation
 
 FILE = "test.rdsl"
-LEFT = tuple(f"yumi_joint_{i}_l" for i in range(1, 8))
-RIGHT = tuple(f"yumi_joint_{i}_r" for i in range(1, 8))
+ORDER = (1, 2, 7, 3, 4, 5, 6)  # the YuMi's chain order of its joints, base to flange
+LEFT = tuple(f"yumi_joint_{i}_l" for i in ORDER)
+RIGHT = tuple(f"yumi_joint_{i}_r" for i in ORDER)
 COMPONENT_JOINTS: dict[str, tuple[str, ...]] = {
     "left_arm": LEFT,
     "right_arm": RIGHT,
