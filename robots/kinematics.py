@@ -68,7 +68,7 @@ class ChainKinematics:
         group: str,
         *,
         max_iterations: int = 80,
-        restarts: int = 24,
+        restarts: int = 64,
         pull_gain: float = 0.02,
         damping_gain: float = 0.01,
         max_step: float = 1.0,
