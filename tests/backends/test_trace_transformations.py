@@ -5,6 +5,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from rdsl.backends import lowered as ir
 from rdsl.backends.lowered import Function
 from rdsl.backends.trace import TraceMotion, run_trace
 from rdsl.robots import transformation as tf
@@ -137,3 +141,39 @@ def test_translate_with_angles_warns_at_run_time() -> None:
     (w,) = result.warnings
     assert (w.span.file, w.span.line, w.code) == (FILE, 1, "translate-angles")
     assert "ignored" in w.message
+
+
+kinds = st.sampled_from(["Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX",
+                         "MirrorY", "MirrorZ"])
+
+
+@st.composite
+def literals(draw: st.DrawFn) -> ir.MakeTransformation:
+    """A transformation literal with a random argument, as the front end lowers it."""
+    kind = draw(kinds)
+    if kind.startswith("Mirror"):
+        return make_t(kind)
+    if kind == "Translate":
+        xyz = [draw(st.floats(-1, 1)) for _ in range(3)]
+        return make_t(kind, cv(*xyz, 0, 0, 0))
+    if kind == "Scale":
+        return make_t(kind, num(draw(st.floats(0.2, 5))))
+    return make_t(kind, num(draw(st.floats(-360, 360))))
+
+
+@settings(max_examples=60, deadline=None)
+@given(literals(), literals(), literals())
+def test_transform_of_a_composition_equals_nested_blocks(
+    a: ir.MakeTransformation, b: ir.MakeTransformation, c: ir.MakeTransformation
+) -> None:
+    composed = binary("<<", binary("<<", a, b, "Transformation"), c, "Transformation")
+    single = transform(composed, move("left_arm", P, 2), line=1)
+    nested = transform(a, transform(b, transform(c, move("left_arm", P, 6), line=5), line=4),
+                       line=3)
+    x, y = run_trace(program(single, nested), unit_planner()).trace.motions
+    assert x.target_pose is not None and y.target_pose is not None
+    np.testing.assert_allclose(x.target_pose[:3], y.target_pose[:3], atol=1e-9)
+    rx, ry = rpy_to_matrix(*x.target_pose[3:]), rpy_to_matrix(*y.target_pose[3:])
+    assert angular_distance(rx, ry) < 1e-7
+    np.testing.assert_allclose(rx @ rx.T, np.eye(3), atol=1e-9)  # a proper rotation
+    assert np.linalg.det(rx) == pytest.approx(1.0)
