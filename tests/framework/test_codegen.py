@@ -12,6 +12,8 @@ from types import ModuleType
 
 import pytest
 from fixtures_loader import generate_and_import
+from fixtures_strategies import grammars
+from hypothesis import given, settings
 from rdsl.ast_spec.codegen import check_generated, generate_source, main
 from rdsl.ast_spec.grammar import GrammarError, parse_grammar
 from rdsl.ast_spec.node import ChildSpec, List, Node, Opt, TokenSpec
@@ -239,3 +241,27 @@ def test_every_import_of_a_generated_module_is_used(text: str) -> None:
                 for alias in node.names} - {"annotations"}
     used = {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
     assert imported and imported <= used
+
+
+@settings(max_examples=40, deadline=None)
+@given(grammars())
+def test_generated_modules_match_their_grammar(text: str) -> None:
+    try:
+        grammar = parse_grammar(text, "p.ast")
+    except GrammarError:
+        return
+    namespace: dict[str, object] = {"__name__": "p_nodes"}
+    exec(compile(generate_source(grammar), "p_nodes.py", "exec"), namespace)
+    classes = namespace["NODE_CLASSES"]
+    assert isinstance(classes, dict) and list(classes) == [t.name for t in grammar.types]
+    for t in grammar.types:
+        cls = classes[t.name]
+        comps = grammar.all_components(t.name)
+        assert [c.accessor for c in cls.__ast_children__] == [
+            c.accessor for c in comps if c.kind != "token"]
+        assert [c.accessor for c in cls.__ast_tokens__] == [
+            c.accessor for c in comps if c.kind == "token"]
+        assert cls.__ast_abstract__ is t.abstract and cls.__ast_super__ == t.super_name
+        if not t.abstract:
+            params = list(inspect.signature(cls).parameters)
+            assert params == [c.accessor for c in comps if c.kind != "nta"] + ["span"]

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given
+from fixtures_strategies import grammars
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from rdsl.ast_spec.grammar import (
     Component,
@@ -236,29 +237,6 @@ def test_grammar_error_message_names_the_first_problem() -> None:
 
 # ------------------------------------------------------------------ properties
 
-_names = st.sampled_from(["Alpha", "Beta", "Gamma", "Delta", "Epsilon", "Zeta"])
-
-
-@st.composite
-def grammars(draw: st.DrawFn) -> str:
-    """Valid grammar texts: a set of types, each with components of every kind."""
-    names = draw(st.lists(_names, min_size=1, max_size=6, unique=True))
-    lines = []
-    for i, name in enumerate(names):
-        sup = draw(st.sampled_from([None, *names[:i]]))
-        comps = []
-        for j in range(draw(st.integers(0, 4))):
-            ref = draw(st.sampled_from(names))
-            form = draw(st.sampled_from(["{r}", "C{i}:{r}", "C{i}:{r}*", "[C{i}:{r}]",
-                                         "<T{i}:int>", "/N{i}:{r}/"]))
-            comps.append(form.format(r=ref, i=f"{i}x{j}"))
-        head = ("abstract " if draw(st.booleans()) else "") + name
-        head += f" : {sup}" if sup else ""
-        body = (" ::= " + " ".join(comps)) if comps else ""
-        lines.append(head + body + ";")
-    return "\n".join(lines)
-
-
 @given(grammars())
 def test_valid_grammars_read_and_render_stably(text: str) -> None:
     try:
@@ -275,3 +253,21 @@ def test_valid_grammars_read_and_render_stably(text: str) -> None:
         comps = g.all_components(t.name)
         assert len({c.accessor for c in comps}) == len(comps)
         assert all(isinstance(c, Component) for c in comps)
+
+
+_fuzz_alphabet = st.sampled_from(list("AB:;*[]<>/.x \n") + ["::=", "abstract ", "//", "/*",
+                                                           "*/", "int", "@"])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_fuzz_alphabet, max_size=40).map("".join))
+def test_any_text_gives_a_grammar_or_positioned_diagnostics(text: str) -> None:
+    try:
+        parse_grammar(text, "fuzz.ast")
+    except GrammarError as e:
+        assert e.diagnostics
+        lines = text.split("\n")
+        for d in e.diagnostics:
+            assert d.span.file == "fuzz.ast"
+            assert 1 <= d.span.line <= len(lines)
+            assert 1 <= d.span.col <= len(lines[d.span.line - 1]) + 1
