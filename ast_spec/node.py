@@ -150,7 +150,10 @@ class Node:
 
     def replace_child(self, old: Node, new: Node) -> None:
         """Replace the child `old` by `new`; `ValueError` if `old` is not a child."""
-        if old.parent is not self or self._kids[old._index] is not old:
+        kids = self._kids
+        index = old._index
+        if old.parent is not self or not 0 <= index < len(kids) or kids[index] is not old:
+            # (an NTA value has this node as parent but is no parsed child)
             raise ValueError(f"{old!r} is not a child of {self!r}")
         self.set_child(old._index, new)
 
@@ -173,7 +176,7 @@ class Node:
         pop, push = stack.pop, stack.append
         while stack:
             old, new = pop()
-            kids = []
+            kids: list[Node] = []
             for kid in old._kids:
                 fresh = _shallow_copy(kid)
                 fresh.parent = new

@@ -212,6 +212,10 @@ def test_set_child_and_replace_child() -> None:
         add.set_child(2, m.IntLit(0))
     with pytest.raises(ValueError, match="not a child"):
         add.replace_child(right, m.IntLit(0))
+    nta_like = m.IntLit(9)  # as the attribute engine attaches an NTA value: parent, no slot
+    nta_like.parent, nta_like._index = add, len(add.children())
+    with pytest.raises(ValueError, match="not a child"):
+        add.replace_child(nta_like, m.IntLit(0))
     with pytest.raises(TypeError, match="must be List"):
         m.Call("f", []).set_child(0, m.IntLit(1))
     fresh: List[m.Expr] = List([m.IntLit(7)])
