@@ -1,1 +1,45 @@
-"""The attribute engine: syn, inh, coll, circular, nta, memoisation, flush, tracing."""
+"""The attribute engine: syn, inh, coll, circular, nta, memoisation, flush, tracing.
+
+    from rdsl.aspects import Aspect, weave
+    aspect = Aspect(__name__)
+
+    @aspect.syn(Expr)
+    def type_of(node: Expr) -> Type: ...
+
+See docs/framework.md for the whole picture and the contract in the team notes.
+Modules, one concern each: `aspect` (declarations), `evaluation` (memo, cycles, flush),
+`synthesized`, `inherited`, `collection`, `circular`, `deep` (chains past the recursion
+limit), `state`, `weave` (checks and installation), `tracing`, `errors`.
+"""
+
+from rdsl.aspects.aspect import Aspect, Attribute, Coll, Inh, Syn
+from rdsl.aspects.errors import (
+    AttributeCycleError,
+    AttributeEvaluationError,
+    CycleStep,
+    WeaveError,
+    WeaveProblem,
+)
+from rdsl.aspects.evaluation import flush
+from rdsl.aspects.tracing import Trace, TraceRow, format_table, tracing
+from rdsl.aspects.weave import Language, weave
+
+__all__ = [
+    "Aspect",
+    "Attribute",
+    "AttributeCycleError",
+    "AttributeEvaluationError",
+    "Coll",
+    "CycleStep",
+    "Inh",
+    "Language",
+    "Syn",
+    "Trace",
+    "TraceRow",
+    "WeaveError",
+    "WeaveProblem",
+    "flush",
+    "format_table",
+    "tracing",
+    "weave",
+]

@@ -1,0 +1,103 @@
+"""Collection attributes: contributions gathered from the tree, survey then collect.
+
+The first demand of a collection on any target of a tree *surveys* the whole tree containing
+it once (preorder, parsed children; JastAdd's default collection root): every node with
+contributions for the collection evaluates their `when` condition and, if it holds, their
+target (`to`, default the root) and value, and adds the value to that target's collection
+(`add(value, contribution)`, starting from `initial()`). The result for every target is kept
+on the root's memo table, so demanding the collection on any other target of the same tree
+costs one lookup; `flush(root)` forgets it. Surveying the whole tree rather than only the
+subtree under the target is a superset of that rule: a contribution whose `to` names a
+target outside its own ancestors is still counted.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING, Any
+
+from rdsl.aspects.evaluation import Evaluator, run
+
+if TYPE_CHECKING:
+    from rdsl.aspects.aspect import Attribute, Contribution
+
+
+class Contributors(dict[type, tuple["Contribution", ...]]):
+    """Node class -> the contributions its nodes make (declared on it or a superclass)."""
+
+    def __init__(self, contributions: Iterable[Contribution], classes: Iterable[type]) -> None:
+        super().__init__()
+        self.contributions = tuple(contributions)
+        for cls in classes:
+            self[cls] = self._resolve(cls)
+
+    def _resolve(self, cls: type) -> tuple[Contribution, ...]:
+        return tuple(c for c in self.contributions if issubclass(cls, c.on))
+
+    def __missing__(self, cls: type) -> tuple[Contribution, ...]:
+        entry = self[cls] = self._resolve(cls)
+        return entry
+
+
+def coll_evaluator(attribute: Attribute, contributors: Contributors) -> Evaluator:
+    """The miss path of a collection attribute."""
+    name = attribute.name
+    survey_key = f"#survey {name}"  # not an identifier: cannot clash with an attribute
+
+    def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
+        cache = node._cache
+        if cache is None:
+            cache = node._cache = {}
+        return run(attribute, cache, name, node, args, _collect,
+                   (attribute, contributors, survey_key, node))
+
+    return evaluate
+
+
+def _collect(attribute: Attribute, contributors: Contributors, survey_key: str,
+             node: Any) -> Any:
+    root = node.root()
+    root_cache = root._cache
+    if root_cache is None:
+        root_cache = root._cache = {}
+    survey = root_cache.get(survey_key)
+    if survey is None:
+        survey = root_cache[survey_key] = _survey(attribute, contributors, root)
+    found = survey.get(id(node))
+    if found is None:
+        assert attribute.initial is not None
+        return attribute.initial()
+    return found[1]
+
+
+def _survey(attribute: Attribute, contributors: Contributors,
+            root: Any) -> dict[int, tuple[Any, Any]]:
+    """id(target) -> (target, collected value) for every target with a contribution."""
+    initial = attribute.initial
+    add = attribute.add
+    assert initial is not None and add is not None
+    collected: dict[int, tuple[Any, Any]] = {}
+    for node in root.walk():
+        for contribution in contributors[node.__class__]:
+            when = contribution.when
+            if when is not None and not when(node):
+                continue
+            target = root if contribution.to is None else contribution.to(node)
+            value = contribution.fn(node)
+            slot = collected.get(id(target))
+            accumulated = initial() if slot is None else slot[1]
+            for item in (value if contribution.each else (value,)):
+                result = add(accumulated, item)
+                if result is not None:
+                    accumulated = result
+            collected[id(target)] = (target, accumulated)
+    return collected
+
+
+def contributions_of(attribute: Attribute,
+                     extra: Iterable[Contribution]) -> tuple[Contribution, ...]:
+    """The attribute's own contributions followed by those given by name in woven aspects."""
+    return (*attribute.contributions, *extra)
+
+
+Collector = Callable[[Any], Any]

@@ -1,0 +1,92 @@
+"""Deep chains: evaluating 100,000 nested attribute demands without a RecursionError.
+
+Why threads: an attribute that demands an attribute of its parent (or child) recurses once
+per tree level, and Python's recursion limit is per thread. Raising the limit would change
+global state for the whole process and risk overflowing the C stack; converting every
+equation into an explicit-stack machine would make equations unreadable. Instead, when the
+evaluation stack has grown deep, the engine measures how many Python frames the current
+thread has left and, if they run short, continues the demanded evaluation in a *fresh
+thread* whose frame count starts near zero, waiting for its result (or exception) in the
+current one. Each helper thread gets an explicit C stack of `THREAD_STACK_BYTES`, so a
+segment never overflows its stack; the process-wide default (`threading.stack_size`) is only
+set around the creation of the helper and restored right after, under a lock.
+
+Cost: nothing on the hot path beyond one integer comparison per evaluated (not memoised)
+attribute; a frame count (walking the frame chain) once in a while on deep stacks; one thread
+per few hundred nested levels. The helper runs in a copy of the current context, so tracing
+and the evaluation stack (cycle detection) carry over.
+"""
+
+from __future__ import annotations
+
+import contextvars
+import sys
+import threading
+from collections.abc import Callable
+from typing import Any
+
+from rdsl.aspects.state import FIRST_CHECK, EvalState
+
+SEGMENT_FRAMES = 2000
+"""At most this many Python frames per thread segment (keeps each C stack small)."""
+MARGIN_FRAMES = 150
+"""Frames kept free in a segment for the equation running at its deepest point."""
+THREAD_STACK_BYTES = 64 * 1024 * 1024
+"""The C stack of a helper thread (virtual memory; only touched pages are used)."""
+
+_STACK_SIZE_LOCK = threading.Lock()
+
+
+def frame_depth() -> int:
+    """The number of Python frames of the current thread."""
+    frame = sys._getframe()
+    depth = 0
+    while frame is not None:
+        depth += 1
+        frame = frame.f_back  # type: ignore[assignment]
+    return depth
+
+
+def continue_deep(state: EvalState, run: Callable[..., Any], args: tuple[Any, ...]) -> Any:
+    """Called when the stack reached `state.check_at`: run `run(*args)` here if enough frames
+    are left (and schedule the next check), else in a fresh thread."""
+    depth = frame_depth()
+    levels = max(1, len(state.stack) - state.seg_len)
+    per_level = max(1.0, (depth - state.seg_frames) / levels)
+    room = state.frame_limit - depth
+    if room > 4 * per_level:
+        state.check_at = len(state.stack) + max(1, int(room / per_level / 2))
+        return run(*args)
+    return _in_fresh_thread(state, run, args)
+
+
+def _in_fresh_thread(state: EvalState, run: Callable[..., Any], args: tuple[Any, ...]) -> Any:
+    saved = (state.check_at, state.seg_len, state.seg_frames, state.frame_limit)
+    outcome: list[tuple[bool, Any]] = []
+
+    def segment() -> None:
+        state.seg_len = len(state.stack)
+        state.seg_frames = frame_depth()
+        limit = min(sys.getrecursionlimit(), state.seg_frames + SEGMENT_FRAMES)
+        state.frame_limit = limit - MARGIN_FRAMES
+        state.check_at = state.seg_len + FIRST_CHECK
+        try:
+            outcome.append((True, run(*args)))
+        except BaseException as exc:  # noqa: BLE001 - re-raised in the waiting thread
+            outcome.append((False, exc))
+
+    context = contextvars.copy_context()
+    with _STACK_SIZE_LOCK:
+        previous = threading.stack_size(THREAD_STACK_BYTES)
+        try:
+            helper = threading.Thread(target=context.run, args=(segment,),
+                                      name="rdsl-deep-attribute", daemon=True)
+            helper.start()
+        finally:
+            threading.stack_size(previous)
+    helper.join()
+    state.check_at, state.seg_len, state.seg_frames, state.frame_limit = saved
+    ok, value = outcome[0]
+    if ok:
+        return value
+    raise value

@@ -1,0 +1,122 @@
+"""Inherited attributes: the equation on the nearest ancestor that defines one for the child
+the demand comes through.
+
+`InhTable` is precomputed at weave time: per node class, the equation for each of its child
+components (the most specific class on the MRO with an equation for that component, or else
+for all children), `None` for a class with no equation at all (it broadcasts: the walk goes
+on to its parent), and `TRANSPARENT` for `List`/`Opt` (the walk passes through them and the
+equation receives the list element, whose `child_index` is its position in the list).
+
+The walk up is a loop, not recursion, and only the demanding node memoises the value.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping
+from typing import TYPE_CHECKING, Any
+
+from rdsl.aspects.circular import run_circular
+from rdsl.aspects.errors import AttributeEvaluationError
+from rdsl.aspects.evaluation import Evaluator, cycle_error, run
+from rdsl.ast_spec.node import List, Opt
+
+if TYPE_CHECKING:
+    from rdsl.aspects.aspect import Attribute
+
+ALL_CHILDREN = "*"
+"""The key of an all-children equation in `Equations` (no component is named `*`)."""
+TRANSPARENT: dict[str | None, Callable[..., Any] | None] = {}
+"""The table entry of `List` and `Opt`: the walk passes through (compared by identity)."""
+
+Equations = Mapping[type, Mapping[str, Callable[..., Any]]]
+"""Declared equations: node class -> component name (or ALL_CHILDREN) -> equation."""
+
+
+class InhTable(dict[type, "dict[str | None, Callable[..., Any] | None] | None"]):
+    """Node class -> {component name: equation or None}, None, or TRANSPARENT."""
+
+    def __init__(self, equations: Equations, slots: Callable[[type], Iterable[str]],
+                 classes: Iterable[type]) -> None:
+        super().__init__()
+        self.equations = equations
+        self.slots = slots
+        for cls in classes:
+            self[cls] = self._resolve(cls)
+
+    def _resolve(self, cls: type) -> dict[str | None, Callable[..., Any] | None] | None:
+        if issubclass(cls, List | Opt):
+            return TRANSPARENT
+        mro = [self.equations.get(klass) for klass in cls.__mro__]
+        if not any(mro):
+            return None
+        entry: dict[str | None, Callable[..., Any] | None] = {}
+        for slot in (*self.slots(cls), ALL_CHILDREN):
+            entry[slot] = resolve_child(mro, slot)
+        return entry
+
+    def __missing__(self, cls: type) -> dict[str | None, Callable[..., Any] | None] | None:
+        entry = self[cls] = self._resolve(cls)
+        return entry
+
+
+def resolve_child(mro: list[Mapping[str, Callable[..., Any]] | None],
+                  slot: str) -> Callable[..., Any] | None:
+    """The equation for component `slot`: the most specific class with one for that child
+    or for all children (a child-specific equation wins within one class)."""
+    for equations in mro:
+        if equations:
+            fn = equations.get(slot) or equations.get(ALL_CHILDREN)
+            if fn is not None:
+                return fn
+    return None
+
+
+def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
+    """The miss path of an inherited attribute (circular or not)."""
+    name = attribute.name
+    runner = run_circular if attribute.circular else run
+    transparent = TRANSPARENT
+    absent: Any = ALL_CHILDREN  # never a value in an entry
+
+    def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
+        cache = node._cache
+        if cache is None:
+            cache = node._cache = {}
+        if args:
+            memo = cache.get(name)
+            if memo is None:
+                memo = cache[name] = {}
+            key: Any = args
+        else:
+            memo, key = cache, name
+        if key in memo and not attribute.circular:
+            raise cycle_error(node, attribute, args)
+        child = current = node
+        while True:
+            parent = current.parent
+            if parent is None:
+                raise _no_equation(attribute, node, current)
+            entry = table[parent.__class__]
+            if entry is not None:
+                if entry is transparent:
+                    current = parent
+                    continue
+                equation = entry.get(current._slot, absent)
+                if equation is absent:  # a component weaving did not know of
+                    equation = entry[ALL_CHILDREN]
+                if equation is not None:
+                    return runner(attribute, memo, key, node, args, equation,
+                                  (parent, child, *args))
+            current = child = parent
+
+    return evaluate
+
+
+def _no_equation(attribute: Attribute, node: Any, top: Any) -> AttributeEvaluationError:
+    where = ""
+    if node.span is not None:
+        where = f" at {node.span.file}:{node.span.line}:{node.span.col}"
+    return AttributeEvaluationError(
+        f"no equation for inherited attribute {attribute.qualified_name} above "
+        f"{type(node).__name__}{where}: the walk up ended at the root "
+        f"{type(top).__name__} (is the node in a complete tree?)")

@@ -1,0 +1,107 @@
+"""Synthesized and nonterminal attributes: equations chosen by the node's class.
+
+Dispatch is precomputed at weave time: for every generated class, the equation of the most
+specific class on its MRO (`Dispatch`). A class weaving did not see (a user subclass) gets
+its entry computed on first use, the same way.
+
+An NTA's equation builds a fresh subtree; the evaluator adopts it under the node (parent
+link, component name, index after the parsed children) before memoising it, so inherited
+attributes reach into it and it is attributable like a parsed subtree. `flush` drops it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING, Any
+
+from rdsl.aspects.circular import run_circular
+from rdsl.aspects.errors import AttributeEvaluationError
+from rdsl.aspects.evaluation import Evaluator, run
+from rdsl.ast_spec.node import List, Node, Opt
+
+if TYPE_CHECKING:
+    from rdsl.aspects.aspect import Attribute
+
+
+class Dispatch(dict[type, Callable[..., Any]]):
+    """Node class -> the equation that applies to it (most specific class wins)."""
+
+    def __init__(self, attribute: Attribute, by_class: dict[type, Callable[..., Any]],
+                 classes: Iterable[type]) -> None:
+        super().__init__()
+        self.attribute = attribute
+        self.by_class = by_class
+        for cls in classes:
+            fn = self._resolve(cls)
+            if fn is not None:
+                self[cls] = fn
+
+    def _resolve(self, cls: type) -> Callable[..., Any] | None:
+        for klass in cls.__mro__:
+            fn = self.by_class.get(klass)
+            if fn is not None:
+                return fn
+        return None
+
+    def __missing__(self, cls: type) -> Callable[..., Any]:
+        fn = self._resolve(cls)
+        if fn is None:
+            a = self.attribute
+            raise AttributeEvaluationError(
+                f"attribute {a.qualified_name} is declared on {a.on.__name__} "
+                f"({a.file}:{a.line}), not on {cls.__name__}")
+        self[cls] = fn
+        return fn
+
+
+def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
+    """The miss path of a synthesized (circular or not) or NTA attribute."""
+    name = attribute.name
+    runner = run_circular if attribute.circular else run
+
+    def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
+        cache = node._cache
+        if cache is None:
+            cache = node._cache = {}
+        if args:
+            memo = cache.get(name)
+            if memo is None:
+                memo = cache[name] = {}
+            key: Any = args
+        else:
+            memo, key = cache, name
+        equation = dispatch[node.__class__]
+        return runner(attribute, memo, key, node, args, equation, (node, *args))
+
+    return evaluate
+
+
+def nta_equation(fn: Callable[..., Any], slot: str, attribute: Attribute) -> Callable[..., Any]:
+    """Wrap an NTA equation so that its result is adopted under the node it belongs to."""
+
+    def equation(node: Node, *args: Any) -> Any:
+        value = fn(node, *args)
+        adopt(node, slot, value, attribute)
+        return value
+
+    equation.__name__ = getattr(fn, "__name__", "nta")
+    return equation
+
+
+def adopt(parent: Node, slot: str, value: Any, attribute: Attribute) -> None:
+    """Make `value` (a fresh subtree, or None) the NTA child `slot` of `parent`."""
+    if value is None:
+        return
+    if not isinstance(value, Node):
+        raise AttributeEvaluationError(
+            f"NTA {attribute.qualified_name} must return a node, got {type(value).__name__}")
+    if value.parent is not None and value.parent is not parent:
+        raise AttributeEvaluationError(
+            f"NTA {attribute.qualified_name} returned {value!r}, which already has a parent "
+            f"({value.parent!r}); an NTA builds a fresh subtree (use copy())")
+    value.parent = parent
+    value._slot = slot
+    value._index = len(parent._kids)
+    if isinstance(value, List | Opt):
+        for kid in value._kids:
+            kid._slot = slot

@@ -1,0 +1,385 @@
+"""Weaving: check the aspects against the node classes, then install the attributes.
+
+`weave(nodes_module, *aspects)` works before any tree exists. It collects every problem and
+raises one `WeaveError` listing all of them (each names the aspect module, file and line),
+and installs nothing then. The checks:
+- an attribute declared twice (in one or several aspects);
+- an attribute whose name clashes with a child or token of a node class it is declared on,
+  or with a member of `Node` itself;
+- an equation for an unknown attribute, on a class the attribute is not declared on
+  (synthesized), or for a child the class does not have (inherited);
+- two equations for one attribute and node class (and child);
+- equations whose number of parameters differs from the attribute's;
+- an inherited attribute that some node type can demand while some possible chain of
+  ancestors (by the grammar's child types) reaches a root with no equation for it;
+- a grammar NTA component `/N:X/` no woven `nta` attribute defines.
+Then each attribute gets its precomputed dispatch (per concrete class) and evaluator, and its
+accessor is installed as a method on the generated classes it is declared on (not on `Node`,
+`List` or `Opt`, which other languages share).
+"""
+
+from __future__ import annotations
+
+import typing
+from collections.abc import Callable, Mapping, Sequence
+from types import ModuleType
+from typing import Any
+
+import attrs
+from rdsl.aspects.aspect import Aspect, Attribute, Contribution, Equation
+from rdsl.aspects.collection import Contributors, coll_evaluator
+from rdsl.aspects.errors import WeaveError, WeaveProblem
+from rdsl.aspects.evaluation import positional_arity
+from rdsl.aspects.inherited import ALL_CHILDREN, TRANSPARENT, InhTable, inh_evaluator
+from rdsl.aspects.synthesized import Dispatch, nta_equation, syn_evaluator
+from rdsl.ast_spec.node import List, Node, Opt
+
+
+@attrs.frozen
+class Language:
+    """The result of a weave: node classes and the attributes installed on them."""
+
+    nodes: ModuleType
+    aspects: tuple[Aspect, ...]
+    attributes: Mapping[str, Attribute]
+
+    def attribute(self, name: str) -> Attribute:
+        """The record of attribute `name` (KeyError if this weave has none)."""
+        return self.attributes[name]
+
+
+def weave(nodes_module: ModuleType, *aspects: ModuleType | Aspect) -> Language:
+    """Check `aspects` (modules with an `aspect` attribute, or `Aspect`s) against the node
+    classes of `nodes_module` (a generated module with `NODE_CLASSES`) and install them."""
+    weaver = _Weaver(nodes_module, [_as_aspect(a) for a in aspects])
+    weaver.check()
+    if weaver.problems:
+        raise WeaveError(weaver.problems)
+    weaver.install()
+    return Language(nodes_module, tuple(weaver.aspects), dict(weaver.attributes))
+
+
+def _as_aspect(item: ModuleType | Aspect) -> Aspect:
+    if isinstance(item, Aspect):
+        return item
+    found = getattr(item, "aspect", None)
+    if isinstance(found, Aspect):
+        return found
+    raise TypeError(f"{item!r} is neither an Aspect nor a module with an `aspect = Aspect(...)`")
+
+
+def _components(cls: type) -> tuple[Any, ...]:
+    return tuple(getattr(cls, "__ast_children__", ()))
+
+
+class _Weaver:
+    """One weave: the checks, and then the installation (kept apart so that a failing weave
+    installs nothing)."""
+
+    def __init__(self, nodes_module: ModuleType, aspects: Sequence[Aspect]) -> None:
+        classes = getattr(nodes_module, "NODE_CLASSES", None)
+        if not isinstance(classes, Mapping):
+            raise TypeError(f"{nodes_module!r} is not a generated node module (no NODE_CLASSES)")
+        self.nodes_module = nodes_module
+        self.node_classes: dict[str, type] = dict(classes)
+        self.classes: list[type] = list(self.node_classes.values())
+        self.concrete = [c for c in self.classes if not getattr(c, "__ast_abstract__", True)]
+        self.aspects = list(aspects)
+        self.problems: list[WeaveProblem] = []
+        self.attributes: dict[str, Attribute] = {}
+        self.equations: dict[str, list[Equation]] = {}
+        self.contributions: dict[str, list[Contribution]] = {}
+        self.nta_slots: dict[str, str] = {}
+        """NTA attribute name -> the component name its values fill."""
+
+    # ------------------------------------------------------------ problems
+
+    def problem(self, module: str, file: str, line: int, message: str) -> None:
+        self.problems.append(WeaveProblem(module, file, line, message))
+
+    def attr_problem(self, a: Attribute, message: str) -> None:
+        self.problem(a.module, a.file, a.line, message)
+
+    def eq_problem(self, e: Equation | Contribution, message: str) -> None:
+        self.problem(e.module, e.file, e.line, message)
+
+    # ------------------------------------------------------------ checks
+
+    def check(self) -> None:
+        self.collect_declarations()
+        for a in self.attributes.values():
+            if a.kind == "nta" and isinstance(a.on, type):
+                self.nta_slots[a.name] = next(
+                    (s.name for s in _components(a.on) if s.kind == "nta" and s.accessor == a.name),
+                    a.name)
+        for a in self.attributes.values():
+            if not (isinstance(a.on, type) and issubclass(a.on, Node)):
+                self.attr_problem(a, f"attribute `{a.name}` is declared on {a.on!r}, "
+                                     "which is not a node class")
+                continue
+            self.check_name_clash(a)
+            if a.kind == "inh":
+                self.check_inh_equations(a)
+            elif a.kind == "coll":
+                self.check_contributions(a)
+            else:
+                self.check_syn_equations(a)
+        self.check_grammar_ntas()
+        for a in self.attributes.values():
+            if a.kind == "inh" and isinstance(a.on, type) and issubclass(a.on, Node):
+                self.check_inh_defined(a)
+
+    def collect_declarations(self) -> None:
+        for aspect in self.aspects:
+            for a in aspect.attributes:
+                other = self.attributes.get(a.name)
+                if other is not None and other is not a:
+                    self.attr_problem(a, f"attribute `{a.name}` is declared twice: also at "
+                                         f"{other.file}:{other.line} (aspect {other.module})")
+                    continue
+                self.attributes[a.name] = a
+                self.equations[a.name] = list(a.equations)
+                self.contributions[a.name] = list(a.contributions)
+        for aspect in self.aspects:
+            for e in aspect.equations:
+                if e.attribute not in self.attributes:
+                    self.eq_problem(e, f"equation for unknown attribute `{e.attribute}` "
+                                       f"(no woven aspect declares it)")
+                    continue
+                target = self.attributes[e.attribute]
+                if target.kind == "coll":
+                    self.eq_problem(e, f"`{e.attribute}` is a collection: give contributions, "
+                                       "not equations")
+                    continue
+                self.equations[e.attribute].append(e)
+            for c in aspect.contributions:
+                target_attr = self.attributes.get(c.attribute)
+                if target_attr is None or target_attr.kind != "coll":
+                    what = "unknown" if target_attr is None else "non-collection"
+                    self.eq_problem(c, f"contribution to {what} attribute `{c.attribute}`")
+                    continue
+                self.contributions[c.attribute].append(c)
+
+    def classes_under(self, base: type) -> list[type]:
+        return [c for c in self.classes if issubclass(c, base)]
+
+    def check_name_clash(self, a: Attribute) -> None:
+        if hasattr(Node, a.name) or hasattr(List, a.name) or hasattr(Opt, a.name):
+            self.attr_problem(a, f"attribute `{a.name}` clashes with the member `{a.name}` "
+                                 "of every node")
+            return
+        clashes: list[str] = []
+        for cls in self.classes_under(a.on):
+            for spec in _components(cls):
+                if spec.accessor == a.name and not (a.kind == "nta" and spec.kind == "nta"):
+                    clashes.append(f"child `{spec.accessor}` of {cls.__name__}")
+            for token in getattr(cls, "__ast_tokens__", ()):
+                if token.accessor == a.name:
+                    clashes.append(f"token `{token.accessor}` of {cls.__name__}")
+        if clashes:
+            unique = list(dict.fromkeys(clashes))
+            self.attr_problem(a, f"attribute `{a.name}` clashes with the "
+                                 f"{', '.join(unique)}")
+
+    def check_syn_equations(self, a: Attribute) -> None:
+        seen: dict[type, Equation] = {}
+        for e in self.equations[a.name]:
+            if e.child is not None:
+                self.eq_problem(e, f"`{a.name}` is not inherited: its equations take no child")
+            if not (isinstance(e.on, type) and issubclass(e.on, a.on)):
+                self.eq_problem(e, f"equation for `{a.name}` on {_name(e.on)}, which is not a "
+                                   f"{a.on.__name__} (where `{a.name}` is declared)")
+                continue
+            if e.on in seen:
+                first = seen[e.on]
+                self.eq_problem(e, f"second equation for `{a.name}` on {e.on.__name__} "
+                                   f"(the first is at {first.file}:{first.line})")
+                continue
+            seen[e.on] = e
+            arity = positional_arity(e.fn, 1)
+            if a.arity is not None and arity is not None and arity != a.arity:
+                self.eq_problem(e, f"equation for `{a.name}` on {e.on.__name__} takes {arity} "
+                                   f"parameter(s) after the node, the attribute {a.arity}")
+
+    def child_slots(self, cls: type) -> dict[str, str]:
+        """Accessor or component name -> component name, for the children of `cls`
+        (grammar components and NTA attributes declared on it)."""
+        slots: dict[str, str] = {}
+        for spec in _components(cls):
+            slots[spec.accessor] = spec.name
+            slots[spec.name] = spec.name
+        for name, slot in self.nta_slots.items():
+            if issubclass(cls, self.attributes[name].on):
+                slots.setdefault(name, slot)
+                slots.setdefault(slot, slot)
+        return slots
+
+    def check_inh_equations(self, a: Attribute) -> None:
+        seen: dict[tuple[type, str], Equation] = {}
+        arities: dict[int, Equation] = {}
+        for e in self.equations[a.name]:
+            if not (isinstance(e.on, type) and issubclass(e.on, Node)):
+                self.eq_problem(e, f"equation for `{a.name}` on {_name(e.on)}, which is not "
+                                   "a node class")
+                continue
+            slot = ALL_CHILDREN
+            if e.child is not None:
+                slots = self.child_slots(e.on)
+                if e.child not in slots:
+                    known = ", ".join(sorted({s.accessor for s in _components(e.on)})) or "none"
+                    self.eq_problem(e, f"equation for `{a.name}` on {e.on.__name__} names "
+                                       f"unknown child `{e.child}` (its children: {known})")
+                    continue
+                slot = slots[e.child]
+            if (e.on, slot) in seen:
+                first = seen[(e.on, slot)]
+                which = "all children" if slot == ALL_CHILDREN else f"child `{e.child}`"
+                self.eq_problem(e, f"second equation for `{a.name}` on {e.on.__name__}, "
+                                   f"{which} (the first is at {first.file}:{first.line})")
+                continue
+            seen[(e.on, slot)] = e
+            arity = positional_arity(e.fn, 2)
+            if arity is None:
+                continue
+            expected = a.arity if a.arity is not None else next(iter(arities), arity)
+            if arity != expected:
+                self.eq_problem(e, f"equation for `{a.name}` on {e.on.__name__} takes {arity} "
+                                   f"parameter(s) after (node, child), others take {expected}")
+            arities.setdefault(arity, e)
+
+    def check_contributions(self, a: Attribute) -> None:
+        for c in self.contributions[a.name]:
+            if not (isinstance(c.on, type) and issubclass(c.on, Node)):
+                self.eq_problem(c, f"contribution to `{a.name}` from {_name(c.on)}, which is "
+                                   "not a node class")
+
+    def check_grammar_ntas(self) -> None:
+        file = getattr(self.nodes_module, "__file__", None) or self.nodes_module.__name__
+        for cls in self.classes:
+            for spec in _components(cls):
+                if spec.kind != "nta":
+                    continue
+                a = self.attributes.get(spec.accessor)
+                if a is None or a.kind != "nta" or not issubclass(cls, a.on):
+                    self.problem(self.nodes_module.__name__, file, 1,
+                                 f"the grammar's NTA component /{spec.name}:{spec.type_name}/ "
+                                 f"of {cls.__name__} has no woven `nta` attribute "
+                                 f"`{spec.accessor}` declared on it")
+
+    # ------------------------------------------------------------ inherited reachability
+
+    def inh_table(self, a: Attribute) -> InhTable:
+        declared: dict[type, dict[str, Callable[..., Any]]] = {}
+        for e in self.equations[a.name]:
+            slot = ALL_CHILDREN
+            if e.child is not None:
+                slot = self.child_slots(e.on).get(e.child, e.child)
+            declared.setdefault(e.on, {})[slot] = e.fn
+        return InhTable(declared, lambda cls: self.child_slots(cls).values(),
+                        [*self.classes, List, Opt])
+
+    def possible_parents(self) -> dict[type, list[tuple[type, str]]]:
+        """Concrete class -> (concrete parent class, component name) it can fill."""
+        parents: dict[type, list[tuple[type, str]]] = {c: [] for c in self.concrete}
+        for p in self.concrete:
+            for spec in _components(p):
+                self._add_edges(parents, p, spec.name, self.node_classes.get(spec.type_name))
+            for name, slot in self.nta_slots.items():
+                nta = self.attributes[name]
+                if issubclass(p, nta.on) and not any(s.kind == "nta" and s.accessor == name
+                                                     for s in _components(p)):
+                    self._add_edges(parents, p, slot, _nta_element_type(nta))
+        return parents
+
+    def _add_edges(self, parents: dict[type, list[tuple[type, str]]], parent: type, slot: str,
+                   child_type: type | None) -> None:
+        if child_type is None:
+            return
+        for c in self.concrete:
+            if issubclass(c, child_type):
+                parents[c].append((parent, slot))
+
+    def check_inh_defined(self, a: Attribute) -> None:
+        table = self.inh_table(a)
+
+        def defines(parent: type, slot: str) -> bool:
+            entry = table[parent]
+            if entry is None or entry is TRANSPARENT:
+                return False
+            fn = entry.get(slot, entry.get(ALL_CHILDREN))
+            return fn is not None
+
+        parents = self.possible_parents()
+        demanding = [c for c in self.concrete if issubclass(c, a.on)]
+        via: dict[type, tuple[type, str] | None] = {c: None for c in demanding}
+        """class -> (a child class that needs the attribute through it, component)"""
+        broadcast: set[type] = set()
+        work = list(demanding)
+        while work:
+            cls = work.pop()
+            for parent, slot in parents[cls]:
+                if defines(parent, slot):
+                    continue
+                broadcast.add(parent)
+                if parent not in via:
+                    via[parent] = (cls, slot)
+                    work.append(parent)
+                elif via[parent] is None:
+                    via[parent] = (cls, slot)
+        for root in self.concrete:
+            if root in broadcast and not parents[root]:
+                steps = [root.__name__]
+                node: type = root
+                seen = {root}
+                demander = root
+                while (step := via.get(node)) is not None and step[0] not in seen:
+                    child, slot = step
+                    steps.append(f"{slot}: {child.__name__}")
+                    seen.add(child)
+                    node = demander = child
+                self.attr_problem(
+                    a, f"inherited attribute `{a.name}` can be demanded by "
+                       f"{demander.__name__} with no equation on any ancestor along "
+                       f"{' > '.join(steps)} ({root.__name__} is a root)")
+
+    # ------------------------------------------------------------ installation
+
+    def install(self) -> None:
+        everything = [*self.classes, List, Opt]
+        for a in self.attributes.values():
+            if a.kind == "inh":
+                a.install(inh_evaluator(a, self.inh_table(a)))
+            elif a.kind == "coll":
+                a.install(coll_evaluator(a, Contributors(self.contributions[a.name],
+                                                         everything)))
+            else:
+                by_class: dict[type, Callable[..., Any]] = {}
+                for e in self.equations[a.name]:
+                    fn = e.fn
+                    if a.kind == "nta":
+                        fn = nta_equation(fn, self.nta_slots.get(a.name, a.name), a)
+                    by_class[e.on] = fn
+                a.install(syn_evaluator(a, Dispatch(a, by_class, everything)))
+            for cls in self.classes_under(a.on):
+                setattr(cls, a.name, a.accessor)
+
+
+def _name(obj: object) -> str:
+    return obj.__name__ if isinstance(obj, type) else repr(obj)
+
+
+def _nta_element_type(a: Attribute) -> type | None:
+    """The node type an NTA attribute's values hold (its return annotation; the element
+    type for `List[X]`/`Opt[X]`), or None when it cannot be told."""
+    fn = a.equations[0].fn if a.equations else None
+    if fn is None:
+        return None
+    try:
+        hint = typing.get_type_hints(fn).get("return")
+    except Exception:  # noqa: BLE001 - an unresolvable annotation just gives no edges
+        return None
+    origin = typing.get_origin(hint)
+    if origin in (List, Opt):
+        args = typing.get_args(hint)
+        hint = args[0] if args else None
+    return hint if isinstance(hint, type) and issubclass(hint, Node) else None
