@@ -125,11 +125,19 @@ class _Frame:
             self.values[var] = value
 
 
+@attrs.define
+class _Cursor:
+    """The statement running now (one per run), to place an error the stack cannot."""
+
+    loc: Loc = Loc(1, 1)
+
+
 @attrs.frozen
 class _Env:
     frame: _Frame
     transformation: Transformation
     depth: int
+    cursor: _Cursor
 
 
 def _walk(stmts: tuple[ir.Stmt, ...]) -> Iterator[ir.Stmt]:
@@ -162,14 +170,17 @@ class Interpreter:
         return run_error(self.program.file, loc, code, message)
 
     def events(self) -> Events:
-        env = _Env(_Frame(None, self.global_ids), tf.IDENTITY, 0)
-        yield from self._block(self.program.body, env)
+        env = _Env(_Frame(None, self.global_ids), tf.IDENTITY, 0, _Cursor())
+        try:
+            yield from self._block(self.program.body, env)
+        except RecursionError:  # deep nesting of calls, blocks and expressions together
+            raise self._error(env.cursor.loc, "nesting-too-deep",
+                              "calls, blocks and expressions nest too deeply to run here "
+                              "(unbounded recursion?)") from None
 
     # --- statements ----------------------------------------------------------------------
 
-    def _block(
-        self, stmts: tuple[ir.Stmt, ...], env: _Env
-    ) -> _Stmts:
+    def _block(self, stmts: tuple[ir.Stmt, ...], env: _Env) -> _Stmts:
         for stmt in stmts:
             returned = yield from self._stmt(stmt, env)
             if returned is not None:
@@ -177,6 +188,7 @@ class Interpreter:
         return None
 
     def _stmt(self, stmt: ir.Stmt, env: _Env) -> _Stmts:
+        env.cursor.loc = stmt.loc
         match stmt:
             case ir.Declare(var=var, type=type_, init=init):
                 value = None if init is None else widen((yield from self._eval(init, env)), type_)
@@ -197,7 +209,7 @@ class Interpreter:
                 if not isinstance(inner, Transformation):
                     raise self._error(loc, "type-mismatch",
                                       f"transform needs a Transformation, got {describe(inner)}")
-                nested = _Env(env.frame, env.transformation << inner, env.depth)
+                nested = attrs.evolve(env, transformation=env.transformation << inner)
                 return (yield from self._block(body, nested))
             case ir.Return(value=expr):
                 return _Returned((yield from self._eval(expr, env)))
@@ -259,8 +271,8 @@ class Interpreter:
         frame = _Frame(env.frame.globals, self.global_ids)
         for param, arg in zip(function.params, args, strict=True):
             frame.declare(param.var, widen((yield from self._eval(arg, env)), param.type))
-        returned = yield from self._block(function.body, _Env(frame, env.transformation,
-                                                               env.depth + 1))
+        returned = yield from self._block(function.body,
+                                          attrs.evolve(env, frame=frame, depth=env.depth + 1))
         if function.return_type == "void":
             return None
         if returned is None:

@@ -142,3 +142,21 @@ def test_a_forever_loop_without_motions_stops_instead_of_hanging() -> None:
                           line=2))
     trace = run_trace(prog, unit_planner()).trace
     assert [e.kind for e in trace.events] == ["idle-loop"]
+
+
+def test_recursion_through_nested_blocks_is_a_diagnostic_too() -> None:
+    body: ir.Stmt = call("f()", line=14)
+    for _ in range(6):  # each level: repeat (1) + MirrorY block around the recursive call
+        body = repeat(num(1), transform(make_t("MirrorY"), body, line=13), line=12)
+    f = function("f()", None, (), "void", move("left_gripper", jv(0.01), 11), body, line=10)
+    err = run_error(program(call("f()", line=1), functions=(f,)))
+    assert err.diagnostic.code in ("nesting-too-deep", "call-depth")
+    assert err.trace is not None and len(err.trace.motions) > 10
+
+
+def test_a_very_deep_expression_is_a_diagnostic_not_a_crash() -> None:
+    deep: ir.Expr = num(0)
+    for _ in range(3000):
+        deep = binary("+", deep, num(1), "int", line=2)
+    err = run_error(program(declare("x", "int", deep, 2)))
+    assert (err.diagnostic.code, err.diagnostic.span.line) == ("nesting-too-deep", 2)
