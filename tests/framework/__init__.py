@@ -1,0 +1,1 @@
+"""Tests of the generic framework (rdsl.ast_spec, rdsl.aspects)."""
