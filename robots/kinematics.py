@@ -27,6 +27,7 @@ import attrs
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
+from rdsl.robots.errors import RobotLoadError, robot_error
 from rdsl.robots.model import RobotModel
 from rdsl.robots.xmltree import parse_xml_file
 
@@ -52,6 +53,9 @@ class IkResult:
 class ChainKinematics:
     """FK and IK of one group's tool centre point; build once per group and reuse.
 
+    Raises ValueError for a group without a TCP, `RobotLoadError` if pinocchio rejects the
+    URDF (after the loader's own checks this should not happen).
+
     Not thread-safe (it keeps one pinocchio Data workspace); create one per thread.
 
     Tuning (defaults chosen with `bench/ik_bench.py` on the YuMi arms): `max_iterations` per
@@ -76,8 +80,14 @@ class ChainKinematics:
         g = robot.groups[group]
         if g.tcp_link is None:
             raise ValueError(f"group {group!r} has no tool centre point (not a single chain)")
-        data, _ = parse_xml_file(Path(robot.urdf_path))  # safe parse before pinocchio sees it
-        full = pin.buildModelFromXML(data.decode("utf-8"))
+        data, root = parse_xml_file(Path(robot.urdf_path))  # safe parse before pinocchio
+        try:
+            full = pin.buildModelFromXML(data.decode("utf-8", errors="replace"))
+        except (RuntimeError, ValueError) as exc:
+            message = f"pinocchio cannot build a model from it: {exc}"
+            raise RobotLoadError(
+                [robot_error(robot.urdf_path, root.line, root.col, "robot-urdf", message)]
+            ) from None
         start = robot.start_configuration(robot.default_start_state or "")
         q_ref = pin.neutral(full)
         for jid in range(1, full.njoints):

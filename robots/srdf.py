@@ -180,6 +180,8 @@ def srdf_from_tree(root: XmlElement, file: str) -> SrdfDocument:
         for e in root.iter("virtual_joint")
     )
     passive = tuple(r.name(e) for e in root.iter("passive_joint"))
+    if not groups:
+        r.fail(root, "the SRDF declares no <group>: the robot would have no components")
     _check_unique(r, [(g.name, g.where) for g in groups], "group")
     _check_unique(r, [(f"{s.group}.{s.name}", s.where) for s in states], "group_state")
     if r.diagnostics:
