@@ -17,7 +17,7 @@ def summary_table(trace: Trace) -> Table:
     """The rich Table of the summary (for a caller that prints to its own console)."""
     table = Table(title=f"{trace.robot} — {trace.time_model} time model, "
                         f"makespan {trace.makespan:.3f} s")
-    for header in ("component", "motions", "busy [s]", "first start [s]", "last end [s]",
+    for header in ("component", "motions", "busy (s)", "first start (s)", "last end (s)",
                    "busy share"):
         table.add_column(header, justify="left" if header == "component" else "right")
     components: list[str] = []

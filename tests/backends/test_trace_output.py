@@ -126,3 +126,9 @@ def test_summary_lists_every_component_with_its_busy_time() -> None:
     assert lines["both_arms"].split("│")[3].strip() == "2.000"
     assert lines["left_arm"].split("│")[6].strip() == "33%"
     assert "5 motions, 1 syncs, 0 events" in text
+
+
+def test_summary_headers_are_not_eaten_as_markup() -> None:
+    header = next(line for line in render_summary(sample(), width=120).splitlines()
+                  if "component" in line)
+    assert "busy (s)" in header and "last end (s)" in header
