@@ -1,0 +1,313 @@
+"""Constant folding: the value of every statically known expression (LANGUAGE.md A3-A5).
+
+`const_value(e)` is the value of `e` when it is known before the program runs, else None:
+- numbers: an `int` for an int-typed expression, else a `float`, in the language's user
+  units after unit conversion (metres for `m cm mm`, degrees for `deg rad`);
+- vectors: `CVectorValue` (six numbers: metres, degrees) and `JVectorValue` (degrees or
+  metres per joint) of `rdsl.backends.lowered`, when every element is known;
+- Transformations: the folded `rdsl.robots.transformation.Transformation` of a literal or
+  a composition of known ones;
+- a variable, when it is declared with an initialiser and assigned nowhere in the program
+  (a global read in a function, too: if the function runs before the declaration did, the
+  run time reports it; otherwise the value is the initialiser's);
+- calls: never (functions run at run time);
+- operators on known operands, with the typing rules of types.py (`int / int` is a float).
+An expression whose type is `error` has no value. A result that is not finite has none
+either (an overflow is left to the run time).
+
+Problems found while folding: `Scale s` with a known `s <= 0` (`scale-not-positive`,
+A5), and a division by a known zero (`division-by-zero`).
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+from collections.abc import Callable
+from typing import TypeAlias, TypeGuard
+
+from rdsl.analysis import name_binding as name_binding_
+from rdsl.analysis import types as types_
+from rdsl.aspects import Aspect
+from rdsl.ast_spec.rdsl_nodes import (
+    Add,
+    Compose,
+    CVectorLit,
+    Div,
+    Expr,
+    JVectorLit,
+    MirrorLit,
+    MirrorXLit,
+    MirrorYLit,
+    Mul,
+    Neg,
+    NumLit,
+    RotateLit,
+    RotateXLit,
+    RotateYLit,
+    ScaleLit,
+    Sub,
+    TranslateLit,
+    VarDecl,
+    VarUse,
+)
+from rdsl.ast_spec.source import Diagnostic, error
+from rdsl.backends.lowered import CVectorValue, JVectorValue
+from rdsl.robots import transformation as transformation_
+from rdsl.robots.transformation import Transformation
+
+aspect = Aspect(__name__)
+
+Number: TypeAlias = int | float
+Value: TypeAlias = int | float | CVectorValue | JVectorValue | Transformation
+
+UNIT_FACTORS: dict[str, float] = {"m": 1.0, "cm": 0.01, "mm": 0.001, "deg": 1.0,
+                                  "rad": 180.0 / math.pi}
+"""A unit suffix -> the factor to the user unit of its kind (metres, degrees)."""
+
+
+def is_number(value: object) -> TypeGuard[int | float]:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _finite(value: Value) -> Value | None:
+    """The value, or None if some number in it is not finite (inf, nan)."""
+    if isinstance(value, CVectorValue | JVectorValue):
+        return value if all(math.isfinite(v) for v in value.values) else None
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    return value
+
+
+def literal_value(text: str, is_int: bool, unit: str) -> Number | None:
+    """The value of a number literal in user units (None if it does not fit a float)."""
+    try:
+        if is_int and unit == "":
+            return int(text)
+        value = float(text) * UNIT_FACTORS.get(unit, 1.0)
+    except (ValueError, OverflowError):
+        return None
+    return value if math.isfinite(value) else None
+
+
+@aspect.syn(Expr)
+def const_value(e: Expr) -> Value | None:
+    """The statically known value of `e`, or None (see the module docs)."""
+    return None
+
+
+def _typed(e: Expr) -> bool:
+    return types_.type_of(e) != types_.ERROR
+
+
+@const_value.equation(NumLit)
+def _number(e: NumLit) -> Value | None:
+    return literal_value(e.text, e.is_int, e.unit)
+
+
+@const_value.equation(VarUse)
+def _variable(e: VarUse) -> Value | None:
+    declaration = name_binding_.decl(e)
+    if (not isinstance(declaration, VarDecl) or declaration.init is None
+            or name_binding_.is_assigned(declaration) or not _typed(e)
+            or not types_.accepts((declaration.type.name,), types_.type_of(declaration.init))):
+        return None
+    value = const_value(declaration.init)
+    if declaration.type.name == "float" and isinstance(value, int):
+        return float(value)  # int widens to float (A3)
+    return value
+
+
+def _elements(e: CVectorLit | JVectorLit) -> list[float] | None:
+    values = [const_value(x) for x in e.element_list]
+    if not all(is_number(v) for v in values):
+        return None
+    return [float(v) for v in values]
+
+
+@const_value.equation(CVectorLit)
+def _cvector(e: CVectorLit) -> Value | None:
+    values = _elements(e)
+    if values is None or len(values) != types_.CVECTOR_SIZE:
+        return None
+    x, y, z, roll, pitch, yaw = values
+    return CVectorValue((x, y, z, roll, pitch, yaw))
+
+
+@const_value.equation(JVectorLit)
+def _jvector(e: JVectorLit) -> Value | None:
+    values = _elements(e)
+    return None if values is None else JVectorValue(tuple(values))
+
+
+# ---------------------------------------------------------------- arithmetic
+
+
+def _elementwise(op: Callable[[float, float], float], a: Value, b: Value) -> Value | None:
+    """`op` on two numbers, or element-wise on two vectors of one kind and length."""
+    if is_number(a) and is_number(b):
+        return op(a, b)
+    if isinstance(a, CVectorValue) and isinstance(b, CVectorValue):
+        x, y, z, roll, pitch, yaw = (op(p, q) for p, q in zip(a.values, b.values, strict=True))
+        return CVectorValue((x, y, z, roll, pitch, yaw))
+    if (isinstance(a, JVectorValue) and isinstance(b, JVectorValue)
+            and len(a.values) == len(b.values)):
+        return JVectorValue(tuple(op(p, q) for p, q in zip(a.values, b.values, strict=True)))
+    return None
+
+
+def _scaled(vector: Value, op: Callable[[float], float]) -> Value | None:
+    """`op` applied to every element of a vector."""
+    if isinstance(vector, CVectorValue):
+        x, y, z, roll, pitch, yaw = (op(v) for v in vector.values)
+        return CVectorValue((x, y, z, roll, pitch, yaw))
+    if isinstance(vector, JVectorValue):
+        return JVectorValue(tuple(op(v) for v in vector.values))
+    return None
+
+
+def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
+    if not _typed(e):
+        return None
+    left, right = const_value(e.left), const_value(e.right)
+    if left is None or right is None:
+        return None
+    return left, right
+
+
+@const_value.equation(Add)
+def _add(e: Add) -> Value | None:
+    both = _operands(e)
+    return None if both is None else _fold(_elementwise(operator.add, *both))
+
+
+@const_value.equation(Sub)
+def _sub(e: Sub) -> Value | None:
+    both = _operands(e)
+    return None if both is None else _fold(_elementwise(operator.sub, *both))
+
+
+@const_value.equation(Mul)
+def _mul(e: Mul) -> Value | None:
+    both = _operands(e)
+    if both is None:
+        return None
+    left, right = both
+    if is_number(left) and is_number(right):
+        return _fold(left * right)
+    if is_number(left):
+        return _fold(_scaled(right, lambda v: left * v))
+    if is_number(right):
+        return _fold(_scaled(left, lambda v: v * right))
+    return None
+
+
+def divides_by_zero(e: Div) -> bool:
+    """The divisor is known to be zero (and the division is well typed)."""
+    divisor = const_value(e.right) if _typed(e) else None
+    return is_number(divisor) and divisor == 0
+
+
+@const_value.equation(Div)
+def _div(e: Div) -> Value | None:
+    both = _operands(e)
+    if both is None or divides_by_zero(e):
+        return None
+    left, right = both
+    if not is_number(right):
+        return None
+    if is_number(left):
+        return _fold(left / right)
+    return _fold(_scaled(left, lambda v: v / right))
+
+
+@const_value.equation(Neg)
+def _neg(e: Neg) -> Value | None:
+    value = const_value(e.operand) if _typed(e) else None
+    if value is None:
+        return None
+    if is_number(value):
+        return -value
+    return _scaled(value, operator.neg)
+
+
+def _fold(value: Value | None) -> Value | None:
+    return None if value is None else _finite(value)
+
+
+# ---------------------------------------------------------------- Transformations
+
+
+@const_value.equation(Compose)
+def _compose(e: Compose) -> Value | None:
+    both = _operands(e)
+    if both is None:
+        return None
+    outer, inner = both
+    if isinstance(outer, Transformation) and isinstance(inner, Transformation):
+        return transformation_.compose(outer, inner)
+    return None
+
+
+def scale_factor(e: ScaleLit) -> float | None:
+    """The known factor of a `Scale` literal, or None."""
+    factor = const_value(e.factor) if types_.type_of(e.factor) in types_.NUMBERS else None
+    return float(factor) if is_number(factor) else None
+
+
+@const_value.equation(ScaleLit)
+def _scale(e: ScaleLit) -> Value | None:
+    factor = scale_factor(e)
+    if factor is None or factor <= 0:
+        return None
+    return transformation_.scale(factor)
+
+
+@const_value.equation(TranslateLit)
+def _translate(e: TranslateLit) -> Value | None:
+    offset = const_value(e.offset)
+    return transformation_.translate(offset) if isinstance(offset, CVectorValue) else None
+
+
+@const_value.equation(RotateLit)
+def _rotate(e: RotateLit) -> Value | None:
+    angle = const_value(e.angle) if types_.type_of(e.angle) in types_.NUMBERS else None
+    if not is_number(angle):
+        return None
+    degrees = float(angle)
+    if isinstance(e, RotateXLit):
+        return transformation_.rotate_x(degrees)
+    if isinstance(e, RotateYLit):
+        return transformation_.rotate_y(degrees)
+    return transformation_.rotate_z(degrees)
+
+
+@const_value.equation(MirrorLit)
+def _mirror(e: MirrorLit) -> Value | None:
+    if isinstance(e, MirrorXLit):
+        return transformation_.mirror_x()
+    if isinstance(e, MirrorYLit):
+        return transformation_.mirror_y()
+    return transformation_.mirror_z()
+
+
+# ---------------------------------------------------------------- problems
+
+
+def _non_positive_scale(e: ScaleLit) -> bool:
+    factor = scale_factor(e)
+    return factor is not None and factor <= 0
+
+
+@aspect.contribute("problems", on=ScaleLit, when=_non_positive_scale, each=True)
+def _scale_problem(e: ScaleLit) -> list[Diagnostic]:
+    factor = scale_factor(e)
+    return [error(e.factor.span, "scale-not-positive",
+                  f"Scale needs a factor greater than 0, found {factor:g}",
+                  "a scale of 0 collapses every pose to the origin; a negative one is a "
+                  "point reflection: use MirrorX/Y/Z")]
+
+
+@aspect.contribute("problems", on=Div, when=divides_by_zero, each=True)
+def _division_problem(e: Div) -> list[Diagnostic]:
+    return [error(e.right.span, "division-by-zero", "division by zero")]

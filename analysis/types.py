@@ -1,0 +1,578 @@
+"""Types of expressions, expected types of contexts, and units in slots (LANGUAGE.md A3-A5).
+
+Types are the names `int float CVector JVector Transformation void`, and `error` for an
+expression whose problem is already reported (or whose name or call does not resolve:
+name_binding and function_lookup report those). An operand of type `error` makes its
+operator `error` too, silently: one mistake gives one diagnostic, never a cascade.
+
+Expressions (A3):
+- a number literal is an `int` when written as digits without a unit, else a `float` (a
+  unit converts: `25 mm` is 0.025 m, `1 rad` 57.29...°);
+- `+ -`: int with int is int, numbers otherwise float; CVector with CVector, JVector with
+  JVector; `*`: numbers, number with vector either way round; `/`: numbers (always a float),
+  vector by number; unary `-` on numbers and vectors; `<<` on two Transformations;
+- vector literals: their elements are numbers; a CVector has exactly six (`cvector-length`);
+- `Scale s`, `RotateX/Y/Z a` take a number, `Translate v` a CVector; all are Transformations;
+- a variable has its declared type, a call its function's return type
+  (`function_lookup.resolve`).
+
+Contexts (A3: every context has a set of expected types; `int` widens to `float`):
+the initialiser of a variable and the value assigned to it (its declared type), `return`
+(the function's return type), `repeat (n)` (`int`), `transform E` (`Transformation`),
+vector elements and transformation arguments as above. (`sync` members are components:
+a name there that is no component, a variable included, is components.py's
+`unknown-component`.) Call arguments are matched against the parameters by overload resolution
+(function_lookup: `no-matching-overload`), not here. A mismatch names both types
+(`type-mismatch`). A variable or parameter cannot be `void` (`void-variable`).
+
+Units (A4): a number literal's unit makes it a length (`m cm mm`) or an angle (`deg rad`);
+the kind flows through `-`, `+ -` (mixing the kinds is an error), `*` and `/` by a plain
+number, and a variable whose value is its initialiser. Where the slot is known, the other
+kind is an error (`unit-mismatch`): CVector elements 1-3 are lengths and 4-6 angles,
+`RotateX/Y/Z` takes an angle, `Scale` a plain factor, and a JVector given to a concrete
+component's `moveTo` has one slot per joint (angle for revolute, length for prismatic).
+`Translate v` with non-zero angles in a statically known `v` is a warning
+(`translate-angles`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Literal, TypeAlias
+
+import attrs
+from rdsl.analysis import constants as constants_
+from rdsl.analysis import function_lookup as function_lookup_
+from rdsl.analysis import name_binding as name_binding_
+from rdsl.analysis import placement as placement_
+from rdsl.analysis import robot as robot_
+from rdsl.aspects import Aspect
+from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.rdsl_nodes import (
+    Add,
+    Assign,
+    Binary,
+    Call,
+    CallStmt,
+    Compilation,
+    Compose,
+    CVectorLit,
+    Div,
+    Expr,
+    JVectorLit,
+    MirrorLit,
+    Mul,
+    Neg,
+    NumLit,
+    Param,
+    Program,
+    Repeat,
+    Return,
+    RotateLit,
+    ScaleLit,
+    Sub,
+    TransformBlock,
+    TranslateLit,
+    Unary,
+    VarDecl,
+    VarUse,
+)
+from rdsl.ast_spec.source import Diagnostic, error, warning
+from rdsl.backends.lowered import CVectorValue
+from rdsl.robots.transformation import translate_has_angles
+
+aspect = Aspect(__name__)
+
+ERROR = "error"
+"""The type of an expression whose problem has been reported: accepted everywhere."""
+NUMBERS = ("int", "float")
+VECTORS = ("CVector", "JVector")
+CVECTOR_SIZE = 6
+CVECTOR_SLOTS = ("x", "y", "z", "roll", "pitch", "yaw")
+
+UnitKind: TypeAlias = Literal["length", "angle"]
+LENGTH_UNITS = frozenset({"m", "cm", "mm"})
+ANGLE_UNITS = frozenset({"deg", "rad"})
+
+
+def accepts(expected: tuple[str, ...], actual: str) -> bool:
+    """Whether a value of type `actual` fits a context expecting one of `expected`:
+    the same type, `int` where a `float` is expected, or an already reported `error`."""
+    return actual == ERROR or actual in expected or (actual == "int" and "float" in expected)
+
+
+def _describe(expected: tuple[str, ...]) -> str:
+    if expected == NUMBERS:
+        return "a number (int or float)"
+    return " or ".join(expected)
+
+
+# ---------------------------------------------------------------- expression types
+
+
+@attrs.frozen
+class Typing:
+    """The type of an expression and, if the expression itself is ill-typed (an operator
+    applied to the wrong types), the diagnostic saying so."""
+
+    type: str
+    problem: Diagnostic | None = None
+
+
+def _operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
+    shown = " and ".join(operands)
+    return Typing(ERROR, error(e.span, "type-mismatch",
+                               f"operator '{symbol}' cannot be applied to {shown}"))
+
+
+@aspect.syn(Expr)
+def typing(e: Expr) -> Typing:
+    """The type of `e` and its own type problem (default: an expression kind nothing
+    types; new kinds of Part B add their equations)."""
+    return Typing(ERROR)
+
+
+@typing.equation(NumLit)
+def _number(e: NumLit) -> Typing:
+    return Typing("int" if e.is_int and e.unit == "" else "float")
+
+
+@typing.equation(VarUse)
+def _variable(e: VarUse) -> Typing:
+    declaration = name_binding_.decl(e)
+    if declaration is None:
+        return Typing(ERROR)  # unknown-variable, reported by name binding
+    declared = name_binding_.declared_type(declaration)
+    return Typing(ERROR if declared == "void" else declared)  # void-variable: reported
+
+
+@typing.equation(Call)
+def _call(e: Call) -> Typing:
+    func = function_lookup_.resolve(e)
+    return Typing(ERROR if func is None else func.return_type.name)
+
+
+@typing.equation(CVectorLit)
+def _cvector(e: CVectorLit) -> Typing:
+    return Typing("CVector")  # elements and size: checked as contexts, no cascade
+
+
+@typing.equation(JVectorLit)
+def _jvector(e: JVectorLit) -> Typing:
+    return Typing("JVector")
+
+
+def _additive(e: Add | Sub, symbol: str) -> Typing:
+    left, right = type_of(e.left), type_of(e.right)
+    if ERROR in (left, right):
+        return Typing(ERROR)
+    if left in NUMBERS and right in NUMBERS:
+        return Typing("int" if left == right == "int" else "float")
+    if left == right and left in VECTORS:
+        return Typing(left)
+    return _operator_mismatch(e, symbol, left, right)
+
+
+@typing.equation(Add)
+def _add(e: Add) -> Typing:
+    return _additive(e, "+")
+
+
+@typing.equation(Sub)
+def _sub(e: Sub) -> Typing:
+    return _additive(e, "-")
+
+
+@typing.equation(Mul)
+def _mul(e: Mul) -> Typing:
+    left, right = type_of(e.left), type_of(e.right)
+    if ERROR in (left, right):
+        return Typing(ERROR)
+    if left in NUMBERS and right in NUMBERS:
+        return Typing("int" if left == right == "int" else "float")
+    if left in NUMBERS and right in VECTORS:
+        return Typing(right)
+    if left in VECTORS and right in NUMBERS:
+        return Typing(left)
+    return _operator_mismatch(e, "*", left, right)
+
+
+@typing.equation(Div)
+def _div(e: Div) -> Typing:
+    left, right = type_of(e.left), type_of(e.right)
+    if ERROR in (left, right):
+        return Typing(ERROR)
+    if left in NUMBERS and right in NUMBERS:
+        return Typing("float")  # A3: int / int is a float
+    if left in VECTORS and right in NUMBERS:
+        return Typing(left)
+    return _operator_mismatch(e, "/", left, right)
+
+
+@typing.equation(Compose)
+def _compose(e: Compose) -> Typing:
+    left, right = type_of(e.left), type_of(e.right)
+    if ERROR in (left, right):
+        return Typing(ERROR)
+    if left == right == "Transformation":
+        return Typing("Transformation")
+    return _operator_mismatch(e, "<<", left, right)
+
+
+@typing.equation(Neg)
+def _neg(e: Neg) -> Typing:
+    operand = type_of(e.operand)
+    if operand == ERROR or operand in NUMBERS or operand in VECTORS:
+        return Typing(operand)
+    return _operator_mismatch(e, "-", operand)
+
+
+@typing.equation(ScaleLit)
+def _scale(e: ScaleLit) -> Typing:
+    return Typing("Transformation")  # the factor is a context
+
+
+@typing.equation(TranslateLit)
+def _translate(e: TranslateLit) -> Typing:
+    return Typing("Transformation")
+
+
+@typing.equation(RotateLit)
+def _rotate(e: RotateLit) -> Typing:
+    return Typing("Transformation")
+
+
+@typing.equation(MirrorLit)
+def _mirror(e: MirrorLit) -> Typing:
+    return Typing("Transformation")
+
+
+def type_of(e: Expr) -> str:
+    """The type of expression `e`: "int", "float", "CVector", "JVector",
+    "Transformation", "void", or "error" (a problem already reported)."""
+    return typing(e).type
+
+
+@aspect.contribute("problems", on=Expr, when=lambda e: typing(e).problem is not None,
+                   each=True)
+def _operator_problem(e: Expr) -> list[Diagnostic]:
+    problem = typing(e).problem
+    return [problem] if problem is not None else []
+
+
+# ---------------------------------------------------------------- contexts
+
+
+@attrs.frozen
+class Expectation:
+    """What the context of an expression expects: the accepted types and how to name the
+    context in a message. `checked` is False where another aspect reports a mismatch
+    (call arguments: overload resolution)."""
+
+    types: tuple[str, ...]
+    context: str
+    checked: bool = True
+
+
+expectation = aspect.inh("expectation", on=Expr, params=0)
+"""`expectation(e)`: what the context of `e` expects, or None where anything goes (the
+operands of operators, whose rules are the operator's; a call statement)."""
+
+
+def expected_types(e: Expr) -> tuple[str, ...] | None:
+    """The types the context of `e` accepts (int widening to float aside), or None."""
+    found: Expectation | None = expectation(e)
+    return None if found is None else found.types
+
+
+@expectation.equation(Compilation)
+def _nothing_at_root(root: Compilation, child: Node) -> Expectation | None:
+    return None
+
+
+@expectation.equation(Program)
+def _nothing_at_top(program: Program, child: Node) -> Expectation | None:
+    return None
+
+
+@expectation.equation(Binary)
+def _operands(e: Binary, child: Node) -> Expectation | None:
+    return None
+
+
+@expectation.equation(Unary)
+def _operand(e: Unary, child: Node) -> Expectation | None:
+    return None
+
+
+@expectation.equation(CallStmt)
+def _call_statement(stmt: CallStmt, child: Node) -> Expectation | None:
+    return None  # a call statement discards the value, of any type
+
+
+@expectation.equation(VarDecl)
+def _initialiser(d: VarDecl, child: Node) -> Expectation | None:
+    if d.type.name == "void":
+        return None  # void-variable, reported on the declaration
+    return Expectation((d.type.name,), f"the initialiser of {d.type.name} variable '{d.name}'")
+
+
+@expectation.equation(Assign)
+def _assigned_value(a: Assign, child: Node) -> Expectation | None:
+    if child is a.target:
+        return None
+    declaration = name_binding_.decl(a.target)
+    if declaration is None or name_binding_.declared_type(declaration) == "void":
+        return None
+    declared = name_binding_.declared_type(declaration)
+    return Expectation((declared,), f"the assignment to {declared} variable '{a.target.name}'")
+
+
+@expectation.equation(Return)
+def _returned_value(r: Return, child: Node) -> Expectation | None:
+    func = placement_.enclosing_function(r)
+    if func is None or placement_.is_void(func):
+        return None  # misplaced-return / return-in-void: placement's concern
+    returned = func.return_type.name
+    return Expectation((returned,), f"the return value of {returned} function '{func.name}'")
+
+
+@expectation.equation(Repeat)
+def _repeat_count(r: Repeat, child: Node) -> Expectation | None:
+    return Expectation(("int",), "the count of repeat")
+
+
+@expectation.equation(TransformBlock)
+def _transform(t: TransformBlock, child: Node) -> Expectation | None:
+    return Expectation(("Transformation",), "a transformed block")
+
+
+@expectation.equation(CVectorLit)
+def _cvector_element(v: CVectorLit, child: Node) -> Expectation | None:
+    return Expectation(NUMBERS, f"element {child.child_index + 1} of a CVector")
+
+
+@expectation.equation(JVectorLit)
+def _jvector_element(v: JVectorLit, child: Node) -> Expectation | None:
+    return Expectation(NUMBERS, f"element {child.child_index + 1} of a JVector")
+
+
+@expectation.equation(ScaleLit)
+def _scale_factor(t: ScaleLit, child: Node) -> Expectation | None:
+    return Expectation(NUMBERS, "Scale")
+
+
+@expectation.equation(RotateLit)
+def _rotate_angle(t: RotateLit, child: Node) -> Expectation | None:
+    return Expectation(NUMBERS, type(t).__name__.removesuffix("Lit"))
+
+
+@expectation.equation(TranslateLit)
+def _translate_offset(t: TranslateLit, child: Node) -> Expectation | None:
+    return Expectation(("CVector",), "Translate")
+
+
+@expectation.equation(Call)
+def _argument(call: Call, child: Node) -> Expectation | None:
+    func = function_lookup_.resolve(call)
+    if func is None or child.child_index >= len(func.param_list):
+        return None
+    param = func.param_list[child.child_index]
+    return Expectation((param.type.name,),
+                       f"argument {child.child_index + 1} of '{func.name}'", checked=False)
+
+
+def _context_mismatch(e: Expr) -> bool:
+    found: Expectation | None = expectation(e)
+    return found is not None and found.checked and not accepts(found.types, type_of(e))
+
+
+@aspect.contribute("problems", on=Expr, when=_context_mismatch, each=True)
+def _context_problem(e: Expr) -> list[Diagnostic]:
+    found: Expectation = expectation(e)
+    return [error(e.span, "type-mismatch",
+                  f"{found.context} expects {_describe(found.types)}, found {type_of(e)}")]
+
+
+@aspect.contribute("problems", on=CVectorLit,
+                   when=lambda v: len(v.element_list) != CVECTOR_SIZE, each=True)
+def _cvector_size(v: CVectorLit) -> list[Diagnostic]:
+    return [error(v.span, "cvector-length",
+                  f"a CVector has {CVECTOR_SIZE} elements (x y z roll pitch yaw), found "
+                  f"{len(v.element_list)}")]
+
+
+def _is_void_declaration(d: VarDecl | Param) -> bool:
+    return d.type.name == "void"
+
+
+@aspect.contribute("problems", on=VarDecl, when=_is_void_declaration, each=True)
+def _void_variable(d: VarDecl) -> list[Diagnostic]:
+    return [error(d.span, "void-variable", f"variable '{d.name}' cannot have type void",
+                  "void is only the return type of a function that returns nothing")]
+
+
+@aspect.contribute("problems", on=Param, when=_is_void_declaration, each=True)
+def _void_parameter(p: Param) -> list[Diagnostic]:
+    return [error(p.span, "void-variable", f"parameter '{p.name}' cannot have type void",
+                  "void is only the return type of a function that returns nothing")]
+
+
+# ---------------------------------------------------------------- units (A4)
+
+
+def _a(kind: UnitKind) -> str:
+    return f"an {kind}" if kind == "angle" else f"a {kind}"
+
+
+def _kind_of_unit(unit: str) -> UnitKind | None:
+    if unit in LENGTH_UNITS:
+        return "length"
+    if unit in ANGLE_UNITS:
+        return "angle"
+    return None
+
+
+@aspect.syn(Expr)
+def unit_kind(e: Expr) -> UnitKind | None:
+    """Whether the number `e` is written as a length or an angle (a unit suffix somewhere
+    in it), or None: plain numbers take the kind of the slot they fill."""
+    return None
+
+
+@unit_kind.equation(NumLit)
+def _literal_kind(e: NumLit) -> UnitKind | None:
+    return _kind_of_unit(e.unit)
+
+
+@unit_kind.equation(Neg)
+def _negated_kind(e: Neg) -> UnitKind | None:
+    return unit_kind(e.operand)
+
+
+def _sum_kind(e: Add | Sub) -> UnitKind | None:
+    left, right = unit_kind(e.left), unit_kind(e.right)
+    return left if right is None else right if left is None or left == right else None
+
+
+@unit_kind.equation(Add)
+def _add_kind(e: Add) -> UnitKind | None:
+    return _sum_kind(e)
+
+
+@unit_kind.equation(Sub)
+def _sub_kind(e: Sub) -> UnitKind | None:
+    return _sum_kind(e)
+
+
+@unit_kind.equation(Mul)
+def _mul_kind(e: Mul) -> UnitKind | None:
+    left, right = unit_kind(e.left), unit_kind(e.right)
+    return left if right is None else right if left is None else None
+
+
+@unit_kind.equation(Div)
+def _div_kind(e: Div) -> UnitKind | None:
+    return unit_kind(e.left) if unit_kind(e.right) is None else None
+
+
+@unit_kind.equation(VarUse)
+def _variable_kind(e: VarUse) -> UnitKind | None:
+    declaration = name_binding_.decl(e)
+    if (isinstance(declaration, VarDecl) and declaration.init is not None
+            and not name_binding_.is_assigned(declaration)):
+        return unit_kind(declaration.init)
+    return None
+
+
+def _mixed_units(e: Expr) -> bool:
+    if not isinstance(e, Add | Sub) or type_of(e) not in NUMBERS:
+        return False
+    left, right = unit_kind(e.left), unit_kind(e.right)
+    return left is not None and right is not None and left != right
+
+
+@aspect.contribute("problems", on=Binary, when=_mixed_units, each=True)
+def _mixed_units_problem(e: Binary) -> list[Diagnostic]:
+    symbol = "+" if isinstance(e, Add) else "-"
+    left, right = unit_kind(e.left), unit_kind(e.right)
+    assert left is not None and right is not None
+    return [error(e.span, "unit-mismatch",
+                  f"operator '{symbol}' mixes {_a(left)} and {_a(right)}")]
+
+
+@aspect.syn(JVectorLit)
+def joint_kinds(v: JVectorLit) -> tuple[UnitKind, ...] | None:
+    """The kind of each slot of a JVector literal given directly to a concrete component's
+    `moveTo` (angle for a revolute joint, length for a prismatic one), else None."""
+    call = v.parent.parent if v.parent is not None else None
+    if not isinstance(call, Call) or call.name != "moveTo" or call.receiver is None:
+        return None
+    model = robot_.robot_model(call)
+    if call.receiver.name not in model.groups:
+        return None
+    return tuple("length" if t == "prismatic" else "angle"
+                 for t in model.group_joint_types(call.receiver.name))
+
+
+def _slots(container: Expr) -> Iterator[tuple[Expr, UnitKind | None, str]]:
+    """(element, the kind its slot takes or None for a plain number, slot name) of each
+    element whose slot is known."""
+    if isinstance(container, CVectorLit):
+        for i, element in enumerate(container.element_list):
+            if i < CVECTOR_SIZE:
+                kind: UnitKind = "length" if i < 3 else "angle"
+                yield element, kind, f"element {i + 1} ({CVECTOR_SLOTS[i]}) of a CVector"
+    elif isinstance(container, JVectorLit):
+        kinds = joint_kinds(container)
+        for i, element in enumerate(container.element_list):
+            if kinds is not None and i < len(kinds):
+                yield element, kinds[i], f"element {i + 1} of the JVector (joint {i + 1})"
+    elif isinstance(container, RotateLit):
+        yield container.angle, "angle", type(container).__name__.removesuffix("Lit")
+    elif isinstance(container, ScaleLit):
+        yield container.factor, None, "Scale"
+
+
+def _unit_problems(container: Expr) -> list[Diagnostic]:
+    found: list[Diagnostic] = []
+    for element, slot, name in _slots(container):
+        kind = unit_kind(element)
+        if kind is None or kind == slot or type_of(element) not in NUMBERS:
+            continue
+        wanted = "a plain factor" if slot is None else _a(slot)
+        found.append(error(element.span, "unit-mismatch", f"{name} is {wanted}, found {_a(kind)}"))
+    return found
+
+
+@aspect.contribute("problems", on=CVectorLit, each=True)
+def _cvector_units(v: CVectorLit) -> list[Diagnostic]:
+    return _unit_problems(v)
+
+
+@aspect.contribute("problems", on=JVectorLit, each=True)
+def _jvector_units(v: JVectorLit) -> list[Diagnostic]:
+    return _unit_problems(v)
+
+
+@aspect.contribute("problems", on=RotateLit, each=True)
+def _rotate_units(t: RotateLit) -> list[Diagnostic]:
+    return _unit_problems(t)
+
+
+@aspect.contribute("problems", on=ScaleLit, each=True)
+def _scale_units(t: ScaleLit) -> list[Diagnostic]:
+    return _unit_problems(t)
+
+
+def _translate_with_angles(t: TranslateLit) -> bool:
+    value = constants_.const_value(t.offset)
+    return isinstance(value, CVectorValue) and translate_has_angles(value)
+
+
+@aspect.contribute("problems", on=TranslateLit, when=_translate_with_angles, each=True)
+def _translate_angles(t: TranslateLit) -> list[Diagnostic]:
+    return [warning(t.offset.span, "translate-angles",
+                    "the angles of a Translate vector are ignored: they should be 0",
+                    "Translate moves positions only; use RotateX/Y/Z to turn")]
+
