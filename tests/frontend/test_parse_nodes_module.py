@@ -1,0 +1,31 @@
+"""The generated node module `rdsl_nodes.py` matches `rdsl.ast` (regenerate with
+`python -m rdsl.ast_spec.codegen ast_spec/rdsl.ast -o ast_spec/rdsl_nodes.py`)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from rdsl.ast_spec import rdsl_nodes as ast
+from rdsl.ast_spec.codegen import check_generated
+
+AST_SPEC = Path(ast.__file__).parent
+
+
+def test_rdsl_nodes_is_up_to_date() -> None:
+    assert check_generated(AST_SPEC / "rdsl.ast", AST_SPEC / "rdsl_nodes.py")
+
+
+@pytest.mark.parametrize("name", ["Stmt", "Expr", "Binary", "Unary", "TransformLit",
+                                  "RotateLit", "MirrorLit"])
+def test_abstract_node_kinds_cannot_be_built(name: str) -> None:
+    with pytest.raises(TypeError):
+        ast.NODE_CLASSES[name]()
+
+
+def test_every_transformation_constructor_is_its_own_node_kind() -> None:
+    kinds = {cls.__name__ for cls in ast.NODE_CLASSES.values()
+             if issubclass(cls, ast.TransformLit) and not cls.__ast_abstract__}
+    assert kinds == {"ScaleLit", "TranslateLit", "RotateXLit", "RotateYLit", "RotateZLit",
+                     "MirrorXLit", "MirrorYLit", "MirrorZLit"}
