@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-from fixtures_strategies import grammars
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from rdsl.ast_spec.grammar import (
@@ -14,6 +13,8 @@ from rdsl.ast_spec.grammar import (
     snake_case,
 )
 from rdsl.ast_spec.source import Diagnostic, Span
+
+from tests.framework.fixtures_strategies import grammars
 
 FULL = """\
 // The heading comment is the grammar's doc.
