@@ -20,7 +20,7 @@ error under 0.1 degree (`IkResult.ok`); the caller reports failures.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import attrs
@@ -135,6 +135,15 @@ class ChainKinematics:
         pin.forwardKinematics(self.model, self.data, qp)
         pin.updateFramePlacement(self.model, self.data, self.frame_id)
         return np.array(self.data.oMf[self.frame_id].homogeneous)
+
+    def joint_vector(self, values: Mapping[str, float]) -> FloatArray:
+        """The group's joints picked from a name -> value mapping (e.g. a start configuration
+        or a group state), in JVector order. KeyError if one is missing."""
+        return np.array([float(values[j]) for j in self.joint_names])
+
+    def joint_values(self, q: Sequence[float] | FloatArray) -> dict[str, float]:
+        """The inverse of `joint_vector`: joint name -> value."""
+        return {j: float(v) for j, v in zip(self.joint_names, q, strict=True)}
 
     def clamp(self, q: Sequence[float] | FloatArray) -> FloatArray:
         return np.clip(np.asarray(q, dtype=float), self.lower, self.upper)

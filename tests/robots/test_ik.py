@@ -110,3 +110,12 @@ def test_groups_without_a_tcp_have_no_chain_kinematics(yumi: RobotModel) -> None
     for group in ("both_arms", "left_gripper"):
         with pytest.raises(ValueError, match="no tool centre point"):
             ChainKinematics(yumi, group)
+
+
+def test_joint_vector_round_trip(left_arm: ChainKinematics, yumi: RobotModel) -> None:
+    start = yumi.start_configuration("ready")
+    q = left_arm.joint_vector(start)
+    assert q.shape == (7,) and q[0] == start["yumi_joint_1_l"]
+    assert left_arm.joint_values(q) == {j: start[j] for j in left_arm.joint_names}
+    with pytest.raises(KeyError):
+        left_arm.joint_vector({"yumi_joint_1_l": 0.0})
