@@ -379,12 +379,12 @@ class _Parser:
             self.take()
             super_name = self.expect("ident", "a supertype name after ':'")
         components: list[Component] = []
-        if self.peek().kind == "::=":
+        has_body = self.peek().kind == "::="
+        if has_body:
             self.take()
             while self.peek().kind not in (";", "eof"):
                 components.append(self.component())
-        self.expect(";", "';' or '::='" if not components and self.peek().kind != "::="
-                    else "';'")
+        self.expect(";", "';'" if has_body else "';' or '::='")
         return TypeDecl(name.text, abstract, super_name.text if super_name else None,
                         tuple(components), name.span,
                         super_name.span if super_name else None)
