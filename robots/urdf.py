@@ -159,8 +159,20 @@ def _check_joint(
             _err(problems, file, limit or e, "robot-missing-limits",
                  f"{kind} joint {name!r} lacks {', '.join(missing)}; rdsl needs lower, upper "
                  "and velocity limits for every revolute and prismatic joint")
-        elif float(limit.attrib["lower"].split()[0]) > float(limit.attrib["upper"].split()[0]):
-            _err(problems, file, limit, "robot-urdf", f"joint {name!r}: lower limit > upper limit")
+        else:
+            lower, upper = _number(limit.attrib["lower"]), _number(limit.attrib["upper"])
+            if lower is not None and upper is not None and lower > upper:
+                _err(problems, file, limit, "robot-urdf",
+                     f"joint {name!r}: lower limit {lower:g} > upper limit {upper:g}")
+
+
+def _number(text: str) -> float | None:
+    """The value of a one-number attribute, or None if it is not a finite number."""
+    try:
+        value = float(text)
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
 
 
 def _root_link(

@@ -166,3 +166,13 @@ def test_urdf_structure_errors(tmp_path: Path) -> None:
     two_roots = '<robot name="r"><link name="a"/><link name="b"/></robot>'
     (d,) = _load(tmp_path, urdf=two_roots).diagnostics
     assert d.code == "robot-urdf" and "exactly one root link" in d.message
+
+
+@pytest.mark.parametrize("lower", ["", "low", "nan", "2"])
+def test_bad_lower_limit_is_a_diagnostic(tmp_path: Path, lower: str) -> None:
+    text = YUMI_URDF.read_text()
+    old = '<limit lower="0" upper="0.025" effort="20" velocity="2"/>'
+    urdf = text.replace(old, f'<limit lower="{lower}" upper="0.025" effort="20" velocity="2"/>', 1)
+    (d,) = _load(tmp_path, urdf=urdf).diagnostics
+    assert (d.code, d.span.line) == ("robot-urdf", _line_of(text, old))
+    assert "lower" in d.message
