@@ -30,6 +30,7 @@ from rdsl.backends.trace.values import (
     EvaluationError,
     Value,
     binary,
+    compose,
     describe,
     length,
     negate,
@@ -209,7 +210,11 @@ class Interpreter:
                 if not isinstance(inner, Transformation):
                     raise self._error(loc, "type-mismatch",
                                       f"transform needs a Transformation, got {describe(inner)}")
-                nested = attrs.evolve(env, transformation=env.transformation << inner)
+                try:
+                    current = compose(env.transformation, inner)
+                except EvaluationError as err:
+                    raise self._error(loc, err.code, err.message) from None
+                nested = attrs.evolve(env, transformation=current)
                 return (yield from self._block(body, nested))
             case ir.Return(value=expr):
                 return _Returned((yield from self._eval(expr, env)))

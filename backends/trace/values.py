@@ -104,6 +104,15 @@ def _numbers(op: str, a: int | float, b: int | float) -> int | float:
     return x + y if op == "+" else x - y if op == "-" else x * y
 
 
+def compose(outer: Transformation, inner: Transformation) -> Transformation:
+    """`outer << inner`; a composition whose scale or translation overflows is an error."""
+    try:
+        return outer << inner
+    except ValueError as err:
+        raise EvaluationError(f"the composed Transformation is not valid: {err}",
+                              "bad-transformation") from None
+
+
 def _division_by_zero(a: Value, b: Value) -> EvaluationError:
     return EvaluationError(f"division by zero: {describe(a)} / {describe(b)}", "division-by-zero")
 
@@ -111,7 +120,7 @@ def _division_by_zero(a: Value, b: Value) -> EvaluationError:
 def binary(op: str, a: Value, b: Value) -> Value:
     """`a op b` for `+ - * / <<` as A3 and A5 define them."""
     if op == "<<" and isinstance(a, Transformation) and isinstance(b, Transformation):
-        return a << b
+        return compose(a, b)
     if op != "<<" and isinstance(a, int | float) and isinstance(b, int | float):
         return _numbers(op, a, b)
     vectors = (CVectorValue, JVectorValue)

@@ -160,3 +160,15 @@ def test_a_very_deep_expression_is_a_diagnostic_not_a_crash() -> None:
         deep = binary("+", deep, num(1), "int", line=2)
     err = run_error(program(declare("x", "int", deep, 2)))
     assert (err.diagnostic.code, err.diagnostic.span.line) == ("nesting-too-deep", 2)
+
+
+def test_a_transformation_that_overflows_is_a_diagnostic() -> None:
+    # repeat (400): Scale 10 blocks nested by recursion would overflow; here composed directly
+    huge = make_t("Scale", num(1e200))
+    prog = program(transform(huge, transform(huge, move("left_arm", P, 3), line=2), line=1))
+    err = run_error(prog)
+    assert (err.diagnostic.code, err.diagnostic.span.line) == ("bad-transformation", 2)
+    assert "scale of a Transformation must be > 0, got inf" in err.diagnostic.message
+    twice = binary("<<", huge, huge, "Transformation", line=5)
+    assert run_error(program(declare("t", "Transformation", twice, 5))).diagnostic.code \
+        == "bad-transformation"
