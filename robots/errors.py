@@ -21,6 +21,7 @@ Codes (kebab-case):
 - `robot-state-joint`: a group state sets a joint that is not an actuated joint of its
   group, or leaves one of them unset.
 - `robot-state-limits`: a group state value is outside the joint's limits.
+- `robot-unknown-state`: the default start state asked for is not a group_state.
 - `robot-unknown`: `load_robot` was given a name that is not in the robot library.
 """
 
@@ -42,6 +43,7 @@ CODES: tuple[str, ...] = (
     "robot-unknown-group",
     "robot-state-joint",
     "robot-state-limits",
+    "robot-unknown-state",
     "robot-unknown",
 )
 

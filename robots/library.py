@@ -4,7 +4,7 @@ Both return a resolved `RobotModel` or raise `RobotLoadError` whose diagnostics 
 and line of every problem (codes: see `rdsl.robots.errors`: robot-file, robot-xml,
 robot-xml-forbidden, robot-urdf, robot-missing-limits, robot-srdf, robot-unknown-joint,
 robot-unknown-link, robot-unknown-group, robot-state-joint, robot-state-limits,
-robot-unknown).
+robot-unknown-state, robot-unknown).
 
 - yumi: `robots/yumi/yumi.urdf` and `yumi.srdf`, written in this project; start state `home`.
 - panda: PyBullet's `pybullet_data/franka_panda/panda.urdf` (found at run time, meshes not
@@ -33,8 +33,13 @@ def robot_files(name: str) -> tuple[Path, Path]:
     if name == "yumi":
         return _HERE / "yumi" / "yumi.urdf", _HERE / "yumi" / "yumi.srdf"
     if name == "panda":
-        import pybullet_data
-
+        try:
+            import pybullet_data
+        except ImportError:
+            raise RobotLoadError([robot_error(
+                name, 1, 1, "robot-file",
+                "the Panda URDF comes with pybullet (pybullet_data), which is not installed",
+            )]) from None
         urdf = Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf"
         return urdf, _HERE / "panda" / "panda.srdf"
     raise RobotLoadError([robot_error(

@@ -236,8 +236,9 @@ def resolve_model(
             disabled.add(frozenset((d.link1, d.link2)))
     start = _start_state(srdf, default_start_state)
     if start and not any(s.name == start for s in srdf.group_states):
-        r.problems.append(robot_error(srdf.file, 1, 1, "robot-state-joint",
-                                      f"the default start state {start!r} is not a group_state"))
+        known = {s.name for s in srdf.group_states}
+        message = f"the start state {start!r} is not a group_state" + _suggest(start, known)
+        r.problems.append(robot_error(srdf.file, 1, 1, "robot-unknown-state", message))
     if r.problems:
         raise RobotLoadError(r.problems)
     groups: dict[str, Group] = {}

@@ -176,3 +176,11 @@ def test_bad_lower_limit_is_a_diagnostic(tmp_path: Path, lower: str) -> None:
     (d,) = _load(tmp_path, urdf=urdf).diagnostics
     assert (d.code, d.span.line) == ("robot-urdf", _line_of(text, old))
     assert "lower" in d.message
+
+
+def test_unknown_default_start_state() -> None:
+    with pytest.raises(RobotLoadError) as info:
+        load_robot_files(YUMI_URDF, YUMI_SRDF, default_start_state="raedy")
+    (d,) = info.value.diagnostics
+    assert d.code == "robot-unknown-state" and "did you mean 'ready'" in d.message
+    assert d.span.file == str(YUMI_SRDF)
