@@ -1,0 +1,302 @@
+"""Components and the `is` graph (LANGUAGE.md A6).
+
+- Every SRDF group is a *concrete* component. A name that is not one becomes an *abstract*
+  component where it first occurs in an `is` statement (either side) or as the receiver of a
+  function declaration; call receivers and `sync` members never introduce a component, so a
+  misspelt one is `unknown-component`, with "did you mean".
+- `A is B` adds the edge A -> B to the `is` graph (a networkx DiGraph) unless B is concrete
+  (`is-concrete-super`). Inheritance is the transitive closure of the graph; a cycle is
+  `is-cycle`, shown as its path (`Arm is Limb is Arm`) at the statement that closes it.
+- The order of the `is` statements is kept on the edges: `parents_in_order` lists a
+  component's parents in program order, which is what dispatch walks (A7).
+- An abstract component that no concrete component inherits from is a warning
+  (`abstract-without-members`): its functions can never run.
+
+Everything is an attribute of the `Compilation` root, computed once from the tree and the
+robot model (`robot.robot_model`); `component_of(use)` binds one written name.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import attrs
+import networkx as nx
+from rdsl.analysis import diagnostics as diagnostics_
+from rdsl.analysis import robot as robot_
+from rdsl.aspects import Aspect
+from rdsl.ast_spec.node import List, Node, Opt
+from rdsl.ast_spec.rdsl_nodes import Call, Compilation, CompUse, FuncDecl, IsStmt, Sync
+from rdsl.ast_spec.source import Diagnostic, Span, error, warning
+from rdsl.robots.model import Group
+
+aspect = Aspect(__name__)
+
+
+@attrs.frozen
+class Component:
+    """A component of the program: an SRDF group (`is_concrete`, `group` set) or an abstract
+    component implied by the program (`group` None). `span` is where an abstract component
+    first occurs (None for a concrete one: it comes from the SRDF)."""
+
+    name: str
+    is_concrete: bool
+    group: Group | None
+    span: Span | None = None
+
+
+def compilation_of(node: Node) -> Compilation:
+    """The `Compilation` root above `node` (analysis always runs under one)."""
+    root = node.root()
+    if not isinstance(root, Compilation):
+        raise TypeError(f"{node!r} is not part of an analysed program (no Compilation root)")
+    return root
+
+
+def context_of(node: Node) -> Node | None:
+    """The nearest ancestor that is not a `List`/`Opt` node: what a name is written in."""
+    parent = node.parent
+    while isinstance(parent, List | Opt):
+        parent = parent.parent
+    return parent
+
+
+def _implying_uses(root: Compilation) -> Iterator[CompUse]:
+    """Component names that introduce an abstract component, in program order: both sides of
+    `is` statements and function receivers (anywhere: misplaced ones are placement errors,
+    reported elsewhere, and must not cascade here)."""
+    for node in root.program.walk():
+        if isinstance(node, IsStmt):
+            yield node.sub
+            yield node.super
+        elif isinstance(node, FuncDecl) and node.receiver is not None:
+            yield node.receiver
+
+
+# ---------------------------------------------------------------- the components
+
+
+@aspect.syn(Compilation)
+def components(root: Compilation) -> dict[str, Component]:
+    """Every component by name: the SRDF groups in SRDF order, then the abstract components
+    in the order of their first occurrence."""
+    model = robot_.robot_model(root.program)
+    found = {name: Component(name, True, group) for name, group in model.groups.items()}
+    for use in _implying_uses(root):
+        if use.name not in found:
+            found[use.name] = Component(use.name, False, None, use.span)
+    return found
+
+
+@aspect.syn(CompUse)
+def component_of(use: CompUse) -> Component | None:
+    """The component a written name denotes, or None for an unknown name."""
+    return components(compilation_of(use)).get(use.name)
+
+
+# ---------------------------------------------------------------- the `is` graph
+
+
+@aspect.syn(Compilation)
+def is_graph(root: Compilation) -> nx.DiGraph:
+    """Nodes: every component. Edge `sub -> super` for each valid `is` statement (the super is
+    abstract), with `order` (its position among the `is` statements) and `stmt`; a repeated
+    statement keeps its first position."""
+    known = components(root)
+    graph = nx.DiGraph()
+    graph.add_nodes_from(known)
+    order = 0
+    for node in root.program.walk():
+        if not isinstance(node, IsStmt):
+            continue
+        sub, sup = node.sub.name, node.super.name
+        if known[sup].is_concrete or graph.has_edge(sub, sup):
+            continue
+        graph.add_edge(sub, sup, order=order, stmt=node)
+        order += 1
+    return graph
+
+
+@aspect.syn(Compilation)
+def parents_in_order(root: Compilation, name: str) -> tuple[str, ...]:
+    """The direct supers of a component, in the order of their `is` statements (A7)."""
+    graph = is_graph(root)
+    if name not in graph:
+        return ()
+    return tuple(sorted(graph.successors(name), key=lambda s: graph.edges[name, s]["order"]))
+
+
+@aspect.syn(Compilation)
+def supers(root: Compilation, name: str) -> frozenset[str]:
+    """Every component `name` inherits from, transitively (itself only through a cycle)."""
+    graph = is_graph(root)
+    if name not in graph:
+        return frozenset()
+    found = set(nx.descendants(graph, name))
+    if any(graph.has_edge(p, name) for p in found) or graph.has_edge(name, name):
+        found.add(name)
+    return frozenset(found)
+
+
+def inherits(root: Compilation, sub: str, sup: str) -> bool:
+    """Whether `sub` is `sup` or inherits from it (reflexive, transitive)."""
+    return sub == sup or sup in supers(root, sub)
+
+
+@aspect.syn(Compilation)
+def concrete_members(root: Compilation, name: str) -> tuple[str, ...]:
+    """The concrete components that are `name` or inherit from it, in SRDF order."""
+    known = components(root)
+    graph = is_graph(root)
+    if name not in graph:
+        return ()
+    below = nx.ancestors(graph, name) | {name}
+    return tuple(n for n, c in known.items() if c.is_concrete and n in below)
+
+
+@aspect.syn(Compilation)
+def is_walk(root: Compilation, name: str) -> tuple[str, ...]:
+    """The component and its supers in dispatch order (A7): depth first from `name`, the
+    parents of each component in the order of their `is` statements; each visited once."""
+    seen: dict[str, None] = {}
+    stack = [name]
+    while stack:
+        current = stack.pop()
+        if current in seen:
+            continue
+        seen[current] = None
+        stack.extend(reversed(parents_in_order(root, current)))
+    return tuple(seen)
+
+
+def is_path(root: Compilation, sub: str, sup: str) -> tuple[str, ...]:
+    """The chain of components the dispatch walk goes through from `sub` to `sup`
+    (`sub ... sup`), following parents in `is` order; () if `sup` is not reached."""
+    parents: dict[str, str] = {}
+    seen = {sub}
+    stack = [sub]
+    while stack:
+        current = stack.pop()
+        if current == sup:
+            path = [current]
+            while path[-1] != sub:
+                path.append(parents[path[-1]])
+            return tuple(reversed(path))
+        for parent in reversed(parents_in_order(root, current)):
+            if parent not in seen:
+                seen.add(parent)
+                parents[parent] = current
+                stack.append(parent)
+    return ()
+
+
+# ---------------------------------------------------------------- problems
+
+
+@aspect.syn(Compilation)
+def cycles(root: Compilation) -> tuple[tuple[IsStmt, tuple[str, ...]], ...]:
+    """One cycle per strongly connected part of the `is` graph that has one: the statement
+    that closes it (the last in program order) and the path, starting where the first of its
+    statements starts (`("Arm", "Limb", "Arm")`)."""
+    graph = is_graph(root)
+    found: list[tuple[IsStmt, tuple[str, ...]]] = []
+    for part in nx.strongly_connected_components(graph):
+        start = next(iter(part))
+        if len(part) == 1 and not graph.has_edge(start, start):
+            continue
+        edges = nx.find_cycle(graph.subgraph(part), source=start)
+        ordered = sorted(edges, key=lambda e: graph.edges[e[0], e[1]]["order"])
+        first, last = ordered[0], ordered[-1]
+        successor = {u: v for u, v, *_ in edges}
+        path = [first[0]]
+        while len(path) == 1 or path[-1] != first[0]:
+            path.append(successor[path[-1]])
+        found.append((graph.edges[last[0], last[1]]["stmt"], tuple(path)))
+    found.sort(key=lambda f: graph.edges[f[0].sub.name, f[0].super.name]["order"])
+    return tuple(found)
+
+
+@aspect.syn(Compilation)
+def component_problems(root: Compilation) -> list[Diagnostic]:
+    """Cycles and abstract components without members (the whole-program problems)."""
+    problems = [
+        error(stmt.span or _no_span(root), "is-cycle",
+              f"inheritance cycle: {' is '.join(path)}")
+        for stmt, path in cycles(root)
+    ]
+    known = components(root)
+    excused = _excused(root)
+    for name, component in known.items():
+        if component.is_concrete or name in excused or concrete_members(root, name):
+            continue
+        others = [n for n in known if n != name]
+        problems.append(warning(
+            component.span or _no_span(root), "abstract-without-members",
+            f"abstract component '{name}' has no concrete members, so its functions never run"
+            f"{diagnostics_.suggestion(name, others)}",
+            f"make a component inherit from it, e.g. `{_example_member(root)} is {name}`"))
+    return problems
+
+
+def _excused(root: Compilation) -> set[str]:
+    """Abstract components whose lack of members is a consequence of an error already
+    reported: on an `is` cycle, or the sub of an `is` statement with a concrete super."""
+    excused = {name for _, path in cycles(root) for name in path}
+    known = components(root)
+    excused.update(node.sub.name for node in root.program.walk()
+                   if isinstance(node, IsStmt) and node.super.name in known
+                   and known[node.super.name].is_concrete)
+    return excused
+
+
+def _example_member(root: Compilation) -> str:
+    concrete = [n for n, c in components(root).items() if c.is_concrete]
+    return concrete[0] if concrete else "component"
+
+
+def _no_span(root: Compilation) -> Span:
+    return Span.point(robot_.source_file(root.program), 1, 1)
+
+
+@aspect.contribute("problems", on=Compilation, each=True)
+def _whole_program_problems(root: Compilation) -> list[Diagnostic]:
+    return component_problems(root)
+
+
+def _is_unknown_use(use: CompUse) -> bool:
+    return isinstance(context_of(use), Call | Sync) and component_of(use) is None
+
+
+@aspect.contribute("problems", on=CompUse, when=_is_unknown_use)
+def _unknown_component(use: CompUse) -> Diagnostic:
+    known = components(compilation_of(use))
+    close = diagnostics_.did_you_mean(use.name, known)
+    concrete = ", ".join(n for n, c in known.items() if c.is_concrete)
+    notes = () if close else (f"the robot's components are: {concrete}",)
+    hint = f"; did you mean '{close}'?" if close else ""
+    return error(use.span or _no_span(compilation_of(use)), "unknown-component",
+                 f"unknown component '{use.name}'{hint}", *notes)
+
+
+def _is_concrete_super(use: CompUse) -> bool:
+    stmt = context_of(use)
+    if not isinstance(stmt, IsStmt) or stmt.super is not use:
+        return False
+    component = component_of(use)
+    return component is not None and component.is_concrete
+
+
+@aspect.contribute("problems", on=CompUse, when=_is_concrete_super)
+def _concrete_super(use: CompUse) -> Diagnostic:
+    stmt = context_of(use)
+    assert isinstance(stmt, IsStmt)
+    return error(use.span or _no_span(compilation_of(use)), "is-concrete-super",
+                 f"'{use.name}' is a concrete component (an SRDF group); "
+                 f"only an abstract component can be inherited from",
+                 f"use a new name, e.g. `{stmt.sub.name} is {_abstract_name(use.name)}`")
+
+
+def _abstract_name(concrete: str) -> str:
+    """A suggested abstract name for a concrete one: `left_arm` -> `Arm`."""
+    last = concrete.split("_")[-1] or concrete
+    return last[:1].upper() + last[1:]

@@ -1,0 +1,508 @@
+"""Function signatures, availability, overloads and dispatch (LANGUAGE.md A6, A7).
+
+Signatures. A declaration's signature is (receiver or None, name, parameter types); user
+declarations and the predefined ones (`predefined.predefined`, an NTA) are one table. A second
+declaration of a signature is `duplicate-function`, of a predefined one
+`redeclared-predefined`; lookup only ever sees the first.
+
+Overloads. A declaration applies to a call when the arities agree and every argument type is
+the parameter type, or `int` where the parameter is `float` (A3); an argument of type `error`
+matches anything (its problem is already reported). Among the applicable declarations of one
+component the one with the fewest int-to-float widenings wins; a tie is `ambiguous-call`.
+
+Dispatch on a concrete component c (`dispatch_on`):
+1. the depth-first walk from c over its parents in `is` order (`components.is_walk`; the
+   thesis's rule 1 before rule 2): the first component met with an applicable declaration
+   wins. Candidates further on the walk that the winner does not override (they are not
+   among its supers) were passed over by the is-order rule: `is-order-dispatch` warning,
+   naming the chosen implementation and why.
+2. else the SRDF subgroups of c (A6): the one subgroup whose own dispatch finds it; the call
+   then runs on that subgroup (`panda_arm_hand.open()` opens `panda_hand`). Two subgroups:
+   `ambiguous-call`.
+
+A call `X.f(...)` with X abstract is allowed only inside a function declared on X, where X
+means the concrete component the call runs on (else `abstract-receiver`). It resolves
+statically (`resolve`) when the walk from X finds a declaration (inherited by every member),
+or when every concrete member of X has one (A7); otherwise `missing-on-member`. At run time
+(lowering) it dispatches per concrete member: `dispatch(call, member)`.
+
+A call with no receiver sees only declarations with no receiver. A call that finds nothing is
+`unknown-function` (with "did you mean" or the list of what is available) or
+`no-matching-overload` (with the candidates).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import attrs
+from rdsl.analysis import components as components_
+from rdsl.analysis import diagnostics as diagnostics_
+from rdsl.analysis import predefined as predefined_
+from rdsl.analysis import types as types_
+from rdsl.aspects import Aspect
+from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.rdsl_nodes import Call, Compilation, CompUse, FuncDecl, PredefinedFunc, Sync
+from rdsl.ast_spec.source import Diagnostic, Span, error, warning
+
+aspect = Aspect(__name__)
+
+Signature = tuple[str | None, str, tuple[str, ...]]
+"""(receiver component or None, function name, parameter type names)."""
+
+ERROR_TYPE = "error"
+
+
+# ---------------------------------------------------------------- signatures
+
+
+@aspect.syn(FuncDecl)
+def signature(f: FuncDecl) -> Signature:
+    """The signature of a declaration (A7)."""
+    receiver = None if f.receiver is None else f.receiver.name
+    return (receiver, f.name, tuple(p.type.name for p in f.param_list))
+
+
+def signature_text(sig: Signature) -> str:
+    """`Arm.reach(CVector)`, `length(CVector)`."""
+    receiver, name, params = sig
+    prefix = "" if receiver is None else f"{receiver}."
+    return f"{prefix}{name}({', '.join(params)})"
+
+
+def _user_declarations(root: Compilation) -> list[FuncDecl]:
+    """Every user declaration, in program order (misplaced ones too: placement reports them,
+    and calls to them must not cascade)."""
+    return [n for n in root.program.walk() if isinstance(n, FuncDecl)]
+
+
+@aspect.syn(Compilation)
+def first_declarations(root: Compilation) -> dict[Signature, FuncDecl]:
+    """Signature -> the declaration that counts: the predefined one, else the first user one."""
+    first: dict[Signature, FuncDecl] = {}
+    for f in (*predefined_.predefined(root), *_user_declarations(root)):
+        first.setdefault(signature(f), f)
+    return first
+
+
+@aspect.syn(Compilation)
+def function_table(root: Compilation) -> dict[str | None, dict[str, tuple[FuncDecl, ...]]]:
+    """Receiver (None: no receiver) -> function name -> its declarations (one per signature;
+    predefined first, then in program order)."""
+    table: dict[str | None, dict[str, list[FuncDecl]]] = {}
+    for (receiver, name, _), f in first_declarations(root).items():
+        table.setdefault(receiver, {}).setdefault(name, []).append(f)
+    return {r: {n: tuple(fs) for n, fs in by_name.items()} for r, by_name in table.items()}
+
+
+def declared_on(root: Compilation, receiver: str | None, name: str) -> tuple[FuncDecl, ...]:
+    """The declarations of `name` on exactly that receiver."""
+    return function_table(root).get(receiver, {}).get(name, ())
+
+
+def _duplicate_problem(f: FuncDecl) -> Diagnostic | None:
+    root = components_.compilation_of(f)
+    first = first_declarations(root)[signature(f)]
+    if first is f:
+        return None
+    text = signature_text(signature(f))
+    if isinstance(first, PredefinedFunc):
+        return error(head_span(f), "redeclared-predefined",
+                     f"'{text}' is a predefined function and cannot be declared again",
+                     _predefined_note(first))
+    where = f" (line {first.span.line})" if first.span is not None else ""
+    return error(head_span(f), "duplicate-function",
+                 f"'{text}' is already declared{where}",
+                 "overloads must differ in their parameter types")
+
+
+def _predefined_note(f: PredefinedFunc) -> str:
+    if f.kind == predefined_.STATE and f.receiver is not None:
+        return f"it moves {f.receiver.name} to its SRDF state '{f.name}'"
+    return "it is provided for the robot by the language (LANGUAGE.md A7)"
+
+
+@aspect.contribute("problems", on=FuncDecl, each=True)
+def _duplicate(f: FuncDecl) -> list[Diagnostic]:
+    problem = _duplicate_problem(f)
+    return [] if problem is None else [problem]
+
+
+def head_span(f: FuncDecl) -> Span:
+    """The span of a declaration's head on its first line (`void Arm.reach(CVector at`),
+    where a problem with the declaration itself is reported."""
+    assert f.span is not None
+    end = f.receiver.span if f.receiver is not None else f.return_type.span
+    if len(f.param_list):
+        end = f.param_list[len(f.param_list) - 1].span
+    if end is None or end.end_line != f.span.line:
+        return Span(f.span.file, f.span.line, f.span.col, f.span.line, f.span.col + 1)
+    return Span(f.span.file, f.span.line, f.span.col, end.end_line, end.end_col)
+
+
+# ---------------------------------------------------------------- overloads
+
+
+def widenings(params: tuple[str, ...], args: tuple[str, ...]) -> int | None:
+    """How many int-to-float widenings make `args` fit `params`; None if they do not fit."""
+    if len(params) != len(args):
+        return None
+    cost = 0
+    for param, arg in zip(params, args, strict=True):
+        if arg == param or arg == ERROR_TYPE:
+            continue
+        if arg == "int" and param == "float":
+            cost += 1
+            continue
+        return None
+    return cost
+
+
+def best_overloads(decls: Iterable[FuncDecl], args: tuple[str, ...]) -> tuple[FuncDecl, ...]:
+    """The applicable declarations with the fewest widenings (several: a tie)."""
+    scored = [(cost, f) for f in decls
+              if (cost := widenings(signature(f)[2], args)) is not None]
+    if not scored:
+        return ()
+    least = min(cost for cost, _ in scored)
+    return tuple(f for cost, f in scored if cost == least)
+
+
+# ---------------------------------------------------------------- lookup results
+
+
+@attrs.frozen
+class Target:
+    """Where a call goes: the declaration `decl`, found on component `owner` (None: no
+    receiver), running on `runs_on` (the concrete component the receiver means in its body:
+    the call's component, or the subgroup that offers it; None without a receiver).
+    `path` is the `is` chain the walk took to the owner; `passed_over` are the candidates on
+    other `is` branches that the is-order rule ruled out, each with its path."""
+
+    decl: FuncDecl
+    owner: str | None
+    runs_on: str | None
+    path: tuple[str, ...] = ()
+    passed_over: tuple[tuple[FuncDecl, tuple[str, ...]], ...] = ()
+
+
+@attrs.frozen
+class Ambiguity:
+    """Several declarations fit equally well; `why` says how (for the message)."""
+
+    candidates: tuple[FuncDecl, ...]
+    why: str
+
+
+Lookup = Target | Ambiguity | None
+
+
+@aspect.syn(Compilation)
+def dispatch_on(root: Compilation, component: str, name: str,
+                args: tuple[str, ...]) -> Lookup:
+    """A call `component.name(args)` on a concrete (or, for the walk part, any) component."""
+    walk = components_.is_walk(root, component)
+    hits = [(k, found) for k in walk if (found := best_overloads(declared_on(root, k, name),
+                                                                 args))]
+    if hits:
+        owner, found = hits[0]
+        if len(found) > 1 and ERROR_TYPE not in args:
+            return Ambiguity(found, f"the overloads on {owner} fit equally well")
+        overridden = components_.supers(root, owner)
+        passed = tuple((fs[0], components_.is_path(root, component, k))
+                       for k, fs in hits[1:] if k not in overridden)
+        return Target(found[0], owner, component, components_.is_path(root, component, owner),
+                      passed)
+    return _via_subgroups(root, component, name, args)
+
+
+def _via_subgroups(root: Compilation, component: str, name: str,
+                   args: tuple[str, ...]) -> Lookup:
+    known = components_.components(root).get(component)
+    if known is None or known.group is None:
+        return None
+    offers = [(s, found) for s in known.group.subgroups
+              if (found := dispatch_on(root, s, name, args)) is not None]
+    if not offers:
+        return None
+    if len(offers) == 1:
+        return offers[0][1]
+    decls = tuple(d for _, found in offers for d in _decls_of(found))
+    subgroups = " and ".join(s for s, _ in offers)
+    return Ambiguity(decls, f"subgroups {subgroups} of {component} both offer it")
+
+
+def _decls_of(found: Target | Ambiguity) -> tuple[FuncDecl, ...]:
+    return (found.decl,) if isinstance(found, Target) else found.candidates
+
+
+@aspect.syn(Compilation)
+def lookup_abstract(root: Compilation, component: str, name: str,
+                    args: tuple[str, ...]) -> Lookup:
+    """A call `X.name(args)` with X abstract, inside a function declared on X: declared on X
+    or a super of X, or available on every concrete member of X (A7)."""
+    walk = components_.is_walk(root, component)
+    for k in walk:
+        found = best_overloads(declared_on(root, k, name), args)
+        if found:
+            if len(found) > 1 and ERROR_TYPE not in args:
+                return Ambiguity(found, f"the overloads on {k} fit equally well")
+            return Target(found[0], k, component, components_.is_path(root, component, k))
+    members = components_.concrete_members(root, component)
+    results = [dispatch_on(root, m, name, args) for m in members]
+    if not members or not all(isinstance(r, Target) for r in results):
+        return None
+    first = results[0]
+    assert isinstance(first, Target)
+    return Target(first.decl, first.owner, component)
+
+
+@aspect.syn(Compilation)
+def lookup_plain(root: Compilation, name: str, args: tuple[str, ...]) -> Lookup:
+    """A call `name(args)` without a receiver: declarations without one only."""
+    found = best_overloads(declared_on(root, None, name), args)
+    if not found:
+        return None
+    if len(found) > 1 and ERROR_TYPE not in args:
+        return Ambiguity(found, "the overloads fit equally well")
+    return Target(found[0], None, None)
+
+
+# ---------------------------------------------------------------- calls
+
+
+def argument_types(call: Call) -> tuple[str, ...]:
+    """The types of a call's arguments (`types.type_of`)."""
+    return tuple(types_.type_of(a) for a in call.arg_list)
+
+
+def enclosing_declaration(node: Node) -> FuncDecl | None:
+    """The function declaration whose body contains `node`, if any."""
+    parent = node.parent
+    while parent is not None and not isinstance(parent, FuncDecl):
+        parent = parent.parent
+    return parent
+
+
+def abstract_use_allowed(use: CompUse) -> bool:
+    """Whether an abstract component may be named here: inside a function declared on it."""
+    func = enclosing_declaration(use)
+    return func is not None and func.receiver is not None and func.receiver.name == use.name
+
+
+@aspect.syn(Call)
+def call_lookup(call: Call) -> Lookup:
+    """The static lookup of a call: a `Target`, an `Ambiguity`, or None (not found, or the
+    receiver is unknown or misused: reported by `call_problems` or `components`)."""
+    root = components_.compilation_of(call)
+    args = argument_types(call)
+    if call.receiver is None:
+        return lookup_plain(root, call.name, args)
+    component = components_.component_of(call.receiver)
+    if component is None:
+        return None
+    if component.is_concrete:
+        return dispatch_on(root, component.name, call.name, args)
+    if not abstract_use_allowed(call.receiver):
+        return None
+    return lookup_abstract(root, component.name, call.name, args)
+
+
+@aspect.syn(Call)
+def resolve(call: Call) -> FuncDecl | None:
+    """The declaration a call statically refers to (for its type and checks); None when the
+    call does not resolve, which is always reported (here, or for its receiver or an
+    argument). For an abstract receiver: the declaration the first member would run."""
+    found = call_lookup(call)
+    return found.decl if isinstance(found, Target) else None
+
+
+@aspect.syn(Call)
+def dispatch_target(call: Call, component: str | None) -> Target | None:
+    """Where the call goes at run time when its receiver means the concrete `component`
+    (None, or ignored, for a call without a receiver). `runs_on` is the component the
+    implementation's body runs on (a subgroup for `panda_arm_hand.open()`)."""
+    root = components_.compilation_of(call)
+    args = argument_types(call)
+    if call.receiver is None or component is None:
+        found = lookup_plain(root, call.name, args)
+    else:
+        found = dispatch_on(root, component, call.name, args)
+    return found if isinstance(found, Target) else None
+
+
+def dispatch(call: Call, component: str | None) -> FuncDecl | None:
+    """The declaration a call runs when its receiver means the concrete `component` (A7
+    depth-first is-order rule, then SRDF subgroups); used by lowering."""
+    target = dispatch_target(call, component)
+    return None if target is None else target.decl
+
+
+def _call_text(call: Call, args: tuple[str, ...]) -> str:
+    prefix = "" if call.receiver is None else f"{call.receiver.name}."
+    return f"{prefix}{call.name}({', '.join(args)})"
+
+
+@aspect.syn(Call)
+def call_problems(call: Call) -> list[Diagnostic]:
+    """Every problem of one call: not found, ambiguous, abstract receiver, is-order."""
+    root = components_.compilation_of(call)
+    args = argument_types(call)
+    span = call.span
+    assert span is not None
+    if call.receiver is not None:
+        component = components_.component_of(call.receiver)
+        if component is None:
+            return []  # unknown-component (components)
+        if not component.is_concrete and not abstract_use_allowed(call.receiver):
+            return [_abstract_receiver(root, call.receiver, "as a receiver")]
+    found = call_lookup(call)
+    if isinstance(found, Ambiguity):
+        candidates = ", ".join(signature_text(signature(d)) for d in found.candidates)
+        return [error(span, "ambiguous-call",
+                      f"call '{_call_text(call, args)}' is ambiguous: {found.why}",
+                      f"candidates: {candidates}",
+                      "declare it on the receiver itself to choose")]
+    if found is None:
+        if ERROR_TYPE in args and _name_available(root, call):
+            return []  # an argument is already wrong
+        return [_not_found(root, call, args)]
+    return _is_order_warnings(root, call, args)
+
+
+@aspect.contribute("problems", on=Call, each=True)
+def _call_problems(call: Call) -> list[Diagnostic]:
+    return call_problems(call)
+
+
+def _abstract_receiver(root: Compilation, use: CompUse, role: str) -> Diagnostic:
+    members = components_.concrete_members(root, use.name)
+    example = f" (its members: {', '.join(members)})" if members else ""
+    assert use.span is not None
+    return error(use.span, "abstract-receiver",
+                 f"'{use.name}' is an abstract component; it can be used {role} only inside "
+                 f"a function declared on {use.name}",
+                 f"name a concrete component instead{example}")
+
+
+def _is_abstract_sync_member(use: CompUse) -> bool:
+    if not isinstance(components_.context_of(use), Sync):
+        return False
+    component = components_.component_of(use)
+    return component is not None and not component.is_concrete \
+        and not abstract_use_allowed(use)
+
+
+@aspect.contribute("problems", on=CompUse, when=_is_abstract_sync_member)
+def _abstract_sync_member(use: CompUse) -> Diagnostic:
+    return _abstract_receiver(components_.compilation_of(use), use, "in a sync")
+
+
+# ---------------------------------------------------------------- is-order warnings
+
+
+def _is_order_warnings(root: Compilation, call: Call, args: tuple[str, ...]) -> list[Diagnostic]:
+    assert call.span is not None
+    if call.receiver is None:
+        return []
+    component = components_.component_of(call.receiver)
+    assert component is not None
+    concrete = (component.name,) if component.is_concrete \
+        else components_.concrete_members(root, component.name)
+    problems = []
+    for c in concrete:
+        found = dispatch_on(root, c, call.name, args)
+        if not isinstance(found, Target) or not found.passed_over:
+            continue
+        chosen = signature_text(signature(found.decl))
+        other, other_path = found.passed_over[0]
+        on = "" if component.is_concrete else f" on {c}"
+        problems.append(warning(
+            call.span, "is-order-dispatch",
+            f"call '{_call_text(call, args)}'{on} runs {chosen}, not "
+            f"{signature_text(signature(other))}: the `is` statements of {c} are searched in "
+            f"program order, and '{' is '.join(found.path)}' comes first",
+            f"{signature_text(signature(other))} is reached through "
+            f"'{' is '.join(other_path)}'; declare {call.name} on {c} to choose explicitly"))
+    return problems
+
+
+# ---------------------------------------------------------------- not found
+
+
+def available_names(root: Compilation, receiver: str | None) -> dict[str, list[FuncDecl]]:
+    """What a call on `receiver` can name: function name -> declarations (for messages):
+    those on the walk from it, on its subgroups, and (abstract) on every concrete member."""
+    table = function_table(root)
+    if receiver is None:
+        return {n: list(fs) for n, fs in table.get(None, {}).items()}
+    known = components_.components(root)
+    found: dict[str, list[FuncDecl]] = {}
+
+    def add(name: str, decls: Iterable[FuncDecl]) -> None:
+        present = found.setdefault(name, [])
+        present.extend(f for f in decls if f not in present)
+
+    pending, seen = [receiver], set()
+    while pending:
+        component = pending.pop()
+        if component in seen:
+            continue
+        seen.add(component)
+        for k in components_.is_walk(root, component):
+            for name, decls in table.get(k, {}).items():
+                add(name, decls)
+        group = known[component].group if component in known else None
+        pending.extend(group.subgroups if group is not None else ())
+    component = known.get(receiver)
+    if component is not None and not component.is_concrete:
+        per_member = [available_names(root, m)
+                      for m in components_.concrete_members(root, receiver)]
+        if per_member:
+            for name in set.intersection(*(set(p) for p in per_member)):
+                add(name, per_member[0][name])
+    return found
+
+
+def _listing(decls: Iterable[FuncDecl]) -> str:
+    """`moveTo(JVector), reach(CVector)`: what is available, without receivers."""
+    return ", ".join(sorted({signature_text((None, *signature(f)[1:])) for f in decls}))
+
+
+def _name_available(root: Compilation, call: Call) -> bool:
+    receiver = None if call.receiver is None else call.receiver.name
+    return call.name in available_names(root, receiver)
+
+
+def _not_found(root: Compilation, call: Call, args: tuple[str, ...]) -> Diagnostic:
+    assert call.span is not None
+    receiver = None if call.receiver is None else call.receiver.name
+    where = "without a receiver" if receiver is None else f"on {receiver}"
+    if receiver is not None and not components_.components(root)[receiver].is_concrete:
+        members = components_.concrete_members(root, receiver)
+        missing = [m for m in members
+                   if not isinstance(dispatch_on(root, m, call.name, args), Target)]
+        if 0 < len(missing) < len(members):
+            return error(call.span, "missing-on-member",
+                         f"'{_call_text(call, args)}' is not available on every member of "
+                         f"{receiver}: {', '.join(missing)} "
+                         f"{'has' if len(missing) == 1 else 'have'} no such function",
+                         f"declare {call.name} on {receiver}, or on each of its members")
+    names = available_names(root, receiver)
+    if call.name in names:
+        return error(call.span, "no-matching-overload",
+                     f"no '{call.name}' {where} takes ({', '.join(args)})",
+                     f"candidates: {_listing(names[call.name])}")
+    notes = []
+    close = diagnostics_.did_you_mean(call.name, names)
+    elsewhere = sorted({r for r, by_name in function_table(root).items()
+                        if call.name in by_name and r != receiver}, key=str)
+    if elsewhere:
+        owners = ", ".join("no receiver" if r is None else str(r) for r in elsewhere)
+        notes.append(f"'{call.name}' is declared on: {owners}")
+    if close is None and names:
+        notes.append(f"available {where}: "
+                     f"{_listing(f for decls in names.values() for f in decls)}")
+    hint = f"; did you mean '{close}'?" if close else ""
+    return error(call.span, "unknown-function",
+                 f"no function '{call.name}' {where}{hint}", *notes)
