@@ -165,7 +165,8 @@ class ChainKinematics:
         rest_q = self.clamp(rest) if rest is not None else seed_q
         total = 0
         best: IkResult | None = None
-        for start in (seed_q, rest_q, *self._restart_seeds):
+        starts = [seed_q] if np.array_equal(seed_q, rest_q) else [seed_q, rest_q]
+        for start in (*starts, *self._restart_seeds):
             result = self._solve(p_target, r_target, start, rest_q)
             total += result.iterations
             if best is None or _score(result) < _score(best):
@@ -184,9 +185,8 @@ class ChainKinematics:
         rest_p = self._to_pin(rest)
         lo, hi = self._to_pin(lower), self._to_pin(upper)
         e = np.empty(6)
-        pos_err = rot_err = math.inf
+        best = (math.inf, math.inf, math.inf, q)  # (squared error, position, angle, q)
         stalled = 0
-        previous = math.inf
         for iteration in range(1, self.max_iterations + 1):
             jac = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)
             placement = data.oMf[fid]
@@ -198,13 +198,14 @@ class ChainKinematics:
             if pos_err < POSITION_TOLERANCE_M and rot_err < ORIENTATION_TOLERANCE_RAD:
                 return IkResult(q[perm], pos_err, rot_err, iteration - 1, True)
             err2 = pos_err * pos_err + rot_err * rot_err
-            if err2 > previous * 0.98:
+            if err2 > best[0] * 0.98:
                 stalled += 1
                 if stalled >= 10:
                     break
             else:
                 stalled = 0
-            previous = min(previous, err2)
+            if err2 < best[0]:
+                best = (err2, pos_err, rot_err, q)
             damping = 1e-6 + self.damping_gain * err2
             pull = self.pull_gain * (rest_p - q)
             dq = _step(jac, e, damping, pull)
@@ -221,6 +222,7 @@ class ChainKinematics:
             if step > self.max_step:
                 dq *= self.max_step / step
             q = np.minimum(np.maximum(q + dq, lo), hi)
+        _, pos_err, rot_err, q = best  # the closest configuration this attempt met
         return IkResult(q[perm], pos_err, rot_err, iteration, False)
 
 

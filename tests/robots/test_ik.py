@@ -84,6 +84,9 @@ def test_unreachable_target_is_not_ok(left_arm: ChainKinematics, yumi: RobotMode
     result = left_arm.ik(target, start, start)
     assert not result.ok
     assert result.position_error_m > 0.5
+    position, angle = _errors(left_arm, result.q, target)  # the errors are those of q
+    assert math.isclose(position, result.position_error_m, rel_tol=1e-9)
+    assert math.isclose(angle, result.orientation_error_rad, rel_tol=1e-6, abs_tol=1e-9)
     assert np.all(result.q >= left_arm.lower) and np.all(result.q <= left_arm.upper)
 
 
