@@ -7,9 +7,11 @@ What it measures (issue 2): a seeded PicoJava program (`picojava_tree.generate`,
 program's error collection — in rdsl (`examples/picojava`, in this process) and in pASTadd
 (the Python RAG peer on PyPI, which needs Python 3.13: `pastadd_picojava.py` in a subprocess
 of a venv the bench makes, `bench/.venv-pastadd`). Each side reports the median of `--repeat`
-runs of build time and evaluation time; finding the uses in the built tree is timed by
-neither. pASTadd runs once per fresh interpreter (it keeps every node in a module-level
-registry); rdsl drops its tree and collects garbage between runs.
+runs of build time and evaluation time, as CPU time of the process (`time.process_time`):
+the machine is shared, and wall time there counts other people's jobs. Finding the uses in
+the built tree is timed by neither side. pASTadd runs once per fresh interpreter (it keeps
+every node in a module-level registry); rdsl drops its tree and collects garbage between
+runs.
 
 Before any time is printed both sides must agree with each other and with a framework-free
 oracle (`picojava_tree.resolve`) on the number of uses, resolved uses and errors, so the two
@@ -100,14 +102,14 @@ def rdsl_run(spec: Spec) -> Run:
     from examples.picojava import build_tree, decl, errors, id_uses
 
     gc.collect()
-    start = time.perf_counter()
+    start = time.process_time()
     program = build_tree(spec)
-    built = time.perf_counter()
+    built = time.process_time()
     uses = id_uses(program)
-    evaluating = time.perf_counter()
+    evaluating = time.process_time()
     resolved = sum(1 for use in uses if decl(use) is not None)
     error_count = len(errors(program))
-    done = time.perf_counter()
+    done = time.process_time()
     return Run(built - start, done - evaluating, len(uses), resolved, error_count)
 
 

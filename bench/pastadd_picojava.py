@@ -22,7 +22,8 @@ NTA for the predefined type, and a collection with `contribute` for the errors.
 
 Run as a script it is the subprocess the bench starts: it reads a tree description
 (`bench/picojava_tree.py` format) from a JSON file, builds and evaluates it once, and prints
-one JSON object: build and evaluation seconds, and the counts the bench compares with rdsl's.
+one JSON object: build and evaluation CPU seconds (`time.process_time`), and the counts the
+bench compares with rdsl's.
 One run per process, because pASTadd keeps every node it ever made in a module-level
 registry (`pastadd._incremental._node_registry`) and dependency graph: a fresh interpreter
 per repetition is its clean state.
@@ -37,7 +38,7 @@ import time
 from collections.abc import Sequence
 from typing import Any
 
-from pastadd import ASTNode, child, child_list, collection, contribute, inh, nta, token
+from pastadd import ASTNode, child, child_list, circular, collection, contribute, inh, nta, token
 
 # ---------------------------------------------------------------- node classes (the grammar)
 
@@ -149,6 +150,12 @@ class BooleanLiteral(Exp):
 # ---------------------------------------------------------------- name analysis
 
 
+CLASS_BODY_INDEX = 1
+"""ClassDecl's children: [Superclass] (0, None when absent), Body (1)."""
+DOT_MEMBER_INDEX = 1
+"""Dot's children: ObjectReference (0), IdUse (1)."""
+
+
 @nta(Program)
 def predefined_types(self: Program) -> list[PrimitiveDecl]:
     """The predefined types, as a computed subtree under the program (JastAdd's NTA)."""
@@ -179,7 +186,7 @@ def _member_lookup(self: Block, name: str) -> Decl | None:
 Block.member_lookup = _member_lookup
 
 
-@inh(Program.block)
+@inh(Program)
 def lookup(self: Program, child_index: int, name: str) -> Decl | None:
     """Outermost scope: the predefined types."""
     for decl in self.predefined_types:
@@ -198,7 +205,13 @@ inh(Block.block_stmts).lookup = _block_lookup
 
 
 def _class_body_lookup(self: ClassDecl, child_index: int, name: str) -> Decl | None:
-    """In a class body: the superclass chain's members, then the scope around the class."""
+    """In a class body: the superclass chain's members, then the scope around the class.
+
+    For all children, told apart by index (the superclass name, child 0, is looked up around
+    the class), for the reason given at `_dot_lookup`.
+    """
+    if child_index != CLASS_BODY_INDEX:
+        return self.lookup(name)
     superclass = self.superclass_decl
     if superclass is not None:
         decl = superclass.remote_lookup(name)
@@ -207,7 +220,7 @@ def _class_body_lookup(self: ClassDecl, child_index: int, name: str) -> Decl | N
     return self.lookup(name)
 
 
-inh(ClassDecl.body).lookup = _class_body_lookup
+inh(ClassDecl).lookup = _class_body_lookup
 
 
 def _dot_lookup(self: Dot, child_index: int, name: str) -> Decl | None:
@@ -215,11 +228,14 @@ def _dot_lookup(self: Dot, child_index: int, name: str) -> Decl | None:
 
     Registered for all of Dot's children and told apart by index (0 is `a`, which is looked
     up in the enclosing scope, 1 is `b`), not as `@inh(Dot.id_use)`: pASTadd matches a
-    targeted equation by evaluating every argument-free synthesized attribute of the parent
-    (`_build_child_targets`), here `Dot.decl`, which re-enters this very lookup before the
-    equation is matched and caches the enclosing scope's answer for `b` (wrong results).
+    child-targeted equation by first evaluating every argument-free synthesized attribute of
+    the parent (`_build_child_targets`), here `Dot.decl`, which re-enters this very lookup
+    before the equation is matched and caches the enclosing scope's answer for `b`; on
+    ClassDecl the same re-entry inside the circular superclass check caches a None
+    superclass. Both give wrong counts (the bench's oracle catches them); an equation for
+    all children is pASTadd's own documented form and is never matched that way.
     """
-    if child_index != 1:
+    if child_index != DOT_MEMBER_INDEX:
         return self.lookup(name)
     decl = self.object_reference.decl
     type_decl = decl.type_decl if decl is not None else None
@@ -232,12 +248,31 @@ IdUse.decl = lambda self: self.lookup(self.name)
 Dot.decl = lambda self: self.id_use.decl
 
 
-def _superclass_decl(self: ClassDecl) -> ClassDecl | None:
-    """The class this one extends, if it names a class."""
+def _named_superclass(self: ClassDecl) -> ClassDecl | None:
+    """The class the superclass name denotes, cycles or not (None: none, or not a class)."""
     if self.superclass is None:
         return None
     decl = self.superclass.decl
     return decl if isinstance(decl, ClassDecl) else None
+
+
+ClassDecl.named_superclass = _named_superclass
+
+
+def _has_cycle_on_superclass_chain(self: ClassDecl) -> bool:
+    """Whether following superclasses from this class never ends (a fixpoint from True)."""
+    superclass = self.named_superclass
+    return superclass is not None and superclass.has_cycle_on_superclass_chain
+
+
+ClassDecl.has_cycle_on_superclass_chain = circular(bottom=True)(_has_cycle_on_superclass_chain)
+
+
+def _superclass_decl(self: ClassDecl) -> ClassDecl | None:
+    """The superclass used for lookup: None on a cyclic chain."""
+    if self.has_cycle_on_superclass_chain:
+        return None
+    return self.named_superclass
 
 
 ClassDecl.superclass_decl = _superclass_decl
@@ -357,13 +392,13 @@ def evaluate(program: Program, uses: Sequence[IdUse]) -> tuple[int, int]:
 
 def run(spec: Sequence[Any]) -> dict[str, Any]:
     """Build and evaluate once, timed; the bench's measurement of pASTadd."""
-    start = time.perf_counter()
+    start = time.process_time()
     program = build_tree(spec)
-    built = time.perf_counter()
+    built = time.process_time()
     uses = id_uses(program)  # finding the uses is timed by neither side
-    evaluating = time.perf_counter()
+    evaluating = time.process_time()
     resolved, errors = evaluate(program, uses)
-    done = time.perf_counter()
+    done = time.process_time()
     return {
         "build_seconds": built - start,
         "eval_seconds": done - evaluating,
