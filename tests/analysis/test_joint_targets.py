@@ -109,7 +109,7 @@ def test_panda_joint_limits() -> None:
                                                         allow_nan=False))
 def test_a_value_is_rejected_exactly_when_it_lies_outside_the_urdf_limit(
         joint: int, value: float) -> None:
-    values = [0, -130, 30, 0, 40, 0, 135]
+    values: list[float] = [0, -130, 30, 0, 40, 0, 135]
     values[joint] = round(value, 3)
     lower, upper = limits_in_degrees("yumi", "left_arm")[joint]
     inside = lower - joint_targets.TOLERANCE <= values[joint] <= upper + joint_targets.TOLERANCE
