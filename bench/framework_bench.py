@@ -45,10 +45,6 @@ PASTADD_VENV = BENCH_DIR / ".venv-pastadd"
 PASTADD_REQUIREMENT = "pastadd==0.1.3"
 """Pinned so that figures from different days compare the same peer."""
 PASTADD_SCRIPT = BENCH_DIR / "pastadd_picojava.py"
-PYTHON313_CANDIDATES = ("python3.13", "/root/.pyenv/versions/3.13.0/bin/python3.13")
-"""Where the bench looks for Python 3.13 (after $RDSL_BENCH_PYTHON313)."""
-
-
 class BenchError(Exception):
     """The environment cannot run the bench; the message says why (exit status 2)."""
 
@@ -99,7 +95,10 @@ def rdsl_run(spec: Spec) -> Run:
     """Build the rdsl PicoJava tree for `spec` and evaluate it once, timed."""
     if str(REPO_DIR) not in sys.path:
         sys.path.insert(0, str(REPO_DIR))  # `examples` is a folder of the checkout
-    from examples.picojava import build_tree, decl, errors, id_uses
+    try:
+        from examples.picojava import build_tree, decl, errors, id_uses
+    except ImportError as missing:
+        raise BenchError(f"cannot import rdsl's PicoJava (examples/picojava): {missing}") from None
 
     gc.collect()
     start = time.process_time()
@@ -116,21 +115,51 @@ def rdsl_run(spec: Spec) -> Run:
 # ---------------------------------------------------------------- the pASTadd half
 
 
+def python313_candidates() -> list[str]:
+    """Where Python 3.13 may be: $RDSL_BENCH_PYTHON313, `python3.13` on PATH, pyenv's builds.
+
+    A pyenv shim on PATH fails unless 3.13 is an active pyenv version, hence the direct
+    paths under $PYENV_ROOT (default ~/.pyenv) as well.
+    """
+    candidates = [os.environ.get("RDSL_BENCH_PYTHON313", ""), "python3.13"]
+    versions = Path(os.environ.get("PYENV_ROOT", "~/.pyenv")).expanduser() / "versions"
+    candidates += sorted(str(p) for p in versions.glob("3.13*/bin/python3.13"))
+    return [c for c in candidates if c]
+
+
 def find_python313() -> str:
-    """A Python 3.13 interpreter for pASTadd's venv, or BenchError."""
-    override = os.environ.get("RDSL_BENCH_PYTHON313")
-    for candidate in ((override,) if override else ()) + PYTHON313_CANDIDATES:
+    """The first candidate that runs and is Python 3.13, or BenchError."""
+    probe = "import sys; print(sys.version_info[:2] == (3, 13))"
+    for candidate in python313_candidates():
         found = shutil.which(candidate)
-        if found is not None:
+        if found is None:
+            continue
+        try:
+            result = subprocess.run(
+                [found, "-c", probe], capture_output=True, text=True, check=False, timeout=60
+            )
+        except (OSError, subprocess.TimeoutExpired):
+            continue
+        if result.returncode == 0 and result.stdout.strip() == "True":
             return found
     raise BenchError(
-        "pASTadd needs Python 3.13 and none was found "
-        f"(tried $RDSL_BENCH_PYTHON313, {', '.join(PYTHON313_CANDIDATES)})"
+        "pASTadd needs Python 3.13 and none runs here (tried: "
+        f"{', '.join(python313_candidates())}); set RDSL_BENCH_PYTHON313 to one"
     )
 
 
+SUBPROCESS_TIMEOUT = 900.0
+"""Seconds before a venv step or a pASTadd run is given up (it takes ~10 s normally)."""
+
+
 def _check(command: Sequence[str], what: str) -> subprocess.CompletedProcess[str]:
-    result = subprocess.run(command, capture_output=True, text=True, check=False)
+    """Run `command`; BenchError with its stderr if it fails or hangs."""
+    try:
+        result = subprocess.run(
+            command, capture_output=True, text=True, check=False, timeout=SUBPROCESS_TIMEOUT
+        )
+    except subprocess.TimeoutExpired:
+        raise BenchError(f"{what} did not finish in {SUBPROCESS_TIMEOUT:.0f} s") from None
     if result.returncode != 0:
         raise BenchError(f"{what} failed ({' '.join(command)}):\n{result.stderr.strip()}")
     return result

@@ -119,3 +119,13 @@ def test_disagreement_is_reported(bench: ModuleType) -> None:
     wrong = bench.Summary("peer", 1.0, 1.0, (23, 20, 3))
     problems = bench.agreement_problems(expected, [wrong])
     assert len(problems) == 1 and "peer" in problems[0]
+
+
+def test_missing_python313_is_a_clear_error(
+    bench: ModuleType, monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    monkeypatch.setenv("PATH", str(tmp_path))
+    monkeypatch.setenv("PYENV_ROOT", str(tmp_path))
+    monkeypatch.setenv("RDSL_BENCH_PYTHON313", str(tmp_path / "no-such-python"))
+    with pytest.raises(bench.BenchError, match="needs Python 3.13.*RDSL_BENCH_PYTHON313"):
+        bench.find_python313()
