@@ -1,8 +1,8 @@
 """Memoisation and cycle detection: the hot path of every attribute.
 
 Memo layout, in each node's `_cache` dict (None until the first value):
-- an attribute without parameters: `_cache[name] -> value`;
-- with parameters: `_cache[name] -> {args tuple: value}`.
+- an attribute declared without parameters: `_cache[name] -> value`;
+- with parameters (or a generic `*args` signature): `_cache[name] -> {args tuple: value}`.
 
 The *accessor* of an attribute (the callable a declaration returns, also installed as a
 method on the node classes) looks the value up and returns it; only on a miss does it call
@@ -114,28 +114,27 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
     def accessor(node: Any, *args: Any) -> Any:
         cache = node._cache
         if cache is not None:
-            if args:
-                memo = cache.get(name)
-                value = miss if memo is None else memo.get(args, miss)
-            else:
-                value = cache.get(name, miss)
-            if value is not miss:
-                return value if trace() is None else hit(value)
+            memo = cache.get(name)
+            if memo is not None:
+                value = memo.get(args, miss)
+                if value is not miss:
+                    return value if trace() is None else hit(value)
         return evaluate(node, args)
 
     return accessor, install
 
 
-def memo_slot(node: Node, name: str, args: tuple[Any, ...]) -> tuple[dict[Any, Any], Any]:
-    """The dict and key where the value of attribute `name` for `args` on `node` lives."""
+def memo_slot(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> tuple[dict[Any, Any],
+                                                                                Any]:
+    """The dict and key where the value of `attribute` for `args` on `node` lives."""
     cache = node._cache
     if cache is None:
         cache = node._cache = {}
-    if not args:
-        return cache, name
-    memo = cache.get(name)
+    if attribute.arity == 0:
+        return cache, attribute.name
+    memo = cache.get(attribute.name)
     if memo is None:
-        memo = cache[name] = {}
+        memo = cache[attribute.name] = {}
     return memo, args
 
 

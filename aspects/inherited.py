@@ -75,6 +75,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
     """The miss path of an inherited attribute (circular or not)."""
     name = attribute.name
     runner = run_circular if attribute.circular else run
+    flat = attribute.arity == 0  # the memo layout of evaluation.py
     transparent = TRANSPARENT
     absent: Any = ALL_CHILDREN  # never a value in an entry
 
@@ -82,13 +83,13 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
-        if args:
+        if flat:
+            memo, key = cache, name
+        else:
             memo = cache.get(name)
             if memo is None:
                 memo = cache[name] = {}
-            key: Any = args
-        else:
-            memo, key = cache, name
+            key = args
         if key in memo and not attribute.circular:
             raise cycle_error(node, attribute, args)
         child = current = node

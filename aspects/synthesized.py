@@ -58,18 +58,19 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
     """The miss path of a synthesized (circular or not) or NTA attribute."""
     name = attribute.name
     runner = run_circular if attribute.circular else run
+    flat = attribute.arity == 0  # the memo layout of evaluation.py
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
-        if args:
+        if flat:
+            memo, key = cache, name
+        else:
             memo = cache.get(name)
             if memo is None:
                 memo = cache[name] = {}
-            key: Any = args
-        else:
-            memo, key = cache, name
+            key = args
         equation = dispatch[node.__class__]
         return runner(attribute, memo, key, node, args, equation, (node, *args))
 

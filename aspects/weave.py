@@ -164,7 +164,7 @@ class _Weaver:
         return [c for c in self.classes if issubclass(c, base)]
 
     def check_name_clash(self, a: Attribute) -> None:
-        if hasattr(Node, a.name) or hasattr(List, a.name) or hasattr(Opt, a.name):
+        if hasattr(Node, a.name):
             self.attr_problem(a, f"attribute `{a.name}` clashes with the member `{a.name}` "
                                  "of every node")
             return
@@ -328,19 +328,19 @@ class _Weaver:
                     via[parent] = (cls, slot)
         for root in self.concrete:
             if root in broadcast and not parents[root]:
-                steps = [root.__name__]
+                steps: list[str] = []
                 node: type = root
                 seen = {root}
-                demander = root
                 while (step := via.get(node)) is not None and step[0] not in seen:
                     child, slot = step
-                    steps.append(f"{slot}: {child.__name__}")
+                    steps.append(f"{node.__name__}.{_accessor(node, slot)}")
                     seen.add(child)
-                    node = demander = child
+                    node = child
+                steps.append(node.__name__)
                 self.attr_problem(
-                    a, f"inherited attribute `{a.name}` can be demanded by "
-                       f"{demander.__name__} with no equation on any ancestor along "
-                       f"{' > '.join(steps)} ({root.__name__} is a root)")
+                    a, f"inherited attribute `{a.name}` can be demanded by {node.__name__} "
+                       f"with no equation on any ancestor along {' > '.join(steps)} "
+                       f"({root.__name__} is a root)")
 
     # ------------------------------------------------------------ installation
 
@@ -362,6 +362,11 @@ class _Weaver:
                 a.install(syn_evaluator(a, Dispatch(a, by_class, everything)))
             for cls in self.classes_under(a.on):
                 setattr(cls, a.name, a.accessor)
+
+
+def _accessor(cls: type, slot: str) -> str:
+    """The accessor of component `slot` of `cls` (the slot itself for an NTA attribute)."""
+    return next((s.accessor for s in _components(cls) if s.name == slot), slot)
 
 
 def _name(obj: object) -> str:
