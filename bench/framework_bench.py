@@ -45,6 +45,8 @@ PASTADD_VENV = BENCH_DIR / ".venv-pastadd"
 PASTADD_REQUIREMENT = "pastadd==0.1.3"
 """Pinned so that figures from different days compare the same peer."""
 PASTADD_SCRIPT = BENCH_DIR / "pastadd_picojava.py"
+
+
 class BenchError(Exception):
     """The environment cannot run the bench; the message says why (exit status 2)."""
 
