@@ -1,0 +1,213 @@
+"""The layout pass: raw tokens to the token stream the LALR grammar reads (LANGUAGE.md A1).
+
+What it does, in one left-to-right pass with a stack of indentation levels and a stack of
+open brackets:
+
+- Off-side rule. Outside brackets a line break ends a statement (`_NL`); a line indented
+  deeper than the previous one opens a block (`_INDENT`), a shallower one closes blocks
+  (`_DEDENT` per level). Blank and comment-only lines do not count; a line's indentation
+  is the white space it starts with, before any comment (a comment is white space, so
+  `x = 1 /* ... */ + 2` is one line even when the comment spans lines). A tab in the
+  indentation is `tab-indent` ("use spaces"); a dedent to a column that is no enclosing
+  level is `bad-dedent` (the line then closes the blocks deeper than it, and its column
+  counts as the enclosing level from then on, so one mistake gives one diagnostic).
+- Brackets. Inside `( )`, `[ ]` and the `< >` of a JVector line breaks and indentation are
+  white space. A line that starts with a statement keyword (`repeat sync return transform`)
+  or a declaration (`T name =`, `T name(`, `T name` alone) while a bracket is open ends the
+  bracket: `unclosed-bracket` at the opening bracket, and the line is read as a new
+  statement, so a missing `)` costs one diagnostic, not the rest of the file.
+- `<` and `>`. `<` where an operand is expected (after an operator, `(`, `[`, `,`, `=`, a
+  keyword, or at the start of a line) opens a JVector (`JV_OPEN`); after an operand it is the
+  comparison `LT` (Part B). `>` closes the JVector when the innermost open bracket is a
+  JVector's `<` (`JV_CLOSE`), else it is `GT`. So `<` never needs a look-ahead.
+- Vector elements. Directly inside `[ ]` and `< >`, white space between the end of one
+  operand and the start of the next separates elements: the pass inserts the `COMMA` the
+  grammar expects (value "", zero width). A `-` with white space before it and none after it
+  starts a new element (as in MATLAB): `[1 -2]` is two elements, `[1 - 2]` and `[1-2]` are
+  one. A call must touch its `(`: `[f (x)]` is two elements.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Final
+
+import attrs
+from rdsl.ast_spec.lexer import Token
+from rdsl.ast_spec.source import Diagnostic, Span, error
+
+#: Token types after which an operand has ended (so `<` is a comparison and white space
+#: before another operand separates vector elements).
+OPERAND_END: Final = frozenset(
+    {"NAME", "NUMBER", "UNIT", "RPAR", "RSQB", "JV_CLOSE", "MIRROR"}
+)
+#: Token types that start an operand.
+OPERAND_START: Final = frozenset(
+    {"NAME", "NUMBER", "LPAR", "LSQB", "JV_OPEN", "SCALE", "TRANSLATE", "ROTATE", "MIRROR"}
+)
+#: Tokens that only ever start a statement: seeing one first on a line inside brackets means
+#: a bracket was left open (so does a type that starts a declaration, see
+#: `_starts_statement`).
+STATEMENT_ONLY: Final = frozenset({"REPEAT", "SYNC", "RETURN", "TRANSFORM"})
+
+_CLOSER: Final = {"LPAR": "RPAR", "LSQB": "RSQB", "JV_OPEN": "JV_CLOSE"}
+_SHOW: Final = {"LPAR": "(", "LSQB": "[", "JV_OPEN": "<"}
+
+
+@attrs.frozen
+class Layout:
+    """The parser's token stream, the layout diagnostics, and the indices of the synthetic
+    `_NL` tokens that end a line with an unclosed bracket (already reported: a syntax error
+    at one of them would only repeat that diagnostic)."""
+
+    tokens: list[Token]
+    diagnostics: list[Diagnostic]
+    quiet: frozenset[int]
+
+
+def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
+    """Apply the off-side rule, bracket rules and element separation to raw tokens."""
+    out: list[Token] = []
+    emit = out.append
+    diagnostics: list[Diagnostic] = []
+    quiet: set[int] = set()
+    levels: list[int] = [0]  # indentation columns of the open blocks
+    aliases: list[set[int]] = [set()]  # columns that mean the same level after a bad dedent
+    brackets: list[Token] = []  # open brackets, innermost last
+    line_open = False  # a statement line has started and not yet ended
+    prev: Token | None = None  # previous significant token emitted on this logical line
+    tabbed_lines: list[int] = []
+    first_tab: Span | None = None
+    n = len(raw)
+
+    for i in range(n):
+        tok = raw[i]
+        kind = tok.type
+        if kind == "NEWLINE":
+            if line_open and not brackets:
+                emit(tok.retyped("_NL", tok.value))
+                line_open = False
+                prev = None
+            continue
+
+        if line_open and brackets and _starts_statement(raw, i):
+            opener = brackets[0]
+            diagnostics.append(error(
+                _span(opener, filename), "unclosed-bracket",
+                f"'{_SHOW[opener.type]}' is never closed (expected "
+                f"'{_show_closer(brackets[-1])}' before the statement on line {tok.line})"))
+            brackets.clear()
+            quiet.add(len(out))
+            emit(out[-1].point_after("_NL"))
+            line_open = False
+            prev = None
+
+        if not line_open:
+            # The first token of a logical line: indentation.
+            # Indentation: the white space that starts the line, before any comment (so
+            # `/* note */ x = 1` is not indented, nor is code after a multi-line comment).
+            start_of_line = raw[i - 1].end_pos if i > 0 else 0
+            leading = text[start_of_line:tok.start_pos]
+            column = len(leading) - len(leading.lstrip(" \t"))
+            if "\t" in leading[:column]:
+                if first_tab is None:
+                    first_tab = Span(filename, tok.line, 1, tok.line, max(2, tok.column))
+                tabbed_lines.append(tok.line)
+            _indent(column, tok, levels, aliases, emit, diagnostics, filename)
+            line_open = True
+
+        if kind == "LT":
+            if prev is None or prev.type not in OPERAND_END:
+                tok = tok.retyped("JV_OPEN", tok.value)
+                kind = "JV_OPEN"
+        elif kind == "GT":
+            if brackets and brackets[-1].type == "JV_OPEN":
+                tok = tok.retyped("JV_CLOSE", tok.value)
+                kind = "JV_CLOSE"
+
+        if (brackets and brackets[-1].type in ("LSQB", "JV_OPEN") and prev is not None
+                and prev.type in OPERAND_END and prev.end_pos < tok.start_pos
+                and (kind in OPERAND_START
+                     or (kind == "MINUS" and i + 1 < n
+                         and raw[i + 1].start_pos == tok.end_pos
+                         and raw[i + 1].type != "NEWLINE"))):
+            emit(tok.retyped("COMMA", ""))
+
+        if kind in _CLOSER:
+            brackets.append(tok)
+        elif kind in ("RPAR", "RSQB", "JV_CLOSE"):
+            for k in range(len(brackets) - 1, -1, -1):
+                if _CLOSER[brackets[k].type] == kind:
+                    del brackets[k:]
+                    break
+        emit(tok)
+        prev = tok
+
+    if brackets:
+        opener = brackets[0]
+        diagnostics.append(error(
+            _span(opener, filename), "unclosed-bracket",
+            f"'{_SHOW[opener.type]}' is never closed "
+            f"(expected '{_show_closer(brackets[-1])}' before the end of the file)"))
+        quiet.add(len(out))
+        emit(out[-1].point_after("_NL"))
+        line_open = False
+    end = out[-1].point_after("_POS") if out else Token("_POS", "", 0, 1, 1, 1, 1, 0)
+    if line_open:
+        emit(end.retyped("_NL"))
+    for _ in range(len(levels) - 1):
+        emit(end.retyped("_DEDENT"))
+    if first_tab is not None:
+        more = len(tabbed_lines) - 1
+        notes = (f"{more} more line{'s are' if more > 1 else ' is'} indented with tabs",) \
+            if more else ()
+        diagnostics.append(error(first_tab, "tab-indent",
+                                 "a tab in the indentation: use spaces", *notes))
+    return Layout(out, diagnostics, frozenset(quiet))
+
+
+def _indent(column: int, tok: Token, levels: list[int], aliases: list[set[int]],
+            emit: Callable[[Token], None], diagnostics: list[Diagnostic],
+            filename: str) -> None:
+    """Emit `_INDENT`/`_DEDENT` for a line whose first token is at `column` (0-based)."""
+    top = levels[-1]
+    if column == top or column in aliases[-1]:
+        return
+    if column > top:
+        levels.append(column)
+        aliases.append(set())
+        emit(tok.retyped("_INDENT", ""))
+        return
+    while len(levels) > 1 and column < levels[-1] and column not in aliases[-1]:
+        levels.pop()
+        aliases.pop()
+        emit(tok.retyped("_DEDENT", ""))
+    if column != levels[-1] and column not in aliases[-1]:
+        enclosing = ", ".join(str(c + 1) for c in levels)
+        diagnostics.append(error(
+            Span(filename, tok.line, 1, tok.line, tok.column + 1), "bad-dedent",
+            f"this line is indented to column {column + 1}, which matches no enclosing "
+            f"block (those start at column {enclosing})"))
+        aliases[-1].add(column)
+
+
+def _starts_statement(raw: Sequence[Token], i: int) -> bool:
+    """Whether token `i`, inside brackets, begins a line the way only a statement does: a
+    statement keyword, or a type followed by a name and `=`, `(`, `.` or the line's end (a
+    parameter `T name` is followed by `,` or `)`)."""
+    if i > 0 and raw[i - 1].type != "NEWLINE":
+        return False
+    kind = raw[i].type
+    if kind in STATEMENT_ONLY:
+        return True
+    if kind != "TYPE" or i + 1 >= len(raw) or raw[i + 1].type != "NAME":
+        return False
+    return i + 2 >= len(raw) or raw[i + 2].type in ("EQUAL", "LPAR", "DOT", "NEWLINE")
+
+
+def _show_closer(opener: Token) -> str:
+    return {"LPAR": ")", "LSQB": "]", "JV_OPEN": ">"}[opener.type]
+
+
+def _span(tok: Token, filename: str) -> Span:
+    return Span(filename, tok.line, tok.column, tok.end_line, tok.end_column)

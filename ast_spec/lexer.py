@@ -1,0 +1,259 @@
+"""The rdsl lexer: source text to raw tokens (LANGUAGE.md A1), with lexical diagnostics.
+
+One compiled regular expression splits the text; this module then gives each piece its
+terminal name (the names `rdsl.lark` declares) and reports what is wrong without stopping:
+`bad-character` (including NUL), `bad-encoding` (bytes that were not UTF-8, decoded with
+`surrogateescape`), `bad-number` (`1e`, `1.2.3`, `12abc`), `unterminated-comment`.
+
+The result still contains `NEWLINE` tokens; the off-side rule, brackets and vector element
+separation are `rdsl.ast_spec.indenter`'s job. White space and comments leave no token.
+
+A unit word (`deg rad m cm mm`) is a `UNIT` token when it directly follows a number on the
+same line (`90 deg`, `25mm`); anywhere else it is an ordinary name, so variables may still be
+called `m` or `deg`.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Final
+
+from rdsl.ast_spec.source import Diagnostic, Span, error
+
+
+class Token:
+    """A token: terminal name, text, and where it is (offsets from 0, lines and columns
+    from 1, ends exclusive). lark's parser needs only `type`; the rest is for spans and
+    diagnostics. (Not `lark.Token`: that is a `str` with optional positions.)"""
+
+    __slots__ = ("type", "value", "start_pos", "line", "column", "end_line", "end_column",
+                 "end_pos")
+
+    def __init__(self, type: str, value: str, start_pos: int, line: int, column: int,
+                 end_line: int, end_column: int, end_pos: int) -> None:
+        self.type = type
+        self.value = value
+        self.start_pos = start_pos
+        self.line = line
+        self.column = column
+        self.end_line = end_line
+        self.end_column = end_column
+        self.end_pos = end_pos
+
+    def retyped(self, type: str, value: str | None = None) -> Token:
+        """A token of another type at the same place (the same text unless `value`)."""
+        return Token(type, self.value if value is None else value, self.start_pos,
+                     self.line, self.column, self.end_line, self.end_column, self.end_pos)
+
+    def point_after(self, type: str) -> Token:
+        """A zero-width token of `type` just after this one."""
+        return Token(type, "", self.end_pos, self.end_line, self.end_column, self.end_line,
+                     self.end_column, self.end_pos)
+
+    def __str__(self) -> str:
+        return self.value
+
+    def __repr__(self) -> str:
+        return f"Token({self.type!r}, {self.value!r}, {self.line}:{self.column})"
+
+
+#: Reserved words (LANGUAGE.md A1) and the terminal each becomes.
+KEYWORDS: Final[dict[str, str]] = {
+    "is": "IS",
+    "sync": "SYNC",
+    "repeat": "REPEAT",
+    "transform": "TRANSFORM",
+    "return": "RETURN",
+    "void": "TYPE",
+    "float": "TYPE",
+    "int": "TYPE",
+    "CVector": "TYPE",
+    "JVector": "TYPE",
+    "Transformation": "TYPE",
+    "Scale": "SCALE",
+    "Translate": "TRANSLATE",
+    "RotateX": "ROTATE",
+    "RotateY": "ROTATE",
+    "RotateZ": "ROTATE",
+    "MirrorX": "MIRROR",
+    "MirrorY": "MIRROR",
+    "MirrorZ": "MIRROR",
+}
+
+#: Unit suffixes of number literals (LANGUAGE.md A1, A4).
+UNITS: Final[frozenset[str]] = frozenset({"deg", "rad", "m", "cm", "mm"})
+
+#: Operators and punctuation. `<` and `>` are classified further by the indenter (vector
+#: bracket or comparison); `<= >= == != && || !` are lexed now for Part B and rejected by
+#: the Part A grammar with an ordinary syntax error.
+OPERATORS: Final[dict[str, str]] = {
+    "<<": "COMPOSE",
+    "<=": "LE",
+    ">=": "GE",
+    "==": "EQEQ",
+    "!=": "NE",
+    "&&": "AND",
+    "||": "OR",
+    "!": "BANG",
+    "<": "LT",
+    ">": "GT",
+    "(": "LPAR",
+    ")": "RPAR",
+    "[": "LSQB",
+    "]": "RSQB",
+    ",": "COMMA",
+    ".": "DOT",
+    "=": "EQUAL",
+    "+": "PLUS",
+    "-": "MINUS",
+    "*": "STAR",
+    "/": "SLASH",
+}
+
+#: Line separators: exactly those of `str.splitlines`, so that line numbers agree with the
+#: source line shown under a diagnostic.
+_NEWLINE_CHARS = "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"
+NEWLINE_RE: Final = re.compile(r"\r\n|[" + _NEWLINE_CHARS + "]")
+
+_OPS_PATTERN = "|".join(re.escape(op) for op in sorted(OPERATORS, key=len, reverse=True))
+_TOKEN_RE: Final = re.compile(
+    r"(?P<WS>[ \t]+)"
+    r"|(?P<NEWLINE>\r\n|[" + _NEWLINE_CHARS + r"])"
+    r"|(?P<LINE_COMMENT>//[^" + _NEWLINE_CHARS + r"]*)"
+    r"|(?P<BLOCK_COMMENT>/\*(?s:.*?)\*/)"
+    r"|(?P<OPEN_COMMENT>/\*(?s:.*))"
+    r"|(?P<NUMBER>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][+-]?[0-9]+)?)(?![A-Za-z0-9_.])"
+    r"|(?P<NUMBER_SUFFIX>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)[A-Za-z0-9_.]*)"
+    r"|(?P<NAME>[A-Za-z_][A-Za-z0-9_]*)"
+    r"|(?P<OP>" + _OPS_PATTERN + r")"
+    r"|(?P<BAD>(?s:.))"
+)
+_NUMBER_RE: Final = re.compile(
+    r"(?P<digits>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][+-]?[0-9]+)?)(?P<unit>[A-Za-z]*)"
+)
+_INT_RE: Final = re.compile(r"[0-9]+")
+
+
+def is_int_text(text: str) -> bool:
+    """Whether a number's digits are an int literal (`42`), not a float (`1.5`, `1e3`)."""
+    return _INT_RE.fullmatch(text) is not None
+
+
+def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
+    """Split `text` into raw tokens (`NEWLINE` included, no white space or comments) and the
+    lexical diagnostics. Never raises: every character is either part of a token, skipped
+    white space or a comment, or reported."""
+    tokens: list[Token] = []
+    diagnostics: list[Diagnostic] = []
+    append = tokens.append
+    line = 1
+    line_start = 0
+    bad_start = -1  # start of a run of bad characters not yet reported
+    bad_line = bad_col = 0
+    last_number_line = -1  # line of the previous token if it was a NUMBER, else -1
+
+    def flush_bad(end: int) -> None:
+        nonlocal bad_start
+        if bad_start >= 0:
+            diagnostics.append(_bad_characters(text[bad_start:end], filename, bad_line,
+                                               bad_col))
+            bad_start = -1
+
+    for m in _TOKEN_RE.finditer(text):
+        kind = m.lastgroup
+        start = m.start()
+        if kind == "WS":
+            if bad_start >= 0:
+                flush_bad(start)
+            continue
+        if kind == "BAD":
+            if bad_start < 0:
+                bad_start, bad_line, bad_col = start, line, start - line_start + 1
+            continue
+        if bad_start >= 0:
+            flush_bad(start)
+        end = m.end()
+        col = start - line_start + 1
+        value = m.group()
+        if kind == "NAME":
+            tok_type = KEYWORDS.get(value, "NAME")
+            if last_number_line == line and value in UNITS:
+                tok_type = "UNIT"
+            append(Token(tok_type, value, start, line, col, line, col + len(value), end))
+            last_number_line = -1
+        elif kind == "OP":
+            append(Token(OPERATORS[value], value, start, line, col, line, col + len(value),
+                         end))
+            last_number_line = -1
+        elif kind == "NUMBER":
+            last_number_line = line
+            append(Token("NUMBER", value, start, line, col, line, col + len(value), end))
+        elif kind == "NUMBER_SUFFIX":  # a unit glued on (`25mm`), or junk
+            last_number_line = line
+            _number(value, filename, start, line, col, tokens, diagnostics)
+        elif kind == "NEWLINE":
+            append(Token("NEWLINE", value, start, line, col, line, col + 1, end))
+            line += 1
+            line_start = end
+            last_number_line = -1
+        elif kind == "LINE_COMMENT":
+            continue
+        else:  # BLOCK_COMMENT or OPEN_COMMENT: may span lines
+            if kind == "OPEN_COMMENT":
+                diagnostics.append(error(
+                    Span(filename, line, col, line, col + 2), "unterminated-comment",
+                    "this '/*' comment is never closed by '*/'"))
+            breaks = list(NEWLINE_RE.finditer(value))
+            if breaks:
+                line += len(breaks)
+                line_start = start + breaks[-1].end()
+                last_number_line = -1
+    flush_bad(len(text))
+    return tokens, diagnostics
+
+
+def _number(value: str, filename: str, start: int, line: int, col: int,
+            tokens: list[Token], diagnostics: list[Diagnostic]) -> None:
+    """A number, possibly glued to its unit (`25mm`); junk after the digits is `bad-number`
+    (the token is still produced so that parsing goes on undisturbed)."""
+    end = start + len(value)
+    m = _NUMBER_RE.fullmatch(value)
+    if m is None or (m.group("unit") and m.group("unit") not in UNITS):
+        diagnostics.append(error(
+            Span(filename, line, col, line, col + len(value)), "bad-number",
+            f"'{value}' is not a number: write digits as in 42, 1.5, .5 or 1e-3, "
+            "optionally followed by a unit (deg rad m cm mm)"))
+        digits = m.group("digits") if m is not None else "0"
+        tokens.append(Token("NUMBER", digits, start, line, col, line, col + len(value), end))
+        return
+    digits, unit = m.group("digits"), m.group("unit")
+    split = start + len(digits)
+    dcol = col + len(digits)
+    tokens.append(Token("NUMBER", digits, start, line, col, line, dcol, split))
+    if unit:
+        tokens.append(Token("UNIT", unit, split, line, dcol, line, dcol + len(unit), end))
+
+
+def _bad_characters(run: str, filename: str, line: int, col: int) -> Diagnostic:
+    """One diagnostic for a run of characters that start no token."""
+    span = Span(filename, line, col, line, col + len(run))
+    escaped = [c for c in run if "\udc80" <= c <= "\udcff"]
+    if escaped:
+        byte = ord(escaped[0]) - 0xDC00
+        return error(span, "bad-encoding",
+                     f"the file is not valid UTF-8 here (byte 0x{byte:02x})")
+    if "\x00" in run:
+        return error(span, "bad-character", "NUL byte in the source")
+    shown = ", ".join(_show_char(c) for c in dict.fromkeys(run))
+    if len(shown) > 60:
+        shown = shown[:57] + "..."
+    what = "character" if len(run) == 1 else "characters"
+    return error(span, "bad-character", f"unexpected {what} {shown} in the source")
+
+
+def _show_char(c: str) -> str:
+    if c.isascii() and c.isprintable():
+        return f"'{c}'"
+    if c.isprintable() and not c.isspace():
+        return f"'{c}' (U+{ord(c):04X})"
+    return f"U+{ord(c):04X}"

@@ -1,0 +1,428 @@
+"""Parse rdsl source text into a `Program` and its syntax diagnostics.
+
+`parse_program(text, filename)` runs the lexer (`lexer.py`), the layout pass
+(`indenter.py`), and an LALR(1) parser whose tables lark generates from `rdsl.lark` (once,
+cached). It never raises: every problem in the input is a `Diagnostic`, and so, as a last
+resort, is an internal failure (code `internal-error`).
+
+The driver loop over lark's tables is ours, for speed: on the fast path it calls the
+`builder.py` method of each production as it reduces, so the AST is built while parsing,
+with no parse tree, and one-symbol productions cost no call. When a syntax error stops it,
+the file is parsed again, without building, with error recovery, to report every syntax
+error, not only the first: the state is saved at the start of every statement; at an error
+the parser
+goes back to the start of the statement that failed, that statement (with its block, if it
+opens one) is skipped, and parsing resumes at the next line of the same indentation, or at
+the end of the enclosing block. A statement with a syntax error thus costs one diagnostic.
+Syntax errors on a line that already has a lexical error, and at the end of a line with an
+unclosed bracket (already reported), are not reported again.
+
+`program` is None whenever there is an error: analysis never sees a partial tree.
+"""
+
+from __future__ import annotations
+
+import functools
+import gc
+from collections.abc import Iterator, Sequence
+from importlib import resources
+from typing import Any, Final
+
+import attrs
+from lark import Lark
+from lark.common import LexerConf
+from lark.lexer import Lexer
+from lark.parsers.lalr_analysis import Shift
+from rdsl.ast_spec import rdsl_nodes as ast
+from rdsl.ast_spec.builder import Builder
+from rdsl.ast_spec.indenter import Layout, layout
+from rdsl.ast_spec.lexer import Token, tokenize
+from rdsl.ast_spec.source import Diagnostic, Span, error, has_errors, sort_diagnostics
+
+
+@attrs.frozen
+class ParseResult:
+    """The tree (None if any diagnostic is an error) and every diagnostic, sorted."""
+
+    program: ast.Program | None
+    diagnostics: list[Diagnostic]
+
+
+def parse_program(text: str, filename: str) -> ParseResult:
+    """Parse one rdsl source file. Never raises.
+
+    The cyclic garbage collector is paused meanwhile: every node built survives, so its
+    collections would only walk the growing tree again and again (a third of the time on a
+    large file)."""
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _parse(text, filename)
+    except Exception as exc:  # noqa: BLE001 - the promise is: diagnostics, never a traceback
+        return ParseResult(None, [error(Span.point(filename, 1, 1), "internal-error",
+                                        f"the parser failed unexpectedly: {exc!r}")])
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def parse_bytes(data: bytes, filename: str) -> ParseResult:
+    """Parse a file's bytes: UTF-8 (a byte-order mark is allowed); bytes that are not UTF-8
+    are reported (`bad-encoding`) where they occur."""
+    return parse_program(data.decode("utf-8", errors="surrogateescape"), filename)
+
+
+def _parse(text: str, filename: str) -> ParseResult:
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    raw, lexical = tokenize(text, filename)
+    lay = layout(raw, text, filename)
+    tables = _tables()
+    diagnostics = lexical + lay.diagnostics
+    program: ast.Program | None = None
+    if not has_errors(diagnostics):
+        program = _build(tables, lay.tokens, Builder(filename, text))
+    if program is None:
+        lexical_lines = frozenset(d.span.line for d in lexical)
+        diagnostics += _recover(tables, lay, filename, lexical_lines)
+        if not has_errors(diagnostics):  # cannot happen: the two parsers agree
+            diagnostics.append(error(Span.point(filename, 1, 1), "internal-error",
+                                     "the program was rejected without a diagnostic"))
+        return ParseResult(None, sort_diagnostics(diagnostics))
+    return ParseResult(program, sort_diagnostics(diagnostics))
+
+
+# ---------------------------------------------------------------------- the LALR tables
+
+
+#: A parse action: `(True, next_state)` to shift, `(False, (size, nonterminal, rule))` to
+#: reduce by rule number `rule` (popping `size` values, then going to `nonterminal`).
+Action = tuple[bool, Any]
+
+
+@attrs.frozen
+class _Tables:
+    """lark's LALR(1) tables for `rdsl.lark`, in the shape the drivers below read, and the
+    builder method name of each rule (None: a one-symbol rule that passes its value on)."""
+
+    states: dict[int, dict[str, Action]]
+    start: int
+    end: int
+    rule_names: tuple[str | None, ...]
+
+
+class _NoLexer(Lexer):
+    """lark needs a lexer class to build the parser; tokens come from `lexer.py` instead."""
+
+    def __init__(self, conf: LexerConf) -> None:
+        pass
+
+    def lex(self, lexer_state: Any, parser_state: Any) -> Iterator[Any]:
+        return iter(())
+
+
+@functools.cache
+def _tables() -> _Tables:
+    """Generate the tables once (`strict`: a grammar conflict is an error, not a guess)."""
+    grammar = resources.files("rdsl.ast_spec").joinpath("rdsl.lark").read_text("utf-8")
+    lark = Lark(grammar, parser="lalr", lexer=_NoLexer, strict=True)
+    table = lark.parser.parser.parser.parse_table
+    rules: dict[Any, int] = {}
+    names: list[str | None] = []
+    states: dict[int, dict[str, Action]] = {}
+    for state, actions in table.states.items():
+        row: dict[str, Action] = {}
+        for symbol, (action, arg) in actions.items():
+            if action is Shift:
+                row[str(symbol)] = (True, arg)
+                continue
+            if arg not in rules:
+                rules[arg] = len(names)
+                alias = arg.alias or (None if len(arg.expansion) == 1 else arg.origin.name)
+                names.append(None if alias is None else str(alias))
+            row[str(symbol)] = (False, (len(arg.expansion), str(arg.origin.name), rules[arg]))
+        states[state] = row
+    return _Tables(states, table.start_states["start"], table.end_states["start"],
+                   tuple(names))
+
+
+# ---------------------------------------------------------------------- building parse
+
+
+def _build(tables: _Tables, tokens: Sequence[Token], builder: Builder) -> ast.Program | None:
+    """Parse `tokens`, building the AST at each reduction; None at the first syntax error
+    (the caller then runs `_recover` for the diagnostics)."""
+    callbacks = [None if name is None else builder.callback(name)
+                 for name in tables.rule_names]
+    states = tables.states
+    state_stack: list[int] = [tables.start]
+    value_stack: list[Any] = []
+    push_state, push_value = state_stack.append, value_stack.append
+    for tok in tokens:
+        ttype = tok.type
+        while True:
+            action = states[state_stack[-1]].get(ttype)
+            if action is None:
+                return None
+            if action[0]:
+                push_state(action[1])
+                push_value(tok)
+                break
+            size, origin, rule = action[1]
+            callback = callbacks[rule]
+            if callback is None:  # a one-symbol rule: the value stays
+                state_stack[-1] = states[state_stack[-2]][origin][1]
+                continue
+            if size:
+                values = value_stack[-size:]
+                del state_stack[-size:]
+                del value_stack[-size:]
+            else:
+                values = []
+            push_value(callback(values))
+            push_state(states[state_stack[-1]][origin][1])
+    end = tables.end
+    while True:
+        action = states[state_stack[-1]].get("$END")
+        if action is None or action[0]:
+            return None
+        size, origin, rule = action[1]
+        callback = callbacks[rule]
+        if callback is None:
+            state_stack[-1] = states[state_stack[-2]][origin][1]
+        else:
+            if size:
+                values = value_stack[-size:]
+                del state_stack[-size:]
+                del value_stack[-size:]
+            else:
+                values = []
+            push_value(callback(values))
+            push_state(states[state_stack[-1]][origin][1])
+        if state_stack[-1] == end:
+            program = value_stack[-1]
+            assert isinstance(program, ast.Program)
+            return program
+
+
+# ---------------------------------------------------------------------- error recovery
+
+#: The parser is at the start of a statement exactly when `sync` (which only ever starts a
+#: statement) may come next.
+_STATEMENT_START: Final = "SYNC"
+_LAYOUT: Final = frozenset({"_NL", "_INDENT", "_DEDENT"})
+
+
+def _step(tables: _Tables, stack: list[int], ttype: str) -> bool:
+    """Feed one terminal to a stack of states (no values); False if it is a syntax error
+    (the stack may then have been reduced: callers work on copies or restore)."""
+    states = tables.states
+    is_end = ttype == "$END"
+    while True:
+        action = states[stack[-1]].get(ttype)
+        if action is None:
+            return False
+        if action[0]:
+            if is_end:
+                return False
+            stack.append(action[1])
+            return True
+        size, origin, _ = action[1]
+        if size:
+            del stack[-size:]
+        stack.append(states[stack[-1]][origin][1])
+        if is_end and stack[-1] == tables.end:
+            return True
+
+
+def _accepted(tables: _Tables, stack: list[int]) -> set[str]:
+    """The terminals that can come next: those the parser would shift (LR tables also list
+    look-aheads of reductions that end in an error; trying each one weeds them out)."""
+    return {t for t in tables.states[stack[-1]] if t.isupper() and _step(tables, list(stack), t)}
+
+
+@attrs.define
+class _Checkpoint:
+    """The parser at the start of a statement: the next token's index, the block depth
+    there, and the state stack."""
+
+    index: int
+    depth: int
+    stack: list[int]
+
+
+def _recover(tables: _Tables, lay: Layout, filename: str,
+             lexical_lines: frozenset[int]) -> list[Diagnostic]:
+    """Parse `lay.tokens` with error recovery; the syntax diagnostics."""
+    tokens = lay.tokens
+    n = len(tokens)
+    depth_before = _depths(tokens)
+    end = _end_token(tokens)
+    states = tables.states
+    stack = [tables.start]
+    checkpoint = _Checkpoint(0, 0, list(stack))
+    diagnostics: list[Diagnostic] = []
+    failed: set[tuple[int, int]] = set()  # (token index, checkpoint index) that failed
+    i = 0
+    while True:
+        tok = tokens[i] if i < n else end
+        if _step(tables, stack, tok.type):
+            if i >= n:
+                return diagnostics
+            i += 1
+            if tok.type in _LAYOUT and _STATEMENT_START in states[stack[-1]]:
+                checkpoint = _Checkpoint(i, depth_before[i], list(stack))
+            continue
+        expected = _expected_before(tables, checkpoint, tokens, i)
+        _report(expected, tok, filename, lay, i, lexical_lines, diagnostics)
+        if i >= n:
+            return diagnostics
+        resume = _resume_at(tokens, depth_before, i, checkpoint.depth)
+        if resume == i and (i, checkpoint.index) in failed:
+            resume = i + 1  # this token cannot be parsed here at all: drop it
+        failed.add((i, checkpoint.index))
+        stack = list(checkpoint.stack)
+        checkpoint = _Checkpoint(resume, checkpoint.depth, checkpoint.stack)
+        i = resume
+
+
+def _expected_before(tables: _Tables, checkpoint: _Checkpoint, tokens: Sequence[Token],
+                     i: int) -> set[str]:
+    """The terminals acceptable just before token `i`, replayed from the statement start."""
+    stack = list(checkpoint.stack)
+    for k in range(checkpoint.index, min(i, len(tokens))):
+        _step(tables, stack, tokens[k].type)
+    return _accepted(tables, stack)
+
+
+def _depths(tokens: Sequence[Token]) -> list[int]:
+    """The block depth before each token (and after the last)."""
+    depths = [0] * (len(tokens) + 1)
+    d = 0
+    for k, tok in enumerate(tokens):
+        depths[k] = d
+        if tok.type == "_INDENT":
+            d += 1
+        elif tok.type == "_DEDENT":
+            d -= 1
+    depths[len(tokens)] = d
+    return depths
+
+
+def _resume_at(tokens: Sequence[Token], depth_before: Sequence[int], i: int,
+               depth: int) -> int:
+    """Where to go on after an error at token `i` in a statement that started at block depth
+    `depth`: the next statement at that depth, or the `_DEDENT` that ends its block, or the
+    end (`len(tokens)`)."""
+    n = len(tokens)
+    j = i
+    while j < n:
+        kind = tokens[j].type
+        if kind == "_DEDENT" and depth_before[j] == depth:
+            return j
+        if (j > i and depth_before[j] == depth and kind not in _LAYOUT
+                and tokens[j - 1].type in ("_NL", "_DEDENT")):
+            return j
+        j += 1
+    return n
+
+
+def _end_token(tokens: Sequence[Token]) -> Token:
+    if not tokens:
+        return Token("$END", "", 0, 1, 1, 1, 1, 0)
+    return tokens[-1].point_after("$END")
+
+
+# ---------------------------------------------------------------------- messages
+
+
+def _report(expected: set[str], tok: Token, filename: str, lay: Layout, index: int,
+            lexical_lines: frozenset[int], diagnostics: list[Diagnostic]) -> None:
+    """Add the diagnostic for a syntax error at `tok`, unless it only repeats one made."""
+    if index in lay.quiet or tok.line in lexical_lines:
+        return
+    span = Span(filename, tok.line, tok.column, tok.end_line,
+                max(tok.end_column, tok.column + 1) if tok.end_line == tok.line
+                else tok.end_column)
+    notes: list[str] = []
+    if tok.type == "_INDENT":
+        message = "unexpected indentation: this line is indented deeper than the one above"
+        if "_INDENT" not in expected:
+            notes.append("only a function declaration, 'repeat' or a transformation "
+                         "opens an indented block")
+    elif expected == {"_INDENT"}:
+        message = f"expected an indented block, found {describe_token(tok)}"
+    else:
+        message = f"expected {describe_expected(expected)}, found {describe_token(tok)}"
+    if tok.type in _OPERATORS and "JV_CLOSE" in expected:
+        notes.append("a JVector element is a number, a name or a parenthesised expression: "
+                     "write <(a + b) ...>")
+    if tok.type == "COMMA" and tok.value == "":
+        notes.append("inside [ ] and < >, white space separates elements")
+    diagnostics.append(error(span, "syntax-error", message, *notes))
+
+
+#: How terminals read in messages.
+_WORDS: Final = {
+    "NAME": "a name", "NUMBER": "a number", "UNIT": "a unit",
+    "TYPE": "a type", "IS": "'is'", "SYNC": "'sync'", "REPEAT": "'repeat'",
+    "TRANSFORM": "'transform'", "RETURN": "'return'", "SCALE": "'Scale'",
+    "TRANSLATE": "'Translate'", "ROTATE": "'RotateX', 'RotateY' or 'RotateZ'",
+    "MIRROR": "'MirrorX', 'MirrorY' or 'MirrorZ'", "COMPOSE": "'<<'", "PLUS": "'+'",
+    "MINUS": "'-'", "STAR": "'*'", "SLASH": "'/'", "EQUAL": "'='", "DOT": "'.'",
+    "COMMA": "','", "LPAR": "'('", "RPAR": "')'", "LSQB": "'['", "RSQB": "']'",
+    "JV_OPEN": "'<'", "JV_CLOSE": "'>'", "LT": "'<'", "GT": "'>'", "LE": "'<='",
+    "GE": "'>='", "EQEQ": "'=='", "NE": "'!='", "AND": "'&&'", "OR": "'||'", "BANG": "'!'",
+    "_NL": "the end of the line", "_INDENT": "an indented block",
+    "_DEDENT": "the end of the block", "$END": "the end of the file",
+}
+_OPERATORS: Final = frozenset({"COMPOSE", "PLUS", "MINUS", "STAR", "SLASH"})
+_EXPRESSION_START: Final = frozenset(
+    {"NAME", "NUMBER", "LPAR", "LSQB", "JV_OPEN", "MINUS", "SCALE", "TRANSLATE", "ROTATE",
+     "MIRROR"})
+_STATEMENT_START_TOKENS: Final = frozenset(
+    {"TYPE", "NAME", "RETURN", "SYNC", "REPEAT", "TRANSFORM", "SCALE", "TRANSLATE", "ROTATE",
+     "MIRROR"})
+#: Order of mention: punctuation that closes something first, layout last.
+_ORDER: Final = ["RPAR", "RSQB", "JV_CLOSE", "COMMA", "LPAR", "EQUAL", "DOT", "IS"]
+
+
+def describe_expected(expected: set[str]) -> str:
+    """What the parser expected, in words: `an expression`, `')' or ','`, ..."""
+    expected = set(expected)
+    phrases: list[str] = []
+    if _STATEMENT_START_TOKENS <= expected:
+        expected -= _STATEMENT_START_TOKENS
+        phrases.append("a statement")
+    if _EXPRESSION_START <= expected:
+        expected -= _EXPRESSION_START
+        phrases.append("an expression")
+    if _OPERATORS <= expected:
+        expected -= _OPERATORS
+        phrases.append("an operator")
+    ordered = sorted(expected, key=lambda t: (_ORDER.index(t) if t in _ORDER else len(_ORDER),
+                                              t.startswith("_") or t == "$END", t))
+    phrases += [_WORDS.get(t, t) for t in ordered]
+    if not phrases:
+        return "nothing more"
+    if len(phrases) == 1:
+        return phrases[0]
+    return ", ".join(phrases[:-1]) + " or " + phrases[-1]
+
+
+def describe_token(tok: Token) -> str:
+    """The token found, in words: `name 'x'`, `number 42`, `the end of the line`, ..."""
+    kind = tok.type
+    if kind == "NAME":
+        return f"name '{tok.value}'"
+    if kind == "NUMBER":
+        return f"number {tok.value}"
+    if kind == "TYPE":
+        return f"type '{tok.value}'"
+    if kind == "UNIT":
+        return f"unit '{tok.value}'"
+    if kind == "COMMA" and tok.value == "":
+        return "another element"
+    if kind in ("ROTATE", "MIRROR"):
+        return f"'{tok.value}'"
+    return _WORDS.get(kind, repr(tok.value))
