@@ -18,6 +18,7 @@ Run-time errors raise `RunError` with a `FILE:LINE:COL` diagnostic.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Generator, Iterator
 from typing import Literal, TypeAlias
 
@@ -75,13 +76,22 @@ class SyncEvent:
 
 @attrs.frozen
 class IterationEvent:
-    """Iteration `index` (from 0) of the `repeat` at `loc` begins; `forever`: no count.
+    """Iteration `index` (from 0) of the `repeat` at `loc` begins; `count` None: forever.
 
     Everything issued between iteration k and k + 1 of one loop is that loop's k-th body."""
 
     loc: Loc
-    forever: bool
+    count: int | None
     index: int
+
+    @property
+    def forever(self) -> bool:
+        return self.count is None
+
+    @property
+    def remaining(self) -> float:
+        """Iterations still to come after this one (infinite for a `repeat` forever)."""
+        return math.inf if self.count is None else self.count - self.index - 1
 
 
 @attrs.frozen
@@ -243,7 +253,7 @@ class Interpreter:
     def _repeat(self, r: ir.Repeat, env: _Env) -> _Stmts:
         if r.count is None:
             for index in itertools.count():
-                yield IterationEvent(r.loc, True, index)
+                yield IterationEvent(r.loc, None, index)
                 returned = yield from self._block(r.body, env)
                 if returned is not None:
                     return returned
@@ -255,7 +265,7 @@ class Interpreter:
             raise self._error(r.count.loc, "negative-repeat-count",
                               f"the repeat count is {count}; it must be >= 0")
         for index in range(count):
-            yield IterationEvent(r.loc, False, index)
+            yield IterationEvent(r.loc, count, index)
             returned = yield from self._block(r.body, env)
             if returned is not None:
                 return returned

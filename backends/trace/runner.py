@@ -6,10 +6,12 @@ places the motion by the A9 rules (`schedule`), and records the trace.
 
 Time limit: a motion that would start at or after `max_time`, and a sync releasing after
 it, are not executed (a `time-limit` event records the first motion not run). A `repeat`
-forever ends the run once one of its iterations issued motions and none of them ran (all
-later ones would start later still), or after `MAX_IDLE_ITERATIONS` iterations that issued
-no motion (an `idle-loop` event). Without `max_time`, a program with a `repeat` forever is
-limited to `DEFAULT_FOREVER_LIMIT` seconds.
+forever, or one with more than `LONG_LOOP` iterations still to come, ends the run once one
+of its iterations issued motions and none of them ran (later ones only start later still;
+statements after such a loop are not run either). A `repeat` forever also ends the run
+after `MAX_IDLE_ITERATIONS` iterations that issued no motion (an `idle-loop` event).
+Without `max_time`, a program containing a `repeat` forever is limited to
+`DEFAULT_FOREVER_LIMIT` seconds.
 """
 
 from __future__ import annotations
@@ -36,6 +38,8 @@ from rdsl.backends.trace.trace_format import Trace, TraceEvent, TraceMotion, Tra
 DEFAULT_FOREVER_LIMIT = 60.0
 """Seconds after which a `repeat` forever is cut when no `max_time` is given."""
 MAX_IDLE_ITERATIONS = 10_000
+LONG_LOOP = 1_000
+"""A `repeat` with more iterations still to come than this is watched for the time limit."""
 
 
 @attrs.frozen
@@ -120,27 +124,32 @@ class _Recorder:
 
 @attrs.define
 class _LoopWatch:
-    """Watches the iterations of one `repeat` forever, to end the run when it can do no more.
+    """Watches the iterations of one long `repeat`, to end the run when it can do no more.
 
     After a whole iteration that issued motions of which none started before the time
     limit, the next iterations cannot run anything either (every queue only grows later):
-    "past the limit". After MAX_IDLE_ITERATIONS iterations issuing no motion: "idle".
+    "past the limit". After MAX_IDLE_ITERATIONS iterations issuing no motion: "idle" (only
+    for a `repeat` forever: a counted loop without motions ends by itself).
     """
 
     issued_at_start: int = 0
     ran_at_start: int = 0
     idle: int = 0
+    seen: bool = False  # an earlier iteration of this loop was watched
 
-    def iteration(self, index: int, issued: int, ran: int) -> str:
+    def iteration(self, event: IterationEvent, issued: int, ran: int) -> str:
+        """The verdict at the start of an iteration: "go on", "past the limit" or "idle"."""
         verdict = "go on"
-        if index > 0:
+        if event.index == 0 or not self.seen:  # a new run of this loop: start watching
+            self.idle = 0
+        else:
             issued_in_body, ran_in_body = issued - self.issued_at_start, ran - self.ran_at_start
             self.idle = self.idle + 1 if issued_in_body == 0 else 0
             if issued_in_body and not ran_in_body:
                 verdict = "past the limit"
-            elif self.idle >= MAX_IDLE_ITERATIONS:
+            elif self.idle >= MAX_IDLE_ITERATIONS and event.forever:
                 verdict = "idle"
-        self.issued_at_start, self.ran_at_start = issued, ran
+        self.issued_at_start, self.ran_at_start, self.seen = issued, ran, True
         return verdict
 
 
@@ -171,9 +180,9 @@ def run_trace(
             elif isinstance(event, WarningEvent):
                 if event.diagnostic not in rec.warnings:
                     rec.warnings.append(event.diagnostic)
-            elif isinstance(event, IterationEvent) and event.forever:
+            elif isinstance(event, IterationEvent) and event.remaining > LONG_LOOP:
                 watch = loops.setdefault(event.loc, _LoopWatch())
-                verdict = watch.iteration(event.index, rec.issued, len(rec.motions))
+                verdict = watch.iteration(event, rec.issued, len(rec.motions))
                 if verdict == "idle":
                     rec.stop("idle-loop", event.loc, f"stopped a repeat that issued no motion "
                                                      f"in {MAX_IDLE_ITERATIONS} iterations")

@@ -96,7 +96,8 @@ def test_timeline_is_well_formed_svg_with_one_bar_per_motion(tmp_path: Path) -> 
     assert root.tag == f"{SVG}svg"
     bars = root.findall(f".//{SVG}rect[@class='motion']")
     assert len(bars) == len(trace.motions) == 5
-    labels = [g.find(f"{SVG}text").text for g in root.findall(f".//{SVG}g[@class='motion']")]  # type: ignore[union-attr]
+    groups = root.findall(f".//{SVG}g[@class='motion']")
+    labels = [text.text for g in groups for text in g.findall(f"{SVG}text")]
     assert labels == ["L1", "L2", "L3", "L6", "L6"]
     rows = [t.text for t in root.findall(f".//{SVG}text[@class='component']")]
     assert rows == ["left_gripper", "left_arm", "right_arm", "both_arms"]

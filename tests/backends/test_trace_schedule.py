@@ -176,3 +176,19 @@ def test_repeat_forever_without_max_time_uses_the_default_limit() -> None:
                       ).trace
     assert len(trace.motions) == DEFAULT_FOREVER_LIMIT
     assert trace.events[0].kind == "time-limit" and trace.events[0].time == DEFAULT_FOREVER_LIMIT
+
+
+def test_a_huge_counted_repeat_is_cut_at_the_time_limit_too() -> None:
+    prog = program(repeat(num(10**12), move("left_arm", A, 2), line=1),
+                   move("right_arm", B, 3))
+    trace = run_trace(prog, unit_planner(), max_time=3.0).trace
+    assert [m.start for m in trace.motions] == [0.0, 1.0, 2.0]
+    assert trace.events[0].kind == "time-limit"
+
+
+def test_a_short_counted_repeat_past_the_limit_does_not_stop_later_statements() -> None:
+    prog = program(move("left_arm", A, 1), repeat(num(5), move("left_arm", A, 3), line=2),
+                   move("right_arm", B, 4))
+    trace = run_trace(prog, unit_planner(), max_time=1.0).trace
+    assert [(m.component, m.start) for m in trace.motions] == [("left_arm", 0.0),
+                                                               ("right_arm", 0.0)]
