@@ -1,0 +1,243 @@
+"""Types (LANGUAGE.md A3, A5) and units (A4): the type of every kind of expression, the
+expected types of every context, mismatch messages naming both types, no cascades, unit
+slots; a hypothesis oracle for number arithmetic."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from rdsl.analysis import types
+from rdsl.ast_spec.rdsl_nodes import Compilation, Expr, VarDecl
+from rdsl.ast_spec.source import Diagnostic
+
+from rdsl.api import check_source
+from tests.analysis.expectations import model
+
+PRELUDE = ("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
+           "JVector q = <0, -130, 30, 0, 40, 0, 135>\n"
+           "Transformation t = MirrorY\n"
+           "int n = 3\n"
+           "float f = 1.5\n")
+PRELUDE_LINES = PRELUDE.count("\n")
+
+
+def analysed(source: str, robot: str = "yumi") -> tuple[Compilation, list[Diagnostic]]:
+    result = check_source(source, model(robot), "t.rdsl")
+    assert result.compilation is not None, result.diagnostics
+    return result.compilation, result.diagnostics
+
+
+def probe(expression: str, declared: str = "float") -> tuple[Expr, list[Diagnostic]]:
+    """The initialiser of `declared probe = expression` after the prelude, and the
+    diagnostics of the program (the prelude itself is clean)."""
+    root, diagnostics = analysed(PRELUDE + f"{declared} probe = {expression}\n")
+    declaration = root.program.stmt_list[PRELUDE_LINES]
+    assert isinstance(declaration, VarDecl) and declaration.init is not None
+    return declaration.init, diagnostics
+
+
+@pytest.mark.parametrize(("expression", "expected"), [
+    ("1", "int"), ("1.5", "float"), (".5", "float"), ("1e-3", "float"), ("2 mm", "float"),
+    ("90 deg", "float"), ("n", "int"), ("f", "float"),
+    ("1 + 2", "int"), ("n * 2 - 1", "int"), ("1 + 2.0", "float"), ("n * f", "float"),
+    ("3 / 2", "float"), ("n / n", "float"), ("-n", "int"), ("-(f)", "float"),
+    ("a + a", "CVector"), ("a - [0, 0, 0.1, 0, 0, 0]", "CVector"), ("2 * a", "CVector"),
+    ("a * 0.5", "CVector"), ("a / 2", "CVector"), ("-a", "CVector"),
+    ("q + q", "JVector"), ("q * 2", "JVector"), ("f * q", "JVector"), ("q / n", "JVector"),
+    ("-q", "JVector"), ("<1, 2>", "JVector"),
+    ("t", "Transformation"), ("t << t", "Transformation"), ("Scale 2", "Transformation"),
+    ("RotateX 30 << RotateY(-30) << RotateZ -30", "Transformation"),
+    ("Translate a << MirrorX << MirrorZ", "Transformation"),
+    ("length(a)", "float"), ("left_arm.moveTo(a)", "void"), ("left_arm.home()", "void"),
+])
+def test_type_of_every_kind_of_expression(expression: str, expected: str) -> None:
+    init, _ = probe(expression)
+    assert types.type_of(init) == expected
+
+
+@pytest.mark.parametrize(("expression", "message"), [
+    ("a + q", "operator '+' cannot be applied to CVector and JVector"),
+    ("q - a", "operator '-' cannot be applied to JVector and CVector"),
+    ("a * a", "operator '*' cannot be applied to CVector and CVector"),
+    ("2 / a", "operator '/' cannot be applied to int and CVector"),
+    ("a / q", "operator '/' cannot be applied to CVector and JVector"),
+    ("t + 1", "operator '+' cannot be applied to Transformation and int"),
+    ("t * 2", "operator '*' cannot be applied to Transformation and int"),
+    ("-t", "operator '-' cannot be applied to Transformation"),
+    ("t << a", "operator '<<' cannot be applied to Transformation and CVector"),
+    ("1 << 2", "operator '<<' cannot be applied to int and int"),
+    ("left_arm.home() + 1", "operator '+' cannot be applied to void and int"),
+])
+def test_operator_mismatches_name_both_types_and_give_error(expression: str,
+                                                            message: str) -> None:
+    init, diagnostics = probe(expression)
+    assert types.type_of(init) == types.ERROR
+    assert [(d.code, d.message) for d in diagnostics] == [("type-mismatch", message)]
+
+
+@pytest.mark.parametrize("expression", [
+    "(a + q) * 2 + 1", "-(a + q) << t", "unknown * 2 + a", "nowhere(1) + a",
+    "[0.4, 0.2, a + q, 180, 0, 90] * 2",
+])
+def test_an_error_never_cascades(expression: str) -> None:
+    _, diagnostics = probe(expression, "CVector")
+    assert len(diagnostics) == 1, diagnostics
+
+
+@pytest.mark.parametrize(("declared", "expression", "ok"), [
+    ("float", "1", True), ("float", "n", True), ("int", "1.0", False), ("int", "3 / 2", False),
+    ("CVector", "a", True), ("CVector", "q", False), ("JVector", "q", True),
+    ("Transformation", "t", True), ("Transformation", "a", False), ("float", "a", False),
+    ("float", "left_arm.home()", False), ("int", "n * n", True),
+])
+def test_initialiser_context_widens_int_only(declared: str, expression: str, ok: bool) -> None:
+    init, diagnostics = probe(expression, declared)
+    assert types.expected_types(init) == (declared,)
+    if ok:
+        assert not diagnostics
+    else:
+        (d,) = diagnostics
+        found = types.type_of(init)
+        assert d.code == "type-mismatch"
+        assert d.message == (f"the initialiser of {declared} variable 'probe' expects "
+                             f"{declared}, found {found}")
+
+
+@pytest.mark.parametrize(("statement", "message"), [
+    ("n = 1.5", "the assignment to int variable 'n' expects int, found float"),
+    ("a = q", "the assignment to CVector variable 'a' expects CVector, found JVector"),
+    ("repeat (f)\n    left_arm.home()",
+     "the count of repeat expects int, found float"),
+    ("transform a\n    left_arm.home()",
+     "a transformed block expects Transformation, found CVector"),
+    ("Transformation x = Translate 3", "Translate expects CVector, found int"),
+    ("Transformation x = RotateY a", "RotateY expects a number (int or float), found CVector"),
+    ("Transformation x = Scale q", "Scale expects a number (int or float), found JVector"),
+    ("CVector x = [0, 0, t, 0, 0, 0]",
+     "element 3 of a CVector expects a number (int or float), found Transformation"),
+    ("JVector x = <1, a>", "element 2 of a JVector expects a number (int or float), found "
+                           "CVector"),
+    ("float g()\n    return a",
+     "the return value of float function 'g' expects float, found CVector"),
+])
+def test_every_context_reports_a_mismatch_naming_both(statement: str, message: str) -> None:
+    _, diagnostics = analysed(PRELUDE + statement + "\n")
+    assert [(d.code, d.message) for d in diagnostics] == [("type-mismatch", message)]
+
+
+@pytest.mark.parametrize("statement", [
+    "f = n", "repeat (n * 2)\n    left_arm.home()", "transform t << Scale 2\n    left_arm.home()",
+    "Transformation x = Scale n << RotateX f", "float g()\n    return n",
+    "repeat\n    left_arm.moveTo(a)",
+])
+def test_contexts_accept_their_types(statement: str) -> None:
+    _, diagnostics = analysed(PRELUDE + statement + "\n")
+    assert diagnostics == []
+
+
+def test_call_arguments_are_left_to_overload_resolution() -> None:
+    root, diagnostics = analysed(PRELUDE + "float g(float x)\n    return x\nfloat y = g(n)\n")
+    assert not diagnostics
+    call = root.program.stmt_list[PRELUDE_LINES + 1].init
+    (argument,) = call.arg_list
+    assert types.expected_types(argument) == ("float",)
+
+
+def test_cvector_needs_six_elements() -> None:
+    for elements in ("0.4, 0.2, 0.25, 180, 0", "0.4, 0.2, 0.25, 180, 0, 90, 1"):
+        init, diagnostics = probe(f"[{elements}]", "CVector")
+        assert types.type_of(init) == "CVector"
+        assert [d.code for d in diagnostics] == ["cvector-length"]
+
+
+def test_void_variables_and_parameters_are_errors() -> None:
+    _, diagnostics = analysed("void x = 1\nvoid g(void p)\n    left_arm.home()\n")
+    assert [(d.code, d.span.line) for d in diagnostics] == [("void-variable", 1),
+                                                           ("void-variable", 2)]
+
+
+# ---------------------------------------------------------------- units (A4)
+
+
+@pytest.mark.parametrize(("statement", "message"), [
+    ("CVector x = [1 deg, 0, 0, 0, 0, 0]", "element 1 (x) of a CVector is a length, found an "
+                                           "angle"),
+    ("CVector x = [0, 0, 0, 0, 0, 2 mm]", "element 6 (yaw) of a CVector is an angle, found a "
+                                          "length"),
+    ("CVector x = [0, 0, -(2 * 3 rad), 0, 0, 0]",
+     "element 3 (z) of a CVector is a length, found an angle"),
+    ("Transformation x = RotateZ 1 m", "RotateZ is an angle, found a length"),
+    ("Transformation x = Scale 90 deg", "Scale is a plain factor, found an angle"),
+    ("float x = 1 m - 1 rad", "operator '-' mixes a length and an angle"),
+    ("float d = 5 cm\nCVector x = [0, 0, 0, d, 0, 0]",
+     "element 4 (roll) of a CVector is an angle, found a length"),
+    ("left_arm.moveTo(<0, 0, 0, 0, 0, 1 mm, 0>)",
+     "element 6 of the JVector (joint 6) is an angle, found a length"),
+    ("left_gripper.moveTo(<0.0001 rad>)",
+     "element 1 of the JVector (joint 1) is a length, found an angle"),
+])
+def test_a_unit_of_the_other_kind_in_a_known_slot_is_an_error(statement: str,
+                                                               message: str) -> None:
+    _, diagnostics = analysed(statement + "\n")
+    assert [(d.code, d.message) for d in diagnostics] == [("unit-mismatch", message)]
+
+
+@pytest.mark.parametrize("statement", [
+    "CVector x = [400 mm, 20 cm, 0.25 m, 1 rad, 0 deg, 90]",
+    "Transformation x = RotateX 1.5 rad << Scale 2",
+    "float x = 1 m + 2 mm",
+    "float d = 5 cm\nd = 1 deg\nCVector x = [0, 0, 0, d, 0, 0]",  # assigned: kind unknown
+    "JVector j = <1 mm, 2 deg>",                                   # no receiver: slots unknown
+    "left_arm.moveTo(<0 deg, -130, 30, 0, 40, 0, 2 rad>)",
+])
+def test_units_that_fit_or_slots_that_are_unknown_are_accepted(statement: str) -> None:
+    _, diagnostics = analysed(statement + "\n")
+    assert diagnostics == []
+
+
+def test_jvector_slots_follow_the_receivers_joint_types() -> None:
+    root, _ = analysed("// robot: panda\npanda_arm_hand.moveTo(<0, 0, 0, -90, 0, 90, 45, "
+                       "20 mm>)\n", robot="panda")
+    (vector,) = [n for n in root.walk() if type(n).__name__ == "JVectorLit"]
+    assert types.joint_kinds(vector) == ("angle",) * 7 + ("length",)
+    line = "panda_arm_hand.moveTo(<0, 0, 0, -90, 0, 90, 45 mm, 0.01 deg>)"
+    _, diagnostics = analysed(line + "\n", robot="panda")
+    assert [(d.code, d.span.col) for d in diagnostics] == [
+        ("unit-mismatch", line.index("45 mm") + 1), ("unit-mismatch", line.index("0.01") + 1)]
+
+
+def test_translate_with_angles_is_a_warning() -> None:
+    _, diagnostics = analysed("Transformation x = Translate [0.1, 0, 0, 0, 0, 10]\n"
+                              "Transformation y = Translate [0.1, 0, 0, 0, 0, 0]\n")
+    assert [(d.code, d.severity.value, d.span.line) for d in diagnostics] == [
+        ("translate-angles", "warning", 1)]
+
+
+# ---------------------------------------------------------------- property: numbers
+
+
+def number_expressions() -> st.SearchStrategy[tuple[str, bool]]:
+    """(source text, whether it is an int expression) of random arithmetic on literals."""
+    leaves = st.one_of(st.integers(0, 50).map(lambda i: (str(i), True)),
+                       st.sampled_from(["0.5", "2.25", "1e1"]).map(lambda f: (f, False)))
+
+    def extend(inner: st.SearchStrategy[tuple[str, bool]]) -> st.SearchStrategy[
+            tuple[str, bool]]:
+        binary = st.tuples(inner, st.sampled_from(["+", "-", "*", "/"]), inner).map(
+            lambda t: (f"({t[0][0]} {t[1]} {t[2][0]})",
+                       t[0][1] and t[2][1] and t[1] != "/"))
+        negated = inner.map(lambda e: (f"-{e[0]}", e[1]))
+        return st.one_of(binary, negated)
+
+    return st.recursive(leaves, extend, max_leaves=12)
+
+
+@settings(max_examples=80, deadline=None)
+@given(number_expressions())
+def test_number_arithmetic_is_int_exactly_when_all_ints_and_no_division(
+        generated: tuple[str, bool]) -> None:
+    text, is_int = generated
+    init, diagnostics = probe(text)
+    assert types.type_of(init) == ("int" if is_int else "float")
+    assert all(d.code == "division-by-zero" for d in diagnostics)
