@@ -350,6 +350,7 @@ def call_problems(call: Call) -> list[Diagnostic]:
     args = argument_types(call)
     span = call.span
     assert span is not None
+    component = None
     if call.receiver is not None:
         component = components_.component_of(call.receiver)
         if component is None:
@@ -366,8 +367,11 @@ def call_problems(call: Call) -> list[Diagnostic]:
     if found is None:
         if ERROR_TYPE in args and _name_available(root, call):
             return []  # an argument is already wrong
+        if component is not None and not component.is_concrete \
+                and not components_.concrete_members(root, component.name):
+            return []  # the function never runs: abstract-without-members says so
         return [_not_found(root, call, args)]
-    return _is_order_warnings(root, call, args)
+    return _return_type_problems(root, call, args, found) + _is_order_warnings(root, call, args)
 
 
 @aspect.contribute("problems", on=Call, each=True)
@@ -396,6 +400,35 @@ def _is_abstract_sync_member(use: CompUse) -> bool:
 @aspect.contribute("problems", on=CompUse, when=_is_abstract_sync_member)
 def _abstract_sync_member(use: CompUse) -> Diagnostic:
     return _abstract_receiver(components_.compilation_of(use), use, "in a sync")
+
+
+# ---------------------------------------------------------------- per-member checks
+
+
+def _return_type_problems(root: Compilation, call: Call, args: tuple[str, ...],
+                          found: Target) -> list[Diagnostic]:
+    """A call on an abstract X is typed by `resolve`; every member must run an
+    implementation with that return type, or the static type would be wrong at run time."""
+    if call.receiver is None:
+        return []
+    component = components_.component_of(call.receiver)
+    if component is None or component.is_concrete:
+        return []
+    assert call.span is not None
+    expected = found.decl.return_type.name
+    problems = []
+    for member in components_.concrete_members(root, component.name):
+        target = dispatch_on(root, member, call.name, args)
+        if not isinstance(target, Target) or target.decl.return_type.name == expected:
+            continue
+        problems.append(error(
+            call.span, "return-type-differs",
+            f"'{_call_text(call, args)}' returns {expected} "
+            f"({signature_text(signature(found.decl))}), but on {member} it runs "
+            f"{signature_text(signature(target.decl))}, which returns "
+            f"{target.decl.return_type.name}",
+            "implementations that can replace each other must return the same type"))
+    return problems
 
 
 # ---------------------------------------------------------------- is-order warnings

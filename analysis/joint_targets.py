@@ -30,8 +30,10 @@ from rdsl.robots.model import Joint, RobotModel
 
 aspect = Aspect(__name__)
 
-TOLERANCE = 1e-6
-"""How far (in user units) a value may lie outside a limit: rounding in degrees <-> radians."""
+TOLERANCE = {"deg": 0.005, "m": 0.00005}
+"""How far a value may lie outside a limit, per unit: half the precision limits are shown
+with (0.01 deg, 0.1 mm). URDF limits are radians rounded from degrees (2.15548 rad is
+123.4995 deg): a target written as the limit the message shows, -123.5, is accepted."""
 
 
 @attrs.frozen
@@ -116,9 +118,9 @@ def target_problems(model: RobotModel, component: str, target: JointTarget, at: 
         if value is None:
             continue
         lower, upper = user_limits(joint)
-        if lower - TOLERANCE <= value <= upper + TOLERANCE:
-            continue
         unit = _unit(joint)
+        if lower - TOLERANCE[unit] <= value <= upper + TOLERANCE[unit]:
+            continue
         assert node.span is not None
         problems.append(error(
             node.span, "joint-limit",

@@ -104,6 +104,13 @@ def test_panda_joint_limits() -> None:
     assert "joint 8 of panda_arm_hand (panda_finger_joint1) is 0.05 m" in result[1][3]
 
 
+def test_a_value_written_as_the_shown_limit_is_accepted() -> None:
+    # 2.15548 rad is -123.4995 deg; the message shows -123.5, so -123.5 must be accepted
+    assert found("left_arm.moveTo(<0, -130, 30, -123.5, 40, 0, 135>)\n") == []
+    assert [code for _, _, code, _ in found(
+        "left_arm.moveTo(<0, -130, 30, -123.51, 40, 0, 135>)\n")] == ["joint-limit"]
+
+
 @settings(max_examples=50, deadline=None)
 @given(st.integers(min_value=0, max_value=6), st.floats(min_value=-400, max_value=400,
                                                         allow_nan=False))
@@ -112,7 +119,8 @@ def test_a_value_is_rejected_exactly_when_it_lies_outside_the_urdf_limit(
     values: list[float] = [0, -130, 30, 0, 40, 0, 135]
     values[joint] = round(value, 3)
     lower, upper = limits_in_degrees("yumi", "left_arm")[joint]
-    inside = lower - joint_targets.TOLERANCE <= values[joint] <= upper + joint_targets.TOLERANCE
+    tolerance = joint_targets.TOLERANCE["deg"]
+    inside = lower - tolerance <= values[joint] <= upper + tolerance
     text = ", ".join(repr(v) for v in values)
     result = found(f"left_arm.moveTo(<{text}>)\n")
     assert (result == []) == inside
