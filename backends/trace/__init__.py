@@ -4,9 +4,11 @@ Public API: `run_trace(program, planner, max_time=None, *, start_joints=None) ->
 `RunError`, the planner protocol (`MotionPlanner`, `PlanRequest`, `PlannedMotion`,
 `PlanningError`, `JointSpec`, `UnitPlanner`, `jvector_to_si`, `joint_specs(model)`,
 `unit_planner_for(model)`), the trace format
-(`Trace`, `write_trace`, `read_trace`, ...), `timeline_svg` and `render_summary`.
+(`Trace`, `write_trace`, `read_trace`, ...), `timeline_svg`, `render_summary` and
+`trace_differences` (how another back end is compared with this oracle).
 """
 
+from rdsl.backends.trace.compare import trace_differences
 from rdsl.backends.trace.errors import RunError
 from rdsl.backends.trace.planner import (
     JointSpec,
@@ -38,6 +40,7 @@ __all__ = [
     "JointSpec", "MotionPlanner", "PlanRequest", "PlannedMotion", "PlanningError", "RunError",
     "Trace", "TraceEvent", "TraceFormatError", "TraceMotion", "TraceResult", "TraceSync",
     "UnitPlanner", "dumps", "joint_specs", "jvector_to_si", "loads", "print_summary",
-    "read_trace", "render_summary", "run_trace", "timeline_svg", "unit_planner_for",
+    "read_trace", "render_summary", "run_trace", "timeline_svg", "trace_differences",
+    "unit_planner_for",
     "write_timeline", "write_trace",
 ]

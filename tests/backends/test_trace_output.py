@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import json
+import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import attrs
 import pytest
 from rdsl.backends.trace import (
     Trace,
@@ -16,6 +18,7 @@ from rdsl.backends.trace import (
     render_summary,
     run_trace,
     timeline_svg,
+    trace_differences,
     write_timeline,
     write_trace,
 )
@@ -133,3 +136,25 @@ def test_summary_headers_are_not_eaten_as_markup() -> None:
     header = next(line for line in render_summary(sample(), width=120).splitlines()
                   if "component" in line)
     assert "busy (s)" in header and "last end (s)" in header
+
+
+def test_trace_differences_compare_poses_as_poses() -> None:
+    trace = sample()
+    assert trace_differences(trace, trace) == []
+    moved = trace.motions[1]
+    assert moved.target_pose is not None
+    x, y, z, roll, pitch, yaw = moved.target_pose
+    # the same rotation spelt differently (roll pi == roll -pi) is no difference
+    same = attrs.evolve(moved, target_pose=(x, y, z, roll - 2 * math.pi, pitch, yaw))
+    later = attrs.evolve(trace.motions[2], start=0.5, end=1.5, after=(0,))
+    other = attrs.evolve(trace, motions=(trace.motions[0], same, later, *trace.motions[3:]))
+    assert trace_differences(trace, other) == [
+        "motion 2 (right_arm, line 3): after () != (0,)",
+        "motion 2 (right_arm, line 3): start 0 != 0.5",
+        "motion 2 (right_arm, line 3): end 1 != 1.5",
+    ]
+    rotated = attrs.evolve(moved, target_pose=(x, y, z, roll, pitch, yaw + 0.01))
+    fewer = attrs.evolve(trace, motions=(trace.motions[0], rotated), syncs=())
+    diffs = trace_differences(trace, fewer)
+    assert diffs[0] == "5 motions != 2" and "target_pose" in diffs[1]
+    assert diffs[-1] == "1 syncs != 0"
