@@ -80,3 +80,27 @@ def test_angular_distance_of_a_known_rotation(
     r = rpy_to_matrix(roll, pitch, yaw)
     assert math.isclose(angular_distance(r, r @ rot_x(delta)), delta, abs_tol=1e-9)
     assert math.isclose(angular_distance(r @ rot_z(delta), r), delta, abs_tol=1e-9)
+
+
+@st.composite
+def rotations(draw: st.DrawFn) -> np.ndarray:
+    """A rotation matrix from a random unit quaternion (covers gimbal lock neighbourhoods)."""
+    q = np.array([draw(st.floats(-1, 1)) for _ in range(4)])
+    norm = float(np.linalg.norm(q))
+    if norm < 1e-3:
+        q, norm = np.array([1.0, 0.0, 0.0, 0.0]), 1.0
+    w, x, y, z = q / norm
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+@given(rotations())
+def test_any_rotation_survives_matrix_to_rpy_and_back(r: np.ndarray) -> None:
+    roll, pitch, yaw = matrix_to_rpy(r)
+    assert -math.pi < roll <= math.pi and -math.pi < yaw <= math.pi
+    assert -math.pi / 2 <= pitch <= math.pi / 2
+    # near gimbal lock the angles are ill-conditioned, the rotation they give is not
+    assert angular_distance(rpy_to_matrix(roll, pitch, yaw), r) < 1e-6

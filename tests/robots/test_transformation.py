@@ -202,3 +202,13 @@ def test_values_are_immutable_plain_tuples_with_readable_repr() -> None:
         "Transformation(scale=0.75, orthogonal=[[1, 0, 0], [0, -1, 0], [0, 0, 1]], "
         "translation=[0, 0, 0], right=[[1, 0, 0], [0, -1, 0], [0, 0, 1]])"
     )
+
+
+def test_equality_is_within_a_tolerance() -> None:
+    t = tf.rotate_z(30) << tf.translate([0.1, 0.2, 0.3])
+    nudged = Transformation(t.scale * (1 + 1e-12), t.orthogonal,
+                            [v + 1e-12 for v in t.translation], t.right)
+    assert nudged == t and hash(nudged) == hash(t)
+    moved = Transformation(t.scale, t.orthogonal, [v + 1e-6 for v in t.translation], t.right)
+    assert moved != t
+    assert tf.mirror_x() != tf.identity() and hash(tf.mirror_x()) != hash(tf.identity())
