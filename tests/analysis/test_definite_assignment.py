@@ -1,0 +1,195 @@
+"""Definite assignment (LANGUAGE.md A8): reads before a value, decided statically over
+structured statements (`repeat (n)` may run zero times); globals read in functions are left
+to the run time; a brute-force path oracle."""
+
+from __future__ import annotations
+
+import itertools
+
+import attrs
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from rdsl.analysis import definite_assignment
+from rdsl.ast_spec.rdsl_nodes import Compilation, Repeat, VarUse
+from rdsl.ast_spec.source import Diagnostic
+
+from rdsl.api import check_source
+from tests.analysis.expectations import model
+
+
+def analysed(source: str) -> tuple[Compilation, list[Diagnostic]]:
+    result = check_source(source, model("yumi"), "t.rdsl")
+    assert result.compilation is not None, result.diagnostics
+    return result.compilation, result.diagnostics
+
+
+def unassigned_lines(source: str) -> list[int]:
+    _, diagnostics = analysed(source)
+    assert all(d.code == "read-before-assignment" for d in diagnostics), diagnostics
+    return [d.span.line for d in diagnostics]
+
+
+def test_a_read_before_any_assignment_is_an_error_with_the_declaration_line() -> None:
+    _, diagnostics = analysed("float x\nfloat y = x + 1\nx = 2\nfloat z = x\n")
+    (d,) = diagnostics
+    assert (d.code, d.span.line, d.span.col) == ("read-before-assignment", 2, 11)
+    assert d.message == "variable 'x' is read before it has a value"
+    assert "line 1" in d.notes[0]
+
+
+def test_the_value_assigned_is_read_before_the_assignment_happens() -> None:
+    assert unassigned_lines("float x\nx = x + 1\n") == [2]
+
+
+@pytest.mark.parametrize(("count", "reported"), [
+    ("0", [6]), ("1", []), ("3", []), ("2 - 1", []), ("1 - 1", [6]), ("n", [6]), ("", []),
+])
+def test_a_repeat_counts_only_when_its_body_surely_runs(count: str,
+                                                        reported: list[int]) -> None:
+    header = f"repeat ({count})" if count else "repeat"
+    source = (f"int n = 2\nn = 3\nfloat x\n{header}\n    x = 1\n"
+              "float y = x\n")
+    assert unassigned_lines(source) == reported  # line 6: the read after the repeat
+
+
+def test_body_surely_runs_reads_the_folded_count() -> None:
+    root, _ = analysed("int n = 2\nrepeat (n)\n    left_arm.home()\nrepeat (n - 2)\n"
+                       "    left_arm.home()\n")
+    first, second = [s for s in root.walk() if isinstance(s, Repeat)]
+    assert definite_assignment.body_surely_runs(first)
+    assert not definite_assignment.body_surely_runs(second)
+
+
+def test_a_transformed_block_runs_once() -> None:
+    assert unassigned_lines("float x\nMirrorY\n    x = 1\nfloat y = x\n") == []
+    assert unassigned_lines("float x\ntransform RotateZ 90\n    float w = x\n") == [3]
+
+
+def test_reads_inside_blocks_see_the_assignments_before_them() -> None:
+    assert unassigned_lines("float x\nrepeat (2)\n    float a = x\n    x = 1\n"
+                            "    float b = x\n") == [3]
+
+
+def test_function_bodies_are_analysed_on_their_own() -> None:
+    source = ("float g(float p)\n"
+              "    float local\n"
+              "    float early = local\n"    # 3: reported
+              "    local = p\n"
+              "    return local + p\n")
+    assert unassigned_lines(source) == [3]
+
+
+def test_a_global_read_in_a_function_is_left_to_the_run_time() -> None:
+    root, diagnostics = analysed("float g\nvoid f()\n    float r = g\nf()\ng = 1\n")
+    assert diagnostics == []
+    (use,) = [u for u in root.walk() if isinstance(u, VarUse) and u.name == "g"
+              and u.span is not None and u.span.line == 3]
+    assert not definite_assignment.read_before_value(use)
+
+
+def test_read_before_value_marks_exactly_the_reported_uses() -> None:
+    root, _ = analysed("float x\nfloat a = x\nx = 1\nfloat b = x\n")
+    flagged = [u.span.line for u in root.walk() if isinstance(u, VarUse) and u.span
+               and definite_assignment.read_before_value(u)]
+    assert flagged == [2]
+
+
+def test_deep_nesting_is_walked_without_recursion() -> None:
+    depth = 150
+    lines = ["float x"]
+    for level in range(depth):
+        lines.append("    " * level + "repeat (1)")
+    lines.append("    " * depth + "x = 1")
+    lines.append("float y = x")
+    assert unassigned_lines("\n".join(lines) + "\n") == []
+
+
+# ---------------------------------------------------------------- property: every path
+
+
+@attrs.frozen
+class Step:
+    kind: str      # "assign" | "read" | "repeat"
+    name: str = ""
+    count: str = ""  # "0", "1" or "n" (unknown)
+    body: tuple[Step, ...] = ()
+    line: int = 0
+
+
+def build(ops: list[tuple[str, str]]) -> tuple[str, list[Step]]:
+    """Program text (two variables declared without initialiser, `n` unknown) and its
+    statement tree with line numbers."""
+    lines = ["float x", "float y", "int n = 1", "n = 2"]
+    stack: list[list[Step]] = [[]]
+    pending: list[tuple[str, int]] = []  # (count, line) of open repeats
+    for kind, arg in ops:
+        indent = "    " * (len(stack) - 1)
+        if kind == "open":
+            lines.append(f"{indent}repeat ({arg})")
+            pending.append((arg, len(lines)))
+            stack.append([])
+            lines.append(f"{indent}    sync [left_arm]")  # a block is never empty
+        elif kind == "close":
+            if len(stack) > 1:
+                body = stack.pop()
+                count, line = pending.pop()
+                stack[-1].append(Step("repeat", count=count, body=tuple(body), line=line))
+        elif kind == "assign":
+            lines.append(f"{indent}{arg} = 1")
+            stack[-1].append(Step("assign", arg, line=len(lines)))
+        else:
+            lines.append(f"{indent}left_arm.moveTo(<{arg}, 0, 0, 0, 0, 0, 0>)")
+            stack[-1].append(Step("read", arg, line=len(lines)))
+    while len(stack) > 1:
+        body = stack.pop()
+        count, line = pending.pop()
+        stack[-1].append(Step("repeat", count=count, body=tuple(body), line=line))
+    return "\n".join(lines) + "\n", stack[0]
+
+
+def repeats(steps: tuple[Step, ...] | list[Step]) -> list[Step]:
+    found = []
+    for s in steps:
+        if s.kind == "repeat":
+            found.append(s)
+            found.extend(repeats(s.body))
+    return found
+
+
+def unassigned_on_some_path(program: list[Step]) -> set[int]:
+    """Lines of reads that some execution reaches with the variable unassigned: every
+    repeat with count 1 runs once; with count 0 or unknown it runs zero times or once
+    (more iterations assign nothing new)."""
+    choices = [s for s in repeats(program) if s.count != "1"]
+    found: set[int] = set()
+    for picks in itertools.product((0, 1), repeat=len(choices)):
+        runs = {id(s): p for s, p in zip(choices, picks, strict=True)}
+        assigned: set[str] = set()
+
+        def run(steps: tuple[Step, ...] | list[Step]) -> None:
+            for s in steps:
+                if s.kind == "assign":
+                    assigned.add(s.name)
+                elif s.kind == "read" and s.name not in assigned:
+                    found.add(s.line)
+                elif s.kind == "repeat" and runs.get(id(s), 1):
+                    run(s.body)
+
+        run(program)
+    return found
+
+
+program_ops = st.lists(st.one_of(
+    st.tuples(st.just("assign"), st.sampled_from(["x", "y"])),
+    st.tuples(st.just("read"), st.sampled_from(["x", "y"])),
+    st.tuples(st.just("open"), st.sampled_from(["0", "1", "n"])),
+    st.tuples(st.just("close"), st.just("")),
+), max_size=14)
+
+
+@settings(max_examples=80, deadline=None)
+@given(program_ops)
+def test_the_analysis_agrees_with_enumerating_every_path(ops: list[tuple[str, str]]) -> None:
+    source, program = build(ops)
+    assert set(unassigned_lines(source)) == unassigned_on_some_path(program)
