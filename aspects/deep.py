@@ -55,8 +55,14 @@ def continue_deep(state: EvalState, run: Callable[..., Any], args: tuple[Any, ..
     per_level = max(1.0, (depth - state.seg_frames) / levels)
     room = state.frame_limit - depth
     if room > 4 * per_level:
+        # Enough frames here: check again halfway through them. The check point holds for
+        # this demand only (a later one may start deeper or use more frames per level).
+        saved = state.check_at
         state.check_at = len(state.stack) + max(1, int(room / per_level / 2))
-        return run(*args)
+        try:
+            return run(*args)
+        finally:
+            state.check_at = saved
     return _in_fresh_thread(state, run, args)
 
 
