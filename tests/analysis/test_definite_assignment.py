@@ -157,6 +157,18 @@ def repeats(steps: tuple[Step, ...] | list[Step]) -> list[Step]:
     return found
 
 
+def run(steps: tuple[Step, ...] | list[Step], runs: dict[int, int], assigned: set[str],
+        found: set[int]) -> None:
+    """One execution: `runs` says how often each chosen repeat runs (others once)."""
+    for s in steps:
+        if s.kind == "assign":
+            assigned.add(s.name)
+        elif s.kind == "read" and s.name not in assigned:
+            found.add(s.line)
+        elif s.kind == "repeat" and runs.get(id(s), 1):
+            run(s.body, runs, assigned, found)
+
+
 def unassigned_on_some_path(program: list[Step]) -> set[int]:
     """Lines of reads that some execution reaches with the variable unassigned: every
     repeat with count 1 runs once; with count 0 or unknown it runs zero times or once
@@ -165,18 +177,7 @@ def unassigned_on_some_path(program: list[Step]) -> set[int]:
     found: set[int] = set()
     for picks in itertools.product((0, 1), repeat=len(choices)):
         runs = {id(s): p for s, p in zip(choices, picks, strict=True)}
-        assigned: set[str] = set()
-
-        def run(steps: tuple[Step, ...] | list[Step]) -> None:
-            for s in steps:
-                if s.kind == "assign":
-                    assigned.add(s.name)
-                elif s.kind == "read" and s.name not in assigned:
-                    found.add(s.line)
-                elif s.kind == "repeat" and runs.get(id(s), 1):
-                    run(s.body)
-
-        run(program)
+        run(program, runs, set(), found)
     return found
 
 
