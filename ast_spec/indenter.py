@@ -56,13 +56,19 @@ _SHOW: Final = {"LPAR": "(", "LSQB": "[", "JV_OPEN": "<"}
 
 @attrs.frozen
 class Layout:
-    """The parser's token stream, the layout diagnostics, and the indices of the synthetic
-    `_NL` tokens that end a line with an unclosed bracket (already reported: a syntax error
-    at one of them would only repeat that diagnostic)."""
+    """The parser's token stream, the layout diagnostics, the token index ranges swallowed by
+    an unclosed bracket, and the lines indented with tabs (both already reported: a syntax
+    error there would only repeat that diagnostic)."""
 
     tokens: list[Token]
     diagnostics: list[Diagnostic]
-    quiet: frozenset[int]
+    quiet: tuple[tuple[int, int], ...]
+    tab_lines: frozenset[int]
+
+    def is_quiet(self, index: int) -> bool:
+        """Whether token `index` lies where an unclosed bracket swallowed the text: on a line
+        after the bracket's, up to the `_NL` that ends it."""
+        return any(start <= index <= end for start, end in self.quiet)
 
 
 def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
@@ -70,10 +76,11 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
     out: list[Token] = []
     emit = out.append
     diagnostics: list[Diagnostic] = []
-    quiet: set[int] = set()
+    quiet: list[tuple[int, int]] = []
     levels: list[int] = [0]  # indentation columns of the open blocks
     aliases: list[set[int]] = [set()]  # columns that mean the same level after a bad dedent
     brackets: list[Token] = []  # open brackets, innermost last
+    opened_at: list[int] = []  # index in `out` of each open bracket
     line_open = False  # a statement line has started and not yet ended
     prev: Token | None = None  # previous significant token emitted on this logical line
     tabbed_lines: list[int] = []
@@ -96,8 +103,9 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
                 _span(opener, filename), "unclosed-bracket",
                 f"'{_SHOW[opener.type]}' is never closed (expected "
                 f"'{_show_closer(brackets[-1])}' before the statement on line {tok.line})"))
+            quiet.append((_next_line(out, opened_at[0]), len(out)))
             brackets.clear()
-            quiet.add(len(out))
+            opened_at.clear()
             emit(out[-1].point_after("_NL"))
             line_open = False
             prev = None
@@ -135,11 +143,13 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
 
         if kind in _CLOSER:
             brackets.append(tok)
-        elif kind in ("RPAR", "RSQB", "JV_CLOSE"):
-            for k in range(len(brackets) - 1, -1, -1):
-                if _CLOSER[brackets[k].type] == kind:
-                    del brackets[k:]
-                    break
+            opened_at.append(len(out))
+        elif kind in ("RPAR", "RSQB", "JV_CLOSE") and brackets:
+            # A closer closes its opener and all inside it; one that matches no open bracket
+            # closes the innermost (the parser reports the mismatch, once).
+            k = _matching(brackets, kind)
+            del brackets[k:]
+            del opened_at[k:]
         emit(tok)
         prev = tok
 
@@ -149,7 +159,7 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
             _span(opener, filename), "unclosed-bracket",
             f"'{_SHOW[opener.type]}' is never closed "
             f"(expected '{_show_closer(brackets[-1])}' before the end of the file)"))
-        quiet.add(len(out))
+        quiet.append((_next_line(out, opened_at[0]), len(out)))
         emit(out[-1].point_after("_NL"))
         line_open = False
     end = out[-1].point_after("_POS") if out else Token("_POS", "", 0, 1, 1, 1, 1, 0)
@@ -163,7 +173,7 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
             if more else ()
         diagnostics.append(error(first_tab, "tab-indent",
                                  "a tab in the indentation: use spaces", *notes))
-    return Layout(out, diagnostics, frozenset(quiet))
+    return Layout(out, diagnostics, tuple(quiet), frozenset(tabbed_lines))
 
 
 def _indent(column: int, tok: Token, levels: list[int], aliases: list[set[int]],
@@ -189,6 +199,23 @@ def _indent(column: int, tok: Token, levels: list[int], aliases: list[set[int]],
             f"this line is indented to column {column + 1}, which matches no enclosing "
             f"block (those start at column {enclosing})"))
         aliases[-1].add(column)
+
+
+def _next_line(out: Sequence[Token], index: int) -> int:
+    """The index of the first token after `out[index]` on a later line (or past the end)."""
+    line = out[index].line
+    k = index + 1
+    while k < len(out) and out[k].line == line:
+        k += 1
+    return k
+
+
+def _matching(brackets: Sequence[Token], closer: str) -> int:
+    """The index in `brackets` of the innermost opener `closer` closes (else the last)."""
+    for k in range(len(brackets) - 1, -1, -1):
+        if _CLOSER[brackets[k].type] == closer:
+            return k
+    return len(brackets) - 1
 
 
 def _starts_statement(raw: Sequence[Token], i: int) -> bool:

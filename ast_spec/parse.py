@@ -83,7 +83,7 @@ def _parse(text: str, filename: str) -> ParseResult:
     if not has_errors(diagnostics):
         program = _build(tables, lay.tokens, Builder(filename, text))
     if program is None:
-        lexical_lines = frozenset(d.span.line for d in lexical)
+        lexical_lines = frozenset(d.span.line for d in lexical) | lay.tab_lines
         diagnostics += _recover(tables, lay, filename, lexical_lines)
         if not has_errors(diagnostics):  # cannot happen: the two parsers agree
             diagnostics.append(error(Span.point(filename, 1, 1), "internal-error",
@@ -339,7 +339,7 @@ def _end_token(tokens: Sequence[Token]) -> Token:
 def _report(expected: set[str], tok: Token, filename: str, lay: Layout, index: int,
             lexical_lines: frozenset[int], diagnostics: list[Diagnostic]) -> None:
     """Add the diagnostic for a syntax error at `tok`, unless it only repeats one made."""
-    if index in lay.quiet or tok.line in lexical_lines:
+    if lay.is_quiet(index) or tok.line in lexical_lines:
         return
     span = Span(filename, tok.line, tok.column, tok.end_line,
                 max(tok.end_column, tok.column + 1) if tok.end_line == tok.line

@@ -1,0 +1,258 @@
+"""Every syntax diagnostic code, where it is reported (line and column), what it says, and
+error recovery: all errors are reported, each once, with no cascade."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from rdsl.ast_spec.parse import ParseResult, parse_bytes, parse_program
+from rdsl.ast_spec.source import Severity, render_all_text
+
+
+def diagnose(text: str) -> list[tuple[int, int, str]]:
+    result = parse_program(text, "e.rdsl")
+    assert result.program is None
+    return [(d.span.line, d.span.col, d.code) for d in result.diagnostics]
+
+
+def only(text: str) -> tuple[int, int, str, str]:
+    """The one diagnostic of `text`: line, column, code, message."""
+    result = parse_program(text, "e.rdsl")
+    assert result.program is None
+    assert len(result.diagnostics) == 1, [d.message for d in result.diagnostics]
+    d = result.diagnostics[0]
+    assert d.severity is Severity.ERROR and d.span.file == "e.rdsl"
+    return d.span.line, d.span.col, d.code, d.message
+
+
+# ---------------------------------------------------------------------- one code each
+
+
+@pytest.mark.parametrize("text, line, col, expected", [
+    ("repeat 3\n    f()\n", 1, 8, "expected '(' or the end of the line, found number 3"),
+    ("x = \n", 1, 5, "expected an expression, found the end of the line"),
+    ("f() g()\n", 1, 5, "expected the end of the line, found name 'g'"),
+    ("left_arm is\n", 1, 12, "expected a name, found the end of the line"),
+    ("CVector = 3\n", 1, 9, "expected a name, found '='"),
+    ("void f(CVector)\n    g()\n", 1, 15, "expected a name, found ')'"),
+    ("sync []\n", 1, 7, "expected a name, found ']'"),
+    ("sync [a.b]\n", 1, 8, "expected ']' or ',', found '.'"),
+    ("a.b.c()\n", 1, 4, "expected '(', found '.'"),
+    ("f(1 2)\n", 1, 5, "expected an operator, ')', ',' or a unit, found number 2"),
+    ("x = (1 + 2))\n", 1, 12, "expected an operator or the end of the line, found ')'"),
+    ("return\n", 1, 7, "expected an expression, found the end of the line"),
+    ("f(1]\n", 1, 4, "expected an operator, ')', ',' or a unit, found ']'"),
+    ("repeat (2)\nf()\n", 2, 1, "expected an indented block, found name 'f'"),
+    ("MirrorX\n", 1, 9, "expected an indented block, found the end of the file"),
+    ("f()\n    g()\n", 2, 5, "unexpected indentation"),
+    ("    f()\n", 1, 5, "unexpected indentation"),
+    ("[1 2 3]\n", 1, 1, "expected a statement or the end of the file, found '['"),
+    ("float x = 1 < 2\n", 1, 13, "expected an operator, a unit or the end of the line, "
+                                 "found '<'"),
+    ("f(<1 + 2>)\n", 1, 6, "expected '>', ',' or a unit, found '+'"),
+])
+def test_syntax_error(text: str, line: int, col: int, expected: str) -> None:
+    assert only(text) == (line, col, "syntax-error", only(text)[3])
+    assert only(text)[3].startswith(expected)
+
+
+def test_jvector_operator_hint() -> None:
+    result = parse_program("left_arm.moveTo(<0, a + 1, 2>)\n", "e.rdsl")
+    (d,) = result.diagnostics
+    assert any("parenthesised expression" in note for note in d.notes)
+
+
+def test_unexpected_indentation_explains_which_statements_open_blocks() -> None:
+    (d,) = parse_program("f()\n    g()\n", "e.rdsl").diagnostics
+    assert any("'repeat'" in note for note in d.notes)
+
+
+def test_tab_indent() -> None:
+    assert only("repeat\n\tf()\n") == (2, 1, "tab-indent",
+                                       "a tab in the indentation: use spaces")
+
+
+def test_tab_indent_is_reported_once_with_a_count_of_the_other_lines() -> None:
+    result = parse_program("repeat\n\tf()\n\tg()\n\th()\n", "e.rdsl")
+    (d,) = result.diagnostics
+    assert (d.span.line, d.code) == (2, "tab-indent")
+    assert d.notes == ("2 more lines are indented with tabs",)
+
+
+def test_a_tab_after_the_indentation_is_white_space() -> None:
+    assert parse_program("f(1,\t2)\t// x\n", "e.rdsl").diagnostics == []
+
+
+def test_bad_dedent() -> None:
+    line, col, code, message = only("repeat\n    f()\n  g()\n")
+    assert (line, col, code) == (3, 1, "bad-dedent")
+    assert "column 3" in message and "column 1, 5" not in message
+
+
+def test_bad_dedent_is_reported_once_for_a_run_of_lines() -> None:
+    assert diagnose("repeat\n    f()\n  g()\n  h()\n  k()\nm()\n") == [(3, 1, "bad-dedent")]
+
+
+def test_unterminated_comment() -> None:
+    assert only("f()\n/* never\nclosed\n") == (
+        2, 1, "unterminated-comment", "this '/*' comment is never closed by '*/'")
+
+
+@pytest.mark.parametrize("text, col, shown", [
+    ("f() @\n", 5, "'@'"),
+    ("f() $\n", 5, "'$'"),
+    ("x = 1 # 2\n", 7, "'#'"),
+    ("x = 1;\n", 6, "';'"),
+    ("float caf\u00e9 = 1\n", 10, "U+00E9"),
+    ("x = `a\n", 5, "'`'"),
+    ("x = 1\u00a0+ 2\n", 6, "U+00A0"),
+])
+def test_bad_character(text: str, col: int, shown: str) -> None:
+    line, got_col, code, message = only(text)
+    assert (line, got_col, code) == (1, col, "bad-character")
+    assert shown in message
+
+
+def test_nul_byte() -> None:
+    assert only("f(\x00)\n") == (1, 3, "bad-character", "NUL byte in the source")
+
+
+def test_a_run_of_bad_characters_is_one_diagnostic() -> None:
+    assert diagnose("x = 1 @@@ $$\n") == [(1, 7, "bad-character"), (1, 11, "bad-character")]
+
+
+@pytest.mark.parametrize("number", ["1e", "1.2.3", "12abc", "3e5e", "1..2", "0x10", "2kg"])
+def test_bad_number(number: str) -> None:
+    line, col, code, message = only(f"float x = {number}\n")
+    assert (line, col, code) == (1, 11, "bad-number")
+    assert f"'{number}' is not a number" in message
+
+
+def test_bad_encoding() -> None:
+    result = parse_bytes(b"f()\n  \xff\xfe g()\nh()\n", "e.rdsl")
+    assert [(d.span.line, d.span.col, d.code) for d in result.diagnostics] == [
+        (2, 3, "bad-encoding")]
+    assert "0xff" in result.diagnostics[0].message
+
+
+def test_valid_utf8_bytes_parse() -> None:
+    result = parse_bytes("// caf\u00e9\nf()\n".encode(), "e.rdsl")
+    assert result.diagnostics == [] and result.program is not None
+
+
+def test_unclosed_bracket_before_a_statement() -> None:
+    text = "f(1,\nrepeat\n    g()\nh()\n"
+    line, col, code, message = only(text)
+    assert (line, col, code) == (1, 2, "unclosed-bracket")
+    assert message == "'(' is never closed (expected ')' before the statement on line 2)"
+
+
+def test_unclosed_bracket_before_a_declaration_but_not_a_parameter() -> None:
+    assert diagnose("x = [1 2\nCVector v = x\n") == [(1, 5, "unclosed-bracket")]
+    assert parse_program("void f(float a,\n       float b)\n    g(a, b)\n",
+                         "e.rdsl").diagnostics == []
+
+
+def test_unclosed_bracket_at_the_end_of_the_file() -> None:
+    assert only("g(1, [2\n") == (1, 2, "unclosed-bracket",
+                                 "'(' is never closed (expected ']' before the end of the file)")
+
+
+def test_unclosed_jvector() -> None:
+    assert diagnose("left_arm.moveTo(<1 2 3)\n") == [(1, 23, "syntax-error")]
+
+
+# ---------------------------------------------------------------------- recovery
+
+
+def test_every_error_is_reported_sorted_each_once() -> None:
+    text = ("x = (1 +\n"                  # 1: unclosed
+            "CVector y = [1 2 3]\n"       # 2: fine
+            "repeat 3\n"                  # 3: syntax
+            "    left_arm.moveTo(y)\n"    # 4: (block of the bad repeat: skipped)
+            "float z = 1 @ 2\n"           # 5: bad character (no syntax error too)
+            "left_arm.moveTo(<1 2 + 3>)\n"  # 6: syntax
+            "z = 4 4\n"                   # 7: syntax
+            "repeat (2)\n"                # 8
+            "z = 1\n"                     # 9: syntax (no block)
+            "transform\n"                 # 10: syntax
+            "    f()\n"                   # 11
+            "f(1 2)\n"                    # 12: syntax
+            "good()\n"
+            "/* never closed\n")          # 14: unterminated
+    assert diagnose(text) == [
+        (1, 5, "unclosed-bracket"),
+        (3, 8, "syntax-error"),
+        (5, 13, "bad-character"),
+        (6, 22, "syntax-error"),
+        (7, 7, "syntax-error"),
+        (9, 1, "syntax-error"),
+        (10, 10, "syntax-error"),
+        (12, 5, "syntax-error"),
+        (14, 1, "unterminated-comment"),
+    ]
+
+
+def test_errors_inside_blocks_and_after_them() -> None:
+    text = ("void Arm.f(CVector p)\n"
+            "    Arm.moveTo(p +)\n"        # 2
+            "    repeat (2)\n"
+            "        Arm.moveTo(p p)\n"    # 4
+            "        Arm.moveTo(p)\n"
+            "    Arm.moveTo(p))\n"         # 6
+            "sync [a b\n"                  # 7: unclosed (f() is read as an element)
+            "f()\n")
+    assert diagnose(text) == [(2, 19, "syntax-error"), (4, 22, "syntax-error"),
+                              (6, 18, "syntax-error"), (7, 6, "unclosed-bracket")]
+
+
+def test_an_erroneous_block_header_skips_its_block_only() -> None:
+    text = "repeat 3\n    f(\n    g(((\nh(\nrepeat\n    k()\nk(\n"
+    assert diagnose(text) == [(1, 8, "syntax-error"), (2, 6, "unclosed-bracket"),
+                              (7, 2, "unclosed-bracket")]
+
+
+def test_diagnostics_render_with_the_source_line_and_a_caret() -> None:
+    text = "f()\nrepeat 3\n    f()\n"
+    result = parse_program(text, "e.rdsl")
+    assert render_all_text(result.diagnostics, {"e.rdsl": text}) == (
+        "e.rdsl:2:8: error: expected '(' or the end of the line, found number 3 "
+        "[syntax-error]\n"
+        "    repeat 3\n"
+        "           ^")
+
+
+_STATEMENTS = ["f()", "x = 1", "CVector v = [1 2 3 4 5 6]", "left_arm.moveTo(v)",
+               "sync [a b]", "a is B", "JVector j = <1, -2>", "float y = (1 + 2) * 3"]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.sampled_from(_STATEMENTS), min_size=1, max_size=25),
+       st.data())
+def test_one_diagnostic_per_broken_line(lines: list[str], data: st.DataObject) -> None:
+    """Breaking some lines of a valid program (a stray token at the end) gives exactly one
+    syntax error on each broken line, and nothing else."""
+    broken = data.draw(st.sets(st.integers(0, len(lines) - 1), min_size=1))
+    junk = data.draw(st.sampled_from([")", "]", "= =", "+", "repeat", "7 7", ",", "."]))
+    text = "".join(line + (" " + junk if i in broken else "") + "\n"
+                   for i, line in enumerate(lines))
+    result = parse_program(text, "e.rdsl")
+    assert result.program is None
+    assert [(d.span.line, d.code) for d in result.diagnostics] == [
+        (i + 1, "syntax-error") for i in sorted(broken)]
+
+
+def _codes(result: ParseResult) -> set[str]:
+    return {d.code for d in result.diagnostics}
+
+
+def test_every_code_is_kebab_case() -> None:
+    texts = ["repeat 3\n", "repeat\n\tf()\n", "repeat\n  f()\n g()\n", "/*", "@", "1e",
+             "f(\n"]
+    codes = set().union(*(_codes(parse_program(t, "e.rdsl")) for t in texts))
+    assert codes == {"syntax-error", "tab-indent", "bad-dedent", "unterminated-comment",
+                     "bad-character", "bad-number", "unclosed-bracket"}
+    assert all(re.fullmatch(r"[a-z]+(-[a-z]+)*", c) for c in codes)
