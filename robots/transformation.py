@@ -204,7 +204,7 @@ def translate_has_angles(v: CVectorValue | Sequence[float]) -> bool:
 def scale(s: float) -> Transformation:
     """`Scale s`: multiplies positions by s > 0; ValueError otherwise."""
     if not (math.isfinite(s) and s > 0):
-        raise ValueError(f"Scale needs a factor > 0, got {_fmt(float(s))}")
+        raise ValueError(f"Scale needs a factor greater than 0, found {_fmt(float(s))}")
     return Transformation(s, _IDENTITY3, (0.0, 0.0, 0.0), _IDENTITY3)
 
 

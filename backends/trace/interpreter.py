@@ -321,7 +321,7 @@ class Interpreter:
             case ir.VarRef(var=var, name=name, loc=loc):
                 found = env.frame.read(var)
                 if found is None:
-                    raise self._error(loc, "uninitialised-variable",
+                    raise self._error(loc, "read-before-assignment",
                                       f"variable '{name}' is read before it has a value")
                 return found
             case ir.Unary(operand=operand):
@@ -348,7 +348,7 @@ class Interpreter:
                 try:
                     return tf.construct(kind, arg)
                 except ValueError as err:
-                    code = "bad-scale" if kind == "Scale" else "bad-transformation"
+                    code = "scale-not-positive" if kind == "Scale" else "bad-transformation"
                     raise self._error(loc, code, str(err)) from None
             case ir.CallValue(function=fid, arguments=args, loc=loc):
                 value = yield from self._call(fid, args, env, loc)

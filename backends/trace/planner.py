@@ -80,41 +80,49 @@ class MotionPlanner(Protocol):
         ...
 
 
-def _describe_joint_value(spec: JointSpec, si: float) -> str:
-    if spec.kind == "prismatic":
-        return f"{si:g} m"
-    return f"{math.degrees(si):g} deg"
+def _user_value(spec: JointSpec, si: float) -> float:
+    """An SI joint value in the language's units: metres, or degrees for rotations."""
+    return si if spec.kind == "prismatic" else math.degrees(si)
+
+
+def _plural(n: int, word: str) -> str:
+    return f"{n} {word}" + ("" if n == 1 else "s")
 
 
 def jvector_to_si(value: JVectorValue, joints: tuple[str, ...],
-                  specs: Mapping[str, JointSpec]) -> tuple[float, ...]:
+                  specs: Mapping[str, JointSpec],
+                  component: str = "the component") -> tuple[float, ...]:
     """A JVector (degrees for revolute, metres for prismatic joints) to SI joint values.
 
     Raises PlanningError for a length mismatch, an unknown joint, a non-finite value or a value
-    outside the joint's limits (A9: a run-time error naming the value).
+    outside the joint's limits (A9: a run-time error naming the value). The messages and codes
+    are those of the static check (`analysis.joint_targets`), so that a limit reads the same
+    whether it is found before or during the run.
     """
     if len(value.values) != len(joints):
         raise PlanningError(
-            f"the JVector has {len(value.values)} values but the component has "
-            f"{len(joints)} joints ({', '.join(joints)})", "jvector-length")
+            f"{component} has {_plural(len(joints), 'joint')}, but the JVector has "
+            f"{_plural(len(value.values), 'value')} (joints: {', '.join(joints)})",
+            "jvector-length")
     result: list[float] = []
-    for joint, user_value in zip(joints, value.values, strict=True):
+    for index, (joint, user_value) in enumerate(zip(joints, value.values, strict=True), 1):
         spec = specs.get(joint)
         if spec is None:
             raise PlanningError(f"no joint type is known for joint '{joint}'", "unknown-joint")
+        unit = "m" if spec.kind == "prismatic" else "deg"
+        where = f"joint {index} of {component} ({joint})"
         if not math.isfinite(user_value):
-            raise PlanningError(f"joint '{joint}' target {user_value} is not finite",
-                                "joint-out-of-limits")
+            raise PlanningError(f"{where} is {user_value}, not a finite value", "joint-limit")
         si = float(user_value) if spec.kind == "prismatic" else math.radians(user_value)
         if spec.kind != "continuous" and (
             (spec.lower is not None and si < spec.lower - LIMIT_TOL)
             or (spec.upper is not None and si > spec.upper + LIMIT_TOL)
         ):
-            low = "-inf" if spec.lower is None else _describe_joint_value(spec, spec.lower)
-            high = "inf" if spec.upper is None else _describe_joint_value(spec, spec.upper)
+            low = "-inf" if spec.lower is None else f"{_user_value(spec, spec.lower):g}"
+            high = "inf" if spec.upper is None else f"{_user_value(spec, spec.upper):g}"
             raise PlanningError(
-                f"joint '{joint}' target {_describe_joint_value(spec, si)} is outside its "
-                f"limits [{low}, {high}]", "joint-out-of-limits")
+                f"{where} is {user_value:g} {unit}, outside its limits [{low}, {high}] {unit}",
+                "joint-limit")
         result.append(si)
     return tuple(result)
 
@@ -147,7 +155,7 @@ class UnitPlanner:
     def plan(self, request: PlanRequest) -> PlannedMotion:
         target = request.target
         if isinstance(target, JVectorValue):
-            values = jvector_to_si(target, request.joints, self.joints)
+            values = jvector_to_si(target, request.joints, self.joints, request.component)
             return PlannedMotion(values, None, self.duration)
         if isinstance(target, CVectorValue):
             return PlannedMotion(None, cvector_pose_si(target), self.duration)

@@ -44,10 +44,10 @@ def test_jvector_outside_joint_limits_names_motion_component_joint_and_value() -
                    move("left_arm", jv(0, 50, 0, 0, 0, 0, 0), 3, col=5))
     err = run_error(prog)
     d = err.diagnostic
-    assert (d.span.line, d.span.col, d.code) == (3, 5, "joint-out-of-limits")
+    assert (d.span.line, d.span.col, d.code) == (3, 5, "joint-limit")
     assert str(err) == (
-        "test.rdsl:3:5: error: left_arm.moveTo(<0 50 0 0 0 0 0>): joint 'yumi_joint_2_l' "
-        "target 50 deg is outside its limits [-143.5 deg, 43.5 deg] [joint-out-of-limits]")
+        "test.rdsl:3:5: error: left_arm.moveTo(<0 50 0 0 0 0 0>): joint 2 of left_arm "
+        "(yumi_joint_2_l) is 50 deg, outside its limits [-143.5, 43.5] deg [joint-limit]")
     assert err.trace is not None
     assert [m.line for m in err.trace.motions] == [1, 2]  # what ran before the error
     assert err.trace.makespan == 1.0
@@ -55,15 +55,16 @@ def test_jvector_outside_joint_limits_names_motion_component_joint_and_value() -
 
 def test_prismatic_limits_are_in_metres() -> None:
     err = run_error(program(move("left_gripper", jv(0.03), 4)))
-    assert "joint 'gripper_l_joint' target 0.03 m is outside its limits [0 m, 0.025 m]" \
-        in err.diagnostic.message
+    assert err.diagnostic.message == ("left_gripper.moveTo(<0.03>): joint 1 of left_gripper "
+                                      "(gripper_l_joint) is 0.03 m, outside its limits "
+                                      "[0, 0.025] m")
 
 
 def test_jvector_of_the_wrong_length() -> None:
     err = run_error(program(move("left_gripper", jv(0, 0), 2)))
     assert err.diagnostic.code == "jvector-length"
-    assert "left_gripper.moveTo(<0 0>): the JVector has 2 values but the component has 1 " \
-        "joints (gripper_l_joint)" == err.diagnostic.message
+    assert err.diagnostic.message == ("left_gripper.moveTo(<0 0>): left_gripper has 1 joint, "
+                                      "but the JVector has 2 values (joints: gripper_l_joint)")
 
 
 def test_negative_repeat_count() -> None:
@@ -80,7 +81,7 @@ def test_variable_read_before_it_has_a_value() -> None:
                                                                           line=2), 2))
     err = run_error(prog)
     assert err.diagnostic.message == "variable 'x' is read before it has a value"
-    assert (err.diagnostic.span.line, err.diagnostic.code) == (2, "uninitialised-variable")
+    assert (err.diagnostic.span.line, err.diagnostic.code) == (2, "read-before-assignment")
 
 
 def test_global_read_by_a_function_called_before_its_declaration_runs() -> None:
@@ -106,8 +107,8 @@ def test_scale_must_be_positive_at_run_time() -> None:
                    transform(make_t("Scale", var("s", "float", 1), line=2),
                              move("left_arm", P, 3), line=2))
     err = run_error(prog)
-    assert (err.diagnostic.span.line, err.diagnostic.code) == (2, "bad-scale")
-    assert "Scale needs a factor > 0, got 0" in err.diagnostic.message
+    assert (err.diagnostic.span.line, err.diagnostic.code) == (2, "scale-not-positive")
+    assert "Scale needs a factor greater than 0, found 0" in err.diagnostic.message
 
 
 def test_unbounded_recursion_is_a_diagnostic_not_a_python_error() -> None:

@@ -52,6 +52,6 @@ def test_real_limits_are_enforced(yumi: RobotModel) -> None:
     prog = lowered(yumi, motion(yumi, "left_arm", 4, target=jv(0, too_far, 0, 0, 0, 0, 0)))
     with pytest.raises(RunError) as info:
         run_trace(prog, unit_planner_for(yumi))
-    assert info.value.diagnostic.code == "joint-out-of-limits"
-    assert f"joint 'yumi_joint_2_l' target {too_far:g} deg is outside its limits" \
+    assert info.value.diagnostic.code == "joint-limit"
+    assert f"joint 2 of left_arm (yumi_joint_2_l) is {too_far:g} deg, outside its limits" \
         in info.value.diagnostic.message

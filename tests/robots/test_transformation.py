@@ -172,9 +172,9 @@ def test_translate_ignores_angles_and_reports_them() -> None:
 
 @pytest.mark.parametrize("bad", [0.0, -1.0, math.nan, math.inf])
 def test_scale_must_be_positive(bad: float) -> None:
-    with pytest.raises(ValueError, match="Scale needs a factor > 0"):
+    with pytest.raises(ValueError, match="Scale needs a factor greater than 0"):
         tf.scale(bad)
-    with pytest.raises(ValueError, match="> 0"):
+    with pytest.raises(ValueError, match="greater than 0, found"):
         tf.construct("Scale", bad)
 
 
