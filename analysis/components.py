@@ -26,7 +26,17 @@ from rdsl.analysis import diagnostics as diagnostics_
 from rdsl.analysis import robot as robot_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node, Opt
-from rdsl.ast_spec.rdsl_nodes import Call, Compilation, CompUse, FuncDecl, IsStmt, Sync
+from rdsl.ast_spec.rdsl_nodes import (
+    Call,
+    Compilation,
+    CompUse,
+    FuncDecl,
+    IsStmt,
+    Repeat,
+    Stmt,
+    Sync,
+    TransformBlock,
+)
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.robots.model import Group
 
@@ -61,16 +71,42 @@ def context_of(node: Node) -> Node | None:
     return parent
 
 
+@attrs.frozen
+class Declarations:
+    """The `is` statements and function declarations of a program, in program order:
+    everything components and function lookup are built from."""
+
+    in_order: tuple[IsStmt | FuncDecl, ...]
+    is_stmts: tuple[IsStmt, ...]
+    functions: tuple[FuncDecl, ...]
+
+
+@aspect.syn(Compilation)
+def declarations(root: Compilation) -> Declarations:
+    """One pass over the statements (not the expressions) of the program. Nested ones count
+    too: misplaced declarations are placement errors, reported elsewhere, and must not
+    cascade into unknown components or functions here."""
+    found: list[IsStmt | FuncDecl] = []
+    pending: list[Stmt] = list(reversed(root.program.stmt_list))
+    while pending:
+        stmt = pending.pop()
+        if isinstance(stmt, IsStmt | FuncDecl):
+            found.append(stmt)
+        if isinstance(stmt, FuncDecl | Repeat | TransformBlock):
+            pending.extend(reversed(stmt.body.stmt_list))
+    return Declarations(tuple(found), tuple(s for s in found if isinstance(s, IsStmt)),
+                        tuple(s for s in found if isinstance(s, FuncDecl)))
+
+
 def _implying_uses(root: Compilation) -> Iterator[CompUse]:
     """Component names that introduce an abstract component, in program order: both sides of
-    `is` statements and function receivers (anywhere: misplaced ones are placement errors,
-    reported elsewhere, and must not cascade here)."""
-    for node in root.program.walk():
-        if isinstance(node, IsStmt):
-            yield node.sub
-            yield node.super
-        elif isinstance(node, FuncDecl) and node.receiver is not None:
-            yield node.receiver
+    `is` statements and function receivers."""
+    for stmt in declarations(root).in_order:
+        if isinstance(stmt, IsStmt):
+            yield stmt.sub
+            yield stmt.super
+        elif stmt.receiver is not None:
+            yield stmt.receiver
 
 
 # ---------------------------------------------------------------- the components
@@ -106,9 +142,7 @@ def is_graph(root: Compilation) -> nx.DiGraph:
     graph = nx.DiGraph()
     graph.add_nodes_from(known)
     order = 0
-    for node in root.program.walk():
-        if not isinstance(node, IsStmt):
-            continue
+    for node in declarations(root).is_stmts:
         sub, sup = node.sub.name, node.super.name
         if known[sup].is_concrete or graph.has_edge(sub, sup):
             continue
@@ -243,8 +277,8 @@ def _excused(root: Compilation) -> set[str]:
     reported: on an `is` cycle, or the sub of an `is` statement with a concrete super."""
     excused = {name for _, path in cycles(root) for name in path}
     known = components(root)
-    excused.update(node.sub.name for node in root.program.walk()
-                   if isinstance(node, IsStmt) and node.super.name in known
+    excused.update(node.sub.name for node in declarations(root).is_stmts
+                   if node.super.name in known
                    and known[node.super.name].is_concrete)
     return excused
 

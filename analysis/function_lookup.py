@@ -70,17 +70,11 @@ def signature_text(sig: Signature) -> str:
     return f"{prefix}{name}({', '.join(params)})"
 
 
-def _user_declarations(root: Compilation) -> list[FuncDecl]:
-    """Every user declaration, in program order (misplaced ones too: placement reports them,
-    and calls to them must not cascade)."""
-    return [n for n in root.program.walk() if isinstance(n, FuncDecl)]
-
-
 @aspect.syn(Compilation)
 def first_declarations(root: Compilation) -> dict[Signature, FuncDecl]:
     """Signature -> the declaration that counts: the predefined one, else the first user one."""
     first: dict[Signature, FuncDecl] = {}
-    for f in (*predefined_.predefined(root), *_user_declarations(root)):
+    for f in (*predefined_.predefined(root), *components_.declarations(root).functions):
         first.setdefault(signature(f), f)
     return first
 
