@@ -534,7 +534,9 @@ def _slots(container: Expr) -> Iterator[tuple[Expr, UnitKind | None, str]]:
         yield container.factor, None, "Scale"
 
 
-def _unit_problems(container: Expr) -> list[Diagnostic]:
+def unit_problems(container: Expr) -> list[Diagnostic]:
+    """The unit mismatches of the elements of a vector literal or the argument of a
+    Rotate/Scale literal (other aspects may skip value checks where there are some)."""
     found: list[Diagnostic] = []
     for element, slot, name in _slots(container):
         kind = unit_kind(element)
@@ -547,22 +549,22 @@ def _unit_problems(container: Expr) -> list[Diagnostic]:
 
 @aspect.contribute("problems", on=CVectorLit, each=True)
 def _cvector_units(v: CVectorLit) -> list[Diagnostic]:
-    return _unit_problems(v)
+    return unit_problems(v)
 
 
 @aspect.contribute("problems", on=JVectorLit, each=True)
 def _jvector_units(v: JVectorLit) -> list[Diagnostic]:
-    return _unit_problems(v)
+    return unit_problems(v)
 
 
 @aspect.contribute("problems", on=RotateLit, each=True)
 def _rotate_units(t: RotateLit) -> list[Diagnostic]:
-    return _unit_problems(t)
+    return unit_problems(t)
 
 
 @aspect.contribute("problems", on=ScaleLit, each=True)
 def _scale_units(t: ScaleLit) -> list[Diagnostic]:
-    return _unit_problems(t)
+    return unit_problems(t)
 
 
 def _translate_with_angles(t: TranslateLit) -> bool:
