@@ -9,7 +9,8 @@ Expressions (A3):
 - a number literal is an `int` when written as digits without a unit, else a `float` (a
   unit converts: `25 mm` is 0.025 m, `1 rad` 57.29...°);
 - `+ -`: int with int is int, numbers otherwise float; CVector with CVector, JVector with
-  JVector; `*`: numbers, number with vector either way round; `/`: numbers (always a float),
+  JVector of the same length where both lengths are known (`jvector-length-mismatch`);
+  `*`: numbers, number with vector either way round; `/`: numbers (always a float),
   vector by number; unary `-` on numbers and vectors; `<<` on two Transformations;
 - vector literals: their elements are numbers; a CVector has exactly six (`cvector-length`);
 - `Scale s`, `RotateX/Y/Z a` take a number, `Translate v` a CVector; all are Transformations;
@@ -169,6 +170,11 @@ def _additive(e: Add | Sub, symbol: str) -> Typing:
     if left in NUMBERS and right in NUMBERS:
         return Typing("int" if left == right == "int" else "float")
     if left == right and left in VECTORS:
+        sizes = jvector_length(e.left), jvector_length(e.right)
+        if left == "JVector" and None not in sizes and sizes[0] != sizes[1]:
+            return Typing(ERROR, error(e.span, "jvector-length-mismatch",
+                                       f"operator '{symbol}' needs JVectors of one length, "
+                                       f"found {sizes[0]} and {sizes[1]} elements"))
         return Typing(left)
     return _operator_mismatch(e, symbol, left, right)
 
@@ -245,6 +251,57 @@ def _rotate(e: RotateLit) -> Typing:
 @typing.equation(MirrorLit)
 def _mirror(e: MirrorLit) -> Typing:
     return Typing("Transformation")
+
+
+@aspect.syn(Expr)
+def jvector_length(e: Expr) -> int | None:
+    """The number of elements of a JVector expression where it is known statically (a
+    literal, a variable holding its initialiser, arithmetic on those), else None."""
+    return None
+
+
+@jvector_length.equation(JVectorLit)
+def _literal_length(e: JVectorLit) -> int | None:
+    return len(e.element_list)
+
+
+@jvector_length.equation(VarUse)
+def _variable_length(e: VarUse) -> int | None:
+    declaration = name_binding_.decl(e)
+    if (isinstance(declaration, VarDecl) and declaration.type.name == "JVector"
+            and declaration.init is not None and not name_binding_.is_assigned(declaration)):
+        return jvector_length(declaration.init)
+    return None
+
+
+def _either_length(left: Expr, right: Expr) -> int | None:
+    found = jvector_length(left)
+    return found if found is not None else jvector_length(right)
+
+
+@jvector_length.equation(Add)
+def _add_length(e: Add) -> int | None:
+    return _either_length(e.left, e.right)
+
+
+@jvector_length.equation(Sub)
+def _sub_length(e: Sub) -> int | None:
+    return _either_length(e.left, e.right)
+
+
+@jvector_length.equation(Mul)
+def _mul_length(e: Mul) -> int | None:
+    return _either_length(e.left, e.right)
+
+
+@jvector_length.equation(Div)
+def _div_length(e: Div) -> int | None:
+    return jvector_length(e.left)
+
+
+@jvector_length.equation(Neg)
+def _neg_length(e: Neg) -> int | None:
+    return jvector_length(e.operand)
 
 
 def type_of(e: Expr) -> str:

@@ -241,3 +241,22 @@ def test_number_arithmetic_is_int_exactly_when_all_ints_and_no_division(
     init, diagnostics = probe(text)
     assert types.type_of(init) == ("int" if is_int else "float")
     assert all(d.code == "division-by-zero" for d in diagnostics)
+
+
+@pytest.mark.parametrize(("expression", "message"), [
+    ("<1, 2> + <1, 2, 3>", "operator '+' needs JVectors of one length, found 2 and 3 elements"),
+    ("q - <1, 2> * 2", "operator '-' needs JVectors of one length, found 7 and 2 elements"),
+])
+def test_jvector_arithmetic_needs_equal_known_lengths(expression: str, message: str) -> None:
+    init, diagnostics = probe(expression, "JVector")
+    assert types.type_of(init) == types.ERROR
+    assert [(d.code, d.message) for d in diagnostics] == [("jvector-length-mismatch", message)]
+
+
+def test_jvector_lengths_flow_through_variables_and_arithmetic() -> None:
+    init, diagnostics = probe("-(q * 2) / 3 + q", "JVector")
+    assert not diagnostics
+    assert types.jvector_length(init) == 7
+    root, _ = analysed("JVector j = <1, 2>\nj = <1, 2, 3>\nJVector k = j + <1, 2>\n")
+    (k,) = [n for n in root.walk() if isinstance(n, VarDecl) and n.name == "k"]
+    assert k.init is not None and types.jvector_length(k.init.left) is None  # assigned
