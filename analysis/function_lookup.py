@@ -186,6 +186,7 @@ class Ambiguity:
 
     candidates: tuple[FuncDecl, ...]
     why: str
+    hint: str = "convert an argument (write 1.0 for a float) to choose one overload"
 
 
 Lookup = Target | Ambiguity | None
@@ -223,7 +224,8 @@ def _via_subgroups(root: Compilation, component: str, name: str,
         return offers[0][1]
     decls = tuple(d for _, found in offers for d in _decls_of(found))
     subgroups = " and ".join(s for s, _ in offers)
-    return Ambiguity(decls, f"subgroups {subgroups} of {component} both offer it")
+    return Ambiguity(decls, f"subgroups {subgroups} of {component} both offer it",
+                     f"declare it on {component} itself to choose")
 
 
 def _decls_of(found: Target | Ambiguity) -> tuple[FuncDecl, ...]:
@@ -356,8 +358,7 @@ def call_problems(call: Call) -> list[Diagnostic]:
         candidates = ", ".join(signature_text(signature(d)) for d in found.candidates)
         return [error(span, "ambiguous-call",
                       f"call '{_call_text(call, args)}' is ambiguous: {found.why}",
-                      f"candidates: {candidates}",
-                      "declare it on the receiver itself to choose")]
+                      f"candidates: {candidates}", found.hint)]
     if found is None:
         if ERROR_TYPE in args and _name_available(root, call):
             return []  # an argument is already wrong

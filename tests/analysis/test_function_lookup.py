@@ -6,8 +6,8 @@ from functools import cache
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from rdsl.analysis import components, language
 from rdsl.analysis import function_lookup as lookup
-from rdsl.analysis import language
 from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.rdsl_nodes import Call, Compilation, FuncDecl, PredefinedFunc
 from rdsl.ast_spec.source import Diagnostic
@@ -346,3 +346,35 @@ def test_dispatch_picks_the_first_implementation_on_the_depth_first_walk(
     assert (found.receiver.name if found is not None and found.receiver else None) == expected
     if expected is None:
         assert "unknown-function" in codes(root)
+
+
+STATEMENTS = (
+    "left_arm is Arm", "right_arm is Arm", "left_gripper is Arm", "Arm is Limb",
+    "left_gripper is Hand", "Hand is Limb", "Limb is Arm",
+    "void Arm.f(CVector p)\n    Arm.moveTo(p)",
+    "void Limb.f(float x)\n    Limb.home()",
+    "void Hand.g()\n    Hand.open()\n    Hand.f(1)",
+    "float Limb.h()\n    return 1.0",
+    "void f(int a)\n    left_arm.f([0.4, 0, 0.2, 0, 0, 0])",
+    "left_arm.f([0.4, 0, 0.2, 0, 0, 0])", "right_arm.f(2)", "left_gripper.g()",
+    "Arm.f(1)", "f(1)", "f(1.5)", "both_arms.f(1)", "both_arms.moveTo([0.4, 0, 0.2, 0, 0, 0])",
+    "float y = left_arm.h() + Limb.h()", "lft_arm.home()", "left_arm.moveTo(zz)",
+)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.sampled_from(STATEMENTS), max_size=10))
+def test_a_call_that_does_not_resolve_is_always_reported(statements: list[str]) -> None:
+    root = analysed("".join(f"{s}\n" for s in statements))
+    reported = language.diagnostics(root)
+    for call in calls(root):
+        if lookup.resolve(call) is not None:
+            continue
+        span = call.span
+        assert span is not None
+        inside = [d for d in reported if (span.line, span.col) <= (d.span.line, d.span.col)
+                  and (d.span.end_line, d.span.end_col) <= (span.end_line, span.end_col)]
+        receiver = call.receiver
+        memberless = receiver is not None and not components.concrete_members(root,
+                                                                                receiver.name)
+        assert inside or memberless, f"{call.name} unresolved without a diagnostic"
