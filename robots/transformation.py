@@ -262,10 +262,11 @@ def mirror_z() -> Transformation:
     return _mirror(2)
 
 
-def construct(kind: TransformationKind, argument: CVectorValue | float | None) -> Transformation:
+def construct(kind: TransformationKind, argument: object) -> Transformation:
     """The constructor named by the language keyword `kind` (lowered `MakeTransformation`).
 
-    Raises ValueError for a bad argument (Scale <= 0, a missing or mistyped argument).
+    `argument` is a CVectorValue for Translate, a number for Scale and Rotate*, ignored for
+    Mirror*. Raises ValueError for a bad argument (Scale <= 0, a missing or mistyped one).
     """
     if kind.startswith("Mirror"):
         return _mirror("XYZ".index(kind[-1]))

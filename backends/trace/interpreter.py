@@ -20,7 +20,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Generator, Iterator
-from typing import Literal, TypeAlias
+from typing import Literal, TypeAlias, cast
 
 import attrs
 from rdsl.ast_spec.source import Diagnostic, warning
@@ -251,20 +251,18 @@ class Interpreter:
                            m.state, m.loc)
 
     def _repeat(self, r: ir.Repeat, env: _Env) -> _Stmts:
-        if r.count is None:
-            for index in itertools.count():
-                yield IterationEvent(r.loc, None, index)
-                returned = yield from self._block(r.body, env)
-                if returned is not None:
-                    return returned
-        count = yield from self._eval(r.count, env)
-        if not isinstance(count, int):
-            raise self._error(r.count.loc, "type-mismatch",
-                              f"a repeat count must be an int, got {describe(count)}")
-        if count < 0:
-            raise self._error(r.count.loc, "negative-repeat-count",
-                              f"the repeat count is {count}; it must be >= 0")
-        for index in range(count):
+        count_expr, count = r.count, None
+        if count_expr is not None:
+            value = yield from self._eval(count_expr, env)
+            if not isinstance(value, int):
+                raise self._error(count_expr.loc, "type-mismatch",
+                                  f"a repeat count must be an int, got {describe(value)}")
+            if value < 0:
+                raise self._error(count_expr.loc, "negative-repeat-count",
+                                  f"the repeat count is {value}; it must be >= 0")
+            count = value
+        indices = itertools.count() if count is None else range(count)
+        for index in indices:
             yield IterationEvent(r.loc, count, index)
             returned = yield from self._block(r.body, env)
             if returned is not None:
@@ -317,7 +315,7 @@ class Interpreter:
     def _eval_unchecked(self, e: ir.Expr, env: _Env) -> Generator[Event, object, Value]:
         match e:
             case ir.Const(value=value):
-                return value
+                return cast(Value, value)  # lowering puts only run-time values in a Const
             case ir.VarRef(var=var, name=name, loc=loc):
                 found = env.frame.read(var)
                 if found is None:

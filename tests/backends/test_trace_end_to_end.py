@@ -83,8 +83,9 @@ def test_language_example_mirrored_targets(tmp_path: Path, yumi: RobotModel) -> 
                 4: (0.4, -0.2, 0.2, pi, 0, -pi / 2), 5: (0.4, -0.2, 0.1, pi, 0, -pi / 2),
                 8: (0.4, 0.2, 0.25, pi, 0, pi / 2)}
     for i, pose in expected.items():
-        assert motions[i].target_pose is not None and motions[i].target_joints is None
-        np.testing.assert_allclose(motions[i].target_pose, pose, atol=1e-12)
+        target = motions[i].target_pose
+        assert target is not None and motions[i].target_joints is None
+        np.testing.assert_allclose(np.array(target), np.array(pose), atol=1e-12)
     # the JVector is in the YuMi's chain order 1, 2, 7, 3, 4, 5, 6, converted to radians
     right = motions[9].target_joints
     assert right is not None

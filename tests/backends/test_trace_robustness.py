@@ -4,20 +4,31 @@ Python traceback). Hypothesis builds random statements over random values and ex
 from __future__ import annotations
 
 import math
+from typing import Literal, cast
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Loc
+from rdsl.backends.lowered import Loc, TypeName
 from rdsl.backends.trace import RunError, run_trace
 from rdsl.backends.trace.trace_format import dumps as trace_dumps
 from rdsl.backends.trace.trace_format import loads
 from rdsl.robots import transformation as tf
-from trace_builders import COMPONENT_JOINTS, COMPONENTS, cv, jv, make_t, num, program, unit_planner
+from trace_builders import (
+    COMPONENT_JOINTS,
+    COMPONENTS,
+    KINDS,
+    BinaryOp,
+    cv,
+    jv,
+    make_t,
+    num,
+    program,
+    unit_planner,
+)
 
 VARS = ("a@1", "b@2", "c@3")
 TYPES = ("int", "float", "CVector", "JVector", "Transformation")
-KINDS = ("Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX", "MirrorY", "MirrorZ")
 numbers = st.one_of(st.integers(-5, 5), st.integers(-2**63, 2**63 - 1),
                     st.floats(-1e3, 1e3), st.sampled_from([0.0, math.inf, -1e308, 1e308]))
 
@@ -34,7 +45,7 @@ def _compound(children: st.SearchStrategy[ir.Expr]) -> st.SearchStrategy[ir.Expr
     loc = Loc(2, 3)
     return st.one_of(
         st.tuples(st.sampled_from(["+", "-", "*", "/", "<<"]), children, children).map(
-            lambda t: ir.Binary(t[0], t[1], t[2], "float", loc)),
+            lambda t: ir.Binary(cast(BinaryOp, t[0]), t[1], t[2], "float", loc)),
         children.map(lambda e: ir.Unary("-", e, "float", loc)),
         st.lists(children, min_size=5, max_size=7).map(lambda es: ir.MakeCVector(tuple(es), loc)),
         st.lists(children, min_size=1, max_size=3).map(lambda es: ir.MakeJVector(tuple(es), loc)),
@@ -64,14 +75,14 @@ def _statements(children: st.SearchStrategy[ir.Stmt]) -> st.SearchStrategy[ir.St
 
 
 def _motion(component: str, target: ir.Expr | None) -> ir.Motion:
-    kind = "moveTo" if target is not None else "state"
+    kind: Literal["moveTo", "state"] = "moveTo" if target is not None else "state"
     return ir.Motion(component, kind, target, None if target else "open",
                      COMPONENT_JOINTS[component], Loc(6, 1))
 
 
 simple = st.one_of(
     st.tuples(st.sampled_from(VARS), st.sampled_from(TYPES), st.none() | expressions).map(
-        lambda t: ir.Declare(t[0], t[0][0], t[1], t[2], Loc(7, 1))),
+        lambda t: ir.Declare(t[0], t[0][0], cast(TypeName, t[1]), t[2], Loc(7, 1))),
     st.tuples(st.sampled_from(VARS), expressions).map(
         lambda t: ir.Assign(t[0], t[0][0], t[1], Loc(8, 1))),
     st.tuples(st.sampled_from(COMPONENTS), st.none() | expressions).map(lambda t: _motion(*t)),

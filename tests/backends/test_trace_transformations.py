@@ -15,6 +15,7 @@ from rdsl.robots import transformation as tf
 from rdsl.robots.poses import angular_distance, rpy_to_matrix
 from trace_builders import (
     FILE,
+    KINDS,
     binary,
     call,
     const_t,
@@ -143,8 +144,7 @@ def test_translate_with_angles_warns_at_run_time() -> None:
     assert "ignored" in w.message
 
 
-kinds = st.sampled_from(["Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX",
-                         "MirrorY", "MirrorZ"])
+kinds = st.sampled_from(KINDS)
 
 
 @st.composite

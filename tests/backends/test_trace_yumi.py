@@ -4,6 +4,7 @@ limits and SRDF states come from the URDF/SRDF through `unit_planner_for`."""
 from __future__ import annotations
 
 import math
+from typing import Literal
 
 import pytest
 from rdsl.backends import lowered as ir
@@ -26,7 +27,7 @@ def lowered(model: RobotModel, *body: ir.Stmt) -> ir.Program:
 
 def motion(model: RobotModel, component: str, line: int, target: ir.Expr | None = None,
            state: str | None = None) -> ir.Motion:
-    kind = "state" if state else "moveTo"
+    kind: Literal["moveTo", "state"] = "state" if state else "moveTo"
     return ir.Motion(component, kind, target, state, model.groups[component].joints,
                      Loc(line, 1))
 

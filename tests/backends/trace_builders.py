@@ -9,6 +9,7 @@ converted to radians; grippers are prismatic 0..25 mm. Arms list their joints in
 from __future__ import annotations
 
 import math
+from typing import Literal, cast
 
 from rdsl.backends import lowered as ir
 from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc, TypeName
@@ -56,8 +57,8 @@ def num(value: int | float, line: int = 1) -> ir.Const:
 
 def cv(*values: float, line: int = 1) -> ir.Const:
     assert len(values) == 6
-    return ir.Const(CVectorValue(tuple(float(v) for v in values)), "CVector",
-                    at(line))
+    six = cast(tuple[float, float, float, float, float, float], tuple(float(v) for v in values))
+    return ir.Const(CVectorValue(six), "CVector", at(line))
 
 
 def jv(*values: float, line: int = 1) -> ir.Const:
@@ -68,7 +69,16 @@ def const_t(value: Transformation, line: int = 1) -> ir.Const:
     return ir.Const(value, "Transformation", at(line))
 
 
-def make_t(kind: str, argument: ir.Expr | None = None, line: int = 1) -> ir.MakeTransformation:
+TransformKind = Literal["Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX",
+                        "MirrorY", "MirrorZ"]
+BinaryOp = Literal["+", "-", "*", "/", "<<"]
+KINDS: tuple[TransformKind, ...] = ("Translate", "Scale", "RotateX", "RotateY", "RotateZ",
+                                    "MirrorX", "MirrorY", "MirrorZ")
+
+
+def make_t(
+    kind: TransformKind, argument: ir.Expr | None = None, line: int = 1
+) -> ir.MakeTransformation:
     return ir.MakeTransformation(kind, argument, at(line))
 
 
@@ -84,7 +94,9 @@ def assign(name: str, declared_line: int, value: ir.Expr, line: int = 1) -> ir.A
     return ir.Assign(f"{name}@{declared_line}", name, value, at(line))
 
 
-def binary(op: str, left: ir.Expr, right: ir.Expr, type_: TypeName, line: int = 1) -> ir.Binary:
+def binary(
+    op: BinaryOp, left: ir.Expr, right: ir.Expr, type_: TypeName, line: int = 1
+) -> ir.Binary:
     return ir.Binary(op, left, right, type_, at(line))
 
 

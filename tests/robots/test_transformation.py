@@ -197,7 +197,7 @@ def test_values_are_immutable_plain_tuples_with_readable_repr() -> None:
     t = tf.scale(0.75) << tf.mirror_y()
     assert isinstance(t.orthogonal, tuple) and isinstance(t.orthogonal[0][0], float)
     with pytest.raises(attrs.exceptions.FrozenInstanceError):
-        t.scale = 2.0
+        t.__setattr__("scale", 2.0)
     assert repr(t) == (
         "Transformation(scale=0.75, orthogonal=[[1, 0, 0], [0, -1, 0], [0, 0, 1]], "
         "translation=[0, 0, 0], right=[[1, 0, 0], [0, -1, 0], [0, 0, 1]])"
