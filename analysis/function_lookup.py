@@ -21,10 +21,15 @@ Dispatch on a concrete component c (`dispatch_on`):
    `ambiguous-call`.
 
 A call `X.f(...)` with X abstract is allowed only inside a function declared on X, where X
-means the concrete component the call runs on (else `abstract-receiver`). It resolves
-statically (`resolve`) when the walk from X finds a declaration (inherited by every member),
-or when every concrete member of X has one (A7); otherwise `missing-on-member`. At run time
-(lowering) it dispatches per concrete member: `dispatch(call, member)`.
+means the concrete component the call runs on (else `abstract-receiver`; the same holds for
+X as a `sync` member). It resolves statically (`resolve`) when the walk from X finds a
+declaration (inherited by every member), or when every concrete member of X has one (A7);
+when only some have one, `missing-on-member`. At run time (lowering) it dispatches per
+concrete member, `dispatch(call, member)`, starting at the member: so every member is
+checked here too (is-order warnings name the member; `return-type-differs` when a member
+runs an implementation whose return type is not the one the call was typed with). On an
+abstract X without members nothing is reported: the function never runs, and
+`abstract-without-members` says so.
 
 A call with no receiver sees only declarations with no receiver. A call that finds nothing is
 `unknown-function` (with "did you mean" or the list of what is available) or
