@@ -16,7 +16,8 @@ An expression whose type is `error` has no value. A result that is not finite ha
 either (an overflow is left to the run time).
 
 Problems found while folding: `Scale s` with a known `s <= 0` (`scale-not-positive`,
-A5), and a division by a known zero (`division-by-zero`).
+A5), a division by a known zero (`division-by-zero`), and `repeat (n)` with a known
+`n < 0` (`negative-repeat-count`, A9: n >= 0).
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ from rdsl.ast_spec.rdsl_nodes import (
     Mul,
     Neg,
     NumLit,
+    Repeat,
     RotateLit,
     RotateXLit,
     RotateYLit,
@@ -311,3 +313,15 @@ def _scale_problem(e: ScaleLit) -> list[Diagnostic]:
 @aspect.contribute("problems", on=Div, when=divides_by_zero, each=True)
 def _division_problem(e: Div) -> list[Diagnostic]:
     return [error(e.right.span, "division-by-zero", "division by zero")]
+
+
+def _negative_count(r: Repeat) -> bool:
+    count = const_value(r.count) if r.count is not None else None
+    return isinstance(count, int) and count < 0
+
+
+@aspect.contribute("problems", on=Repeat, when=_negative_count, each=True)
+def _negative_count_problem(r: Repeat) -> list[Diagnostic]:
+    assert r.count is not None
+    return [error(r.count.span, "negative-repeat-count",
+                  f"repeat runs its block n >= 0 times, found n = {const_value(r.count)}")]

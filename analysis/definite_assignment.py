@@ -18,7 +18,8 @@ called: a call that runs before the global's declaration, or before the assignme
 global declared without initialiser, is a run-time error naming the variable.
 
 Attributes: `unassigned_reads(unit)` on `Program` and `FuncDecl`, the reads before a value
-in that unit, in program order; `read_before_value(use)` for one use.
+in that unit, in program order; `read_before_value(use)` for one use;
+`checked_at_run_time(use)` for the reads the run time must check.
 """
 
 from __future__ import annotations
@@ -28,12 +29,14 @@ from collections.abc import Iterable
 import attrs
 from rdsl.analysis import constants as constants_
 from rdsl.analysis import name_binding as name_binding_
+from rdsl.analysis import placement as placement_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import (
     Assign,
     CallStmt,
     FuncDecl,
+    Param,
     Program,
     Repeat,
     Return,
@@ -150,6 +153,17 @@ def read_before_value(use: VarUse) -> bool:
     while node is not None and not isinstance(node, Program | FuncDecl):
         node = node.parent
     return node is not None and use in unassigned_reads(node)
+
+
+def checked_at_run_time(use: VarUse) -> bool:
+    """Whether this read is the dynamic case of A8: a function body reading a global
+    variable, whose value depends on when the function is called. Back ends check such a
+    read and report a run-time error naming the variable if it has no value yet."""
+    declaration = name_binding_.decl(use)
+    if declaration is None or isinstance(declaration, Param):
+        return False
+    return (placement_.enclosing_function(use) is not None
+            and placement_.enclosing_function(declaration) is None)
 
 
 def _problem(use: VarUse) -> Diagnostic:

@@ -41,6 +41,7 @@ from typing import TypeAlias
 
 import attrs
 from rdsl.analysis import diagnostics as diagnostics_
+from rdsl.analysis import robot as robot_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.rdsl_nodes import (
@@ -293,4 +294,6 @@ def _unknown_variable(use: VarUse) -> list[Diagnostic]:
         else:
             notes.append(f"'{use.name}' is declared at {_line(declaration)}: a variable can "
                          "be used only after its declaration")
+    if use.name in robot_.robot_model(use).groups:
+        notes.append(f"'{use.name}' is a component of the robot; components are not values")
     return [error(use.span, "unknown-variable", message, *notes)]

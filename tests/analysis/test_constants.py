@@ -178,3 +178,10 @@ def test_composed_literals_fold_like_the_algebra(parts: list[tuple[str, int]]) -
     for kind, amount in parts:
         expected = expected << tf.construct(kind, float(amount))
     assert isinstance(value, tf.Transformation) and value.is_close(expected)
+
+
+def test_a_known_negative_repeat_count_is_an_error() -> None:
+    _, diagnostics = analysed("int k = 2\nrepeat (k - 3)\n    left_arm.home()\n"
+                              "repeat (k - 2)\n    left_arm.home()\n")
+    assert [(d.code, d.span.line, d.message) for d in diagnostics] == [
+        ("negative-repeat-count", 2, "repeat runs its block n >= 0 times, found n = -1")]

@@ -194,3 +194,11 @@ program_ops = st.lists(st.one_of(
 def test_the_analysis_agrees_with_enumerating_every_path(ops: list[tuple[str, str]]) -> None:
     source, program = build(ops)
     assert set(unassigned_lines(source)) == unassigned_on_some_path(program)
+
+
+def test_checked_at_run_time_marks_globals_read_in_functions_only() -> None:
+    root, _ = analysed("float g = 1\nfloat h(float p)\n    float local = p + g\n"
+                       "    return local\nfloat top = g\n")
+    marked = {(u.name, u.span.line) for u in root.walk() if isinstance(u, VarUse)
+              and u.span is not None and definite_assignment.checked_at_run_time(u)}
+    assert marked == {("g", 3)}

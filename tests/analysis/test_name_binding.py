@@ -184,3 +184,10 @@ def test_binding_agrees_with_a_scope_stack_oracle(program: list[Op]) -> None:
     assert reported == duplicates
     unknown = {d.span.line for d in result.diagnostics if d.code == "unknown-variable"}
     assert unknown == {line for line, target in expected.items() if target is None}
+
+
+def test_a_component_used_as_a_variable_gets_a_note() -> None:
+    _, diagnostics = analysed("left_arm.moveTo(right_arm)\n")
+    (d,) = diagnostics
+    assert d.code == "unknown-variable"
+    assert d.notes == ("'right_arm' is a component of the robot; components are not values",)
