@@ -68,7 +68,11 @@ def _is_last_of_body(ret: Return, func: FuncDecl) -> bool:
 # ---------------------------------------------------------------- problems
 
 
-@aspect.contribute("problems", on=FuncDecl, when=lambda f: not is_top_level(f), each=True)
+def _nested(func: FuncDecl) -> bool:
+    return not isinstance(func, PredefinedFunc) and not is_top_level(func)
+
+
+@aspect.contribute("problems", on=FuncDecl, when=_nested, each=True)
 def _nested_function(func: FuncDecl) -> list[Diagnostic]:
     return [error(func.span, "function-not-top-level",
                   f"function '{func.name}' is declared inside a block",

@@ -83,3 +83,10 @@ def test_predefined_functions_have_empty_bodies_and_need_no_return() -> None:
     assert non_void, "length(CVector) is a float function"
     assert all(len(f.body.stmt_list) == 0 for f in non_void)
     assert all(placement.enclosing_function(f.body) is f for f in functions)
+
+
+def test_predefined_functions_are_not_nested_declarations() -> None:
+    root, _ = analysed("left_arm.home()\n")
+    functions = list(predefined.predefined(root))
+    assert functions and not any(placement._nested(f) for f in functions)
+    assert not any(placement._missing_return(f) for f in functions)
