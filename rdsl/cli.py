@@ -13,7 +13,8 @@ from pathlib import Path
 
 from rdsl import __version__
 from rdsl.api import InputError, check_file, resolve_robot
-from rdsl.ast_spec.source import Diagnostic, render_all_text, render_json
+from rdsl.ast_spec.source import Diagnostic, Span, error, render_all_text, render_json
+from rdsl.backends.registry import RunOptions
 from rdsl.robots.library import ROBOT_NAMES
 from rdsl.robots.model import RobotModel
 
@@ -48,7 +49,48 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("--profile", action="store_true",
                        help="print the attribute evaluation table (evaluations, cache hits, "
                        "time) to stderr")
+
+    run = commands.add_parser("run", help="execute a program (PyBullet simulation or trace)",
+                              description="Check FILE and execute it: in a PyBullet simulation "
+                              "(default) or with the reference trace interpreter.")
+    run.add_argument("file", type=Path, metavar="FILE")
+    add_robot_arguments(run)
+    run.add_argument("--backend", choices=("pybullet", "trace"), default="pybullet")
+    add_run_arguments(run)
+    run.add_argument("--trace", type=Path, metavar="OUT.json", help="write the trace (JSON)")
+    run.add_argument("--timeline", type=Path, metavar="OUT.svg",
+                     help="write a timeline of the motions (SVG)")
+
+    build = commands.add_parser("build", help="build a program: a ROS 2 package (cpp) or a "
+                                "simulation record (pybullet)",
+                                description="Check FILE and build it into DIR.")
+    build.add_argument("file", type=Path, metavar="FILE")
+    build.add_argument("--backend", choices=("cpp", "pybullet"), required=True)
+    add_robot_arguments(build)
+    build.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
+                       help="the directory to write (refused if rdsl did not create it, "
+                       "unless --force)")
+    build.add_argument("--executor", choices=("moveit", "trace"), default="moveit",
+                       help="cpp: execute with MoveIt (default) or print a trace, no ROS")
+    build.add_argument("--force", action="store_true",
+                       help="write into DIR even if rdsl did not create it")
+    add_run_arguments(build)
     return parser
+
+
+def add_run_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--time-model", choices=("unit", "model"), default="model",
+                        help="trace back end: every motion 1 s (unit) or its planned "
+                        "trajectory duration (model, default)")
+    parser.add_argument("--start-state", metavar="NAME",
+                        help="the SRDF state the robot starts in (default: its home state)")
+    parser.add_argument("--max-time", type=float, metavar="SECONDS",
+                        help="stop after this much program time (repeat forever needs it)")
+    parser.add_argument("--gui", action="store_true", help="pybullet: open a window")
+    parser.add_argument("--record", type=Path, metavar="OUT.gif",
+                        help="pybullet: record the run as an animated GIF")
+    parser.add_argument("--on-collision", choices=("warn", "stop"), default="warn",
+                        help="pybullet: what a collision between robot links does")
 
 
 def report(diagnostics: Sequence[Diagnostic], sources: dict[str, str], fmt: str) -> None:
@@ -81,7 +123,66 @@ def run_check(args: argparse.Namespace) -> int:
     return EXIT_OK if result.ok else EXIT_PROGRAM_ERRORS
 
 
-COMMANDS = {"check": run_check}
+def run_options(args: argparse.Namespace) -> RunOptions:
+    return RunOptions(time_model=args.time_model, start_state=args.start_state,
+                      max_time=args.max_time, gui=args.gui, record=args.record,
+                      on_collision=args.on_collision, progress=sys.stdout.isatty())
+
+
+def start_state_problem(model: RobotModel, state: str | None) -> Diagnostic | None:
+    names = sorted({s for g in model.groups.values() for s in g.states})
+    if state is None or state in names:
+        return None
+    return error(Span.point("<command line>", 1, 1), "usage",
+                 f"--start-state {state!r} is no state of robot {model.name!r}; its states: "
+                 f"{', '.join(names)}")
+
+
+def run_run(args: argparse.Namespace) -> int:
+    from rdsl.running import run_file, write_outputs
+
+    try:
+        model = load_model(args)
+        problem = start_state_problem(model, args.start_state)
+        if problem is not None:
+            raise InputError([problem])
+        outcome = run_file(args.file, model, args.backend, run_options(args))
+    except InputError as exc:
+        report(exc.diagnostics, {}, "text")
+        return EXIT_USAGE
+    report(outcome.diagnostics, outcome.check.sources, "text")
+    if outcome.trace is not None:
+        write_outputs(outcome.trace, tuple(model.groups), args.trace, args.timeline)
+        if outcome.trace.motions:
+            from rdsl.backends.trace.summary import print_summary
+
+            print_summary(outcome.trace)
+    return EXIT_PROGRAM_ERRORS if outcome.failed else EXIT_OK
+
+
+def run_build(args: argparse.Namespace) -> int:
+    from rdsl.building import BuildError, build_file
+
+    try:
+        model = load_model(args)
+        problem = start_state_problem(model, args.start_state)
+        if problem is not None:
+            raise InputError([problem])
+        outcome = build_file(args.file, model, args.backend, args.output, run_options(args),
+                             executor=args.executor, force=args.force)
+    except InputError as exc:
+        report(exc.diagnostics, {}, "text")
+        return EXIT_USAGE
+    except BuildError as exc:
+        print(f"rdsl: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    report(outcome.diagnostics, outcome.sources, "text")
+    if not outcome.failed:
+        print(f"wrote {args.output}")
+    return EXIT_PROGRAM_ERRORS if outcome.failed else EXIT_OK
+
+
+COMMANDS = {"check": run_check, "run": run_run, "build": run_build}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,56 @@
+"""`rdsl build`: check and lower a program, then hand it to a back end that writes DIR.
+
+The back ends own their output format; this module only refuses bad output directories up
+front and routes to the back end (`cpp`: a ROS 2 package, `pybullet`: a simulation record).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import attrs
+
+from rdsl.ast_spec.source import Diagnostic
+from rdsl.backends.registry import RunOptions
+from rdsl.backends.trace.errors import RunError
+from rdsl.robots.model import RobotModel
+from rdsl.running import compile_program
+
+
+class BuildError(Exception):
+    """The output directory cannot be written (exists and is not rdsl's, or is a file)."""
+
+
+@attrs.frozen
+class BuildOutcome:
+    diagnostics: tuple[Diagnostic, ...]
+    sources: dict[str, str]
+    failed: bool
+
+
+def build_file(path: Path, model: RobotModel, backend: str, out_dir: Path,
+               options: RunOptions, *, executor: str = "moveit",
+               force: bool = False) -> BuildOutcome:
+    """Check, lower and build `path` into `out_dir` with `backend` ("cpp" or "pybullet")."""
+    result, program = compile_program(path, model)
+    if program is None:
+        return BuildOutcome(tuple(result.diagnostics), result.sources, failed=True)
+    diagnostics = list(result.diagnostics)
+    try:
+        if backend == "pybullet":
+            from rdsl.backends.pybullet.build import build_pybullet
+
+            ran = build_pybullet(program, model, out_dir, options, force=force)
+            diagnostics.extend(ran.warnings)
+        elif backend == "cpp":
+            from rdsl.backends.cpp.build import build_cpp
+
+            build_cpp(program, model, out_dir, executor=executor, force=force)
+        else:
+            raise BuildError(f"unknown back end {backend!r}")
+    except RunError as err:
+        diagnostics.append(err.diagnostic)
+        return BuildOutcome(tuple(diagnostics), result.sources, failed=True)
+    except (FileExistsError, NotADirectoryError, PermissionError) as err:
+        raise BuildError(str(err)) from None
+    return BuildOutcome(tuple(diagnostics), result.sources, failed=False)
