@@ -10,8 +10,9 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable
 
+from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import Compilation
-from rdsl.ast_spec.source import Diagnostic, sort_diagnostics
+from rdsl.ast_spec.source import Diagnostic, Span, sort_diagnostics
 from rdsl.aspects import Aspect
 
 aspect = Aspect(__name__)
@@ -23,6 +24,18 @@ problems = aspect.coll("problems", on=Compilation, initial=list, add=list.append
 def diagnostics(root: Compilation) -> list[Diagnostic]:
     """All diagnostics of the program, sorted by position, duplicates removed."""
     return sort_diagnostics(problems(root))
+
+
+def span_of(node: Node) -> Span:
+    """Where to report a problem at `node`: its span, else its nearest ancestor's (nodes
+    built by analysis, such as predefined declarations, have none), else the file's start."""
+    current: Node | None = node
+    while current is not None:
+        if current.span is not None:
+            return current.span
+        current = current.parent
+    root = node.root()
+    return Span.point(root.file if isinstance(root, Compilation) else "<input>", 1, 1)
 
 
 def did_you_mean(name: str, candidates: Iterable[str]) -> str | None:

@@ -228,9 +228,9 @@ class _Lowerer:
         return ir.CallValue(fid, args, type_, loc(call))
 
 
-_BINARY: dict[type, str] = {ast.Add: "+", ast.Sub: "-", ast.Mul: "*", ast.Div: "/",
+_BINARY: dict[type, ir.BinaryOp] = {ast.Add: "+", ast.Sub: "-", ast.Mul: "*", ast.Div: "/",
                             ast.Compose: "<<"}
-_TRANSFORM: dict[type, str] = {
+_TRANSFORM: dict[type, ir.TransformKind] = {
     ast.MirrorXLit: "MirrorX", ast.MirrorYLit: "MirrorY", ast.MirrorZLit: "MirrorZ",
     ast.RotateXLit: "RotateX", ast.RotateYLit: "RotateY", ast.RotateZLit: "RotateZ",
 }

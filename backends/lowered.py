@@ -81,11 +81,17 @@ class Unary:
     loc: Loc
 
 
+BinaryOp: TypeAlias = Literal["+", "-", "*", "/", "<<"]
+TransformKind: TypeAlias = Literal[
+    "Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX", "MirrorY", "MirrorZ"
+]
+
+
 @attrs.frozen
 class Binary:
     """`+ - * /` on numbers and vectors, `<<` on Transformations (A3, A5)."""
 
-    op: Literal["+", "-", "*", "/", "<<"]
+    op: BinaryOp
     left: Expr
     right: Expr
     type: TypeName
@@ -110,9 +116,7 @@ class MakeJVector:
 class MakeTransformation:
     """A transformation constructor whose argument is not statically known."""
 
-    kind: Literal[
-        "Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX", "MirrorY", "MirrorZ"
-    ]
+    kind: TransformKind
     argument: Expr | None  # CVector for Translate, number for Scale/Rotate*, None for Mirror*
     loc: Loc
     type: TypeName = "Transformation"
