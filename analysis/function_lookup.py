@@ -272,6 +272,7 @@ def lookup_plain(root: Compilation, name: str, args: tuple[str, ...]) -> Lookup:
 # ---------------------------------------------------------------- calls
 
 
+@aspect.syn(Call)
 def argument_types(call: Call) -> tuple[str, ...]:
     """The types of a call's arguments (`types.type_of`)."""
     return tuple(types_.type_of(a) for a in call.arg_list)
@@ -347,6 +348,13 @@ def _call_text(call: Call, args: tuple[str, ...]) -> str:
 @aspect.syn(Call)
 def call_problems(call: Call) -> list[Diagnostic]:
     """Every problem of one call: not found, ambiguous, abstract receiver, is-order."""
+    found = call_lookup(call)
+    if isinstance(found, Target):  # the common case first: found, on a concrete receiver
+        if call.receiver is None:
+            return []
+        receiver = components_.component_of(call.receiver)
+        if receiver is not None and receiver.is_concrete and not found.passed_over:
+            return []
     root = components_.compilation_of(call)
     args = argument_types(call)
     span = call.span
@@ -358,7 +366,6 @@ def call_problems(call: Call) -> list[Diagnostic]:
             return []  # unknown-component (components)
         if not component.is_concrete and not abstract_use_allowed(call.receiver):
             return [_abstract_receiver(root, call.receiver, "as a receiver")]
-    found = call_lookup(call)
     if isinstance(found, Ambiguity):
         candidates = ", ".join(signature_text(signature(d)) for d in found.candidates)
         return [error(span, "ambiguous-call",
