@@ -48,7 +48,7 @@ from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
 from rdsl.analysis import robot as robot_
 from rdsl.aspects import Aspect
-from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.node import List, Node
 from rdsl.ast_spec.rdsl_nodes import (
     Add,
     Assign,
@@ -440,6 +440,9 @@ def _argument(call: Call, child: Node) -> Expectation | None:
 
 
 def _context_mismatch(e: Expr) -> bool:
+    holder = e.parent.parent if isinstance(e.parent, List) else e.parent
+    if isinstance(holder, Binary | Unary | Call | CallStmt):
+        return False  # no checked expectation there: skip the inherited walk (speed)
     found: Expectation | None = expectation(e)
     return found is not None and found.checked and not accepts(found.types, type_of(e))
 
