@@ -155,14 +155,21 @@ class _Lowerer:
 
     def call_stmt(self, call: ast.Call, func: ast.FuncDecl | None,
                   this: str | None) -> ir.Stmt:
-        receiver = self.receiver(call.receiver, func, this) if call.receiver else None
-        target = lookup_.dispatch(call, receiver) if receiver else lookup_.resolve(call)
-        assert target is not None, "lowering needs a checked tree"
+        target, runs_on = self.target(call, func, this)
         if isinstance(target, ast.PredefinedFunc):
-            return self.motion(call, target, receiver, func, this)
+            return self.motion(call, target, runs_on, func, this)
         args = tuple(self.expr(a, func, this) for a in call.arg_list)
-        fid = self.function_id(target, receiver if target.receiver is not None else None)
-        return ir.Call(fid, args, loc(call))
+        return ir.Call(self.function_id(target, runs_on), args, loc(call))
+
+    def target(self, call: ast.Call, func: ast.FuncDecl | None,
+               this: str | None) -> tuple[ast.FuncDecl, str | None]:
+        """The declaration a call runs and the concrete component its body runs on (for a
+        function offered by a subgroup, that subgroup: A6)."""
+        receiver = self.receiver(call.receiver, func, this) if call.receiver else None
+        found = lookup_.dispatch_target(call, receiver)
+        assert found is not None, "lowering needs a checked tree"
+        runs_on = found.runs_on if found.decl.receiver is not None else None
+        return found.decl, runs_on
 
     def motion(self, call: ast.Call, target: ast.PredefinedFunc, receiver: str | None,
                func: ast.FuncDecl | None, this: str | None) -> ir.Motion:
@@ -218,14 +225,11 @@ class _Lowerer:
 
     def call_value(self, call: ast.Call, func: ast.FuncDecl | None, this: str | None,
                    type_: ir.TypeName) -> ir.Expr:
-        receiver = self.receiver(call.receiver, func, this) if call.receiver else None
-        target = lookup_.dispatch(call, receiver) if receiver else lookup_.resolve(call)
-        assert target is not None
+        target, runs_on = self.target(call, func, this)
         args = tuple(self.expr(a, func, this) for a in call.arg_list)
-        if isinstance(target, ast.PredefinedFunc) and target.name == "length":
+        if isinstance(target, ast.PredefinedFunc):  # the one predefined function with a value
             return ir.Length(args[0], loc(call))
-        fid = self.function_id(target, receiver if target.receiver is not None else None)
-        return ir.CallValue(fid, args, type_, loc(call))
+        return ir.CallValue(self.function_id(target, runs_on), args, type_, loc(call))
 
 
 _BINARY: dict[type, ir.BinaryOp] = {ast.Add: "+", ast.Sub: "-", ast.Mul: "*", ast.Div: "/",
