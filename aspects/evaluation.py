@@ -1,8 +1,10 @@
 """Memoisation and cycle detection: the hot path of every attribute.
 
-Memo layout, in each node's `_cache` dict (None until the first value):
+Memo layout: one dict per node, its `_cache` (None until the first value):
 - an attribute declared without parameters: `_cache[name] -> value`;
-- with parameters (or a generic `*args` signature): `_cache[name] -> {args tuple: value}`.
+- with parameters (or a generic `*args` signature): `_cache[(name, *args)] -> value`.
+One dict per node rather than one per node and attribute: fewer allocations, and fewer
+objects for the cyclic garbage collector to track (it costs more than the lookups).
 
 The *accessor* of an attribute (the callable a declaration returns, also installed as a
 method on the node classes) looks the value up and returns it; only on a miss does it call
@@ -12,8 +14,8 @@ stack, runs the equation and memoises the result. Demanding an entry that is in 
 a cycle: `AttributeCycleError` lists the stack from the first demand of it. Equations run
 inside an iteration of circular attributes (see circular.py) are memoised tentatively.
 
-Hot path on a hit: one dict `get` (two with parameters), one identity test, and one read of
-the tracing context variable. No allocation except the argument tuple, which is the key.
+Hot path on a hit: one dict `get`, one identity test, and one read of the tracing context
+variable. No allocation except the key tuple of a parameterised attribute.
 """
 
 from __future__ import annotations
@@ -24,14 +26,14 @@ from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeCycleError, AttributeEvaluationError, CycleStep
-from rdsl.aspects.state import _STATE, MISS, current_state
+from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.aspects.tracing import active_trace
 
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
     from rdsl.ast_spec.node import Node
 
-_state = _STATE.get
+_state = STATE.get
 
 Evaluator = Callable[[Any, tuple[Any, ...]], Any]
 """What weaving installs for an attribute: `evaluator(node, args) -> value` on a miss."""
@@ -102,11 +104,9 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
         def accessor1(node: Any, arg: Any) -> Any:
             cache = node._cache
             if cache is not None:
-                memo = cache.get(name)
-                if memo is not None:
-                    value = memo.get((arg,), miss)
-                    if value is not miss:
-                        return value if trace() is None else hit(value)
+                value = cache.get((name, arg), miss)
+                if value is not miss:
+                    return value if trace() is None else hit(value)
             return evaluate(node, (arg,))
 
         return accessor1, install
@@ -114,11 +114,9 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
     def accessor(node: Any, *args: Any) -> Any:
         cache = node._cache
         if cache is not None:
-            memo = cache.get(name)
-            if memo is not None:
-                value = memo.get(args, miss)
-                if value is not miss:
-                    return value if trace() is None else hit(value)
+            value = cache.get((name, *args), miss)
+            if value is not miss:
+                return value if trace() is None else hit(value)
         return evaluate(node, args)
 
     return accessor, install
@@ -132,10 +130,7 @@ def memo_slot(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> tuple[
         cache = node._cache = {}
     if attribute.arity == 0:
         return cache, attribute.name
-    memo = cache.get(attribute.name)
-    if memo is None:
-        memo = cache[attribute.name] = {}
-    return memo, args
+    return cache, (attribute.name, *args)
 
 
 def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,

@@ -16,8 +16,11 @@ from collections.abc import Callable, Iterable, Mapping
 from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.circular import run_circular
+from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
-from rdsl.aspects.evaluation import Evaluator, cycle_error, run
+from rdsl.aspects.evaluation import Evaluator, cycle_error
+from rdsl.aspects.state import MISS, STATE, current_state
+from rdsl.aspects.tracing import active_trace
 from rdsl.ast_spec.node import List, Opt
 
 if TYPE_CHECKING:
@@ -74,24 +77,21 @@ def resolve_child(mro: list[Mapping[str, Callable[..., Any]] | None],
 def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
     """The miss path of an inherited attribute (circular or not)."""
     name = attribute.name
-    runner = run_circular if attribute.circular else run
+    circular = attribute.circular
     flat = attribute.arity == 0  # the memo layout of evaluation.py
     transparent = TRANSPARENT
     absent: Any = ALL_CHILDREN  # never a value in an entry
+    state_of = STATE.get
+    trace = active_trace
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
-        if flat:
-            memo, key = cache, name
-        else:
-            memo = cache.get(name)
-            if memo is None:
-                memo = cache[name] = {}
-            key = args
-        if key in memo and not attribute.circular:
+        key = name if flat else (name, *args)
+        if key in cache:  # in progress (a circular attribute's entry is never absent here)
             raise cycle_error(node, attribute, args)
+        # the walk up to the nearest equation for the child we come through
         child = current = node
         while True:
             parent = current.parent
@@ -106,9 +106,36 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
                 if equation is absent:  # a component weaving did not know of
                     equation = entry[ALL_CHILDREN]
                 if equation is not None:
-                    return runner(attribute, memo, key, node, args, equation,
-                                  (parent, child, *args))
+                    break
             current = child = parent
+        if circular:
+            return run_circular(attribute, cache, key, node, args, equation,
+                                (parent, child, *args))
+        # evaluation.run, inlined: this is the hot miss path (see its comments)
+        state = state_of()
+        if state is None:
+            state = current_state()
+        stack = state.stack
+        if len(stack) >= state.check_at:
+            return continue_deep(state, evaluate, (node, args))
+        cache[key] = MISS
+        stack.append((node, attribute, args))
+        try:
+            tracer = trace()
+            if tracer is not None:
+                value = tracer.timed(attribute, equation, (parent, child, *args))
+            else:
+                value = equation(parent, child, *args)
+        except BaseException:
+            if cache.get(key) is MISS:
+                del cache[key]
+            raise
+        finally:
+            stack.pop()
+        cache[key] = value
+        if state.circle is not None:
+            state.circle.tentative.append((cache, key))
+        return value
 
     return evaluate
 

@@ -55,13 +55,14 @@ class EvalState:
         self.frame_limit = min(sys.getrecursionlimit(), 2000) - 150
 
 
-_STATE: ContextVar[EvalState | None] = ContextVar("rdsl_aspects_state", default=None)
+STATE: ContextVar[EvalState | None] = ContextVar("rdsl_aspects_state", default=None)
+"""The evaluation state of the current context (read it with `current_state()`)."""
 
 
 def current_state() -> EvalState:
     """The evaluation state of this context, created on first use."""
-    state = _STATE.get()
+    state = STATE.get()
     if state is None:
         state = EvalState()
-        _STATE.set(state)
+        STATE.set(state)
     return state

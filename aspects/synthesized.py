@@ -15,8 +15,11 @@ from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.circular import run_circular
+from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
-from rdsl.aspects.evaluation import Evaluator, run
+from rdsl.aspects.evaluation import Evaluator, cycle_error, memo_slot
+from rdsl.aspects.state import MISS, STATE, current_state
+from rdsl.aspects.tracing import active_trace
 from rdsl.ast_spec.node import List, Node, Opt
 
 if TYPE_CHECKING:
@@ -56,23 +59,57 @@ class Dispatch(dict[type, Callable[..., Any]]):
 
 def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
     """The miss path of a synthesized (circular or not) or NTA attribute."""
+    if attribute.circular:
+        return _circular_syn_evaluator(attribute, dispatch)
     name = attribute.name
-    runner = run_circular if attribute.circular else run
     flat = attribute.arity == 0  # the memo layout of evaluation.py
+    state_of = STATE.get
+    trace = active_trace
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
+        # evaluation.run, inlined: this is the hot miss path (see its comments)
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
-        if flat:
-            memo, key = cache, name
-        else:
-            memo = cache.get(name)
-            if memo is None:
-                memo = cache[name] = {}
-            key = args
+        key = name if flat else (name, *args)
+        if key in cache:
+            raise cycle_error(node, attribute, args)
         equation = dispatch[node.__class__]
-        return runner(attribute, memo, key, node, args, equation, (node, *args))
+        state = state_of()
+        if state is None:
+            state = current_state()
+        stack = state.stack
+        if len(stack) >= state.check_at:
+            return continue_deep(state, evaluate, (node, args))
+        cache[key] = MISS
+        stack.append((node, attribute, args))
+        try:
+            tracer = trace()
+            if tracer is not None:
+                value = tracer.timed(attribute, equation, (node, *args))
+            elif flat:
+                value = equation(node)
+            else:
+                value = equation(node, *args)
+        except BaseException:
+            if cache.get(key) is MISS:
+                del cache[key]
+            raise
+        finally:
+            stack.pop()
+        cache[key] = value
+        if state.circle is not None:
+            state.circle.tentative.append((cache, key))
+        return value
+
+    return evaluate
+
+
+def _circular_syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
+    def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
+        memo, key = memo_slot(node, attribute, args)
+        equation = dispatch[node.__class__]
+        return run_circular(attribute, memo, key, node, args, equation, (node, *args))
 
     return evaluate
 

@@ -12,7 +12,8 @@ and installs nothing then. The checks:
 - equations whose number of parameters differs from the attribute's;
 - an inherited attribute that some node type can demand while some possible chain of
   ancestors (by the grammar's child types) reaches a root with no equation for it;
-- a grammar NTA component `/N:X/` no woven `nta` attribute defines.
+- a grammar NTA component `/N:X/` no `nta` attribute (of this weave or an earlier one)
+  defines.
 Then each attribute gets its precomputed dispatch (per concrete class) and evaluator, and its
 accessor is installed as a method on the generated classes it is declared on (not on `Node`,
 `List` or `Opt`, which other languages share).
@@ -260,7 +261,9 @@ class _Weaver:
                 if spec.kind != "nta":
                     continue
                 a = self.attributes.get(spec.accessor)
-                if a is None or a.kind != "nta" or not issubclass(cls, a.on):
+                if a is None:  # an earlier weave may have installed it
+                    a = getattr(getattr(cls, spec.accessor, None), "attribute", None)
+                if not isinstance(a, Attribute) or a.kind != "nta" or not issubclass(cls, a.on):
                     self.problem(self.nodes_module.__name__, file, 1,
                                  f"the grammar's NTA component /{spec.name}:{spec.type_name}/ "
                                  f"of {cls.__name__} has no woven `nta` attribute "

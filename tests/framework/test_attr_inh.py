@@ -136,8 +136,8 @@ def test_only_the_demanding_node_memoises(nodes: ModuleType) -> None:
     leaf = find(tree, nodes.Leaf, name="b")
     assert s.position(leaf) == s.position(leaf) == "item 0"
     assert len(s.runs) == 1
-    assert leaf._cache is not None and "position" in leaf._cache
-    assert tree.body._cache is None or "position" not in tree.body._cache
+    assert leaf._cache is not None
+    assert all(node._cache is None for node in tree.walk() if node is not leaf)
 
 
 def test_a_detached_subtree_has_no_equation(nodes: ModuleType) -> None:

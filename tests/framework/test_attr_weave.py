@@ -5,6 +5,7 @@ equation, and a failing weave installs nothing."""
 from __future__ import annotations
 
 import inspect
+from pathlib import Path
 from types import ModuleType
 from typing import Any
 
@@ -30,6 +31,12 @@ Orphan ::= Ref;
 @pytest.fixture(scope="module")
 def nodes(tmp_path_factory: pytest.TempPathFactory) -> ModuleType:
     return generate_and_import(GRAMMAR, tmp_path_factory.mktemp("weave"), "attr_weave_nodes")
+
+
+@pytest.fixture
+def fresh_nodes(tmp_path: Path, request: pytest.FixtureRequest) -> ModuleType:
+    """A node module no earlier weave touched (for the checks of the grammar's NTAs)."""
+    return generate_and_import(GRAMMAR, tmp_path, f"attr_weave_fresh_{request.node.name}")
 
 
 def here() -> int:
@@ -248,8 +255,8 @@ def test_an_equation_high_enough_satisfies_the_check(nodes: ModuleType) -> None:
     assert depth(n.Orphan(n.Ref("x")).ref) == 0
 
 
-def test_grammar_nta_without_attribute_and_bad_contributions(nodes: ModuleType) -> None:
-    n = nodes
+def test_grammar_nta_without_attribute_and_bad_contributions(fresh_nodes: ModuleType) -> None:
+    n = fresh_nodes
     aspect = Aspect("tests.nta_missing")
 
     @aspect.syn(n.Expr)
@@ -273,8 +280,8 @@ def test_grammar_nta_without_attribute_and_bad_contributions(nodes: ModuleType) 
         problems[2])
 
 
-def test_a_failing_weave_installs_nothing(nodes: ModuleType) -> None:
-    n = nodes
+def test_a_failing_weave_installs_nothing(fresh_nodes: ModuleType) -> None:
+    n = fresh_nodes
     aspect = Aspect("tests.failing_weave")
 
     @aspect.syn(n.Num)
@@ -286,6 +293,17 @@ def test_a_failing_weave_installs_nothing(nodes: ModuleType) -> None:
     assert not hasattr(n.Num, "never_installed")
     with pytest.raises(AttributeEvaluationError, match="before its aspect was woven"):
         never_installed(n.Num(1))
+    with_lib(n, aspect)
+    weave(n, aspect)
+    assert never_installed(n.Num(1)) == 0
+    later = Aspect("tests.later_weave")            # the NTA of the earlier weave counts
+
+    @later.syn(n.Num)
+    def added_later(e: Any) -> int:
+        return 1
+
+    weave(n, later)
+    assert added_later(n.Num(1)) == 1
 
 
 def test_weave_rejects_what_is_not_an_aspect(nodes: ModuleType) -> None:
