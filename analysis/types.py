@@ -31,7 +31,8 @@ the kind flows through `-`, `+ -` (mixing the kinds is an error), `*` and `/` by
 number, and a variable whose value is its initialiser. Where the slot is known, the other
 kind is an error (`unit-mismatch`): CVector elements 1-3 are lengths and 4-6 angles,
 `RotateX/Y/Z` takes an angle, `Scale` a plain factor, and a JVector given to a concrete
-component's `moveTo` has one slot per joint (angle for revolute, length for prismatic).
+component's `moveTo` has one slot per joint (angle for revolute, length for prismatic;
+for an abstract receiver, its concrete members' joints when they agree).
 `Translate v` with non-zero angles in a statically known `v` is a warning
 (`translate-angles`).
 """
@@ -42,10 +43,12 @@ from collections.abc import Iterator
 from typing import Literal, TypeAlias
 
 import attrs
+from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
 from rdsl.analysis import function_lookup as function_lookup_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
+from rdsl.analysis import predefined as predefined_
 from rdsl.analysis import robot as robot_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node
@@ -561,18 +564,32 @@ def _mixed_units_problem(e: Binary) -> list[Diagnostic]:
                   f"operator '{symbol}' mixes {_a(left)} and {_a(right)}")]
 
 
+def _joint_kind(joint_type: str) -> UnitKind:
+    """A JVector value's kind for a URDF joint type: metres for prismatic, else degrees."""
+    return "length" if joint_type == "prismatic" else "angle"
+
+
 @aspect.syn(JVectorLit)
 def joint_kinds(v: JVectorLit) -> tuple[UnitKind, ...] | None:
-    """The kind of each slot of a JVector literal given directly to a concrete component's
-    `moveTo` (angle for a revolute joint, length for a prismatic one), else None."""
+    """The kind of each slot of a JVector literal given directly to a predefined
+    `C.moveTo(JVector)` (angle for a revolute joint, length for a prismatic one): C's
+    joints, or for an abstract C those of its concrete members when they all agree; else
+    None (unknown)."""
     call = v.parent.parent if v.parent is not None else None
-    if not isinstance(call, Call) or call.name != "moveTo" or call.receiver is None:
+    if not isinstance(call, Call) or call.receiver is None:
+        return None
+    func = function_lookup_.resolve(call)
+    if func is None or predefined_.predefined_kind(func) != "move-joints":
         return None
     model = robot_.robot_model(call)
-    if call.receiver.name not in model.groups:
+    members = components_.concrete_members(components_.compilation_of(call),
+                                           call.receiver.name)
+    found = {tuple(_joint_kind(t) for t in model.group_joint_types(member))
+             for member in members if member in model.groups}
+    if len(found) != 1:
         return None
-    return tuple("length" if t == "prismatic" else "angle"
-                 for t in model.group_joint_types(call.receiver.name))
+    (kinds,) = found
+    return kinds
 
 
 def _slots(container: Expr) -> Iterator[tuple[Expr, UnitKind | None, str]]:

@@ -260,3 +260,21 @@ def test_jvector_lengths_flow_through_variables_and_arithmetic() -> None:
     root, _ = analysed("JVector j = <1, 2>\nj = <1, 2, 3>\nJVector k = j + <1, 2>\n")
     (k,) = [n for n in root.walk() if isinstance(n, VarDecl) and n.name == "k"]
     assert k.init is not None and types.jvector_length(k.init.left) is None  # assigned
+
+
+def test_jvector_slots_of_an_abstract_receiver_are_its_members_joints_when_they_agree() -> None:
+    arms = ("left_arm is Arm\nright_arm is Arm\nvoid Arm.bend()\n"
+            "    Arm.moveTo(<0, 0, 0, 0, 0, 1 mm, 0>)\n")
+    _, diagnostics = analysed(arms)
+    assert [(d.code, d.span.line) for d in diagnostics] == [("unit-mismatch", 4)]
+    mixed = ("left_arm is Part\nleft_gripper is Part\nvoid Part.poke()\n"
+             "    Part.moveTo(<1 mm>)\n")
+    root, _ = analysed(mixed)
+    (vector,) = [n for n in root.walk() if type(n).__name__ == "JVectorLit"]
+    assert types.joint_kinds(vector) is None  # 7 revolute or 1 prismatic: unknown
+
+
+def test_a_user_function_taking_a_jvector_has_unknown_slots() -> None:
+    _, diagnostics = analysed("void left_arm.wiggle(JVector j)\n    left_arm.moveTo(j)\n"
+                              "left_arm.wiggle(<0, 0, 0, 0, 0, 1 mm, 0>)\n")
+    assert [d.code for d in diagnostics if d.code == "unit-mismatch"] == []
