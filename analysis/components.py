@@ -38,6 +38,7 @@ from rdsl.ast_spec.rdsl_nodes import (
     TransformBlock,
 )
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
+from rdsl.robots.library import library_robot_of_component
 from rdsl.robots.model import Group
 
 aspect = Aspect(__name__)
@@ -264,11 +265,14 @@ def component_problems(root: Compilation) -> list[Diagnostic]:
         if component.is_concrete or name in excused or concrete_members(root, name):
             continue
         others = [n for n in known if n != name]
+        other_robot = library_robot_of_component(name, exclude=root.model.name)
+        hint = (f"'{name}' is a component of the {other_robot!r} robot: check the program "
+                f"with --robot {other_robot}" if other_robot else
+                f"make a component inherit from it, e.g. `{_example_member(root)} is {name}`")
         problems.append(warning(
             component.span or _no_span(root), "abstract-without-members",
             f"abstract component '{name}' has no concrete members, so its functions never run"
-            f"{diagnostics_.suggestion(name, others)}",
-            f"make a component inherit from it, e.g. `{_example_member(root)} is {name}`"))
+            f"{diagnostics_.suggestion(name, others)}", hint))
     return problems
 
 
@@ -306,7 +310,12 @@ def _unknown_component(use: CompUse) -> Diagnostic:
     known = components(compilation_of(use))
     close = diagnostics_.did_you_mean(use.name, known)
     concrete = ", ".join(n for n, c in known.items() if c.is_concrete)
-    notes = () if close else (f"the robot's components are: {concrete}",)
+    notes: tuple[str, ...] = () if close else (f"the robot's components are: {concrete}",)
+    model = robot_.robot_model(use)
+    other = None if close else library_robot_of_component(use.name, exclude=model.name)
+    if other is not None:
+        notes = (f"'{use.name}' is a component of the {other!r} robot: check the program "
+                 f"with --robot {other}", *notes)
     hint = f"; did you mean '{close}'?" if close else ""
     return error(use.span or _no_span(compilation_of(use)), "unknown-component",
                  f"unknown component '{use.name}'{hint}", *notes)

@@ -77,3 +77,23 @@ def load_robot_files(
     if urdf_doc is None or srdf_doc is None:
         raise RobotLoadError(problems)
     return resolve_model(urdf_doc, srdf_doc, default_start_state)
+
+
+def library_robot_of_component(name: str, exclude: str | None = None) -> str | None:
+    """The library robot (other than `exclude`) that has a component called `name`, if any.
+
+    For a diagnostic on an unknown component: `panda_arm` checked against the YuMi most
+    likely means the program was written for the Panda. Reads only the SRDFs.
+    """
+    from rdsl.robots.srdf import read_srdf
+
+    for robot in ROBOT_NAMES:
+        if robot == exclude:
+            continue
+        try:
+            document = read_srdf(robot_files(robot)[1])
+        except RobotLoadError:
+            continue
+        if any(group.name == name for group in document.groups):
+            return robot
+    return None
