@@ -9,8 +9,9 @@ open brackets:
   is the white space it starts with, before any comment (a comment is white space, so
   `x = 1 /* ... */ + 2` is one line even when the comment spans lines). A tab in the
   indentation is `tab-indent` ("use spaces"); a dedent to a column that is no enclosing
-  level is `bad-dedent` (the line then closes the blocks deeper than it, and its column
-  counts as the enclosing level from then on, so one mistake gives one diagnostic).
+  level is `bad-dedent` (the line is then taken to be a misaligned line of the inner
+  block, and both columns count as that block's for as long as it lasts, so one
+  misaligned line or run of lines gives one diagnostic).
 - Brackets. Inside `( )`, `[ ]` and the `< >` of a JVector line breaks and indentation are
   white space. A line that starts with a statement keyword (`repeat sync return transform`)
   or a declaration (`T name =`, `T name(`, `T name` alone) while a bracket is open ends the
@@ -116,12 +117,14 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
             # `/* note */ x = 1` is not indented, nor is code after a multi-line comment).
             start_of_line = raw[i - 1].end_pos if i > 0 else 0
             leading = text[start_of_line:tok.start_pos]
-            column = len(leading) - len(leading.lstrip(" \t"))
-            if "\t" in leading[:column]:
+            width = len(leading) - len(leading.lstrip(" \t"))
+            tabbed = "\t" in leading[:width]
+            column = _tab_width(leading[:width]) if tabbed else width
+            if tabbed:
                 if first_tab is None:
                     first_tab = Span(filename, tok.line, 1, tok.line, max(2, tok.column))
                 tabbed_lines.append(tok.line)
-            _indent(column, tok, levels, aliases, emit, diagnostics, filename)
+            _indent(column, tok, levels, aliases, emit, diagnostics, filename, tabbed)
             line_open = True
 
         if kind == "LT":
@@ -178,8 +181,9 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
 
 def _indent(column: int, tok: Token, levels: list[int], aliases: list[set[int]],
             emit: Callable[[Token], None], diagnostics: list[Diagnostic],
-            filename: str) -> None:
-    """Emit `_INDENT`/`_DEDENT` for a line whose first token is at `column` (0-based)."""
+            filename: str, tabbed: bool) -> None:
+    """Emit `_INDENT`/`_DEDENT` for a line whose first token is at `column` (0-based); a
+    line indented with tabs is already reported and gets no `bad-dedent`."""
     top = levels[-1]
     if column == top or column in aliases[-1]:
         return
@@ -188,17 +192,33 @@ def _indent(column: int, tok: Token, levels: list[int], aliases: list[set[int]],
         aliases.append(set())
         emit(tok.retyped("_INDENT", ""))
         return
-    while len(levels) > 1 and column < levels[-1] and column not in aliases[-1]:
+    # Close the blocks deeper than `column`. A column between two levels is a misaligned
+    # line of the inner block: it stays in that block, whose column it becomes (the old
+    # one stays valid too), so the lines after it, aligned either way, need no diagnostic.
+    while len(levels) > 1 and column not in aliases[-1] and column < levels[-1]:
+        if column > levels[-2]:
+            if not tabbed:
+                enclosing = ", ".join(str(c + 1) for c in levels)
+                diagnostics.append(error(
+                    Span(filename, tok.line, 1, tok.line, tok.column + 1), "bad-dedent",
+                    f"this line is indented to column {column + 1}, which matches no "
+                    f"enclosing block (those start at column {enclosing})"))
+            aliases[-1].add(levels[-1])
+            levels[-1] = column
+            return
         levels.pop()
         aliases.pop()
         emit(tok.retyped("_DEDENT", ""))
-    if column != levels[-1] and column not in aliases[-1]:
-        enclosing = ", ".join(str(c + 1) for c in levels)
-        diagnostics.append(error(
-            Span(filename, tok.line, 1, tok.line, tok.column + 1), "bad-dedent",
-            f"this line is indented to column {column + 1}, which matches no enclosing "
-            f"block (those start at column {enclosing})"))
-        aliases[-1].add(column)
+
+
+def _tab_width(indentation: str) -> int:
+    """The width of an indentation with tabs, a tab reaching the next multiple of 4 (the
+    program is wrong anyway; this guess keeps the block structure of consistently tabbed
+    lines, so that the one `tab-indent` diagnostic is the only one)."""
+    column = 0
+    for ch in indentation:
+        column = (column // 4 + 1) * 4 if ch == "\t" else column + 1
+    return column
 
 
 def _next_line(out: Sequence[Token], index: int) -> int:

@@ -84,7 +84,12 @@ def _parse(text: str, filename: str) -> ParseResult:
         program = _build(tables, lay.tokens, Builder(filename, text))
     if program is None:
         lexical_lines = frozenset(d.span.line for d in lexical) | lay.tab_lines
-        diagnostics += _recover(tables, lay, filename, lexical_lines)
+        syntax, skipped = _recover(tables, lay, filename, lexical_lines)
+        # A dedent that matches no level inside text skipped after a syntax error is most
+        # likely a consequence of that error (the error broke the block structure).
+        diagnostics = [d for d in diagnostics
+                       if not (d.code == "bad-dedent" and d.span.line in skipped)]
+        diagnostics += syntax
         if not has_errors(diagnostics):  # cannot happen: the two parsers agree
             diagnostics.append(error(Span.point(filename, 1, 1), "internal-error",
                                      "the program was rejected without a diagnostic"))
@@ -252,8 +257,9 @@ class _Checkpoint:
 
 
 def _recover(tables: _Tables, lay: Layout, filename: str,
-             lexical_lines: frozenset[int]) -> list[Diagnostic]:
-    """Parse `lay.tokens` with error recovery; the syntax diagnostics."""
+             lexical_lines: frozenset[int]) -> tuple[list[Diagnostic], set[int]]:
+    """Parse `lay.tokens` with error recovery: the syntax diagnostics, and the lines of the
+    text skipped (from each error to where parsing resumed)."""
     tokens = lay.tokens
     n = len(tokens)
     depth_before = _depths(tokens)
@@ -263,12 +269,13 @@ def _recover(tables: _Tables, lay: Layout, filename: str,
     checkpoint = _Checkpoint(0, 0, list(stack))
     diagnostics: list[Diagnostic] = []
     failed: set[tuple[int, int]] = set()  # (token index, checkpoint index) that failed
+    skipped: set[int] = set()
     i = 0
     while True:
         tok = tokens[i] if i < n else end
         if _step(tables, stack, tok.type):
             if i >= n:
-                return diagnostics
+                return diagnostics, skipped
             i += 1
             if tok.type in _LAYOUT and _STATEMENT_START in states[stack[-1]]:
                 checkpoint = _Checkpoint(i, depth_before[i], list(stack))
@@ -276,8 +283,9 @@ def _recover(tables: _Tables, lay: Layout, filename: str,
         expected = _expected_before(tables, checkpoint, tokens, i)
         _report(expected, tok, filename, lay, i, lexical_lines, diagnostics)
         if i >= n:
-            return diagnostics
+            return diagnostics, skipped
         resume = _resume_at(tokens, depth_before, i, checkpoint.depth)
+        skipped.update(range(tok.line, tokens[min(resume, n - 1)].line + 1))
         if resume == i and (i, checkpoint.index) in failed:
             resume = i + 1  # this token cannot be parsed here at all: drop it
         failed.add((i, checkpoint.index))

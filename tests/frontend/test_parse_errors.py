@@ -89,7 +89,15 @@ def test_a_tab_after_the_indentation_is_white_space() -> None:
 def test_bad_dedent() -> None:
     line, col, code, message = only("repeat\n    f()\n  g()\n")
     assert (line, col, code) == (3, 1, "bad-dedent")
-    assert "column 3" in message and "column 1, 5" not in message
+    assert message == ("this line is indented to column 3, which matches no enclosing "
+                       "block (those start at column 1, 5)")
+
+
+def test_a_misaligned_line_stays_in_its_block() -> None:
+    text = "repeat\n    f()\n  g()\n    h()\n  k()\nm()\n"
+    assert diagnose(text) == [(3, 1, "bad-dedent")]
+    text = "repeat\n         f()\n    g()\nMirrorX\n    h()\n"
+    assert diagnose(text) == [(3, 1, "bad-dedent")]
 
 
 def test_bad_dedent_is_reported_once_for_a_run_of_lines() -> None:
