@@ -1,0 +1,302 @@
+"""The robot in PyBullet: one physics client per run, stepped at a fixed time step.
+
+`Simulation(model, gui=False)` connects its own client (DIRECT by default, GUI for a window;
+no global PyBullet state is used: every call names the client), loads the URDF with a fixed
+base, and drives every non-fixed joint with PyBullet's position controller, once per step,
+toward a commanded position and velocity. Mimic joints (the second finger of each gripper)
+are commanded `multiplier * q + offset` of the joint they mimic, so grippers move as a whole.
+
+Why position control and not `resetJointState`: the measured times and poses of the
+`physics` time model should come from a simulated controller that takes time to arrive and
+settle, not from copying the planned trajectory. The controller feeds the trajectory's
+velocity forward and corrects the position error with a stiff gain, with at most the URDF
+effort; the robots' own controllers compensate gravity, so the simulation runs without
+gravity (nothing else is in the scene), and the joints settle to well under 1e-5 rad.
+`reset` (the start state) is the only place joints are set directly.
+
+Links of the robot do not push each other (PyBullet's self-collision is off in this client):
+a `CollisionChecker` in a second client, never stepped, finds the overlapping link pairs of a
+configuration, so a "warn" run goes on along its plan while every contact is reported.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Mapping, Sequence
+from types import TracebackType
+
+import attrs
+import numpy as np
+import numpy.typing as npt
+import pybullet
+from rdsl.robots.model import RobotModel
+
+TIME_STEP = 1.0 / 240.0
+"""Seconds per simulation step (PyBullet's recommended default)."""
+
+
+@attrs.frozen
+class SimulationConfig:
+    """How the simulation steps and controls; the defaults are what `rdsl run` uses.
+
+    `solver_iterations`: PyBullet's constraint solver iterations per step (the joint motors
+    are constraints); `position_gain`/`velocity_gain`: the position controller's gains
+    (PyBullet's `positionGain`/`velocityGain`: the fraction of the position error corrected
+    per step, the weight of the velocity error); `gravity` in m/s^2 along -z.
+    """
+
+    time_step: float = TIME_STEP
+    solver_iterations: int = 10
+    position_gain: float = 0.5
+    velocity_gain: float = 1.0
+    gravity: float = 0.0
+
+
+class PyBulletError(Exception):
+    """PyBullet could not start or load the robot; the message says what and where."""
+
+
+def _connect(gui: bool) -> int:
+    client = int(pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT))
+    if client < 0:
+        raise PyBulletError("PyBullet could not start " + ("a GUI window (is there a display?)"
+                                                            if gui else "a DIRECT client"))
+    return client
+
+
+def _load(model: RobotModel, client: int, flags: int = 0) -> tuple[int, dict[str, int],
+                                                                  dict[int, str]]:
+    """Load the robot; return its body, joint name -> index, link index -> link name."""
+    try:
+        body = pybullet.loadURDF(model.urdf_path, useFixedBase=True, flags=flags,
+                                 physicsClientId=client)
+    except pybullet.error as err:
+        raise PyBulletError(f"{model.urdf_path}: PyBullet cannot load the URDF ({err})") from None
+    joints: dict[str, int] = {}
+    links: dict[int, str] = {-1: model.base_link}
+    for i in range(pybullet.getNumJoints(body, physicsClientId=client)):
+        info = pybullet.getJointInfo(body, i, physicsClientId=client)
+        joints[info[1].decode()] = i
+        links[i] = info[12].decode()
+    return int(body), joints, links
+
+
+class Simulation:
+    """One robot in one PyBullet client; close it (or use `with`) to disconnect."""
+
+    def __init__(self, model: RobotModel, *, gui: bool = False,
+                 config: SimulationConfig | None = None) -> None:
+        self.model = model
+        self.config = config or SimulationConfig()
+        self.gui = gui
+        self.client = _connect(gui)
+        try:
+            self._setup()
+        except BaseException:
+            pybullet.disconnect(physicsClientId=self.client)
+            raise
+        self.time = 0.0
+        self.steps = 0
+        self._view: list[float] | None = None
+
+    def _setup(self) -> None:
+        c, cfg = self.client, self.config
+        pybullet.setGravity(0.0, 0.0, -cfg.gravity, physicsClientId=c)
+        pybullet.setPhysicsEngineParameter(fixedTimeStep=cfg.time_step,
+                                           numSolverIterations=cfg.solver_iterations,
+                                           numSubSteps=0, physicsClientId=c)
+        self.body, self.joint_index, self.link_names = _load(self.model, c)
+        missing = [j for j in self.model.actuated_joints if j not in self.joint_index]
+        if missing:
+            raise PyBulletError(f"{self.model.urdf_path}: PyBullet has no joint {missing[0]!r}")
+        # Every non-fixed URDF joint is driven: actuated ones and mimics of them.
+        self.driven: tuple[str, ...] = tuple(
+            n for n, j in self.model.joints.items()
+            if j.type != "fixed" and n in self.joint_index
+            and (j.mimic is None or j.mimic in self.model.joints))
+        self._slot = {name: i for i, name in enumerate(self.driven)}
+        self._indices = [self.joint_index[n] for n in self.driven]
+        self._mimics = [(self._slot[n], self._slot[j.mimic], j.mimic_multiplier, j.mimic_offset)
+                        for n in self.driven if (j := self.model.joints[n]).mimic is not None
+                        and j.mimic in self._slot]
+        self._forces = [max(self.model.joints[n].effort, 1.0) for n in self.driven]
+        self._kp = [cfg.position_gain] * len(self.driven)
+        self._kd = [cfg.velocity_gain] * len(self.driven)
+        self._target = np.zeros(len(self.driven))
+        self._velocity = np.zeros(len(self.driven))
+        if self.gui:
+            pybullet.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0, physicsClientId=c)
+
+    # --- state -------------------------------------------------------------------------
+
+    def reset(self, values: Mapping[str, float]) -> None:
+        """Set joints (name -> SI value) directly, at rest, and hold them there (the start)."""
+        for name, value in values.items():
+            if name in self._slot:
+                self._target[self._slot[name]] = value
+        self._apply_mimics(self._target)
+        self._velocity[:] = 0.0
+        for name, slot in self._slot.items():
+            pybullet.resetJointState(self.body, self.joint_index[name], float(self._target[slot]),
+                                     0.0, physicsClientId=self.client)
+
+    def command(self, joints: Sequence[str], positions: Sequence[float],
+                velocities: Sequence[float]) -> None:
+        """Set the reference of some joints (and, through them, of their mimics)."""
+        for name, q, v in zip(joints, positions, velocities, strict=True):
+            slot = self._slot[name]
+            self._target[slot] = q
+            self._velocity[slot] = v
+        self._apply_mimics(self._target, self._velocity)
+
+    def _apply_mimics(self, positions: npt.NDArray[np.float64],
+                      velocities: npt.NDArray[np.float64] | None = None) -> None:
+        for slot, source, multiplier, offset in self._mimics:
+            positions[slot] = multiplier * positions[source] + offset
+            if velocities is not None:
+                velocities[slot] = multiplier * velocities[source]
+
+    def step(self) -> None:
+        """Drive every joint toward its reference for one time step."""
+        pybullet.setJointMotorControlArray(
+            self.body, self._indices, pybullet.POSITION_CONTROL,
+            targetPositions=self._target.tolist(), targetVelocities=self._velocity.tolist(),
+            forces=self._forces, positionGains=self._kp, velocityGains=self._kd,
+            physicsClientId=self.client)
+        pybullet.stepSimulation(physicsClientId=self.client)
+        self.steps += 1
+        self.time = self.steps * self.config.time_step
+
+    def joint_state(self) -> tuple[dict[str, float], dict[str, float]]:
+        """The measured (positions, velocities) of every driven joint, by name (SI)."""
+        states = pybullet.getJointStates(self.body, self._indices, physicsClientId=self.client)
+        positions = {n: float(s[0]) for n, s in zip(self.driven, states, strict=True)}
+        velocities = {n: float(s[1]) for n, s in zip(self.driven, states, strict=True)}
+        return positions, velocities
+
+    def link_pose(self, link: str) -> npt.NDArray[np.float64]:
+        """The 4x4 world pose of a link's URDF frame, as PyBullet computes it (a cross-check
+        of the pinocchio forward kinematics)."""
+        index = next(i for i, n in self.link_names.items() if n == link)
+        pose = np.eye(4)
+        if index < 0:
+            position, orientation = pybullet.getBasePositionAndOrientation(
+                self.body, physicsClientId=self.client)
+        else:
+            state = pybullet.getLinkState(self.body, index, computeForwardKinematics=True,
+                                          physicsClientId=self.client)
+            position, orientation = state[4], state[5]
+        pose[:3, :3] = np.array(pybullet.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        pose[:3, 3] = position
+        return pose
+
+    # --- images ------------------------------------------------------------------------
+
+    def render(self, width: int = 320, height: int = 240) -> npt.NDArray[np.uint8]:
+        """An RGB image (height x width x 3) of the robot, by PyBullet's TinyRenderer (CPU,
+        headless), from a camera in front of the robot. The camera is placed once, at the
+        first image, looking at the robot's bounding box then, so that frames line up."""
+        if self._view is None:
+            lows, highs = [], []
+            for index in self.link_names:
+                low, high = pybullet.getAABB(self.body, index, physicsClientId=self.client)
+                lows.append(low)
+                highs.append(high)
+            low_a, high_a = np.min(lows, axis=0), np.max(highs, axis=0)
+            centre = (low_a + high_a) / 2.0
+            extent = float(np.linalg.norm(high_a - low_a))
+            eye = centre + np.array([1.0, 0.55, 0.45]) * max(extent, 0.3) * 0.95
+            self._view = pybullet.computeViewMatrix(eye.tolist(), centre.tolist(),
+                                                    [0.0, 0.0, 1.0], physicsClientId=self.client)
+        view = self._view
+        projection = pybullet.computeProjectionMatrixFOV(45.0, width / height, 0.05, 20.0,
+                                                         physicsClientId=self.client)
+        _, _, rgba, _, _ = pybullet.getCameraImage(
+            width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER,
+            physicsClientId=self.client)
+        image = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)
+        return np.ascontiguousarray(image[:, :, :3])
+
+    # --- lifetime ----------------------------------------------------------------------
+
+    def close(self) -> None:
+        if self.client >= 0:
+            pybullet.disconnect(physicsClientId=self.client)
+            self.client = -1
+
+    def __enter__(self) -> Simulation:
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, value: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+
+def adjacent_links(model: RobotModel) -> frozenset[frozenset[str]]:
+    """Link pairs joined by a URDF joint: they touch by construction and are never checked."""
+    return frozenset(frozenset((j.parent_link, j.child_link)) for j in model.joints.values())
+
+
+class CollisionChecker:
+    """Which robot links overlap in a configuration: a second PyBullet client, never stepped.
+
+    The robot is loaded with self-collision on; the SRDF's disabled pairs and adjacent links
+    are filtered out. `contacts(positions)` sets the joints, runs PyBullet's collision
+    detection and returns the touching link pairs (penetration depth > `tolerance` metres).
+    """
+
+    def __init__(self, model: RobotModel, tolerance: float = 1e-4) -> None:
+        self.model = model
+        self.tolerance = tolerance
+        self.client = _connect(False)
+        try:
+            flags = pybullet.URDF_USE_SELF_COLLISION
+            self.body, self.joint_index, self.link_names = _load(model, self.client, flags)
+            skip = model.disabled_collisions | adjacent_links(model)
+            self.checked: list[tuple[str, str]] = []
+            for (a, name_a), (b, name_b) in itertools.combinations(
+                    sorted(self.link_names.items()), 2):
+                if frozenset((name_a, name_b)) in skip:
+                    pybullet.setCollisionFilterPair(self.body, self.body, a, b, 0,
+                                                    physicsClientId=self.client)
+                else:
+                    self.checked.append((name_a, name_b))
+        except BaseException:
+            pybullet.disconnect(physicsClientId=self.client)
+            raise
+
+    def contacts(self, positions: Mapping[str, float]) -> set[tuple[str, str]]:
+        """The link pairs (each sorted by name) that overlap with the joints at `positions`."""
+        c = self.client
+        known = [(self.joint_index[n], v) for n, v in positions.items() if n in self.joint_index]
+        pybullet.resetJointStatesMultiDof(self.body, [i for i, _ in known],
+                                          [[v] for _, v in known], physicsClientId=c)
+        pybullet.performCollisionDetection(physicsClientId=c)
+        found: set[tuple[str, str]] = set()
+        for point in pybullet.getContactPoints(self.body, self.body, physicsClientId=c):
+            if point[8] < -self.tolerance and point[3] != point[4]:
+                a, b = sorted((self.link_names[point[3]], self.link_names[point[4]]))
+                found.add((a, b))
+        return found
+
+    def close(self) -> None:
+        if self.client >= 0:
+            pybullet.disconnect(physicsClientId=self.client)
+            self.client = -1
+
+    def __enter__(self) -> CollisionChecker:
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, value: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+
+def max_abs_difference(a: Mapping[str, float], b: Mapping[str, float],
+                       names: Iterable[str]) -> float:
+    """The largest |a[n] - b[n]| over `names` (0 for none)."""
+    return max((abs(a[n] - b[n]) for n in names), default=0.0)
+
+
+__all__ = ["TIME_STEP", "CollisionChecker", "PyBulletError", "Simulation", "SimulationConfig",
+           "adjacent_links", "max_abs_difference"]
