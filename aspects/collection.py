@@ -13,7 +13,7 @@ target outside its own ancestors is still counted.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.evaluation import Evaluator, run
@@ -92,12 +92,3 @@ def _survey(attribute: Attribute, contributors: Contributors,
                     accumulated = result
             collected[id(target)] = (target, accumulated)
     return collected
-
-
-def contributions_of(attribute: Attribute,
-                     extra: Iterable[Contribution]) -> tuple[Contribution, ...]:
-    """The attribute's own contributions followed by those given by name in woven aspects."""
-    return (*attribute.contributions, *extra)
-
-
-Collector = Callable[[Any], Any]

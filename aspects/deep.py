@@ -31,7 +31,7 @@ SEGMENT_FRAMES = 2000
 """At most this many Python frames per thread segment (keeps each C stack small)."""
 MARGIN_FRAMES = 150
 """Frames kept free in a segment for the equation running at its deepest point."""
-THREAD_STACK_BYTES = 64 * 1024 * 1024
+THREAD_STACK_BYTES = 16 * 1024 * 1024
 """The C stack of a helper thread (virtual memory; only touched pages are used)."""
 
 _STACK_SIZE_LOCK = threading.Lock()

@@ -15,7 +15,12 @@ a cycle: `AttributeCycleError` lists the stack from the first demand of it. Equa
 inside an iteration of circular attributes (see circular.py) are memoised tentatively.
 
 Hot path on a hit: one dict `get`, one identity test, and one read of the tracing context
-variable. No allocation except the key tuple of a parameterised attribute.
+variable. No allocation except the key tuple of a parameterised attribute. The evaluators of
+synthesized and inherited attributes (synthesized.py, inherited.py) inline `run` below for
+speed; collections use it as is.
+
+One tree is evaluated by one thread at a time (an entry in progress in one thread would look
+like a cycle to another); separate trees may be evaluated in separate threads.
 """
 
 from __future__ import annotations
