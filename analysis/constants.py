@@ -12,8 +12,8 @@
   run time reports it; otherwise the value is the initialiser's);
 - calls: never (functions run at run time);
 - operators on known operands, with the typing rules of types.py (`int / int` is a float).
-An expression whose type is `error` has no value. A result that is not finite has none
-either (an overflow is left to the run time).
+An expression whose type is `error` has no value. A result that is not finite, or an int
+beyond 2**63 - 1, has none either (an overflow is left to the run time).
 
 Problems found while folding: `Scale s` with a known `s <= 0` (`scale-not-positive`,
 A5), a division by a known zero (`division-by-zero`), and `repeat (n)` with a known
@@ -27,6 +27,7 @@ import operator
 from collections.abc import Callable
 from typing import TypeAlias, TypeGuard
 
+import numpy as np
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import types as types_
 from rdsl.aspects import Aspect
@@ -72,12 +73,20 @@ def is_number(value: object) -> TypeGuard[int | float]:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
+INT_LIMIT = 2**63 - 1
+"""The largest int magnitude folded: a larger one is left to the run time (and every folded
+int converts to a float without overflow)."""
+
+
 def _finite(value: Value) -> Value | None:
-    """The value, or None if some number in it is not finite (inf, nan)."""
+    """The value, or None if some number in it is not finite (inf, nan) or an int beyond
+    `INT_LIMIT`."""
     if isinstance(value, CVectorValue | JVectorValue):
         return value if all(math.isfinite(v) for v in value.values) else None
     if isinstance(value, float):
         return value if math.isfinite(value) else None
+    if isinstance(value, int) and abs(value) > INT_LIMIT:
+        return None
     return value
 
 
@@ -85,7 +94,8 @@ def literal_value(text: str, is_int: bool, unit: str) -> Number | None:
     """The value of a number literal in user units (None if it does not fit a float)."""
     try:
         if is_int and unit == "":
-            return int(text)
+            number = int(text)
+            return number if abs(number) <= INT_LIMIT else None
         value = float(text) * UNIT_FACTORS.get(unit, 1.0)
     except (ValueError, OverflowError):
         return None
@@ -229,7 +239,7 @@ def _neg(e: Neg) -> Value | None:
     if value is None:
         return None
     if is_number(value):
-        return -value
+        return _fold(-value)
     return _scaled(value, operator.neg)
 
 
@@ -240,6 +250,16 @@ def _fold(value: Value | None) -> Value | None:
 # ---------------------------------------------------------------- Transformations
 
 
+def _transformation(build: Callable[[], Transformation]) -> Transformation | None:
+    """A folded Transformation, or None when its numbers leave the float range (the
+    algebra refuses a non-finite value with ValueError; the run time reports it)."""
+    try:
+        with np.errstate(over="ignore", invalid="ignore"):  # refused below, not warned
+            return build()
+    except (ValueError, OverflowError):
+        return None
+
+
 @const_value.equation(Compose)
 def _compose(e: Compose) -> Value | None:
     both = _operands(e)
@@ -247,7 +267,7 @@ def _compose(e: Compose) -> Value | None:
         return None
     outer, inner = both
     if isinstance(outer, Transformation) and isinstance(inner, Transformation):
-        return transformation_.compose(outer, inner)
+        return _transformation(lambda: transformation_.compose(outer, inner))
     return None
 
 
@@ -262,13 +282,15 @@ def _scale(e: ScaleLit) -> Value | None:
     factor = scale_factor(e)
     if factor is None or factor <= 0:
         return None
-    return transformation_.scale(factor)
+    return _transformation(lambda: transformation_.scale(factor))
 
 
 @const_value.equation(TranslateLit)
 def _translate(e: TranslateLit) -> Value | None:
     offset = const_value(e.offset)
-    return transformation_.translate(offset) if isinstance(offset, CVectorValue) else None
+    if not isinstance(offset, CVectorValue):
+        return None
+    return _transformation(lambda: transformation_.translate(offset))
 
 
 @const_value.equation(RotateLit)
@@ -278,10 +300,10 @@ def _rotate(e: RotateLit) -> Value | None:
         return None
     degrees = float(angle)
     if isinstance(e, RotateXLit):
-        return transformation_.rotate_x(degrees)
+        return _transformation(lambda: transformation_.rotate_x(degrees))
     if isinstance(e, RotateYLit):
-        return transformation_.rotate_y(degrees)
-    return transformation_.rotate_z(degrees)
+        return _transformation(lambda: transformation_.rotate_y(degrees))
+    return _transformation(lambda: transformation_.rotate_z(degrees))
 
 
 @const_value.equation(MirrorLit)

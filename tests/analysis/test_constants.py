@@ -185,3 +185,22 @@ def test_a_known_negative_repeat_count_is_an_error() -> None:
                               "repeat (k - 2)\n    left_arm.home()\n")
     assert [(d.code, d.span.line, d.message) for d in diagnostics] == [
         ("negative-repeat-count", 2, "repeat runs its block n >= 0 times, found n = -1")]
+
+
+@pytest.mark.parametrize("source", [
+    f"float probe = {10 ** 400} * 1.5\n",
+    f"float probe = {10 ** 400} / 3\n",
+    f"float probe = {'9' * 5000}\n",                    # beyond Python's int-parsing limit
+    "int probe = 3037000499 * 3037000499 * 3037000499\n",
+    f"CVector probe = [{10 ** 400}, 0, 0, 0, 0, 0]\n",
+    f"Transformation probe = Scale {10 ** 400} << RotateX {10 ** 400}\n",
+    "Transformation probe = Scale 1e300 << Scale 1e300\n",          # the scale overflows
+    "Transformation probe = Scale 1e300 << Translate [1e300, 0, 0, 0, 0, 0]\n",
+])
+def test_huge_numbers_are_left_to_the_run_time_without_raising(source: str) -> None:
+    assert value_of(source) is None
+
+
+def test_ints_up_to_the_limit_fold() -> None:
+    assert value_of(f"int probe = {constants.INT_LIMIT}\n") == constants.INT_LIMIT
+    assert value_of(f"int probe = -{constants.INT_LIMIT} - 1\n") is None
