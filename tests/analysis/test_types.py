@@ -4,10 +4,12 @@ slots; a hypothesis oracle for number arithmetic."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from rdsl.analysis import types
+from rdsl.analysis import constants, types
 from rdsl.ast_spec.rdsl_nodes import Compilation, Expr, VarDecl
 from rdsl.ast_spec.source import Diagnostic
 
@@ -278,3 +280,28 @@ def test_a_user_function_taking_a_jvector_has_unknown_slots() -> None:
     _, diagnostics = analysed("void left_arm.wiggle(JVector j)\n    left_arm.moveTo(j)\n"
                               "left_arm.wiggle(<0, 0, 0, 0, 0, 1 mm, 0>)\n")
     assert [d.code for d in diagnostics if d.code == "unit-mismatch"] == []
+
+
+# ---------------------------------------------------------------- robustness
+
+PROGRAM_DIR = Path(__file__).parent / "programs"
+SAMPLE_LINES = [line for path in sorted(PROGRAM_DIR.glob("*.rdsl"))
+                for line in path.read_text().splitlines()
+                if line.strip() and not line.lstrip().startswith("//")]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.sampled_from(SAMPLE_LINES), min_size=1, max_size=12))
+def test_every_expression_attribute_evaluates_on_random_programs(lines: list[str]) -> None:
+    """Lowering demands these on every expression, not only where diagnostics look."""
+    result = check_source("\n".join(lines) + "\n", model("yumi"), "r.rdsl")
+    if result.compilation is None:
+        return  # a syntax error: nothing to analyse
+    for node in result.compilation.walk():
+        if isinstance(node, Expr):
+            assert types.type_of(node) in {*types.NUMBERS, *types.VECTORS, "Transformation",
+                                           "void", types.ERROR}
+            types.expected_types(node)
+            types.unit_kind(node)
+            types.jvector_length(node)
+            constants.const_value(node)
