@@ -3,7 +3,8 @@
 One compiled regular expression splits the text; this module then gives each piece its
 terminal name (the names `rdsl.lark` declares) and reports what is wrong without stopping:
 `bad-character` (including NUL), `bad-encoding` (bytes that were not UTF-8, decoded with
-`surrogateescape`), `bad-number` (`1e`, `1.2.3`, `12abc`), `unterminated-comment`.
+`surrogateescape`, or U+FFFD, which decoders put in their place), `bad-number` (`1e`,
+`1.2.3`, `12abc`), `unterminated-comment`. Inside comments any character is allowed.
 
 The result still contains `NEWLINE` tokens; the off-side rule, brackets and vector element
 separation are `rdsl.ast_spec.indenter`'s job. White space and comments leave no token.
@@ -242,6 +243,9 @@ def _bad_characters(run: str, filename: str, line: int, col: int) -> Diagnostic:
         byte = ord(escaped[0]) - 0xDC00
         return error(span, "bad-encoding",
                      f"the file is not valid UTF-8 here (byte 0x{byte:02x})")
+    if "\ufffd" in run:  # what a decoder puts for bytes that are not UTF-8
+        return error(span, "bad-encoding",
+                     "the file is not valid UTF-8 here (U+FFFD, the replacement character)")
     if "\x00" in run:
         return error(span, "bad-character", "NUL byte in the source")
     shown = ", ".join(_show_char(c) for c in dict.fromkeys(run))
