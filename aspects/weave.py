@@ -54,8 +54,8 @@ def weave(nodes_module: ModuleType, *aspects: ModuleType | Aspect) -> Language:
     classes of `nodes_module` (a generated module with `NODE_CLASSES`) and install them."""
     weaver = _Weaver(nodes_module, [_as_aspect(a) for a in aspects])
     weaver.check()
-    if weaver.problems:
-        raise WeaveError(weaver.problems)
+    if weaver.problems:  # in source order: file, then line
+        raise WeaveError(sorted(weaver.problems, key=lambda p: (p.file, p.line)))
     weaver.install()
     return Language(nodes_module, tuple(weaver.aspects), dict(weaver.attributes))
 

@@ -130,12 +130,12 @@ def test_unknown_attribute_child_and_misplaced_equations(nodes: ModuleType) -> N
 
     problems = weave_problems(n, aspect)
     assert len(problems) == 3, problems
-    assert f":{line_of(unknown)}: equation for unknown attribute `typo_attribute`" in problems[0]
     assert f":{line_of(misplaced)}: equation for `constant` on Decl, which is not a Expr" in (
-        problems[1])
+        problems[0])
     assert f":{line_of(no_body)}: equation for `env` on Decl names unknown child `body`" in (
-        problems[2])
-    assert "its children: init" in problems[2]
+        problems[1])
+    assert "its children: init" in problems[1]
+    assert f":{line_of(unknown)}: equation for unknown attribute `typo_attribute`" in problems[2]
 
 
 def test_duplicate_equations_and_declarations(nodes: ModuleType) -> None:
@@ -175,13 +175,13 @@ def test_duplicate_equations_and_declarations(nodes: ModuleType) -> None:
 
     problems = weave_problems(n, aspect, other)
     assert len(problems) == 3, problems
-    assert f"tests.duplicates_elsewhere, line {declared_at})" in problems[0]
-    assert "attribute `scope` is declared twice: also at" in problems[0]
     assert f":{line_of(second)}: second equation for `folded` on Num (the first is at " in (
-        problems[1])
-    assert f"test_attr_weave.py:{line_of(first)})" in problems[1]
+        problems[0])
+    assert f"test_attr_weave.py:{line_of(first)})" in problems[0]
     assert f":{line_of(init_two)}: second equation for `scope` on Decl, child `Init`" in (
-        problems[2])
+        problems[1])
+    assert f"tests.duplicates_elsewhere, line {declared_at})" in problems[2]
+    assert "attribute `scope` is declared twice: also at" in problems[2]
 
 
 def test_parameter_counts_must_agree(nodes: ModuleType) -> None:
@@ -273,10 +273,10 @@ def test_grammar_nta_without_attribute_and_bad_contributions(fresh_nodes: Module
 
     problems = weave_problems(n, aspect)
     assert len(problems) == 3, problems
-    assert f":{line_of(to_unknown)}: contribution to unknown attribute `nowhere`" in problems[0]
-    assert f":{line_of(to_non_collection)}: contribution to non-collection attribute" in (
-        problems[1])
     assert "NTA component /Lib:Decl/ of Program has no woven `nta` attribute `lib`" in (
+        problems[0])                           # the node module's file sorts first here
+    assert f":{line_of(to_unknown)}: contribution to unknown attribute `nowhere`" in problems[1]
+    assert f":{line_of(to_non_collection)}: contribution to non-collection attribute" in (
         problems[2])
 
 
@@ -311,3 +311,55 @@ def test_weave_rejects_what_is_not_an_aspect(nodes: ModuleType) -> None:
         weave(nodes, object())
     with pytest.raises(TypeError, match="not a generated node module"):
         weave(inspect, Aspect("tests.empty"))
+
+
+def test_equations_by_name_belong_to_the_aspect_that_gives_them(nodes: ModuleType) -> None:
+    n = nodes
+    base = Aspect("tests.by_name_base")
+    with_lib(n, base)
+
+    @base.syn(n.Expr)
+    def shown(e: Any) -> str:
+        return "expr"
+
+    refinement = Aspect("tests.by_name_refinement")
+
+    @refinement.eq("shown", n.Num)
+    def _(e: Any) -> str:
+        return f"number {e.digits}"
+
+    weave(n, base)
+    assert shown(n.Num(3)) == "expr"
+    weave(n, base, refinement)
+    assert shown(n.Num(3)) == "number 3" and shown(n.Ref("r")) == "expr"
+
+
+def test_misused_equations_and_declarations(nodes: ModuleType) -> None:
+    n = nodes
+    aspect = Aspect("tests.misused")
+    with_lib(n, aspect)
+    tally = aspect.coll("tally", on=n.Program, initial=list, add=list.append)
+
+    @aspect.syn(n.Expr)
+    def plain(e: Any) -> int:
+        return 0
+
+    @aspect.eq("tally", n.Num)
+    def to_coll(e: Any) -> int:
+        return 1
+
+    @aspect.eq("plain", n.Num, child="digits")
+    def with_child(e: Any) -> int:
+        return 1
+
+    not_a_node_line = here()
+    aspect.inh("sideways", on=int)
+
+    problems = weave_problems(n, aspect)
+    assert len(problems) == 3, problems
+    assert f":{line_of(to_coll)}: `tally` is a collection: give contributions" in problems[0]
+    assert f":{line_of(with_child)}: `plain` is not inherited: its equations take no child" in (
+        problems[1])
+    assert f":{not_a_node_line}: attribute `sideways` is declared on <class 'int'>" in (
+        problems[2])
+    assert tally.attribute.kind == "coll"
