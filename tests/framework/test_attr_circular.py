@@ -231,3 +231,24 @@ def test_nullable_and_first_agree_with_the_worklist(nodes: ModuleType, analysis:
     for r in reversed(tree.rule_list):
         assert analysis.nullable(r) == want_nullable[r.name]
         assert analysis.first(r) == want_first[r.name]
+
+
+def test_a_20000_deep_chain_of_circular_attributes(tmp_path_factory: pytest.TempPathFactory
+                                                    ) -> None:
+    n = generate_and_import("Chain ::= Link; Link ::= <Mark:bool> [Next:Link];",
+                            tmp_path_factory.mktemp("circ_chain"), "attr_circ_chain_nodes")
+    aspect = Aspect("tests.marked_ahead")
+
+    @aspect.circular(n.Link, bottom=False)
+    def marked_ahead(link: Any) -> bool:
+        return bool(link.mark) or (link.next is not None and marked_ahead(link.next))
+
+    weave(n, aspect)
+    last = link = n.Link(True, None)
+    for _ in range(20_000):
+        link = n.Link(False, link)
+    n.Chain(link)
+    assert marked_ahead(link) is True
+    with tracing() as trace:
+        assert marked_ahead(last.parent.parent) is True     # final values, memoised
+    assert trace.table()[0][1:3] == (0, 1)
