@@ -182,10 +182,11 @@ def test_chains_100000_deep_evaluate_without_touching_the_recursion_limit(
         item = nodes.Wrap(item)
     tree = nodes.Program(nodes.Block([item], None))
     limit = sys.getrecursionlimit()
+    threads = threading.active_count()
     assert chains.depth(innermost) == DEEP          # inherited, demanded at the bottom
     assert chains.height(item) == DEEP              # synthesized, demanded at the top
     assert sys.getrecursionlimit() == limit
-    assert threading.active_count() == 1            # the helper threads are gone
+    assert threading.active_count() == threads      # the helper threads are gone
     middle = innermost
     for _ in range(DEEP // 2):
         middle = middle.parent
