@@ -1,0 +1,557 @@
+"""The lowered program as readable C++17: one class, one member function per rdsl function.
+
+`program_source(program, robot_data, executor)` returns the text of `src/<program>.cpp`:
+- a class `Program` whose members are the program's global variables (`rdsl_rt::Var<T>`:
+  reading one before it has a value is a run-time error, A8) and whose member functions are
+  the monomorphised rdsl functions, plus `run()` for the top-level statements;
+- every statement is preceded by a comment with its source line, every motion is a call of
+  `rt_.move_to` / `rt_.state` (queued, it does not wait: A9), `transform` blocks are an RAII
+  `TransformScope` (the dynamic current Transformation of A5), `repeat` is a `for` loop that
+  reports each iteration to the executor (time limits);
+- C++ evaluates function arguments in an unspecified order, rdsl from left to right: a
+  statement whose expressions call a user function is written with one `const` temporary per
+  sub-expression in rdsl's order, so side effects (motions, assignments) happen in order.
+
+Anything the C++ type system would reject (only a hand-built or broken lowering can contain
+it: a checked program never does) becomes a run-time error statement with the code the trace
+back end uses, so every lowered program compiles.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Literal
+
+import attrs
+from rdsl.backends import lowered as ir
+from rdsl.backends.cpp.literals import comment_text, cpp_double, cpp_int, cpp_string
+from rdsl.backends.cpp.names import mangle, unique_names
+from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc, TypeName, VarId
+from rdsl.robots.transformation import Transformation
+
+CPP_TYPES: dict[str, str] = {
+    "int": "rdsl_rt::Int",
+    "float": "double",
+    "CVector": "rdsl_rt::CVector",
+    "JVector": "rdsl_rt::JVector",
+    "Transformation": "rdsl_rt::Transformation",
+}
+NUMBERS = ("int", "float")
+VECTORS = ("CVector", "JVector")
+_OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
+_AXES = {"X": 0, "Y": 1, "Z": 2}
+INDENT = "  "
+
+
+class _RunTimeError(Exception):
+    """A construct that cannot be C++: the statement becomes `rdsl_rt::fail(...)`."""
+
+    def __init__(self, loc: Loc, code: str, message: str) -> None:
+        super().__init__(message)
+        self.loc, self.code, self.message = loc, code, message
+
+
+@attrs.frozen
+class VarInfo:
+    """A variable as C++ sees it: its name, rdsl type and where it lives."""
+
+    cpp: str
+    name: str
+    type: TypeName
+    storage: Literal["global", "local", "param"]
+
+
+def walk(stmts: tuple[ir.Stmt, ...]) -> Iterator[ir.Stmt]:
+    """Every statement, nested blocks included, in program order."""
+    for s in stmts:
+        yield s
+        if isinstance(s, ir.Repeat | ir.Transform):
+            yield from walk(s.body)
+
+
+def value_type(value: object) -> TypeName | None:
+    """The rdsl type of a lowered constant (None for anything that is not a value)."""
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, int):
+        return "int"
+    if isinstance(value, float):
+        return "float"
+    if isinstance(value, CVectorValue):
+        return "CVector"
+    if isinstance(value, JVectorValue):
+        return "JVector"
+    if isinstance(value, Transformation):
+        return "Transformation"
+    return None
+
+
+def binary_type(op: str, a: TypeName, b: TypeName) -> TypeName | None:
+    """The result type of `a op b` (A3, A5), None where the operation does not exist."""
+    if op == "<<":
+        return "Transformation" if a == b == "Transformation" else None
+    if a in NUMBERS and b in NUMBERS:
+        return "float" if op == "/" or "float" in (a, b) else "int"
+    if op in ("+", "-") and a == b and a in VECTORS:
+        return a
+    if op == "*" and a in NUMBERS and b in VECTORS:
+        return b
+    if op in ("*", "/") and a in VECTORS and b in NUMBERS:
+        return a
+    return None
+
+
+def loc_code(loc: Loc) -> str:
+    return f"rdsl_rt::Loc{{{int(loc.line)}, {int(loc.col)}}}"
+
+
+def _floats(values: tuple[float, ...]) -> str:
+    return ", ".join(cpp_double(v) for v in values)
+
+
+def const_code(value: object, loc: Loc) -> tuple[str, TypeName]:
+    """A lowered constant as a C++ expression, and its type."""
+    kind = value_type(value)
+    if isinstance(value, int) and kind == "int":
+        try:
+            return cpp_int(value), "int"
+        except ValueError as err:
+            raise _RunTimeError(loc, "int-overflow", str(err)) from None
+    if isinstance(value, float):
+        return cpp_double(value), "float"
+    if isinstance(value, CVectorValue) and len(value.values) == 6:
+        return f"rdsl_rt::CVector{{{{{_floats(value.values)}}}}}", "CVector"
+    if isinstance(value, JVectorValue):
+        inner = _floats(value.values)
+        return (f"rdsl_rt::JVector{{{{{inner}}}}}" if inner else "rdsl_rt::JVector{}"), "JVector"
+    if isinstance(value, Transformation):
+        q = _floats(tuple(v for row in value.orthogonal for v in row))
+        f = _floats(tuple(v for row in value.right for v in row))
+        t = _floats(value.translation)
+        return (f"rdsl_rt::Transformation::from_parts({cpp_double(value.scale)}, {{{q}}}, "
+                f"{{{t}}}, {{{f}}})"), "Transformation"
+    raise _RunTimeError(loc, "type-mismatch", f"not an rdsl value: {value!r}")
+
+
+def _contains_call(e: ir.Expr) -> bool:
+    match e:
+        case ir.CallValue():
+            return True
+        case ir.Unary(operand=x) | ir.Length(argument=x):
+            return _contains_call(x)
+        case ir.Binary(left=a, right=b):
+            return _contains_call(a) or _contains_call(b)
+        case ir.MakeCVector(elements=xs) | ir.MakeJVector(elements=xs):
+            return any(_contains_call(x) for x in xs)
+        case ir.MakeTransformation(argument=x):
+            return x is not None and _contains_call(x)
+    return False
+
+
+class _Expressions:
+    """Writes the expressions of one statement; in ordered mode, one temporary per step."""
+
+    def __init__(self, gen: _FunctionWriter, ordered: bool) -> None:
+        self.gen = gen
+        self.ordered = ordered
+        self.prelude: list[str] = []
+
+    def _bind(self, code: str, type_: TypeName) -> str:
+        if not self.ordered:
+            return code
+        name = f"t{self.gen.next_temp()}"
+        self.prelude.append(f"const {CPP_TYPES[type_]} {name} = {code};")
+        return name
+
+    def widened(self, e: ir.Expr, expected: TypeName, what: str) -> str:
+        """`e` where a value of type `expected` is needed (int widens to float, A3)."""
+        code, type_ = self.expr(e)
+        if type_ == expected:
+            return code
+        if expected == "float" and type_ == "int":
+            return f"rdsl_rt::widen({code})"
+        raise _RunTimeError(e.loc, "type-mismatch", f"{what} needs a {expected}, got a {type_}")
+
+    def expr(self, e: ir.Expr) -> tuple[str, TypeName]:
+        match e:
+            case ir.Const(value=value, loc=loc):
+                return const_code(value, loc)
+            case ir.VarRef(var=var, name=name, loc=loc):
+                info = self.gen.visible.get(var)
+                if info is None:
+                    raise _RunTimeError(loc, "uninitialised-variable",
+                                        f"variable '{name}' is read before it has a value")
+                if info.storage == "param":
+                    return self._bind(info.cpp, info.type), info.type
+                return self._bind(f"{info.cpp}.get({loc_code(loc)})", info.type), info.type
+            case ir.Unary(operand=operand, loc=loc):
+                code, type_ = self.expr(operand)
+                if type_ not in (*NUMBERS, *VECTORS):
+                    raise _RunTimeError(loc, "type-mismatch",
+                                        f"unary '-' does not apply to a {type_}")
+                return self._bind(f"rdsl_rt::neg({loc_code(loc)}, {code})", type_), type_
+            case ir.Binary(op=op, left=left, right=right, loc=loc):
+                return self._binary(op, left, right, loc)
+            case ir.MakeCVector(elements=elements, loc=loc):
+                parts = [self._number(x, "CVector") for x in elements]
+                if len(parts) != 6:
+                    raise _RunTimeError(loc, "vector-length",
+                                        f"a CVector has 6 elements, got {len(parts)}")
+                return self._bind(f"rdsl_rt::CVector{{{{{', '.join(parts)}}}}}", "CVector"), \
+                    "CVector"
+            case ir.MakeJVector(elements=elements):
+                parts = [self._number(x, "JVector") for x in elements]
+                code = f"rdsl_rt::JVector{{{{{', '.join(parts)}}}}}" if parts else \
+                    "rdsl_rt::JVector{}"
+                return self._bind(code, "JVector"), "JVector"
+            case ir.MakeTransformation(kind=kind, argument=argument, loc=loc):
+                return self._bind(self._transformation(kind, argument, loc),
+                                  "Transformation"), "Transformation"
+            case ir.CallValue(function=fid, arguments=args, loc=loc):
+                code, type_ = self.gen.call_code(fid, args, loc, self)
+                if type_ == "void":
+                    raise _RunTimeError(loc, "void-value", f"'{fid}' returns no value")
+                return self._bind(code, type_), type_
+            case ir.Length(argument=argument, loc=loc):
+                code, type_ = self.expr(argument)
+                if type_ != "CVector":
+                    raise _RunTimeError(loc, "type-mismatch",
+                                        f"length needs a CVector, got a {type_}")
+                return self._bind(f"rdsl_rt::length({code})", "float"), "float"
+        raise _RunTimeError(e.loc, "internal", f"unknown lowered expression {type(e).__name__}")
+
+    def _number(self, e: ir.Expr, what: str) -> str:
+        code, type_ = self.expr(e)
+        if type_ not in NUMBERS:
+            raise _RunTimeError(e.loc, "type-mismatch",
+                                f"a {what} element must be a number, got a {type_}")
+        return code if type_ == "float" else f"rdsl_rt::widen({code})"
+
+    def _binary(self, op: str, left: ir.Expr, right: ir.Expr, loc: Loc) -> tuple[str, TypeName]:
+        a, ta = self.expr(left)
+        b, tb = self.expr(right)
+        result = binary_type(op, ta, tb)
+        if result is None:
+            raise _RunTimeError(loc, "type-mismatch",
+                                f"'{op}' does not apply to a {ta} and a {tb}")
+        where = loc_code(loc)
+        if op == "<<":
+            return self._bind(f"rdsl_rt::compose({where}, {a}, {b})", result), result
+        if ta in NUMBERS and tb in NUMBERS and ta != tb and op != "/":
+            a, b = f"rdsl_rt::widen({a})", f"rdsl_rt::widen({b})"
+        return self._bind(f"rdsl_rt::{_OPS[op]}({where}, {a}, {b})", result), result
+
+    def _transformation(self, kind: str, argument: ir.Expr | None, loc: Loc) -> str:
+        where = loc_code(loc)
+        if kind.startswith("Mirror") and kind[-1] in _AXES:
+            return f"rdsl_rt::mirror({_AXES[kind[-1]]})"
+        if argument is None:
+            raise _RunTimeError(loc, "bad-scale" if kind == "Scale" else "bad-transformation",
+                                f"{kind} needs an argument")
+        code, type_ = self.expr(argument)
+        if kind == "Translate" and type_ == "CVector":
+            return f"rt_.translate_checked({where}, {code})"
+        if kind == "Scale" and type_ in NUMBERS:
+            return f"rdsl_rt::scale({where}, {code})"
+        if kind.startswith("Rotate") and kind[-1] in _AXES and type_ in NUMBERS:
+            return f"rdsl_rt::rotate({where}, {_AXES[kind[-1]]}, {code})"
+        raise _RunTimeError(loc, "bad-scale" if kind == "Scale" else "bad-transformation",
+                            f"{kind} does not take a {type_}")
+
+
+@attrs.frozen
+class Names:
+    """The C++ names of a whole program's variables and functions."""
+
+    variables: dict[VarId, VarInfo]
+    functions: dict[str, str]
+    globals: tuple[VarId, ...]
+    locals: dict[str, tuple[VarId, ...]]  # per function id: params first, then locals
+
+
+def program_names(program: ir.Program) -> Names:
+    """Unique, mangled C++ names; every VarId gets one (globals first, in program order)."""
+    declared: list[tuple[VarId, str, TypeName, Literal["global", "local", "param"]]] = []
+    for s in walk(program.body):
+        if isinstance(s, ir.Declare):
+            declared.append((s.var, s.name, s.type, "global"))
+    per_function: dict[str, list[VarId]] = {}
+    for f in program.functions.values():
+        own = per_function.setdefault(f.id, [])
+        for p in f.params:
+            declared.append((p.var, p.name, p.type, "param"))
+            own.append(p.var)
+        for s in walk(f.body):
+            if isinstance(s, ir.Declare):
+                declared.append((s.var, s.name, s.type, "local"))
+                own.append(s.var)
+    cpp = unique_names((var, mangle("v", name)) for var, name, _, _ in declared)
+    variables: dict[VarId, VarInfo] = {}
+    for var, name, type_, storage in declared:
+        if type_ in CPP_TYPES and var not in variables:
+            variables[var] = VarInfo(cpp[var], name, type_, storage)
+    functions = unique_names(
+        (f.id, mangle("f", f.name if f.component is None else f"{f.name}_{f.component}"))
+        for f in program.functions.values())
+    globals_ = tuple(dict.fromkeys(v for v, _, _, s in declared if s == "global"
+                                   and v in variables and variables[v].storage == "global"))
+    locals_ = {fid: tuple(dict.fromkeys(v for v in own if v in variables))
+               for fid, own in per_function.items()}
+    return Names(variables, functions, globals_, locals_)
+
+
+class _FunctionWriter:
+    """Writes the body of one function (or of `run()`)."""
+
+    def __init__(self, program: ir.Program, names: Names, source: list[str],
+                 visible: dict[VarId, VarInfo], return_type: TypeName | None) -> None:
+        self.program = program
+        self.names = names
+        self.source = source
+        self.visible = visible
+        self.return_type = return_type  # None: the top level
+        self.temps = 0
+        self.loops = 0
+        self.lines: list[str] = []
+        self.last_comment_line = 0
+        self._pending = ""  # the count or transformation of the compound statement being written
+
+    def next_temp(self) -> int:
+        self.temps += 1
+        return self.temps
+
+    def emit(self, depth: int, text: str) -> None:
+        self.lines.append(INDENT * depth + text)
+
+    def comment(self, depth: int, loc: Loc, fallback: str) -> None:
+        if loc.line == self.last_comment_line:
+            return
+        self.last_comment_line = loc.line
+        text = self.source[loc.line - 1] if 1 <= loc.line <= len(self.source) else fallback
+        self.emit(depth, f"// line {loc.line}: {comment_text(text)}")
+
+    def call_code(self, fid: str, args: tuple[ir.Expr, ...], loc: Loc,
+                  exprs: _Expressions) -> tuple[str, TypeName]:
+        function = self.program.functions.get(fid)
+        if function is None or fid not in self.names.functions:
+            raise _RunTimeError(loc, "unknown-function", f"no function '{fid}' in the program")
+        if len(args) != len(function.params):
+            raise _RunTimeError(loc, "arity", f"'{function.name}' takes "
+                                f"{len(function.params)} arguments, got {len(args)}")
+        codes = [exprs.widened(a, p.type, f"parameter '{p.name}' of '{function.name}'")
+                 for a, p in zip(args, function.params, strict=True)]
+        call = f"{self.names.functions[fid]}({', '.join([loc_code(loc), *codes])})"
+        return call, function.return_type
+
+    # --- statements ------------------------------------------------------------------------
+
+    def block(self, stmts: tuple[ir.Stmt, ...], depth: int) -> None:
+        for stmt in stmts:
+            self.statement(stmt, depth)
+
+    def statement(self, stmt: ir.Stmt, depth: int) -> None:
+        self.comment(depth, stmt.loc, type(stmt).__name__)
+        ordered = any(_contains_call(e) for e in _expressions_of(stmt))
+        exprs = _Expressions(self, ordered)
+        try:
+            body = self._simple(stmt, exprs)
+        except _RunTimeError as err:
+            self.emit(depth, f"rdsl_rt::fail({loc_code(err.loc)}, {cpp_string(err.code)}, "
+                             f"{cpp_string(err.message)});")
+            return
+        if body is None:  # a compound statement, written by _compound
+            self._compound(stmt, exprs, depth)
+            return
+        if exprs.prelude:
+            self.emit(depth, "{")
+            for line in exprs.prelude:
+                self.emit(depth + 1, line)
+            for line in body:
+                self.emit(depth + 1, line)
+            self.emit(depth, "}")
+        else:
+            for line in body:
+                self.emit(depth, line)
+
+    def _simple(self, stmt: ir.Stmt, exprs: _Expressions) -> list[str] | None:
+        """The C++ lines of a statement without a block; None for `repeat` and `transform`."""
+        match stmt:
+            case ir.Declare(var=var, type=type_, init=init, loc=loc):
+                info = self.visible.get(var)
+                if info is None:
+                    raise _RunTimeError(loc, "type-mismatch", f"a variable cannot be {type_}")
+                if init is None:
+                    return [f"{info.cpp}.reset();"]
+                return [f"{info.cpp}.set({exprs.widened(init, info.type, info.name)});"]
+            case ir.Assign(var=var, name=name, value=value, loc=loc):
+                info = self.visible.get(var)
+                if info is None:
+                    raise _RunTimeError(loc, "uninitialised-variable",
+                                        f"variable '{name}' is assigned but not declared here")
+                code = exprs.widened(value, info.type, f"variable '{name}'")
+                return [f"{info.cpp} = {code};" if info.storage == "param"
+                        else f"{info.cpp}.set({code});"]
+            case ir.Call(function=fid, arguments=args, loc=loc):
+                code, _ = self.call_code(fid, args, loc, exprs)
+                return [code + ";"]
+            case ir.Motion():
+                return [self._motion(stmt, exprs)]
+            case ir.Sync(components=components, loc=loc):
+                names = ", ".join(cpp_string(c) for c in components)
+                return [f"rt_.sync({loc_code(loc)}, {{{names}}});"]
+            case ir.Return(value=value):
+                if self.return_type in (None, "void"):
+                    code, _ = exprs.expr(value)
+                    return [f"static_cast<void>({code});", "return;"]
+                assert self.return_type is not None
+                return [f"return {exprs.widened(value, self.return_type, 'return')};"]
+            case ir.Repeat(count=count) if count is not None:
+                code, type_ = exprs.expr(count)
+                if type_ != "int":
+                    raise _RunTimeError(count.loc, "type-mismatch",
+                                        f"a repeat count must be an int, got a {type_}")
+                self._pending = code  # used by _compound
+                return None
+            case ir.Repeat():
+                return None
+            case ir.Transform(transformation=expr, loc=loc):
+                code, type_ = exprs.expr(expr)
+                if type_ != "Transformation":
+                    raise _RunTimeError(loc, "type-mismatch",
+                                        f"transform needs a Transformation, got a {type_}")
+                self._pending = code
+                return None
+        raise _RunTimeError(stmt.loc, "internal", f"unknown statement {type(stmt).__name__}")
+
+    def _motion(self, m: ir.Motion, exprs: _Expressions) -> str:
+        where, component = loc_code(m.loc), cpp_string(m.component)
+        if m.kind == "state":
+            return f"rt_.state({where}, {component}, {cpp_string(m.state or '')});"
+        if m.target is None:
+            raise _RunTimeError(m.loc, "missing-target", f"{m.component}.moveTo has no target")
+        code, type_ = exprs.expr(m.target)
+        if type_ not in VECTORS:
+            raise _RunTimeError(m.loc, "type-mismatch", f"{m.component}.moveTo needs a CVector "
+                                                        f"or a JVector, got a {type_}")
+        return f"rt_.move_to({where}, {component}, {code});"
+
+    def _compound(self, stmt: ir.Stmt, exprs: _Expressions, depth: int) -> None:
+        self.loops += 1
+        n = self.loops
+        where = loc_code(stmt.loc)
+        self.emit(depth, "{")
+        for line in exprs.prelude:
+            self.emit(depth + 1, line)
+        if isinstance(stmt, ir.Transform):
+            self.emit(depth + 1, f"const rdsl_rt::TransformScope transform_{n}(rt_, {where}, "
+                                 f"{self._pending});")
+            self.block(stmt.body, depth + 1)
+        elif isinstance(stmt, ir.Repeat) and stmt.count is None:
+            self.emit(depth + 1, f"for (rdsl_rt::Int i{n} = 0;; ++i{n}) {{  // repeat forever")
+            self.emit(depth + 2, f"rt_.iteration({where}, -1, i{n});")
+            self.block(stmt.body, depth + 2)
+            self.emit(depth + 1, "}")
+        elif isinstance(stmt, ir.Repeat) and stmt.count is not None:
+            count_loc = loc_code(stmt.count.loc)
+            self.emit(depth + 1, f"const rdsl_rt::Int count{n} = rdsl_rt::repeat_count("
+                                 f"{count_loc}, {self._pending});")
+            self.emit(depth + 1, f"for (rdsl_rt::Int i{n} = 0; i{n} < count{n}; ++i{n}) {{")
+            self.emit(depth + 2, f"rt_.iteration({where}, count{n}, i{n});")
+            self.block(stmt.body, depth + 2)
+            self.emit(depth + 1, "}")
+        self.emit(depth, "}")
+        self.last_comment_line = 0
+
+
+def _expressions_of(stmt: ir.Stmt) -> list[ir.Expr]:
+    """The expressions a statement evaluates itself (not those of its nested block)."""
+    match stmt:
+        case ir.Declare(init=init):
+            return [] if init is None else [init]
+        case ir.Assign(value=value) | ir.Return(value=value):
+            return [value]
+        case ir.Call(arguments=args):
+            return list(args)
+        case ir.Motion(target=target):
+            return [] if target is None else [target]
+        case ir.Repeat(count=count):
+            return [] if count is None else [count]
+        case ir.Transform(transformation=t):
+            return [t]
+    return []
+
+
+def _signature(function: ir.Function, names: Names, qualified: bool) -> str:
+    result = "void" if function.return_type == "void" else CPP_TYPES.get(
+        function.return_type, "void")
+    params = ["[[maybe_unused]] rdsl_rt::Loc at"] + [
+        f"[[maybe_unused]] {CPP_TYPES[names.variables[p.var].type]} {names.variables[p.var].cpp}"
+        for p in function.params if p.var in names.variables]
+    owner = "Program::" if qualified else ""
+    return f"{result} {owner}{names.functions[function.id]}({', '.join(params)})"
+
+
+def _function_comment(function: ir.Function, source: list[str]) -> str:
+    line = function.loc.line
+    text = source[line - 1] if 1 <= line <= len(source) else function.id
+    where = f", on {function.component}" if function.component else ""
+    return f"// line {line}: {comment_text(text)}  [{comment_text(function.id)}{where}]"
+
+
+def read_source(program: ir.Program) -> list[str]:
+    """The program's source lines, for comments ([] when the file cannot be read)."""
+    try:
+        return Path(program.file).read_text(encoding="utf-8", errors="replace").splitlines()
+    except (OSError, ValueError):
+        return []
+
+
+def class_source(program: ir.Program, names: Names, source: list[str]) -> list[str]:
+    """The `Program` class: declaration and member function definitions."""
+    out = [
+        "/// The rdsl program: its global variables, its functions and its top-level statements.",
+        "class Program {",
+        " public:",
+        "  explicit Program(rdsl_rt::Runtime& rt) : rt_(rt) {}",
+        "",
+        "  /// The top-level statements, in order (A9).",
+        "  void run();",
+        "",
+        " private:",
+        "  rdsl_rt::Runtime& rt_;",
+    ]
+    if names.globals:
+        out.append("  // global variables")
+    for var in names.globals:
+        info = names.variables[var]
+        out.append(f"  rdsl_rt::Var<{CPP_TYPES[info.type]}> {info.cpp}{{{cpp_string(info.name)}}};")
+    if program.functions:
+        out.append("  // functions (those on abstract components: one per concrete component)")
+    for function in program.functions.values():
+        out.append(f"  {_signature(function, names, qualified=False)};")
+    out += ["};", ""]
+    globals_ = {v: names.variables[v] for v in names.globals}
+    for function in program.functions.values():
+        own = {v: names.variables[v] for v in names.locals.get(function.id, ())}
+        visible = {**globals_, **own}
+        writer = _FunctionWriter(program, names, source, visible, function.return_type)
+        out.append(_function_comment(function, source))
+        out.append(_signature(function, names, qualified=True) + " {")
+        out.append(f"  const rdsl_rt::CallGuard call(rt_, at, {cpp_string(function.name)});")
+        for info in own.values():
+            if info.storage == "local":
+                out.append(f"  [[maybe_unused]] rdsl_rt::Var<{CPP_TYPES[info.type]}> {info.cpp}"
+                           f"{{{cpp_string(info.name)}}};")
+        writer.last_comment_line = function.loc.line
+        writer.block(function.body, 1)
+        out += writer.lines
+        if function.return_type != "void":
+            out.append(f"  rdsl_rt::missing_return(at, {cpp_string(function.name)});")
+        out += ["}", ""]
+    writer = _FunctionWriter(program, names, source, dict(globals_), None)
+    writer.block(program.body, 1)
+    out.append("void Program::run() {")
+    out += writer.lines
+    out += ["}", ""]
+    return out

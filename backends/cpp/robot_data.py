@@ -1,0 +1,135 @@
+"""What the generated program knows of its robot, taken from the robot model at generation time.
+
+The C++ program does not read URDF or SRDF files: the joints of every component (in JVector
+order), the joint kinds and limits, the SRDF states, the default start state, the tool centre
+points and the controllers are written into it as data (`RobotDescription`), so the trace
+executor computes the same targets as `rdsl.backends.trace.unit_planner_for(model)`.
+
+Controllers (MoveIt executor): one FollowJointTrajectory controller per SRDF group without
+subgroups, named `<group>_controller`; a group made of subgroups (the YuMi's `both_arms`) is
+executed by splitting its trajectory over its subgroups' controllers. `config/controllers.yaml`
+lists them and can be edited.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import attrs
+from rdsl.backends import lowered as ir
+from rdsl.backends.cpp.literals import cpp_double, cpp_string
+from rdsl.backends.trace.planner import joint_specs
+from rdsl.robots.model import RobotModel
+
+
+@attrs.frozen
+class Controller:
+    """A joint trajectory controller: its name, its action and the joints it drives."""
+
+    name: str
+    action: str
+    joints: tuple[str, ...]
+
+
+def component_joints(program: ir.Program) -> dict[str, tuple[str, ...]]:
+    """The joints of every component the program knows (its motions' joints win)."""
+    joints = {c: tuple(js) for c, js in program.component_joints.items()}
+    bodies = [program.body, *(f.body for f in program.functions.values())]
+    from rdsl.backends.cpp.codegen import walk
+
+    for body in bodies:
+        for s in walk(body):
+            if isinstance(s, ir.Motion):
+                joints.setdefault(s.component, s.joints)
+    return joints
+
+
+def controllers_for(model: RobotModel, joints: dict[str, tuple[str, ...]]) -> list[Controller]:
+    """Default controllers: each SRDF group without subgroups; uncovered joints get their own."""
+    result: list[Controller] = []
+    covered: set[str] = set()
+    groups = [g for g in model.groups.values() if not g.subgroups and g.joints]
+    for group in groups:
+        own = tuple(j for j in group.joints if j not in covered)
+        if own:
+            result.append(Controller(f"{group.name}_controller",
+                                     f"{group.name}_controller/follow_joint_trajectory", own))
+            covered.update(own)
+    for component, names in joints.items():
+        rest = tuple(j for j in names if j not in covered)
+        if rest:
+            result.append(Controller(f"{component}_controller",
+                                     f"{component}_controller/follow_joint_trajectory", rest))
+            covered.update(rest)
+    return result
+
+
+def _strings(values: tuple[str, ...] | list[str]) -> str:
+    return "{" + ", ".join(cpp_string(v) for v in values) + "}"
+
+
+def _limit(x: float | None) -> str:
+    return "std::numeric_limits<double>::quiet_NaN()" if x is None or not math.isfinite(x) \
+        else cpp_double(x)
+
+
+def description_source(program: ir.Program, model: RobotModel,
+                       has_forever_repeat: bool) -> list[str]:
+    """A C++ function `robot_description()` returning the program's RobotDescription."""
+    joints = component_joints(program)
+    out = ["/// The robot this program was generated for (from its URDF and SRDF).",
+           "rdsl_rt::RobotDescription robot_description() {",
+           "  rdsl_rt::RobotDescription robot;",
+           f"  robot.file = {cpp_string(program.file)};",
+           f"  robot.robot = {cpp_string(program.robot)};",
+           f"  robot.base_link = {cpp_string(model.base_link)};",
+           f"  robot.components = {_strings(list(program.components))};"]
+    for component, names in joints.items():
+        out.append(f"  robot.component_joints[{cpp_string(component)}] = {_strings(names)};")
+    for name, group in model.groups.items():
+        if group.tcp_link:
+            out.append(f"  robot.tcp_links[{cpp_string(name)}] = {cpp_string(group.tcp_link)};")
+    for name, spec in joint_specs(model).items():
+        out.append(f"  robot.joints[{cpp_string(name)}] = rdsl_rt::JointSpec{{"
+                   f"{cpp_string(spec.kind)}, {_limit(spec.lower)}, {_limit(spec.upper)}}};")
+    for name, group in model.groups.items():
+        for state, values in group.states.items():
+            pairs = ", ".join(f"{{{cpp_string(j)}, {cpp_double(v)}}}" for j, v in values.items())
+            out.append(f"  robot.states[{cpp_string(name)}][{cpp_string(state)}] = {{{pairs}}};")
+    for joint, value in model.start_configuration().items():
+        out.append(f"  robot.start_joints[{cpp_string(joint)}] = {cpp_double(value)};")
+    for c in controllers_for(model, joints):
+        out.append(f"  robot.controllers.push_back(rdsl_rt::ControllerSpec{{{cpp_string(c.name)}, "
+                   f"{cpp_string(c.action)}, {_strings(c.joints)}}});")
+    out.append(f"  robot.has_forever_repeat = {'true' if has_forever_repeat else 'false'};")
+    out += ["  return robot;", "}", ""]
+    return out
+
+
+def _yaml(text: str) -> str:
+    """A YAML scalar: plain when it is a simple name, else double-quoted (JSON is YAML)."""
+    if text and all(c.isascii() and (c.isalnum() or c in "_/") for c in text):
+        return text
+    return json.dumps(text)
+
+
+def controllers_yaml(model: RobotModel, program: ir.Program, node: str) -> str:
+    """`config/controllers.yaml`: ROS parameters of the program's node, one block per
+    controller (its FollowJointTrajectory action and joints). Edit names to match your setup."""
+    controllers = controllers_for(model, component_joints(program))
+    lines = [
+        "# The FollowJointTrajectory controllers the rdsl program executes its motions on.",
+        "# Each component's trajectory is sent to the controllers that drive its joints, so",
+        "# components move at the same time (one move_group executes one trajectory at a time:",
+        "# moveit#3637, moveit2#3037). Edit the action names and joints to match your",
+        "# ros2_control setup; pass this file with --ros-args --params-file.",
+        f"{node}:",
+        "  ros__parameters:",
+        "    controller_names: [" + ", ".join(_yaml(c.name) for c in controllers) + "]",
+    ]
+    for c in controllers:
+        lines += [f"    {_yaml(c.name)}:",
+                  f"      action: {_yaml(c.action)}",
+                  "      joints: [" + ", ".join(_yaml(j) for j in c.joints) + "]"]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,150 @@
+"""Generate, compile (real g++) and run C++ trace programs; compare them with the Python oracle.
+
+`run_both(program, model, workdir, max_time)` builds the package with the trace executor,
+compiles `src/*.cpp` with `g++ -std=c++17 -Wall -Wextra -Werror -O0`, runs it, and runs the
+Python trace back end (`unit` time model, the robot's start state) on the same program.
+`assert_same_run` then demands the same motions in the same order with the same times and
+`after` lists, target joints and poses within 1e-9, the same syncs, events and diagnostic.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import subprocess
+from pathlib import Path
+
+import attrs
+from rdsl.ast_spec.source import Diagnostic
+from rdsl.backends import lowered as ir
+from rdsl.backends.cpp import build_cpp
+from rdsl.backends.cpp.package import eigen_include_dir
+from rdsl.backends.trace import RunError, Trace, loads, run_trace, unit_planner_for
+from rdsl.robots.model import RobotModel
+
+TOL = 1e-9
+CXXFLAGS = ("-std=c++17", "-O0", "-Wall", "-Wextra", "-Werror")
+_DIAGNOSTIC = re.compile(r"^(?P<file>.*?):(?P<line>\d+):(?P<col>\d+): (?P<severity>error|warning):"
+                         r" (?P<message>.*) \[(?P<code>[a-z0-9-]+)\]$")
+
+
+@attrs.frozen
+class Outcome:
+    """One run: its trace (possibly partial) and its error as (file, line, col, code, message)."""
+
+    trace: Trace | None
+    error: tuple[str, int, int, str, str] | None
+    warnings: tuple[tuple[str, int, int, str, str], ...] = ()
+
+
+def eigen() -> Path:
+    found = eigen_include_dir()
+    assert found is not None, "cmeel-eigen (a dependency of rdsl) provides the Eigen headers"
+    return found
+
+
+def compile_program(package: Path, extra: tuple[str, ...] = ()) -> Path:
+    """g++ the package's program into `package/rdsl_program`; fail the test on any warning."""
+    (source,) = sorted((package / "src").glob("*.cpp"))
+    exe = package / "rdsl_program"
+    result = subprocess.run(["g++", *CXXFLAGS, "-I", str(package / "include"), "-isystem",
+                             str(eigen()), *extra, str(source), "-o", str(exe)],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, f"g++ failed:\n{result.stderr[:6000]}"
+    return exe
+
+
+def _diagnostic_tuple(d: Diagnostic) -> tuple[str, int, int, str, str]:
+    return (d.span.file, d.span.line, d.span.col, d.code, d.message)
+
+
+def parse_diagnostics(stderr: str) -> list[tuple[str, str, int, int, str, str]]:
+    """(severity, file, line, col, code, message) of every diagnostic line on stderr."""
+    found = []
+    for line in stderr.splitlines():
+        m = _DIAGNOSTIC.match(line)
+        if m:
+            found.append((m["severity"], m["file"], int(m["line"]), int(m["col"]), m["code"],
+                          m["message"]))
+    return found
+
+
+def run_cpp(exe: Path, max_time: float | None = None) -> tuple[Outcome, int]:
+    args = [str(exe)] + ([] if max_time is None else ["--max-time", repr(float(max_time))])
+    result = subprocess.run(args, capture_output=True, text=True, timeout=120)
+    diagnostics = parse_diagnostics(result.stderr)
+    errors = [d[1:] for d in diagnostics if d[0] == "error"]
+    warnings = tuple(d[1:] for d in diagnostics if d[0] == "warning")
+    assert len(errors) <= 1, result.stderr
+    if result.returncode == 0:
+        assert not errors, result.stderr
+    else:
+        assert result.returncode == 1 and len(errors) == 1, (result.returncode, result.stderr)
+    return Outcome(loads(result.stdout), errors[0] if errors else None, warnings), \
+        result.returncode
+
+
+def run_python(program: ir.Program, model: RobotModel, max_time: float | None) -> Outcome:
+    try:
+        result = run_trace(program, unit_planner_for(model), max_time,
+                           start_joints=model.start_configuration())
+    except RunError as err:
+        return Outcome(err.trace, _diagnostic_tuple(err.diagnostic))
+    return Outcome(result.trace, None, tuple(_diagnostic_tuple(w) for w in result.warnings))
+
+
+def run_both(program: ir.Program, model: RobotModel, workdir: Path,
+             max_time: float | None = None) -> tuple[Outcome, Outcome]:
+    """(C++ outcome, Python outcome) of one program."""
+    package = workdir / "package"
+    build_cpp(program, model, package, executor="trace", force=True)
+    exe = compile_program(package)
+    cpp, _ = run_cpp(exe, max_time)
+    return cpp, run_python(program, model, max_time)
+
+
+def _close(a: tuple[float, ...] | None, b: tuple[float, ...] | None, angles: bool) -> bool:
+    if a is None or b is None:
+        return a is b
+    if len(a) != len(b):
+        return False
+    for i, (x, y) in enumerate(zip(a, b, strict=True)):
+        d = x - y
+        if angles and i >= 3:  # roll, pitch, yaw: the same angle may be written as +-pi
+            d = math.remainder(d, 2 * math.pi)
+        if abs(d) > TOL:
+            return False
+    return True
+
+
+def assert_same_trace(cpp: Trace, py: Trace) -> None:
+    assert (cpp.robot, cpp.time_model, cpp.makespan) == (py.robot, py.time_model, py.makespan)
+    assert len(cpp.motions) == len(py.motions), (len(cpp.motions), len(py.motions))
+    for a, b in zip(cpp.motions, py.motions, strict=True):
+        assert (a.id, a.component, a.kind, a.line, a.col, a.joints) == \
+            (b.id, b.component, b.kind, b.line, b.col, b.joints)
+        assert (a.start, a.end, a.after, a.planned_start, a.planned_end) == \
+            (b.start, b.end, b.after, b.planned_start, b.planned_end), f"motion {a.id}"
+        assert _close(a.target_joints, b.target_joints, angles=False), \
+            (a.id, a.target_joints, b.target_joints)
+        assert _close(a.target_pose, b.target_pose, angles=True), \
+            (a.id, a.target_pose, b.target_pose)
+        assert a.reached_pose is None
+    assert cpp.syncs == py.syncs
+    assert [(e.time, e.kind, e.line, e.message) for e in cpp.events] == \
+        [(e.time, e.kind, e.line, e.message) for e in py.events]
+
+
+def assert_same_run(cpp: Outcome, py: Outcome, *, same_messages: bool = True) -> None:
+    """The same trace, error and warnings (messages too unless `same_messages` is False)."""
+    assert (cpp.trace is None) == (py.trace is None)
+    if cpp.trace is not None and py.trace is not None:
+        assert_same_trace(cpp.trace, py.trace)
+    if not same_messages:
+        def strip(d: tuple[str, int, int, str, str] | None) -> object:
+            return None if d is None else d[:4]
+        assert strip(cpp.error) == strip(py.error)
+        assert [strip(w) for w in cpp.warnings] == [strip(w) for w in py.warnings]
+        return
+    assert cpp.error == py.error
+    assert sorted(cpp.warnings) == sorted(py.warnings)
