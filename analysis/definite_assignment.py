@@ -69,75 +69,85 @@ def body_surely_runs(repeat: Repeat) -> bool:
 
 @attrs.define
 class _Frame:
-    """A statement list being walked: the next index, the variables assigned so far, and
-    what to do with them at the end (`merge`: the block surely runs, so its assignments
-    count after it; otherwise the assignments before it are all that is sure)."""
+    """A statement list being walked: its statements, the next index, how many entries the
+    trail of assignments had when the list was entered, and whether the list surely runs
+    (`merge`: its assignments count after it; otherwise they are undone on leaving it)."""
 
     statements: list[Stmt]
     index: int
-    assigned: set[VarDecl]
+    mark: int
     merge: bool
 
 
-def _walk_unit(statements: Iterable[Stmt], initially: set[VarDecl]) -> list[VarUse]:
-    """The reads before a value in one flow unit (iterative: deep nesting is fine)."""
+def _walk_unit(statements: Iterable[Stmt]) -> list[VarUse]:
+    """The reads before a value in one flow unit, in one pass: the variables assigned so
+    far are one set plus a trail of the additions, so leaving a block that may not run
+    undoes its additions in time proportional to them (linear overall; iterative, so deep
+    nesting is fine)."""
     found: list[VarUse] = []
-    stack = [_Frame(list(statements), 0, set(initially), True)]
+    tracked: set[VarDecl] = set()
+    """The variables of this unit declared without initialiser."""
+    assigned: set[VarDecl] = set()
+    trail: list[VarDecl] = []
+    stack = [_Frame(list(statements), 0, 0, True)]
 
-    def check(expr: Node | None, assigned: set[VarDecl]) -> None:
+    def check(expr: Node | None) -> None:
         for use in _reads(expr):
             declaration = name_binding_.decl(use)
-            if (isinstance(declaration, VarDecl) and declaration.init is None
-                    and declaration in tracked and declaration not in assigned):
+            if (isinstance(declaration, VarDecl) and declaration in tracked
+                    and declaration not in assigned):
                 found.append(use)
 
-    tracked: set[VarDecl] = set()
+    def enter(body: list[Stmt], surely_runs: bool) -> None:
+        stack.append(_Frame(body, 0, len(trail), surely_runs))
+
     while stack:
         frame = stack[-1]
         if frame.index >= len(frame.statements):
             stack.pop()
-            if stack and frame.merge:
-                stack[-1].assigned = frame.assigned
+            if not frame.merge:
+                while len(trail) > frame.mark:
+                    assigned.discard(trail.pop())
             continue
         stmt = frame.statements[frame.index]
         frame.index += 1
-        assigned = frame.assigned
         if isinstance(stmt, VarDecl):
-            check(stmt.init, assigned)
+            check(stmt.init)
             if stmt.init is None:
                 tracked.add(stmt)
         elif isinstance(stmt, Assign):
-            check(stmt.expr, assigned)
+            check(stmt.expr)
             target = name_binding_.decl(stmt.target)
-            if isinstance(target, VarDecl):
+            if isinstance(target, VarDecl) and target not in assigned:
                 assigned.add(target)
+                trail.append(target)
         elif isinstance(stmt, CallStmt):
-            check(stmt.call, assigned)
+            check(stmt.call)
         elif isinstance(stmt, Return):
-            check(stmt.expr, assigned)
+            check(stmt.expr)
         elif isinstance(stmt, Repeat):
-            check(stmt.count, assigned)
-            stack.append(_Frame(list(stmt.body.stmt_list), 0, set(assigned),
-                                body_surely_runs(stmt)))
+            check(stmt.count)
+            enter(list(stmt.body.stmt_list), body_surely_runs(stmt))
         elif isinstance(stmt, TransformBlock):
-            check(stmt.transform, assigned)
-            stack.append(_Frame(list(stmt.body.stmt_list), 0, set(assigned), True))
+            check(stmt.transform)
+            enter(list(stmt.body.stmt_list), True)
         elif isinstance(stmt, Sync):
             pass  # components only
-        # FuncDecl: a unit of its own; IsStmt: no variables
+        # FuncDecl: a unit of its own; IsStmt: no variables. Part B statements (if, while)
+        # add their cases here: a branch that may not run is entered with merge False.
     return found
 
 
 @aspect.syn(Program)
 def top_level_unassigned_reads(program: Program) -> tuple[VarUse, ...]:
     """The reads before a value among the top-level statements and their blocks."""
-    return tuple(_walk_unit(program.stmt_list, set()))
+    return tuple(_walk_unit(program.stmt_list))
 
 
 @aspect.syn(FuncDecl)
 def function_unassigned_reads(func: FuncDecl) -> tuple[VarUse, ...]:
     """The reads before a value of the locals of one function body."""
-    return tuple(_walk_unit(func.body.stmt_list, set()))
+    return tuple(_walk_unit(func.body.stmt_list))
 
 
 def unassigned_reads(unit: Program | FuncDecl) -> tuple[VarUse, ...]:
