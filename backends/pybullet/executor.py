@@ -56,8 +56,8 @@ FrameSink = Callable[[npt.NDArray[np.uint8]], None]
 class ExecutorSettings:
     """Tuning of the simulated execution; the defaults are what `rdsl run` uses."""
 
-    settle_position: float = 2e-5  # rad or m: a joint this close to its target has arrived
-    settle_velocity: float = 2e-3  # rad/s or m/s
+    settle_position: float = 1e-4  # rad or m: a joint this close to its target has arrived
+    settle_velocity: float = 1e-2  # rad/s or m/s
     settle_timeout: float = 2.0  # s after the trajectory's end
     collision_every: int = 4  # steps between two collision checks (1/60 s at 240 Hz)
     frame_interval: float = 0.1  # s of simulated time between recorded frames
@@ -72,6 +72,7 @@ class _Running:
     plan: TraceMotion
     trajectory: JointTrajectory
     start: float
+    slots: npt.NDArray[np.intp]  # the motion's joints in the simulation's command vectors
 
 
 @attrs.define
@@ -113,14 +114,15 @@ class _Execution:
             target = start if plan.target_joints is None else list(plan.target_joints)
             trajectory = trajectory_for(self.planner.limits, plan.joints, start, target,
                                         [velocities[j] for j in plan.joints])
-            self.running[plan.id] = _Running(plan, trajectory, self.sim.time)
+            self.running[plan.id] = _Running(plan, trajectory, self.sim.time,
+                                             self.sim.slots(plan.joints))
 
     def command(self) -> None:
         """Set every running motion's reference for the end of the coming step."""
         t_next = self.sim.time + self.sim.config.time_step
         for run in self.running.values():
             positions, velocities = run.trajectory.sample(t_next - run.start)
-            self.sim.command(run.plan.joints, positions, velocities)
+            self.sim.command_slots(run.slots, positions, velocities)
 
     def finish_arrived(self) -> None:
         """Finish the running motions whose trajectory ended and whose joints settled."""

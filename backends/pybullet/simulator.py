@@ -21,8 +21,12 @@ configuration, so a "warn" run goes on along its plan while every contact is rep
 
 from __future__ import annotations
 
+import ctypes
 import itertools
-from collections.abc import Iterable, Mapping, Sequence
+import os
+import sys
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from types import TracebackType
 
 import attrs
@@ -39,15 +43,18 @@ TIME_STEP = 1.0 / 240.0
 class SimulationConfig:
     """How the simulation steps and controls; the defaults are what `rdsl run` uses.
 
-    `solver_iterations`: PyBullet's constraint solver iterations per step (the joint motors
-    are constraints); `position_gain`/`velocity_gain`: the position controller's gains
-    (PyBullet's `positionGain`/`velocityGain`: the fraction of the position error corrected
-    per step, the weight of the velocity error); `gravity` in m/s^2 along -z.
+    `solver_iterations`: at most this many constraint solver iterations per step (the joint
+    motors are constraints; the Panda's wrist needs about 50 to track without lag), fewer
+    once the residual is below `solver_residual`; `position_gain`/`velocity_gain`: the
+    position controller's gains (PyBullet's `positionGain`/`velocityGain`: the share of the
+    position error corrected per step, the weight of the velocity error); `gravity` in
+    m/s^2 along -z.
     """
 
     time_step: float = TIME_STEP
-    solver_iterations: int = 10
-    position_gain: float = 0.5
+    solver_iterations: int = 50
+    solver_residual: float = 1e-4
+    position_gain: float = 1.0
     velocity_gain: float = 1.0
     gravity: float = 0.0
 
@@ -64,12 +71,37 @@ def _connect(gui: bool) -> int:
     return client
 
 
+@contextmanager
+def _quiet_stdout() -> Iterator[None]:
+    """Send C-level stdout to /dev/null meanwhile: PyBullet's URDF loader prints a line per
+    link when it merges fixed links, which would mix with a program's output."""
+    sys.stdout.flush()
+    try:
+        saved = os.dup(1)
+        devnull = os.open(os.devnull, os.O_WRONLY)
+    except OSError:  # no file descriptors to juggle (an embedded interpreter): stay loud
+        yield
+        return
+    try:
+        os.dup2(devnull, 1)
+        yield
+    finally:
+        try:
+            ctypes.CDLL(None).fflush(None)  # what C buffered goes to /dev/null too
+        except (OSError, AttributeError):
+            pass
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+
+
 def _load(model: RobotModel, client: int, flags: int = 0) -> tuple[int, dict[str, int],
                                                                   dict[int, str]]:
     """Load the robot; return its body, joint name -> index, link index -> link name."""
     try:
-        body = pybullet.loadURDF(model.urdf_path, useFixedBase=True, flags=flags,
-                                 physicsClientId=client)
+        with _quiet_stdout():
+            body = pybullet.loadURDF(model.urdf_path, useFixedBase=True, flags=flags,
+                                     physicsClientId=client)
     except pybullet.error as err:
         raise PyBulletError(f"{model.urdf_path}: PyBullet cannot load the URDF ({err})") from None
     joints: dict[str, int] = {}
@@ -104,8 +136,12 @@ class Simulation:
         pybullet.setGravity(0.0, 0.0, -cfg.gravity, physicsClientId=c)
         pybullet.setPhysicsEngineParameter(fixedTimeStep=cfg.time_step,
                                            numSolverIterations=cfg.solver_iterations,
+                                           solverResidualThreshold=cfg.solver_residual,
                                            numSubSteps=0, physicsClientId=c)
-        self.body, self.joint_index, self.link_names = _load(self.model, c)
+        # Links fixed to their parent are merged into it: the same masses and shapes, fewer
+        # bodies for the solver (a step takes about half the time for the YuMi).
+        self.body, self.joint_index, self.link_names = _load(
+            self.model, c, pybullet.URDF_MERGE_FIXED_LINKS)
         missing = [j for j in self.model.actuated_joints if j not in self.joint_index]
         if missing:
             raise PyBulletError(f"{self.model.urdf_path}: PyBullet has no joint {missing[0]!r}")
@@ -116,9 +152,13 @@ class Simulation:
             and (j.mimic is None or j.mimic in self.model.joints))
         self._slot = {name: i for i, name in enumerate(self.driven)}
         self._indices = [self.joint_index[n] for n in self.driven]
-        self._mimics = [(self._slot[n], self._slot[j.mimic], j.mimic_multiplier, j.mimic_offset)
-                        for n in self.driven if (j := self.model.joints[n]).mimic is not None
-                        and j.mimic in self._slot]
+        mimics = [(self._slot[n], self._slot[j.mimic], j.mimic_multiplier, j.mimic_offset)
+                  for n in self.driven if (j := self.model.joints[n]).mimic is not None
+                  and j.mimic in self._slot]
+        self._mimic_slots = np.array([m[0] for m in mimics], dtype=int)
+        self._mimic_sources = np.array([m[1] for m in mimics], dtype=int)
+        self._mimic_multipliers = np.array([m[2] for m in mimics], dtype=float)
+        self._mimic_offsets = np.array([m[3] for m in mimics], dtype=float)
         self._forces = [max(self.model.joints[n].effort, 1.0) for n in self.driven]
         self._kp = [cfg.position_gain] * len(self.driven)
         self._kd = [cfg.velocity_gain] * len(self.driven)
@@ -134,30 +174,37 @@ class Simulation:
         for name, value in values.items():
             if name in self._slot:
                 self._target[self._slot[name]] = value
-        self._apply_mimics(self._target)
         self._velocity[:] = 0.0
+        self._apply_mimics()
         for name, slot in self._slot.items():
             pybullet.resetJointState(self.body, self.joint_index[name], float(self._target[slot]),
                                      0.0, physicsClientId=self.client)
 
+    def slots(self, joints: Sequence[str]) -> npt.NDArray[np.intp]:
+        """Where the named joints sit in the command vectors (for `command_slots`)."""
+        return np.array([self._slot[name] for name in joints], dtype=np.intp)
+
     def command(self, joints: Sequence[str], positions: Sequence[float],
                 velocities: Sequence[float]) -> None:
-        """Set the reference of some joints (and, through them, of their mimics)."""
-        for name, q, v in zip(joints, positions, velocities, strict=True):
-            slot = self._slot[name]
-            self._target[slot] = q
-            self._velocity[slot] = v
-        self._apply_mimics(self._target, self._velocity)
+        """Set the reference of some joints (their mimics follow at the next step)."""
+        self.command_slots(self.slots(joints), positions, velocities)
 
-    def _apply_mimics(self, positions: npt.NDArray[np.float64],
-                      velocities: npt.NDArray[np.float64] | None = None) -> None:
-        for slot, source, multiplier, offset in self._mimics:
-            positions[slot] = multiplier * positions[source] + offset
-            if velocities is not None:
-                velocities[slot] = multiplier * velocities[source]
+    def command_slots(self, slots: npt.NDArray[np.intp], positions: Sequence[float],
+                      velocities: Sequence[float]) -> None:
+        """`command` for joints given by `slots(joints)` (cheaper: called every step)."""
+        self._target[slots] = positions
+        self._velocity[slots] = velocities
+
+    def _apply_mimics(self) -> None:
+        if len(self._mimic_slots):
+            sources = self._mimic_sources
+            self._target[self._mimic_slots] = (self._mimic_multipliers * self._target[sources]
+                                               + self._mimic_offsets)
+            self._velocity[self._mimic_slots] = self._mimic_multipliers * self._velocity[sources]
 
     def step(self) -> None:
         """Drive every joint toward its reference for one time step."""
+        self._apply_mimics()
         pybullet.setJointMotorControlArray(
             self.body, self._indices, pybullet.POSITION_CONTROL,
             targetPositions=self._target.tolist(), targetVelocities=self._velocity.tolist(),
@@ -173,22 +220,6 @@ class Simulation:
         positions = {n: float(s[0]) for n, s in zip(self.driven, states, strict=True)}
         velocities = {n: float(s[1]) for n, s in zip(self.driven, states, strict=True)}
         return positions, velocities
-
-    def link_pose(self, link: str) -> npt.NDArray[np.float64]:
-        """The 4x4 world pose of a link's URDF frame, as PyBullet computes it (a cross-check
-        of the pinocchio forward kinematics)."""
-        index = next(i for i, n in self.link_names.items() if n == link)
-        pose = np.eye(4)
-        if index < 0:
-            position, orientation = pybullet.getBasePositionAndOrientation(
-                self.body, physicsClientId=self.client)
-        else:
-            state = pybullet.getLinkState(self.body, index, computeForwardKinematics=True,
-                                          physicsClientId=self.client)
-            position, orientation = state[4], state[5]
-        pose[:3, :3] = np.array(pybullet.getMatrixFromQuaternion(orientation)).reshape(3, 3)
-        pose[:3, 3] = position
-        return pose
 
     # --- images ------------------------------------------------------------------------
 
@@ -238,7 +269,8 @@ def adjacent_links(model: RobotModel) -> frozenset[frozenset[str]]:
 
 
 class CollisionChecker:
-    """Which robot links overlap in a configuration: a second PyBullet client, never stepped.
+    """Which robot links overlap in a configuration: a second PyBullet client, never stepped
+    (a kinematic twin of the simulated robot, with every URDF link kept).
 
     The robot is loaded with self-collision on; the SRDF's disabled pairs and adjacent links
     are filtered out. `contacts(positions)` sets the joints, runs PyBullet's collision
@@ -265,12 +297,32 @@ class CollisionChecker:
             pybullet.disconnect(physicsClientId=self.client)
             raise
 
+    def set_joints(self, positions: Mapping[str, float]) -> None:
+        """Put the joints (name -> SI value; unknown names ignored) at `positions`."""
+        known = [(self.joint_index[n], v) for n, v in positions.items() if n in self.joint_index]
+        pybullet.resetJointStatesMultiDof(self.body, [i for i, _ in known],
+                                          [[v] for _, v in known], physicsClientId=self.client)
+
+    def link_pose(self, link: str) -> npt.NDArray[np.float64]:
+        """The 4x4 pose of a link's URDF frame in the base frame, as PyBullet computes it
+        (a cross-check of the pinocchio forward kinematics; this twin keeps every link)."""
+        index = next(i for i, n in self.link_names.items() if n == link)
+        pose = np.eye(4)
+        if index < 0:
+            position, orientation = pybullet.getBasePositionAndOrientation(
+                self.body, physicsClientId=self.client)
+        else:
+            state = pybullet.getLinkState(self.body, index, computeForwardKinematics=True,
+                                          physicsClientId=self.client)
+            position, orientation = state[4], state[5]
+        pose[:3, :3] = np.array(pybullet.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        pose[:3, 3] = position
+        return pose
+
     def contacts(self, positions: Mapping[str, float]) -> set[tuple[str, str]]:
         """The link pairs (each sorted by name) that overlap with the joints at `positions`."""
         c = self.client
-        known = [(self.joint_index[n], v) for n, v in positions.items() if n in self.joint_index]
-        pybullet.resetJointStatesMultiDof(self.body, [i for i, _ in known],
-                                          [[v] for _, v in known], physicsClientId=c)
+        self.set_joints(positions)
         pybullet.performCollisionDetection(physicsClientId=c)
         found: set[tuple[str, str]] = set()
         for point in pybullet.getContactPoints(self.body, self.body, physicsClientId=c):

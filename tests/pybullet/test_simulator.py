@@ -25,9 +25,9 @@ def test_a_gripper_command_drives_its_mimic_finger(yumi: RobotModel) -> None:
 def test_pybullet_and_pinocchio_agree_on_the_tool_centre_point(yumi: RobotModel) -> None:
     kin = ChainKinematics(yumi, "right_arm")
     ready = yumi.start_configuration("ready")
-    with Simulation(yumi) as sim:
-        sim.reset(ready)
-        pose = sim.link_pose("yumi_tcp_r")
+    with CollisionChecker(yumi) as twin:
+        twin.set_joints(ready)
+        pose = twin.link_pose("yumi_tcp_r")
     assert np.allclose(pose, kin.fk(kin.joint_vector(ready)), atol=1e-6)
 
 

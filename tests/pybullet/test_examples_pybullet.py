@@ -1,0 +1,50 @@
+"""Every program in examples/ runs in PyBullet through `rdsl.running.run_file`, reaching every
+target within 1 mm and 0.5 degree, in about the planned time."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from rdsl.backends.registry import RunOptions
+from rdsl.backends.trace.trace_format import Trace
+from rdsl.robots.library import load_robot
+
+from rdsl.running import run_file
+from tests.pybullet.programs import (
+    assert_accurate,
+    assert_dependencies_respected,
+    critical_path,
+)
+
+EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.rdsl"))
+
+
+def robot_of(path: Path) -> str:
+    return "panda" if path.read_text().startswith("// robot: panda") else "yumi"
+
+
+def run_example(path: Path) -> Trace:
+    outcome = run_file(path, load_robot(robot_of(path)), "pybullet", RunOptions())
+    errors = [d for d in outcome.diagnostics if d.severity.value == "error"]
+    assert not outcome.failed and not errors, errors
+    assert outcome.trace is not None
+    return outcome.trace
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=[p.name for p in EXAMPLES])
+def test_example_runs_accurately_in_about_the_planned_time(path: Path) -> None:
+    trace = run_example(path)
+    assert trace.time_model == "physics" and trace.motions
+    assert assert_accurate(trace) > 0
+    assert_dependencies_respected(trace)
+    path_time = critical_path(trace)
+    assert abs(trace.makespan - path_time) <= 0.05 * path_time, (trace.makespan, path_time)
+
+
+def test_the_handover_moves_both_arms_at_the_same_time() -> None:
+    trace = run_example(next(p for p in EXAMPLES if p.name == "handover.rdsl"))
+    left = [m for m in trace.motions if m.component == "left_arm"]
+    right = [m for m in trace.motions if m.component == "right_arm"]
+    overlaps = [min(a.end, b.end) - max(a.start, b.start) for a in left for b in right]
+    assert sum(o for o in overlaps if o > 0) > 2.0  # seconds with both arms moving
