@@ -37,13 +37,13 @@ def schedule_programs() -> list[tuple[str, ir.Program, float | None]]:
         found.append((current, program, max_time))
         return real(program, planner, max_time, **kwargs)
 
-    module.run_trace = recording
+    setattr(module, "run_trace", recording)  # noqa: B010 (a module attribute mypy cannot see)
     try:
         for name in sorted(n for n in dir(module) if n.startswith("test_")):
             current = name
             getattr(module, name)()
     finally:
-        module.run_trace = real
+        setattr(module, "run_trace", real)  # noqa: B010
     return found
 
 
