@@ -19,8 +19,10 @@ open brackets:
   statement, so a missing `)` costs one diagnostic, not the rest of the file.
 - `<` and `>`. `<` where an operand is expected (after an operator, `(`, `[`, `,`, `=`, a
   keyword, or at the start of a line) opens a JVector (`JV_OPEN`); after an operand it is the
-  comparison `LT` (Part B). `>` closes the JVector when the innermost open bracket is a
-  JVector's `<` (`JV_CLOSE`), else it is `GT`. So `<` never needs a look-ahead.
+  comparison `LT` (Part B), except directly inside a vector, where a `<` with white space
+  before it and none after it starts a new element, as `-` does (`[a <1 2>]`). `>` closes
+  the JVector when the innermost open bracket is a JVector's `<` (`JV_CLOSE`), else it is
+  `GT`.
 - Vector elements. Directly inside `[ ]` and `< >`, white space between the end of one
   operand and the start of the next separates elements: the pass inserts the `COMMA` the
   grammar expects (value "", zero width). A `-` with white space before it and none after it
@@ -128,7 +130,9 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
             line_open = True
 
         if kind == "LT":
-            if prev is None or prev.type not in OPERAND_END:
+            if (prev is None or prev.type not in OPERAND_END
+                    or (brackets and brackets[-1].type in ("LSQB", "JV_OPEN")
+                        and _starts_element(raw, i, prev))):
                 tok = tok.retyped("JV_OPEN", tok.value)
                 kind = "JV_OPEN"
         elif kind == "GT":
@@ -139,9 +143,7 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
         if (brackets and brackets[-1].type in ("LSQB", "JV_OPEN") and prev is not None
                 and prev.type in OPERAND_END and prev.end_pos < tok.start_pos
                 and (kind in OPERAND_START
-                     or (kind == "MINUS" and i + 1 < n
-                         and raw[i + 1].start_pos == tok.end_pos
-                         and raw[i + 1].type != "NEWLINE"))):
+                     or (kind == "MINUS" and _starts_element(raw, i, prev)))):
             emit(tok.retyped("COMMA", ""))
 
         if kind in _CLOSER:
@@ -228,6 +230,14 @@ def _next_line(out: Sequence[Token], index: int) -> int:
     while k < len(out) and out[k].line == line:
         k += 1
     return k
+
+
+def _starts_element(raw: Sequence[Token], i: int, prev: Token) -> bool:
+    """Whether `-` or `<` at `i`, after the operand `prev` inside a vector, starts a new
+    element: white space before it and none after it (`[1 -2]`, `[a <1 2>]`)."""
+    tok = raw[i]
+    return (prev.end_pos < tok.start_pos and i + 1 < len(raw)
+            and raw[i + 1].start_pos == tok.end_pos and raw[i + 1].type != "NEWLINE")
 
 
 def _matching(brackets: Sequence[Token], closer: str) -> int:

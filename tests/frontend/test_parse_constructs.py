@@ -209,6 +209,9 @@ def test_transformation_literals(source: str, tree: str) -> None:
     ("<1\n 2>", "(JVectorLit [1 2])"),
     ("<1 2> + <3 4>", "(Add (JVectorLit [1 2]) (JVectorLit [3 4]))"),
     ("a - <1 2>", "(Sub a (JVectorLit [1 2]))"),
+    # Inside a vector, `<` after white space and before none starts an element, like `-`.
+    ("[a <1 2>]", "(CVectorLit [a (JVectorLit [1 2])])"),
+    ("[<1> <2>]", "(CVectorLit [(JVectorLit [1]) (JVectorLit [2])])"),
 ])
 def test_vector_literals(source: str, tree: str) -> None:
     assert expr(source) == tree

@@ -146,6 +146,15 @@ def test_bad_encoding() -> None:
     assert "0xff" in result.diagnostics[0].message
 
 
+def test_replacement_character_is_bad_encoding() -> None:
+    assert only("float l\ufffdnge = 1\n")[:3] == (1, 8, "bad-encoding")
+
+
+def test_anything_goes_inside_comments() -> None:
+    result = parse_bytes(b"// \xff\xfe \x00 @ $\n/* \xe9 */ f()\n", "e.rdsl")
+    assert result.diagnostics == [] and result.program is not None
+
+
 def test_valid_utf8_bytes_parse() -> None:
     result = parse_bytes("// caf\u00e9\nf()\n".encode(), "e.rdsl")
     assert result.diagnostics == [] and result.program is not None
