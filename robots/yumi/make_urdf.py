@@ -148,8 +148,10 @@ def urdf_text() -> str:
     """The complete URDF, deterministic."""
     body = (
         '  <link name="yumi_body">\n'
-        + _box_inertial(15.0, (0.30, 0.40, 0.10), (-0.06, 0.0, 0.05))
-        + _shape('<box size="0.3 0.4 0.1"/>', (-0.06, 0.0, 0.05), (0, 0, 0), "yumi_grey")
+        # The base plate stays behind x = 0.04 m and below z = 0.08 m: in `home` the
+        # fingers (opened) come down to about x = 0.05 m, z = 0.09 m in front of it.
+        + _box_inertial(15.0, (0.26, 0.40, 0.08), (-0.09, 0.0, 0.04))
+        + _shape('<box size="0.26 0.4 0.08"/>', (-0.09, 0.0, 0.04), (0, 0, 0), "yumi_grey")
         + _shape('<box size="0.14 0.12 0.3"/>', (-0.06, 0.0, 0.25), (0, 0, 0), "yumi_grey")
         + "  </link>\n"
     )

@@ -6,18 +6,18 @@
   <material name="yumi_dark"><color rgba="0.25 0.25 0.28 1"/></material>
   <link name="yumi_body">
     <inertial>
-      <origin xyz="-0.06 0 0.05" rpy="0 0 0"/>
+      <origin xyz="-0.09 0 0.04" rpy="0 0 0"/>
       <mass value="15"/>
-      <inertia ixx="2.125e-01" ixy="0" ixz="0" iyy="1.250e-01" iyz="0" izz="3.125e-01"/>
+      <inertia ixx="2.080e-01" ixy="0" ixz="0" iyy="9.250e-02" iyz="0" izz="2.845e-01"/>
     </inertial>
     <visual>
-      <origin xyz="-0.06 0 0.05" rpy="0 0 0"/>
-      <geometry><box size="0.3 0.4 0.1"/></geometry>
+      <origin xyz="-0.09 0 0.04" rpy="0 0 0"/>
+      <geometry><box size="0.26 0.4 0.08"/></geometry>
       <material name="yumi_grey"/>
     </visual>
     <collision>
-      <origin xyz="-0.06 0 0.05" rpy="0 0 0"/>
-      <geometry><box size="0.3 0.4 0.1"/></geometry>
+      <origin xyz="-0.09 0 0.04" rpy="0 0 0"/>
+      <geometry><box size="0.26 0.4 0.08"/></geometry>
     </collision>
     <visual>
       <origin xyz="-0.06 0 0.25" rpy="0 0 0"/>
