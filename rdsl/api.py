@@ -7,6 +7,9 @@
 
 from __future__ import annotations
 
+import contextlib
+import gc
+from collections.abc import Iterator
 from pathlib import Path
 
 import attrs
@@ -89,12 +92,29 @@ def check_source(source: str, model: RobotModel, filename: str = "<input>") -> C
     from rdsl.analysis.language import analyse, diagnostics
 
     sources = {filename: source}
-    parsed = parse_program(source, filename)
-    if parsed.program is None:
-        return CheckResult(sort_diagnostics(parsed.diagnostics), sources)
-    root = analyse(parsed.program, model, filename)
-    found = sort_diagnostics([*parsed.diagnostics, *diagnostics(root)])
+    with _collector_paused():
+        parsed = parse_program(source, filename)
+        if parsed.program is None:
+            return CheckResult(sort_diagnostics(parsed.diagnostics), sources)
+        root = analyse(parsed.program, model, filename)
+        found = sort_diagnostics([*parsed.diagnostics, *diagnostics(root)])
     return CheckResult(found, sources, root)
+
+
+@contextlib.contextmanager
+def _collector_paused() -> Iterator[None]:
+    """Pause Python's cycle collector while a tree is built and attributed.
+
+    Checking allocates millions of long-lived objects (nodes, memo entries) and no cyclic
+    garbage; the collector would re-scan them again and again (up to half of the time on
+    large programs). Reference counting still frees everything else."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def check(source: str, robot: str | RobotModel = "yumi",
