@@ -278,36 +278,44 @@ def simulate(program: Program, model: RobotModel, plan: Trace, planner: ModelPla
         sim.reset(planner.start)
         run = _Execution(program, model, planner, sim, checker, options, settings, plan,
                          sorted(plan.motions, key=lambda m: m.id), frame_sink)
-        wall_start = wallclock.perf_counter()
-        with _progress(options.progress, plan.makespan) as progress:
-            run.start_ready()
-            run.check_collisions()
-            run.frame()
-            while run.pending or run.running:
-                run.command()
-                sim.step()
-                run.finish_arrived()
-                run.start_ready()
-                if sim.steps % settings.collision_every == 0:
-                    run.check_collisions()
-                run.frame()
-                if sim.steps % 24 == 0:
-                    progress(sim.time)
-                if options.gui:  # a window plays in real time
-                    ahead = sim.time - (wallclock.perf_counter() - wall_start)
-                    if ahead > 0:
-                        wallclock.sleep(ahead)
-                if not run.running and run.pending:
-                    raise RuntimeError("motions wait for motions that never run: "
-                                       f"{[m.id for m in run.pending]}")
-        run.check_collisions()
-        if frame_sink is not None:
-            run.frame(force=True)
-        if final_frame is not None:
-            width, height = settings.frame_size
-            final_frame(sim.render(width * 2, height * 2))
+        try:
+            _run_loop(run, sim, plan, options, settings)
+        finally:  # also when a collision stops the run: show where it stopped
+            if final_frame is not None:
+                width, height = settings.frame_size
+                final_frame(sim.render(width * 2, height * 2))
         final_joints, _ = sim.joint_state()
         return Simulated(TraceResult(run.trace(), tuple(run.warnings)), final_joints)
+
+
+def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions,
+              settings: ExecutorSettings) -> None:
+    """Step until every motion of the plan has finished (see the module docstring)."""
+    wall_start = wallclock.perf_counter()
+    with _progress(options.progress, plan.makespan) as progress:
+        run.start_ready()
+        run.check_collisions()
+        run.frame()
+        while run.pending or run.running:
+            run.command()
+            sim.step()
+            run.finish_arrived()
+            run.start_ready()
+            if sim.steps % settings.collision_every == 0:
+                run.check_collisions()
+            run.frame()
+            if sim.steps % 24 == 0:
+                progress(sim.time)
+            if options.gui:  # a window plays in real time
+                ahead = sim.time - (wallclock.perf_counter() - wall_start)
+                if ahead > 0:
+                    wallclock.sleep(ahead)
+            if not run.running and run.pending:
+                raise RuntimeError("motions wait for motions that never run: "
+                                   f"{[m.id for m in run.pending]}")
+    run.check_collisions()
+    if run.frame_sink is not None:
+        run.frame(force=True)
 
 
 def execute(program: Program, model: RobotModel, options: RunOptions,

@@ -13,7 +13,7 @@ from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace import RunError, read_trace
 from rdsl.robots.model import RobotModel
 
-from tests.pybullet.programs import Builder, cv
+from tests.pybullet.programs import Builder, cv, jv
 
 
 def short_program(model: RobotModel, reachable: bool = True) -> ir.Program:
@@ -50,7 +50,7 @@ def test_build_refuses_a_directory_it_did_not_create(yumi: RobotModel, tmp_path:
     assert (foreign / "trace.json").is_file()
     a_file = tmp_path / "file"
     a_file.write_text("x")
-    with pytest.raises(BuildDirectoryError, match="not a directory"):
+    with pytest.raises(NotADirectoryError, match="not a directory"):
         build_pybullet(short_program(yumi), yumi, a_file, RunOptions())
 
 
@@ -62,3 +62,16 @@ def test_a_run_time_error_still_writes_the_run_so_far(yumi: RobotModel, tmp_path
     data = json.loads((out / "trace.json").read_text())
     assert [m["line"] for m in data["motions"]] == [2]
     assert (out / "timeline.svg").is_file() and (out / "final.png").is_file()
+
+
+def test_a_collision_stop_still_writes_all_three_files(yumi: RobotModel, tmp_path: Path) -> None:
+    b = Builder(yumi)
+    crossing = b.program(b.move("left_arm", jv(-80, -130, 135, 30, 0, 40, 0), 3),
+                         b.move("right_arm", jv(80, -130, -135, 30, 0, 40, 0), 4))
+    out = tmp_path / "stopped"
+    with pytest.raises(RunError) as caught:
+        build_pybullet(crossing, yumi, out, RunOptions(on_collision="stop"))
+    assert caught.value.diagnostic.code == "collision"
+    trace = read_trace(out / "trace.json")
+    assert any(e.kind == "collision" for e in trace.events)
+    assert all((out / name).is_file() for name in ("timeline.svg", "final.png"))
