@@ -1,15 +1,31 @@
 """rdsl: a JastAdd-style reference attribute grammar framework, and the rdsl robot language.
 
-The public Python API is re-exported here; the command line is `rdsl.cli`.
+The public Python API (`check`, `check_source`, `check_file`, `resolve_robot`) lives in
+`rdsl.api` and is re-exported here lazily, so `import rdsl` stays cheap for the command line.
+
+    >>> import rdsl
+    >>> rdsl.check("left_arm.moveTo(<0, -130, 30, 0, 40, 0, 135>)", robot="yumi")
+    []
 """
 
 from __future__ import annotations
 
 from importlib.metadata import PackageNotFoundError, version
+from typing import Any
 
 try:
     __version__ = version("rdsl")
 except PackageNotFoundError:  # running from a source tree that was never installed
     __version__ = "0.0.0+unknown"
 
-__all__ = ["__version__"]
+_API = ("check", "check_source", "check_file", "resolve_robot", "CheckResult", "InputError")
+
+__all__ = ["__version__", *_API]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _API:
+        from rdsl import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'rdsl' has no attribute {name!r}")

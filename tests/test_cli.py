@@ -24,3 +24,11 @@ def test_console_script_runs():
         [sys.executable, "-m", "rdsl", "--version"], capture_output=True, text=True, check=True
     )
     assert out.stdout.startswith("rdsl ")
+
+
+def test_public_api_check_returns_diagnostics():
+    import rdsl
+
+    assert rdsl.check("left_arm.moveTo(<0, -130, 30, 0, 40, 0, 135>)\n") == []
+    (problem,) = rdsl.check("left_arm.moveTo(targt)\n")
+    assert (problem.code, problem.span.line, problem.span.col) == ("unknown-variable", 1, 17)
