@@ -40,7 +40,12 @@ import numpy.typing as npt
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.backends.lowered import Loc, Program
 from rdsl.backends.pybullet.planning import ModelPlanner, model_planner_for
-from rdsl.backends.pybullet.simulator import CollisionChecker, Simulation, SimulationConfig
+from rdsl.backends.pybullet.simulator import (
+    CollisionChecker,
+    PyBulletError,
+    Simulation,
+    SimulationConfig,
+)
 from rdsl.backends.pybullet.trajectory import JointTrajectory, trajectory_for
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.errors import RunError, run_error
@@ -345,22 +350,36 @@ def execute(program: Program, model: RobotModel, options: RunOptions,
         if err.trace is None:
             raise
         planning_error, plan, plan_warnings = err, err.trace, ()
+    result: TraceResult | None = None
     try:
         result = simulate(program, model, plan, planner, options, settings, sink, final).result
+    except PyBulletError as err:
+        raise RunError(error(Span.point(program.file, 1, 1), "simulator", str(err)),
+                       plan) from None
     finally:
-        _write_images(options.record, frames, settings.frame_interval, final_image, finals)
+        _write_images(program.file, None if result is None else result.trace, options.record,
+                      frames, settings.frame_interval, final_image, finals)
     if planning_error is not None:
         raise RunError(planning_error.diagnostic, result.trace)
     return TraceResult(result.trace, (*plan_warnings, *result.warnings))
 
 
-def _write_images(record: Path | None, frames: list[npt.NDArray[np.uint8]], interval: float,
-                  final_image: Path | None, finals: list[npt.NDArray[np.uint8]]) -> None:
-    if (record is None or not frames) and (final_image is None or not finals):
-        return
+def _write_images(file: str, trace: Trace | None, record: Path | None,
+                  frames: list[npt.NDArray[np.uint8]],
+                  interval: float, final_image: Path | None,
+                  finals: list[npt.NDArray[np.uint8]]) -> None:
+    """Write the GIF and the final image; an unwritable path is a RunError naming it."""
     from rdsl.backends.pybullet.recording import write_gif, write_png
 
+    jobs: list[tuple[Path, Callable[[Path], None]]] = []
     if record is not None and frames:
-        write_gif(record, frames, interval)
+        jobs.append((record, lambda path: write_gif(path, frames, interval)))
     if final_image is not None and finals:
-        write_png(final_image, finals[-1])
+        jobs.append((final_image, lambda path: write_png(path, finals[-1])))
+    for path, write in jobs:
+        try:
+            write(path)
+        except OSError as err:
+            raise RunError(error(Span.point(file, 1, 1), "cannot-write",
+                                 f"cannot write {path}: {err.strerror or err}"),
+                           trace) from None

@@ -199,3 +199,14 @@ def test_a_repeat_forever_ends_at_the_time_limit(yumi: RobotModel) -> None:
     assert 3 <= len(motions) <= 5
     assert all(m.planned_start < 2.0 for m in motions)
     assert any(e.kind == "time-limit" for e in result.trace.events)
+
+
+def test_an_unwritable_recording_is_a_run_error_naming_the_path(yumi: RobotModel,
+                                                                tmp_path: Path) -> None:
+    b = Builder(yumi)
+    target = tmp_path / "no such folder" / "run.gif"
+    with pytest.raises(RunError) as caught:
+        execute(b.program(b.state("left_gripper", "open", 2)), yumi, RunOptions(record=target))
+    assert caught.value.diagnostic.code == "cannot-write"
+    assert str(target) in caught.value.diagnostic.message
+    assert caught.value.trace is not None and len(caught.value.trace.motions) == 1
