@@ -23,12 +23,12 @@
 #include <tuple>
 #include <vector>
 
+#include "rdsl_runtime/joints.hpp"
 #include "rdsl_runtime/runtime.hpp"
 #include "rdsl_runtime/schedule.hpp"
 
 namespace rdsl_rt {
 
-constexpr double kLimitTol = 1e-9;
 constexpr double kDefaultForeverLimit = 60.0;
 constexpr long kMaxIdleIterations = 10000;
 constexpr double kLongLoop = 1000;
@@ -230,64 +230,17 @@ class TraceExecutor : public Executor {
     events_.push_back(TraceEvent{time, kind, loc.line, message});
   }
 
-  [[noreturn]] void planning_error(const MotionEvent& m, const std::string& code,
-                                   const std::string& message) const {
-    fail(m.loc, code, m.describe() + ": " + message);
-  }
-
-  static std::string joint_value(const JointSpec& spec, double si) {
-    return spec.kind == "prismatic" ? format_g(si) + " m" : format_g(si * kRadToDeg) + " deg";
-  }
-
   void plan(const MotionEvent& m, TraceMotion& t) const {
     if (m.joint_target) {
-      t.target_joints = jvector_to_si(m, *m.joint_target);
+      t.target_joints = jvector_to_si(robot_, m, *m.joint_target);
     } else if (m.cartesian) {
       if (!all_finite(*m.cartesian)) {
-        planning_error(m, "unreachable-pose",
-                       "the pose " + pose_list(*m.cartesian) + " is not finite");
+        motion_error(m, "unreachable-pose", "the pose " + pose_list(*m.cartesian) + " is not finite");
       }
       t.target_pose = pose_to_si(cvector_to_pose(*m.cartesian));
     } else {
       t.target_joints = state_joints(m);
     }
-  }
-
-  std::vector<double> jvector_to_si(const MotionEvent& m, const JVector& value) const {
-    if (value.values.size() != m.joints.size()) {
-      std::string names;
-      for (std::size_t i = 0; i < m.joints.size(); ++i) names += (i ? ", " : "") + m.joints[i];
-      planning_error(m, "jvector-length",
-                     "the JVector has " + std::to_string(value.values.size()) +
-                         " values but the component has " + std::to_string(m.joints.size()) +
-                         " joints (" + names + ")");
-    }
-    std::vector<double> result;
-    for (std::size_t i = 0; i < m.joints.size(); ++i) {
-      const std::string& joint = m.joints[i];
-      const double user = value.values[i];
-      auto found = robot_.joints.find(joint);
-      if (found == robot_.joints.end()) {
-        planning_error(m, "unknown-joint", "no joint type is known for joint '" + joint + "'");
-      }
-      const JointSpec& spec = found->second;
-      if (!std::isfinite(user)) {
-        planning_error(m, "joint-out-of-limits",
-                       "joint '" + joint + "' target " + format_g(user) + " is not finite");
-      }
-      const double si = spec.kind == "prismatic" ? user : user * kDegToRad;
-      const bool has_lower = !std::isnan(spec.lower), has_upper = !std::isnan(spec.upper);
-      if (spec.kind != "continuous" && ((has_lower && si < spec.lower - kLimitTol) ||
-                                        (has_upper && si > spec.upper + kLimitTol))) {
-        const std::string low = has_lower ? joint_value(spec, spec.lower) : "-inf";
-        const std::string high = has_upper ? joint_value(spec, spec.upper) : "inf";
-        planning_error(m, "joint-out-of-limits",
-                       "joint '" + joint + "' target " + joint_value(spec, si) +
-                           " is outside its limits [" + low + ", " + high + "]");
-      }
-      result.push_back(si);
-    }
-    return result;
   }
 
   std::optional<std::vector<double>> state_joints(const MotionEvent& m) const {
