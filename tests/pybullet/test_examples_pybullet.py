@@ -6,8 +6,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from PIL import Image
 from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace.trace_format import Trace
+from rdsl.backends.trace.trace_format import Trace, read_trace
 from rdsl.robots.library import load_robot
 
 from rdsl.running import run_file
@@ -48,3 +49,16 @@ def test_the_handover_moves_both_arms_at_the_same_time() -> None:
     right = [m for m in trace.motions if m.component == "right_arm"]
     overlaps = [min(a.end, b.end) - max(a.start, b.start) for a in left for b in right]
     assert sum(o for o in overlaps if o > 0) > 2.0  # seconds with both arms moving
+
+
+def test_rdsl_run_records_the_language_tour(tmp_path: Path) -> None:
+    from rdsl.cli import main
+
+    tour = next(p for p in EXAMPLES if p.name == "language_tour.rdsl")
+    trace_path, gif = tmp_path / "trace.json", tmp_path / "tour.gif"
+    code = main(["run", str(tour), "--trace", str(trace_path), "--record", str(gif)])
+    assert code == 0
+    trace = read_trace(trace_path)
+    assert trace.time_model == "physics" and trace.makespan > 1.0
+    with Image.open(gif) as image:
+        assert int(getattr(image, "n_frames", 1)) >= 10
