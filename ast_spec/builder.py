@@ -7,7 +7,8 @@ Spans: every node covers the text from its first to its last token (a parenthesi
 expression includes its parentheses); a `List` or `Opt` covers its elements, or is the
 zero-width point where they would be when empty; `Program` covers the whole file.
 
-Binary operators arrive as a flat chain `[operand, op, operand, op, ...]` and are grouped by
+Binary operators arrive as a flat chain `[operand, op, operand, op, ...]` (an expression
+without operators is just its operand) and are grouped by
 `PRECEDENCE` with an explicit operator stack (never recursion: a 100,000-term sum is fine).
 """
 
@@ -216,8 +217,8 @@ class Builder:
     # ------------------------------------------------------------------ expressions
 
     @staticmethod
-    def p_chain_one(s: Values) -> list[Any]:
-        return [s[0]]
+    def p_chain_first(s: Values) -> list[Any]:  # operand op operand
+        return s
 
     @staticmethod
     def p_chain_more(s: Values) -> list[Any]:  # chain op operand
@@ -229,9 +230,6 @@ class Builder:
     def p_expr(self, s: Values) -> ast.Expr:
         """Group a chain `a op b op c ...` by precedence, left-associatively."""
         chain: list[Any] = s[0]
-        if len(chain) == 1:
-            first: ast.Expr = chain[0]
-            return first
         operands: list[ast.Expr] = [chain[0]]
         operators: list[tuple[int, type[ast.Binary]]] = []
         for k in range(1, len(chain), 2):

@@ -280,8 +280,9 @@ def _recover(tables: _Tables, lay: Layout, filename: str,
             if tok.type in _LAYOUT and _STATEMENT_START in states[stack[-1]]:
                 checkpoint = _Checkpoint(i, depth_before[i], list(stack))
             continue
-        expected = _expected_before(tables, checkpoint, tokens, i)
-        _report(expected, tok, filename, lay, i, lexical_lines, diagnostics)
+        if not (lay.is_quiet(i) or tok.line in lexical_lines):  # else: already reported
+            expected = _expected_before(tables, checkpoint, tokens, i)
+            diagnostics.append(_syntax_error(expected, tok, filename))
         if i >= n:
             return diagnostics, skipped
         resume = _resume_at(tokens, depth_before, i, checkpoint.depth)
@@ -344,11 +345,8 @@ def _end_token(tokens: Sequence[Token]) -> Token:
 # ---------------------------------------------------------------------- messages
 
 
-def _report(expected: set[str], tok: Token, filename: str, lay: Layout, index: int,
-            lexical_lines: frozenset[int], diagnostics: list[Diagnostic]) -> None:
-    """Add the diagnostic for a syntax error at `tok`, unless it only repeats one made."""
-    if lay.is_quiet(index) or tok.line in lexical_lines:
-        return
+def _syntax_error(expected: set[str], tok: Token, filename: str) -> Diagnostic:
+    """The diagnostic for a syntax error at `tok`, where `expected` could have come."""
     span = Span(filename, tok.line, tok.column, tok.end_line,
                 max(tok.end_column, tok.column + 1) if tok.end_line == tok.line
                 else tok.end_column)
@@ -367,7 +365,7 @@ def _report(expected: set[str], tok: Token, filename: str, lay: Layout, index: i
                      "write <(a + b) ...>")
     if tok.type == "COMMA" and tok.value == "":
         notes.append("inside [ ] and < >, white space separates elements")
-    diagnostics.append(error(span, "syntax-error", message, *notes))
+    return error(span, "syntax-error", message, *notes)
 
 
 #: How terminals read in messages.
