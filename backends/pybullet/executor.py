@@ -78,6 +78,7 @@ class _Running:
     trajectory: JointTrajectory
     start: float
     slots: npt.NDArray[np.intp]  # the motion's joints in the simulation's command vectors
+    mimicked: bool  # some of its joints have mimic joints (a gripper)
 
 
 @attrs.define
@@ -101,6 +102,7 @@ class _Execution:
     touching: set[tuple[str, str]] = attrs.field(factory=set)
     next_frame: float = 0.0
     changed: bool = True  # a motion finished since the last look at the pending ones
+    next_due: float = 0.0  # no running motion's trajectory ends before this time
 
     # --- scheduling ----------------------------------------------------------------------
 
@@ -119,19 +121,23 @@ class _Execution:
             target = start if plan.target_joints is None else list(plan.target_joints)
             trajectory = trajectory_for(self.planner.limits, plan.joints, start, target,
                                         [velocities[j] for j in plan.joints])
-            self.running[plan.id] = _Running(plan, trajectory, self.sim.time,
-                                             self.sim.slots(plan.joints))
+            slots = self.sim.slots(plan.joints)
+            self.running[plan.id] = _Running(plan, trajectory, self.sim.time, slots,
+                                             self.sim.drives_mimics(slots))
+        self.next_due = min(r.start + r.trajectory.duration for r in self.running.values())
 
     def command(self) -> None:
         """Set every running motion's reference for the end of the coming step."""
         t_next = self.sim.time + self.sim.config.time_step
         for run in self.running.values():
             positions, velocities = run.trajectory.sample(t_next - run.start)
-            self.sim.command_slots(run.slots, positions, velocities)
+            self.sim.command_slots(run.slots, positions, velocities, run.mimicked)
 
     def finish_arrived(self) -> None:
         """Finish the running motions whose trajectory ended and whose joints settled."""
         now, s = self.sim.time, self.settings
+        if now < self.next_due - 1e-12:
+            return
         due = [r for r in self.running.values() if now - r.start >= r.trajectory.duration]
         if not due:
             return
@@ -152,6 +158,8 @@ class _Execution:
             self.finished[run.plan.id] = self.measured(run, now, positions)
             del self.running[run.plan.id]
             self.changed = True
+        self.next_due = min((r.start + r.trajectory.duration for r in self.running.values()),
+                            default=now)
 
     def measured(self, run: _Running, end: float, positions: dict[str, float]) -> TraceMotion:
         """The trace record of a motion that ran from `run.start` to `end`."""
@@ -308,8 +316,9 @@ def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions
             run.start_ready()
             if sim.steps % settings.collision_every == 0:
                 run.check_collisions()
-            run.frame()
-            if sim.steps % 24 == 0:
+            if run.frame_sink is not None:
+                run.frame()
+            if options.progress and sim.steps % 24 == 0:
                 progress(sim.time)
             if options.gui:  # a window plays in real time
                 ahead = sim.time - (wallclock.perf_counter() - wall_start)

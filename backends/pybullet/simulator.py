@@ -162,6 +162,7 @@ class Simulation:
         self._forces = [max(self.model.joints[n].effort, 1.0) for n in self.driven]
         self._kp = [cfg.position_gain] * len(self.driven)
         self._kd = [cfg.velocity_gain] * len(self.driven)
+        self._mimics_due = True
         self._target = np.zeros(len(self.driven))
         self._velocity = np.zeros(len(self.driven))
         if self.gui:
@@ -189,13 +190,20 @@ class Simulation:
         """Set the reference of some joints (their mimics follow at the next step)."""
         self.command_slots(self.slots(joints), positions, velocities)
 
+    def drives_mimics(self, slots: npt.NDArray[np.intp]) -> bool:
+        """Whether some of these joints are mimicked (their mimics must follow them)."""
+        return bool(np.isin(self._mimic_sources, slots).any())
+
     def command_slots(self, slots: npt.NDArray[np.intp], positions: Sequence[float],
-                      velocities: Sequence[float]) -> None:
-        """`command` for joints given by `slots(joints)` (cheaper: called every step)."""
+                      velocities: Sequence[float], mimicked: bool = True) -> None:
+        """`command` for joints given by `slots(joints)` (cheaper: called every step);
+        `mimicked=False` promises that no joint among them is mimicked."""
         self._target[slots] = positions
         self._velocity[slots] = velocities
+        self._mimics_due = self._mimics_due or mimicked
 
     def _apply_mimics(self) -> None:
+        self._mimics_due = False
         if len(self._mimic_slots):
             sources = self._mimic_sources
             self._target[self._mimic_slots] = (self._mimic_multipliers * self._target[sources]
@@ -204,7 +212,8 @@ class Simulation:
 
     def step(self) -> None:
         """Drive every joint toward its reference for one time step."""
-        self._apply_mimics()
+        if self._mimics_due:
+            self._apply_mimics()
         pybullet.setJointMotorControlArray(
             self.body, self._indices, pybullet.POSITION_CONTROL,
             targetPositions=self._target.tolist(), targetVelocities=self._velocity.tolist(),
