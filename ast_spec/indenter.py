@@ -114,9 +114,9 @@ def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
             prev = None
 
         if not line_open:
-            # The first token of a logical line: indentation.
-            # Indentation: the white space that starts the line, before any comment (so
-            # `/* note */ x = 1` is not indented, nor is code after a multi-line comment).
+            # The first token of a logical line. Its indentation is the white space that
+            # starts the line, before any comment (so `/* note */ x = 1` is not indented,
+            # nor is code after a multi-line comment).
             start_of_line = raw[i - 1].end_pos if i > 0 else 0
             leading = text[start_of_line:tok.start_pos]
             width = len(leading) - len(leading.lstrip(" \t"))

@@ -4,6 +4,7 @@ few mutated lines give a few diagnostics, not a cascade."""
 
 from __future__ import annotations
 
+import os
 import re
 
 from hypothesis import HealthCheck, given, settings
@@ -15,7 +16,8 @@ from tests.frontend.test_parse_examples import LANGUAGE_MD_EXAMPLE, VALID_EXAMPL
 
 CODES = {"syntax-error", "tab-indent", "bad-dedent", "unterminated-comment", "bad-character",
          "bad-number", "bad-encoding", "unclosed-bracket"}
-FUZZ = settings(max_examples=int(__import__("os").environ.get("RDSL_FUZZ", "150")), deadline=None,
+#: RDSL_FUZZ=n runs n examples per test (default 150; thousands for a long search).
+FUZZ = settings(max_examples=int(os.environ.get("RDSL_FUZZ", "150")), deadline=None,
                 suppress_health_check=[HealthCheck.too_slow])
 
 

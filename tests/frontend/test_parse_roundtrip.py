@@ -5,6 +5,8 @@ separation and the transformation literals' arguments right."""
 
 from __future__ import annotations
 
+import os
+
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from rdsl.ast_spec import rdsl_nodes as ast
@@ -107,7 +109,7 @@ def statements() -> st.SearchStrategy[ast.Stmt]:
 PROGRAMS = st.lists(statements(), max_size=6).map(ast.Program)
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=int(os.environ.get("RDSL_FUZZ", "80")), deadline=None)
 @given(PROGRAMS, st.booleans())
 def test_unparse_then_parse_gives_the_same_tree(program: ast.Program, spaces: bool) -> None:
     text = unparse(program, spaces)
@@ -117,7 +119,7 @@ def test_unparse_then_parse_gives_the_same_tree(program: ast.Program, spaces: bo
     assert result.program.tree_equal(program), (text, sexpr(result.program), sexpr(program))
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=int(os.environ.get("RDSL_FUZZ", "150")), deadline=None)
 @given(EXPR)
 def test_expressions_round_trip_with_spaces_in_vectors(e: ast.Expr) -> None:
     program = ast.Program([ast.VarDecl(ast.TypeUse("float"), "x", e)])
