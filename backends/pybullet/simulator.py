@@ -234,19 +234,15 @@ class Simulation:
 
     def render(self, width: int = 320, height: int = 240) -> npt.NDArray[np.uint8]:
         """An RGB image (height x width x 3) of the robot, by PyBullet's TinyRenderer (CPU,
-        headless), from a camera in front of the robot. The camera is placed once, at the
-        first image, looking at the robot's bounding box then, so that frames line up."""
-        if self._view is None:
-            lows, highs = [], []
-            for index in self.link_names:
-                low, high = pybullet.getAABB(self.body, index, physicsClientId=self.client)
-                lows.append(low)
-                highs.append(high)
-            low_a, high_a = np.min(lows, axis=0), np.max(highs, axis=0)
-            centre = (low_a + high_a) / 2.0
-            extent = float(np.linalg.norm(high_a - low_a))
-            eye = centre + np.array([1.0, 0.55, 0.45]) * max(extent, 0.3) * 0.95
-            self._view = pybullet.computeViewMatrix(eye.tolist(), centre.tolist(),
+        headless), from a fixed camera in front of the robot that sees everything the robot
+        can reach (so that frames line up and a stretched arm stays in the picture)."""
+        if self._view is None:  # aimed at the robot's middle, as far as it can reach
+            lows, highs = zip(*(pybullet.getAABB(self.body, index, physicsClientId=self.client)
+                                for index in self.link_names), strict=True)
+            target = (np.min(lows, axis=0) + np.max(highs, axis=0)) / 2.0
+            direction = np.array([1.0, 0.6, 0.5]) / np.linalg.norm([1.0, 0.6, 0.5])
+            eye = target + direction * 1.15 * max(self._reach(), 0.3)
+            self._view = pybullet.computeViewMatrix(eye.tolist(), target.tolist(),
                                                     [0.0, 0.0, 1.0], physicsClientId=self.client)
         view = self._view
         projection = pybullet.computeProjectionMatrixFOV(45.0, width / height, 0.05, 20.0,
@@ -256,6 +252,18 @@ class Simulation:
             physicsClientId=self.client)
         image = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)
         return np.ascontiguousarray(image[:, :, :3])
+
+    def _reach(self) -> float:
+        """An upper bound of how far from the base any link origin can get (metres): the
+        longest sum of joint offsets along a path from the root."""
+        reach: dict[int, float] = {-1: 0.0}
+        for index in sorted(self.link_names):
+            if index < 0:
+                continue
+            info = pybullet.getJointInfo(self.body, index, physicsClientId=self.client)
+            offset = float(np.linalg.norm(info[14]))
+            reach[index] = reach.get(int(info[16]), 0.0) + offset
+        return max(reach.values()) + 0.1
 
     # --- lifetime ----------------------------------------------------------------------
 
