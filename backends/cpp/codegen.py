@@ -134,6 +134,13 @@ def const_code(value: object, loc: Loc) -> tuple[str, TypeName]:
     raise _RunTimeError(loc, "type-mismatch", f"not an rdsl value: {value!r}")
 
 
+def as_double(code: str, e: ir.Expr) -> str:
+    """An int expression widened to double; an int literal is written as a double literal."""
+    if isinstance(e, ir.Const) and isinstance(e.value, int) and not isinstance(e.value, bool):
+        return cpp_double(float(e.value))
+    return f"rdsl_rt::widen({code})"
+
+
 def _contains_call(e: ir.Expr) -> bool:
     match e:
         case ir.CallValue():
@@ -170,7 +177,7 @@ class _Expressions:
         if type_ == expected:
             return code
         if expected == "float" and type_ == "int":
-            return f"rdsl_rt::widen({code})"
+            return as_double(code, e)
         raise _RunTimeError(e.loc, "type-mismatch", f"{what} needs a {expected}, got a {type_}")
 
     def expr(self, e: ir.Expr) -> tuple[str, TypeName]:
@@ -180,7 +187,7 @@ class _Expressions:
             case ir.VarRef(var=var, name=name, loc=loc):
                 info = self.gen.visible.get(var)
                 if info is None:
-                    raise _RunTimeError(loc, "uninitialised-variable",
+                    raise _RunTimeError(loc, "read-before-assignment",
                                         f"variable '{name}' is read before it has a value")
                 if info.storage == "param":
                     return self._bind(info.cpp, info.type), info.type
@@ -221,12 +228,12 @@ class _Expressions:
                 return self._bind(f"rdsl_rt::length({code})", "float"), "float"
         raise _RunTimeError(e.loc, "internal", f"unknown lowered expression {type(e).__name__}")
 
-    def _number(self, e: ir.Expr, what: str) -> str:
-        code, type_ = self.expr(e)
+    def _number(self, x: ir.Expr, what: str) -> str:
+        code, type_ = self.expr(x)
         if type_ not in NUMBERS:
-            raise _RunTimeError(e.loc, "type-mismatch",
+            raise _RunTimeError(x.loc, "type-mismatch",
                                 f"a {what} element must be a number, got a {type_}")
-        return code if type_ == "float" else f"rdsl_rt::widen({code})"
+        return code if type_ == "float" else as_double(code, x)
 
     def _binary(self, op: str, left: ir.Expr, right: ir.Expr, loc: Loc) -> tuple[str, TypeName]:
         a, ta = self.expr(left)
@@ -239,7 +246,8 @@ class _Expressions:
         if op == "<<":
             return self._bind(f"rdsl_rt::compose({where}, {a}, {b})", result), result
         if ta in NUMBERS and tb in NUMBERS and ta != tb and op != "/":
-            a, b = f"rdsl_rt::widen({a})", f"rdsl_rt::widen({b})"
+            a = as_double(a, left) if ta == "int" else a
+            b = as_double(b, right) if tb == "int" else b
         return self._bind(f"rdsl_rt::{_OPS[op]}({where}, {a}, {b})", result), result
 
     def _transformation(self, kind: str, argument: ir.Expr | None, loc: Loc) -> str:
@@ -247,8 +255,8 @@ class _Expressions:
         if kind.startswith("Mirror") and kind[-1] in _AXES:
             return f"rdsl_rt::mirror({_AXES[kind[-1]]})"
         if argument is None:
-            raise _RunTimeError(loc, "bad-scale" if kind == "Scale" else "bad-transformation",
-                                f"{kind} needs an argument")
+            code = "scale-not-positive" if kind == "Scale" else "bad-transformation"
+            raise _RunTimeError(loc, code, f"{kind} needs an argument")
         code, type_ = self.expr(argument)
         if kind == "Translate" and type_ == "CVector":
             return f"rt_.translate_checked({where}, {code})"
@@ -256,7 +264,7 @@ class _Expressions:
             return f"rdsl_rt::scale({where}, {code})"
         if kind.startswith("Rotate") and kind[-1] in _AXES and type_ in NUMBERS:
             return f"rdsl_rt::rotate({where}, {_AXES[kind[-1]]}, {code})"
-        raise _RunTimeError(loc, "bad-scale" if kind == "Scale" else "bad-transformation",
+        raise _RunTimeError(loc, "scale-not-positive" if kind == "Scale" else "bad-transformation",
                             f"{kind} does not take a {type_}")
 
 
@@ -387,7 +395,7 @@ class _FunctionWriter:
             case ir.Assign(var=var, name=name, value=value, loc=loc):
                 info = self.visible.get(var)
                 if info is None:
-                    raise _RunTimeError(loc, "uninitialised-variable",
+                    raise _RunTimeError(loc, "read-before-assignment",
                                         f"variable '{name}' is assigned but not declared here")
                 code = exprs.widened(value, info.type, f"variable '{name}'")
                 return [f"{info.cpp} = {code};" if info.storage == "param"

@@ -21,19 +21,20 @@ constexpr double kLimitTol = 1e-9;
   fail(m.loc, code, m.describe() + ": " + message);
 }
 
-inline std::string joint_value(const JointSpec& spec, double si) {
-  return spec.kind == "prismatic" ? format_g(si) + " m" : format_g(si * kRadToDeg) + " deg";
+inline std::string plural(std::size_t n, const char* word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
+/// A JVector (degrees / metres) in SI; the codes and wording of the static check.
 inline std::vector<double> jvector_to_si(const RobotDescription& robot, const MotionEvent& m,
                                          const JVector& value) {
   if (value.values.size() != m.joints.size()) {
     std::string names;
     for (std::size_t i = 0; i < m.joints.size(); ++i) names += (i ? ", " : "") + m.joints[i];
     motion_error(m, "jvector-length",
-                 "the JVector has " + std::to_string(value.values.size()) +
-                     " values but the component has " + std::to_string(m.joints.size()) +
-                     " joints (" + names + ")");
+                 m.component + " has " + plural(m.joints.size(), "joint") +
+                     ", but the JVector has " + plural(value.values.size(), "value") +
+                     " (joints: " + names + ")");
   }
   std::vector<double> result;
   for (std::size_t i = 0; i < m.joints.size(); ++i) {
@@ -44,19 +45,23 @@ inline std::vector<double> jvector_to_si(const RobotDescription& robot, const Mo
       motion_error(m, "unknown-joint", "no joint type is known for joint '" + joint + "'");
     }
     const JointSpec& spec = found->second;
+    const bool prismatic = spec.kind == "prismatic";
+    const std::string unit = prismatic ? "m" : "deg";
+    const std::string where =
+        "joint " + std::to_string(i + 1) + " of " + m.component + " (" + joint + ")";
     if (!std::isfinite(user)) {
-      motion_error(m, "joint-out-of-limits",
-                   "joint '" + joint + "' target " + format_g(user) + " is not finite");
+      motion_error(m, "joint-limit", where + " is " + format_g(user) + ", not a finite value");
     }
-    const double si = spec.kind == "prismatic" ? user : user * kDegToRad;
+    const double si = prismatic ? user : user * kDegToRad;
     const bool has_lower = !std::isnan(spec.lower), has_upper = !std::isnan(spec.upper);
     if (spec.kind != "continuous" && ((has_lower && si < spec.lower - kLimitTol) ||
                                       (has_upper && si > spec.upper + kLimitTol))) {
-      const std::string low = has_lower ? joint_value(spec, spec.lower) : "-inf";
-      const std::string high = has_upper ? joint_value(spec, spec.upper) : "inf";
-      motion_error(m, "joint-out-of-limits",
-                   "joint '" + joint + "' target " + joint_value(spec, si) +
-                       " is outside its limits [" + low + ", " + high + "]");
+      const auto user_units = [prismatic](double x) { return prismatic ? x : x * kRadToDeg; };
+      const std::string low = has_lower ? format_g(user_units(spec.lower)) : "-inf";
+      const std::string high = has_upper ? format_g(user_units(spec.upper)) : "inf";
+      motion_error(m, "joint-limit",
+                   where + " is " + format_g(user) + " " + unit + ", outside its limits [" + low +
+                       ", " + high + "] " + unit);
     }
     result.push_back(si);
   }

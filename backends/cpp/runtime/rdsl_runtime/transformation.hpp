@@ -84,7 +84,8 @@ inline bool translate_has_angles(const CVector& v) {
 
 inline Transformation scale(Loc loc, double s) {
   if (!(std::isfinite(s) && s > 0)) {
-    fail(loc, "bad-scale", "Scale needs a factor > 0, got " + format_g(s));
+    fail(loc, "scale-not-positive",
+         "Scale needs a factor greater than 0, found " + (s == 0 ? std::string("0") : format_g(s)));
   }
   Transformation r;
   r.scale = s;

@@ -83,31 +83,39 @@ inline std::string describe(const JVector& v) {
 inline double widen(Int x) { return static_cast<double>(x); }
 inline double widen(double x) { return x; }
 
-[[noreturn]] inline void int_overflow(Loc loc, Int a, const char* op, Int b) {
-  fail(loc, "int-overflow",
-       "int overflow: " + std::to_string(a) + " " + op + " " + std::to_string(b) +
-           " does not fit in 64 bits");
+/// The exact value of an overflowing operation, as the Python back end reports it.
+inline std::string exact(__int128 x) {
+  const bool negative = x < 0;
+  unsigned __int128 u = negative ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
+  std::string digits;
+  do {
+    digits.insert(digits.begin(), static_cast<char>('0' + static_cast<int>(u % 10)));
+    u /= 10;
+  } while (u != 0);
+  return negative ? "-" + digits : digits;
+}
+
+[[noreturn]] inline void int_overflow(Loc loc, __int128 result) {
+  fail(loc, "int-overflow", "int overflow: " + exact(result) + " does not fit in 64 bits");
 }
 
 inline Int add(Loc loc, Int a, Int b) {
   Int r = 0;
-  if (__builtin_add_overflow(a, b, &r)) int_overflow(loc, a, "+", b);
+  if (__builtin_add_overflow(a, b, &r)) int_overflow(loc, static_cast<__int128>(a) + b);
   return r;
 }
 inline Int sub(Loc loc, Int a, Int b) {
   Int r = 0;
-  if (__builtin_sub_overflow(a, b, &r)) int_overflow(loc, a, "-", b);
+  if (__builtin_sub_overflow(a, b, &r)) int_overflow(loc, static_cast<__int128>(a) - b);
   return r;
 }
 inline Int mul(Loc loc, Int a, Int b) {
   Int r = 0;
-  if (__builtin_mul_overflow(a, b, &r)) int_overflow(loc, a, "*", b);
+  if (__builtin_mul_overflow(a, b, &r)) int_overflow(loc, static_cast<__int128>(a) * b);
   return r;
 }
 inline Int neg(Loc loc, Int a) {
-  if (a == std::numeric_limits<Int>::min()) {
-    fail(loc, "int-overflow", "int overflow: -(" + std::to_string(a) + ") does not fit in 64 bits");
-  }
+  if (a == std::numeric_limits<Int>::min()) int_overflow(loc, -static_cast<__int128>(a));
   return -a;
 }
 
@@ -241,7 +249,7 @@ class Var {
 
   const T& get(Loc loc) const {
     if (!set_) {
-      fail(loc, "uninitialised-variable",
+      fail(loc, "read-before-assignment",
            std::string("variable '") + name_ + "' is read before it has a value");
     }
     return value_;
