@@ -282,7 +282,8 @@ def _recover(tables: _Tables, lay: Layout, filename: str,
             continue
         if not (lay.is_quiet(i) or tok.line in lexical_lines):  # else: already reported
             expected = _expected_before(tables, checkpoint, tokens, i)
-            diagnostics.append(_syntax_error(expected, tok, filename))
+            first = tokens[checkpoint.index] if checkpoint.index < n else tok
+            diagnostics.append(_syntax_error(expected, tok, first, filename))
         if i >= n:
             return diagnostics, skipped
         resume = _resume_at(tokens, depth_before, i, checkpoint.depth)
@@ -345,8 +346,9 @@ def _end_token(tokens: Sequence[Token]) -> Token:
 # ---------------------------------------------------------------------- messages
 
 
-def _syntax_error(expected: set[str], tok: Token, filename: str) -> Diagnostic:
-    """The diagnostic for a syntax error at `tok`, where `expected` could have come."""
+def _syntax_error(expected: set[str], tok: Token, first: Token, filename: str) -> Diagnostic:
+    """The diagnostic for a syntax error at `tok`, where `expected` could have come, in the
+    statement that starts with `first`."""
     span = Span(filename, tok.line, tok.column, tok.end_line,
                 max(tok.end_column, tok.column + 1) if tok.end_line == tok.line
                 else tok.end_column)
@@ -365,7 +367,16 @@ def _syntax_error(expected: set[str], tok: Token, filename: str) -> Diagnostic:
                      "write <(a + b) ...>")
     if tok.type == "COMMA" and tok.value == "":
         notes.append("inside [ ] and < >, white space separates elements")
+    if tok.type in _PART_B_OPERATORS or (first.type == "NAME" and first.value in _PART_B_WORDS):
+        notes.append("bool, if/else, while, comparisons and && || ! are not in the language "
+                     "yet (LANGUAGE.md Part B)")
     return error(span, "syntax-error", message, *notes)
+
+
+#: Tokens and statement-starting words of Part B, which get a note saying so.
+_PART_B_OPERATORS: Final = frozenset({"LT", "GT", "LE", "GE", "EQEQ", "NE", "AND", "OR",
+                                      "BANG"})
+_PART_B_WORDS: Final = frozenset({"if", "else", "while", "bool"})
 
 
 #: How terminals read in messages.

@@ -65,6 +65,20 @@ def test_jvector_operator_hint() -> None:
     assert any("parenthesised expression" in note for note in d.notes)
 
 
+@pytest.mark.parametrize("text", ["bool b = x\n", "while (x > 1)\n    f()\n",
+                                  "x = a && b\n", "if c\n    f()\n"])
+def test_part_b_syntax_gets_a_note_saying_so(text: str) -> None:
+    result = parse_program(text, "e.rdsl")
+    assert result.diagnostics
+    assert any("Part B" in note for note in result.diagnostics[0].notes)
+
+
+def test_misuse_of_the_api_is_an_internal_error_diagnostic_not_an_exception() -> None:
+    result = parse_program(b"f()\n", "e.rdsl")
+    assert result.program is None
+    assert [d.code for d in result.diagnostics] == ["internal-error"]
+
+
 def test_unexpected_indentation_explains_which_statements_open_blocks() -> None:
     (d,) = parse_program("f()\n    g()\n", "e.rdsl").diagnostics
     assert any("'repeat'" in note for note in d.notes)
