@@ -1,0 +1,57 @@
+"""Nothing in a lowered program can produce C++ that does not compile: random (often
+ill-typed) programs from the trace back end's robustness strategies, six per package (each
+the body of a function, one the top level), pass g++ -Wall -Wextra -Werror -fsyntax-only."""
+
+from __future__ import annotations
+
+import importlib
+import subprocess
+import sys
+from pathlib import Path
+from types import ModuleType
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from rdsl.backends import lowered as ir
+from rdsl.backends.cpp import build_cpp
+from rdsl.robots.model import RobotModel
+
+from tests.cpp.harness import CXXFLAGS, eigen
+
+BACKEND_TESTS = Path(__file__).resolve().parents[1] / "backends"
+
+
+def robustness() -> ModuleType:
+    if str(BACKEND_TESTS) not in sys.path:
+        sys.path.insert(0, str(BACKEND_TESTS))
+    return importlib.import_module("test_trace_robustness")
+
+
+STATEMENTS = robustness().statements
+builders = importlib.import_module("trace_builders")
+
+
+def as_package(bodies: list[list[ir.Stmt]]) -> ir.Program:
+    """The first body at top level; every body also as a function of its own (void or int)."""
+    functions = tuple(
+        ir.Function(f"r{i}()", f"r{i}", None, (), "int" if i % 2 else "void", tuple(body),
+                    ir.Loc(10 + i, 1))
+        for i, body in enumerate(bodies))
+    calls = tuple(ir.Call(f.id, (), ir.Loc(1, 1)) for f in functions)
+    base = builders.program(*bodies[0], *calls)
+    return ir.Program(base.file, base.robot, base.components, base.component_joints,
+                      {f.id: f for f in functions}, base.body)
+
+
+@settings(max_examples=4, deadline=None, suppress_health_check=list(HealthCheck))
+@given(bodies=st.lists(st.lists(STATEMENTS, max_size=4), min_size=6, max_size=6))
+def test_random_lowered_programs_compile(bodies: list[list[ir.Stmt]], yumi: RobotModel,
+                                         tmp_path_factory: pytest.TempPathFactory) -> None:
+    out = tmp_path_factory.mktemp("random") / "pkg"
+    build_cpp(as_package(bodies), yumi, out, executor="trace")
+    (source,) = sorted((out / "src").glob("*.cpp"))
+    result = subprocess.run(["g++", *CXXFLAGS, "-fsyntax-only", "-I", str(out / "include"),
+                             "-isystem", str(eigen()), str(source)],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[:6000]
