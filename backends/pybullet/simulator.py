@@ -64,6 +64,10 @@ class PyBulletError(Exception):
 
 
 def _connect(gui: bool) -> int:
+    if gui and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+        # PyBullet's GUI ends the whole process when it finds no X server: refuse first.
+        raise PyBulletError("--gui needs a display, and DISPLAY is not set; run without "
+                            "--gui for a headless run (add --record OUT.gif to see it)")
     client = int(pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT))
     if client < 0:
         raise PyBulletError("PyBullet could not start " + ("a GUI window (is there a display?)"

@@ -210,3 +210,13 @@ def test_an_unwritable_recording_is_a_run_error_naming_the_path(yumi: RobotModel
     assert caught.value.diagnostic.code == "cannot-write"
     assert str(target) in caught.value.diagnostic.message
     assert caught.value.trace is not None and len(caught.value.trace.motions) == 1
+
+
+def test_gui_without_a_display_is_a_diagnostic_not_a_dead_process(
+        yumi: RobotModel, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    b = Builder(yumi)
+    with pytest.raises(RunError) as caught:
+        execute(b.program(b.state("left_gripper", "open", 2)), yumi, RunOptions(gui=True))
+    assert caught.value.diagnostic.code == "simulator"
+    assert "DISPLAY" in caught.value.diagnostic.message
