@@ -4,6 +4,7 @@ error recovery: all errors are reported, each once, with no cascade."""
 from __future__ import annotations
 
 import re
+from typing import Any
 
 import pytest
 from hypothesis import given, settings
@@ -74,7 +75,8 @@ def test_part_b_syntax_gets_a_note_saying_so(text: str) -> None:
 
 
 def test_misuse_of_the_api_is_an_internal_error_diagnostic_not_an_exception() -> None:
-    result = parse_program(b"f()\n", "e.rdsl")
+    not_text: Any = b"f()\n"
+    result = parse_program(not_text, "e.rdsl")
     assert result.program is None
     assert [d.code for d in result.diagnostics] == ["internal-error"]
 
