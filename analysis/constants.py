@@ -30,6 +30,7 @@ from typing import TypeAlias, TypeGuard
 import numpy as np
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import types as types_
+from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.rdsl_nodes import (
     Add,
@@ -132,9 +133,8 @@ def _variable(e: VarUse) -> Value | None:
 
 def _elements(e: CVectorLit | JVectorLit) -> list[float] | None:
     values = [const_value(x) for x in e.element_list]
-    if not all(is_number(v) for v in values):
-        return None
-    return [float(v) for v in values]
+    numbers = [float(v) for v in values if is_number(v)]
+    return numbers if len(numbers) == len(values) else None
 
 
 @const_value.equation(CVectorLit)
@@ -326,7 +326,7 @@ def _non_positive_scale(e: ScaleLit) -> bool:
 @aspect.contribute("problems", on=ScaleLit, when=_non_positive_scale, each=True)
 def _scale_problem(e: ScaleLit) -> list[Diagnostic]:
     factor = scale_factor(e)
-    return [error(e.factor.span, "scale-not-positive",
+    return [error(span_of(e.factor), "scale-not-positive",
                   f"Scale needs a factor greater than 0, found {factor:g}",
                   "a scale of 0 collapses every pose to the origin; a negative one is a "
                   "point reflection: use MirrorX/Y/Z")]
@@ -334,7 +334,7 @@ def _scale_problem(e: ScaleLit) -> list[Diagnostic]:
 
 @aspect.contribute("problems", on=Div, when=divides_by_zero, each=True)
 def _division_problem(e: Div) -> list[Diagnostic]:
-    return [error(e.right.span, "division-by-zero", "division by zero")]
+    return [error(span_of(e.right), "division-by-zero", "division by zero")]
 
 
 def _negative_count(r: Repeat) -> bool:
@@ -345,5 +345,5 @@ def _negative_count(r: Repeat) -> bool:
 @aspect.contribute("problems", on=Repeat, when=_negative_count, each=True)
 def _negative_count_problem(r: Repeat) -> list[Diagnostic]:
     assert r.count is not None
-    return [error(r.count.span, "negative-repeat-count",
+    return [error(span_of(r.count), "negative-repeat-count",
                   f"repeat runs its block n >= 0 times, found n = {const_value(r.count)}")]

@@ -30,6 +30,7 @@ import attrs
 from rdsl.analysis import constants as constants_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
+from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import (
@@ -180,7 +181,7 @@ def _problem(use: VarUse) -> Diagnostic:
     declaration = name_binding_.decl(use)
     line = (f"line {declaration.span.line}" if declaration is not None
             and declaration.span is not None else "its declaration")
-    return error(use.span, "read-before-assignment",
+    return error(span_of(use), "read-before-assignment",
                  f"variable '{use.name}' is read before it has a value",
                  f"it is declared without an initialiser at {line} and not assigned on "
                  "every path to this read")

@@ -10,10 +10,10 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable
 
+from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import Compilation
 from rdsl.ast_spec.source import Diagnostic, Span, sort_diagnostics
-from rdsl.aspects import Aspect
 
 aspect = Aspect(__name__)
 

@@ -494,8 +494,8 @@ def available_names(root: Compilation, receiver: str | None) -> dict[str, list[F
                 add(name, decls)
         group = known[component].group if component in known else None
         pending.extend(group.subgroups if group is not None else ())
-    component = known.get(receiver)
-    if component is not None and not component.is_concrete:
+    receiving = known.get(receiver)
+    if receiving is not None and not receiving.is_concrete:
         per_member = [available_names(root, m)
                       for m in components_.concrete_members(root, receiver)]
         if per_member:

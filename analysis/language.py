@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import functools
 
+from rdsl.aspects import Language, weave
 from rdsl.ast_spec import rdsl_nodes
 from rdsl.ast_spec.rdsl_nodes import Compilation, Program
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.aspects import Language, weave
 from rdsl.robots.model import RobotModel
 
 

@@ -42,6 +42,7 @@ from typing import TypeAlias
 import attrs
 from rdsl.analysis import diagnostics as diagnostics_
 from rdsl.analysis import robot as robot_
+from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.rdsl_nodes import (
@@ -219,7 +220,7 @@ def _line(node: Node) -> str:
 def _duplicate_variable(declaration: VarDecl) -> list[Diagnostic]:
     first = earlier_declaration(declaration)
     assert first is not None
-    return [error(declaration.span, "duplicate-variable",
+    return [error(span_of(declaration), "duplicate-variable",
                   f"variable '{declaration.name}' is already declared in this scope",
                   f"the first declaration is at {_line(first)}")]
 
@@ -229,7 +230,7 @@ def _duplicate_variable(declaration: VarDecl) -> list[Diagnostic]:
 def _duplicate_parameter(param: Param) -> list[Diagnostic]:
     first = earlier_parameter(param)
     assert first is not None
-    return [error(param.span, "duplicate-variable",
+    return [error(span_of(param), "duplicate-variable",
                   f"parameter '{param.name}' is already declared in this parameter list",
                   f"the first declaration is at {_line(first)}")]
 
@@ -296,4 +297,4 @@ def _unknown_variable(use: VarUse) -> list[Diagnostic]:
                          "be used only after its declaration")
     if use.name in robot_.robot_model(use).groups:
         notes.append(f"'{use.name}' is a component of the robot; components are not values")
-    return [error(use.span, "unknown-variable", message, *notes)]
+    return [error(span_of(use), "unknown-variable", message, *notes)]

@@ -15,6 +15,7 @@ node, or None at top level; `is_top_level(stmt)`: the statement is directly in t
 
 from __future__ import annotations
 
+from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import (
@@ -74,14 +75,14 @@ def _nested(func: FuncDecl) -> bool:
 
 @aspect.contribute("problems", on=FuncDecl, when=_nested, each=True)
 def _nested_function(func: FuncDecl) -> list[Diagnostic]:
-    return [error(func.span, "function-not-top-level",
+    return [error(span_of(func), "function-not-top-level",
                   f"function '{func.name}' is declared inside a block",
                   "function declarations are allowed only at top level")]
 
 
 @aspect.contribute("problems", on=IsStmt, when=lambda s: not is_top_level(s), each=True)
 def _nested_is(stmt: IsStmt) -> list[Diagnostic]:
-    return [error(stmt.span, "is-not-top-level",
+    return [error(span_of(stmt), "is-not-top-level",
                   f"'{stmt.sub.name} is {stmt.super.name}' is inside a block",
                   "`is` statements are allowed only at top level")]
 
@@ -90,13 +91,13 @@ def _nested_is(stmt: IsStmt) -> list[Diagnostic]:
 def _misplaced_return(ret: Return) -> list[Diagnostic]:
     func = enclosing_function(ret)
     if func is None:
-        return [error(ret.span, "misplaced-return", "return outside a function")]
+        return [error(span_of(ret), "misplaced-return", "return outside a function")]
     if is_void(func):
-        return [error(ret.span, "return-in-void",
+        return [error(span_of(ret), "return-in-void",
                       f"void function '{func.name}' returns a value",
                       "a void function has no return statement")]
     if not _is_last_of_body(ret, func):
-        return [error(ret.span, "misplaced-return",
+        return [error(span_of(ret), "misplaced-return",
                       f"return is not the last statement of function '{func.name}'",
                       "a return may appear only as the last statement of a function body")]
     return []
@@ -111,7 +112,7 @@ def _missing_return(func: FuncDecl) -> bool:
 
 @aspect.contribute("problems", on=FuncDecl, when=_missing_return, each=True)
 def _missing_return_problem(func: FuncDecl) -> list[Diagnostic]:
-    return [error(func.span, "missing-return",
+    return [error(span_of(func), "missing-return",
                   f"{func.return_type.name} function '{func.name}' does not end with a "
                   "return statement",
                   f"a non-void function ends with `return expr` of type "

@@ -7,9 +7,9 @@ aspect asks `robot_model(node)` instead of keeping a model of its own beside the
 
 from __future__ import annotations
 
+from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import Compilation
-from rdsl.aspects import Aspect
 from rdsl.robots.model import RobotModel
 
 aspect = Aspect(__name__)

@@ -50,6 +50,7 @@ from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
 from rdsl.analysis import predefined as predefined_
 from rdsl.analysis import robot as robot_
+from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node
 from rdsl.ast_spec.rdsl_nodes import (
@@ -125,7 +126,7 @@ class Typing:
 
 def _operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
     shown = " and ".join(operands)
-    return Typing(ERROR, error(e.span, "type-mismatch",
+    return Typing(ERROR, error(span_of(e), "type-mismatch",
                                f"operator '{symbol}' cannot be applied to {shown}"))
 
 
@@ -175,7 +176,7 @@ def _additive(e: Add | Sub, symbol: str) -> Typing:
     if left == right and left in VECTORS:
         sizes = jvector_length(e.left), jvector_length(e.right)
         if left == "JVector" and None not in sizes and sizes[0] != sizes[1]:
-            return Typing(ERROR, error(e.span, "jvector-length-mismatch",
+            return Typing(ERROR, error(span_of(e), "jvector-length-mismatch",
                                        f"operator '{symbol}' needs JVectors of one length, "
                                        f"found {sizes[0]} and {sizes[1]} elements"))
         return Typing(left)
@@ -453,14 +454,14 @@ def _context_mismatch(e: Expr) -> bool:
 @aspect.contribute("problems", on=Expr, when=_context_mismatch, each=True)
 def _context_problem(e: Expr) -> list[Diagnostic]:
     found: Expectation = expectation(e)
-    return [error(e.span, "type-mismatch",
+    return [error(span_of(e), "type-mismatch",
                   f"{found.context} expects {_describe(found.types)}, found {type_of(e)}")]
 
 
 @aspect.contribute("problems", on=CVectorLit,
                    when=lambda v: len(v.element_list) != CVECTOR_SIZE, each=True)
 def _cvector_size(v: CVectorLit) -> list[Diagnostic]:
-    return [error(v.span, "cvector-length",
+    return [error(span_of(v), "cvector-length",
                   f"a CVector has {CVECTOR_SIZE} elements (x y z roll pitch yaw), found "
                   f"{len(v.element_list)}")]
 
@@ -471,13 +472,13 @@ def _is_void_declaration(d: VarDecl | Param) -> bool:
 
 @aspect.contribute("problems", on=VarDecl, when=_is_void_declaration, each=True)
 def _void_variable(d: VarDecl) -> list[Diagnostic]:
-    return [error(d.span, "void-variable", f"variable '{d.name}' cannot have type void",
+    return [error(span_of(d), "void-variable", f"variable '{d.name}' cannot have type void",
                   "void is only the return type of a function that returns nothing")]
 
 
 @aspect.contribute("problems", on=Param, when=_is_void_declaration, each=True)
 def _void_parameter(p: Param) -> list[Diagnostic]:
-    return [error(p.span, "void-variable", f"parameter '{p.name}' cannot have type void",
+    return [error(span_of(p), "void-variable", f"parameter '{p.name}' cannot have type void",
                   "void is only the return type of a function that returns nothing")]
 
 
@@ -560,7 +561,7 @@ def _mixed_units_problem(e: Binary) -> list[Diagnostic]:
     symbol = "+" if isinstance(e, Add) else "-"
     left, right = unit_kind(e.left), unit_kind(e.right)
     assert left is not None and right is not None
-    return [error(e.span, "unit-mismatch",
+    return [error(span_of(e), "unit-mismatch",
                   f"operator '{symbol}' mixes {_a(left)} and {_a(right)}")]
 
 
@@ -620,7 +621,8 @@ def unit_problems(container: Expr) -> list[Diagnostic]:
         if kind is None or kind == slot or type_of(element) not in NUMBERS:
             continue
         wanted = "a plain factor" if slot is None else _a(slot)
-        found.append(error(element.span, "unit-mismatch", f"{name} is {wanted}, found {_a(kind)}"))
+        found.append(error(span_of(element), "unit-mismatch",
+                           f"{name} is {wanted}, found {_a(kind)}"))
     return found
 
 
@@ -651,7 +653,7 @@ def _translate_with_angles(t: TranslateLit) -> bool:
 
 @aspect.contribute("problems", on=TranslateLit, when=_translate_with_angles, each=True)
 def _translate_angles(t: TranslateLit) -> list[Diagnostic]:
-    return [warning(t.offset.span, "translate-angles",
+    return [warning(span_of(t.offset), "translate-angles",
                     "the angles of a Translate vector are ignored: they should be 0",
                     "Translate moves positions only; use RotateX/Y/Z to turn")]
 

@@ -226,8 +226,8 @@ def resolve_model(
     effectors = r.effectors()
     for v in srdf.virtual_joints:
         r.link(SrdfName(v.child_link, v.where), f"virtual_joint {v.name!r}")
-    for p in srdf.passive_joints:
-        r.joint(p, "passive_joint")
+    for passive in srdf.passive_joints:
+        r.joint(passive, "passive_joint")
     disabled: set[frozenset[str]] = set()
     for d in srdf.disabled_collisions:
         a = r.link(SrdfName(d.link1, d.where), "disable_collisions")

@@ -155,7 +155,7 @@ def _check_joint(
         missing = ["<limit>"] if limit is None else [
             k for k in ("lower", "upper", "velocity") if k not in limit.attrib
         ]
-        if missing:
+        if missing or limit is None:
             _err(problems, file, limit or e, "robot-missing-limits",
                  f"{kind} joint {name!r} lacks {', '.join(missing)}; rdsl needs lower, upper "
                  "and velocity limits for every revolute and prismatic joint")
