@@ -1,1 +1,2 @@
-"""The .ast grammar language: reader, node-class generator, rdsl.ast, the lark grammar and the AST builder."""
+"""The .ast grammar language: reader, node-class generator; rdsl.ast, its lark grammar, the
+parser and the AST builder; source spans and diagnostics."""

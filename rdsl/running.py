@@ -18,8 +18,8 @@ from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends.lowered import Program
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.trace.errors import RunError
-from rdsl.backends.trace.trace_format import Trace, dumps
 from rdsl.backends.trace.timeline import timeline_svg
+from rdsl.backends.trace.trace_format import Trace, dumps
 from rdsl.robots.model import RobotModel
 
 
