@@ -116,10 +116,14 @@ OPERATORS: Final[dict[str, str]] = {
 _NEWLINE_CHARS = "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"
 NEWLINE_RE: Final = re.compile(r"\r\n|[" + _NEWLINE_CHARS + "]")
 
+# White space before a token is matched as part of the token's match (the named group is
+# the token itself), so the loop below sees one match per token rather than two; white
+# space at the very end of the text is the last, unnamed alternative. `BAD` never matches
+# a blank, so the optional blank prefix never swallows a character that starts a token.
 _OPS_PATTERN = "|".join(re.escape(op) for op in sorted(OPERATORS, key=len, reverse=True))
 _TOKEN_RE: Final = re.compile(
-    r"(?P<WS>[ \t]+)"
-    r"|(?P<NEWLINE>\r\n|[" + _NEWLINE_CHARS + r"])"
+    r"[ \t]*(?:"
+    r"(?P<NEWLINE>\r\n|[" + _NEWLINE_CHARS + r"])"
     r"|(?P<LINE_COMMENT>//[^" + _NEWLINE_CHARS + r"]*)"
     r"|(?P<BLOCK_COMMENT>/\*(?s:.*?)\*/)"
     r"|(?P<OPEN_COMMENT>/\*(?s:.*))"
@@ -127,7 +131,8 @@ _TOKEN_RE: Final = re.compile(
     r"|(?P<NUMBER_SUFFIX>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)[A-Za-z0-9_.]*)"
     r"|(?P<NAME>[A-Za-z_][A-Za-z0-9_]*)"
     r"|(?P<OP>" + _OPS_PATTERN + r")"
-    r"|(?P<BAD>(?s:.))"
+    r"|(?P<BAD>[^ \t]))"
+    r"|[ \t]+"
 )
 _NUMBER_RE: Final = re.compile(
     r"(?P<digits>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][+-]?[0-9]+)?)(?P<unit>[A-Za-z]*)"
@@ -162,20 +167,20 @@ def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
 
     for m in _TOKEN_RE.finditer(text):
         kind = m.lastgroup
-        start = m.start()
-        if kind == "WS":
+        if kind is None:  # white space at the very end
             if bad_start >= 0:
-                flush_bad(start)
+                flush_bad(m.start())
             continue
+        start = m.start(kind)
+        if bad_start >= 0 and (kind != "BAD" or m.start() < start):
+            flush_bad(m.start())  # the run ends at the white space or token after it
         if kind == "BAD":
             if bad_start < 0:
                 bad_start, bad_line, bad_col = start, line, start - line_start + 1
             continue
-        if bad_start >= 0:
-            flush_bad(start)
         end = m.end()
         col = start - line_start + 1
-        value = m.group()
+        value = m.group(kind)
         if kind == "NAME":
             tok_type = KEYWORDS.get(value, "NAME")
             if last_number_line == line and value in UNITS:
