@@ -154,9 +154,12 @@ def run_run(args: argparse.Namespace) -> int:
     if outcome.trace is not None:
         write_outputs(outcome.trace, tuple(model.groups), args.trace, args.timeline)
         if outcome.trace.motions:
+            from rich.console import Console
+
             from rdsl.backends.trace.summary import print_summary
 
-            print_summary(outcome.trace)
+            # A pipe or a log file gets the full table, not rich's 80-column default.
+            print_summary(outcome.trace, None if sys.stdout.isatty() else Console(width=110))
     return EXIT_PROGRAM_ERRORS if outcome.failed else EXIT_OK
 
 
