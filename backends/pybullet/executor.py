@@ -102,15 +102,17 @@ class _Execution:
     touching: set[tuple[str, str]] = attrs.field(factory=set)
     next_frame: float = 0.0
     changed: bool = True  # a motion finished since the last look at the pending ones
+    hold_pending: bool = True  # which branches are idle may have changed
     next_due: float = 0.0  # no running motion's trajectory ends before this time
 
     # --- scheduling ----------------------------------------------------------------------
 
     def start_ready(self) -> None:
         """Start every pending motion whose `after` motions have all finished."""
-        if not (self.pending and self.changed):
+        if not self.changed:
             return
         self.changed = False
+        self.hold_pending = True
         ready = [m for m in self.pending if all(a in self.finished for a in m.after)]
         if not ready:
             return
@@ -122,9 +124,19 @@ class _Execution:
             trajectory = trajectory_for(self.planner.limits, plan.joints, start, target,
                                         [velocities[j] for j in plan.joints])
             slots = self.sim.slots(plan.joints)
+            self.sim.release(self.sim.branches(slots))
             self.running[plan.id] = _Running(plan, trajectory, self.sim.time, slots,
                                              self.sim.drives_mimics(slots))
         self.next_due = min(r.start + r.trajectory.duration for r in self.running.values())
+
+    def hold_idle(self) -> None:
+        """Put the brakes on every branch of the robot that no running motion moves."""
+        busy: set[int] = set()
+        for run in self.running.values():
+            busy |= self.sim.branches(run.slots)
+        idle = self.sim.all_branches - busy - self.sim.held_branches()
+        if idle:
+            self.sim.hold(idle)
 
     def command(self) -> None:
         """Set every running motion's reference for the end of the coming step."""
@@ -307,6 +319,7 @@ def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions
     wall_start = wallclock.perf_counter()
     with _progress(options.progress, plan.makespan) as progress:
         run.start_ready()
+        run.hold_idle()
         run.check_collisions()
         run.frame()
         while run.pending or run.running:
@@ -314,6 +327,9 @@ def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions
             sim.step()
             run.finish_arrived()
             run.start_ready()
+            if run.hold_pending:
+                run.hold_pending = False
+                run.hold_idle()
             if sim.steps % settings.collision_every == 0:
                 run.check_collisions()
             if run.frame_sink is not None:

@@ -11,8 +11,9 @@ Why position control and not `resetJointState`: the measured times and poses of 
 settle, not from copying the planned trajectory. The controller feeds the trajectory's
 velocity forward and corrects the position error with a stiff gain, with at most the URDF
 effort; the robots' own controllers compensate gravity, so the simulation runs without
-gravity (nothing else is in the scene), and the joints settle to well under 1e-5 rad.
-`reset` (the start state) is the only place joints are set directly.
+gravity (nothing else is in the scene), and the joints settle to well under 1e-4 rad.
+Joints are set directly only by `reset` (the start state) and by the brakes of an idle
+branch (`hold`: it stays exactly where it settled, see "brakes" below).
 
 Links of the robot do not push each other (PyBullet's self-collision is off in this client):
 a `CollisionChecker` in a second client, never stepped, finds the overlapping link pairs of a
@@ -169,8 +170,79 @@ class Simulation:
         self._mimics_due = True
         self._target = np.zeros(len(self.driven))
         self._velocity = np.zeros(len(self.driven))
+        self._branch = np.array([self._top_joint(self.joint_index[n]) for n in self.driven],
+                                dtype=np.intp)
+        self._active = np.ones(len(self.driven), dtype=bool)
+        self._refresh_active()
         if self.gui:
             pybullet.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0, physicsClientId=c)
+
+    def _top_joint(self, index: int) -> int:
+        """The joint below the fixed root that joint `index` hangs from (its branch)."""
+        while True:
+            parent = int(pybullet.getJointInfo(self.body, index,
+                                               physicsClientId=self.client)[16])
+            if parent < 0:
+                return index
+            index = parent
+
+    def _refresh_active(self) -> None:
+        held = np.flatnonzero(~self._active)
+        self._held_indices = [self._indices[i] for i in held]
+        self._held_positions = [[float(self._target[i])] for i in held]
+        self._held_velocities = [[0.0] for _ in held]
+        self._active_slots = np.flatnonzero(self._active)
+        self._active_indices = [self._indices[i] for i in self._active_slots]
+        self._active_forces = [self._forces[i] for i in self._active_slots]
+        self._active_kp = [self._kp[i] for i in self._active_slots]
+        self._active_kd = [self._kd[i] for i in self._active_slots]
+
+    # --- brakes --------------------------------------------------------------------------
+    # The joints below one child of the fixed root form a branch (a YuMi arm with its
+    # gripper; the whole Panda). A branch none of whose joints is in a running motion is
+    # held by brakes: stopped where it settled and kept there exactly (its state is set back
+    # after every step), with its motors off. The motor constraints are most of a step's
+    # cost, and a branch without motors is not left free: PyBullet lets a free, undamped
+    # branch drift (a held YuMi arm started to swing while the other arm moved). A branch
+    # is released, motors holding where it was stopped, when a motion of it starts.
+
+    def branches(self, slots: npt.NDArray[np.intp]) -> frozenset[int]:
+        """The branches (top joint indices) the joints at `slots` belong to."""
+        return frozenset(int(b) for b in self._branch[slots])
+
+    @property
+    def all_branches(self) -> frozenset[int]:
+        return frozenset(int(b) for b in self._branch)
+
+    def held_branches(self) -> frozenset[int]:
+        """The branches whose brakes are on."""
+        return frozenset(int(b) for b in self._branch[~self._active])
+
+    def hold(self, branches: Iterable[int]) -> None:
+        """Put the brakes on: stop these branches where they are (velocity 0), motors off."""
+        slots = np.flatnonzero(np.isin(self._branch, list(branches)) & self._active)
+        if not len(slots):
+            return
+        indices = [self._indices[i] for i in slots]
+        states = pybullet.getJointStates(self.body, indices, physicsClientId=self.client)
+        for slot, index, state in zip(slots, indices, states, strict=True):
+            pybullet.resetJointState(self.body, index, state[0], 0.0,
+                                     physicsClientId=self.client)
+            self._target[slot] = state[0]
+            self._velocity[slot] = 0.0
+        pybullet.setJointMotorControlArray(self.body, indices, pybullet.VELOCITY_CONTROL,
+                                           targetVelocities=[0.0] * len(indices),
+                                           forces=[0.0] * len(indices),
+                                           physicsClientId=self.client)
+        self._active[slots] = False
+        self._refresh_active()
+
+    def release(self, branches: Iterable[int]) -> None:
+        """Take the brakes off: the motors hold these branches where they were stopped."""
+        slots = np.isin(self._branch, list(branches)) & ~self._active
+        if slots.any():
+            self._active |= slots
+            self._refresh_active()
 
     # --- state -------------------------------------------------------------------------
 
@@ -218,12 +290,19 @@ class Simulation:
         """Drive every joint toward its reference for one time step."""
         if self._mimics_due:
             self._apply_mimics()
-        pybullet.setJointMotorControlArray(
-            self.body, self._indices, pybullet.POSITION_CONTROL,
-            targetPositions=self._target.tolist(), targetVelocities=self._velocity.tolist(),
-            forces=self._forces, positionGains=self._kp, velocityGains=self._kd,
-            physicsClientId=self.client)
+        active = self._active_slots
+        if len(active):
+            pybullet.setJointMotorControlArray(
+                self.body, self._active_indices, pybullet.POSITION_CONTROL,
+                targetPositions=self._target[active].tolist(),
+                targetVelocities=self._velocity[active].tolist(),
+                forces=self._active_forces, positionGains=self._active_kp,
+                velocityGains=self._active_kd, physicsClientId=self.client)
         pybullet.stepSimulation(physicsClientId=self.client)
+        if self._held_indices:  # brakes: held joints stay exactly where they were stopped
+            pybullet.resetJointStatesMultiDof(self.body, self._held_indices,
+                                              self._held_positions, self._held_velocities,
+                                              physicsClientId=self.client)
         self.steps += 1
         self.time = self.steps * self.config.time_step
 

@@ -220,3 +220,12 @@ def test_gui_without_a_display_is_a_diagnostic_not_a_dead_process(
         execute(b.program(b.state("left_gripper", "open", 2)), yumi, RunOptions(gui=True))
     assert caught.value.diagnostic.code == "simulator"
     assert "DISPLAY" in caught.value.diagnostic.message
+
+
+def test_an_arm_without_motions_stays_exactly_at_the_start(yumi: RobotModel) -> None:
+    b = Builder(yumi)
+    done = plan_and_simulate(b.program(b.move("left_arm", cv(*ABOVE), 2),
+                                       b.move("left_arm", cv(*PICK), 3)), yumi)
+    start = yumi.start_configuration()
+    assert all(done.final_joints[j] == start[j] for j in yumi.groups["right_arm"].joints)
+    assert assert_accurate(done.result.trace) == 2

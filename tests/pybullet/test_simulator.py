@@ -49,3 +49,30 @@ def test_the_tiny_renderer_draws_the_robot(yumi: RobotModel) -> None:
         image = sim.render(160, 120)
     assert image.shape == (120, 160, 3) and image.dtype == np.uint8
     assert image.std() > 5  # not a blank background
+
+
+def test_a_held_arm_stays_exactly_put_while_the_other_arm_moves(yumi: RobotModel) -> None:
+    left = list(yumi.groups["left_arm"].joints) + ["gripper_l_joint"]
+    right = list(yumi.groups["right_arm"].joints)
+    start = yumi.start_configuration()
+    with Simulation(yumi) as sim:
+        sim.reset(start | {"gripper_l_joint": 0.025})
+        left_slots, right_slots = sim.slots(left), sim.slots(right)
+        assert sim.branches(left_slots).isdisjoint(sim.branches(right_slots))
+        sim.hold(sim.branches(left_slots))
+        assert sim.held_branches() == sim.branches(left_slots)
+        for k in range(480):  # the right arm swings for 2 s
+            swing = [start[j] + 0.8 * np.sin(k / 240 * 3) for j in right]
+            sim.command_slots(right_slots, swing, [0.0] * len(right), False)
+            sim.step()
+        held, _ = sim.joint_state()
+        assert all(held[j] == (start | {"gripper_l_joint": 0.025})[j] for j in left)
+        assert abs(held["yumi_joint_1_r"] - start["yumi_joint_1_r"]) > 0.1
+        sim.release(sim.branches(left_slots))
+        sim.command(["yumi_joint_1_l"], [start["yumi_joint_1_l"] + 0.1], [0.0])
+        for _ in range(240):
+            sim.step()
+        moved, _ = sim.joint_state()
+    assert sim.held_branches() == frozenset()
+    assert moved["yumi_joint_1_l"] == pytest.approx(start["yumi_joint_1_l"] + 0.1, abs=1e-4)
+    assert moved["yumi_joint_2_l"] == pytest.approx(start["yumi_joint_2_l"], abs=1e-4)
