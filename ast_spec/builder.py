@@ -19,7 +19,7 @@ from typing import Any, Final
 
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.lexer import Token, is_int_text
-from rdsl.ast_spec.node import List, Node
+from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.source import Span
 
 #: Binary operators by token type: (precedence, node class); higher binds tighter, all are
@@ -79,10 +79,18 @@ class Builder:
     def point_at(self, tok: Token) -> Span:
         return Span(self.filename, tok.line, tok.column, tok.line, tok.column)
 
-    def list_of(self, items: list[Any], where: Span) -> List[Any]:
-        """A `List` of `items` spanning them, or at the zero-width point `where` if empty."""
-        span = self.span_of(items[0], items[-1]) if items else where
-        return List(items, span=span)
+    def items_span(self, items: list[Node], where: Span) -> Span:
+        """The span of a list of nodes: from the first to the last (the element's own span
+        when there is one: spans are immutable values), or `where` if empty."""
+        if not items:
+            return where
+        first = items[0].span
+        if len(items) == 1:
+            assert first is not None
+            return first
+        last = items[-1].span
+        assert first is not None and last is not None
+        return Span(self.filename, first.line, first.col, last.end_line, last.end_col)
 
     @staticmethod
     def set_opt_span(node: Node, index: int, where: Span) -> None:
@@ -121,12 +129,16 @@ class Builder:
         end = Span(self.filename, len(lines), len(lines[-1]) + 1, len(lines),
                    len(lines[-1]) + 1)
         whole = Span(self.filename, 1, 1, end.end_line, end.end_col)
-        return ast.Program(self.list_of(stmts, end), span=whole)
+        program = ast.Program(stmts, span=whole)
+        program.stmt_list.span = self.items_span(stmts, end)
+        return program
 
     def p_block(self, s: Values) -> ast.Block:  # _NL _INDENT stmts _DEDENT
         stmts: list[ast.Stmt] = s[2]
-        span = self.span_of(stmts[0], stmts[-1]) if stmts else self.point_at(s[1])
-        return ast.Block(List(stmts, span=span), span=span)
+        span = self.items_span(stmts, self.point_at(s[1]))
+        block = ast.Block(stmts, span=span)
+        block.stmt_list.span = span
+        return block
 
     @staticmethod
     def p_simple_stmt(s: Values) -> ast.Stmt:  # stmt _NL
@@ -164,8 +176,9 @@ class Builder:
     def p_sync(self, s: Values) -> ast.Sync:  # SYNC [ names ]
         names: list[Token] = s[2]
         comps = [ast.CompUse(n.value, span=self.tok_span(n)) for n in names]
-        return ast.Sync(self.list_of(comps, self.point_after(s[1])),
-                        span=self.span_of(s[0], s[3]))
+        node = ast.Sync(comps, span=self.span_of(s[0], s[3]))
+        node.component_list.span = self.items_span(comps, self.point_after(s[1]))
+        return node
 
     def p_is_stmt(self, s: Values) -> ast.IsStmt:  # NAME IS NAME
         sub, _, sup = s
@@ -175,18 +188,18 @@ class Builder:
 
     def p_func_decl(self, s: Values) -> ast.FuncDecl:  # type NAME ( params ) block
         return_type, name, lpar, params, _, body = s
-        node = ast.FuncDecl(return_type, None, name.value,
-                            self.list_of(params, self.point_after(lpar)), body,
+        node = ast.FuncDecl(return_type, None, name.value, params, body,
                             span=self.span_of(return_type, body))
+        node.param_list.span = self.items_span(params, self.point_after(lpar))
         self.set_opt_span(node, 1, self.point_at(name))
         return node
 
     def p_method_decl(self, s: Values) -> ast.FuncDecl:  # type NAME . NAME ( params ) block
         return_type, recv, _, name, lpar, params, _, body = s
         receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
-        node = ast.FuncDecl(return_type, receiver, name.value,
-                            self.list_of(params, self.point_after(lpar)), body,
+        node = ast.FuncDecl(return_type, receiver, name.value, params, body,
                             span=self.span_of(return_type, body))
+        node.param_list.span = self.items_span(params, self.point_after(lpar))
         self.set_opt_span(node, 1, self.point_at(recv))
         return node
 
@@ -277,26 +290,28 @@ class Builder:
 
     def p_call(self, s: Values) -> ast.Call:  # NAME ( args )
         name, lpar, args, rpar = s
-        node = ast.Call(None, name.value, self.list_of(args, self.point_after(lpar)),
-                        span=self.span_of(name, rpar))
+        node = ast.Call(None, name.value, args, span=self.span_of(name, rpar))
+        node.arg_list.span = self.items_span(args, self.point_after(lpar))
         self.set_opt_span(node, 0, self.point_at(name))
         return node
 
     def p_method_call(self, s: Values) -> ast.Call:  # NAME . NAME ( args )
         recv, _, name, lpar, args, rpar = s
         receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
-        node = ast.Call(receiver, name.value, self.list_of(args, self.point_after(lpar)),
-                        span=self.span_of(recv, rpar))
+        node = ast.Call(receiver, name.value, args, span=self.span_of(recv, rpar))
+        node.arg_list.span = self.items_span(args, self.point_after(lpar))
         self.set_opt_span(node, 0, receiver.span or self.point_at(recv))
         return node
 
     def p_cvector(self, s: Values) -> ast.CVectorLit:  # [ elements ]
-        return ast.CVectorLit(self.list_of(s[1], self.point_after(s[0])),
-                              span=self.span_of(s[0], s[2]))
+        node = ast.CVectorLit(s[1], span=self.span_of(s[0], s[2]))
+        node.element_list.span = self.items_span(s[1], self.point_after(s[0]))
+        return node
 
     def p_jvector(self, s: Values) -> ast.JVectorLit:  # < jelements >
-        return ast.JVectorLit(self.list_of(s[1], self.point_after(s[0])),
-                              span=self.span_of(s[0], s[2]))
+        node = ast.JVectorLit(s[1], span=self.span_of(s[0], s[2]))
+        node.element_list.span = self.items_span(s[1], self.point_after(s[0]))
+        return node
 
     def p_scale(self, s: Values) -> ast.ScaleLit:
         return ast.ScaleLit(s[1], span=self.span_of(s[0], s[1]))
