@@ -99,6 +99,10 @@ def description_source(program: ir.Program, model: RobotModel,
             out.append(f"  robot.states[{cpp_string(name)}][{cpp_string(state)}] = {{{pairs}}};")
     for joint, value in model.start_configuration().items():
         out.append(f"  robot.start_joints[{cpp_string(joint)}] = {cpp_double(value)};")
+    for state in model.state_names():
+        pairs = ", ".join(f"{{{cpp_string(j)}, {cpp_double(v)}}}"
+                          for j, v in model.start_configuration(state).items())
+        out.append(f"  robot.start_states[{cpp_string(state)}] = {{{pairs}}};")
     for c in controllers_for(model, joints):
         out.append(f"  robot.controllers.push_back(rdsl_rt::ControllerSpec{{{cpp_string(c.name)}, "
                    f"{cpp_string(c.action)}, {_strings(c.joints)}}});")

@@ -48,6 +48,7 @@ struct RobotDescription {
   std::map<std::string, JointSpec> joints;
   std::map<std::string, std::map<std::string, std::map<std::string, double>>> states;
   std::map<std::string, double> start_joints;  // the default start state, SI
+  std::map<std::string, std::map<std::string, double>> start_states;  // --start-state NAME
   std::vector<ControllerSpec> controllers;
   bool has_forever_repeat = false;
 

@@ -102,10 +102,12 @@ std::string json_list(const T& items, F each) {
 
 class TraceExecutor : public Executor {
  public:
-  TraceExecutor(const RobotDescription& robot, std::optional<double> max_time)
+  /// `start`: the SI joint values the run starts from (A9: a named SRDF state).
+  TraceExecutor(const RobotDescription& robot, std::optional<double> max_time,
+                const std::map<std::string, double>& start)
       : robot_(robot), limit_(max_time) {
     if (!limit_ && robot.has_forever_repeat) limit_ = kDefaultForeverLimit;
-    for (const auto& entry : robot.start_joints) joints_now_[entry.first] = entry.second;
+    for (const auto& entry : start) joints_now_[entry.first] = entry.second;
   }
 
   void motion(const MotionEvent& m) override {
@@ -281,11 +283,13 @@ inline void print_diagnostic(const std::string& file, Loc loc, const char* sever
             << " [" << code << "]\n";
 }
 
-/// The `main` of a trace-executor program: `rdsl_program [--max-time SECONDS]`.
+/// The `main` of a trace-executor program:
+/// `rdsl_program [--max-time SECONDS] [--start-state NAME]`.
 /// Prints the trace (so far, on an error) to stdout; exit 0, 1 on a run-time error, 2 on usage.
 inline int trace_main(int argc, char** argv, const RobotDescription& robot,
                       const std::function<void(Runtime&)>& program) {
   std::optional<double> max_time;
+  const std::map<std::string, double>* start = &robot.start_joints;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--max-time" && i + 1 < argc) {
@@ -296,12 +300,19 @@ inline int trace_main(int argc, char** argv, const RobotDescription& robot,
         return 2;
       }
       max_time = value;
+    } else if (arg == "--start-state" && i + 1 < argc) {
+      auto found = robot.start_states.find(argv[++i]);
+      if (found == robot.start_states.end()) {
+        std::cerr << "rdsl_program: unknown start state '" << argv[i] << "'\n";
+        return 2;
+      }
+      start = &found->second;
     } else {
-      std::cerr << "usage: " << argv[0] << " [--max-time SECONDS]\n";
+      std::cerr << "usage: " << argv[0] << " [--max-time SECONDS] [--start-state NAME]\n";
       return 2;
     }
   }
-  TraceExecutor executor(robot, max_time);
+  TraceExecutor executor(robot, max_time, *start);
   Runtime runtime(robot, executor);
   int status = 0;
   try {
