@@ -93,7 +93,7 @@ def _quiet_stdout() -> Iterator[None]:
     finally:
         try:
             ctypes.CDLL(None).fflush(None)  # what C buffered goes to /dev/null too
-        except (OSError, AttributeError):
+        except (OSError, AttributeError, TypeError):  # no C library to flush (Windows)
             pass
         os.dup2(saved, 1)
         os.close(saved)
