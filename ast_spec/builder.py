@@ -14,7 +14,7 @@ without operators is just its operand) and are grouped by
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any, Final
 
 from rdsl.ast_spec import rdsl_nodes as ast
@@ -79,7 +79,7 @@ class Builder:
     def point_at(self, tok: Token) -> Span:
         return Span(self.filename, tok.line, tok.column, tok.line, tok.column)
 
-    def items_span(self, items: list[Node], where: Span) -> Span:
+    def items_span(self, items: Sequence[Node], where: Span) -> Span:
         """The span of a list of nodes: from the first to the last (the element's own span
         when there is one: spans are immutable values), or `where` if empty."""
         if not items:
