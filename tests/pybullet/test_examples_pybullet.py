@@ -62,3 +62,19 @@ def test_rdsl_run_records_the_language_tour(tmp_path: Path) -> None:
     assert trace.time_model == "physics" and trace.makespan > 1.0
     with Image.open(gif) as image:
         assert int(getattr(image, "n_frames", 1)) >= 10
+
+
+def test_rdsl_build_pybullet_writes_its_directory_and_refuses_a_foreign_one(
+        tmp_path: Path) -> None:
+    from rdsl.cli import main
+
+    tour = str(next(p for p in EXAMPLES if p.name == "language_tour.rdsl"))
+    out = tmp_path / "build"
+    assert main(["build", tour, "--backend", "pybullet", "-o", str(out)]) == 0
+    assert {"trace.json", "timeline.svg", "final.png"} <= {p.name for p in out.iterdir()}
+    assert read_trace(out / "trace.json").time_model == "physics"
+    foreign = tmp_path / "mine"
+    foreign.mkdir()
+    (foreign / "keep.txt").write_text("mine")
+    assert main(["build", tour, "--backend", "pybullet", "-o", str(foreign)]) == 2
+    assert [p.name for p in foreign.iterdir()] == ["keep.txt"]
