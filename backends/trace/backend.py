@@ -9,19 +9,21 @@ from rdsl.backends.trace.runner import TraceResult, run_trace
 from rdsl.robots.model import RobotModel
 
 
-def planner_for(model: RobotModel, time_model: str) -> MotionPlanner:
-    """`unit`: every motion takes 1 s; `model`: the planned trajectory duration (IK + ruckig)."""
+def planner_for(model: RobotModel, time_model: str,
+                start_state: str | None = None) -> MotionPlanner:
+    """`unit`: every motion takes 1 s; `model`: the planned trajectory duration (IK + ruckig,
+    the redundant joints pulled toward `start_state`)."""
     if time_model == "unit":
         return unit_planner_for(model)
     from rdsl.backends.pybullet.planning import model_planner_for
 
-    return model_planner_for(model)
+    return model_planner_for(model, start_state)
 
 
 class TraceBackend:
     name = "trace"
 
     def run(self, program: Program, model: RobotModel, options: RunOptions) -> TraceResult:
-        planner = planner_for(model, options.time_model)
+        planner = planner_for(model, options.time_model, options.start_state)
         start = model.start_configuration(options.start_state)
         return run_trace(program, planner, options.max_time, start_joints=start)
