@@ -113,3 +113,16 @@ def test_unknown_start_state_is_a_usage_error(capsys):
     code = main(["run", str(EXAMPLES / "language_tour.rdsl"), "--backend", "trace",
                  "--start-state", "hom"])
     assert code == 2 and "home" in capsys.readouterr().err
+
+
+def test_start_state_changes_where_the_first_motion_starts(tmp_path):
+    program = write(tmp_path, "left_arm.moveTo([0.40, 0.20, 0.25, 180, 0, 90])\n")
+    durations = []
+    for state in ("home", "ready"):
+        out = tmp_path / f"{state}.json"
+        assert main(["run", str(program), "--backend", "trace", "--start-state", state,
+                     "--trace", str(out)]) == 0
+        (motion,) = json.loads(out.read_text())["motions"]
+        durations.append(motion["end"] - motion["start"])
+    # `ready` is a few centimetres from the target, `home` is folded against the body.
+    assert durations[1] < durations[0]
