@@ -16,7 +16,7 @@ process CPU seconds (the machine is shared: CPU time is what an idle machine wou
 line is the scaling ratio t(100k)/t(10k). Goals (issue 3): 10,000 lines in under 1 s, and
 100,000 lines within 12x the 10,000-line time.
 
-Run: `python bench/check_bench.py [--sizes 1000 10000 100000] [--repeat 3] [--seed 1]`.
+Run: `python bench/check_bench.py [--sizes 1000 10000 100000] [--repeat 5] [--seed 1]`.
 """
 
 from __future__ import annotations
@@ -269,7 +269,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the benchmark and print its report; exit status 1 if a goal is not met."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=list(SIZES))
-    parser.add_argument("--repeat", type=int, default=3,
+    parser.add_argument("--repeat", type=int, default=5,
                         help="runs per size up to 10,000 lines (median); larger sizes run once")
     parser.add_argument("--seed", type=int, default=1)
     args = parser.parse_args(argv)
