@@ -52,11 +52,11 @@ def compile_trace_program(package: Path) -> Path:
     include = eigen_include_dir()
     if compiler is None:
         raise CppToolchainError("no C++ compiler (g++) found on PATH")
-    (source,) = sorted((package / "src").glob("*.cpp"))
+    sources = [str(p) for p in sorted((package / "src").glob("*.cpp"))]
     exe = package / EXECUTABLE
     eigen = [] if include is None else ["-isystem", str(include)]
     result = subprocess.run([compiler, *CXXFLAGS, "-I", str(package / "include"), *eigen,
-                             str(source), "-o", str(exe)], capture_output=True, text=True)
+                             *sources, "-o", str(exe)], capture_output=True, text=True)
     if result.returncode != 0:
         raise CppToolchainError(f"the generated C++ did not compile:\n{result.stderr[:4000]}")
     return exe

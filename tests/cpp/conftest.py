@@ -8,6 +8,8 @@ import pytest
 from rdsl.robots import load_robot
 from rdsl.robots.model import RobotModel
 
+from tests.cpp.harness import Compiler
+
 
 @pytest.fixture(scope="session")
 def yumi() -> RobotModel:
@@ -17,6 +19,12 @@ def yumi() -> RobotModel:
 @pytest.fixture(scope="session")
 def panda() -> RobotModel:
     return load_robot("panda")
+
+
+@pytest.fixture(scope="session")
+def cxx(tmp_path_factory: pytest.TempPathFactory) -> Compiler:
+    """g++ for the generated packages, sharing the object of the executor's main."""
+    return Compiler(tmp_path_factory.mktemp("objects"))
 
 
 @pytest.fixture(scope="session", autouse=True)

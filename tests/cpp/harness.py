@@ -1,14 +1,15 @@
 """Generate, compile (real g++) and run C++ trace programs; compare them with the Python oracle.
 
-`run_both(program, model, workdir, max_time)` builds the package with the trace executor,
-compiles `src/*.cpp` with `g++ -std=c++17 -Wall -Wextra -Werror -O0`, runs it, and runs the
-Python trace back end (`unit` time model, the robot's start state) on the same program.
+`run_both(program, model, workdir, cxx, max_time)` builds the package with the trace
+executor, compiles `src/*.cpp` with `g++ -std=c++17 -Wall -Wextra -Werror -O0`, runs it, and
+runs the Python trace back end (`unit` time model, the robot's start state) on the same program.
 `assert_same_run` then demands the same motions in the same order with the same times and
 `after` lists, target joints and poses within 1e-9, the same syncs, events and diagnostic.
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 import subprocess
@@ -43,15 +44,39 @@ def eigen() -> Path:
     return found
 
 
-def compile_program(package: Path, extra: tuple[str, ...] = ()) -> Path:
-    """g++ the package's program into `package/rdsl_program`; fail the test on any warning."""
-    (source,) = sorted((package / "src").glob("*.cpp"))
-    exe = package / "rdsl_program"
-    result = subprocess.run(["g++", *CXXFLAGS, "-I", str(package / "include"), "-isystem",
-                             str(eigen()), *extra, str(source), "-o", str(exe)],
-                            capture_output=True, text=True, timeout=300)
-    assert result.returncode == 0, f"g++ failed:\n{result.stderr[:6000]}"
-    return exe
+class Compiler:
+    """g++ for generated packages. `src/main.cpp` (the executor's `main`, the same text for
+    every package of one executor) is compiled once per distinct text and headers, then
+    linked with each program's own object: every package is compiled in full, only the
+    identical part is not compiled twice."""
+
+    def __init__(self, objects: Path) -> None:
+        self.objects = objects
+        self.compiled: dict[str, Path] = {}
+
+    def _object(self, source: Path, package: Path) -> Path:
+        headers = sorted((package / "include").rglob("*.hpp"))
+        key = hashlib.sha256("\0".join([source.read_text(), *CXXFLAGS,
+                                         *(h.read_text() for h in headers)]).encode()).hexdigest()
+        if key not in self.compiled:
+            target = self.objects / f"main-{key[:16]}.o"
+            self._gxx(package, ["-c", str(source), "-o", str(target)])
+            self.compiled[key] = target
+        return self.compiled[key]
+
+    def _gxx(self, package: Path, args: list[str]) -> None:
+        result = subprocess.run(["g++", *CXXFLAGS, "-I", str(package / "include"), "-isystem",
+                                 str(eigen()), *args], capture_output=True, text=True,
+                                timeout=300)
+        assert result.returncode == 0, f"g++ failed:\n{result.stderr[:6000]}"
+
+    def program(self, package: Path) -> Path:
+        """Compile and link the package into `package/rdsl_program`; any warning fails."""
+        main = package / "src" / "main.cpp"
+        (source,) = sorted(p for p in (package / "src").glob("*.cpp") if p.name != "main.cpp")
+        exe = package / "rdsl_program"
+        self._gxx(package, [str(source), str(self._object(main, package)), "-o", str(exe)])
+        return exe
 
 
 def _diagnostic_tuple(d: Diagnostic) -> tuple[str, int, int, str, str]:
@@ -93,12 +118,12 @@ def run_python(program: ir.Program, model: RobotModel, max_time: float | None) -
     return Outcome(result.trace, None, tuple(_diagnostic_tuple(w) for w in result.warnings))
 
 
-def run_both(program: ir.Program, model: RobotModel, workdir: Path,
+def run_both(program: ir.Program, model: RobotModel, workdir: Path, cxx: Compiler,
              max_time: float | None = None) -> tuple[Outcome, Outcome]:
     """(C++ outcome, Python outcome) of one program."""
     package = workdir / "package"
     build_cpp(program, model, package, executor="trace", force=True)
-    exe = compile_program(package)
+    exe = cxx.program(package)
     cpp, _ = run_cpp(exe, max_time)
     return cpp, run_python(program, model, max_time)
 

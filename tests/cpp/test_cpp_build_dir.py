@@ -19,7 +19,8 @@ def test_writes_the_package_layout(yumi: RobotModel, tmp_path: Path) -> None:
     out = tmp_path / "pkg"
     build_cpp(PROGRAM, yumi, out)
     assert (out / MARKER).is_file()
-    for name in ("package.xml", "CMakeLists.txt", "src/test.cpp", "config/controllers.yaml",
+    for name in ("package.xml", "CMakeLists.txt", "src/test.cpp", "src/main.cpp",
+                 "config/controllers.yaml", "include/rdsl_runtime/program.hpp",
                  "include/rdsl_runtime/runtime.hpp", "include/rdsl_runtime/moveit_executor.hpp",
                  "include/rdsl_runtime/trace_executor.hpp"):
         assert (out / name).is_file(), name

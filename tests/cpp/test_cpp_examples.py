@@ -9,7 +9,7 @@ import pytest
 from rdsl.robots import load_robot
 
 from rdsl.running import compile_program
-from tests.cpp.harness import assert_same_run, run_both
+from tests.cpp.harness import Compiler, assert_same_run, run_both
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.rdsl"))
 
@@ -23,11 +23,11 @@ def test_there_are_examples() -> None:
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
-def test_example_trace_matches_python(path: Path, tmp_path: Path) -> None:
+def test_example_trace_matches_python(path: Path, tmp_path: Path, cxx: Compiler) -> None:
     model = load_robot(robot_of(path))
     result, program = compile_program(path, model)
     assert program is not None, result.diagnostics
-    cpp, py = run_both(program, model, tmp_path)
+    cpp, py = run_both(program, model, tmp_path, cxx)
     assert py.error is None and cpp.error is None
     assert cpp.trace is not None and len(cpp.trace.motions) > 0
     assert_same_run(cpp, py)

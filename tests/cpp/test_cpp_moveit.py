@@ -20,9 +20,11 @@ ROS_API = Path(__file__).resolve().parents[1] / "fixtures" / "ros2_api"
 
 
 def syntax_check(package: Path) -> subprocess.CompletedProcess[str]:
-    (source,) = sorted((package / "src").glob("*.cpp"))
+    """Both files of src/ (the program, and main.cpp with the MoveIt executor)."""
+    sources = [str(p) for p in sorted((package / "src").glob("*.cpp"))]
+    assert len(sources) == 2
     return subprocess.run(["g++", *CXXFLAGS, "-fsyntax-only", "-I", str(ROS_API), "-I",
-                           str(package / "include"), "-isystem", str(eigen()), str(source)],
+                           str(package / "include"), "-isystem", str(eigen()), *sources],
                           capture_output=True, text=True, timeout=300)
 
 
@@ -42,8 +44,8 @@ def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path
     assert set(ROS_DEPENDENCIES) <= {d.text for d in manifest.findall("depend")}
     cmake = (package / "CMakeLists.txt").read_text()
     assert "ament_package()" in cmake and "find_package(Eigen3 3.3 REQUIRED NO_MODULE" in cmake
-    source = next((package / "src").glob("*.cpp")).read_text()
-    assert '#include "rdsl_runtime/moveit_executor.hpp"' in source
+    main = (package / "src" / "main.cpp").read_text()
+    assert '#include "rdsl_runtime/moveit_executor.hpp"' in main
     config = (package / "config" / "controllers.yaml").read_text()
     for component, joints in program.component_joints.items():
         for joint in joints:

@@ -26,7 +26,7 @@ from tests.backends.trace_builders import (
     repeat,
     var,
 )
-from tests.cpp.harness import Outcome, assert_same_run, run_both
+from tests.cpp.harness import Compiler, Outcome, assert_same_run, run_both
 
 PROGRAMS = Path(__file__).resolve().parent / "programs"
 A = cv(0.4, 0.2, 0.25, 180, 0, 90)
@@ -38,12 +38,13 @@ def compiled(name: str, model: RobotModel) -> ir.Program:
     return lowered
 
 
-def test_reserved_identifiers_are_mangled(yumi: RobotModel, tmp_path: Path) -> None:
+def test_reserved_identifiers_are_mangled(yumi: RobotModel, tmp_path: Path,
+                                         cxx: Compiler) -> None:
     # class, int64_t, std, main, _Foo, rdsl_rt, __x, a__b, EOF, NULL, errno, assert
-    cpp, py = run_both(compiled("mangling.rdsl", yumi), yumi, tmp_path)
+    cpp, py = run_both(compiled("mangling.rdsl", yumi), yumi, tmp_path, cxx)
     assert cpp.trace is not None and len(cpp.trace.motions) == 5
     assert_same_run(cpp, py)
-    source = next((tmp_path / "package" / "src").glob("*.cpp")).read_text()
+    source = (tmp_path / "package" / "src" / "mangling.cpp").read_text()
     declared = set(re.findall(r"Var<[\w:]+> (\w+)\{", source))
     assert {"v_int64_t", "v_std", "v_main", "vw_9_Foo", "v_errno", "v_NULL", "v_EOF"} <= declared
     code = re.sub(r'"(\\.|[^"\\])*"', '""', re.sub(r"//[^\n]*", "", source))
@@ -51,8 +52,9 @@ def test_reserved_identifiers_are_mangled(yumi: RobotModel, tmp_path: Path) -> N
     assert not {i for i in identifiers - {"__GNUC__"} if "__" in i or re.match(r"_[A-Z]", i)}
 
 
-def test_transformations_and_ordered_side_effects(yumi: RobotModel, tmp_path: Path) -> None:
-    cpp, py = run_both(compiled("dynamic.rdsl", yumi), yumi, tmp_path)
+def test_transformations_and_ordered_side_effects(yumi: RobotModel, tmp_path: Path,
+                                                  cxx: Compiler) -> None:
+    cpp, py = run_both(compiled("dynamic.rdsl", yumi), yumi, tmp_path, cxx)
     assert cpp.trace is not None and len(cpp.trace.motions) >= 15
     assert [w[3] for w in cpp.warnings] == ["translate-angles"]
     assert_same_run(cpp, py)
@@ -82,15 +84,16 @@ def _error_program(kind: str) -> ir.Program:
 
 @pytest.mark.parametrize("kind", ["negative-repeat-count", "joint-limit",
                                   "read-before-assignment", "call-depth", "int-overflow"])
-def test_run_time_errors_match_python(kind: str, yumi: RobotModel, tmp_path: Path) -> None:
-    cpp, py = run_both(_error_program(kind), yumi, tmp_path)
+def test_run_time_errors_match_python(kind: str, yumi: RobotModel, tmp_path: Path,
+                                      cxx: Compiler) -> None:
+    cpp, py = run_both(_error_program(kind), yumi, tmp_path, cxx)
     assert py.error is not None and py.error[3] == kind
     assert cpp.error is not None and cpp.error[0] == "test.rdsl"
     assert_same_run(cpp, py)
 
 
-def test_a_broken_lowering_still_compiles_and_fails_at_run_time(yumi: RobotModel,
-                                                               tmp_path: Path) -> None:
+def test_a_broken_lowering_still_compiles_and_fails_at_run_time(
+        yumi: RobotModel, tmp_path: Path, cxx: Compiler) -> None:
     """Type errors a checked program never has become run-time errors, never bad C++."""
     loc = ir.Loc(9, 1)
     broken = function(
@@ -110,14 +113,15 @@ def test_a_broken_lowering_still_compiles_and_fails_at_run_time(yumi: RobotModel
                                                   binary("/", num(1), num(0), "float", line=4),
                                                   ir.Loc(4, 1)),
                                        unknown_call, *prog.body[1:]))
-    cpp, py = run_both(prog, yumi, tmp_path)
+    cpp, py = run_both(prog, yumi, tmp_path, cxx)
     assert cpp.error is not None and cpp.error[1:4] == (4, 1, "division-by-zero")
     assert_same_run(cpp, py)
 
 
-def test_errors_are_reported_like_python(yumi: RobotModel, tmp_path: Path) -> None:
+def test_errors_are_reported_like_python(yumi: RobotModel, tmp_path: Path,
+                                        cxx: Compiler) -> None:
     """The exact first line of the diagnostic on stderr, and exit status 1."""
-    cpp, _ = run_both(_error_program("joint-limit"), yumi, tmp_path)
+    cpp, _ = run_both(_error_program("joint-limit"), yumi, tmp_path, cxx)
     assert isinstance(cpp, Outcome) and cpp.error is not None
     file, line, col, code, message = cpp.error
     assert (file, line, col, code) == ("test.rdsl", 2, 1, "joint-limit")

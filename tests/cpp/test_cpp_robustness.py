@@ -50,7 +50,7 @@ def test_random_lowered_programs_compile(bodies: list[list[ir.Stmt]], yumi: Robo
                                          tmp_path_factory: pytest.TempPathFactory) -> None:
     out = tmp_path_factory.mktemp("random") / "pkg"
     build_cpp(as_package(bodies), yumi, out, executor="trace")
-    (source,) = sorted((out / "src").glob("*.cpp"))
+    source = out / "src" / "test.cpp"
     result = subprocess.run(["g++", *CXXFLAGS, "-fsyntax-only", "-I", str(out / "include"),
                              "-isystem", str(eigen()), str(source)],
                             capture_output=True, text=True, timeout=300)

@@ -18,7 +18,7 @@ import pytest
 from rdsl.backends import lowered as ir
 from rdsl.robots.model import RobotModel
 
-from tests.cpp.harness import assert_same_run, run_both
+from tests.cpp.harness import Compiler, assert_same_run, run_both
 
 BACKEND_TESTS = Path(__file__).resolve().parents[1] / "backends"
 
@@ -60,7 +60,7 @@ def test_every_schedule_test_was_captured() -> None:
 @pytest.mark.parametrize(("name", "program", "max_time"), PROGRAMS,
                          ids=[f"{n}-{i}" for i, (n, _, _) in enumerate(PROGRAMS)])
 def test_schedule_program_matches_python(name: str, program: ir.Program, max_time: float | None,
-                                         yumi: RobotModel, tmp_path: Path) -> None:
-    cpp, py = run_both(program, yumi, tmp_path, max_time)
+                                         yumi: RobotModel, tmp_path: Path, cxx: Compiler) -> None:
+    cpp, py = run_both(program, yumi, tmp_path, cxx, max_time)
     assert py.error is None
     assert_same_run(cpp, py)
