@@ -145,11 +145,15 @@ class MoveItExecutor : public Executor {
   MoveItExecutor& operator=(const MoveItExecutor&) = delete;
 
   void motion(const MotionEvent& m) override {
-    if (m.joint_target) jvector_to_si(robot_, m, *m.joint_target);  // limits, before queueing
+    // the checks of the trace executor, when the motion is issued
+    if (m.joint_target) jvector_to_si(robot_, m, *m.joint_target);
+    if (m.cartesian && !all_finite(*m.cartesian)) {
+      motion_error(m, "unreachable-pose", "the pose " + pose_list(*m.cartesian) + " is not finite");
+    }
     const long id = issued_++;
     const Placement placement = schedule_.place_motion(id, m.component, m.joints, 0.0);
     std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [this] {
+    wait(lock, [this] {
       return failure_ || !rclcpp::ok() || issued_ - 1 - static_cast<long>(done_.size()) < kMaxQueued;
     });
     if (failure_) throw *failure_;
@@ -173,7 +177,7 @@ class MoveItExecutor : public Executor {
   void finish() {
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      changed_.wait(lock, [this] {
+      wait(lock, [this] {
         return failure_ || !rclcpp::ok() || static_cast<long>(done_.size()) == issued_;
       });
     }
@@ -200,6 +204,13 @@ class MoveItExecutor : public Executor {
     std::vector<long> after;
   };
 
+  /// Wait until `done()` holds, waking at least every 100 ms: Ctrl-C (rclcpp::ok() turning
+  /// false) notifies no condition variable.
+  template <typename Predicate>
+  void wait(std::unique_lock<std::mutex>& lock, Predicate done) {
+    while (!done()) changed_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+
   bool ready(const Job& job) const {
     for (long id : job.after) {
       if (!done_.count(id)) return false;
@@ -212,12 +223,13 @@ class MoveItExecutor : public Executor {
       Job job{};
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        changed_.wait(lock, [&] {
+        wait(lock, [&] {
           auto& queue = queues_[component];
-          return failure_ || (closing_ && queue.empty()) || (!queue.empty() && ready(queue.front()));
+          return failure_ || !rclcpp::ok() || (closing_ && queue.empty()) ||
+                 (!queue.empty() && ready(queue.front()));
         });
         auto& queue = queues_[component];
-        if (failure_ || queue.empty()) return;
+        if (failure_ || !rclcpp::ok() || queue.empty()) return;
         job = queue.front();
         queue.pop_front();
       }
