@@ -103,7 +103,8 @@ def binary_type(op: str, a: TypeName, b: TypeName) -> TypeName | None:
 
 
 def loc_code(loc: Loc) -> str:
-    return f"rdsl_rt::Loc{{{int(loc.line)}, {int(loc.col)}}}"
+    """A source position in generated code (`using rdsl_rt::Loc` is in effect)."""
+    return f"Loc{{{int(loc.line)}, {int(loc.col)}}}"
 
 
 def _floats(values: tuple[float, ...]) -> str:
@@ -493,7 +494,7 @@ def _expressions_of(stmt: ir.Stmt) -> list[ir.Expr]:
 def _signature(function: ir.Function, names: Names, qualified: bool) -> str:
     result = "void" if function.return_type == "void" else CPP_TYPES.get(
         function.return_type, "void")
-    params = ["[[maybe_unused]] rdsl_rt::Loc at"] + [
+    params = ["[[maybe_unused]] Loc at"] + [
         f"[[maybe_unused]] {CPP_TYPES[names.variables[p.var].type]} {names.variables[p.var].cpp}"
         for p in function.params if p.var in names.variables]
     owner = "Program::" if qualified else ""

@@ -169,6 +169,8 @@ def program_source(program: ir.Program, model: RobotModel, executor: str) -> str
         "",
         "namespace rdsl_generated {",
         "",
+        "using rdsl_rt::Loc;  // a source position: Loc{line, column}",
+        "",
         *class_source(program, names, source),
         *description_source(program, model, has_forever_repeat(program)),
         "void run_program(rdsl_rt::Runtime& rt) { Program(rt).run(); }",
