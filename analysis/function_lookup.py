@@ -346,15 +346,16 @@ def _call_text(call: Call, args: tuple[str, ...]) -> str:
 
 
 @aspect.syn(Call)
-def call_problems(call: Call) -> list[Diagnostic]:
-    """Every problem of one call: not found, ambiguous, abstract receiver, is-order."""
+def call_problems(call: Call) -> tuple[Diagnostic, ...]:
+    """Every problem of one call: not found, ambiguous, abstract receiver, is-order. (A
+    tuple: memoised for every call, and most have none; `()` costs no object.)"""
     found = call_lookup(call)
     if isinstance(found, Target):  # the common case first: found, on a concrete receiver
         if call.receiver is None:
-            return []
+            return ()
         receiver = components_.component_of(call.receiver)
         if receiver is not None and receiver.is_concrete and not found.passed_over:
-            return []
+            return ()
     root = components_.compilation_of(call)
     args = argument_types(call)
     span = call.span
@@ -363,26 +364,26 @@ def call_problems(call: Call) -> list[Diagnostic]:
     if call.receiver is not None:
         component = components_.component_of(call.receiver)
         if component is None:
-            return []  # unknown-component (components)
+            return ()  # unknown-component (components)
         if not component.is_concrete and not abstract_use_allowed(call.receiver):
-            return [_abstract_receiver(root, call.receiver, "as a receiver")]
+            return (_abstract_receiver(root, call.receiver, "as a receiver"),)
     if isinstance(found, Ambiguity):
         candidates = ", ".join(signature_text(signature(d)) for d in found.candidates)
-        return [error(span, "ambiguous-call",
+        return (error(span, "ambiguous-call",
                       f"call '{_call_text(call, args)}' is ambiguous: {found.why}",
-                      f"candidates: {candidates}", found.hint)]
+                      f"candidates: {candidates}", found.hint),)
     if found is None:
         if ERROR_TYPE in args and _name_available(root, call):
-            return []  # an argument is already wrong
+            return ()  # an argument is already wrong
         if component is not None and not component.is_concrete \
                 and not components_.concrete_members(root, component.name):
-            return []  # the function never runs: abstract-without-members says so
-        return [_not_found(root, call, args)]
-    return _return_type_problems(root, call, args, found) + _is_order_warnings(root, call, args)
+            return ()  # the function never runs: abstract-without-members says so
+        return (_not_found(root, call, args),)
+    return (*_return_type_problems(root, call, args, found), *_is_order_warnings(root, call, args))
 
 
 @aspect.contribute("problems", on=Call, each=True)
-def _call_problems(call: Call) -> list[Diagnostic]:
+def _call_problems(call: Call) -> tuple[Diagnostic, ...]:
     return call_problems(call)
 
 

@@ -130,24 +130,23 @@ def target_problems(model: RobotModel, component: str, target: JointTarget, at: 
 
 
 @aspect.syn(Call)
-def joint_target_problems(call: Call) -> list[Diagnostic]:
-    """The problems of a `moveTo(JVector)` call's known argument, for each moved component."""
+def joint_target_problems(call: Call) -> tuple[Diagnostic, ...]:
+    """The problems of a `moveTo(JVector)` call's known argument, for each moved component
+    (a tuple: memoised for every call, and most have none; `()` costs no object)."""
     moved = moved_components(call)
     if not moved or len(call.arg_list) != 1:
-        return []
+        return ()
     arg = call.arg_list[0]
     target = known_target(arg)
     if target is None:
-        return []
+        return ()
     model = robot_.robot_model(call)
     component = components_.component_of(call.receiver) if call.receiver else None
     abstract = component.name if component is not None and not component.is_concrete else None
-    problems = []
-    for c in moved:
-        problems.extend(target_problems(model, c, target, arg, abstract))
-    return problems
+    return tuple(problem for c in moved
+                 for problem in target_problems(model, c, target, arg, abstract))
 
 
 @aspect.contribute("problems", on=Call, each=True)
-def _joint_targets(call: Call) -> list[Diagnostic]:
+def _joint_targets(call: Call) -> tuple[Diagnostic, ...]:
     return joint_target_problems(call)
