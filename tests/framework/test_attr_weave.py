@@ -273,11 +273,15 @@ def test_grammar_nta_without_attribute_and_bad_contributions(fresh_nodes: Module
 
     problems = weave_problems(n, aspect)
     assert len(problems) == 3, problems
-    assert "NTA component /Lib:Decl/ of Program has no woven `nta` attribute `lib`" in (
-        problems[0])                           # the node module's file sorts first here
-    assert f":{line_of(to_unknown)}: contribution to unknown attribute `nowhere`" in problems[1]
-    assert f":{line_of(to_non_collection)}: contribution to non-collection attribute" in (
-        problems[2])
+    # Problems sort by file, then line: the node module and this test file may sort either
+    # way round (they live in different folders), so look each one up.
+    nta, unknown, non_collection = (
+        next(p for p in problems if text in p) for text in (
+            "NTA component /Lib:Decl/ of Program has no woven `nta` attribute `lib`",
+            f":{line_of(to_unknown)}: contribution to unknown attribute `nowhere`",
+            f":{line_of(to_non_collection)}: contribution to non-collection attribute"))
+    assert problems.index(unknown) < problems.index(non_collection)  # same file: by line
+    assert len({nta, unknown, non_collection}) == 3
 
 
 def test_a_failing_weave_installs_nothing(fresh_nodes: ModuleType) -> None:
