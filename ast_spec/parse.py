@@ -48,22 +48,43 @@ class ParseResult:
     diagnostics: list[Diagnostic]
 
 
+#: Source texts from this many characters on (some 4,000 lines) are large: their tree is
+#: moved to the collector's oldest generation when built (see `_tenure`).
+LARGE_SOURCE: Final = 150_000
+
+
 def parse_program(text: str, filename: str) -> ParseResult:
     """Parse one rdsl source file. Never raises.
 
     The cyclic garbage collector is paused meanwhile: every node built survives, so its
     collections would only walk the growing tree again and again (a third of the time on a
-    large file)."""
+    large file). The tree of a large file is then tenured (`_tenure`)."""
     collecting = gc.isenabled()
     gc.disable()
     try:
-        return _parse(text, filename)
+        result = _parse(text, filename)
+        if result.program is not None and len(text) >= LARGE_SOURCE:
+            _tenure()
+        return result
     except Exception as exc:  # noqa: BLE001 - the promise is: diagnostics, never a traceback
         return ParseResult(None, [error(Span.point(filename, 1, 1), "internal-error",
                                         f"the parser failed unexpectedly: {exc!r}")])
     finally:
         if collecting:
             gc.enable()
+
+
+def _tenure() -> None:
+    """Move every object the cyclic collector tracks into its oldest generation without
+    scanning them (`gc.freeze()`, then `gc.unfreeze()`). A freshly built tree survives; left
+    in the youngest generation it would be scanned once there and once more in the middle
+    one on its way (10-15% of checking a 100,000-line program, more than linearly in its
+    size). Objects in the oldest generation are collected by its collections as usual, so
+    nothing is kept longer than by any long-lived object. Skipped when the process has frozen
+    objects itself (`gc.freeze` is its own, and `unfreeze` would undo it)."""
+    if gc.get_freeze_count() == 0:
+        gc.freeze()
+        gc.unfreeze()
 
 
 def parse_bytes(data: bytes, filename: str) -> ParseResult:

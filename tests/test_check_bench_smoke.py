@@ -3,11 +3,13 @@
 They keep the bench from rotting without timing large programs: the generator is
 deterministic and exact in length, a generated program checks clean (and would not if it
 were wrong: a misspelt name in it is reported), it checks fast, and the report has the
-figures and verdict lines the issue asks for.
+figures and verdict lines the issue asks for. Two tests cover the collector tuning of the
+parser that the bench's large programs rely on (`parse._tenure`).
 """
 
 from __future__ import annotations
 
+import gc
 import importlib
 import re
 import time
@@ -16,6 +18,7 @@ from pathlib import Path
 from types import ModuleType
 
 import pytest
+from rdsl.ast_spec import parse
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 
@@ -94,3 +97,35 @@ def test_goal_lines(bench: ModuleType) -> None:
     slow = bench.SizeResult(10_000, 3, 0.5, 0.7, 1.2, 1.1)
     assert bench.goal_lines([slow])[0].startswith("goal 10,000 lines < 1 s: NOT met")
     assert bench.goal_lines([within]) == []
+
+
+def test_a_large_tree_is_tenured_and_checks_the_same(bench: ModuleType, yumi: RobotModel) -> None:
+    """A large program's tree skips the collector's young generations (`parse._tenure`),
+    and checking it gives what checking its small pieces gives: nothing."""
+    source = bench.generate(6_000)
+    assert len(source) >= parse.LARGE_SOURCE
+    gc.collect()
+    was_enabled = gc.isenabled()
+    gc.disable()  # no collection between the parse and the look at the generations
+    try:
+        result = parse.parse_program(source, "<bench>")
+        young = gc.get_count()[0]
+    finally:
+        if was_enabled:
+            gc.enable()
+    assert result.program is not None and result.diagnostics == []
+    assert young < 1_000  # the ~110,000 nodes are not in the youngest generation
+    assert check_source(source, yumi).diagnostics == []
+
+
+def test_objects_frozen_by_the_process_stay_frozen(bench: ModuleType) -> None:
+    source = bench.generate(6_000)
+    gc.collect()
+    gc.freeze()
+    try:
+        frozen = gc.get_freeze_count()
+        assert frozen > 0
+        assert parse.parse_program(source, "<bench>").program is not None
+        assert gc.get_freeze_count() == frozen
+    finally:
+        gc.unfreeze()
