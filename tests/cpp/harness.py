@@ -168,8 +168,8 @@ def assert_same_run(cpp: Outcome, py: Outcome, *, same_messages: bool = True) ->
     if not same_messages:
         def strip(d: tuple[str, int, int, str, str] | None) -> object:
             return None if d is None else d[:4]
-        assert strip(cpp.error) == strip(py.error)
+        assert strip(cpp.error) == strip(py.error), (cpp.error, py.error)
         assert [strip(w) for w in cpp.warnings] == [strip(w) for w in py.warnings]
         return
-    assert cpp.error == py.error
-    assert sorted(cpp.warnings) == sorted(py.warnings)
+    assert cpp.error == py.error, (cpp.error, py.error)
+    assert sorted(cpp.warnings) == sorted(py.warnings), (cpp.warnings, py.warnings)

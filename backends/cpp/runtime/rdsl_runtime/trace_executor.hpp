@@ -322,8 +322,10 @@ inline int trace_main(int argc, char** argv, const RobotDescription& robot,
     print_diagnostic(robot.file, err.loc(), "error", err.what(), err.code());
     status = 1;
   }
-  for (const Warning& w : runtime.warnings()) {
-    print_diagnostic(robot.file, w.loc, "warning", w.message, w.code);
+  if (status == 0) {  // as the Python back end: a run that failed reports only its error
+    for (const Warning& w : runtime.warnings()) {
+      print_diagnostic(robot.file, w.loc, "warning", w.message, w.code);
+    }
   }
   std::cout << executor.json();
   return status;
