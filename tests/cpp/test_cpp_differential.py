@@ -57,7 +57,7 @@ def expression(type_: TypeName, variables: dict[TypeName, list[str]],
 
     def binary(op: str, a: TypeName, b: TypeName) -> st.SearchStrategy[ir.Expr]:
         return st.tuples(sub(a), sub(b)).map(
-            lambda p: ir.Binary(op, p[0], p[1], type_, AT))  # type: ignore[arg-type]
+            lambda p: ir.Binary(op, p[0], p[1], type_, AT))
 
     compound: list[st.SearchStrategy[ir.Expr]] = []
     if type_ == "int":
