@@ -4,7 +4,8 @@ It generates realistic programs of 1,000, 10,000 and 100,000 lines (seeded, dete
 functions declared on the abstract component `Arm` (`left_arm is Arm`, `right_arm is Arm`)
 that take CVectors and call each other, value-returning helpers, transformations (`MirrorY`
 blocks, `transform (RotateZ 30 << Translate v)`, Transformation variables), syncs, nested
-repeats, variables with arithmetic and units, joint targets, named states and comments. Every
+repeats, variables with arithmetic and units (some declared without a value and assigned
+before they are read), joint targets, named states and comments. Every
 generated program checks CLEAN (the bench asserts zero diagnostics), so it measures the real
 work of the analysis, not its error paths.
 
@@ -111,18 +112,22 @@ def cell_lines(i: int, rng: random.Random) -> list[str]:
         call_prev,
         "",
         f"void Arm.work_{i}(CVector p, CVector q, int n)",
+        "    CVector back  // assigned below, before it is read",
+        "    back = q + lift",
         "    repeat (n)",
         f"        Arm.approach_{i}(p, q)",
         "        repeat (2)",
         f"            CVector down = q - [0, 0, {depth} mm, 0, 0, 0]",
         "            Arm.moveTo(down)",
-        "            Arm.moveTo(q)  // back up",
+        "            Arm.moveTo(back)",
         f"    Arm.moveTo({joints})",
         "",
         f"float reach_{i}(CVector p, float extra)",
         f"    float r = length(p) + extra / 2 - {rng.uniform(0.0, 0.1):.3f}",
         "    return r * 1.5",
         "",
+        f"float lifted_{i}",
+        f"lifted_{i} = height_{i} * 2",
         f"left_arm.work_{i}(pick_{i}, place_{i}, count_{i})",
         "MirrorY",
         f"    right_arm.work_{i}(pick_{i}, place_{i}, count_{i})  // the mirror image",
@@ -130,7 +135,7 @@ def cell_lines(i: int, rng: random.Random) -> list[str]:
         f"transform (RotateZ {angle} << Translate shift_{i})",
         f"    left_arm.approach_{i}(pick_{i}, home_pose)",
         f"    transform turn_{i}",
-        f"        right_arm.moveTo(place_{i} + shift_{i} * 0.5)",
+        f"        right_arm.moveTo(place_{i} + [0, 0, lifted_{i}, 0, 0, 0])",
         "repeat (passes)",
         "    left_gripper.open()",
         "    right_gripper.open()",

@@ -75,6 +75,17 @@ def test_a_misspelt_name_in_a_generated_program_is_reported(bench: ModuleType,
     assert codes == ["unknown-variable"]
 
 
+def test_a_read_before_its_assignment_is_reported(bench: ModuleType,
+                                                  yumi: RobotModel) -> None:
+    """The generated programs declare variables without a value, assigned before they are
+    read: definite assignment has real work to do (and finds a read that comes first)."""
+    source = bench.generate(200)
+    assert "    CVector back  //" in source and "\nfloat lifted_0\n" in source
+    broken = source.replace("    back = q + lift\n", "", 1)
+    codes = [d.code for d in check_source(broken, yumi).diagnostics]
+    assert codes == ["read-before-assignment"]
+
+
 def test_bench_size_asserts_clean_and_reports(bench: ModuleType, yumi: RobotModel) -> None:
     result = bench.bench_size(300, yumi, runs=2, seed=1)
     assert result.lines == 300 and result.runs == 2
