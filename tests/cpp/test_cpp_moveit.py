@@ -19,24 +19,37 @@ from tests.cpp.test_cpp_examples import EXAMPLES, robot_of
 ROS_API = Path(__file__).resolve().parents[1] / "fixtures" / "ros2_api"
 
 
-def syntax_check(package: Path) -> subprocess.CompletedProcess[str]:
-    """Both files of src/ (the program, and main.cpp with the MoveIt executor)."""
-    sources = [str(p) for p in sorted((package / "src").glob("*.cpp"))]
-    assert len(sources) == 2
+def syntax_check(package: Path, source: Path) -> subprocess.CompletedProcess[str]:
     return subprocess.run(["g++", *CXXFLAGS, "-fsyntax-only", "-I", str(ROS_API), "-I",
-                           str(package / "include"), "-isystem", str(eigen()), *sources],
+                           str(package / "include"), "-isystem", str(eigen()), str(source)],
                           capture_output=True, text=True, timeout=300)
 
 
+@pytest.fixture(scope="module")
+def checked_mains() -> set[str]:
+    """The texts of src/main.cpp + headers already checked (the same for every package)."""
+    return set()
+
+
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
-def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path) -> None:
+def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path,
+                                                     checked_mains: set[str]) -> None:
     model = load_robot(robot_of(path))
     _, program = compile_program(path, model)
     assert program is not None
     package = tmp_path / "pkg"
     build_cpp(program, model, package)  # executor "moveit" is the default
-    result = syntax_check(package)
-    assert result.returncode == 0, result.stderr[:6000]
+    sources = sorted((package / "src").glob("*.cpp"))
+    assert [p.name for p in sources] == sorted([f"{path.stem}.cpp", "main.cpp"])
+    main = package / "src" / "main.cpp"
+    key = main.read_text() + "".join(h.read_text() for h in
+                                     sorted((package / "include").rglob("*.hpp")))
+    for source in sources:
+        if source == main and key in checked_mains:
+            continue  # the identical main.cpp and runtime were checked for an earlier example
+        result = syntax_check(package, source)
+        assert result.returncode == 0, result.stderr[:6000]
+    checked_mains.add(key)
 
     manifest = ET.parse(package / "package.xml").getroot()
     assert manifest.findtext("name") == f"rdsl_{path.stem}"
@@ -44,8 +57,7 @@ def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path
     assert set(ROS_DEPENDENCIES) <= {d.text for d in manifest.findall("depend")}
     cmake = (package / "CMakeLists.txt").read_text()
     assert "ament_package()" in cmake and "find_package(Eigen3 3.3 REQUIRED NO_MODULE" in cmake
-    main = (package / "src" / "main.cpp").read_text()
-    assert '#include "rdsl_runtime/moveit_executor.hpp"' in main
+    assert '#include "rdsl_runtime/moveit_executor.hpp"' in main.read_text()
     config = (package / "config" / "controllers.yaml").read_text()
     for component, joints in program.component_joints.items():
         for joint in joints:
