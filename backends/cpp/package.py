@@ -205,7 +205,7 @@ def package_files(program: ir.Program, model: RobotModel, executor: str) -> dict
         raise ValueError(f"unknown executor {executor!r}: use one of {', '.join(EXECUTORS)}")
     stem = program_stem(program)
     package = f"rdsl_{stem}"
-    source = f"{stem}.cpp"
+    source = f"{stem}_program.cpp" if stem == "main" else f"{stem}.cpp"  # not src/main.cpp
     return {
         "package.xml": package_xml(package, program, executor),
         "CMakeLists.txt": cmakelists(package, source, executor),

@@ -77,3 +77,14 @@ def test_a_failed_build_leaves_the_old_directory_intact(yumi: RobotModel,
     after = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
     assert after == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["pkg"]
+
+
+def test_a_program_called_main_does_not_replace_the_executor_main(yumi: RobotModel,
+                                                                  tmp_path: Path) -> None:
+    main = ir.Program("dir/main.rdsl", "yumi", PROGRAM.components, PROGRAM.component_joints,
+                      {}, PROGRAM.body)
+    build_cpp(main, yumi, tmp_path / "pkg", executor="trace")
+    sources = sorted(p.name for p in (tmp_path / "pkg" / "src").iterdir())
+    assert sources == ["main.cpp", "main_program.cpp"]
+    assert "int main(" in (tmp_path / "pkg" / "src" / "main.cpp").read_text()
+    assert "src/main_program.cpp src/main.cpp" in (tmp_path / "pkg" / "CMakeLists.txt").read_text()
