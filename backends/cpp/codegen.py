@@ -10,7 +10,10 @@
   reports each iteration to the executor (time limits);
 - C++ evaluates function arguments in an unspecified order, rdsl from left to right: a
   statement whose expressions call a user function is written with one `const` temporary per
-  sub-expression in rdsl's order, so side effects (motions, assignments) happen in order.
+  sub-expression in rdsl's order, so side effects (motions, assignments) happen in order; so
+  is an expression nested deeper than FLAT_DEPTH (no compiler limit on nesting is met).
+- The writer recurses over expressions; `with_deep_stack` runs it with room for any nesting
+  the lowering produces.
 
 Anything the C++ type system would reject (only a hand-built or broken lowering can contain
 it: a checked program never does) becomes a run-time error statement with the code the trace
@@ -19,9 +22,11 @@ back end uses, so every lowered program compiles.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+import sys
+import threading
+from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Literal
+from typing import Literal, TypeVar
 
 import attrs
 from rdsl.backends import lowered as ir
@@ -42,6 +47,36 @@ VECTORS = ("CVector", "JVector")
 _OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
 _AXES = {"X": 0, "Y": 1, "Z": 2}
 INDENT = "  "
+T = TypeVar("T")
+
+
+def with_deep_stack(work: Callable[[], T], depth: int = 200_000,
+                    stack_bytes: int = 512 * 2**20) -> T:
+    """`work()` in a thread with a large stack and recursion limit (restored afterwards), so
+    that deeply nested expressions of a program are written, not a RecursionError."""
+    results: list[T] = []
+    errors: list[BaseException] = []
+
+    def run() -> None:
+        old = sys.getrecursionlimit()
+        sys.setrecursionlimit(max(old, depth))
+        try:
+            results.append(work())
+        except BaseException as err:  # re-raised in the calling thread
+            errors.append(err)
+        finally:
+            sys.setrecursionlimit(old)
+
+    old_size = threading.stack_size(stack_bytes)
+    try:
+        thread = threading.Thread(target=run, name="rdsl-cpp-codegen")
+        thread.start()
+        thread.join()
+    finally:
+        threading.stack_size(old_size)
+    if errors:
+        raise errors[0]
+    return results[0]
 
 
 class _RunTimeError(Exception):
@@ -142,18 +177,34 @@ def as_double(code: str, e: ir.Expr) -> str:
     return f"rdsl_rt::widen({code})"
 
 
-def _contains_call(e: ir.Expr) -> bool:
+FLAT_DEPTH = 40
+"""Expressions nested deeper than this are written flat (one temporary per step), so that
+no C++ compiler meets a deeply nested call expression."""
+
+
+def _children(e: ir.Expr) -> tuple[ir.Expr, ...]:
     match e:
-        case ir.CallValue():
-            return True
         case ir.Unary(operand=x) | ir.Length(argument=x):
-            return _contains_call(x)
+            return (x,)
         case ir.Binary(left=a, right=b):
-            return _contains_call(a) or _contains_call(b)
+            return (a, b)
         case ir.MakeCVector(elements=xs) | ir.MakeJVector(elements=xs):
-            return any(_contains_call(x) for x in xs)
-        case ir.MakeTransformation(argument=x):
-            return x is not None and _contains_call(x)
+            return xs
+        case ir.MakeTransformation(argument=x) if x is not None:
+            return (x,)
+        case ir.CallValue(arguments=xs):
+            return xs
+    return ()
+
+
+def needs_order(e: ir.Expr) -> bool:
+    """Whether `e` calls a user function or nests deeply (iterative: any depth)."""
+    stack = [(e, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if isinstance(node, ir.CallValue) or depth > FLAT_DEPTH:
+            return True
+        stack.extend((c, depth + 1) for c in _children(node))
     return False
 
 
@@ -361,7 +412,7 @@ class _FunctionWriter:
 
     def statement(self, stmt: ir.Stmt, depth: int) -> None:
         self.comment(depth, stmt.loc, type(stmt).__name__)
-        ordered = any(_contains_call(e) for e in _expressions_of(stmt))
+        ordered = any(needs_order(e) for e in _expressions_of(stmt))
         exprs = _Expressions(self, ordered)
         try:
             body = self._simple(stmt, exprs)

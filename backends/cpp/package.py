@@ -13,7 +13,7 @@ from pathlib import Path
 from xml.sax.saxutils import escape
 
 from rdsl.backends import lowered as ir
-from rdsl.backends.cpp.codegen import class_source, program_names, read_source
+from rdsl.backends.cpp.codegen import class_source, program_names, read_source, with_deep_stack
 from rdsl.backends.cpp.literals import comment_text
 from rdsl.backends.cpp.robot_data import controllers_yaml, description_source
 from rdsl.backends.trace.interpreter import has_forever_repeat
@@ -209,7 +209,7 @@ def package_files(program: ir.Program, model: RobotModel, executor: str) -> dict
     return {
         "package.xml": package_xml(package, program, executor),
         "CMakeLists.txt": cmakelists(package, source, executor),
-        f"src/{source}": program_source(program, model, executor),
+        f"src/{source}": with_deep_stack(lambda: program_source(program, model, executor)),
         "src/main.cpp": main_source(executor),
         "config/controllers.yaml": controllers_yaml(model, program, EXECUTABLE),
         **runtime_headers(),

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 from rdsl.backends import lowered as ir
+from rdsl.backends.cpp import build_cpp
 from rdsl.robots.model import RobotModel
 
 from rdsl.running import compile_program
@@ -26,7 +27,7 @@ from tests.backends.trace_builders import (
     repeat,
     var,
 )
-from tests.cpp.harness import Compiler, Outcome, assert_same_run, run_both
+from tests.cpp.harness import Compiler, Outcome, assert_same_run, run_both, run_cpp
 
 PROGRAMS = Path(__file__).resolve().parent / "programs"
 A = cv(0.4, 0.2, 0.25, 180, 0, 90)
@@ -126,3 +127,26 @@ def test_errors_are_reported_like_python(yumi: RobotModel, tmp_path: Path,
     file, line, col, code, message = cpp.error
     assert (file, line, col, code) == ("test.rdsl", 2, 1, "joint-limit")
     assert message.startswith("left_arm.moveTo(<0 -130 30 0 40 0 999>): joint 7 of left_arm")
+
+
+def test_a_very_deep_expression_is_written_flat_and_runs(yumi: RobotModel, tmp_path: Path,
+                                                         cxx: Compiler) -> None:
+    """5000 nested additions (deeper than Python's default recursion limit): generated, compiled
+    and run (the Python interpreter reports nesting-too-deep here; C++ has no such limit)."""
+    y = var("y", "float", 2)
+    total: ir.Expr = y
+    for _ in range(4999):
+        total = binary("+", total, y, "float", line=3)
+    f = function("f(float)", None, (("y", "float"),), "float", ir.Return(total, ir.Loc(3, 5)),
+                 line=2)
+    x = ir.CallValue("f(float)", (num(1.0),), "float", ir.Loc(4, 11))
+    z = binary("/", var("x", "float", 4), num(20000), "float", line=5)
+    target = ir.MakeCVector((num(0.4), num(0.2), z, num(180), num(0), num(90)), ir.Loc(5, 17))
+    prog = program(declare("x", "float", x, 4), move("left_arm", target, 5), functions=(f,))
+    package = tmp_path / "package"
+    build_cpp(prog, yumi, package, executor="trace")
+    assert "t4999" in (package / "src" / "test.cpp").read_text()  # one temporary per step
+    outcome, status = run_cpp(cxx.program(package))
+    assert status == 0 and outcome.trace is not None
+    (motion,) = outcome.trace.motions
+    assert motion.target_pose is not None and motion.target_pose[2] == 0.25
