@@ -186,50 +186,93 @@ class _Lowerer:
     # --- expressions ----------------------------------------------------------------------
 
     def expr(self, e: ast.Expr, func: ast.FuncDecl | None, this: str | None) -> ir.Expr:
+        """Lower an expression bottom-up with an explicit stack: a sum of thousands of terms
+        is as deep as it is long, deeper than Python's recursion limit."""
+        done: dict[int, ir.Expr] = {}
+        todo: list[tuple[ast.Expr, bool]] = [(e, False)]
+        while todo:
+            node, operands_done = todo.pop()
+            if operands_done:
+                lowered = [done.pop(id(x)) for x in operands(node)]
+                done[id(node)] = self.combine(node, lowered, func, this)
+                continue
+            leaf = self.leaf(node)
+            if leaf is not None:
+                done[id(node)] = leaf
+                continue
+            todo.append((node, True))
+            todo.extend((x, False) for x in reversed(operands(node)))
+        return done[id(e)]
+
+    def leaf(self, e: ast.Expr) -> ir.Expr | None:
+        """The lowered form of `e` if it needs none of its operands: a constant (folded by
+        `constants`), a number or a variable; else None."""
         type_ = cast(ir.TypeName, types_.type_of(e))
-        here = loc(e)
         value = constants_.const_value(e)
         if value is not None and not isinstance(e, ast.VarUse):
-            return ir.Const(value, type_, here)
+            return ir.Const(value, type_, loc(e))
         match e:
             case ast.NumLit():
-                return ir.Const(number_value(e), type_, here)
+                return ir.Const(number_value(e), type_, loc(e))
             case ast.VarUse():
                 decl = names_.decl(e)
                 assert decl is not None
-                return ir.VarRef(var_id(decl), e.name, type_, here)
-            case ast.Call():
-                return self.call_value(e, func, this, type_)
-            case ast.CVectorLit():
-                return ir.MakeCVector(tuple(self.expr(x, func, this) for x in e.element_list),
-                                      here)
-            case ast.JVectorLit():
-                return ir.MakeJVector(tuple(self.expr(x, func, this) for x in e.element_list),
-                                      here)
-            case ast.Neg():
-                return ir.Unary("-", self.expr(e.operand, func, this), type_, here)
-            case ast.Binary():
-                return ir.Binary(_BINARY[type(e)], self.expr(e.left, func, this),
-                                 self.expr(e.right, func, this), type_, here)
+                return ir.VarRef(var_id(decl), e.name, type_, loc(e))
             case ast.MirrorLit():
-                return ir.MakeTransformation(_TRANSFORM[type(e)], None, here)
+                return ir.MakeTransformation(_TRANSFORM[type(e)], None, loc(e))
+        return None
+
+    def combine(self, e: ast.Expr, args: list[ir.Expr], func: ast.FuncDecl | None,
+                this: str | None) -> ir.Expr:
+        """The lowered form of `e` from its lowered `operands`."""
+        type_ = cast(ir.TypeName, types_.type_of(e))
+        here = loc(e)
+        match e:
+            case ast.Call():
+                return self.call_value(e, tuple(args), func, this, type_)
+            case ast.CVectorLit():
+                return ir.MakeCVector(tuple(args), here)
+            case ast.JVectorLit():
+                return ir.MakeJVector(tuple(args), here)
+            case ast.Neg():
+                return ir.Unary("-", args[0], type_, here)
+            case ast.Binary():
+                return ir.Binary(_BINARY[type(e)], args[0], args[1], type_, here)
             case ast.ScaleLit():
-                return ir.MakeTransformation("Scale", self.expr(e.factor, func, this), here)
+                return ir.MakeTransformation("Scale", args[0], here)
             case ast.TranslateLit():
-                return ir.MakeTransformation("Translate", self.expr(e.offset, func, this),
-                                             here)
+                return ir.MakeTransformation("Translate", args[0], here)
             case ast.RotateLit():
-                return ir.MakeTransformation(_TRANSFORM[type(e)],
-                                             self.expr(e.angle, func, this), here)
+                return ir.MakeTransformation(_TRANSFORM[type(e)], args[0], here)
         raise AssertionError(f"lowering: unexpected expression {type(e).__name__}")
 
-    def call_value(self, call: ast.Call, func: ast.FuncDecl | None, this: str | None,
+    def call_value(self, call: ast.Call, args: tuple[ir.Expr, ...],
+                   func: ast.FuncDecl | None, this: str | None,
                    type_: ir.TypeName) -> ir.Expr:
         target, runs_on = self.target(call, func, this)
-        args = tuple(self.expr(a, func, this) for a in call.arg_list)
         if isinstance(target, ast.PredefinedFunc):  # the one predefined function with a value
             return ir.Length(args[0], loc(call))
         return ir.CallValue(self.function_id(target, runs_on), args, type_, loc(call))
+
+
+def operands(e: ast.Expr) -> list[ast.Expr]:
+    """The sub-expressions of `e` that lowering turns into operands, in source order."""
+    match e:
+        case ast.Call():
+            return list(e.arg_list)
+        case ast.CVectorLit() | ast.JVectorLit():
+            return list(e.element_list)
+        case ast.Neg():
+            return [e.operand]
+        case ast.Binary():
+            return [e.left, e.right]
+        case ast.ScaleLit():
+            return [e.factor]
+        case ast.TranslateLit():
+            return [e.offset]
+        case ast.RotateLit():
+            return [e.angle]
+    return []
 
 
 _BINARY: dict[type, ir.BinaryOp] = {ast.Add: "+", ast.Sub: "-", ast.Mul: "*", ast.Div: "/",

@@ -86,3 +86,13 @@ def test_transform_blocks_and_syncs_lower_to_their_forms() -> None:
     assert isinstance(block, ir.Transform)
     body = program.functions["go@left_arm(CVector)"].body
     assert isinstance(body[1], ir.Sync) and body[1].components == ("left_arm", "left_gripper")
+
+
+def test_a_sum_of_thousands_of_terms_lowers_without_recursion() -> None:
+    program = lowered("void f(float a)\n    float s = a" + " + a" * 3000 + "\nf(1)\n")
+    (declare,) = program.functions["f(float)"].body
+    assert isinstance(declare, ir.Declare)
+    depth, node = 0, declare.init
+    while isinstance(node, ir.Binary):
+        depth, node = depth + 1, node.left
+    assert depth == 3000 and isinstance(node, ir.VarRef)
