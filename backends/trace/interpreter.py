@@ -12,7 +12,11 @@ call; globals readable and assignable from functions); `int` widens to `float` w
 declared type is float; `repeat (n)` with n >= 0; the transformation context is dynamic: a
 `transform` block runs its body under `current << block`, and a called function inherits the
 caller's current transformation. Cartesian targets are mapped by it; joint targets are not.
-Run-time errors raise `RunError` with a `FILE:LINE:COL` diagnostic.
+Run-time errors raise `RunError` with a `FILE:LINE:COL` diagnostic; one inside a function
+gets a note per call it happened inside, innermost first (`in reach (on left_arm), called at
+line 15:1`), also when the consumer throws it back in at the event that caused it (the runner
+does so for planning errors). Expressions are evaluated with an explicit stack, so only calls
+(at most MAX_CALL_DEPTH deep) and nested blocks use Python's stack.
 """
 
 from __future__ import annotations
@@ -26,7 +30,7 @@ import attrs
 from rdsl.ast_spec.source import Diagnostic, warning
 from rdsl.backends import lowered as ir
 from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc, TypeName, VarId
-from rdsl.backends.trace.errors import RunError, run_error, span_of
+from rdsl.backends.trace.errors import RunError, call_note, compress_call_notes, run_error, span_of
 from rdsl.backends.trace.values import (
     EvaluationError,
     Value,
@@ -184,10 +188,12 @@ class Interpreter:
         env = _Env(_Frame(None, self.global_ids), tf.IDENTITY, 0, _Cursor())
         try:
             yield from self._block(self.program.body, env)
-        except RecursionError:  # deep nesting of calls, blocks and expressions together
+        except RecursionError:  # deep nesting of calls and blocks together (not expressions)
             raise self._error(env.cursor.loc, "nesting-too-deep",
                               "calls, blocks and expressions nest too deeply to run here "
                               "(unbounded recursion?)") from None
+        except RunError as err:  # each call it left added a note: make the chain readable
+            raise err.with_notes(compress_call_notes(err.diagnostic.notes)) from None
 
     # --- statements ----------------------------------------------------------------------
 
@@ -269,8 +275,8 @@ class Interpreter:
                 return returned
         return None
 
-    def _call(self, fid: str, args: tuple[ir.Expr, ...], env: _Env,
-              loc: Loc) -> Generator[Event, object, Value | None]:
+    def _callee(self, fid: str, args: tuple[ir.Expr, ...], env: _Env, loc: Loc) -> ir.Function:
+        """The function a call at `loc` runs, once it is known the call may run."""
         function = self.program.functions.get(fid)
         if function is None:
             raise self._error(loc, "unknown-function", f"no function '{fid}' in the program")
@@ -281,11 +287,32 @@ class Interpreter:
         if len(args) != len(function.params):
             raise self._error(loc, "arity", f"'{function.name}' takes {len(function.params)} "
                               f"arguments, got {len(args)}")
+        return function
+
+    def _call(self, fid: str, args: tuple[ir.Expr, ...], env: _Env,
+              loc: Loc) -> Generator[Event, object, Value | None]:
+        """A call statement: check the call, evaluate the arguments in order, run it."""
+        function = self._callee(fid, args, env, loc)
+        arguments: list[Value] = []
+        for arg in args:
+            arguments.append((yield from self._eval(arg, env)))
+        return (yield from self._run_call(function, arguments, env, loc))
+
+    def _run_call(self, function: ir.Function, arguments: list[Value], env: _Env,
+                  loc: Loc) -> Generator[Event, object, Value | None]:
+        """Run `function` called at `loc` with the arguments' values; its returned value.
+
+        A run-time error inside the body (also one a consumer throws in at an event the
+        body issued) leaves with a note naming this call, so the chain of calls reads
+        innermost first."""
         frame = _Frame(env.frame.globals, self.global_ids)
-        for param, arg in zip(function.params, args, strict=True):
-            frame.declare(param.var, widen((yield from self._eval(arg, env)), param.type))
-        returned = yield from self._block(function.body,
-                                          attrs.evolve(env, frame=frame, depth=env.depth + 1))
+        for param, value in zip(function.params, arguments, strict=True):
+            frame.declare(param.var, widen(value, param.type))
+        inner = attrs.evolve(env, frame=frame, depth=env.depth + 1)
+        try:
+            returned = yield from self._block(function.body, inner)
+        except RunError as err:
+            raise err.with_note(call_note(function.name, function.component, loc)) from None
         if function.return_type == "void":
             return None
         if returned is None:
@@ -296,66 +323,170 @@ class Interpreter:
     # --- expressions ---------------------------------------------------------------------
 
     def _eval(self, e: ir.Expr, env: _Env) -> Generator[Event, object, Value]:
-        try:
-            return (yield from self._eval_unchecked(e, env))
-        except EvaluationError as err:
-            raise self._error(e.loc, err.code, err.message) from None
+        """The value of `e`, with an explicit stack instead of Python recursion per level.
 
-    def _numbers(self, exprs: tuple[ir.Expr, ...], env: _Env,
-                 what: str) -> Generator[Event, object, tuple[float, ...]]:
-        values: list[float] = []
-        for x in exprs:
-            v = yield from self._eval(x, env)
-            if not isinstance(v, int | float):
-                raise self._error(x.loc, "type-mismatch",
-                                  f"a {what} element must be a number, got {describe(v)}")
-            values.append(float(v))
-        return tuple(values)
-
-    def _eval_unchecked(self, e: ir.Expr, env: _Env) -> Generator[Event, object, Value]:
-        match e:
-            case ir.Const(value=value):
-                return cast(Value, value)  # lowering puts only run-time values in a Const
-            case ir.VarRef(var=var, name=name, loc=loc):
-                found = env.frame.read(var)
-                if found is None:
-                    raise self._error(loc, "read-before-assignment",
-                                      f"variable '{name}' is read before it has a value")
-                return found
-            case ir.Unary(operand=operand):
-                return negate((yield from self._eval(operand, env)))
-            case ir.Binary(op=op, left=left, right=right):
-                a = yield from self._eval(left, env)
-                b = yield from self._eval(right, env)
-                return binary(op, a, b)
-            case ir.MakeCVector(elements=elements, loc=loc):
-                values = yield from self._numbers(elements, env, "CVector")
-                if len(values) != 6:
-                    raise self._error(loc, "vector-length",
-                                      f"a CVector has 6 elements, got {len(values)}")
-                return CVectorValue(values)
-            case ir.MakeJVector(elements=elements):
-                return JVectorValue((yield from self._numbers(elements, env, "JVector")))
-            case ir.MakeTransformation(kind=kind, argument=argument, loc=loc):
-                arg = None if argument is None else (yield from self._eval(argument, env))
-                if kind == "Translate" and isinstance(arg, CVectorValue) \
-                        and tf.translate_has_angles(arg):
-                    span = span_of(self.program.file, loc)
-                    yield WarningEvent(warning(span, "translate-angles",
-                                               f"{tf.TRANSLATE_ANGLES_WARNING}: {describe(arg)}"))
+        Work items (an expression to visit, `_Combine`, `_CheckNumber`) are popped from
+        `tasks`; finished values wait on `values`. Operands run left to right, each vector
+        element is checked right after it is evaluated, and an `EvaluationError` of one node
+        is reported at that node's position: the order of errors and events is that of
+        evaluating the tree recursively. Only a call inside the expression recurses (into
+        `_run_call`)."""
+        if isinstance(e, _LEAVES):  # the most common case, without the stack
+            return self._leaf(e, env)
+        tasks: list[_Task] = [e]
+        values: list[Value] = []
+        while tasks:
+            task = tasks.pop()
+            if not isinstance(task, _WORK):
+                self._visit(task, env, tasks, values)
+            elif isinstance(task, _CheckNumber):
+                values.append(self._number(values.pop(), task.expr, task.what))
+            else:
+                node = task.expr
+                operands = _pop(values, task.operands)
                 try:
-                    return tf.construct(kind, arg)
-                except ValueError as err:
-                    code = "scale-not-positive" if kind == "Scale" else "bad-transformation"
-                    raise self._error(loc, code, str(err)) from None
-            case ir.CallValue(function=fid, arguments=args, loc=loc):
-                value = yield from self._call(fid, args, env, loc)
-                if value is None:
-                    raise self._error(loc, "void-value", f"'{fid}' returns no value")
-                return value
-            case ir.Length(argument=argument):
-                return length((yield from self._eval(argument, env)))
-        raise self._error(e.loc, "internal", f"unknown lowered expression {type(e).__name__}")
+                    if isinstance(node, _EFFECTS):
+                        values.append((yield from self._combine_effects(node, operands, env)))
+                    else:
+                        values.append(self._combine(node, operands))
+                except EvaluationError as err:
+                    raise self._error(node.loc, err.code, err.message) from None
+        (value,) = values
+        return value
+
+    def _leaf(self, e: ir.Const | ir.VarRef, env: _Env) -> Value:
+        if isinstance(e, ir.Const):
+            return cast(Value, e.value)  # lowering puts only run-time values in a Const
+        found = env.frame.read(e.var)
+        if found is None:
+            raise self._error(e.loc, "read-before-assignment",
+                              f"variable '{e.name}' is read before it has a value")
+        return found
+
+    def _visit(self, e: ir.Expr, env: _Env, tasks: list[_Task], values: list[Value]) -> None:
+        """Start evaluating `e`: a leaf's value now, else its combining step and operands."""
+        if isinstance(e, _LEAVES):
+            values.append(self._leaf(e, env))
+            return
+        if isinstance(e, ir.CallValue):  # its errors come before the arguments run
+            self._callee(e.function, e.arguments, env, e.loc)
+        operands = _operands(e)
+        if operands is None or not isinstance(e, _COMPOUND):
+            raise self._error(e.loc, "internal", f"unknown lowered expression {type(e).__name__}")
+        tasks.append(_Combine(e, len(operands)))
+        if isinstance(e, _VECTORS):
+            for operand in reversed(operands):  # pushed in reverse: the first runs first
+                tasks.append(_CheckNumber(operand, e.type))
+                tasks.append(operand)
+        else:
+            tasks.extend(reversed(operands))
+
+    def _number(self, v: Value, element: ir.Expr, what: str) -> float:
+        if not isinstance(v, int | float):
+            raise self._error(element.loc, "type-mismatch",
+                              f"a {what} element must be a number, got {describe(v)}")
+        return float(v)
+
+    def _combine(self, e: _Compound, operands: list[Value]) -> Value:
+        """The value of `e` (not a call or a transformation) from its operands' values."""
+        match e:
+            case ir.Unary():
+                return negate(operands[0])
+            case ir.Binary(op=op):
+                return binary(op, operands[0], operands[1])
+            case ir.MakeCVector(loc=loc):
+                if len(operands) != 6:
+                    raise self._error(loc, "vector-length",
+                                      f"a CVector has 6 elements, got {len(operands)}")
+                return CVectorValue(cast(tuple[float, float, float, float, float, float],
+                                         tuple(operands)))
+            case ir.MakeJVector():
+                return JVectorValue(cast(tuple[float, ...], tuple(operands)))
+            case ir.Length():
+                return length(operands[0])
+        raise self._error(e.loc, "internal", f"{type(e).__name__} combined without effects")
+
+    def _combine_effects(self, e: ir.CallValue | ir.MakeTransformation, operands: list[Value],
+                         env: _Env) -> Generator[Event, object, Value]:
+        """The value of a call (it runs the function) or of a transformation constructor
+        (which may warn) from its operands' values."""
+        if isinstance(e, ir.CallValue):
+            function = self.program.functions[e.function]  # `_visit` checked the call
+            value = yield from self._run_call(function, operands, env, e.loc)
+            if value is None:
+                raise self._error(e.loc, "void-value", f"'{e.function}' returns no value")
+            return value
+        arg = operands[0] if operands else None
+        if e.kind == "Translate" and isinstance(arg, CVectorValue) \
+                and tf.translate_has_angles(arg):
+            span = span_of(self.program.file, e.loc)
+            yield WarningEvent(warning(span, "translate-angles",
+                                       f"{tf.TRANSLATE_ANGLES_WARNING}: {describe(arg)}"))
+        try:
+            return tf.construct(e.kind, arg)
+        except ValueError as err:
+            code = "scale-not-positive" if e.kind == "Scale" else "bad-transformation"
+            raise self._error(e.loc, code, str(err)) from None
+
+
+_Compound: TypeAlias = (
+    ir.Unary | ir.Binary | ir.MakeCVector | ir.MakeJVector | ir.MakeTransformation
+    | ir.CallValue | ir.Length
+)
+"""An expression with operands (possibly none: `MirrorX`, a call without arguments)."""
+_COMPOUND = (ir.Unary, ir.Binary, ir.MakeCVector, ir.MakeJVector, ir.MakeTransformation,
+             ir.CallValue, ir.Length)
+
+
+@attrs.frozen
+class _Combine:
+    """The `operands` values of `expr` are on top of the value stack: replace them by the
+    value of `expr`."""
+
+    expr: _Compound
+    operands: int
+
+
+@attrs.frozen
+class _CheckNumber:
+    """The value on top, element `expr` of a `what` ("CVector"/"JVector"), must be a number."""
+
+    expr: ir.Expr
+    what: str
+
+
+_Task: TypeAlias = ir.Expr | _Combine | _CheckNumber
+"""An expression: visit it (push its value if a leaf, else its `_Combine` and operands)."""
+_WORK = (_Combine, _CheckNumber)
+_LEAVES = (ir.Const, ir.VarRef)
+_VECTORS = (ir.MakeCVector, ir.MakeJVector)
+_EFFECTS = (ir.CallValue, ir.MakeTransformation)
+"""The expressions whose combining step may issue events: a call, a constructor that warns."""
+
+
+def _operands(e: ir.Expr) -> tuple[ir.Expr, ...] | None:
+    """The sub-expressions of `e` in evaluation order; None for a leaf or an unknown node."""
+    match e:
+        case ir.Unary(operand=operand) | ir.Length(argument=operand):
+            return (operand,)
+        case ir.Binary(left=left, right=right):
+            return (left, right)
+        case ir.MakeCVector(elements=elements) | ir.MakeJVector(elements=elements):
+            return elements
+        case ir.MakeTransformation(argument=argument):
+            return () if argument is None else (argument,)
+        case ir.CallValue(arguments=arguments):
+            return arguments
+    return None
+
+
+def _pop(values: list[Value], count: int) -> list[Value]:
+    """The last `count` values, removed from `values` (in the order they were pushed)."""
+    if count == 0:
+        return []
+    taken = values[-count:]
+    del values[-count:]
+    return taken
 
 
 def program_events(program: ir.Program) -> Events:

@@ -2,7 +2,9 @@
 
 It pulls the interpreter's events in program order, asks the planner for each motion's
 targets and duration (starting from where the previous motion of those joints ended),
-places the motion by the A9 rules (`schedule`), and records the trace.
+places the motion by the A9 rules (`schedule`), and records the trace. A motion the planner
+rejects is thrown back into the interpreter at that motion, so its error gets the same
+call-chain notes as the interpreter's own run-time errors.
 
 Time limit: a motion that would start at or after `max_time`, and a sync releasing after
 it, are not executed (a `time-limit` event records the first motion not run). A `repeat`
@@ -174,7 +176,11 @@ def run_trace(
     try:
         for event in events:
             if isinstance(event, MotionEvent):
-                rec.motion(event)
+                try:
+                    rec.motion(event)
+                except RunError as err:  # thrown back in at the motion, the interpreter
+                    events.throw(err)    # adds the calls it was issued in and re-raises it
+                    raise
             elif isinstance(event, SyncEvent):
                 rec.sync(event)
             elif isinstance(event, WarningEvent):

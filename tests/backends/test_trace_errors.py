@@ -155,12 +155,12 @@ def test_recursion_through_nested_blocks_is_a_diagnostic_too() -> None:
     assert err.trace is not None and len(err.trace.motions) > 10
 
 
-def test_a_very_deep_expression_is_a_diagnostic_not_a_crash() -> None:
+def test_a_very_deep_expression_runs() -> None:
+    # expressions are evaluated with an explicit stack (more in test_trace_deep.py)
     deep: ir.Expr = num(0)
     for _ in range(3000):
         deep = binary("+", deep, num(1), "int", line=2)
-    err = run_error(program(declare("x", "int", deep, 2)))
-    assert (err.diagnostic.code, err.diagnostic.span.line) == ("nesting-too-deep", 2)
+    assert run_trace(program(declare("x", "int", deep, 2)), unit_planner()).trace.events == ()
 
 
 def test_a_transformation_that_overflows_is_a_diagnostic() -> None:
