@@ -101,6 +101,20 @@ def report(diagnostics: Sequence[Diagnostic], sources: dict[str, str], fmt: str)
         print(render_all_text(diagnostics, sources), file=sys.stderr)
 
 
+def input_sources(diagnostics: Sequence[Diagnostic]) -> dict[str, str]:
+    """The text of the files that input diagnostics point into (a robot's URDF or SRDF),
+    so they are shown with their source line and caret; unreadable files are left out."""
+    sources: dict[str, str] = {}
+    for d in diagnostics:
+        path = Path(d.span.file)
+        if d.span.file not in sources and path.is_file() and path.stat().st_size < 1 << 24:
+            try:
+                sources[d.span.file] = path.read_text(encoding="utf-8", errors="replace")
+            except OSError:
+                continue
+    return sources
+
+
 def load_model(args: argparse.Namespace) -> RobotModel:
     return resolve_robot(args.robot, args.urdf, args.srdf)
 
@@ -117,7 +131,7 @@ def run_check(args: argparse.Namespace) -> int:
         else:
             result = check_file(args.file, model)
     except InputError as exc:
-        report(exc.diagnostics, {}, args.format)
+        report(exc.diagnostics, input_sources(exc.diagnostics), args.format)
         return EXIT_USAGE
     report(result.diagnostics, result.sources, args.format)
     return EXIT_OK if result.ok else EXIT_PROGRAM_ERRORS
@@ -148,7 +162,7 @@ def run_run(args: argparse.Namespace) -> int:
             raise InputError([problem])
         outcome = run_file(args.file, model, args.backend, run_options(args))
     except InputError as exc:
-        report(exc.diagnostics, {}, "text")
+        report(exc.diagnostics, input_sources(exc.diagnostics), "text")
         return EXIT_USAGE
     report(outcome.diagnostics, outcome.check.sources, "text")
     if outcome.trace is not None:
@@ -174,7 +188,7 @@ def run_build(args: argparse.Namespace) -> int:
         outcome = build_file(args.file, model, args.backend, args.output, run_options(args),
                              executor=args.executor, force=args.force)
     except InputError as exc:
-        report(exc.diagnostics, {}, "text")
+        report(exc.diagnostics, input_sources(exc.diagnostics), "text")
         return EXIT_USAGE
     except BuildError as exc:
         print(f"rdsl: {exc}", file=sys.stderr)

@@ -75,6 +75,7 @@ def test_broken_robot_file_is_exit_2_with_file_and_line(tmp_path, capsys):
     code = main(["check", str(write(tmp_path, GOOD)), "--urdf", str(urdf), "--srdf", str(srdf)])
     err = capsys.readouterr().err
     assert code == 2 and f"{urdf}:3:" in err and "Traceback" not in err
+    assert "    </robot>" in err  # the offending line of the URDF is shown
 
 
 def test_panda_example_with_panda_robot(capsys):
