@@ -93,6 +93,8 @@ def _walk_unit(statements: Iterable[Stmt]) -> list[VarUse]:
     stack = [_Frame(list(statements), 0, 0, True)]
 
     def check(expr: Node | None) -> None:
+        if not tracked:
+            return  # no variable of this unit lacks an initialiser (so far): nothing to find
         for use in _reads(expr):
             declaration = name_binding_.decl(use)
             if (isinstance(declaration, VarDecl) and declaration in tracked

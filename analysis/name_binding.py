@@ -30,7 +30,7 @@ Attributes:
 - `lookup_var(node, name)` (inh): the declaration `name` denotes at `node`.
 - `decl(use)`: the declaration a `VarUse` refers to, or None.
 - `declared_type(d)`: the type name a `VarDecl` or `Param` declares.
-- `assignments(d)` (coll on `VarDecl`): the `Assign` statements whose target is `d`.
+- `assignments(d)` (on `VarDecl`): the `Assign` statements whose target is `d`.
 """
 
 from __future__ import annotations
@@ -52,7 +52,9 @@ from rdsl.ast_spec.rdsl_nodes import (
     FuncDecl,
     Param,
     Program,
+    Repeat,
     Stmt,
+    TransformBlock,
     VarDecl,
     VarUse,
 )
@@ -169,15 +171,33 @@ def declared_type(declaration: Declaration) -> str:
 
 # ---------------------------------------------------------------- assignments
 
-assignments = aspect.coll("assignments", on=VarDecl, initial=list, add=list.append)
-"""Every `Assign` whose target is this variable (constants.py: a variable never assigned
-keeps the value of its initialiser)."""
+@aspect.syn(Program)
+def assignments_by_declaration(program: Program) -> dict[VarDecl, list[Assign]]:
+    """Every `Assign` of the program by the variable it writes, in program order: one pass
+    over the statements only (an assignment is a statement), not a survey of every node."""
+    found: dict[VarDecl, list[Assign]] = {}
+    pending: list[Stmt] = list(reversed(program.stmt_list))
+    while pending:
+        stmt = pending.pop()
+        if isinstance(stmt, Assign):
+            target = decl(stmt.target)
+            if isinstance(target, VarDecl):
+                found.setdefault(target, []).append(stmt)
+        elif isinstance(stmt, FuncDecl | Repeat | TransformBlock):
+            pending.extend(reversed(stmt.body.stmt_list))
+    return found
 
 
-@assignments.contribution(Assign, when=lambda a: isinstance(decl(a.target), VarDecl),
-                          to=lambda a: decl(a.target))
-def _assignment(assign: Assign) -> Assign:
-    return assign
+@aspect.syn(VarDecl)
+def assignments(declaration: VarDecl) -> list[Assign]:
+    """Every `Assign` whose target is this variable, in program order (constants.py: a
+    variable never assigned keeps the value of its initialiser)."""
+    node: Node | None = declaration.parent
+    while node is not None and not isinstance(node, Program):
+        node = node.parent
+    if node is None:
+        return []
+    return list(assignments_by_declaration(node).get(declaration, ()))
 
 
 def is_assigned(declaration: VarDecl) -> bool:

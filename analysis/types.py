@@ -39,7 +39,8 @@ for an abstract receiver, its concrete members' joints when they agree).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
+from types import MappingProxyType
 from typing import Literal, TypeAlias
 
 import attrs
@@ -124,6 +125,19 @@ class Typing:
     problem: Diagnostic | None = None
 
 
+_PLAIN: Mapping[str, Typing] = MappingProxyType({
+    t: Typing(t) for t in ("int", "float", "CVector", "JVector", "Transformation", "void",
+                           ERROR)})
+"""The problem-free `Typing` of each type, shared: most expressions have one, and a frozen
+value needs no copy per expression (fewer objects to build, and for the collector to scan)."""
+
+
+def plain(type_name: str) -> Typing:
+    """The `Typing` of an expression of type `type_name` without a problem of its own."""
+    found = _PLAIN.get(type_name)
+    return found if found is not None else Typing(type_name)
+
+
 def _operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
     shown = " and ".join(operands)
     return Typing(ERROR, error(span_of(e), "type-mismatch",
@@ -134,52 +148,52 @@ def _operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing
 def typing(e: Expr) -> Typing:
     """The type of `e` and its own type problem (default: an expression kind nothing
     types; new kinds of Part B add their equations)."""
-    return Typing(ERROR)
+    return plain(ERROR)
 
 
 @typing.equation(NumLit)
 def _number(e: NumLit) -> Typing:
-    return Typing("int" if e.is_int and e.unit == "" else "float")
+    return plain("int" if e.is_int and e.unit == "" else "float")
 
 
 @typing.equation(VarUse)
 def _variable(e: VarUse) -> Typing:
     declaration = name_binding_.decl(e)
     if declaration is None:
-        return Typing(ERROR)  # unknown-variable, reported by name binding
+        return plain(ERROR)  # unknown-variable, reported by name binding
     declared = name_binding_.declared_type(declaration)
-    return Typing(ERROR if declared == "void" else declared)  # void-variable: reported
+    return plain(ERROR if declared == "void" else declared)  # void-variable: reported
 
 
 @typing.equation(Call)
 def _call(e: Call) -> Typing:
     func = function_lookup_.resolve(e)
-    return Typing(ERROR if func is None else func.return_type.name)
+    return plain(ERROR if func is None else func.return_type.name)
 
 
 @typing.equation(CVectorLit)
 def _cvector(e: CVectorLit) -> Typing:
-    return Typing("CVector")  # elements and size: checked as contexts, no cascade
+    return plain("CVector")  # elements and size: checked as contexts, no cascade
 
 
 @typing.equation(JVectorLit)
 def _jvector(e: JVectorLit) -> Typing:
-    return Typing("JVector")
+    return plain("JVector")
 
 
 def _additive(e: Add | Sub, symbol: str) -> Typing:
     left, right = type_of(e.left), type_of(e.right)
     if ERROR in (left, right):
-        return Typing(ERROR)
+        return plain(ERROR)
     if left in NUMBERS and right in NUMBERS:
-        return Typing("int" if left == right == "int" else "float")
+        return plain("int" if left == right == "int" else "float")
     if left == right and left in VECTORS:
         sizes = jvector_length(e.left), jvector_length(e.right)
         if left == "JVector" and None not in sizes and sizes[0] != sizes[1]:
             return Typing(ERROR, error(span_of(e), "jvector-length-mismatch",
                                        f"operator '{symbol}' needs JVectors of one length, "
                                        f"found {sizes[0]} and {sizes[1]} elements"))
-        return Typing(left)
+        return plain(left)
     return _operator_mismatch(e, symbol, left, right)
 
 
@@ -197,13 +211,13 @@ def _sub(e: Sub) -> Typing:
 def _mul(e: Mul) -> Typing:
     left, right = type_of(e.left), type_of(e.right)
     if ERROR in (left, right):
-        return Typing(ERROR)
+        return plain(ERROR)
     if left in NUMBERS and right in NUMBERS:
-        return Typing("int" if left == right == "int" else "float")
+        return plain("int" if left == right == "int" else "float")
     if left in NUMBERS and right in VECTORS:
-        return Typing(right)
+        return plain(right)
     if left in VECTORS and right in NUMBERS:
-        return Typing(left)
+        return plain(left)
     return _operator_mismatch(e, "*", left, right)
 
 
@@ -211,11 +225,11 @@ def _mul(e: Mul) -> Typing:
 def _div(e: Div) -> Typing:
     left, right = type_of(e.left), type_of(e.right)
     if ERROR in (left, right):
-        return Typing(ERROR)
+        return plain(ERROR)
     if left in NUMBERS and right in NUMBERS:
-        return Typing("float")  # A3: int / int is a float
+        return plain("float")  # A3: int / int is a float
     if left in VECTORS and right in NUMBERS:
-        return Typing(left)
+        return plain(left)
     return _operator_mismatch(e, "/", left, right)
 
 
@@ -223,9 +237,9 @@ def _div(e: Div) -> Typing:
 def _compose(e: Compose) -> Typing:
     left, right = type_of(e.left), type_of(e.right)
     if ERROR in (left, right):
-        return Typing(ERROR)
+        return plain(ERROR)
     if left == right == "Transformation":
-        return Typing("Transformation")
+        return plain("Transformation")
     return _operator_mismatch(e, "<<", left, right)
 
 
@@ -233,28 +247,28 @@ def _compose(e: Compose) -> Typing:
 def _neg(e: Neg) -> Typing:
     operand = type_of(e.operand)
     if operand == ERROR or operand in NUMBERS or operand in VECTORS:
-        return Typing(operand)
+        return plain(operand)
     return _operator_mismatch(e, "-", operand)
 
 
 @typing.equation(ScaleLit)
 def _scale(e: ScaleLit) -> Typing:
-    return Typing("Transformation")  # the factor is a context
+    return plain("Transformation")  # the factor is a context
 
 
 @typing.equation(TranslateLit)
 def _translate(e: TranslateLit) -> Typing:
-    return Typing("Transformation")
+    return plain("Transformation")
 
 
 @typing.equation(RotateLit)
 def _rotate(e: RotateLit) -> Typing:
-    return Typing("Transformation")
+    return plain("Transformation")
 
 
 @typing.equation(MirrorLit)
 def _mirror(e: MirrorLit) -> Typing:
-    return Typing("Transformation")
+    return plain("Transformation")
 
 
 @aspect.syn(Expr)
@@ -314,13 +328,6 @@ def type_of(e: Expr) -> str:
     return typing(e).type
 
 
-@aspect.contribute("problems", on=Expr, when=lambda e: typing(e).problem is not None,
-                   each=True)
-def _operator_problem(e: Expr) -> list[Diagnostic]:
-    problem = typing(e).problem
-    return [problem] if problem is not None else []
-
-
 # ---------------------------------------------------------------- contexts
 
 
@@ -333,6 +340,29 @@ class Expectation:
     types: tuple[str, ...]
     context: str
     checked: bool = True
+
+
+# The expectations that do not depend on names, built once and shared (frozen values).
+_REPEAT_COUNT = Expectation(("int",), "the count of repeat")
+_TRANSFORMED_BLOCK = Expectation(("Transformation",), "a transformed block")
+_SCALE_FACTOR = Expectation(NUMBERS, "Scale")
+_TRANSLATE_OFFSET = Expectation(("CVector",), "Translate")
+_ROTATE_ANGLES: Mapping[str, Expectation] = MappingProxyType({
+    name: Expectation(NUMBERS, name) for name in ("RotateX", "RotateY", "RotateZ")})
+_SHARED_ELEMENTS = 16
+"""Element expectations are shared for this many leading elements of a vector literal."""
+_CVECTOR_ELEMENTS = tuple(Expectation(NUMBERS, f"element {i + 1} of a CVector")
+                          for i in range(_SHARED_ELEMENTS))
+_JVECTOR_ELEMENTS = tuple(Expectation(NUMBERS, f"element {i + 1} of a JVector")
+                          for i in range(_SHARED_ELEMENTS))
+
+
+def _element_expectation(shared: tuple[Expectation, ...], vector: str,
+                         index: int) -> Expectation:
+    """What element `index` (from 0) of a vector literal expects."""
+    if index < len(shared):
+        return shared[index]
+    return Expectation(NUMBERS, f"element {index + 1} of a {vector}")
 
 
 expectation = aspect.inh("expectation", on=Expr, params=0)
@@ -400,37 +430,39 @@ def _returned_value(r: Return, child: Node) -> Expectation | None:
 
 @expectation.equation(Repeat)
 def _repeat_count(r: Repeat, child: Node) -> Expectation | None:
-    return Expectation(("int",), "the count of repeat")
+    return _REPEAT_COUNT
 
 
 @expectation.equation(TransformBlock)
 def _transform(t: TransformBlock, child: Node) -> Expectation | None:
-    return Expectation(("Transformation",), "a transformed block")
+    return _TRANSFORMED_BLOCK
 
 
 @expectation.equation(CVectorLit)
 def _cvector_element(v: CVectorLit, child: Node) -> Expectation | None:
-    return Expectation(NUMBERS, f"element {child.child_index + 1} of a CVector")
+    return _element_expectation(_CVECTOR_ELEMENTS, "CVector", child.child_index)
 
 
 @expectation.equation(JVectorLit)
 def _jvector_element(v: JVectorLit, child: Node) -> Expectation | None:
-    return Expectation(NUMBERS, f"element {child.child_index + 1} of a JVector")
+    return _element_expectation(_JVECTOR_ELEMENTS, "JVector", child.child_index)
 
 
 @expectation.equation(ScaleLit)
 def _scale_factor(t: ScaleLit, child: Node) -> Expectation | None:
-    return Expectation(NUMBERS, "Scale")
+    return _SCALE_FACTOR
 
 
 @expectation.equation(RotateLit)
 def _rotate_angle(t: RotateLit, child: Node) -> Expectation | None:
-    return Expectation(NUMBERS, type(t).__name__.removesuffix("Lit"))
+    name = type(t).__name__.removesuffix("Lit")
+    found = _ROTATE_ANGLES.get(name)
+    return found if found is not None else Expectation(NUMBERS, name)
 
 
 @expectation.equation(TranslateLit)
 def _translate_offset(t: TranslateLit, child: Node) -> Expectation | None:
-    return Expectation(("CVector",), "Translate")
+    return _TRANSLATE_OFFSET
 
 
 @expectation.equation(Call)
@@ -451,11 +483,21 @@ def _context_mismatch(e: Expr) -> bool:
     return found is not None and found.checked and not accepts(found.types, type_of(e))
 
 
-@aspect.contribute("problems", on=Expr, when=_context_mismatch, each=True)
-def _context_problem(e: Expr) -> list[Diagnostic]:
+def _context_problem(e: Expr) -> Diagnostic:
     found: Expectation = expectation(e)
-    return [error(span_of(e), "type-mismatch",
-                  f"{found.context} expects {_describe(found.types)}, found {type_of(e)}")]
+    return error(span_of(e), "type-mismatch",
+                 f"{found.context} expects {_describe(found.types)}, found {type_of(e)}")
+
+
+@aspect.contribute("problems", on=Expr, each=True)
+def _expression_problems(e: Expr) -> tuple[Diagnostic, ...]:
+    """The expression's own type problem (an operator applied to the wrong types), else a
+    mismatch with what its context expects (an ill-typed expression has the type `error`,
+    which every context accepts). One contribution for both: it runs on every expression."""
+    problem = typing(e).problem
+    if problem is not None:
+        return (problem,)
+    return (_context_problem(e),) if _context_mismatch(e) else ()
 
 
 @aspect.contribute("problems", on=CVectorLit,
