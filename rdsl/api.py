@@ -113,6 +113,12 @@ def _collector_paused() -> Iterator[None]:
     try:
         yield
     finally:
+        if gc.get_freeze_count() == 0:
+            # Tenure what the check built straight into the oldest generation (freeze, then
+            # unfreeze), so the next collections do not scan it on its way there. Skipped
+            # when the process froze objects of its own, which unfreeze would release.
+            gc.freeze()
+            gc.unfreeze()
         if was_enabled:
             gc.enable()
 
