@@ -25,15 +25,6 @@ from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.node import Node
 from rdsl.backends import lowered as ir
 
-UNIT_FACTORS: dict[str, tuple[float, str]] = {
-    "deg": (1.0, "angle"),
-    "rad": (180.0 / 3.141592653589793, "angle"),
-    "m": (1.0, "length"),
-    "cm": (0.01, "length"),
-    "mm": (0.001, "length"),
-}
-"""Unit suffix -> factor to the language's user unit (degrees, metres)."""
-
 
 def loc(node: Node) -> ir.Loc:
     s = node.span
@@ -47,11 +38,17 @@ def var_id(decl: ast.VarDecl | ast.Param) -> ir.VarId:
 
 
 def number_value(lit: ast.NumLit) -> int | float:
-    """A number literal in user units (metres, degrees); ints stay ints without a unit."""
-    value = int(lit.text) if lit.is_int and not lit.unit else float(lit.text)
-    if lit.unit:
-        value = value * UNIT_FACTORS[lit.unit][0]
-    return value
+    """A number literal in user units (metres, degrees); ints stay ints without a unit.
+
+    `constants.literal_value` folds every literal that fits; this also gives the ones it
+    leaves unfolded (an int beyond 64 bits, a float that overflows) the value the run time
+    then reports on."""
+    folded = constants_.literal_value(lit.text, lit.is_int, lit.unit)
+    if folded is not None:
+        return folded
+    if lit.is_int and not lit.unit:
+        return int(lit.text)
+    return float(lit.text) * constants_.UNIT_FACTORS.get(lit.unit, 1.0)
 
 
 class _Lowerer:
