@@ -7,8 +7,6 @@ leaves a half-written file behind, and the trace written so far is kept on a run
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import attrs
@@ -16,6 +14,7 @@ import attrs
 from rdsl.api import CheckResult, check_file
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends.lowered import Program
+from rdsl.backends.output_files import write_text_atomically
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.trace.errors import RunError
 from rdsl.backends.trace.timeline import timeline_svg
@@ -55,22 +54,9 @@ def run_file(path: Path, model: RobotModel, backend: str, options: RunOptions) -
     return RunOutcome(result, ran.trace, (*result.diagnostics, *ran.warnings), failed=False)
 
 
-def write_atomically(path: Path, text: str) -> None:
-    """Write `text` to `path` through a temporary file in the same folder, then rename."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent or Path("."))
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as out:
-            out.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def write_outputs(trace: Trace, components: tuple[str, ...], trace_path: Path | None,
                   timeline_path: Path | None) -> None:
     if trace_path is not None:
-        write_atomically(trace_path, dumps(trace))
+        write_text_atomically(trace_path, dumps(trace))
     if timeline_path is not None:
-        write_atomically(timeline_path, timeline_svg(trace, components or None))
+        write_text_atomically(timeline_path, timeline_svg(trace, components or None))

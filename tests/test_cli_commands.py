@@ -93,6 +93,7 @@ def test_run_trace_backend_writes_trace_and_timeline(tmp_path, capsys):
     # 2 gripper opens, 2 x 2 reach motions, 2 closes, 3 x 2 in the repeat; under `unit`:
     # opens and first reach motions at 0-1, second reach 1-2, closes 2-3, repeat 3-6.
     assert len(trace["motions"]) == 14 and trace["makespan"] == 6.0
+    assert trace_path.stat().st_mode & 0o777 == 0o644  # an ordinary file, not mkstemp's 0600
     assert svg_path.read_text().lstrip().startswith("<svg") or "<svg" in svg_path.read_text()
     assert "makespan" in capsys.readouterr().out
 

@@ -16,9 +16,9 @@ from pathlib import Path
 
 from rdsl.backends import lowered as ir
 from rdsl.backends.cpp.package import package_files
+from rdsl.backends.output_files import MARKER
 from rdsl.robots.model import RobotModel
 
-MARKER = ".rdsl-package"
 """The file that marks a directory as written by rdsl (safe to replace)."""
 
 

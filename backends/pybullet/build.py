@@ -19,8 +19,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from rdsl.backends.lowered import Program
+from rdsl.backends.output_files import MARKER, write_text_atomically
 from rdsl.backends.pybullet.executor import execute
-from rdsl.backends.pybullet.recording import write_text_atomically
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.errors import RunError
 from rdsl.backends.trace.runner import TraceResult
@@ -28,7 +28,6 @@ from rdsl.backends.trace.timeline import timeline_svg
 from rdsl.backends.trace.trace_format import Trace, dumps
 from rdsl.robots.model import RobotModel
 
-MARKER = ".rdsl-package"
 """The file that marks a directory as made by `rdsl build` (shared with the C++ back end)."""
 OUTPUTS = ("trace.json", "timeline.svg", "final.png")
 

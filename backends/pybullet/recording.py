@@ -7,32 +7,16 @@ half-written image behind.
 
 from __future__ import annotations
 
-import os
-import tempfile
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 import numpy.typing as npt
 from PIL import Image
+from rdsl.backends.output_files import write_atomically
 
 FRAME_INTERVAL = 0.1
 """Seconds of simulated time between two recorded frames (the GIF plays in real time)."""
-
-
-def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
-    """Call `write(tmp)` for a temporary file beside `path`, then rename it to `path`."""
-    path = Path(path)
-    directory = path.parent if str(path.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=directory)
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.chmod(tmp, 0o644)  # mkstemp makes the file private; outputs are ordinary files
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def write_gif(path: Path, frames: Sequence[npt.NDArray[np.uint8]],
@@ -53,11 +37,3 @@ def write_png(path: Path, frame: npt.NDArray[np.uint8]) -> None:
     """One RGB image as a PNG."""
     image = Image.fromarray(frame, "RGB")
     write_atomically(path, lambda tmp: image.save(tmp, format="PNG"))
-
-
-def write_text_atomically(path: Path, text: str) -> None:
-    """A UTF-8 text file, written through a temporary file and renamed."""
-    def write(tmp: Path) -> None:
-        tmp.write_text(text, encoding="utf-8")
-
-    write_atomically(path, write)
