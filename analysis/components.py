@@ -22,6 +22,7 @@ from collections.abc import Iterator
 
 import attrs
 import networkx as nx
+
 from rdsl.analysis import diagnostics as diagnostics_
 from rdsl.analysis import robot as robot_
 from rdsl.aspects import Aspect
@@ -135,12 +136,12 @@ def component_of(use: CompUse) -> Component | None:
 
 
 @aspect.syn(Compilation)
-def is_graph(root: Compilation) -> nx.DiGraph:
+def is_graph(root: Compilation) -> nx.DiGraph[str]:
     """Nodes: every component. Edge `sub -> super` for each valid `is` statement (the super is
     abstract), with `order` (its position among the `is` statements) and `stmt`; a repeated
     statement keeps its first position."""
     known = components(root)
-    graph = nx.DiGraph()
+    graph: nx.DiGraph[str] = nx.DiGraph()
     graph.add_nodes_from(known)
     order = 0
     for node in declarations(root).is_stmts:

@@ -28,6 +28,7 @@ from collections.abc import Callable
 from typing import TypeAlias, TypeGuard
 
 import numpy as np
+
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import types as types_
 from rdsl.analysis.diagnostics import span_of

@@ -27,6 +27,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import attrs
+
 from rdsl.analysis import constants as constants_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_

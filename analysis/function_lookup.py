@@ -41,6 +41,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import attrs
+
 from rdsl.analysis import components as components_
 from rdsl.analysis import diagnostics as diagnostics_
 from rdsl.analysis import predefined as predefined_

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 
 import attrs
+
 from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
 from rdsl.analysis import function_lookup as function_lookup_

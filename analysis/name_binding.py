@@ -40,6 +40,7 @@ from collections.abc import Iterable, Iterator
 from typing import TypeAlias
 
 import attrs
+
 from rdsl.analysis import diagnostics as diagnostics_
 from rdsl.analysis import robot as robot_
 from rdsl.analysis.diagnostics import span_of

@@ -44,6 +44,7 @@ from types import MappingProxyType
 from typing import Literal, TypeAlias
 
 import attrs
+
 from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
 from rdsl.analysis import function_lookup as function_lookup_

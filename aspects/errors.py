@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import attrs
+
 from rdsl.ast_spec.source import Span
 
 

@@ -27,6 +27,7 @@ from types import ModuleType
 from typing import Any
 
 import attrs
+
 from rdsl.aspects.aspect import Aspect, Attribute, Contribution, Equation
 from rdsl.aspects.collection import Contributors, coll_evaluator
 from rdsl.aspects.errors import WeaveError, WeaveProblem

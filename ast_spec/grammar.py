@@ -30,6 +30,7 @@ from collections.abc import Iterator
 from typing import Literal
 
 import attrs
+
 from rdsl.ast_spec.source import Diagnostic, Span, error, sort_diagnostics
 
 ComponentKind = Literal["one", "list", "opt", "token", "nta"]

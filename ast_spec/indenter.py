@@ -36,6 +36,7 @@ from collections.abc import Callable, Sequence
 from typing import Final
 
 import attrs
+
 from rdsl.ast_spec.lexer import Token
 from rdsl.ast_spec.source import Diagnostic, Span, error
 

@@ -33,6 +33,7 @@ from lark import Lark
 from lark.common import LexerConf
 from lark.lexer import Lexer
 from lark.parsers.lalr_analysis import Shift
+
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.builder import Builder
 from rdsl.ast_spec.indenter import Layout, layout

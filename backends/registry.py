@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Protocol
 
 import attrs
+
 from rdsl.backends.lowered import Program
 from rdsl.backends.trace.runner import TraceResult
 from rdsl.robots.model import RobotModel

@@ -31,6 +31,7 @@ import attrs
 import numpy as np
 import pinocchio as pin
 import pybullet
+
 from rdsl.robots.kinematics import (
     ORIENTATION_TOLERANCE_RAD,
     POSITION_TOLERANCE_M,

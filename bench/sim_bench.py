@@ -29,6 +29,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import attrs
+
 from rdsl.backends.lowered import Program
 from rdsl.backends.pybullet.executor import ExecutorSettings, execute, simulate
 from rdsl.backends.pybullet.planning import model_planner_for
@@ -37,7 +38,6 @@ from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.runner import run_trace
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
-
 from rdsl.running import compile_program
 
 ROOT = Path(__file__).resolve().parent.parent

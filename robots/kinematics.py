@@ -27,6 +27,7 @@ import attrs
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
+
 from rdsl.robots.errors import RobotLoadError, robot_error
 from rdsl.robots.model import RobotModel
 from rdsl.robots.xmltree import parse_xml_file

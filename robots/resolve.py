@@ -15,6 +15,7 @@ import difflib
 from collections.abc import Iterable
 
 import attrs
+
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.robots.errors import RobotLoadError, robot_error
 from rdsl.robots.model import EndEffector, Group, Joint, RobotModel, VirtualJoint

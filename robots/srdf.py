@@ -15,6 +15,7 @@ import math
 from pathlib import Path
 
 import attrs
+
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.robots.errors import RobotLoadError, robot_error
 from rdsl.robots.xmltree import XmlElement, parse_xml_file

@@ -28,6 +28,7 @@ from typing import Literal, TypeAlias
 
 import attrs
 import numpy as np
+
 from rdsl.backends.lowered import CVectorValue
 from rdsl.robots.poses import Matrix, cvector_to_matrix, matrix_to_cvector
 

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import attrs
 import yourdfpy
+
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.robots.errors import RobotLoadError, robot_error
 from rdsl.robots.model import Joint

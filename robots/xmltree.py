@@ -15,6 +15,7 @@ from pathlib import Path
 import attrs
 import defusedxml.ElementTree as DET
 from defusedxml.common import DefusedXmlException, DTDForbidden, EntitiesForbidden
+
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.robots.errors import RobotLoadError, robot_error
 

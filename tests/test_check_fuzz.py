@@ -12,13 +12,13 @@ from pathlib import Path
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
 from rdsl.analysis.lowering import lower
+from rdsl.api import InputError, check_file, check_source
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends.trace.errors import RunError
 from rdsl.backends.trace.planner import unit_planner_for
 from rdsl.backends.trace.runner import run_trace
-
-from rdsl.api import InputError, check_file, check_source
 from tests.analysis.expectations import model
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[1] / "examples").glob("*.rdsl"))

@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Literal, TypeVar
 
 import attrs
+
 from rdsl.backends import lowered as ir
 from rdsl.backends.cpp.literals import comment_text, cpp_double, cpp_int, cpp_string
 from rdsl.backends.cpp.names import mangle, unique_names

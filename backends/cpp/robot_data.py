@@ -17,6 +17,7 @@ import json
 import math
 
 import attrs
+
 from rdsl.backends import lowered as ir
 from rdsl.backends.cpp.literals import cpp_double, cpp_string
 from rdsl.backends.trace.planner import joint_specs

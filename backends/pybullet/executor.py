@@ -37,6 +37,7 @@ from pathlib import Path
 import attrs
 import numpy as np
 import numpy.typing as npt
+
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.backends.lowered import Loc, Program
 from rdsl.backends.pybullet.planning import ModelPlanner, model_planner_for

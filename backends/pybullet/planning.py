@@ -20,6 +20,7 @@ import math
 from collections.abc import Mapping
 
 import numpy as np
+
 from rdsl.backends.lowered import CVectorValue, JVectorValue
 from rdsl.backends.pybullet.trajectory import (
     JointLimits,

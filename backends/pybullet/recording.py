@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 from PIL import Image
+
 from rdsl.backends.output_files import write_atomically
 
 FRAME_INTERVAL = 0.1

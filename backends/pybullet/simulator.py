@@ -34,6 +34,7 @@ import attrs
 import numpy as np
 import numpy.typing as npt
 import pybullet
+
 from rdsl.robots.model import RobotModel
 
 TIME_STEP = 1.0 / 240.0

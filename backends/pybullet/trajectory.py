@@ -27,8 +27,9 @@ import math
 from collections.abc import Mapping, Sequence
 
 import attrs
-from rdsl.robots.model import RobotModel
 from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
+
+from rdsl.robots.model import RobotModel
 
 ACCELERATION_PER_VELOCITY = 2.0
 """Default acceleration limit per unit of velocity limit (1/s): full speed in 0.5 s."""

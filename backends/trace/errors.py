@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import attrs
+
 from rdsl.ast_spec.source import Diagnostic, Span, error, render_text
 from rdsl.backends.lowered import Loc
 

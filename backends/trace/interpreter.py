@@ -27,6 +27,7 @@ from collections.abc import Generator, Iterator
 from typing import Literal, TypeAlias, cast
 
 import attrs
+
 from rdsl.ast_spec.source import Diagnostic, warning
 from rdsl.backends import lowered as ir
 from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc, TypeName, VarId

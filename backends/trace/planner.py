@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Literal, Protocol, cast
 
 import attrs
+
 from rdsl.backends.lowered import CVectorValue, JVectorValue
 from rdsl.robots.poses import Pose6, cvector_to_matrix, matrix_to_si
 

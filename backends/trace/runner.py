@@ -22,6 +22,7 @@ import math
 from collections.abc import Mapping
 
 import attrs
+
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends.lowered import Loc, Program
 from rdsl.backends.trace.errors import RunError, run_error

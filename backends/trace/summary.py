@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import io
 
-from rdsl.backends.trace.trace_format import Trace
 from rich.console import Console
 from rich.table import Table
+
+from rdsl.backends.trace.trace_format import Trace
 
 
 def summary_table(trace: Trace) -> Table:

@@ -13,11 +13,11 @@ import re
 from functools import cache
 
 import attrs
+
+from rdsl.api import check_source
 from rdsl.ast_spec.source import Diagnostic, Severity
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
-
-from rdsl.api import check_source
 
 _MARK = re.compile(r"//\s*([EW]):\s*(.*?)\s*(?=//\s*[EW]:|$)")
 _CODE = re.compile(r"^(.*?)\s*\[([a-z0-9]+(?:-[a-z0-9]+)*)\]$")

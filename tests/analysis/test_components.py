@@ -7,6 +7,7 @@ from functools import cache
 import networkx as nx
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.analysis import components, language
 from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.rdsl_nodes import Compilation, CompUse

@@ -9,13 +9,13 @@ import math
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.analysis import constants
+from rdsl.api import check_source
 from rdsl.ast_spec.rdsl_nodes import Compilation, Expr, VarDecl
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends.lowered import CVectorValue, JVectorValue
 from rdsl.robots import transformation as tf
-
-from rdsl.api import check_source
 from tests.analysis.expectations import model
 
 

@@ -10,11 +10,11 @@ import attrs
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.analysis import definite_assignment
+from rdsl.api import check_source
 from rdsl.ast_spec.rdsl_nodes import Compilation, Repeat, VarUse
 from rdsl.ast_spec.source import Diagnostic
-
-from rdsl.api import check_source
 from tests.analysis.expectations import model
 
 

@@ -6,6 +6,7 @@ from functools import cache
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.analysis import components, language
 from rdsl.analysis import function_lookup as lookup
 from rdsl.ast_spec.parse import parse_program

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import pytest
+
 from rdsl.analysis.lowering import lower, number_value
+from rdsl.api import check_source
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.backends import lowered as ir
-
-from rdsl.api import check_source
 from tests.analysis.expectations import model
 
 

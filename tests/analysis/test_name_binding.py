@@ -5,12 +5,12 @@ from __future__ import annotations
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.analysis import name_binding, placement
+from rdsl.api import check_source
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import Compilation, FuncDecl, Param, VarDecl, VarUse
 from rdsl.ast_spec.source import Diagnostic
-
-from rdsl.api import check_source
 from tests.analysis.expectations import model
 
 

@@ -4,11 +4,11 @@ only; `return` only last in a non-void function, which must end with one."""
 from __future__ import annotations
 
 import pytest
+
 from rdsl.analysis import placement, predefined
+from rdsl.api import check_source
 from rdsl.ast_spec.rdsl_nodes import Compilation, FuncDecl, IsStmt, VarUse
 from rdsl.ast_spec.source import Diagnostic
-
-from rdsl.api import check_source
 from tests.analysis.expectations import model
 
 A = "CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"

@@ -9,11 +9,11 @@ from pathlib import Path
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.analysis import constants, types
+from rdsl.api import check_source
 from rdsl.ast_spec.rdsl_nodes import Compilation, Expr, VarDecl
 from rdsl.ast_spec.source import Diagnostic
-
-from rdsl.api import check_source
 from tests.analysis.expectations import model
 
 PRELUDE = ("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"

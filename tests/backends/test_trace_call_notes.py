@@ -13,13 +13,6 @@ from pathlib import Path
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from rdsl.ast_spec.source import render_text
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Loc
-from rdsl.backends.trace import RunError, run_trace, unit_planner_for
-from rdsl.backends.trace.errors import MAX_CALL_NOTES, call_note, compress_call_notes
-from rdsl.robots.library import load_robot
-from rdsl.robots.model import RobotModel
 from trace_builders import binary as binary_expr
 from trace_builders import (
     call,
@@ -33,6 +26,13 @@ from trace_builders import (
     var,
 )
 
+from rdsl.ast_spec.source import render_text
+from rdsl.backends import lowered as ir
+from rdsl.backends.lowered import Loc
+from rdsl.backends.trace import RunError, run_trace, unit_planner_for
+from rdsl.backends.trace.errors import MAX_CALL_NOTES, call_note, compress_call_notes
+from rdsl.robots.library import load_robot
+from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 
 SOURCE = """\

@@ -15,13 +15,6 @@ from pathlib import Path
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import JVectorValue, Loc
-from rdsl.backends.trace import RunError, run_trace, unit_planner_for
-from rdsl.backends.trace.interpreter import MotionEvent, program_events
-from rdsl.backends.trace.values import EvaluationError, Value, binary, negate
-from rdsl.robots.library import load_robot
-from rdsl.robots.model import RobotModel
 from trace_builders import binary as binary_expr
 from trace_builders import (
     cv,
@@ -35,6 +28,13 @@ from trace_builders import (
     var,
 )
 
+from rdsl.backends import lowered as ir
+from rdsl.backends.lowered import JVectorValue, Loc
+from rdsl.backends.trace import RunError, run_trace, unit_planner_for
+from rdsl.backends.trace.interpreter import MotionEvent, program_events
+from rdsl.backends.trace.values import EvaluationError, Value, binary, negate
+from rdsl.robots.library import load_robot
+from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 
 

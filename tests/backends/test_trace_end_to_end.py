@@ -8,11 +8,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.trace import RunError, Trace, run_trace, unit_planner_for
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
-
 from rdsl.running import compile_program
 from tests.language_md import LANGUAGE_MD_EXAMPLE
 

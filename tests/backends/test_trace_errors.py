@@ -3,10 +3,6 @@
 from __future__ import annotations
 
 import pytest
-from rdsl.ast_spec.source import Severity, render_text
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Loc
-from rdsl.backends.trace import RunError, run_trace
 from trace_builders import (
     FILE,
     assign,
@@ -26,6 +22,11 @@ from trace_builders import (
     unit_planner,
     var,
 )
+
+from rdsl.ast_spec.source import Severity, render_text
+from rdsl.backends import lowered as ir
+from rdsl.backends.lowered import Loc
+from rdsl.backends.trace import RunError, run_trace
 
 P = cv(0.4, 0.2, 0.25, 180, 0, 90)
 

@@ -6,16 +6,6 @@ import itertools
 import math
 
 import numpy as np
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc
-from rdsl.backends.trace import run_trace
-from rdsl.backends.trace.interpreter import (
-    IterationEvent,
-    MotionEvent,
-    SyncEvent,
-    WarningEvent,
-    program_events,
-)
 from trace_builders import (
     assign,
     binary,
@@ -31,6 +21,17 @@ from trace_builders import (
     sync,
     unit_planner,
     var,
+)
+
+from rdsl.backends import lowered as ir
+from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc
+from rdsl.backends.trace import run_trace
+from rdsl.backends.trace.interpreter import (
+    IterationEvent,
+    MotionEvent,
+    SyncEvent,
+    WarningEvent,
+    program_events,
 )
 
 

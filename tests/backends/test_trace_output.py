@@ -9,6 +9,8 @@ from pathlib import Path
 
 import attrs
 import pytest
+from trace_builders import cv, jv, move, num, program, repeat, state, sync, unit_planner
+
 from rdsl.backends.trace import (
     Trace,
     TraceFormatError,
@@ -23,7 +25,6 @@ from rdsl.backends.trace import (
     write_trace,
 )
 from rdsl.backends.trace.trace_format import TraceEvent, trace_to_json
-from trace_builders import cv, jv, move, num, program, repeat, state, sync, unit_planner
 
 SVG = "{http://www.w3.org/2000/svg}"
 

@@ -8,12 +8,6 @@ from typing import Literal, cast
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Loc, TypeName
-from rdsl.backends.trace import RunError, run_trace
-from rdsl.backends.trace.trace_format import dumps as trace_dumps
-from rdsl.backends.trace.trace_format import loads
-from rdsl.robots import transformation as tf
 from trace_builders import (
     COMPONENT_JOINTS,
     COMPONENTS,
@@ -26,6 +20,13 @@ from trace_builders import (
     program,
     unit_planner,
 )
+
+from rdsl.backends import lowered as ir
+from rdsl.backends.lowered import Loc, TypeName
+from rdsl.backends.trace import RunError, run_trace
+from rdsl.backends.trace.trace_format import dumps as trace_dumps
+from rdsl.backends.trace.trace_format import loads
+from rdsl.robots import transformation as tf
 
 VARS = ("a@1", "b@2", "c@3")
 TYPES = ("int", "float", "CVector", "JVector", "Transformation")

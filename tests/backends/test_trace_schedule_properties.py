@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from rdsl.backends.trace.schedule import Placement, ScheduleState, place_motion, place_sync
 from trace_builders import COMPONENT_JOINTS, COMPONENTS
+
+from rdsl.backends.trace.schedule import Placement, ScheduleState, place_motion, place_sync
 
 Op = tuple[str, tuple[str, ...], float]  # ("move", (component,), duration) | ("sync", names, 0)
 

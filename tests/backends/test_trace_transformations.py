@@ -8,11 +8,6 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Function
-from rdsl.backends.trace import TraceMotion, run_trace
-from rdsl.robots import transformation as tf
-from rdsl.robots.poses import angular_distance, rpy_to_matrix
 from trace_builders import (
     FILE,
     KINDS,
@@ -31,6 +26,12 @@ from trace_builders import (
     unit_planner,
     var,
 )
+
+from rdsl.backends import lowered as ir
+from rdsl.backends.lowered import Function
+from rdsl.backends.trace import TraceMotion, run_trace
+from rdsl.robots import transformation as tf
+from rdsl.robots.poses import angular_distance, rpy_to_matrix
 
 PI = math.pi
 P = cv(0.4, 0.2, 0.25, 180, 0, 90)  # the YuMi left arm above the table

@@ -7,12 +7,13 @@ import math
 from typing import Literal
 
 import pytest
+from trace_builders import FILE, jv
+
 from rdsl.backends import lowered as ir
 from rdsl.backends.lowered import Loc
 from rdsl.backends.trace import RunError, joint_specs, run_trace, unit_planner_for
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
-from trace_builders import FILE, jv
 
 
 @pytest.fixture(scope="module")

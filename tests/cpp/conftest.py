@@ -5,9 +5,9 @@ from __future__ import annotations
 import shutil
 
 import pytest
+
 from rdsl.robots import load_robot
 from rdsl.robots.model import RobotModel
-
 from tests.cpp.harness import Compiler
 
 

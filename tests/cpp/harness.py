@@ -16,6 +16,7 @@ import subprocess
 from pathlib import Path
 
 import attrs
+
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends import lowered as ir
 from rdsl.backends.cpp import build_cpp

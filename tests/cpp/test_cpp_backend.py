@@ -6,10 +6,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.trace import RunError, run_trace, unit_planner_for
 from rdsl.robots.model import RobotModel
-
 from rdsl.running import compile_program
 from tests.backends.trace_builders import jv, move, program, state
 from tests.cpp.harness import assert_same_trace

@@ -6,10 +6,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+
 from rdsl.backends import lowered as ir
 from rdsl.backends.cpp import MARKER, build_cpp
 from rdsl.robots.model import RobotModel
-
 from tests.backends.trace_builders import cv, move, program
 
 PROGRAM = program(move("left_arm", cv(0.4, 0.2, 0.25, 180, 0, 90), 1))

@@ -9,7 +9,6 @@ from pathlib import Path
 
 from rdsl.backends.cpp import build_cpp
 from rdsl.robots.model import RobotModel
-
 from rdsl.running import compile_program
 from tests.cpp.harness import assert_same_run, run_cpp, run_python
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from rdsl.robots import load_robot
 
+from rdsl.robots import load_robot
 from rdsl.running import compile_program
 from tests.cpp.harness import Compiler, assert_same_run, run_both
 

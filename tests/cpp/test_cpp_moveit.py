@@ -8,10 +8,10 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+
 from rdsl.backends.cpp import build_cpp
 from rdsl.backends.cpp.package import ROS_DEPENDENCIES
 from rdsl.robots import load_robot
-
 from rdsl.running import compile_program
 from tests.cpp.harness import CXXFLAGS, eigen
 from tests.cpp.test_cpp_examples import EXAMPLES, robot_of

@@ -9,6 +9,7 @@ import struct
 
 from hypothesis import given
 from hypothesis import strategies as st
+
 from rdsl.backends.cpp.literals import comment_text, cpp_double, cpp_string
 from rdsl.backends.cpp.names import mangle, unique_names
 

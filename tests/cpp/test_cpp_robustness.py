@@ -13,10 +13,10 @@ from types import ModuleType
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
 from rdsl.backends import lowered as ir
 from rdsl.backends.cpp import build_cpp
 from rdsl.robots.model import RobotModel
-
 from tests.cpp.harness import CXXFLAGS, eigen
 
 BACKEND_TESTS = Path(__file__).resolve().parents[1] / "backends"

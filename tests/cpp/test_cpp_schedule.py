@@ -15,9 +15,9 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+
 from rdsl.backends import lowered as ir
 from rdsl.robots.model import RobotModel
-
 from tests.cpp.harness import Compiler, assert_same_run, run_both
 
 BACKEND_TESTS = Path(__file__).resolve().parents[1] / "backends"

@@ -11,8 +11,8 @@ from typing import Any
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from rdsl.aspects import Aspect, flush, tracing, weave
 
+from rdsl.aspects import Aspect, flush, tracing, weave
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """

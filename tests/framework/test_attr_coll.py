@@ -7,8 +7,8 @@ from types import ModuleType
 from typing import Any
 
 import pytest
-from rdsl.aspects import Aspect, flush, tracing, weave
 
+from rdsl.aspects import Aspect, flush, tracing, weave
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """

@@ -8,9 +8,9 @@ from types import ModuleType
 from typing import Any
 
 import pytest
+
 from rdsl.aspects import Aspect, AttributeCycleError, weave
 from rdsl.ast_spec.source import Span
-
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """

@@ -10,9 +10,9 @@ from types import ModuleType, SimpleNamespace
 from typing import Any
 
 import pytest
+
 from rdsl.aspects import Aspect, AttributeEvaluationError, weave
 from rdsl.ast_spec.node import Node
-
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """

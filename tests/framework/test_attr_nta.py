@@ -7,9 +7,9 @@ from types import ModuleType, SimpleNamespace
 from typing import Any
 
 import pytest
+
 from rdsl.aspects import Aspect, AttributeEvaluationError, flush, weave
 from rdsl.ast_spec.node import List, Node
-
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """

@@ -9,9 +9,9 @@ from typing import Any
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.aspects import Aspect, flush, weave
 from rdsl.ast_spec.node import Node
-
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """

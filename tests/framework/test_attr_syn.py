@@ -7,8 +7,8 @@ from types import ModuleType, SimpleNamespace
 from typing import Any
 
 import pytest
-from rdsl.aspects import Aspect, AttributeEvaluationError, flush, weave
 
+from rdsl.aspects import Aspect, AttributeEvaluationError, flush, weave
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """

@@ -8,8 +8,8 @@ from types import ModuleType, SimpleNamespace
 from typing import Any
 
 import pytest
-from rdsl.aspects import Aspect, format_table, tracing, weave
 
+from rdsl.aspects import Aspect, format_table, tracing, weave
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """

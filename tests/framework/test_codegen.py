@@ -12,11 +12,11 @@ from types import ModuleType
 
 import pytest
 from hypothesis import given, settings
+
 from rdsl.ast_spec.codegen import check_generated, generate_source, main
 from rdsl.ast_spec.grammar import GrammarError, parse_grammar
 from rdsl.ast_spec.node import ChildSpec, List, Node, Opt, TokenSpec
 from rdsl.ast_spec.source import Span
-
 from tests.framework.fixtures_loader import generate_and_import
 from tests.framework.fixtures_strategies import grammars
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.ast_spec.grammar import (
     Component,
     Grammar,
@@ -13,7 +14,6 @@ from rdsl.ast_spec.grammar import (
     snake_case,
 )
 from rdsl.ast_spec.source import Diagnostic, Span
-
 from tests.framework.fixtures_strategies import grammars
 
 FULL = """\

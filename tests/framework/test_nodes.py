@@ -12,9 +12,9 @@ from typing import Any
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.source import Span
-
 from tests.framework import fixtures_nodes as m
 
 DEEP = 100_000

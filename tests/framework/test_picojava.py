@@ -17,7 +17,6 @@ from typing import Any
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from rdsl.ast_spec.codegen import check_generated
 
 from examples.picojava import (
     DescriptionError,
@@ -32,6 +31,7 @@ from examples.picojava import (
     type_of,
 )
 from examples.picojava.name_analysis import has_cycle_on_superclass_chain
+from rdsl.ast_spec.codegen import check_generated
 
 REPO = Path(__file__).resolve().parents[2]
 PICOJAVA = REPO / "examples" / "picojava"

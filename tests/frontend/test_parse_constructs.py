@@ -4,8 +4,8 @@ expected AST."""
 from __future__ import annotations
 
 import pytest
-from rdsl.ast_spec import rdsl_nodes as ast
 
+from rdsl.ast_spec import rdsl_nodes as ast
 from tests.frontend.sexpr import expr, parse_ok, sexpr, stmts
 
 # ---------------------------------------------------------------------- statements (A2)

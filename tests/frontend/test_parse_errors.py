@@ -9,6 +9,7 @@ from typing import Any
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.ast_spec.parse import ParseResult, parse_bytes, parse_program
 from rdsl.ast_spec.source import Severity, render_all_text
 

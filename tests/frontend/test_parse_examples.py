@@ -11,8 +11,8 @@ rejected with a syntax error rather than accepted.
 from __future__ import annotations
 
 import pytest
-from rdsl.ast_spec.parse import parse_program
 
+from rdsl.ast_spec.parse import parse_program
 from tests.frontend.sexpr import parse_ok, stmts
 from tests.language_md import LANGUAGE_MD_EXAMPLE
 

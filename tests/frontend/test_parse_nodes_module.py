@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.codegen import check_generated
 

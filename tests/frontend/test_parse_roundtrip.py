@@ -9,10 +9,10 @@ import os
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.lexer import KEYWORDS, UNITS
 from rdsl.ast_spec.parse import parse_program
-
 from tests.frontend.sexpr import sexpr
 from tests.frontend.unparse import unparse
 

@@ -4,10 +4,10 @@ exactly the text of the construct."""
 from __future__ import annotations
 
 import pytest
+
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.source import Span
-
 from tests.frontend.sexpr import parse_ok
 from tests.frontend.test_parse_examples import LANGUAGE_MD_EXAMPLE, VALID_EXAMPLES
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
 from rdsl.backends import lowered as ir
 from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc
 from rdsl.backends.trace.trace_format import Trace, TraceMotion

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from rdsl.backends.lowered import CVectorValue, JVectorValue
 from rdsl.backends.pybullet.planning import model_planner_for
 from rdsl.backends.pybullet.trajectory import joint_limits, rest_to_rest_duration
@@ -12,7 +13,6 @@ from rdsl.backends.trace import PlanningError, PlanRequest, RunError, run_trace
 from rdsl.robots.model import RobotModel
 from rdsl.robots.poses import angular_distance, cvector_to_matrix
 from rdsl.robots.transformation import mirror_y
-
 from tests.pybullet.programs import Builder, cv, jv
 
 PICK = (0.40, 0.20, 0.10, 180.0, 0.0, 90.0)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from rdsl.backends.pybullet.simulator import CollisionChecker, Simulation, adjacent_links
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.model import RobotModel

@@ -8,6 +8,7 @@ import numpy as np
 import pinocchio as pin
 import pybullet
 import pytest
+
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.model import RobotModel
 

@@ -9,6 +9,7 @@ import pinocchio as pin
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
 from rdsl.robots.kinematics import (
     ORIENTATION_TOLERANCE_RAD,
     POSITION_TOLERANCE_M,

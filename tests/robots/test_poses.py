@@ -7,6 +7,7 @@ import math
 import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
+
 from rdsl.robots.poses import (
     angular_distance,
     cvector_to_matrix,

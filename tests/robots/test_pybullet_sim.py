@@ -7,6 +7,7 @@ from collections.abc import Iterator
 
 import pybullet
 import pytest
+
 from rdsl.robots.model import RobotModel
 
 

@@ -6,6 +6,7 @@ import math
 from pathlib import Path
 
 import pytest
+
 from rdsl.robots.library import load_robot_files
 from rdsl.robots.model import RobotModel
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+
 from rdsl.robots.errors import CODES, RobotLoadError
 from rdsl.robots.library import load_robot, load_robot_files, robot_files
 

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from rdsl.robots.errors import CODES, RobotLoadError
 from rdsl.robots.library import load_robot_files, robot_files
 

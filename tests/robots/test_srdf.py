@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+
 from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.srdf import read_srdf
 

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+
 from rdsl.backends.lowered import CVectorValue
 from rdsl.robots import transformation as tf
 from rdsl.robots.poses import angular_distance, cvector_to_matrix

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 import pytest
+
 from rdsl.robots.kinematics import (
     ORIENTATION_TOLERANCE_RAD,
     POSITION_TOLERANCE_M,
