@@ -4,8 +4,8 @@
 - numbers: an `int` for an int-typed expression, else a `float`, in the language's user
   units after unit conversion (metres for `m cm mm`, degrees for `deg rad`);
 - vectors: `CVectorValue` (six numbers: metres, degrees) and `JVectorValue` (degrees or
-  metres per joint) of `rdsl.backends.lowered`, when every element is known;
-- Transformations: the folded `rdsl.robots.transformation.Transformation` of a literal or
+  metres per joint) of `rdsl.ir.program`, when every element is known;
+- Transformations: the folded `rdsl.ir.transformation.Transformation` of a literal or
   a composition of known ones;
 - a variable, when it is declared with an initialiser and assigned nowhere in the program
   (a global read in a function, too: if the function runs before the declaration did, the
@@ -23,7 +23,6 @@ A5), a division by a known zero (`division-by-zero`), and `repeat (n)` with a kn
 from __future__ import annotations
 
 import math
-import operator
 from collections.abc import Callable
 from typing import TypeAlias, TypeGuard
 
@@ -57,14 +56,15 @@ from rdsl.ast_spec.rdsl_nodes import (
     VarUse,
 )
 from rdsl.ast_spec.source import Diagnostic, error
-from rdsl.backends.lowered import CVectorValue, JVectorValue
-from rdsl.robots import transformation as transformation_
-from rdsl.robots.transformation import Transformation
+from rdsl.ir import transformation as transformation_
+from rdsl.ir import values as values_
+from rdsl.ir.transformation import Transformation
+from rdsl.ir.values import Value
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 
 aspect = Aspect(__name__)
 
 Number: TypeAlias = int | float
-Value: TypeAlias = int | float | CVectorValue | JVectorValue | Transformation
 
 UNIT_FACTORS: dict[str, float] = {"m": 1.0, "cm": 0.01, "mm": 0.001, "deg": 1.0,
                                   "rad": 180.0 / math.pi}
@@ -75,7 +75,7 @@ def is_number(value: object) -> TypeGuard[int | float]:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
-INT_LIMIT = 2**63 - 1
+INT_LIMIT = values_.INT_MAX
 """The largest int magnitude folded: a larger one is left to the run time (and every folded
 int converts to a float without overflow)."""
 
@@ -156,29 +156,6 @@ def _jvector(e: JVectorLit) -> Value | None:
 # ---------------------------------------------------------------- arithmetic
 
 
-def _elementwise(op: Callable[[float, float], float], a: Value, b: Value) -> Value | None:
-    """`op` on two numbers, or element-wise on two vectors of one kind and length."""
-    if is_number(a) and is_number(b):
-        return op(a, b)
-    if isinstance(a, CVectorValue) and isinstance(b, CVectorValue):
-        x, y, z, roll, pitch, yaw = (op(p, q) for p, q in zip(a.values, b.values, strict=True))
-        return CVectorValue((x, y, z, roll, pitch, yaw))
-    if (isinstance(a, JVectorValue) and isinstance(b, JVectorValue)
-            and len(a.values) == len(b.values)):
-        return JVectorValue(tuple(op(p, q) for p, q in zip(a.values, b.values, strict=True)))
-    return None
-
-
-def _scaled(vector: Value, op: Callable[[float], float]) -> Value | None:
-    """`op` applied to every element of a vector."""
-    if isinstance(vector, CVectorValue):
-        x, y, z, roll, pitch, yaw = (op(v) for v in vector.values)
-        return CVectorValue((x, y, z, roll, pitch, yaw))
-    if isinstance(vector, JVectorValue):
-        return JVectorValue(tuple(op(v) for v in vector.values))
-    return None
-
-
 def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
     if not _typed(e):
         return None
@@ -188,31 +165,35 @@ def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
     return left, right
 
 
+def _folded(compute: Callable[[], Value]) -> Value | None:
+    """The value the run time computes (the one implementation of A3/A5 arithmetic,
+    `rdsl.ir.values`), or None where the run time would report an error (overflow, a
+    mistyped operand) or the result is not finite: such cases are left to the run time."""
+    try:
+        with np.errstate(over="ignore", invalid="ignore"):  # refused below, not warned
+            return _finite(compute())
+    except (values_.EvaluationError, ValueError, OverflowError):
+        return None
+
+
+def _binary(e: Add | Sub | Mul | Div | Compose, op: str) -> Value | None:
+    both = _operands(e)
+    return None if both is None else _folded(lambda: values_.binary(op, *both))
+
+
 @const_value.equation(Add)
 def _add(e: Add) -> Value | None:
-    both = _operands(e)
-    return None if both is None else _fold(_elementwise(operator.add, *both))
+    return _binary(e, "+")
 
 
 @const_value.equation(Sub)
 def _sub(e: Sub) -> Value | None:
-    both = _operands(e)
-    return None if both is None else _fold(_elementwise(operator.sub, *both))
+    return _binary(e, "-")
 
 
 @const_value.equation(Mul)
 def _mul(e: Mul) -> Value | None:
-    both = _operands(e)
-    if both is None:
-        return None
-    left, right = both
-    if is_number(left) and is_number(right):
-        return _fold(left * right)
-    if is_number(left):
-        return _fold(_scaled(right, lambda v: left * v))
-    if is_number(right):
-        return _fold(_scaled(left, lambda v: v * right))
-    return None
+    return _binary(e, "*")
 
 
 def divides_by_zero(e: Div) -> bool:
@@ -223,29 +204,18 @@ def divides_by_zero(e: Div) -> bool:
 
 @const_value.equation(Div)
 def _div(e: Div) -> Value | None:
-    both = _operands(e)
-    if both is None or divides_by_zero(e):
-        return None
-    left, right = both
-    if not is_number(right):
-        return None
-    if is_number(left):
-        return _fold(left / right)
-    return _fold(_scaled(left, lambda v: v / right))
+    return None if divides_by_zero(e) else _binary(e, "/")
 
 
 @const_value.equation(Neg)
 def _neg(e: Neg) -> Value | None:
     value = const_value(e.operand) if _typed(e) else None
-    if value is None:
-        return None
-    if is_number(value):
-        return _fold(-value)
-    return _scaled(value, operator.neg)
+    return None if value is None else _folded(lambda: values_.negate(value))
 
 
-def _fold(value: Value | None) -> Value | None:
-    return None if value is None else _finite(value)
+@const_value.equation(Compose)
+def _compose(e: Compose) -> Value | None:
+    return _binary(e, "<<")
 
 
 # ---------------------------------------------------------------- Transformations
@@ -259,17 +229,6 @@ def _transformation(build: Callable[[], Transformation]) -> Transformation | Non
             return build()
     except (ValueError, OverflowError):
         return None
-
-
-@const_value.equation(Compose)
-def _compose(e: Compose) -> Value | None:
-    both = _operands(e)
-    if both is None:
-        return None
-    outer, inner = both
-    if isinstance(outer, Transformation) and isinstance(inner, Transformation):
-        return _transformation(lambda: transformation_.compose(outer, inner))
-    return None
 
 
 def scale_factor(e: ScaleLit) -> float | None:

@@ -26,7 +26,7 @@ from rdsl.analysis import robot as robot_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.rdsl_nodes import Call, Expr, JVectorLit, PredefinedFunc
 from rdsl.ast_spec.source import Diagnostic, error
-from rdsl.backends.lowered import JVectorValue
+from rdsl.ir.vectors import JVectorValue
 from rdsl.robots.model import Joint, RobotModel
 
 aspect = Aspect(__name__)

@@ -1,4 +1,4 @@
-"""Lowering: the analysed AST of an error-free program -> `rdsl.backends.lowered.Program`.
+"""Lowering: the analysed AST of an error-free program -> `rdsl.ir.program.Program`.
 
 What the back ends get (`backends/lowered.py`): calls resolved, functions on abstract
 components monomorphised (one copy per concrete receiver, the receiver name replaced by the
@@ -23,7 +23,7 @@ from rdsl.analysis import name_binding as names_
 from rdsl.analysis import types as types_
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.node import Node
-from rdsl.backends import lowered as ir
+from rdsl.ir import program as ir
 
 
 def loc(node: Node) -> ir.Loc:
@@ -274,7 +274,7 @@ def operands(e: ast.Expr) -> list[ast.Expr]:
 
 _BINARY: dict[type, ir.BinaryOp] = {ast.Add: "+", ast.Sub: "-", ast.Mul: "*", ast.Div: "/",
                             ast.Compose: "<<"}
-_TRANSFORM: dict[type, ir.TransformKind] = {
+_TRANSFORM: dict[type, ir.TransformationKind] = {
     ast.MirrorXLit: "MirrorX", ast.MirrorYLit: "MirrorY", ast.MirrorZLit: "MirrorZ",
     ast.RotateXLit: "RotateX", ast.RotateYLit: "RotateY", ast.RotateZLit: "RotateZ",
 }

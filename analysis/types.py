@@ -85,8 +85,8 @@ from rdsl.ast_spec.rdsl_nodes import (
     VarUse,
 )
 from rdsl.ast_spec.source import Diagnostic, error, warning
-from rdsl.backends.lowered import CVectorValue
-from rdsl.robots.transformation import translate_has_angles
+from rdsl.ir.transformation import translate_has_angles
+from rdsl.ir.vectors import CVectorValue
 
 aspect = Aspect(__name__)
 

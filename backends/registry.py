@@ -1,6 +1,6 @@
 """The back-end registry: names -> back ends, built in and from `rdsl.backends` entry points.
 
-A back end runs or builds a lowered program (`rdsl.backends.lowered.Program`); it never redoes
+A back end runs or builds a lowered program (`rdsl.ir.program.Program`); it never redoes
 analysis. Built-in: `trace` (the reference interpreter), `pybullet` (simulation), `cpp`
 (a ROS 2 / MoveIt package). Third-party back ends register an entry point in the group
 `rdsl.backends` whose object follows `Backend`.
@@ -16,8 +16,8 @@ from typing import Protocol
 
 import attrs
 
-from rdsl.backends.lowered import Program
 from rdsl.backends.trace.runner import TraceResult
+from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
 

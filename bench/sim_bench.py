@@ -30,12 +30,12 @@ from pathlib import Path
 
 import attrs
 
-from rdsl.backends.lowered import Program
 from rdsl.backends.pybullet.executor import ExecutorSettings, execute, simulate
 from rdsl.backends.pybullet.planning import model_planner_for
 from rdsl.backends.pybullet.simulator import TIME_STEP, SimulationConfig
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.runner import run_trace
+from rdsl.ir.program import Program
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program

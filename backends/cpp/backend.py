@@ -18,11 +18,11 @@ from pathlib import Path
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.backends.cpp.build import build_cpp
 from rdsl.backends.cpp.package import EXECUTABLE, eigen_include_dir
-from rdsl.backends.lowered import Program
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.errors import RunError
 from rdsl.backends.trace.runner import TraceResult
 from rdsl.backends.trace.trace_format import TraceFormatError, loads
+from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
 CXXFLAGS = ("-std=c++17", "-O1", "-Wall", "-Wextra")

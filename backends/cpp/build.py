@@ -14,9 +14,9 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from rdsl.backends import lowered as ir
 from rdsl.backends.cpp.package import package_files
 from rdsl.backends.output_files import MARKER
+from rdsl.ir import program as ir
 from rdsl.robots.model import RobotModel
 
 """The file that marks a directory as written by rdsl (safe to replace)."""

@@ -24,17 +24,20 @@ from __future__ import annotations
 
 import sys
 import threading
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Literal, TypeVar
 
 import attrs
 
-from rdsl.backends import lowered as ir
 from rdsl.backends.cpp.literals import comment_text, cpp_double, cpp_int, cpp_string
 from rdsl.backends.cpp.names import mangle, unique_names
-from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc, TypeName, VarId
-from rdsl.robots.transformation import Transformation
+from rdsl.ir import program as ir
+from rdsl.ir import values
+from rdsl.ir.program import Loc, TypeName, VarId
+from rdsl.ir.transformation import Transformation
+from rdsl.ir.vectors import CVectorValue, JVectorValue
+from rdsl.ir.walk import own_expressions, statements
 
 CPP_TYPES: dict[str, str] = {
     "int": "rdsl_rt::Int",
@@ -98,31 +101,6 @@ class VarInfo:
     storage: Literal["global", "local", "param"]
 
 
-def walk(stmts: tuple[ir.Stmt, ...]) -> Iterator[ir.Stmt]:
-    """Every statement, nested blocks included, in program order."""
-    for s in stmts:
-        yield s
-        if isinstance(s, ir.Repeat | ir.Transform):
-            yield from walk(s.body)
-
-
-def value_type(value: object) -> TypeName | None:
-    """The rdsl type of a lowered constant (None for anything that is not a value)."""
-    if isinstance(value, bool):
-        return None
-    if isinstance(value, int):
-        return "int"
-    if isinstance(value, float):
-        return "float"
-    if isinstance(value, CVectorValue):
-        return "CVector"
-    if isinstance(value, JVectorValue):
-        return "JVector"
-    if isinstance(value, Transformation):
-        return "Transformation"
-    return None
-
-
 def binary_type(op: str, a: TypeName, b: TypeName) -> TypeName | None:
     """The result type of `a op b` (A3, A5), None where the operation does not exist."""
     if op == "<<":
@@ -149,7 +127,7 @@ def _floats(values: tuple[float, ...]) -> str:
 
 def const_code(value: object, loc: Loc) -> tuple[str, TypeName]:
     """A lowered constant as a C++ expression, and its type."""
-    kind = value_type(value)
+    kind = values.value_type(value)
     if isinstance(value, int) and kind == "int":
         try:
             return cpp_int(value), "int"
@@ -334,7 +312,7 @@ class Names:
 def program_names(program: ir.Program) -> Names:
     """Unique, mangled C++ names; every VarId gets one (globals first, in program order)."""
     declared: list[tuple[VarId, str, TypeName, Literal["global", "local", "param"]]] = []
-    for s in walk(program.body):
+    for s in statements(program.body):
         if isinstance(s, ir.Declare):
             declared.append((s.var, s.name, s.type, "global"))
     per_function: dict[str, list[VarId]] = {}
@@ -343,7 +321,7 @@ def program_names(program: ir.Program) -> Names:
         for p in f.params:
             declared.append((p.var, p.name, p.type, "param"))
             own.append(p.var)
-        for s in walk(f.body):
+        for s in statements(f.body):
             if isinstance(s, ir.Declare):
                 declared.append((s.var, s.name, s.type, "local"))
                 own.append(s.var)
@@ -413,7 +391,7 @@ class _FunctionWriter:
 
     def statement(self, stmt: ir.Stmt, depth: int) -> None:
         self.comment(depth, stmt.loc, type(stmt).__name__)
-        ordered = any(needs_order(e) for e in _expressions_of(stmt))
+        ordered = any(needs_order(e) for e in own_expressions(stmt))
         exprs = _Expressions(self, ordered)
         try:
             body = self._simple(stmt, exprs)
@@ -523,24 +501,6 @@ class _FunctionWriter:
             self.emit(depth + 1, "}")
         self.emit(depth, "}")
         self.last_comment_line = 0
-
-
-def _expressions_of(stmt: ir.Stmt) -> list[ir.Expr]:
-    """The expressions a statement evaluates itself (not those of its nested block)."""
-    match stmt:
-        case ir.Declare(init=init):
-            return [] if init is None else [init]
-        case ir.Assign(value=value) | ir.Return(value=value):
-            return [value]
-        case ir.Call(arguments=args):
-            return list(args)
-        case ir.Motion(target=target):
-            return [] if target is None else [target]
-        case ir.Repeat(count=count):
-            return [] if count is None else [count]
-        case ir.Transform(transformation=t):
-            return [t]
-    return []
 
 
 def _signature(function: ir.Function, names: Names, qualified: bool) -> str:

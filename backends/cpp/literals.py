@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 
-INT_MIN, INT_MAX = -(2**63), 2**63 - 1
+from rdsl.ir.values import INT_MAX, INT_MIN
 
 
 def cpp_double(x: float) -> str:

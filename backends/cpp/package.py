@@ -12,11 +12,11 @@ from importlib import metadata, resources
 from pathlib import Path
 from xml.sax.saxutils import escape
 
-from rdsl.backends import lowered as ir
 from rdsl.backends.cpp.codegen import class_source, program_names, read_source, with_deep_stack
 from rdsl.backends.cpp.literals import comment_text
 from rdsl.backends.cpp.robot_data import controllers_yaml, description_source
-from rdsl.backends.trace.interpreter import has_forever_repeat
+from rdsl.ir import program as ir
+from rdsl.ir.walk import has_forever_repeat
 from rdsl.robots.model import RobotModel
 
 EXECUTORS = ("moveit", "trace")

@@ -18,9 +18,10 @@ import math
 
 import attrs
 
-from rdsl.backends import lowered as ir
 from rdsl.backends.cpp.literals import cpp_double, cpp_string
 from rdsl.backends.trace.planner import joint_specs
+from rdsl.ir import program as ir
+from rdsl.ir.walk import bodies, statements
 from rdsl.robots.model import RobotModel
 
 
@@ -36,11 +37,8 @@ class Controller:
 def component_joints(program: ir.Program) -> dict[str, tuple[str, ...]]:
     """The joints of every component the program knows (its motions' joints win)."""
     joints = {c: tuple(js) for c, js in program.component_joints.items()}
-    bodies = [program.body, *(f.body for f in program.functions.values())]
-    from rdsl.backends.cpp.codegen import walk
-
-    for body in bodies:
-        for s in walk(body):
+    for body in bodies(program):
+        for s in statements(body):
             if isinstance(s, ir.Motion):
                 joints.setdefault(s.component, s.joints)
     return joints

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from rdsl.backends.lowered import Program
 from rdsl.backends.pybullet.executor import execute
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.runner import TraceResult
+from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
 

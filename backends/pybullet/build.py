@@ -18,7 +18,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rdsl.backends.lowered import Program
 from rdsl.backends.output_files import MARKER, write_text_atomically
 from rdsl.backends.pybullet.executor import execute
 from rdsl.backends.registry import RunOptions
@@ -26,6 +25,7 @@ from rdsl.backends.trace.errors import RunError
 from rdsl.backends.trace.runner import TraceResult
 from rdsl.backends.trace.timeline import timeline_svg
 from rdsl.backends.trace.trace_format import Trace, dumps
+from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
 """The file that marks a directory as made by `rdsl build` (shared with the C++ back end)."""

@@ -39,7 +39,6 @@ import numpy as np
 import numpy.typing as npt
 
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
-from rdsl.backends.lowered import Loc, Program
 from rdsl.backends.pybullet.planning import ModelPlanner, model_planner_for
 from rdsl.backends.pybullet.simulator import (
     CollisionChecker,
@@ -52,8 +51,9 @@ from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.errors import RunError, run_error
 from rdsl.backends.trace.runner import TraceResult, run_trace
 from rdsl.backends.trace.trace_format import Trace, TraceEvent, TraceMotion, TraceSync
+from rdsl.ir.poses import matrix_to_si
+from rdsl.ir.program import Loc, Program
 from rdsl.robots.model import RobotModel
-from rdsl.robots.poses import matrix_to_si
 
 FrameSink = Callable[[npt.NDArray[np.uint8]], None]
 

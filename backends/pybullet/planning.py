@@ -21,7 +21,6 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from rdsl.backends.lowered import CVectorValue, JVectorValue
 from rdsl.backends.pybullet.trajectory import (
     JointLimits,
     TrajectoryError,
@@ -37,9 +36,10 @@ from rdsl.backends.trace.planner import (
     joint_specs,
     jvector_to_si,
 )
+from rdsl.ir.poses import cvector_to_matrix
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.model import RobotModel
-from rdsl.robots.poses import cvector_to_matrix
 
 
 def describe_pose(values: tuple[float, ...]) -> str:

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from rdsl.backends.lowered import Program
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.planner import MotionPlanner, unit_planner_for
 from rdsl.backends.trace.runner import TraceResult, run_trace
+from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
 

@@ -12,7 +12,7 @@ import math
 from collections.abc import Sequence
 
 from rdsl.backends.trace.trace_format import Trace, TraceMotion
-from rdsl.robots.poses import angular_distance, rpy_to_matrix
+from rdsl.ir.poses import angular_distance, rpy_to_matrix
 
 
 def _close(a: float, b: float, tol: float) -> bool:

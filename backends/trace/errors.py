@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic, Span, error, render_text
-from rdsl.backends.lowered import Loc
+from rdsl.ir.program import Loc
 
 if TYPE_CHECKING:
     from rdsl.backends.trace.trace_format import Trace

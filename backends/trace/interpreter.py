@@ -23,16 +23,18 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Generator, Iterator
+from collections.abc import Generator
 from typing import Literal, TypeAlias, cast
 
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic, warning
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc, TypeName, VarId
 from rdsl.backends.trace.errors import RunError, call_note, compress_call_notes, run_error, span_of
-from rdsl.backends.trace.values import (
+from rdsl.ir import program as ir
+from rdsl.ir import transformation as tf
+from rdsl.ir.program import Loc, TypeName, VarId
+from rdsl.ir.transformation import Transformation
+from rdsl.ir.values import (
     EvaluationError,
     Value,
     binary,
@@ -43,8 +45,8 @@ from rdsl.backends.trace.values import (
     type_of,
     widen,
 )
-from rdsl.robots import transformation as tf
-from rdsl.robots.transformation import Transformation
+from rdsl.ir.vectors import CVectorValue, JVectorValue
+from rdsl.ir.walk import bodies, statements
 
 MAX_CALL_DEPTH = 100
 """Calls nested deeper than this stop the run (unbounded recursion; Part A has no `if`)."""
@@ -156,28 +158,16 @@ class _Env:
     cursor: _Cursor
 
 
-def _walk(stmts: tuple[ir.Stmt, ...]) -> Iterator[ir.Stmt]:
-    for s in stmts:
-        yield s
-        if isinstance(s, ir.Repeat | ir.Transform):
-            yield from _walk(s.body)
-
-
-def has_forever_repeat(program: ir.Program) -> bool:
-    """Whether a `repeat` without count occurs anywhere (top level or a function)."""
-    bodies = [program.body, *(f.body for f in program.functions.values())]
-    return any(isinstance(s, ir.Repeat) and s.count is None for b in bodies for s in _walk(b))
-
-
 class Interpreter:
     """Runs one lowered program; `events()` is the generator described in the module doc."""
 
     def __init__(self, program: ir.Program) -> None:
         self.program = program
-        self.global_ids = frozenset(s.var for s in _walk(program.body) if isinstance(s, ir.Declare))
+        self.global_ids = frozenset(
+            s.var for s in statements(program.body) if isinstance(s, ir.Declare))
         types: dict[VarId, TypeName] = {}
-        for body in [program.body, *(f.body for f in program.functions.values())]:
-            types.update({s.var: s.type for s in _walk(body) if isinstance(s, ir.Declare)})
+        for body in bodies(program):
+            types.update({s.var: s.type for s in statements(body) if isinstance(s, ir.Declare)})
         for f in program.functions.values():
             types.update({p.var: p.type for p in f.params})
         self.var_types = types

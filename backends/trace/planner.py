@@ -15,8 +15,8 @@ from typing import TYPE_CHECKING, Literal, Protocol, cast
 
 import attrs
 
-from rdsl.backends.lowered import CVectorValue, JVectorValue
-from rdsl.robots.poses import Pose6, cvector_to_matrix, matrix_to_si
+from rdsl.ir.poses import Pose6, cvector_to_matrix, matrix_to_si
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 
 if TYPE_CHECKING:
     from rdsl.robots.model import RobotModel

@@ -24,19 +24,19 @@ from collections.abc import Mapping
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.backends.lowered import Loc, Program
 from rdsl.backends.trace.errors import RunError, run_error
 from rdsl.backends.trace.interpreter import (
     IterationEvent,
     MotionEvent,
     SyncEvent,
     WarningEvent,
-    has_forever_repeat,
     program_events,
 )
 from rdsl.backends.trace.planner import MotionPlanner, PlannedMotion, PlanningError, PlanRequest
 from rdsl.backends.trace.schedule import ScheduleState, place_motion, place_sync
 from rdsl.backends.trace.trace_format import Trace, TraceEvent, TraceMotion, TraceSync
+from rdsl.ir.program import Loc, Program
+from rdsl.ir.walk import has_forever_repeat
 
 DEFAULT_FOREVER_LIMIT = 60.0
 """Seconds after which a `repeat` forever is cut when no `max_time` is given."""

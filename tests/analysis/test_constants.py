@@ -1,5 +1,5 @@
 """Constant folding (analysis/constants.py): numbers in user units, vectors, Transformations
-folded with rdsl.robots.transformation, through never-assigned variables; Scale <= 0 and
+folded with rdsl.ir.transformation, through never-assigned variables; Scale <= 0 and
 division by zero; a hypothesis oracle against Python's own arithmetic."""
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ from rdsl.analysis import constants
 from rdsl.api import check_source
 from rdsl.ast_spec.rdsl_nodes import Compilation, Expr, VarDecl
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.backends.lowered import CVectorValue, JVectorValue
-from rdsl.robots import transformation as tf
+from rdsl.ir import transformation as tf
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 from tests.analysis.expectations import model
 
 

@@ -7,7 +7,8 @@ import pytest
 from rdsl.analysis.lowering import lower, number_value
 from rdsl.api import check_source
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.backends import lowered as ir
+from rdsl.ir import program as ir
+from rdsl.ir.vectors import CVectorValue
 from tests.analysis.expectations import model
 
 
@@ -52,7 +53,7 @@ def test_units_are_converted_to_metres_and_degrees() -> None:
     (declare,) = program.body
     assert isinstance(declare, ir.Declare) and isinstance(declare.init, ir.Const)
     value = declare.init.value
-    assert isinstance(value, ir.CVectorValue)
+    assert isinstance(value, CVectorValue)
     assert value.values == pytest.approx((0.025, 0.02, 0.5, 90.0, 0.0, 90.0))
 
 

@@ -27,10 +27,10 @@ from trace_builders import (
 )
 
 from rdsl.ast_spec.source import render_text
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Loc
 from rdsl.backends.trace import RunError, run_trace, unit_planner_for
 from rdsl.backends.trace.errors import MAX_CALL_NOTES, call_note, compress_call_notes
+from rdsl.ir import program as ir
+from rdsl.ir.program import Loc
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program

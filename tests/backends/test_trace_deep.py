@@ -28,11 +28,12 @@ from trace_builders import (
     var,
 )
 
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import JVectorValue, Loc
 from rdsl.backends.trace import RunError, run_trace, unit_planner_for
 from rdsl.backends.trace.interpreter import MotionEvent, program_events
-from rdsl.backends.trace.values import EvaluationError, Value, binary, negate
+from rdsl.ir import program as ir
+from rdsl.ir.program import Loc
+from rdsl.ir.values import EvaluationError, Value, binary, negate
+from rdsl.ir.vectors import JVectorValue
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program

@@ -24,9 +24,9 @@ from trace_builders import (
 )
 
 from rdsl.ast_spec.source import Severity, render_text
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Loc
 from rdsl.backends.trace import RunError, run_trace
+from rdsl.ir import program as ir
+from rdsl.ir.program import Loc
 
 P = cv(0.4, 0.2, 0.25, 180, 0, 90)
 

@@ -23,8 +23,6 @@ from trace_builders import (
     var,
 )
 
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc
 from rdsl.backends.trace import run_trace
 from rdsl.backends.trace.interpreter import (
     IterationEvent,
@@ -33,6 +31,9 @@ from rdsl.backends.trace.interpreter import (
     WarningEvent,
     program_events,
 )
+from rdsl.ir import program as ir
+from rdsl.ir.program import Loc
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 
 
 def targets(prog: ir.Program) -> list[object]:

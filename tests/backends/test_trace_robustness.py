@@ -21,12 +21,12 @@ from trace_builders import (
     unit_planner,
 )
 
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Loc, TypeName
 from rdsl.backends.trace import RunError, run_trace
 from rdsl.backends.trace.trace_format import dumps as trace_dumps
 from rdsl.backends.trace.trace_format import loads
-from rdsl.robots import transformation as tf
+from rdsl.ir import program as ir
+from rdsl.ir import transformation as tf
+from rdsl.ir.program import Loc, TypeName
 
 VARS = ("a@1", "b@2", "c@3")
 TYPES = ("int", "float", "CVector", "JVector", "Transformation")

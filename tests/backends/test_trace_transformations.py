@@ -27,11 +27,11 @@ from trace_builders import (
     var,
 )
 
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Function
 from rdsl.backends.trace import TraceMotion, run_trace
-from rdsl.robots import transformation as tf
-from rdsl.robots.poses import angular_distance, rpy_to_matrix
+from rdsl.ir import program as ir
+from rdsl.ir import transformation as tf
+from rdsl.ir.poses import angular_distance, rpy_to_matrix
+from rdsl.ir.program import Function
 
 PI = math.pi
 P = cv(0.4, 0.2, 0.25, 180, 0, 90)  # the YuMi left arm above the table

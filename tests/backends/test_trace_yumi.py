@@ -9,9 +9,9 @@ from typing import Literal
 import pytest
 from trace_builders import FILE, jv
 
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import Loc
 from rdsl.backends.trace import RunError, joint_specs, run_trace, unit_planner_for
+from rdsl.ir import program as ir
+from rdsl.ir.program import Loc
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 

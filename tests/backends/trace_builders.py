@@ -11,10 +11,11 @@ from __future__ import annotations
 import math
 from typing import Literal, cast
 
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc, TypeName
 from rdsl.backends.trace import JointSpec, UnitPlanner
-from rdsl.robots.transformation import Transformation
+from rdsl.ir import program as ir
+from rdsl.ir.program import Loc, TypeName
+from rdsl.ir.transformation import Transformation
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 
 FILE = "test.rdsl"
 ORDER = (1, 2, 7, 3, 4, 5, 6)  # the YuMi's chain order of its joints, base to flange

@@ -18,10 +18,10 @@ from pathlib import Path
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.backends import lowered as ir
 from rdsl.backends.cpp import build_cpp
 from rdsl.backends.cpp.package import eigen_include_dir
 from rdsl.backends.trace import RunError, Trace, loads, run_trace, unit_planner_for
+from rdsl.ir import program as ir
 from rdsl.robots.model import RobotModel
 
 TOL = 1e-9

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from rdsl.backends import lowered as ir
 from rdsl.backends.cpp import MARKER, build_cpp
+from rdsl.ir import program as ir
 from rdsl.robots.model import RobotModel
 from tests.backends.trace_builders import cv, move, program
 

@@ -11,9 +11,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc, TypeName
-from rdsl.robots import transformation as tf
+from rdsl.ir import program as ir
+from rdsl.ir import transformation as tf
+from rdsl.ir.program import Loc, TypeName
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 from rdsl.robots.model import RobotModel
 from tests.backends.trace_builders import COMPONENT_JOINTS, program
 from tests.cpp.harness import Compiler, assert_same_run, run_both

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from rdsl.backends import lowered as ir
 from rdsl.backends.cpp import build_cpp
+from rdsl.ir import program as ir
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 from tests.backends.trace_builders import (

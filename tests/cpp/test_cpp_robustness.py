@@ -14,8 +14,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from rdsl.backends import lowered as ir
 from rdsl.backends.cpp import build_cpp
+from rdsl.ir import program as ir
 from rdsl.robots.model import RobotModel
 from tests.cpp.harness import CXXFLAGS, eigen
 

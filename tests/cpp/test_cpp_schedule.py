@@ -16,7 +16,7 @@ from typing import Any
 
 import pytest
 
-from rdsl.backends import lowered as ir
+from rdsl.ir import program as ir
 from rdsl.robots.model import RobotModel
 from tests.cpp.harness import Compiler, assert_same_run, run_both
 

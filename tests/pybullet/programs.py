@@ -9,12 +9,13 @@ import math
 
 import numpy as np
 
-from rdsl.backends import lowered as ir
-from rdsl.backends.lowered import CVectorValue, JVectorValue, Loc
 from rdsl.backends.trace.trace_format import Trace, TraceMotion
+from rdsl.ir import program as ir
+from rdsl.ir.poses import angular_distance, rpy_to_matrix
+from rdsl.ir.program import Loc
+from rdsl.ir.transformation import Transformation
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 from rdsl.robots.model import RobotModel
-from rdsl.robots.poses import angular_distance, rpy_to_matrix
-from rdsl.robots.transformation import Transformation
 
 FILE = "sim_test.rdsl"
 

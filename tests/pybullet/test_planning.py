@@ -5,14 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rdsl.backends.lowered import CVectorValue, JVectorValue
 from rdsl.backends.pybullet.planning import model_planner_for
 from rdsl.backends.pybullet.trajectory import joint_limits, rest_to_rest_duration
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.trace import PlanningError, PlanRequest, RunError, run_trace
+from rdsl.ir.poses import angular_distance, cvector_to_matrix
+from rdsl.ir.transformation import mirror_y
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 from rdsl.robots.model import RobotModel
-from rdsl.robots.poses import angular_distance, cvector_to_matrix
-from rdsl.robots.transformation import mirror_y
 from tests.pybullet.programs import Builder, cv, jv
 
 PICK = (0.40, 0.20, 0.10, 180.0, 0.0, 90.0)

@@ -13,8 +13,8 @@ from hypothesis import strategies as st
 from rdsl.backends.pybullet.executor import execute
 from rdsl.backends.pybullet.planning import model_planner_for
 from rdsl.backends.registry import RunOptions
+from rdsl.ir.poses import matrix_to_si
 from rdsl.robots.library import load_robot
-from rdsl.robots.poses import matrix_to_si
 from tests.pybullet.programs import Builder, jv, pose_errors
 
 YUMI = load_robot("yumi")

@@ -1,4 +1,4 @@
-"""Pose conversions (rdsl.robots.poses): URDF rpy convention, CVector <-> 4x4, distances."""
+"""Pose conversions (rdsl.ir.poses): URDF rpy convention, CVector <-> 4x4, distances."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
-from rdsl.robots.poses import (
+from rdsl.ir.poses import (
     angular_distance,
     cvector_to_matrix,
     cvector_to_si,

@@ -10,10 +10,10 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from rdsl.backends.lowered import CVectorValue
-from rdsl.robots import transformation as tf
-from rdsl.robots.poses import angular_distance, cvector_to_matrix
-from rdsl.robots.transformation import Transformation, apply_cvector, apply_pose, compose
+from rdsl.ir import transformation as tf
+from rdsl.ir.poses import angular_distance, cvector_to_matrix
+from rdsl.ir.transformation import Transformation, apply_cvector, apply_pose, compose
+from rdsl.ir.vectors import CVectorValue
 
 degrees = st.floats(-720.0, 720.0, allow_nan=False)
 coordinates = st.floats(-2.0, 2.0, allow_nan=False)

@@ -12,7 +12,7 @@ analysis is already decided here, so no back end redoes it:
 - statically known Transformations are folded to `Const` values of `Transformation`.
 
 Run-time values (`Value`): `int`, `float`, `CVectorValue`, `JVectorValue`, and
-`rdsl.robots.transformation.Transformation`. Back ends convert to SI (metres, radians) at
+`rdsl.ir.transformation.Transformation`. Back ends convert to SI (metres, radians) at
 the motion, where the joint types are known.
 
 Plain frozen data: back ends pattern-match on the classes.
@@ -23,6 +23,8 @@ from __future__ import annotations
 from typing import Literal, TypeAlias
 
 import attrs
+
+from rdsl.ir.transformation import TransformationKind
 
 TypeName: TypeAlias = Literal["void", "int", "float", "CVector", "JVector", "Transformation"]
 VarId: TypeAlias = str
@@ -39,20 +41,6 @@ class Loc:
     col: int
     end_line: int = 0
     end_col: int = 0
-
-
-@attrs.frozen
-class CVectorValue:
-    """A Cartesian pose `[x y z roll pitch yaw]`: metres and degrees (LANGUAGE.md A4)."""
-
-    values: tuple[float, float, float, float, float, float]
-
-
-@attrs.frozen
-class JVectorValue:
-    """One value per joint, degrees for revolute and metres for prismatic joints."""
-
-    values: tuple[float, ...]
 
 
 # --- expressions -------------------------------------------------------------------------
@@ -82,9 +70,6 @@ class Unary:
 
 
 BinaryOp: TypeAlias = Literal["+", "-", "*", "/", "<<"]
-TransformKind: TypeAlias = Literal[
-    "Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX", "MirrorY", "MirrorZ"
-]
 
 
 @attrs.frozen
@@ -116,7 +101,7 @@ class MakeJVector:
 class MakeTransformation:
     """A transformation constructor whose argument is not statically known."""
 
-    kind: TransformKind
+    kind: TransformationKind
     argument: Expr | None  # CVector for Translate, number for Scale/Rotate*, None for Mirror*
     loc: Loc
     type: TypeName = "Transformation"

@@ -29,8 +29,8 @@ from typing import Literal, TypeAlias
 import attrs
 import numpy as np
 
-from rdsl.backends.lowered import CVectorValue
-from rdsl.robots.poses import Matrix, cvector_to_matrix, matrix_to_cvector
+from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
+from rdsl.ir.vectors import CVectorValue
 
 Vec3: TypeAlias = tuple[float, float, float]
 Mat3: TypeAlias = tuple[Vec3, Vec3, Vec3]

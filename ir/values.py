@@ -12,8 +12,9 @@ import math
 from collections.abc import Callable
 from typing import TypeAlias, cast
 
-from rdsl.backends.lowered import CVectorValue, JVectorValue, TypeName
-from rdsl.robots.transformation import Transformation
+from rdsl.ir.program import TypeName
+from rdsl.ir.transformation import Transformation
+from rdsl.ir.vectors import CVectorValue, JVectorValue
 
 Value: TypeAlias = int | float | CVectorValue | JVectorValue | Transformation
 Vector: TypeAlias = CVectorValue | JVectorValue
@@ -27,9 +28,10 @@ class EvaluationError(Exception):
         self.code = code
 
 
-def type_of(value: Value) -> TypeName:
+def value_type(value: object) -> TypeName | None:
+    """The rdsl type of a value; None for anything that is not one (a bool, say)."""
     if isinstance(value, bool):
-        raise TypeError("bool is not an rdsl value")
+        return None
     if isinstance(value, int):
         return "int"
     if isinstance(value, float):
@@ -38,7 +40,17 @@ def type_of(value: Value) -> TypeName:
         return "CVector"
     if isinstance(value, JVectorValue):
         return "JVector"
-    return "Transformation"
+    if isinstance(value, Transformation):
+        return "Transformation"
+    return None
+
+
+def type_of(value: Value) -> TypeName:
+    """The rdsl type of a value; TypeError for an object that is not an rdsl value."""
+    name = value_type(value)
+    if name is None:
+        raise TypeError(f"{value!r} is not an rdsl value")
+    return name
 
 
 def describe(value: Value) -> str:

@@ -1,0 +1,19 @@
+"""The vector values of the language (LANGUAGE.md A4), in the user units it writes them in."""
+
+from __future__ import annotations
+
+import attrs
+
+
+@attrs.frozen
+class CVectorValue:
+    """A Cartesian pose `[x y z roll pitch yaw]`: metres and degrees (LANGUAGE.md A4)."""
+
+    values: tuple[float, float, float, float, float, float]
+
+
+@attrs.frozen
+class JVectorValue:
+    """One value per joint, degrees for revolute and metres for prismatic joints."""
+
+    values: tuple[float, ...]
