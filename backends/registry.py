@@ -16,7 +16,7 @@ from typing import Protocol
 
 import attrs
 
-from rdsl.backends.trace.runner import TraceResult
+from rdsl.backends.result import RunResult
 from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
@@ -34,13 +34,34 @@ class RunOptions:
     progress: bool = False  # a progress bar (only on a terminal)
 
 
+@attrs.frozen
+class BuildOptions:
+    """How to build a program (the `rdsl build` options)."""
+
+    executor: str = "moveit"  # "moveit" | "trace" (cpp back end)
+    force: bool = False  # write into a directory that rdsl did not create
+    run: RunOptions = RunOptions()  # for a back end that runs the program to build (pybullet)
+
+
+class BuildUnsupported(Exception):
+    """The back end writes no build output (the message says what to use instead)."""
+
+
 class Backend(Protocol):
     """What `rdsl run` and `rdsl build` need of a back end."""
 
     name: str
 
-    def run(self, program: Program, model: RobotModel, options: RunOptions) -> TraceResult:
+    def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
         """Execute the program; raise `RunError` (with the trace so far) on a run-time error."""
+        ...
+
+    def build(self, program: Program, model: RobotModel, out_dir: Path,
+              options: BuildOptions) -> RunResult | None:
+        """Write the back end's output into `out_dir`; the run's result if building ran the
+        program. Raises `BuildUnsupported` if it builds nothing, `RunError` on a run-time
+        error, `FileExistsError`/`NotADirectoryError`/`PermissionError` for a directory it
+        must not or cannot write."""
         ...
 
 

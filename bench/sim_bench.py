@@ -30,8 +30,8 @@ from pathlib import Path
 
 import attrs
 
+from rdsl.backends.planning.model_planner import model_planner_for
 from rdsl.backends.pybullet.executor import ExecutorSettings, execute, simulate
-from rdsl.backends.pybullet.planning import model_planner_for
 from rdsl.backends.pybullet.simulator import TIME_STEP, SimulationConfig
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace.runner import run_trace

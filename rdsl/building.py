@@ -1,7 +1,8 @@
 """`rdsl build`: check and lower a program, then hand it to a back end that writes DIR.
 
-The back ends own their output format; this module only refuses bad output directories up
-front and routes to the back end (`cpp`: a ROS 2 package, `pybullet`: a simulation record).
+The back ends own their output format; this module finds the back end in the registry
+(`rdsl.backends.registry`, as `rdsl run` does) and turns what it refuses into a `BuildError`
+(`cpp`: a ROS 2 package, `pybullet`: a simulation record).
 """
 
 from __future__ import annotations
@@ -11,8 +12,8 @@ from pathlib import Path
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace.errors import RunError
+from rdsl.backends.errors import RunError
+from rdsl.backends.registry import BuildOptions, BuildUnsupported, RunOptions, get_backend
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 
@@ -37,17 +38,16 @@ def build_file(path: Path, model: RobotModel, backend: str, out_dir: Path,
         return BuildOutcome(tuple(result.diagnostics), result.sources, failed=True)
     diagnostics = list(result.diagnostics)
     try:
-        if backend == "pybullet":
-            from rdsl.backends.pybullet.build import build_pybullet
-
-            ran = build_pybullet(program, model, out_dir, options, force=force)
+        chosen = get_backend(backend)
+    except KeyError:
+        raise BuildError(f"unknown back end {backend!r}") from None
+    try:
+        ran = chosen.build(program, model, out_dir,
+                           BuildOptions(executor=executor, force=force, run=options))
+        if ran is not None:
             diagnostics.extend(ran.warnings)
-        elif backend == "cpp":
-            from rdsl.backends.cpp.build import build_cpp
-
-            build_cpp(program, model, out_dir, executor=executor, force=force)
-        else:
-            raise BuildError(f"unknown back end {backend!r}")
+    except BuildUnsupported as err:
+        raise BuildError(str(err)) from None
     except RunError as err:
         diagnostics.append(err.diagnostic)
         return BuildOutcome(tuple(diagnostics), result.sources, failed=True)

@@ -170,7 +170,7 @@ def run_run(args: argparse.Namespace) -> int:
         if outcome.trace.motions:
             from rich.console import Console
 
-            from rdsl.backends.trace.summary import print_summary
+            from rdsl.backends.summary import print_summary
 
             # A pipe or a log file gets the full table, not rich's 80-column default.
             print_summary(outcome.trace, None if sys.stdout.isatty() else Console(width=110))

@@ -13,11 +13,11 @@ import attrs
 
 from rdsl.api import CheckResult, check_file
 from rdsl.ast_spec.source import Diagnostic
+from rdsl.backends.errors import RunError
 from rdsl.backends.output_files import write_text_atomically
 from rdsl.backends.registry import RunOptions, get_backend
-from rdsl.backends.trace.errors import RunError
-from rdsl.backends.trace.timeline import timeline_svg
-from rdsl.backends.trace.trace_format import Trace, dumps
+from rdsl.backends.timeline import timeline_svg
+from rdsl.backends.trace_format import Trace, dumps
 from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 

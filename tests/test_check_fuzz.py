@@ -16,8 +16,8 @@ from hypothesis import strategies as st
 from rdsl.analysis.lowering import lower
 from rdsl.api import InputError, check_file, check_source
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.backends.trace.errors import RunError
-from rdsl.backends.trace.planner import unit_planner_for
+from rdsl.backends.errors import RunError
+from rdsl.backends.planning.planner import unit_planner_for
 from rdsl.backends.trace.runner import run_trace
 from tests.analysis.expectations import model
 

@@ -18,10 +18,10 @@ from pathlib import Path
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.backends.cpp.build import build_cpp
 from rdsl.backends.cpp.package import EXECUTABLE, eigen_include_dir
-from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace.errors import RunError
-from rdsl.backends.trace.runner import TraceResult
-from rdsl.backends.trace.trace_format import TraceFormatError, loads
+from rdsl.backends.errors import RunError
+from rdsl.backends.registry import BuildOptions, RunOptions
+from rdsl.backends.result import RunResult
+from rdsl.backends.trace_format import TraceFormatError, loads
 from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
@@ -65,7 +65,13 @@ def compile_trace_program(package: Path) -> Path:
 class CppBackend:
     name = "cpp"
 
-    def run(self, program: Program, model: RobotModel, options: RunOptions) -> TraceResult:
+    def build(self, program: Program, model: RobotModel, out_dir: Path,
+              options: BuildOptions) -> RunResult | None:
+        """Write the ROS 2 package (`options.executor`: "moveit" or "trace")."""
+        build_cpp(program, model, out_dir, executor=options.executor, force=options.force)
+        return None
+
+    def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
         """Generate, compile and run; RunError (with the trace so far) on a run-time error."""
         with tempfile.TemporaryDirectory(prefix="rdsl-cpp-") as tmp:
             package = Path(tmp) / "package"
@@ -89,4 +95,4 @@ class CppBackend:
         if ran.returncode != 0:
             raise CppToolchainError(f"the generated program exited with {ran.returncode}: "
                                     f"{ran.stderr[:2000]}")
-        return TraceResult(trace, tuple(d for d in diagnostics if d not in errors))
+        return RunResult(trace, tuple(d for d in diagnostics if d not in errors))

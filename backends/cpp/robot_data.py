@@ -19,7 +19,7 @@ import math
 import attrs
 
 from rdsl.backends.cpp.literals import cpp_double, cpp_string
-from rdsl.backends.trace.planner import joint_specs
+from rdsl.backends.planning.planner import joint_specs
 from rdsl.ir import program as ir
 from rdsl.ir.walk import bodies, statements
 from rdsl.robots.model import RobotModel

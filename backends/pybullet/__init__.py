@@ -1,13 +1,11 @@
 """The PyBullet back end: plan (`model` time model), then simulate (`physics` time model).
 
 Public API:
-- `PyBulletBackend` (registry entry `pybullet`): `run(program, model, options) -> TraceResult`;
-- `build_pybullet(program, model, out_dir, options, force=False) -> TraceResult` (`build.py`);
+- `PyBulletBackend` (registry entry `pybullet`): `run(program, model, options) -> RunResult`;
+- `build_pybullet(program, model, out_dir, options, force=False) -> RunResult` (`build.py`);
 - `execute(program, model, options, settings=None, final_image=None)` and `simulate(...)`
   (`executor.py`);
-- `model_planner_for(model, start_state=None) -> ModelPlanner` (`planning.py`): the trace
-  back end's `model` time model;
-- `JointTrajectory`, `joint_limits(model)` (`trajectory.py`); `Simulation`,
-  `CollisionChecker` (`simulator.py`).
-Modules are imported on use: `import rdsl.backends.pybullet.planning` does not start PyBullet.
+- `Simulation`, `CollisionChecker` (`simulator.py`).
+It plans with `rdsl.backends.planning` (`model_planner_for`, `JointTrajectory`), which needs no
+simulator. Modules are imported on use: importing this package does not start PyBullet.
 """

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from rdsl.backends.pybullet.executor import execute
-from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace.runner import TraceResult
+from rdsl.backends.registry import BuildOptions, RunOptions
+from rdsl.backends.result import RunResult
 from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
@@ -19,7 +21,14 @@ class PyBulletBackend:
 
     name = "pybullet"
 
-    def run(self, program: Program, model: RobotModel, options: RunOptions) -> TraceResult:
+    def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
         """Run the program in simulation; RunError (with the trace so far) on a run-time
         error or, under "stop", a collision."""
         return execute(program, model, options)
+
+    def build(self, program: Program, model: RobotModel, out_dir: Path,
+              options: BuildOptions) -> RunResult | None:
+        """Simulate and write trace.json, timeline.svg and final.png into `out_dir`."""
+        from rdsl.backends.pybullet.build import build_pybullet
+
+        return build_pybullet(program, model, out_dir, options.run, force=options.force)

@@ -18,17 +18,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from rdsl.backends.errors import RunError
 from rdsl.backends.output_files import MARKER, write_text_atomically
 from rdsl.backends.pybullet.executor import execute
 from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace.errors import RunError
-from rdsl.backends.trace.runner import TraceResult
-from rdsl.backends.trace.timeline import timeline_svg
-from rdsl.backends.trace.trace_format import Trace, dumps
+from rdsl.backends.result import RunResult
+from rdsl.backends.timeline import timeline_svg
+from rdsl.backends.trace_format import Trace, dumps
 from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
-"""The file that marks a directory as made by `rdsl build` (shared with the C++ back end)."""
 OUTPUTS = ("trace.json", "timeline.svg", "final.png")
 
 
@@ -64,7 +63,7 @@ def _write_traces(trace: Trace, components: tuple[str, ...], out_dir: Path) -> N
 
 
 def build_pybullet(program: Program, model: RobotModel, out_dir: Path, options: RunOptions,
-                   force: bool = False) -> TraceResult:
+                   force: bool = False) -> RunResult:
     """Simulate `program` and write trace.json, timeline.svg and final.png into `out_dir`."""
     out_dir = Path(out_dir)
     prepare_directory(out_dir, force)

@@ -39,18 +39,19 @@ import numpy as np
 import numpy.typing as npt
 
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
-from rdsl.backends.pybullet.planning import ModelPlanner, model_planner_for
+from rdsl.backends.errors import RunError, run_error
+from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
+from rdsl.backends.planning.trajectory import JointTrajectory, trajectory_for
 from rdsl.backends.pybullet.simulator import (
     CollisionChecker,
     PyBulletError,
     Simulation,
     SimulationConfig,
 )
-from rdsl.backends.pybullet.trajectory import JointTrajectory, trajectory_for
 from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace.errors import RunError, run_error
-from rdsl.backends.trace.runner import TraceResult, run_trace
-from rdsl.backends.trace.trace_format import Trace, TraceEvent, TraceMotion, TraceSync
+from rdsl.backends.result import RunResult
+from rdsl.backends.trace.runner import run_trace
+from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion, TraceSync
 from rdsl.ir.poses import matrix_to_si
 from rdsl.ir.program import Loc, Program
 from rdsl.robots.model import RobotModel
@@ -270,7 +271,7 @@ def _measured_sync(sync: TraceSync, motions: tuple[TraceMotion, ...]) -> TraceSy
 class Simulated:
     """A simulated run: its result and the measured joint values at the end (SI, by name)."""
 
-    result: TraceResult
+    result: RunResult
     final_joints: dict[str, float]
 
 
@@ -311,7 +312,7 @@ def simulate(program: Program, model: RobotModel, plan: Trace, planner: ModelPla
                 width, height = settings.frame_size
                 final_frame(sim.render(width * 2, height * 2))
         final_joints, _ = sim.joint_state()
-        return Simulated(TraceResult(run.trace(), tuple(run.warnings)), final_joints)
+        return Simulated(RunResult(run.trace(), tuple(run.warnings)), final_joints)
 
 
 def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions,
@@ -351,7 +352,7 @@ def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions
 
 def execute(program: Program, model: RobotModel, options: RunOptions,
             settings: ExecutorSettings | None = None,
-            final_image: Path | None = None) -> TraceResult:
+            final_image: Path | None = None) -> RunResult:
     """Plan and simulate `program`; write `options.record` (GIF) and `final_image` (PNG).
 
     Raises RunError for a run-time error of the plan (an unreachable pose, ...: the motions
@@ -376,7 +377,7 @@ def execute(program: Program, model: RobotModel, options: RunOptions,
         if err.trace is None:
             raise
         planning_error, plan, plan_warnings = err, err.trace, ()
-    result: TraceResult | None = None
+    result: RunResult | None = None
     try:
         result = simulate(program, model, plan, planner, options, settings, sink, final).result
     except PyBulletError as err:
@@ -387,7 +388,7 @@ def execute(program: Program, model: RobotModel, options: RunOptions,
                       frames, settings.frame_interval, final_image, finals)
     if planning_error is not None:
         raise RunError(planning_error.diagnostic, result.trace)
-    return TraceResult(result.trace, (*plan_warnings, *result.warnings))
+    return RunResult(result.trace, (*plan_warnings, *result.warnings))
 
 
 def _write_images(file: str, trace: Trace | None, record: Path | None,

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
-from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace.planner import MotionPlanner, unit_planner_for
-from rdsl.backends.trace.runner import TraceResult, run_trace
+from pathlib import Path
+
+from rdsl.backends.planning.planner import MotionPlanner, unit_planner_for
+from rdsl.backends.registry import BuildOptions, BuildUnsupported, RunOptions
+from rdsl.backends.result import RunResult
+from rdsl.backends.trace.runner import run_trace
 from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
 
@@ -15,7 +18,7 @@ def planner_for(model: RobotModel, time_model: str,
     the redundant joints pulled toward `start_state`)."""
     if time_model == "unit":
         return unit_planner_for(model)
-    from rdsl.backends.pybullet.planning import model_planner_for
+    from rdsl.backends.planning.model_planner import model_planner_for
 
     return model_planner_for(model, start_state)
 
@@ -23,7 +26,12 @@ def planner_for(model: RobotModel, time_model: str,
 class TraceBackend:
     name = "trace"
 
-    def run(self, program: Program, model: RobotModel, options: RunOptions) -> TraceResult:
+    def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
         planner = planner_for(model, options.time_model, options.start_state)
         start = model.start_configuration(options.start_state)
         return run_trace(program, planner, options.max_time, start_joints=start)
+
+    def build(self, program: Program, model: RobotModel, out_dir: Path,
+              options: BuildOptions) -> RunResult | None:
+        raise BuildUnsupported("the trace back end builds nothing; use rdsl run --backend "
+                               "trace --trace OUT.json, or build --backend cpp|pybullet")

@@ -29,7 +29,7 @@ from typing import Literal, TypeAlias, cast
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic, warning
-from rdsl.backends.trace.errors import RunError, call_note, compress_call_notes, run_error, span_of
+from rdsl.backends.errors import RunError, call_note, compress_call_notes, run_error, span_of
 from rdsl.ir import program as ir
 from rdsl.ir import transformation as tf
 from rdsl.ir.program import Loc, TypeName, VarId

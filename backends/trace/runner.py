@@ -24,7 +24,9 @@ from collections.abc import Mapping
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.backends.trace.errors import RunError, run_error
+from rdsl.backends.errors import RunError, run_error
+from rdsl.backends.planning.planner import MotionPlanner, PlannedMotion, PlanningError, PlanRequest
+from rdsl.backends.result import RunResult
 from rdsl.backends.trace.interpreter import (
     IterationEvent,
     MotionEvent,
@@ -32,9 +34,8 @@ from rdsl.backends.trace.interpreter import (
     WarningEvent,
     program_events,
 )
-from rdsl.backends.trace.planner import MotionPlanner, PlannedMotion, PlanningError, PlanRequest
 from rdsl.backends.trace.schedule import ScheduleState, place_motion, place_sync
-from rdsl.backends.trace.trace_format import Trace, TraceEvent, TraceMotion, TraceSync
+from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion, TraceSync
 from rdsl.ir.program import Loc, Program
 from rdsl.ir.walk import has_forever_repeat
 
@@ -43,14 +44,6 @@ DEFAULT_FOREVER_LIMIT = 60.0
 MAX_IDLE_ITERATIONS = 10_000
 LONG_LOOP = 1_000
 """A `repeat` with more iterations still to come than this is watched for the time limit."""
-
-
-@attrs.frozen
-class TraceResult:
-    """A finished run: the trace and the run-time warnings (A10 diagnostics)."""
-
-    trace: Trace
-    warnings: tuple[Diagnostic, ...] = ()
 
 
 @attrs.define
@@ -162,7 +155,7 @@ def run_trace(
     max_time: float | None = None,
     *,
     start_joints: Mapping[str, float] | None = None,
-) -> TraceResult:
+) -> RunResult:
     """Run `program` under `planner`'s time model; raise RunError (with the trace so far).
 
     `start_joints` are the SI joint values of the start state (A9: `--start-state`); joints
@@ -199,4 +192,4 @@ def run_trace(
         raise RunError(err.diagnostic, rec.trace()) from None
     finally:
         events.close()
-    return TraceResult(rec.trace(), tuple(rec.warnings))
+    return RunResult(rec.trace(), tuple(rec.warnings))

@@ -27,8 +27,9 @@ from trace_builders import (
 )
 
 from rdsl.ast_spec.source import render_text
-from rdsl.backends.trace import RunError, run_trace, unit_planner_for
-from rdsl.backends.trace.errors import MAX_CALL_NOTES, call_note, compress_call_notes
+from rdsl.backends.errors import MAX_CALL_NOTES, RunError, call_note, compress_call_notes
+from rdsl.backends.planning.planner import unit_planner_for
+from rdsl.backends.trace import run_trace
 from rdsl.ir import program as ir
 from rdsl.ir.program import Loc
 from rdsl.robots.library import load_robot

@@ -28,7 +28,9 @@ from trace_builders import (
     var,
 )
 
-from rdsl.backends.trace import RunError, run_trace, unit_planner_for
+from rdsl.backends.errors import RunError
+from rdsl.backends.planning.planner import unit_planner_for
+from rdsl.backends.trace import run_trace
 from rdsl.backends.trace.interpreter import MotionEvent, program_events
 from rdsl.ir import program as ir
 from rdsl.ir.program import Loc

@@ -9,8 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from rdsl.backends.errors import RunError
+from rdsl.backends.planning.planner import unit_planner_for
 from rdsl.backends.registry import RunOptions, get_backend
-from rdsl.backends.trace import RunError, Trace, run_trace, unit_planner_for
+from rdsl.backends.trace import run_trace
+from rdsl.backends.trace_format import Trace
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program

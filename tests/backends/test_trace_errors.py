@@ -24,7 +24,8 @@ from trace_builders import (
 )
 
 from rdsl.ast_spec.source import Severity, render_text
-from rdsl.backends.trace import RunError, run_trace
+from rdsl.backends.errors import RunError
+from rdsl.backends.trace import run_trace
 from rdsl.ir import program as ir
 from rdsl.ir.program import Loc
 

@@ -11,20 +11,20 @@ import attrs
 import pytest
 from trace_builders import cv, jv, move, num, program, repeat, state, sync, unit_planner
 
-from rdsl.backends.trace import (
+from rdsl.backends.compare import trace_differences
+from rdsl.backends.summary import render_summary
+from rdsl.backends.timeline import timeline_svg, write_timeline
+from rdsl.backends.trace import run_trace
+from rdsl.backends.trace_format import (
     Trace,
+    TraceEvent,
     TraceFormatError,
     dumps,
     loads,
     read_trace,
-    render_summary,
-    run_trace,
-    timeline_svg,
-    trace_differences,
-    write_timeline,
+    trace_to_json,
     write_trace,
 )
-from rdsl.backends.trace.trace_format import TraceEvent, trace_to_json
 
 SVG = "{http://www.w3.org/2000/svg}"
 

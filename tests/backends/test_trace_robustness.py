@@ -21,9 +21,10 @@ from trace_builders import (
     unit_planner,
 )
 
-from rdsl.backends.trace import RunError, run_trace
-from rdsl.backends.trace.trace_format import dumps as trace_dumps
-from rdsl.backends.trace.trace_format import loads
+from rdsl.backends.errors import RunError
+from rdsl.backends.trace import run_trace
+from rdsl.backends.trace_format import dumps as trace_dumps
+from rdsl.backends.trace_format import loads
 from rdsl.ir import program as ir
 from rdsl.ir import transformation as tf
 from rdsl.ir.program import Loc, TypeName

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from trace_builders import cv, jv, move, num, program, repeat, state, sync, unit_planner
 
-from rdsl.backends.trace import Trace, run_trace
+from rdsl.backends.trace import run_trace
 from rdsl.backends.trace.runner import DEFAULT_FOREVER_LIMIT
+from rdsl.backends.trace_format import Trace
 
 HOME = jv(0, -130, 30, 0, 40, 0, 135)
 A = cv(0.4, 0.2, 0.25, 180, 0, 90)

@@ -27,7 +27,8 @@ from trace_builders import (
     var,
 )
 
-from rdsl.backends.trace import TraceMotion, run_trace
+from rdsl.backends.trace import run_trace
+from rdsl.backends.trace_format import TraceMotion
 from rdsl.ir import program as ir
 from rdsl.ir import transformation as tf
 from rdsl.ir.poses import angular_distance, rpy_to_matrix

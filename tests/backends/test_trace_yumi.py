@@ -9,7 +9,9 @@ from typing import Literal
 import pytest
 from trace_builders import FILE, jv
 
-from rdsl.backends.trace import RunError, joint_specs, run_trace, unit_planner_for
+from rdsl.backends.errors import RunError
+from rdsl.backends.planning.planner import joint_specs, unit_planner_for
+from rdsl.backends.trace import run_trace
 from rdsl.ir import program as ir
 from rdsl.ir.program import Loc
 from rdsl.robots.library import load_robot

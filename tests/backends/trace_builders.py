@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from typing import Literal, cast
 
-from rdsl.backends.trace import JointSpec, UnitPlanner
+from rdsl.backends.planning.planner import JointSpec, UnitPlanner
 from rdsl.ir import program as ir
 from rdsl.ir.program import Loc, TypeName
 from rdsl.ir.transformation import Transformation

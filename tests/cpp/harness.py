@@ -20,7 +20,10 @@ import attrs
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends.cpp import build_cpp
 from rdsl.backends.cpp.package import eigen_include_dir
-from rdsl.backends.trace import RunError, Trace, loads, run_trace, unit_planner_for
+from rdsl.backends.errors import RunError
+from rdsl.backends.planning.planner import unit_planner_for
+from rdsl.backends.trace import run_trace
+from rdsl.backends.trace_format import Trace, loads
 from rdsl.ir import program as ir
 from rdsl.robots.model import RobotModel
 

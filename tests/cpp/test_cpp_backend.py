@@ -7,8 +7,10 @@ from pathlib import Path
 
 import pytest
 
+from rdsl.backends.errors import RunError
+from rdsl.backends.planning.planner import unit_planner_for
 from rdsl.backends.registry import RunOptions, get_backend
-from rdsl.backends.trace import RunError, run_trace, unit_planner_for
+from rdsl.backends.trace import run_trace
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 from tests.backends.trace_builders import jv, move, program, state

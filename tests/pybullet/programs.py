@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from rdsl.backends.trace.trace_format import Trace, TraceMotion
+from rdsl.backends.trace_format import Trace, TraceMotion
 from rdsl.ir import program as ir
 from rdsl.ir.poses import angular_distance, rpy_to_matrix
 from rdsl.ir.program import Loc

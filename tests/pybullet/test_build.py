@@ -8,9 +8,10 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
+from rdsl.backends.errors import RunError
 from rdsl.backends.pybullet.build import MARKER, BuildDirectoryError, build_pybullet
 from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace import RunError, read_trace
+from rdsl.backends.trace_format import read_trace
 from rdsl.ir import program as ir
 from rdsl.robots.model import RobotModel
 from tests.pybullet.programs import Builder, cv, jv

@@ -9,7 +9,7 @@ import pytest
 from PIL import Image
 
 from rdsl.backends.registry import RunOptions
-from rdsl.backends.trace.trace_format import Trace, read_trace
+from rdsl.backends.trace_format import Trace, read_trace
 from rdsl.robots.library import load_robot
 from rdsl.running import run_file
 from tests.pybullet.programs import (

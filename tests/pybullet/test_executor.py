@@ -9,11 +9,12 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
+from rdsl.backends.errors import RunError
+from rdsl.backends.planning.model_planner import model_planner_for
 from rdsl.backends.pybullet.executor import Simulated, execute, simulate
-from rdsl.backends.pybullet.planning import model_planner_for
 from rdsl.backends.registry import RunOptions, get_backend
-from rdsl.backends.trace import RunError, loads, run_trace
-from rdsl.backends.trace.trace_format import dumps
+from rdsl.backends.trace import run_trace
+from rdsl.backends.trace_format import dumps, loads
 from rdsl.ir import program as ir
 from rdsl.ir.transformation import mirror_y
 from rdsl.robots.model import RobotModel

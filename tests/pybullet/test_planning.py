@@ -5,13 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rdsl.backends.pybullet.planning import model_planner_for
-from rdsl.backends.pybullet.trajectory import joint_limits, rest_to_rest_duration
+from rdsl.backends.errors import RunError
+from rdsl.backends.planning.model_planner import model_planner_for
+from rdsl.backends.planning.planner import PlanningError, PlanRequest
+from rdsl.backends.planning.trajectory import rest_to_rest_duration
 from rdsl.backends.registry import RunOptions, get_backend
-from rdsl.backends.trace import PlanningError, PlanRequest, RunError, run_trace
+from rdsl.backends.trace import run_trace
 from rdsl.ir.poses import angular_distance, cvector_to_matrix
 from rdsl.ir.transformation import mirror_y
 from rdsl.ir.vectors import CVectorValue, JVectorValue
+from rdsl.robots.limits import joint_limits
 from rdsl.robots.model import RobotModel
 from tests.pybullet.programs import Builder, cv, jv
 

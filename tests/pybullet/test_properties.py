@@ -10,8 +10,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from rdsl.backends.planning.model_planner import model_planner_for
 from rdsl.backends.pybullet.executor import execute
-from rdsl.backends.pybullet.planning import model_planner_for
 from rdsl.backends.registry import RunOptions
 from rdsl.ir.poses import matrix_to_si
 from rdsl.robots.library import load_robot

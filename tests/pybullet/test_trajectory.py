@@ -9,12 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rdsl.backends.pybullet.trajectory import (
-    JointLimits,
-    JointTrajectory,
-    joint_limits,
-    rest_to_rest_duration,
-)
+from rdsl.backends.planning.trajectory import JointTrajectory, rest_to_rest_duration
+from rdsl.robots.limits import JointLimits, joint_limits
 from rdsl.robots.model import RobotModel
 
 ARM = [JointLimits(3.14, 6.28, 62.8)] * 4 + [JointLimits(6.98, 13.96, 139.6)] * 3

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from xml.sax.saxutils import escape, quoteattr
 
-from rdsl.backends.trace.trace_format import Trace
+from rdsl.backends.trace_format import Trace
 
 ROW_HEIGHT = 28
 BAR_HEIGHT = 18

@@ -21,13 +21,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from rdsl.backends.pybullet.trajectory import (
-    JointLimits,
-    TrajectoryError,
-    joint_limits,
-    rest_to_rest_duration,
-)
-from rdsl.backends.trace.planner import (
+from rdsl.backends.planning.planner import (
     JointSpec,
     PlannedMotion,
     PlanningError,
@@ -36,9 +30,11 @@ from rdsl.backends.trace.planner import (
     joint_specs,
     jvector_to_si,
 )
+from rdsl.backends.planning.trajectory import TrajectoryError, rest_to_rest_duration
 from rdsl.ir.poses import cvector_to_matrix
 from rdsl.ir.vectors import CVectorValue, JVectorValue
 from rdsl.robots.kinematics import ChainKinematics
+from rdsl.robots.limits import JointLimits, joint_limits
 from rdsl.robots.model import RobotModel
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from rdsl.backends.trace.trace_format import Trace, TraceMotion
+from rdsl.backends.trace_format import Trace, TraceMotion
 from rdsl.ir.poses import angular_distance, rpy_to_matrix
 
 

@@ -11,7 +11,7 @@ import io
 from rich.console import Console
 from rich.table import Table
 
-from rdsl.backends.trace.trace_format import Trace
+from rdsl.backends.trace_format import Trace
 
 
 def summary_table(trace: Trace) -> Table:

@@ -12,7 +12,7 @@ from rdsl.ast_spec.source import Diagnostic, Span, error, render_text
 from rdsl.ir.program import Loc
 
 if TYPE_CHECKING:
-    from rdsl.backends.trace.trace_format import Trace
+    from rdsl.backends.trace_format import Trace
 
 
 def span_of(file: str, loc: Loc) -> Span:
