@@ -32,10 +32,32 @@ def summary_table(trace: Trace) -> Table:
         table.add_row(name, str(len(mine)), f"{busy:.3f}", f"{min(m.start for m in mine):.3f}",
                       f"{max(m.end for m in mine):.3f}", f"{share:.0%}")
     table.caption = (f"{len(trace.motions)} motions, {len(trace.syncs)} syncs, "
-                     f"{len(trace.events)} events"
-                     + "".join(f"; {e.kind} at {e.time:g} s (line {e.line})"
-                               for e in trace.events[:3]))
+                     f"{len(trace.events)} events" + "".join(f"; {item}"
+                                                          for item in event_lines(trace)))
     return table
+
+
+MAX_EVENT_LINES = 10
+"""At most this many kinds of event are listed; the caption counts the rest."""
+
+
+def event_lines(trace: Trace) -> list[str]:
+    """The events as the summary lists them: identical ones (same kind, links, line and time
+    to the millisecond) once with a count, in order of first occurrence, so that the listed
+    counts add up to the number of events."""
+    counts: dict[tuple[str, tuple[str, ...], int, str], int] = {}
+    for e in trace.events:
+        key = (e.kind, e.links or (), e.line, f"{e.time:.3f}")
+        counts[key] = counts.get(key, 0) + 1
+    lines = []
+    for (kind, links, line, time), count in counts.items():
+        between = f" {' - '.join(links)}" if links else ""
+        repeat = f" (x{count})" if count > 1 else ""
+        lines.append(f"{kind}{between} at {time} s (line {line}){repeat}")
+    if len(lines) > MAX_EVENT_LINES:
+        hidden = sum(list(counts.values())[MAX_EVENT_LINES:])
+        lines = [*lines[:MAX_EVENT_LINES], f"{hidden} more events"]
+    return lines
 
 
 def render_summary(trace: Trace, width: int = 100) -> str:

@@ -1,12 +1,14 @@
 """The `rdsl` command line: parses arguments and wires the stages; no analysis lives here.
 
-Exit codes (DESIGN.md): 0 ok (warnings allowed), 1 the program has errors, 2 usage or
-unreadable input. Diagnostics go to stderr; `--format json` prints them to stdout.
+Exit codes (docs/design.md): 0 ok (warnings allowed), 1 the program has errors, 2 usage or
+unreadable input, 130 interrupted (Ctrl-C; what the run did so far is written). Diagnostics
+go to stderr; `--format json` prints them to stdout.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -17,16 +19,18 @@ from rdsl.ast_spec.source import Diagnostic, Span, error, render_all_text, rende
 from rdsl.backends.registry import RunOptions
 from rdsl.robots.library import ROBOT_NAMES
 from rdsl.robots.model import RobotModel
+from rdsl.usage import Given, option_problems, output_problems
 
 EXIT_OK = 0
 EXIT_PROGRAM_ERRORS = 1
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130  # Ctrl-C: 128 + SIGINT, as shells report it
 
 
 def add_robot_arguments(parser: argparse.ArgumentParser) -> None:
     group = parser.add_argument_group("robot (default: yumi)")
-    group.add_argument("--robot", choices=ROBOT_NAMES, default="yumi",
-                       help="a robot of the library")
+    group.add_argument("--robot", choices=ROBOT_NAMES,
+                       help="a robot of the library (default: yumi)")
     group.add_argument("--urdf", type=Path, help="any robot: its URDF (with --srdf)")
     group.add_argument("--srdf", type=Path, help="any robot: its SRDF (with --urdf)")
 
@@ -70,7 +74,7 @@ def build_parser() -> argparse.ArgumentParser:
     build.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
                        help="the directory to write (refused if rdsl did not create it, "
                        "unless --force)")
-    build.add_argument("--executor", choices=("moveit", "trace"), default="moveit",
+    build.add_argument("--executor", choices=("moveit", "trace"),
                        help="cpp: execute with MoveIt (default) or print a trace, no ROS")
     build.add_argument("--force", action="store_true",
                        help="write into DIR even if rdsl did not create it")
@@ -79,7 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def add_run_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--time-model", choices=("unit", "model"), default="model",
+    parser.add_argument("--time-model", choices=("unit", "model"),
                         help="trace back end: every motion 1 s (unit) or its planned "
                         "trajectory duration (model, default)")
     parser.add_argument("--start-state", metavar="NAME",
@@ -89,8 +93,9 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--gui", action="store_true", help="pybullet: open a window")
     parser.add_argument("--record", type=Path, metavar="OUT.gif",
                         help="pybullet: record the run as an animated GIF")
-    parser.add_argument("--on-collision", choices=("warn", "stop"), default="warn",
-                        help="pybullet: what a collision between robot links does")
+    parser.add_argument("--on-collision", choices=("warn", "stop"),
+                        help="pybullet: what a collision between robot links does "
+                        "(default: warn)")
 
 
 def report(diagnostics: Sequence[Diagnostic], sources: dict[str, str], fmt: str) -> None:
@@ -116,10 +121,36 @@ def input_sources(diagnostics: Sequence[Diagnostic]) -> dict[str, str]:
 
 
 def load_model(args: argparse.Namespace) -> RobotModel:
-    return resolve_robot(args.robot, args.urdf, args.srdf)
+    return resolve_robot(args.robot or "yumi", args.urdf, args.srdf)
+
+
+class UsageError(Exception):
+    """The command line asks for something that cannot be done or would do nothing."""
+
+
+def given_options(args: argparse.Namespace) -> Given:
+    return Given(command=args.command, backend=args.backend, robot=args.robot,
+                 urdf=args.urdf, srdf=args.srdf, time_model=args.time_model,
+                 max_time=args.max_time, gui=args.gui, record=args.record,
+                 on_collision=args.on_collision, start_state=args.start_state,
+                 executor=getattr(args, "executor", None), trace=getattr(args, "trace", None),
+                 timeline=getattr(args, "timeline", None), output=getattr(args, "output", None))
+
+
+def check_usage(args: argparse.Namespace) -> None:
+    """Raise UsageError naming every option problem and every output path that cannot be
+    written, before anything runs."""
+    given = given_options(args)
+    problems = option_problems(given) + output_problems(given)
+    if problems:
+        raise UsageError("\n".join(problems))
 
 
 def run_check(args: argparse.Namespace) -> int:
+    problems = option_problems(Given(command="check", backend="", robot=args.robot,
+                                     urdf=args.urdf, srdf=args.srdf))
+    if problems:
+        raise UsageError("\n".join(problems))
     try:
         model = load_model(args)
         if args.profile:
@@ -138,9 +169,10 @@ def run_check(args: argparse.Namespace) -> int:
 
 
 def run_options(args: argparse.Namespace) -> RunOptions:
-    return RunOptions(time_model=args.time_model, start_state=args.start_state,
+    return RunOptions(time_model=args.time_model or "model", start_state=args.start_state,
                       max_time=args.max_time, gui=args.gui, record=args.record,
-                      on_collision=args.on_collision, progress=sys.stdout.isatty())
+                      on_collision=args.on_collision or "warn",
+                      progress=sys.stdout.isatty())
 
 
 def start_state_problem(model: RobotModel, state: str | None) -> Diagnostic | None:
@@ -155,6 +187,7 @@ def start_state_problem(model: RobotModel, state: str | None) -> Diagnostic | No
 def run_run(args: argparse.Namespace) -> int:
     from rdsl.running import run_file, write_outputs
 
+    check_usage(args)
     try:
         model = load_model(args)
         problem = start_state_problem(model, args.start_state)
@@ -180,13 +213,14 @@ def run_run(args: argparse.Namespace) -> int:
 def run_build(args: argparse.Namespace) -> int:
     from rdsl.building import BuildError, build_file
 
+    check_usage(args)
     try:
         model = load_model(args)
         problem = start_state_problem(model, args.start_state)
         if problem is not None:
             raise InputError([problem])
         outcome = build_file(args.file, model, args.backend, args.output, run_options(args),
-                             executor=args.executor, force=args.force)
+                             executor=args.executor or "moveit", force=args.force)
     except InputError as exc:
         report(exc.diagnostics, input_sources(exc.diagnostics), "text")
         return EXIT_USAGE
@@ -212,7 +246,23 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
     try:
-        return COMMANDS[args.command](args)
+        code = COMMANDS[args.command](args)
+        sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
+        return code
+    except UsageError as exc:
+        for line in str(exc).splitlines():
+            print(f"rdsl {args.command}: error: {line}", file=sys.stderr)
+        return EXIT_USAGE
     except KeyboardInterrupt:
         print("rdsl: interrupted", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        # The reader went away (`rdsl check ... | head -1`): stop quietly, as Unix tools do.
+        # Later writes to the dead pipe go to /dev/null, so the exit flush cannot fail.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                os.dup2(devnull, stream.fileno())
+            except (OSError, ValueError):
+                pass
+        return EXIT_OK
