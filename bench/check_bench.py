@@ -34,10 +34,10 @@ import attrs
 
 from rdsl.analysis.language import language
 from rdsl.api import check_source
-from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.source import Diagnostic, render_all_text
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
+from rdsl.syntax.parse import parse_program
 
 SIZES = (1_000, 10_000, 100_000)
 GOAL_10K_SECONDS = 1.0

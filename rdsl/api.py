@@ -14,12 +14,12 @@ from pathlib import Path
 
 import attrs
 
-from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.rdsl_nodes import Compilation
 from rdsl.ast_spec.source import Diagnostic, Span, error, has_errors, sort_diagnostics
 from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.library import load_robot, load_robot_files
 from rdsl.robots.model import RobotModel
+from rdsl.syntax.parse import parse_program
 
 MAX_SOURCE_BYTES = 16 * 1024 * 1024
 """Larger source files are refused with a diagnostic (no robot program is that long)."""

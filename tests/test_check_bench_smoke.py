@@ -20,9 +20,9 @@ from types import ModuleType
 import pytest
 
 from rdsl.api import check_source
-from rdsl.ast_spec import parse
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
+from rdsl.syntax import parse
 
 BENCH_DIR = Path(__file__).resolve().parent.parent / "bench"
 

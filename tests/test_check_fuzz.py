@@ -1,7 +1,7 @@
 """Fuzzing `check` (parse and full analysis) with hypothesis: random bytes, random token
 streams and mutations of valid programs never raise; they give positioned diagnostics.
 
-The parser has its own fuzz tests (tests/frontend/test_parse_fuzz.py); these go through
+The parser has its own fuzz tests (tests/syntax/test_parse_fuzz.py); these go through
 `rdsl.api`, so every analysis aspect runs on whatever parses, and lowering and the trace back
 end run on whatever checks clean.
 """

@@ -9,11 +9,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rdsl.analysis import components, language
-from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.rdsl_nodes import Compilation, CompUse
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
+from rdsl.syntax.parse import parse_program
 
 
 @cache

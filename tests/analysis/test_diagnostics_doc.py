@@ -55,13 +55,10 @@ def test_corrected_example_checks_clean(code: str) -> None:
 def emitted_codes() -> set[str]:
     """Codes passed as string literals to error()/warning() in the program-facing stages."""
     codes: set[str] = set()
-    # The framework's own modules (grammar reader, codegen, nodes) report on .ast files,
-    # not on rdsl programs; their codes are documented in docs/framework.md.
-    framework = {"grammar.py", "codegen.py", "node.py", "source.py"}
-    for folder in ("analysis", "ast_spec"):
+    # The framework's own modules (ast_spec/: grammar reader, codegen, nodes) report on .ast
+    # files, not on rdsl programs; their codes are documented in docs/framework.md.
+    for folder in ("syntax", "analysis"):
         for path in (ROOT / folder).glob("*.py"):
-            if folder == "ast_spec" and path.name in framework:
-                continue
             for node in ast.walk(ast.parse(path.read_text())):
                 if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
                         and node.func.id in {"error", "warning"} and len(node.args) >= 2

@@ -9,10 +9,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rdsl.analysis import joint_targets, language
-from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.rdsl_nodes import Compilation
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
+from rdsl.syntax.parse import parse_program
 
 
 @cache

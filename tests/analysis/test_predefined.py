@@ -5,10 +5,10 @@ from __future__ import annotations
 from functools import cache
 
 from rdsl.analysis import function_lookup, language, predefined, robot
-from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.rdsl_nodes import Call, Compilation, PredefinedFunc
 from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
+from rdsl.syntax.parse import parse_program
 
 
 @cache

@@ -2,7 +2,7 @@
 clean, adapted to the YuMi's and the Panda's component names and completed with the
 declarations the thesis leaves out. Examples that need Part B (`getPosition`, `if`,
 `FromFunction`) are not valid under Part A and are left out; their syntax is tested in
-tests/frontend/test_parse_examples.py."""
+tests/syntax/test_parse_examples.py."""
 
 from __future__ import annotations
 

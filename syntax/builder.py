@@ -18,9 +18,9 @@ from collections.abc import Callable, Sequence
 from typing import Any, Final
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.ast_spec.lexer import Token, is_int_text
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.source import Span
+from rdsl.syntax.lexer import Token, is_int_text
 
 #: Binary operators by token type: (precedence, node class); higher binds tighter, all are
 #: left-associative (LANGUAGE.md A2). Part B adds comparisons and `&& ||` here.

@@ -7,7 +7,7 @@ terminal name (the names `rdsl.lark` declares) and reports what is wrong without
 `1.2.3`, `12abc`), `unterminated-comment`. Inside comments any character is allowed.
 
 The result still contains `NEWLINE` tokens; the off-side rule, brackets and vector element
-separation are `rdsl.ast_spec.indenter`'s job. White space and comments leave no token.
+separation are `rdsl.syntax.indenter`'s job. White space and comments leave no token.
 
 A unit word (`deg rad m cm mm`) is a `UNIT` token when it directly follows a number on the
 same line (`90 deg`, `25mm`); anywhere else it is an ordinary name, so variables may still be

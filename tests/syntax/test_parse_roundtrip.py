@@ -11,10 +11,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.ast_spec.lexer import KEYWORDS, UNITS
-from rdsl.ast_spec.parse import parse_program
-from tests.frontend.sexpr import sexpr
-from tests.frontend.unparse import unparse
+from rdsl.syntax.lexer import KEYWORDS, UNITS
+from rdsl.syntax.parse import parse_program
+from tests.syntax.sexpr import sexpr
+from tests.syntax.unparse import unparse
 
 NAMES = st.one_of(
     st.sampled_from(["x", "left_arm", "Arm", "_p2", "moveTo", "isX", "Scale_", "repeat1",

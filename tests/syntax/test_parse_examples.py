@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import pytest
 
-from rdsl.ast_spec.parse import parse_program
-from tests.frontend.sexpr import parse_ok, stmts
+from rdsl.syntax.parse import parse_program
 from tests.language_md import LANGUAGE_MD_EXAMPLE
+from tests.syntax.sexpr import parse_ok, stmts
 
 
 def test_language_md_example() -> None:

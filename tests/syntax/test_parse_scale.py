@@ -6,7 +6,7 @@ from __future__ import annotations
 import time
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.ast_spec.parse import parse_bytes, parse_program
+from rdsl.syntax.parse import parse_bytes, parse_program
 
 BODY = """\
 left_arm is Arm

@@ -10,8 +10,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rdsl.ast_spec.parse import ParseResult, parse_bytes, parse_program
 from rdsl.ast_spec.source import Severity, render_all_text
+from rdsl.syntax.parse import ParseResult, parse_bytes, parse_program
 
 
 def diagnose(text: str) -> list[tuple[int, int, str]]:

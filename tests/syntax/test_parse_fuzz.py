@@ -10,9 +10,9 @@ import re
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from rdsl.ast_spec.parse import ParseResult, parse_bytes, parse_program
 from rdsl.ast_spec.source import Severity, has_errors, render_all_text
-from tests.frontend.test_parse_examples import LANGUAGE_MD_EXAMPLE, VALID_EXAMPLES
+from rdsl.syntax.parse import ParseResult, parse_bytes, parse_program
+from tests.syntax.test_parse_examples import LANGUAGE_MD_EXAMPLE, VALID_EXAMPLES
 
 CODES = {"syntax-error", "tab-indent", "bad-dedent", "unterminated-comment", "bad-character",
          "bad-number", "bad-encoding", "unclosed-bracket"}

@@ -8,8 +8,8 @@ import pytest
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.source import Span
-from tests.frontend.sexpr import parse_ok
-from tests.frontend.test_parse_examples import LANGUAGE_MD_EXAMPLE, VALID_EXAMPLES
+from tests.syntax.sexpr import parse_ok
+from tests.syntax.test_parse_examples import LANGUAGE_MD_EXAMPLE, VALID_EXAMPLES
 
 
 def text_at(text: str, span: Span) -> str:

@@ -35,10 +35,10 @@ from lark.lexer import Lexer
 from lark.parsers.lalr_analysis import Shift
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.ast_spec.builder import Builder
-from rdsl.ast_spec.indenter import Layout, layout
-from rdsl.ast_spec.lexer import Token, tokenize
 from rdsl.ast_spec.source import Diagnostic, Span, error, has_errors, sort_diagnostics
+from rdsl.syntax.builder import Builder
+from rdsl.syntax.indenter import Layout, layout
+from rdsl.syntax.lexer import Token, tokenize
 
 
 @attrs.frozen
@@ -151,7 +151,7 @@ class _NoLexer(Lexer):
 @functools.cache
 def _tables() -> _Tables:
     """Generate the tables once (`strict`: a grammar conflict is an error, not a guess)."""
-    grammar = resources.files("rdsl.ast_spec").joinpath("rdsl.lark").read_text("utf-8")
+    grammar = resources.files("rdsl.syntax").joinpath("rdsl.lark").read_text("utf-8")
     lark = Lark(grammar, parser="lalr", lexer=_NoLexer, strict=True)
     table = lark.parser.parser.parser.parse_table
     rules: dict[Any, int] = {}

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from tests.frontend.sexpr import expr, parse_ok, sexpr, stmts
+from tests.syntax.sexpr import expr, parse_ok, sexpr, stmts
 
 # ---------------------------------------------------------------------- statements (A2)
 

@@ -37,8 +37,8 @@ from typing import Final
 
 import attrs
 
-from rdsl.ast_spec.lexer import Token
 from rdsl.ast_spec.source import Diagnostic, Span, error
+from rdsl.syntax.lexer import Token
 
 #: Token types after which an operand has ended (so `<` is a comparison and white space
 #: before another operand separates vector elements).

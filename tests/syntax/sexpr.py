@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.node import List, Node, Opt
-from rdsl.ast_spec.parse import parse_program
+from rdsl.syntax.parse import parse_program
 
 
 def sexpr(node: Node) -> str:
