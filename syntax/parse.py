@@ -2,8 +2,8 @@
 
 `parse_program(text, filename)` runs the lexer (`lexer.py`), the layout pass
 (`indenter.py`), and an LALR(1) parser whose tables lark generates from `rdsl.lark` (once,
-cached). It never raises: every problem in the input is a `Diagnostic`, and so, as a last
-resort, is an internal failure (code `internal-error`).
+cached: `lark_tables.py`). It never raises: every problem in the input is a `Diagnostic`,
+and so, as a last resort, is an internal failure (code `internal-error`).
 
 The driver loop over lark's tables is ours, for speed: on the fast path it calls the
 `builder.py` method of each production as it reduces, so the AST is built while parsing,
@@ -15,29 +15,25 @@ goes back to the start of the statement that failed, that statement (with its bl
 opens one) is skipped, and parsing resumes at the next line of the same indentation, or at
 the end of the enclosing block. A statement with a syntax error thus costs one diagnostic.
 Syntax errors on a line that already has a lexical error, and at the end of a line with an
-unclosed bracket (already reported), are not reported again.
+unclosed bracket (already reported), are not reported again. What was expected at an error
+is lark's `InteractiveParser.accepts()` on the state stack there.
 
 `program` is None whenever there is an error: analysis never sees a partial tree.
 """
 
 from __future__ import annotations
 
-import functools
 import gc
-from collections.abc import Iterator, Sequence
-from importlib import resources
+from collections.abc import Sequence
 from typing import Any, Final
 
 import attrs
-from lark import Lark
-from lark.common import LexerConf
-from lark.lexer import Lexer
-from lark.parsers.lalr_analysis import Shift
 
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.source import Diagnostic, Span, error, has_errors, sort_diagnostics
 from rdsl.syntax.builder import Builder
 from rdsl.syntax.indenter import Layout, layout
+from rdsl.syntax.lark_tables import Tables, tables
 from rdsl.syntax.lexer import Token, tokenize
 
 
@@ -99,14 +95,14 @@ def _parse(text: str, filename: str) -> ParseResult:
         text = text[1:]
     raw, lexical = tokenize(text, filename)
     lay = layout(raw, text, filename)
-    tables = _tables()
+    lalr = tables()
     diagnostics = lexical + lay.diagnostics
     program: ast.Program | None = None
     if not has_errors(diagnostics):
-        program = _build(tables, lay.tokens, Builder(filename, text))
+        program = _build(lalr, lay.tokens, Builder(filename, text))
     if program is None:
         lexical_lines = frozenset(d.span.line for d in lexical) | lay.tab_lines
-        syntax, skipped = _recover(tables, lay, filename, lexical_lines)
+        syntax, skipped = _recover(lalr, lay, filename, lexical_lines)
         # A dedent that matches no level inside text skipped after a syntax error is most
         # likely a consequence of that error (the error broke the block structure).
         diagnostics = [d for d in diagnostics
@@ -119,64 +115,10 @@ def _parse(text: str, filename: str) -> ParseResult:
     return ParseResult(program, sort_diagnostics(diagnostics))
 
 
-# ---------------------------------------------------------------------- the LALR tables
-
-
-#: A parse action: `(True, next_state)` to shift, `(False, (size, nonterminal, rule))` to
-#: reduce by rule number `rule` (popping `size` values, then going to `nonterminal`).
-Action = tuple[bool, Any]
-
-
-@attrs.frozen
-class _Tables:
-    """lark's LALR(1) tables for `rdsl.lark`, in the shape the drivers below read, and the
-    builder method name of each rule (None: a one-symbol rule that passes its value on)."""
-
-    states: dict[int, dict[str, Action]]
-    start: int
-    end: int
-    rule_names: tuple[str | None, ...]
-
-
-class _NoLexer(Lexer):
-    """lark needs a lexer class to build the parser; tokens come from `lexer.py` instead."""
-
-    def __init__(self, conf: LexerConf) -> None:
-        pass
-
-    def lex(self, lexer_state: Any, parser_state: Any) -> Iterator[Any]:
-        return iter(())
-
-
-@functools.cache
-def _tables() -> _Tables:
-    """Generate the tables once (`strict`: a grammar conflict is an error, not a guess)."""
-    grammar = resources.files("rdsl.syntax").joinpath("rdsl.lark").read_text("utf-8")
-    lark = Lark(grammar, parser="lalr", lexer=_NoLexer, strict=True)
-    table = lark.parser.parser.parser.parse_table
-    rules: dict[Any, int] = {}
-    names: list[str | None] = []
-    states: dict[int, dict[str, Action]] = {}
-    for state, actions in table.states.items():
-        row: dict[str, Action] = {}
-        for symbol, (action, arg) in actions.items():
-            if action is Shift:
-                row[str(symbol)] = (True, arg)
-                continue
-            if arg not in rules:
-                rules[arg] = len(names)
-                alias = arg.alias or (None if len(arg.expansion) == 1 else arg.origin.name)
-                names.append(None if alias is None else str(alias))
-            row[str(symbol)] = (False, (len(arg.expansion), str(arg.origin.name), rules[arg]))
-        states[state] = row
-    return _Tables(states, table.start_states["start"], table.end_states["start"],
-                   tuple(names))
-
-
 # ---------------------------------------------------------------------- building parse
 
 
-def _build(tables: _Tables, tokens: Sequence[Token], builder: Builder) -> ast.Program | None:
+def _build(tables: Tables, tokens: Sequence[Token], builder: Builder) -> ast.Program | None:
     """Parse `tokens`, building the AST at each reduction; None at the first syntax error
     (the caller then runs `_recover` for the diagnostics)."""
     callbacks = [None if name is None else builder.callback(name)
@@ -240,7 +182,7 @@ _STATEMENT_START: Final = "SYNC"
 _LAYOUT: Final = frozenset({"_NL", "_INDENT", "_DEDENT"})
 
 
-def _step(tables: _Tables, stack: list[int], ttype: str) -> bool:
+def _step(tables: Tables, stack: list[int], ttype: str) -> bool:
     """Feed one terminal to a stack of states (no values); False if it is a syntax error
     (the stack may then have been reduced: callers work on copies or restore)."""
     states = tables.states
@@ -262,12 +204,6 @@ def _step(tables: _Tables, stack: list[int], ttype: str) -> bool:
             return True
 
 
-def _accepted(tables: _Tables, stack: list[int]) -> set[str]:
-    """The terminals that can come next: those the parser would shift (LR tables also list
-    look-aheads of reductions that end in an error; trying each one weeds them out)."""
-    return {t for t in tables.states[stack[-1]] if t.isupper() and _step(tables, list(stack), t)}
-
-
 @attrs.define
 class _Checkpoint:
     """The parser at the start of a statement: the next token's index, the block depth
@@ -278,7 +214,7 @@ class _Checkpoint:
     stack: list[int]
 
 
-def _recover(tables: _Tables, lay: Layout, filename: str,
+def _recover(tables: Tables, lay: Layout, filename: str,
              lexical_lines: frozenset[int]) -> tuple[list[Diagnostic], set[int]]:
     """Parse `lay.tokens` with error recovery: the syntax diagnostics, and the lines of the
     text skipped (from each error to where parsing resumed)."""
@@ -318,13 +254,13 @@ def _recover(tables: _Tables, lay: Layout, filename: str,
         i = resume
 
 
-def _expected_before(tables: _Tables, checkpoint: _Checkpoint, tokens: Sequence[Token],
+def _expected_before(tables: Tables, checkpoint: _Checkpoint, tokens: Sequence[Token],
                      i: int) -> set[str]:
     """The terminals acceptable just before token `i`, replayed from the statement start."""
     stack = list(checkpoint.stack)
     for k in range(checkpoint.index, min(i, len(tokens))):
         _step(tables, stack, tokens[k].type)
-    return _accepted(tables, stack)
+    return tables.accepts(stack)
 
 
 def _depths(tokens: Sequence[Token]) -> list[int]:
