@@ -7,13 +7,11 @@
 
 from __future__ import annotations
 
-import contextlib
-import gc
-from collections.abc import Iterator
 from pathlib import Path
 
 import attrs
 
+from rdsl.ast_spec.gc_pause import collector_paused
 from rdsl.ast_spec.rdsl_nodes import Compilation
 from rdsl.ast_spec.source import Diagnostic, Span, error, has_errors, sort_diagnostics
 from rdsl.robots.errors import RobotLoadError
@@ -92,35 +90,15 @@ def check_source(source: str, model: RobotModel, filename: str = "<input>") -> C
     from rdsl.analysis.language import analyse, diagnostics
 
     sources = {filename: source}
-    with _collector_paused():
+    # Checking allocates millions of long-lived objects (nodes, memo entries) and no cyclic
+    # garbage: the collector is paused, and what the check built is tenured on the way out.
+    with collector_paused(tenure_after=True):
         parsed = parse_program(source, filename)
         if parsed.program is None:
             return CheckResult(sort_diagnostics(parsed.diagnostics), sources)
         root = analyse(parsed.program, model, filename)
         found = sort_diagnostics([*parsed.diagnostics, *diagnostics(root)])
     return CheckResult(found, sources, root)
-
-
-@contextlib.contextmanager
-def _collector_paused() -> Iterator[None]:
-    """Pause Python's cycle collector while a tree is built and attributed.
-
-    Checking allocates millions of long-lived objects (nodes, memo entries) and no cyclic
-    garbage; the collector would re-scan them again and again (up to half of the time on
-    large programs). Reference counting still frees everything else."""
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if gc.get_freeze_count() == 0:
-            # Tenure what the check built straight into the oldest generation (freeze, then
-            # unfreeze), so the next collections do not scan it on its way there. Skipped
-            # when the process froze objects of its own, which unfreeze would release.
-            gc.freeze()
-            gc.unfreeze()
-        if was_enabled:
-            gc.enable()
 
 
 def check(source: str, robot: str | RobotModel = "yumi",

@@ -23,13 +23,13 @@ is lark's `InteractiveParser.accepts()` on the state stack there.
 
 from __future__ import annotations
 
-import gc
 from collections.abc import Sequence
 from typing import Any, Final
 
 import attrs
 
 from rdsl.ast_spec import rdsl_nodes as ast
+from rdsl.ast_spec.gc_pause import collector_paused, tenure
 from rdsl.ast_spec.source import Diagnostic, Span, error, has_errors, sort_diagnostics
 from rdsl.syntax.builder import Builder
 from rdsl.syntax.indenter import Layout, layout
@@ -46,7 +46,7 @@ class ParseResult:
 
 
 #: Source texts from this many characters on (some 4,000 lines) are large: their tree is
-#: moved to the collector's oldest generation when built (see `_tenure`).
+#: moved to the collector's oldest generation when built (`gc_pause.tenure`).
 LARGE_SOURCE: Final = 150_000
 
 
@@ -55,33 +55,16 @@ def parse_program(text: str, filename: str) -> ParseResult:
 
     The cyclic garbage collector is paused meanwhile: every node built survives, so its
     collections would only walk the growing tree again and again (a third of the time on a
-    large file). The tree of a large file is then tenured (`_tenure`)."""
-    collecting = gc.isenabled()
-    gc.disable()
-    try:
-        result = _parse(text, filename)
-        if result.program is not None and len(text) >= LARGE_SOURCE:
-            _tenure()
-        return result
-    except Exception as exc:  # noqa: BLE001 - the promise is: diagnostics, never a traceback
-        return ParseResult(None, [error(Span.point(filename, 1, 1), "internal-error",
-                                        f"the parser failed unexpectedly: {exc!r}")])
-    finally:
-        if collecting:
-            gc.enable()
-
-
-def _tenure() -> None:
-    """Move every object the cyclic collector tracks into its oldest generation without
-    scanning them (`gc.freeze()`, then `gc.unfreeze()`). A freshly built tree survives; left
-    in the youngest generation it would be scanned once there and once more in the middle
-    one on its way (10-15% of checking a 100,000-line program, more than linearly in its
-    size). Objects in the oldest generation are collected by its collections as usual, so
-    nothing is kept longer than by any long-lived object. Skipped when the process has frozen
-    objects itself (`gc.freeze` is its own, and `unfreeze` would undo it)."""
-    if gc.get_freeze_count() == 0:
-        gc.freeze()
-        gc.unfreeze()
+    large file). The tree of a large file is then tenured (`gc_pause.tenure`)."""
+    with collector_paused():
+        try:
+            result = _parse(text, filename)
+            if result.program is not None and len(text) >= LARGE_SOURCE:
+                tenure()
+            return result
+        except Exception as exc:  # noqa: BLE001 - the promise is: diagnostics, never a traceback
+            return ParseResult(None, [error(Span.point(filename, 1, 1), "internal-error",
+                                            f"the parser failed unexpectedly: {exc!r}")])
 
 
 def parse_bytes(data: bytes, filename: str) -> ParseResult:

@@ -4,7 +4,7 @@ They keep the bench from rotting without timing large programs: the generator is
 deterministic and exact in length, a generated program checks clean (and would not if it
 were wrong: a misspelt name in it is reported), it checks fast, and the report has the
 figures and verdict lines the issue asks for. Two tests cover the collector tuning of the
-parser that the bench's large programs rely on (`parse._tenure`).
+parser that the bench's large programs rely on (`gc_pause.tenure`).
 """
 
 from __future__ import annotations
@@ -111,7 +111,7 @@ def test_goal_lines(bench: ModuleType) -> None:
 
 
 def test_a_large_tree_is_tenured_and_checks_the_same(bench: ModuleType, yumi: RobotModel) -> None:
-    """A large program's tree skips the collector's young generations (`parse._tenure`),
+    """A large program's tree skips the collector's young generations (`gc_pause.tenure`),
     and checking it gives what checking its small pieces gives: nothing."""
     source = bench.generate(6_000)
     assert len(source) >= parse.LARGE_SOURCE
