@@ -1,4 +1,4 @@
-"""The attribute engine: syn, inh, coll, circular, nta, memoisation, flush, tracing.
+"""The attribute engine: syn, inh, coll, circular, nta, memoisation, flush, profiling.
 
     from rdsl.aspects import Aspect, weave
     aspect = Aspect(__name__)
@@ -9,7 +9,7 @@
 See docs/framework.md for the whole picture and the contract in the team notes.
 Modules, one concern each: `aspect` (declarations), `evaluation` (memo, cycles, flush),
 `synthesized`, `inherited`, `collection`, `circular`, `deep` (chains past the recursion
-limit), `state`, `weave` (checks and installation), `tracing`, `errors`.
+limit), `state`, `weave` (checks and installation), `profiling`, `errors`.
 """
 
 from rdsl.aspects.aspect import Aspect, Attribute, Coll, Inh, Syn
@@ -21,7 +21,7 @@ from rdsl.aspects.errors import (
     WeaveProblem,
 )
 from rdsl.aspects.evaluation import flush
-from rdsl.aspects.tracing import Trace, TraceRow, format_table, tracing
+from rdsl.aspects.profiling import Profile, ProfileRow, format_table, profiling
 from rdsl.aspects.weave import Language, weave
 
 __all__ = [
@@ -33,13 +33,13 @@ __all__ = [
     "CycleStep",
     "Inh",
     "Language",
+    "Profile",
+    "ProfileRow",
     "Syn",
-    "Trace",
-    "TraceRow",
     "WeaveError",
     "WeaveProblem",
     "flush",
     "format_table",
-    "tracing",
+    "profiling",
     "weave",
 ]

@@ -21,8 +21,8 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.deep import continue_deep
+from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import Circle, EvalState, current_state
-from rdsl.aspects.tracing import active_trace
 
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
@@ -56,14 +56,14 @@ def run_circular(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Nod
 
 def _step(state: EvalState, attribute: Attribute, node: Node, args: tuple[Any, ...],
           equation: Callable[..., Any], call_args: tuple[Any, ...]) -> Any:
-    """One run of a circular attribute's equation, on the evaluation stack and traced."""
+    """One run of a circular attribute's equation, on the evaluation stack and profiled."""
     stack = state.stack
     stack.append((node, attribute, args))
     try:
-        tracer = active_trace()
-        if tracer is None:
+        profiler = active_profile()
+        if profiler is None:
             return equation(*call_args)
-        return tracer.timed(attribute, equation, call_args)
+        return profiler.timed(attribute, equation, call_args)
     finally:
         stack.pop()
 

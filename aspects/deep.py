@@ -13,7 +13,7 @@ set around the creation of the helper and restored right after, under a lock.
 
 Cost: nothing on the hot path beyond one integer comparison per evaluated (not memoised)
 attribute; a frame count (walking the frame chain) once in a while on deep stacks; one thread
-per few hundred nested levels. The helper runs in a copy of the current context, so tracing
+per few hundred nested levels. The helper runs in a copy of the current context, so profiling
 and the evaluation stack (cycle detection) carry over.
 """
 

@@ -14,7 +14,7 @@ stack, runs the equation and memoises the result. Demanding an entry that is in 
 a cycle: `AttributeCycleError` lists the stack from the first demand of it. Equations run
 inside an iteration of circular attributes (see circular.py) are memoised tentatively.
 
-Hot path on a hit: one dict `get`, one identity test, and one read of the tracing context
+Hot path on a hit: one dict `get`, one identity test, and one read of the profiling context
 variable. No allocation except the key tuple of a parameterised attribute. The evaluators of
 synthesized and inherited attributes (synthesized.py, inherited.py) inline `run` below for
 speed; collections use it as is.
@@ -31,8 +31,8 @@ from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeCycleError, AttributeEvaluationError, CycleStep
+from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
-from rdsl.aspects.tracing import active_trace
 
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
@@ -79,7 +79,7 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
     """
     name = attribute.name
     evaluate: Evaluator = not_woven(attribute)
-    trace = active_trace
+    profile = active_profile
     miss = MISS
 
     def install(evaluator: Evaluator) -> None:
@@ -87,9 +87,9 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
         evaluate = evaluator
 
     def hit(value: Any) -> Any:
-        tracer = trace()
-        if tracer is not None:
-            tracer.hit(attribute)
+        profiler = profile()
+        if profiler is not None:
+            profiler.hit(attribute)
         return value
 
     if arity == 0:
@@ -99,7 +99,7 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if cache is not None:
                 value = cache.get(name, miss)
                 if value is not miss:
-                    return value if trace() is None else hit(value)
+                    return value if profile() is None else hit(value)
             return evaluate(node, ())
 
         return accessor0, install
@@ -111,7 +111,7 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if cache is not None:
                 value = cache.get((name, arg), miss)
                 if value is not miss:
-                    return value if trace() is None else hit(value)
+                    return value if profile() is None else hit(value)
             return evaluate(node, (arg,))
 
         return accessor1, install
@@ -121,7 +121,7 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
         if cache is not None:
             value = cache.get((name, *args), miss)
             if value is not miss:
-                return value if trace() is None else hit(value)
+                return value if profile() is None else hit(value)
         return evaluate(node, args)
 
     return accessor, install
@@ -154,11 +154,11 @@ def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
     memo[key] = MISS
     stack.append((node, attribute, args))
     try:
-        tracer = active_trace()
-        if tracer is None:
+        profiler = active_profile()
+        if profiler is None:
             value = equation(*call_args)
         else:
-            value = tracer.timed(attribute, equation, call_args)
+            value = profiler.timed(attribute, equation, call_args)
     except BaseException:
         if memo.get(key) is MISS:
             del memo[key]

@@ -19,8 +19,8 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, cycle_error
+from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
-from rdsl.aspects.tracing import active_trace
 from rdsl.ast_spec.node import List, Opt
 
 if TYPE_CHECKING:
@@ -82,7 +82,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
     transparent = TRANSPARENT
     absent: Any = ALL_CHILDREN  # never a value in an entry
     state_of = STATE.get
-    trace = active_trace
+    profile = active_profile
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         cache = node._cache
@@ -121,9 +121,9 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         cache[key] = MISS
         stack.append((node, attribute, args))
         try:
-            tracer = trace()
-            if tracer is not None:
-                value = tracer.timed(attribute, equation, (parent, child, *args))
+            profiler = profile()
+            if profiler is not None:
+                value = profiler.timed(attribute, equation, (parent, child, *args))
             else:
                 value = equation(parent, child, *args)
         except BaseException:

@@ -18,8 +18,8 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, cycle_error, memo_slot
+from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
-from rdsl.aspects.tracing import active_trace
 from rdsl.ast_spec.node import List, Node, Opt
 
 if TYPE_CHECKING:
@@ -64,7 +64,7 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
     name = attribute.name
     flat = attribute.arity == 0  # the memo layout of evaluation.py
     state_of = STATE.get
-    trace = active_trace
+    profile = active_profile
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         # evaluation.run, inlined: this is the hot miss path (see its comments)
@@ -84,9 +84,9 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         cache[key] = MISS
         stack.append((node, attribute, args))
         try:
-            tracer = trace()
-            if tracer is not None:
-                value = tracer.timed(attribute, equation, (node, *args))
+            profiler = profile()
+            if profiler is not None:
+                value = profiler.timed(attribute, equation, (node, *args))
             elif flat:
                 value = equation(node)
             else:

@@ -123,11 +123,11 @@ def run_check(args: argparse.Namespace) -> int:
     try:
         model = load_model(args)
         if args.profile:
-            from rdsl.aspects import format_table, tracing
+            from rdsl.aspects import format_table, profiling
 
-            with tracing() as trace:
+            with profiling() as profile:
                 result = check_file(args.file, model)
-            print(format_table(trace.table()), file=sys.stderr)
+            print(format_table(profile.table()), file=sys.stderr)
         else:
             result = check_file(args.file, model)
     except InputError as exc:

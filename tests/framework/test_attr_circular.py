@@ -12,7 +12,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rdsl.aspects import Aspect, flush, tracing, weave
+from rdsl.aspects import Aspect, flush, profiling, weave
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """
@@ -164,10 +164,10 @@ def test_values_of_a_cycle_are_final_once_memoised(nodes: ModuleType, analysis: 
                                     "C": [["A", "c"], []]})[1]
     assert want == {"A": {"b"}, "B": {"b"}, "C": {"b"}}
     assert analysis.first(rules["A"]) == {"b"}   # C is nullable, so b can start B, B A
-    with tracing() as trace:
+    with profiling() as profile:
         values = {name: analysis.first(r) for name, r in rules.items()}
     assert values == want
-    first_row = next(row for row in trace.table() if row[0].endswith(".first"))
+    first_row = next(row for row in profile.table() if row[0].endswith(".first"))
     assert first_row[1] == 0 and first_row[2] == 3    # all three were memoised, final
 
 
@@ -249,6 +249,6 @@ def test_a_20000_deep_chain_of_circular_attributes(tmp_path_factory: pytest.Temp
         link = n.Link(False, link)
     n.Chain(link)
     assert marked_ahead(link) is True
-    with tracing() as trace:
+    with profiling() as profile:
         assert marked_ahead(last.parent.parent) is True     # final values, memoised
-    assert trace.table()[0][1:3] == (0, 1)
+    assert profile.table()[0][1:3] == (0, 1)

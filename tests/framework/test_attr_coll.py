@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from rdsl.aspects import Aspect, flush, tracing, weave
+from rdsl.aspects import Aspect, flush, profiling, weave
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """
@@ -97,12 +97,12 @@ def test_the_tree_is_surveyed_once_and_flush_collects_again(nodes: ModuleType) -
 
     weave(n, aspect)
     tree = sample(n)
-    with tracing() as trace:
+    with profiling() as profile:
         assert [per_func(f) for f in tree.func_list] == [["helper", "missing", "main"],
                                                           ["helper"], []]
         assert per_func(tree.func_list[0]) == ["helper", "missing", "main"]
     assert len(conditions) == 4                    # one survey for all three targets
-    row = next(r for r in trace.table() if r[0] == "tests.survey.per_func")
+    row = next(r for r in profile.table() if r[0] == "tests.survey.per_func")
     assert row[1:3] == (3, 1)
     tree.func_list[1].stmt_list.append(n.Call("extra"))
     flush(tree)

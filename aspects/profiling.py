@@ -1,14 +1,14 @@
-"""Tracing: per attribute, how often its equations ran, how often a memoised value was reused,
-and how long its equations took.
+"""Profiling: per attribute, how often its equations ran, how often a memoised value was
+reused, and how long its equations took (`rdsl check --profile` prints this table).
 
-    with tracing() as trace:
+    with profiling() as profile:
         errors(program)
-    print(format_table(trace.table()))
+    print(format_table(profile.table()))
 
-The active trace lives in a context variable (no global mutable state): a trace sees the
+The active profile lives in a context variable (no global mutable state): a profile sees the
 evaluations of its own context only, including those the engine continues in helper threads
-for deep chains (they run in a copy of the context). When no trace is active the engine pays
-one context-variable read per attribute demand and nothing else.
+for deep chains (they run in a copy of the context). When no profile is active the engine
+pays one context-variable read per attribute demand and nothing else.
 
 Times are *self* times: an equation's seconds exclude the time spent in the equations of the
 attributes it demanded, so the column adds up to the total evaluation time.
@@ -25,12 +25,12 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
 
-TraceRow = tuple[str, int, int, float]
+ProfileRow = tuple[str, int, int, float]
 """(attribute qualified name, evaluations, cache hits, seconds)."""
 
 
-class Trace:
-    """The counters of one `tracing()` block. Read them with `table()`."""
+class Profile:
+    """The counters of one `profiling()` block. Read them with `table()`."""
 
     __slots__ = ("_counts", "_child_seconds")
 
@@ -66,32 +66,32 @@ class Trace:
             if children:
                 children[-1] += elapsed
 
-    def table(self) -> list[TraceRow]:
+    def table(self) -> list[ProfileRow]:
         """One row per attribute demanded in the block, the most expensive first."""
         rows = [(a.qualified_name, int(c[0]), int(c[1]), c[2]) for a, c in self._counts.items()]
         rows.sort(key=lambda r: (-r[3], r[0]))
         return rows
 
 
-_ACTIVE: ContextVar[Trace | None] = ContextVar("rdsl_aspects_trace", default=None)
+_ACTIVE: ContextVar[Profile | None] = ContextVar("rdsl_aspects_profile", default=None)
 
-active_trace = _ACTIVE.get
-"""The trace of the current context, or None (the engine's hot path calls this)."""
+active_profile = _ACTIVE.get
+"""The profile of the current context, or None (the engine's hot path calls this)."""
 
 
 @contextmanager
-def tracing() -> Iterator[Trace]:
+def profiling() -> Iterator[Profile]:
     """Count and time attribute evaluations inside the block; nested blocks each get their
-    own trace (the inner one hides the outer one while it runs)."""
-    trace = Trace()
-    token = _ACTIVE.set(trace)
+    own profile (the inner one hides the outer one while it runs)."""
+    profile = Profile()
+    token = _ACTIVE.set(profile)
     try:
-        yield trace
+        yield profile
     finally:
         _ACTIVE.reset(token)
 
 
-def format_table(rows: Sequence[TraceRow]) -> str:
+def format_table(rows: Sequence[ProfileRow]) -> str:
     """The rows as an aligned text table with a header and a total line."""
     header = ("attribute", "evaluations", "cache hits", "seconds")
     body = [(name, f"{ev:,}", f"{hits:,}", f"{sec:.6f}") for name, ev, hits, sec in rows]
