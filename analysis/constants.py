@@ -58,6 +58,7 @@ from rdsl.ast_spec.rdsl_nodes import (
 )
 from rdsl.ast_spec.source import Diagnostic, error
 from rdsl.backends.lowered import CVectorValue, JVectorValue
+from rdsl.ir.units import factor_of
 from rdsl.robots import transformation as transformation_
 from rdsl.robots.transformation import Transformation
 
@@ -65,11 +66,6 @@ aspect = Aspect(__name__)
 
 Number: TypeAlias = int | float
 Value: TypeAlias = int | float | CVectorValue | JVectorValue | Transformation
-
-UNIT_FACTORS: dict[str, float] = {"m": 1.0, "cm": 0.01, "mm": 0.001, "deg": 1.0,
-                                  "rad": 180.0 / math.pi}
-"""A unit suffix -> the factor to the user unit of its kind (metres, degrees)."""
-
 
 def is_number(value: object) -> TypeGuard[int | float]:
     return isinstance(value, int | float) and not isinstance(value, bool)
@@ -98,7 +94,7 @@ def literal_value(text: str, is_int: bool, unit: str) -> Number | None:
         if is_int and unit == "":
             number = int(text)
             return number if abs(number) <= INT_LIMIT else None
-        value = float(text) * UNIT_FACTORS.get(unit, 1.0)
+        value = float(text) * factor_of(unit)  # rdsl.ir.units: metres, degrees
     except (ValueError, OverflowError):
         return None
     return value if math.isfinite(value) else None

@@ -30,6 +30,7 @@ def language() -> Language:
         predefined,
         robot,
         types,
+        units,
     )
 
     return weave(
@@ -42,6 +43,7 @@ def language() -> Language:
         predefined,
         function_lookup,
         types,
+        units,
         constants,
         joint_targets,
         definite_assignment,

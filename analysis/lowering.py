@@ -24,6 +24,7 @@ from rdsl.analysis import types as types_
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.node import Node
 from rdsl.backends import lowered as ir
+from rdsl.ir.units import factor_of
 
 
 def loc(node: Node) -> ir.Loc:
@@ -48,7 +49,7 @@ def number_value(lit: ast.NumLit) -> int | float:
         return folded
     if lit.is_int and not lit.unit:
         return int(lit.text)
-    return float(lit.text) * constants_.UNIT_FACTORS.get(lit.unit, 1.0)
+    return float(lit.text) * factor_of(lit.unit)
 
 
 class _Lowerer:

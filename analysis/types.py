@@ -1,4 +1,4 @@
-"""Types of expressions, expected types of contexts, and units in slots (LANGUAGE.md A3-A5).
+"""Types of expressions and expected types of contexts (LANGUAGE.md A3, A5).
 
 Types are the names `int float CVector JVector Transformation void`, and `error` for an
 expression whose problem is already reported (or whose name or call does not resolve:
@@ -26,32 +26,21 @@ a name there that is no component, a variable included, is components.py's
 (function_lookup: `no-matching-overload`), not here. A mismatch names both types
 (`type-mismatch`). A variable or parameter cannot be `void` (`void-variable`).
 
-Units (A4): a number literal's unit makes it a length (`m cm mm`) or an angle (`deg rad`);
-the kind flows through `-`, `+ -` (mixing the kinds is an error), `*` and `/` by a plain
-number, and a variable whose value is its initialiser. Where the slot is known, the other
-kind is an error (`unit-mismatch`): CVector elements 1-3 are lengths and 4-6 angles,
-`RotateX/Y/Z` takes an angle, `Scale` a plain factor, and a JVector given to a concrete
-component's `moveTo` has one slot per joint (angle for revolute, length for prismatic;
-for an abstract receiver, its concrete members' joints when they agree).
-`Translate v` with non-zero angles in a statically known `v` is a warning
-(`translate-angles`).
+Units (A4) are `units.py`'s concern. `Translate v` with non-zero angles in a statically
+known `v` is a warning (`translate-angles`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Mapping
 from types import MappingProxyType
-from typing import Literal, TypeAlias
 
 import attrs
 
-from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
 from rdsl.analysis import function_lookup as function_lookup_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
-from rdsl.analysis import predefined as predefined_
-from rdsl.analysis import robot as robot_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node
@@ -96,10 +85,6 @@ NUMBERS = ("int", "float")
 VECTORS = ("CVector", "JVector")
 CVECTOR_SIZE = 6
 CVECTOR_SLOTS = ("x", "y", "z", "roll", "pitch", "yaw")
-
-UnitKind: TypeAlias = Literal["length", "angle"]
-LENGTH_UNITS = frozenset({"m", "cm", "mm"})
-ANGLE_UNITS = frozenset({"deg", "rad"})
 
 
 def accepts(expected: tuple[str, ...], actual: str) -> bool:
@@ -525,168 +510,7 @@ def _void_parameter(p: Param) -> list[Diagnostic]:
                   "void is only the return type of a function that returns nothing")]
 
 
-# ---------------------------------------------------------------- units (A4)
-
-
-def _a(kind: UnitKind) -> str:
-    return f"an {kind}" if kind == "angle" else f"a {kind}"
-
-
-def _kind_of_unit(unit: str) -> UnitKind | None:
-    if unit in LENGTH_UNITS:
-        return "length"
-    if unit in ANGLE_UNITS:
-        return "angle"
-    return None
-
-
-@aspect.syn(Expr)
-def unit_kind(e: Expr) -> UnitKind | None:
-    """Whether the number `e` is written as a length or an angle (a unit suffix somewhere
-    in it), or None: plain numbers take the kind of the slot they fill."""
-    return None
-
-
-@unit_kind.equation(NumLit)
-def _literal_kind(e: NumLit) -> UnitKind | None:
-    return _kind_of_unit(e.unit)
-
-
-@unit_kind.equation(Neg)
-def _negated_kind(e: Neg) -> UnitKind | None:
-    return unit_kind(e.operand)
-
-
-def _sum_kind(e: Add | Sub) -> UnitKind | None:
-    left, right = unit_kind(e.left), unit_kind(e.right)
-    return left if right is None else right if left is None or left == right else None
-
-
-@unit_kind.equation(Add)
-def _add_kind(e: Add) -> UnitKind | None:
-    return _sum_kind(e)
-
-
-@unit_kind.equation(Sub)
-def _sub_kind(e: Sub) -> UnitKind | None:
-    return _sum_kind(e)
-
-
-@unit_kind.equation(Mul)
-def _mul_kind(e: Mul) -> UnitKind | None:
-    left, right = unit_kind(e.left), unit_kind(e.right)
-    return left if right is None else right if left is None else None
-
-
-@unit_kind.equation(Div)
-def _div_kind(e: Div) -> UnitKind | None:
-    return unit_kind(e.left) if unit_kind(e.right) is None else None
-
-
-@unit_kind.equation(VarUse)
-def _variable_kind(e: VarUse) -> UnitKind | None:
-    declaration = name_binding_.decl(e)
-    if (isinstance(declaration, VarDecl) and declaration.init is not None
-            and not name_binding_.is_assigned(declaration)):
-        return unit_kind(declaration.init)
-    return None
-
-
-def _mixed_units(e: Expr) -> bool:
-    if not isinstance(e, Add | Sub) or type_of(e) not in NUMBERS:
-        return False
-    left, right = unit_kind(e.left), unit_kind(e.right)
-    return left is not None and right is not None and left != right
-
-
-@aspect.contribute("problems", on=Binary, when=_mixed_units, each=True)
-def _mixed_units_problem(e: Binary) -> list[Diagnostic]:
-    symbol = "+" if isinstance(e, Add) else "-"
-    left, right = unit_kind(e.left), unit_kind(e.right)
-    assert left is not None and right is not None
-    return [error(span_of(e), "unit-mismatch",
-                  f"operator '{symbol}' mixes {_a(left)} and {_a(right)}")]
-
-
-def _joint_kind(joint_type: str) -> UnitKind:
-    """A JVector value's kind for a URDF joint type: metres for prismatic, else degrees."""
-    return "length" if joint_type == "prismatic" else "angle"
-
-
-@aspect.syn(JVectorLit)
-def joint_kinds(v: JVectorLit) -> tuple[UnitKind, ...] | None:
-    """The kind of each slot of a JVector literal given directly to a predefined
-    `C.moveTo(JVector)` (angle for a revolute joint, length for a prismatic one): C's
-    joints, or for an abstract C those of its concrete members when they all agree; else
-    None (unknown)."""
-    call = v.parent.parent if v.parent is not None else None
-    if not isinstance(call, Call) or call.receiver is None:
-        return None
-    func = function_lookup_.resolve(call)
-    if func is None or predefined_.predefined_kind(func) != "move-joints":
-        return None
-    model = robot_.robot_model(call)
-    members = components_.concrete_members(components_.compilation_of(call),
-                                           call.receiver.name)
-    found = {tuple(_joint_kind(t) for t in model.group_joint_types(member))
-             for member in members if member in model.groups}
-    if len(found) != 1:
-        return None
-    (kinds,) = found
-    return kinds
-
-
-def _slots(container: Expr) -> Iterator[tuple[Expr, UnitKind | None, str]]:
-    """(element, the kind its slot takes or None for a plain number, slot name) of each
-    element whose slot is known."""
-    if isinstance(container, CVectorLit):
-        for i, element in enumerate(container.element_list):
-            if i < CVECTOR_SIZE:
-                kind: UnitKind = "length" if i < 3 else "angle"
-                yield element, kind, f"element {i + 1} ({CVECTOR_SLOTS[i]}) of a CVector"
-    elif isinstance(container, JVectorLit):
-        kinds = joint_kinds(container)
-        for i, element in enumerate(container.element_list):
-            if kinds is not None and i < len(kinds):
-                yield element, kinds[i], f"element {i + 1} of the JVector (joint {i + 1})"
-    elif isinstance(container, RotateLit):
-        yield container.angle, "angle", type(container).__name__.removesuffix("Lit")
-    elif isinstance(container, ScaleLit):
-        yield container.factor, None, "Scale"
-
-
-def unit_problems(container: Expr) -> list[Diagnostic]:
-    """The unit mismatches of the elements of a vector literal or the argument of a
-    Rotate/Scale literal (other aspects may skip value checks where there are some)."""
-    found: list[Diagnostic] = []
-    for element, slot, name in _slots(container):
-        kind = unit_kind(element)
-        if kind is None or kind == slot or type_of(element) not in NUMBERS:
-            continue
-        wanted = "a plain factor" if slot is None else _a(slot)
-        found.append(error(span_of(element), "unit-mismatch",
-                           f"{name} is {wanted}, found {_a(kind)}"))
-    return found
-
-
-@aspect.contribute("problems", on=CVectorLit, each=True)
-def _cvector_units(v: CVectorLit) -> list[Diagnostic]:
-    return unit_problems(v)
-
-
-@aspect.contribute("problems", on=JVectorLit, each=True)
-def _jvector_units(v: JVectorLit) -> list[Diagnostic]:
-    return unit_problems(v)
-
-
-@aspect.contribute("problems", on=RotateLit, each=True)
-def _rotate_units(t: RotateLit) -> list[Diagnostic]:
-    return unit_problems(t)
-
-
-@aspect.contribute("problems", on=ScaleLit, each=True)
-def _scale_units(t: ScaleLit) -> list[Diagnostic]:
-    return unit_problems(t)
+# ---------------------------------------------------------------- Translate (A5)
 
 
 def _translate_with_angles(t: TranslateLit) -> bool:

@@ -9,9 +9,9 @@ terminal name (the names `rdsl.lark` declares) and reports what is wrong without
 The result still contains `NEWLINE` tokens; the off-side rule, brackets and vector element
 separation are `rdsl.syntax.indenter`'s job. White space and comments leave no token.
 
-A unit word (`deg rad m cm mm`) is a `UNIT` token when it directly follows a number on the
-same line (`90 deg`, `25mm`); anywhere else it is an ordinary name, so variables may still be
-called `m` or `deg`.
+A unit word (`deg rad m cm mm`: `rdsl.ir.units.UNITS`) is a `UNIT` token when it directly
+follows a number on the same line (`90 deg`, `25mm`); anywhere else it is an ordinary name, so
+variables may still be called `m` or `deg`.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ import re
 from typing import Final
 
 from rdsl.ast_spec.source import Diagnostic, Span, error
+from rdsl.ir.units import UNITS
 
 
 class Token:
@@ -81,9 +82,6 @@ KEYWORDS: Final[dict[str, str]] = {
     "MirrorZ": "MIRROR",
 }
 
-#: Unit suffixes of number literals (LANGUAGE.md A1, A4).
-UNITS: Final[frozenset[str]] = frozenset({"deg", "rad", "m", "cm", "mm"})
-
 #: Operators and punctuation. `<` and `>` are classified further by the indenter (vector
 #: bracket or comparison); `<= >= == != && || !` are lexed now for Part B and rejected by
 #: the Part A grammar with an ordinary syntax error.
@@ -138,6 +136,7 @@ _NUMBER_RE: Final = re.compile(
     r"(?P<digits>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][+-]?[0-9]+)?)(?P<unit>[A-Za-z]*)"
 )
 _INT_RE: Final = re.compile(r"[0-9]+")
+_UNIT_WORDS: Final = " ".join(UNITS)
 
 
 def is_int_text(text: str) -> bool:
@@ -228,7 +227,7 @@ def _number(value: str, filename: str, start: int, line: int, col: int,
         diagnostics.append(error(
             Span(filename, line, col, line, col + len(value)), "bad-number",
             f"'{value}' is not a number: write digits as in 42, 1.5, .5 or 1e-3, "
-            "optionally followed by a unit (deg rad m cm mm)"))
+            f"optionally followed by a unit ({_UNIT_WORDS})"))
         digits = m.group("digits") if m is not None else "0"
         tokens.append(Token("NUMBER", digits, start, line, col, line, col + len(value), end))
         return
