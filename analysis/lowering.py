@@ -1,6 +1,6 @@
 """Lowering: the analysed AST of an error-free program -> `rdsl.ir.program.Program`.
 
-What the back ends get (`backends/lowered.py`): calls resolved, functions on abstract
+What the back ends get (`ir/program.py`): calls resolved, functions on abstract
 components monomorphised (one copy per concrete receiver, the receiver name replaced by the
 component the call runs on), every motion with its concrete component and joints, unit
 suffixes applied (metres, degrees), statically known values folded to constants.
@@ -24,6 +24,7 @@ from rdsl.analysis import types as types_
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.node import Node
 from rdsl.ir import program as ir
+from rdsl.ir.units import factor_of
 
 
 def loc(node: Node) -> ir.Loc:
@@ -48,7 +49,7 @@ def number_value(lit: ast.NumLit) -> int | float:
         return folded
     if lit.is_int and not lit.unit:
         return int(lit.text)
-    return float(lit.text) * constants_.UNIT_FACTORS.get(lit.unit, 1.0)
+    return float(lit.text) * factor_of(lit.unit)
 
 
 class _Lowerer:
