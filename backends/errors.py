@@ -40,6 +40,16 @@ class RunError(Exception):
         return RunError(attrs.evolve(self.diagnostic, notes=tuple(notes)), self.trace)
 
 
+class RunInterrupted(KeyboardInterrupt):
+    """Ctrl-C stopped a run; `trace` holds what ran before, so it can still be written.
+
+    A KeyboardInterrupt, so that code which knows nothing of traces stops as for Ctrl-C."""
+
+    def __init__(self, trace: Trace) -> None:
+        super().__init__("interrupted")
+        self.trace = trace
+
+
 def run_error(file: str, loc: Loc, code: str, message: str) -> RunError:
     return RunError(error(span_of(file, loc), code, message))
 

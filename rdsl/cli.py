@@ -200,13 +200,18 @@ def run_run(args: argparse.Namespace) -> int:
     report(outcome.diagnostics, outcome.check.sources, "text")
     if outcome.trace is not None:
         write_outputs(outcome.trace, tuple(model.groups), args.trace, args.timeline)
-        if outcome.trace.motions:
-            from rich.console import Console
+        from rich.console import Console
 
-            from rdsl.backends.summary import print_summary
+        from rdsl.backends.summary import print_summary
 
-            # A pipe or a log file gets the full table, not rich's 80-column default.
-            print_summary(outcome.trace, None if sys.stdout.isatty() else Console(width=110))
+        # A pipe or a log file gets the full table, not rich's 80-column default; an empty
+        # program gets the table too, which says "0 motions".
+        print_summary(outcome.trace, None if sys.stdout.isatty() else Console(width=110))
+    if outcome.interrupted:
+        written = [str(p) for p in (args.trace, args.timeline, args.record) if p is not None]
+        kept = f"; what ran before it is in {', '.join(written)}" if written else ""
+        print(f"rdsl: interrupted{kept}", file=sys.stderr)
+        return EXIT_INTERRUPTED
     return EXIT_PROGRAM_ERRORS if outcome.failed else EXIT_OK
 
 

@@ -13,7 +13,7 @@ import attrs
 
 from rdsl.api import CheckResult, check_file
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.backends.errors import RunError
+from rdsl.backends.errors import RunError, RunInterrupted
 from rdsl.backends.output_files import write_text_atomically
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.timeline import timeline_svg
@@ -30,6 +30,7 @@ class RunOutcome:
     trace: Trace | None
     diagnostics: tuple[Diagnostic, ...]
     failed: bool
+    interrupted: bool = False  # Ctrl-C: `trace` is what ran before it
 
 
 def compile_program(path: Path, model: RobotModel) -> tuple[CheckResult, Program | None]:
@@ -51,6 +52,9 @@ def run_file(path: Path, model: RobotModel, backend: str, options: RunOptions) -
         ran = get_backend(backend).run(program, model, options)
     except RunError as err:
         return RunOutcome(result, err.trace, (*result.diagnostics, err.diagnostic), failed=True)
+    except RunInterrupted as stopped:
+        return RunOutcome(result, stopped.trace, tuple(result.diagnostics), failed=True,
+                          interrupted=True)
     return RunOutcome(result, ran.trace, (*result.diagnostics, *ran.warnings), failed=False)
 
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rdsl.backends.errors import RunError
+from rdsl.backends.errors import RunError, RunInterrupted
 from rdsl.backends.output_files import MARKER, write_text_atomically
 from rdsl.backends.pybullet.executor import execute
 from rdsl.backends.registry import RunOptions
@@ -69,7 +69,7 @@ def build_pybullet(program: Program, model: RobotModel, out_dir: Path, options: 
     prepare_directory(out_dir, force)
     try:
         result = execute(program, model, options, final_image=out_dir / "final.png")
-    except RunError as err:
+    except (RunError, RunInterrupted) as err:
         if err.trace is not None:
             _write_traces(err.trace, program.components, out_dir)
         raise

@@ -39,7 +39,7 @@ import numpy as np
 import numpy.typing as npt
 
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
-from rdsl.backends.errors import RunError, run_error
+from rdsl.backends.errors import RunError, RunInterrupted, run_error
 from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
 from rdsl.backends.planning.trajectory import JointTrajectory, trajectory_for
 from rdsl.backends.pybullet.simulator import (
@@ -307,6 +307,10 @@ def simulate(program: Program, model: RobotModel, plan: Trace, planner: ModelPla
                          sorted(plan.motions, key=lambda m: m.id), frame_sink)
         try:
             _run_loop(run, sim, plan, options, settings)
+        except RunInterrupted:
+            raise
+        except KeyboardInterrupt:  # Ctrl-C: keep what was simulated so far
+            raise RunInterrupted(run.trace()) from None
         finally:  # also when a collision stops the run: show where it stopped
             if final_frame is not None:
                 width, height = settings.frame_size

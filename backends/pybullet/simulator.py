@@ -33,7 +33,6 @@ from types import TracebackType
 import attrs
 import numpy as np
 import numpy.typing as npt
-import pybullet
 
 from rdsl.robots.model import RobotModel
 
@@ -78,34 +77,40 @@ def _connect(gui: bool) -> int:
 
 
 @contextmanager
-def _quiet_stdout() -> Iterator[None]:
-    """Send C-level stdout to /dev/null meanwhile: PyBullet's URDF loader prints a line per
-    link when it merges fixed links, which would mix with a program's output."""
+def _quiet(fd: int = 1) -> Iterator[None]:
+    """Send C-level output on `fd` (1: stdout, 2: stderr) to /dev/null meanwhile: PyBullet's
+    URDF loader prints a line per link when it merges fixed links, which would mix with a
+    program's output, and its import prints a build-time banner on stderr."""
     sys.stdout.flush()
+    sys.stderr.flush()
     try:
-        saved = os.dup(1)
+        saved = os.dup(fd)
         devnull = os.open(os.devnull, os.O_WRONLY)
     except OSError:  # no file descriptors to juggle (an embedded interpreter): stay loud
         yield
         return
     try:
-        os.dup2(devnull, 1)
+        os.dup2(devnull, fd)
         yield
     finally:
         try:
             ctypes.CDLL(None).fflush(None)  # what C buffered goes to /dev/null too
         except (OSError, AttributeError, TypeError):  # no C library to flush (Windows)
             pass
-        os.dup2(saved, 1)
+        os.dup2(saved, fd)
         os.close(saved)
         os.close(devnull)
+
+
+with _quiet(2):  # importing PyBullet prints "pybullet build time: ..." on stderr
+    import pybullet  # noqa: E402
 
 
 def _load(model: RobotModel, client: int, flags: int = 0) -> tuple[int, dict[str, int],
                                                                   dict[int, str]]:
     """Load the robot; return its body, joint name -> index, link index -> link name."""
     try:
-        with _quiet_stdout():
+        with _quiet():
             body = pybullet.loadURDF(model.urdf_path, useFixedBase=True, flags=flags,
                                      physicsClientId=client)
     except pybullet.error as err:

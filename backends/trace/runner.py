@@ -24,7 +24,7 @@ from collections.abc import Mapping
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.backends.errors import RunError, run_error
+from rdsl.backends.errors import RunError, RunInterrupted, run_error
 from rdsl.backends.planning.planner import MotionPlanner, PlannedMotion, PlanningError, PlanRequest
 from rdsl.backends.result import RunResult
 from rdsl.backends.trace.interpreter import (
@@ -190,6 +190,10 @@ def run_trace(
                     break
     except RunError as err:
         raise RunError(err.diagnostic, rec.trace()) from None
+    except RunInterrupted:
+        raise
+    except KeyboardInterrupt:
+        raise RunInterrupted(rec.trace()) from None
     finally:
         events.close()
     return RunResult(rec.trace(), tuple(rec.warnings))
