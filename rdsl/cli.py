@@ -15,6 +15,7 @@ from rdsl import __version__
 from rdsl.api import InputError, check_file, resolve_robot
 from rdsl.ast_spec.source import Diagnostic, Span, error, render_all_text, render_json
 from rdsl.backends.registry import RunOptions
+from rdsl.ir import errorcodes
 from rdsl.robots.library import ROBOT_NAMES
 from rdsl.robots.model import RobotModel
 
@@ -147,7 +148,7 @@ def start_state_problem(model: RobotModel, state: str | None) -> Diagnostic | No
     names = sorted({s for g in model.groups.values() for s in g.states})
     if state is None or state in names:
         return None
-    return error(Span.point("<command line>", 1, 1), "usage",
+    return error(Span.point("<command line>", 1, 1), errorcodes.USAGE.code,
                  f"--start-state {state!r} is no state of robot {model.name!r}; its states: "
                  f"{', '.join(names)}")
 

@@ -10,6 +10,7 @@ by hand: the expectation sits on the line it is about.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from functools import cache
 
 import attrs
@@ -66,7 +67,11 @@ def model(name: str) -> RobotModel:
 
 def mismatches(source: str, filename: str) -> list[str]:
     """What differs between the inline expectations and the reported diagnostics."""
-    reported = check_source(source, model(robot_of(source)), filename).diagnostics
+    return compare(source, check_source(source, model(robot_of(source)), filename).diagnostics)
+
+
+def compare(source: str, reported: Sequence[Diagnostic]) -> list[str]:
+    """What differs between the inline expectations of `source` and `reported`."""
     problems = []
     unmatched = list(reported)
     for expected in expectations(source):

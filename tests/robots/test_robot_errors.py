@@ -6,7 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from rdsl.robots.errors import CODES, RobotLoadError
+from rdsl.ir.errorcodes import codes
+from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.library import load_robot, load_robot_files, robot_files
 
 YUMI_URDF, YUMI_SRDF = robot_files("yumi")
@@ -22,7 +23,7 @@ def _load(tmp_path: Path, urdf: str | None = None, srdf: str | None = None) -> R
     s.write_text(YUMI_SRDF.read_text() if srdf is None else srdf)
     with pytest.raises(RobotLoadError) as info:
         load_robot_files(u, s)
-    assert all(d.code in CODES for d in info.value.diagnostics)
+    assert all(d.code in codes("robot") for d in info.value.diagnostics)
     return info.value
 
 

@@ -8,7 +8,8 @@ from pathlib import Path
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rdsl.robots.errors import CODES, RobotLoadError
+from rdsl.ir.errorcodes import codes
+from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.library import load_robot_files, robot_files
 
 URDF, SRDF = robot_files("yumi")
@@ -54,7 +55,7 @@ def test_mutations_give_diagnostics_not_tracebacks(case: tuple[str, str]) -> Non
         except RobotLoadError as exc:
             assert exc.diagnostics
             for d in exc.diagnostics:
-                assert d.code in CODES
+                assert d.code in codes("robot")
                 assert d.span.file in (str(urdf), str(srdf)) and d.span.line >= 1
         else:
             assert model.groups  # a harmless mutation (e.g. a duplicated comment line)

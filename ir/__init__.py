@@ -1,0 +1,1 @@
+"""Neutral values shared by analysis and the back ends: imports nothing of the project."""

@@ -1,0 +1,275 @@
+"""The registry of diagnostic codes: every code rdsl reports, in one place.
+
+A code is one or more lower-case words joined by `-` (kebab case), printed after a message as
+`[code]`. Each is an `ErrorCode` with a one-line description and a category:
+
+- `static`: found without running the program: by `rdsl check` on the program (syntax,
+  names, types, ...), on its input and command line, or by the framework on an `.ast`
+  grammar file;
+- `robot`: found while loading a robot description (URDF, SRDF);
+- `run-time`: found by a back end while it runs or builds the program.
+
+A code of the static checks keeps its category where a back end reports the same problem at
+run time, when the value is only known then (`division-by-zero` in a function called with a
+zero). docs/diagnostics.md explains every code; tests/ir/test_errorcodes.py checks that every
+code the source passes to a diagnostic, and every code the C++ runtime prints, is here.
+
+Imports nothing of the project.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Final, Literal
+
+Category = Literal["static", "robot", "run-time"]
+CATEGORIES: Final[tuple[Category, ...]] = ("static", "robot", "run-time")
+
+_KEBAB: Final = re.compile(r"[a-z][a-z0-9]*(?:-[a-z0-9]+)*")
+
+
+@dataclass(frozen=True)
+class ErrorCode:
+    """One diagnostic code: the code itself, what it means in one line, and its category."""
+
+    code: str
+    description: str
+    category: Category
+
+    def __str__(self) -> str:
+        return self.code
+
+
+class UnknownCodeError(LookupError):
+    """A code that is not registered here."""
+
+
+_REGISTRY: dict[str, ErrorCode] = {}
+
+REGISTRY: Final[Mapping[str, ErrorCode]] = MappingProxyType(_REGISTRY)
+"""Every registered code: the code string -> its `ErrorCode` (read-only)."""
+
+
+def _code(code: str, description: str, category: Category) -> ErrorCode:
+    if not _KEBAB.fullmatch(code):
+        raise ValueError(f"diagnostic code {code!r} is not kebab-case")
+    if code in _REGISTRY:
+        raise ValueError(f"diagnostic code {code!r} is registered twice")
+    if category not in CATEGORIES:
+        raise ValueError(f"diagnostic code {code!r}: unknown category {category!r}")
+    _REGISTRY[code] = ErrorCode(code, description, category)
+    return _REGISTRY[code]
+
+
+def lookup(code: str) -> ErrorCode:
+    """The registered `ErrorCode` of `code`; UnknownCodeError if there is none."""
+    try:
+        return _REGISTRY[code]
+    except KeyError:
+        raise UnknownCodeError(f"unknown diagnostic code {code!r}") from None
+
+
+def codes(category: Category | None = None) -> frozenset[str]:
+    """The registered codes, all of them or those of one category."""
+    return frozenset(c for c, e in _REGISTRY.items() if category in (None, e.category))
+
+
+# --- static: the program (rdsl check) ------------------------------------------------------
+
+# components and the `is` graph
+UNKNOWN_COMPONENT = _code(
+    "unknown-component", "a receiver or sync member names no component", "static")
+IS_CONCRETE_SUPER = _code(
+    "is-concrete-super", "`A is B` where B is a concrete component (an SRDF group)", "static")
+IS_CYCLE = _code("is-cycle", "the `is` statements make a component inherit from itself",
+                 "static")
+ABSTRACT_WITHOUT_MEMBERS = _code(
+    "abstract-without-members", "an abstract component that no concrete component inherits "
+    "from (warning)", "static")
+
+# functions: declarations, lookup, dispatch
+DUPLICATE_FUNCTION = _code(
+    "duplicate-function", "two function declarations with the same signature", "static")
+REDECLARED_PREDEFINED = _code(
+    "redeclared-predefined", "a declaration with the signature of a predefined function",
+    "static")
+UNKNOWN_FUNCTION = _code(
+    "unknown-function", "no function of that name is available on the receiver", "static")
+NO_MATCHING_OVERLOAD = _code(
+    "no-matching-overload", "no declaration of the function takes arguments of these types",
+    "static")
+AMBIGUOUS_CALL = _code(
+    "ambiguous-call", "two declarations fit a call equally well", "static")
+ABSTRACT_RECEIVER = _code(
+    "abstract-receiver", "an abstract component as receiver outside a function declared on it",
+    "static")
+MISSING_ON_MEMBER = _code(
+    "missing-on-member", "a call on an abstract receiver that some concrete members cannot "
+    "run", "static")
+RETURN_TYPE_DIFFERS = _code(
+    "return-type-differs", "dispatch on some member runs an implementation with another "
+    "return type", "static")
+IS_ORDER_DISPATCH = _code(
+    "is-order-dispatch", "the order of `is` statements decides between two candidates "
+    "(warning)", "static")
+
+# joint targets
+JVECTOR_LENGTH = _code(
+    "jvector-length", "a JVector has another number of values than the component has joints",
+    "static")
+JOINT_LIMIT = _code(
+    "joint-limit", "a JVector value lies outside the joint's limits", "static")
+
+# names and definite assignment
+UNKNOWN_VARIABLE = _code(
+    "unknown-variable", "no declaration before the use names the variable", "static")
+DUPLICATE_VARIABLE = _code(
+    "duplicate-variable", "two declarations of one name in one scope", "static")
+READ_BEFORE_ASSIGNMENT = _code(
+    "read-before-assignment", "a variable is read before it has a value", "static")
+
+# placement of statements
+FUNCTION_NOT_TOP_LEVEL = _code(
+    "function-not-top-level", "a function declaration inside a block", "static")
+IS_NOT_TOP_LEVEL = _code("is-not-top-level", "an `is` statement inside a block", "static")
+MISPLACED_RETURN = _code(
+    "misplaced-return", "`return` outside a function or not its last statement", "static")
+RETURN_IN_VOID = _code("return-in-void", "a `return` in a void function", "static")
+MISSING_RETURN = _code(
+    "missing-return", "a non-void function does not end with `return`", "static")
+
+# types, units and constants
+TYPE_MISMATCH = _code(
+    "type-mismatch", "an expression's type is not one its context accepts", "static")
+CVECTOR_LENGTH = _code(
+    "cvector-length", "a CVector literal does not have six elements", "static")
+VOID_VARIABLE = _code("void-variable", "a variable or parameter of type void", "static")
+UNIT_MISMATCH = _code(
+    "unit-mismatch", "a length unit where an angle belongs, or the other way round", "static")
+TRANSLATE_ANGLES = _code(
+    "translate-angles", "a Translate vector with angles that are not zero (warning)", "static")
+SCALE_NOT_POSITIVE = _code(
+    "scale-not-positive", "`Scale s` with a factor s <= 0", "static")
+DIVISION_BY_ZERO = _code("division-by-zero", "a division by zero", "static")
+JVECTOR_LENGTH_MISMATCH = _code(
+    "jvector-length-mismatch", "`+` or `-` of two JVectors of different lengths", "static")
+NEGATIVE_REPEAT_COUNT = _code(
+    "negative-repeat-count", "`repeat (n)` with n < 0", "static")
+
+# syntax
+SYNTAX_ERROR = _code("syntax-error", "the text does not follow the grammar", "static")
+TAB_INDENT = _code("tab-indent", "a tab in the indentation of a line", "static")
+BAD_DEDENT = _code(
+    "bad-dedent", "a line indented back to no enclosing block's column", "static")
+UNCLOSED_BRACKET = _code("unclosed-bracket", "a bracket that is never closed", "static")
+UNTERMINATED_COMMENT = _code(
+    "unterminated-comment", "a `/*` comment that is never closed", "static")
+BAD_CHARACTER = _code(
+    "bad-character", "a character that starts no token of the language", "static")
+BAD_NUMBER = _code(
+    "bad-number", "digits followed by something that makes no number", "static")
+BAD_ENCODING = _code("bad-encoding", "the source is not valid UTF-8", "static")
+
+# --- static: the input and the command line -----------------------------------------------
+
+USAGE = _code("usage", "the command line is wrong (an option that needs another, a value "
+              "the robot does not have)", "static")
+UNREADABLE_FILE = _code(
+    "unreadable-file", "the program file cannot be read", "static")
+FILE_TOO_LARGE = _code(
+    "file-too-large", "the program file is larger than rdsl accepts (16 MiB)", "static")
+INTERNAL_ERROR = _code(
+    "internal-error", "rdsl itself failed while checking the program (a bug)", "static")
+
+# --- static: the framework's .ast grammar files --------------------------------------------
+
+GRAMMAR_SYNTAX = _code(
+    "grammar-syntax", "an .ast file does not follow the .ast syntax", "static")
+GRAMMAR_DUPLICATE_TYPE = _code(
+    "grammar-duplicate-type", "an .ast file declares a node type twice", "static")
+GRAMMAR_RESERVED_NAME = _code(
+    "grammar-reserved-name", "a node type or component name that the framework reserves",
+    "static")
+GRAMMAR_TYPE_NAME = _code(
+    "grammar-type-name", "a node type name that does not start with an upper-case letter",
+    "static")
+GRAMMAR_UNKNOWN_TYPE = _code(
+    "grammar-unknown-type", "a supertype or component type that the .ast file does not "
+    "declare", "static")
+GRAMMAR_COMPONENT_NAME = _code(
+    "grammar-component-name", "a component name that does not start with a letter", "static")
+GRAMMAR_TOKEN_TYPE = _code(
+    "grammar-token-type", "a token type that is no builtin and no importable name", "static")
+GRAMMAR_INHERITANCE_CYCLE = _code(
+    "grammar-inheritance-cycle", "node types that are their own supertypes", "static")
+GRAMMAR_DUPLICATE_COMPONENT = _code(
+    "grammar-duplicate-component", "two components of a node type with the same name or "
+    "accessor", "static")
+
+# --- robot: loading a URDF and an SRDF -------------------------------------------------------
+
+ROBOT_FILE = _code(
+    "robot-file", "a robot description file cannot be read", "robot")
+ROBOT_XML = _code("robot-xml", "a robot description file is not well-formed XML", "robot")
+ROBOT_XML_FORBIDDEN = _code(
+    "robot-xml-forbidden", "a robot description declares a DTD or an entity", "robot")
+ROBOT_URDF = _code("robot-urdf", "the URDF is structurally wrong", "robot")
+ROBOT_MISSING_LIMITS = _code(
+    "robot-missing-limits", "a revolute or prismatic joint lacks a limit", "robot")
+ROBOT_SRDF = _code("robot-srdf", "the SRDF is structurally wrong", "robot")
+ROBOT_UNKNOWN_JOINT = _code(
+    "robot-unknown-joint", "the SRDF names a joint that the URDF does not have", "robot")
+ROBOT_UNKNOWN_LINK = _code(
+    "robot-unknown-link", "the SRDF names a link that the URDF does not have", "robot")
+ROBOT_UNKNOWN_GROUP = _code(
+    "robot-unknown-group", "the SRDF names a group that it does not declare", "robot")
+ROBOT_STATE_JOINT = _code(
+    "robot-state-joint", "a group state sets a joint outside its group, or misses one",
+    "robot")
+ROBOT_STATE_LIMITS = _code(
+    "robot-state-limits", "a group state value lies outside the joint's limits", "robot")
+ROBOT_UNKNOWN_STATE = _code(
+    "robot-unknown-state", "the default start state is not a group state of the SRDF",
+    "robot")
+ROBOT_UNKNOWN = _code("robot-unknown", "no robot of that name in the robot library", "robot")
+
+# --- run-time: the back ends ---------------------------------------------------------------
+
+BAD_TRANSFORMATION = _code(
+    "bad-transformation", "a transformation from a value it cannot be made of (not finite)",
+    "run-time")
+INT_OVERFLOW = _code("int-overflow", "an int result does not fit in 64 bits", "run-time")
+VECTOR_LENGTH = _code(
+    "vector-length", "arithmetic on vectors of different lengths, or a CVector of another "
+    "length than six", "run-time")
+CALL_DEPTH = _code("call-depth", "calls nest deeper than 100 (unbounded recursion)",
+                   "run-time")
+NESTING_TOO_DEEP = _code(
+    "nesting-too-deep", "calls and blocks nest too deeply for the interpreter", "run-time")
+UNREACHABLE_POSE = _code(
+    "unreachable-pose", "inverse kinematics finds no configuration for a Cartesian target",
+    "run-time")
+PLANNING_FAILED = _code(
+    "planning-failed", "the planner or the robot could not carry out a motion", "run-time")
+UNKNOWN_JOINT = _code(
+    "unknown-joint", "a motion names a joint the planner knows nothing of", "run-time")
+COLLISION = _code(
+    "collision", "two robot links touch in the simulation (a warning, or an error under "
+    "--on-collision stop)", "run-time")
+SIMULATOR = _code(
+    "simulator", "the PyBullet simulation itself failed", "run-time")
+CANNOT_WRITE = _code(
+    "cannot-write", "an output file of the run (recording, image) cannot be written",
+    "run-time")
+MISSING_TARGET = _code(
+    "missing-target", "a lowered motion without a target (a bug in lowering)", "run-time")
+VOID_VALUE = _code(
+    "void-value", "the value of a void function is used (a bug in lowering)", "run-time")
+ARITY = _code(
+    "arity", "a call with another number of arguments than parameters (a bug in lowering)",
+    "run-time")
+INTERNAL = _code(
+    "internal", "a lowered construct the back end does not know (a bug)", "run-time")
