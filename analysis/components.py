@@ -1,4 +1,4 @@
-"""Components and the `is` graph (LANGUAGE.md A6).
+"""Components and the `is` graph (docs/language.md A6).
 
 - Every SRDF group is a *concrete* component. A name that is not one becomes an *abstract*
   component where it first occurs in an `is` statement (either side) or as the receiver of a

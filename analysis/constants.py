@@ -1,4 +1,4 @@
-"""Constant folding: the value of every statically known expression (LANGUAGE.md A3-A5).
+"""Constant folding: the value of every statically known expression (docs/language.md A3-A5).
 
 `const_value(e)` is the value of `e` when it is known before the program runs, else None:
 - numbers: an `int` for an int-typed expression, else a `float`, in the language's user

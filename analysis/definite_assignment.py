@@ -1,4 +1,4 @@
-"""Definite assignment: no variable is read before it has a value (LANGUAGE.md A8).
+"""Definite assignment: no variable is read before it has a value (docs/language.md A8).
 
 A variable declared without an initialiser has no value until it is assigned. A read of it
 where it is not assigned on every path from its declaration is an error
@@ -137,8 +137,7 @@ def _walk_unit(statements: Iterable[Stmt]) -> list[VarUse]:
             enter(list(stmt.body.stmt_list), True)
         elif isinstance(stmt, Sync):
             pass  # components only
-        # FuncDecl: a unit of its own; IsStmt: no variables. Part B statements (if, while)
-        # add their cases here: a branch that may not run is entered with merge False.
+        # FuncDecl: a unit of its own; IsStmt: no variables.
     return found
 
 

@@ -2,7 +2,7 @@
 
 Every analysis module contributes the problems of its concern to the collection attribute
 `problems` on the `Compilation` root; `diagnostics(root)` returns them sorted by position
-(LANGUAGE.md A10: all of them, in one run). `did_you_mean` is the one suggestion helper.
+(docs/language.md A10: all of them, in one run). `did_you_mean` is the one suggestion helper.
 """
 
 from __future__ import annotations

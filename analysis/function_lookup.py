@@ -1,4 +1,4 @@
-"""Function signatures, availability, overloads and dispatch (LANGUAGE.md A6, A7).
+"""Function signatures, availability, overloads and dispatch (docs/language.md A6, A7).
 
 Signatures. A declaration's signature is (receiver or None, name, parameter types); user
 declarations and the predefined ones (`predefined.predefined`, an NTA) are one table. A second
@@ -119,7 +119,7 @@ def _duplicate_problem(f: FuncDecl) -> Diagnostic | None:
 def _predefined_note(f: PredefinedFunc) -> str:
     if f.kind == predefined_.STATE and f.receiver is not None:
         return f"it moves {f.receiver.name} to its SRDF state '{f.name}'"
-    return "it is provided for the robot by the language (LANGUAGE.md A7)"
+    return "it is provided for the robot by the language (docs/language.md A7)"
 
 
 @aspect.contribute("problems", on=FuncDecl, each=True)

@@ -1,4 +1,4 @@
-"""Joint targets fit the component they are given to (LANGUAGE.md A4, issue 3).
+"""Joint targets fit the component they are given to (docs/language.md A4).
 
 A JVector given to `C.moveTo` lists one value per joint of C, in C's JVector order
 (`Group.joints`): it must have exactly that many values (`jvector-length`), and every value

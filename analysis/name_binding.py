@@ -1,4 +1,4 @@
-"""Name binding of variables: scopes, declarations, uses (LANGUAGE.md A8, thesis 3.2.2).
+"""Name binding of variables: scopes, declarations, uses (docs/language.md A8, thesis 3.2.2).
 
 Scopes. The top level (`Program`) is a scope, every `Block` is a scope, and the parameter
 list of a function is a scope of its own around the function body, so a local of the body

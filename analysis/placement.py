@@ -1,4 +1,4 @@
-"""Where statements may stand (LANGUAGE.md A7, thesis 3.2.1).
+"""Where statements may stand (docs/language.md A7, thesis 3.2.1).
 
 - Function declarations and `is` statements only at top level, not inside any block
   (`function-not-top-level`, `is-not-top-level`).

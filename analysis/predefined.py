@@ -1,4 +1,4 @@
-"""The predefined functions (LANGUAGE.md A7), built from the robot model as part of the tree.
+"""The predefined functions (docs/language.md A7), built from the robot model as part of the tree.
 
 `predefined(root)` is a nonterminal attribute of the `Compilation` root: a `List` of
 `PredefinedFunc` declaration nodes (a `FuncDecl` subclass with an empty body and a `Kind`),

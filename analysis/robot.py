@@ -1,6 +1,6 @@
 """The robot model and the source file, reached from any node through the `Compilation` root.
 
-DESIGN.md: the robot model is loaded once and reached through an attribute on the root. The
+docs/design.md: the robot model is loaded once and reached through an attribute on the root. The
 root of an analysed program is `Compilation ::= Program <Model:RobotModel> <File>`, so every
 aspect asks `robot_model(node)` instead of keeping a model of its own beside the tree.
 """

@@ -1,4 +1,4 @@
-"""Types of expressions, expected types of contexts, and units in slots (LANGUAGE.md A3-A5).
+"""Types of expressions, expected types of contexts, and units in slots (docs/language.md A3-A5).
 
 Types are the names `int float CVector JVector Transformation void`, and `error` for an
 expression whose problem is already reported (or whose name or call does not resolve:
@@ -147,8 +147,8 @@ def _operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing
 
 @aspect.syn(Expr)
 def typing(e: Expr) -> Typing:
-    """The type of `e` and its own type problem (default: an expression kind nothing
-    types; new kinds of Part B add their equations)."""
+    """The type of `e` and its own type problem (default, for an expression kind no other
+    equation types: the error type)."""
     return plain(ERROR)
 
 

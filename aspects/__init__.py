@@ -6,7 +6,8 @@
     @aspect.syn(Expr)
     def type_of(node: Expr) -> Type: ...
 
-See docs/framework.md for the whole picture and the contract in the team notes.
+See docs/framework.md for the whole picture and docs/design.md ("The framework") for the
+contract.
 Modules, one concern each: `aspect` (declarations), `evaluation` (memo, cycles, flush),
 `synthesized`, `inherited`, `collection`, `circular`, `deep` (chains past the recursion
 limit), `state`, `weave` (checks and installation), `tracing`, `errors`.

@@ -23,7 +23,7 @@ from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.source import Span
 
 #: Binary operators by token type: (precedence, node class); higher binds tighter, all are
-#: left-associative (LANGUAGE.md A2). Part B adds comparisons and `&& ||` here.
+#: left-associative (docs/language.md A2).
 PRECEDENCE: Final[dict[str, tuple[int, type[ast.Binary]]]] = {
     "COMPOSE": (1, ast.Compose),
     "PLUS": (2, ast.Add),

@@ -1,4 +1,4 @@
-"""The layout pass: raw tokens to the token stream the LALR grammar reads (LANGUAGE.md A1).
+"""The layout pass: raw tokens to the token stream the LALR grammar reads (docs/language.md A1).
 
 What it does, in one left-to-right pass with a stack of indentation levels and a stack of
 open brackets:
@@ -19,10 +19,10 @@ open brackets:
   statement, so a missing `)` costs one diagnostic, not the rest of the file.
 - `<` and `>`. `<` where an operand is expected (after an operator, `(`, `[`, `,`, `=`, a
   keyword, or at the start of a line) opens a JVector (`JV_OPEN`); after an operand it is the
-  comparison `LT` (Part B), except directly inside a vector, where a `<` with white space
-  before it and none after it starts a new element, as `-` does (`[a <1 2>]`). `>` closes
-  the JVector when the innermost open bracket is a JVector's `<` (`JV_CLOSE`), else it is
-  `GT`.
+  comparison `LT` (which no rule accepts), except directly inside a vector, where a `<` with
+  white space before it and none after it starts a new element, as `-` does (`[a <1 2>]`).
+  `>` closes the JVector when the innermost open bracket is a JVector's `<` (`JV_CLOSE`),
+  else it is `GT`.
 - Vector elements. Directly inside `[ ]` and `< >`, white space between the end of one
   operand and the start of the next separates elements: the pass inserts the `COMMA` the
   grammar expects (value "", zero width). A `-` with white space before it and none after it

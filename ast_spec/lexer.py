@@ -1,4 +1,4 @@
-"""The rdsl lexer: source text to raw tokens (LANGUAGE.md A1), with lexical diagnostics.
+"""The rdsl lexer: source text to raw tokens (docs/language.md A1), with lexical diagnostics.
 
 One compiled regular expression splits the text; this module then gives each piece its
 terminal name (the names `rdsl.lark` declares) and reports what is wrong without stopping:
@@ -58,7 +58,7 @@ class Token:
         return f"Token({self.type!r}, {self.value!r}, {self.line}:{self.column})"
 
 
-#: Reserved words (LANGUAGE.md A1) and the terminal each becomes.
+#: Reserved words (docs/language.md A1) and the terminal each becomes.
 KEYWORDS: Final[dict[str, str]] = {
     "is": "IS",
     "sync": "SYNC",
@@ -81,12 +81,12 @@ KEYWORDS: Final[dict[str, str]] = {
     "MirrorZ": "MIRROR",
 }
 
-#: Unit suffixes of number literals (LANGUAGE.md A1, A4).
+#: Unit suffixes of number literals (docs/language.md A1, A4).
 UNITS: Final[frozenset[str]] = frozenset({"deg", "rad", "m", "cm", "mm"})
 
 #: Operators and punctuation. `<` and `>` are classified further by the indenter (vector
-#: bracket or comparison); `<= >= == != && || !` are lexed now for Part B and rejected by
-#: the Part A grammar with an ordinary syntax error.
+#: bracket or comparison); `<= >= == != && || !` are lexed too, and rejected by the grammar
+#: with a syntax error whose note says they are not in the language.
 OPERATORS: Final[dict[str, str]] = {
     "<<": "COMPOSE",
     "<=": "LE",

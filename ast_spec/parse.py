@@ -391,7 +391,7 @@ def _syntax_error(expected: set[str], tok: Token, first: Token, filename: str) -
         notes.append("inside [ ] and < >, white space separates elements")
     if tok.type in _PART_B_OPERATORS or (first.type == "NAME" and first.value in _PART_B_WORDS):
         notes.append("bool, if/else, while, comparisons and && || ! are not in the language "
-                     "yet (LANGUAGE.md Part B)")
+                     "yet (docs/language.md Part B)")
     return error(span, "syntax-error", message, *notes)
 
 

@@ -1,4 +1,4 @@
-"""The abstract grammar of rdsl (LANGUAGE.md Part A), in JastAdd syntax.
+"""The abstract grammar of rdsl (docs/language.md Part A), in JastAdd syntax.
 
 `ast_spec/rdsl_nodes.py` is generated from this file:
     python -m rdsl.ast_spec.codegen ast_spec/rdsl.ast -o ast_spec/rdsl_nodes.py
@@ -15,9 +15,6 @@ Conventions
   suffix (`deg rad m cm mm`, "" when there is none); `-5` is `Neg(NumLit "5")`.
 - Vector literals keep all their elements; the element count (six for a CVector, the
   component's joint count for a JVector) is checked by analysis, not by the parser.
-- Part B grows this grammar by new subclasses only: `If`, `While`, `SyncAll` and
-  asymmetric sync under `Stmt`; `BoolLit`, `Not`, `And`, `Or` and comparisons under
-  `Expr`/`Unary`/`Binary`; a per-component JVector type as a subclass of `TypeUse`.
 
 Generated from rdsl.ast by `python -m rdsl.ast_spec.codegen`; do not edit.
 Regenerate after changing the grammar (a test checks this file is up to date).
@@ -40,8 +37,8 @@ if TYPE_CHECKING:
     import rdsl.robots.model
 
 _GRAMMAR_SOURCE = (
-    '// The abstract grammar of rdsl (LANGUAGE.md Part A), in JastAdd syntax.'
-    '\n'
+    '// The abstract grammar of rdsl (docs/language.md Part A), in JastAdd sy'
+    'ntax.\n'
     '//\n'
     '// `ast_spec/rdsl_nodes.py` is generated from this file:\n'
     '//     python -m rdsl.ast_spec.codegen ast_spec/rdsl.ast -o ast_spec/rds'
@@ -68,16 +65,10 @@ _GRAMMAR_SOURCE = (
     ' a CVector, the\n'
     "//   component's joint count for a JVector) is checked by analysis, not "
     'by the parser.\n'
-    '// - Part B grows this grammar by new subclasses only: `If`, `While`, `S'
-    'yncAll` and\n'
-    '//   asymmetric sync under `Stmt`; `BoolLit`, `Not`, `And`, `Or` and com'
-    'parisons under\n'
-    '//   `Expr`/`Unary`/`Binary`; a per-component JVector type as a subclass'
-    ' of `TypeUse`.\n'
     '\n'
     'Program ::= Stmt*;\n'
     '\n'
-    '// An indented block: a scope of its own (LANGUAGE.md A8).\n'
+    '// An indented block: a scope of its own (docs/language.md A8).\n'
     'Block ::= Stmt*;\n'
     '\n'
     'abstract Stmt;\n'
@@ -167,14 +158,14 @@ _GRAMMAR_SOURCE = (
     'MirrorYLit : MirrorLit;\n'
     'MirrorZLit : MirrorLit;\n'
     '\n'
-    '// A predefined function (LANGUAGE.md A7), built from the robot model by'
-    ' the `predefined`\n'
-    '// nonterminal attribute of `analysis/predefined.py`, never parsed: `len'
-    'gth(CVector)`,\n'
-    '// `C.moveTo(JVector)`, `C.moveTo(CVector)`, `C.s()` per SRDF group_stat'
-    'e. `Kind` is\n'
-    '// "length", "move-joints", "move-pose" or "state"; the body is empty; n'
-    'o span.\n'
+    '// A predefined function (docs/language.md A7), built from the robot mod'
+    'el by the\n'
+    '// `predefined` nonterminal attribute of `analysis/predefined.py`, never'
+    ' parsed:\n'
+    '// `length(CVector)`, `C.moveTo(JVector)`, `C.moveTo(CVector)`, `C.s()` '
+    'per SRDF group_state.\n'
+    '// `Kind` is "length", "move-joints", "move-pose" or "state"; the body i'
+    's empty; no span.\n'
     'PredefinedFunc : FuncDecl ::= <Kind>;\n'
     '\n'
     '// The root of an analysed program (added by analysis, not by the parser'
@@ -214,7 +205,7 @@ class Program(Node):
 
 
 class Block(Node):
-    """An indented block: a scope of its own (LANGUAGE.md A8).
+    """An indented block: a scope of its own (docs/language.md A8).
 
     `Block ::= Stmt:Stmt*;`
     """
@@ -1521,10 +1512,10 @@ class MirrorZLit(MirrorLit):
 
 
 class PredefinedFunc(FuncDecl):
-    """A predefined function (LANGUAGE.md A7), built from the robot model by the `predefined`
-    nonterminal attribute of `analysis/predefined.py`, never parsed: `length(CVector)`,
-    `C.moveTo(JVector)`, `C.moveTo(CVector)`, `C.s()` per SRDF group_state. `Kind` is
-    "length", "move-joints", "move-pose" or "state"; the body is empty; no span.
+    """A predefined function (docs/language.md A7), built from the robot model by the
+    `predefined` nonterminal attribute of `analysis/predefined.py`, never parsed:
+    `length(CVector)`, `C.moveTo(JVector)`, `C.moveTo(CVector)`, `C.s()` per SRDF group_state.
+    `Kind` is "length", "move-joints", "move-pose" or "state"; the body is empty; no span.
 
     `PredefinedFunc : FuncDecl ::= <Kind:str>;`
     """

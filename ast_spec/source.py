@@ -1,7 +1,7 @@
 """Source text, positions and diagnostics: the generic vocabulary every stage reports in.
 
 Nothing here is robot-specific. A `Span` is 1-based (line, column) to (end_line, end_col),
-end exclusive, as editors and LANGUAGE.md A10 count. A `Diagnostic` is plain data; rendering
+end exclusive, as editors and docs/language.md A10 count. A `Diagnostic` is plain data; rendering
 (text with the source line and a caret, or JSON) is a pure function of diagnostics and sources.
 """
 
@@ -78,7 +78,7 @@ def warning(span: Span, code: str, message: str, *notes: str) -> Diagnostic:
 
 
 def sort_diagnostics(diagnostics: Iterable[Diagnostic]) -> list[Diagnostic]:
-    """Sorted by position, duplicates removed (LANGUAGE.md A10: all of them, in order)."""
+    """Sorted by position, duplicates removed (docs/language.md A10: all of them, in order)."""
     return sorted(set(diagnostics), key=lambda d: d.sort_key)
 
 

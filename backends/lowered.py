@@ -43,7 +43,7 @@ class Loc:
 
 @attrs.frozen
 class CVectorValue:
-    """A Cartesian pose `[x y z roll pitch yaw]`: metres and degrees (LANGUAGE.md A4)."""
+    """A Cartesian pose `[x y z roll pitch yaw]`: metres and degrees (docs/language.md A4)."""
 
     values: tuple[float, float, float, float, float, float]
 

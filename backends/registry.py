@@ -23,7 +23,7 @@ from rdsl.robots.model import RobotModel
 
 @attrs.frozen
 class RunOptions:
-    """How to run a program (the `rdsl run` options, DESIGN.md command line)."""
+    """How to run a program (the `rdsl run` options, docs/design.md command line)."""
 
     time_model: str = "model"  # "unit" | "model" (trace back end)
     start_state: str | None = None  # None: the robot's documented home state

@@ -14,7 +14,7 @@ diagnostic of the analysis, which demands every checking attribute), and `parse_
 alone for the parse/analysis split; the median of `--repeat` runs for the sizes up to 10,000
 lines and one run for larger ones. It prints wall-clock seconds, lines per second, and the
 process CPU seconds (the machine is shared: CPU time is what an idle machine would take). The last
-line is the scaling ratio t(100k)/t(10k). Goals (issue 3): 10,000 lines in under 1 s, and
+line is the scaling ratio t(100k)/t(10k). Goals: 10,000 lines in under 1 s, and
 100,000 lines within 12x the 10,000-line time.
 
 Run: `python bench/check_bench.py [--sizes 1000 10000 100000] [--repeat 5] [--seed 1]`.

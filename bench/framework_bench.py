@@ -2,7 +2,7 @@
 
     python bench/framework_bench.py [--uses N] [--seed S] [--repeat R] [--no-pastadd]
 
-What it measures (issue 2): a seeded PicoJava program (`picojava_tree.generate`, at least
+What it measures: a seeded PicoJava program (`picojava_tree.generate`, at least
 `--uses` variable uses) is built as a tree and fully evaluated — every IdUse's `decl` and the
 program's error collection — in rdsl (`examples/picojava`, in this process) and in pASTadd
 (the Python RAG peer on PyPI, which needs Python 3.13: `pastadd_picojava.py` in a subprocess

@@ -1,6 +1,6 @@
 """The `rdsl` command line: parses arguments and wires the stages; no analysis lives here.
 
-Exit codes (DESIGN.md): 0 ok (warnings allowed), 1 the program has errors, 2 usage or
+Exit codes (docs/design.md): 0 ok (warnings allowed), 1 the program has errors, 2 usage or
 unreadable input. Diagnostics go to stderr; `--format json` prints them to stdout.
 """
 

@@ -2,7 +2,7 @@
 
 `ChainKinematics(robot, group)` builds, once, a pinocchio model reduced to the group's
 actuated joints (every other joint locked at its start-state value) and the group's tool
-centre point frame (LANGUAGE.md A4). Poses are 4x4 homogeneous matrices of the TCP in the
+centre point frame (docs/language.md A4). Poses are 4x4 homogeneous matrices of the TCP in the
 robot's base frame (the URDF root link), joint vectors are numpy arrays in the group's JVector
 order, SI units.
 

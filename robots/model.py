@@ -45,7 +45,7 @@ class Joint:
 
 @attrs.frozen
 class Group:
-    """One SRDF group, i.e. one concrete component of the language (LANGUAGE.md A6).
+    """One SRDF group, i.e. one concrete component of the language (docs/language.md A6).
 
     - `joints`: actuated joints in the order a JVector lists them (A4): base to tip for a
       chain or a joint list; for a group of subgroups, the subgroups' joints in subgroup order
@@ -92,7 +92,7 @@ class VirtualJoint:
 class RobotModel:
     """A robot: URDF joints and SRDF groups resolved into the language's components.
 
-    Compared and hashed by identity: a model is loaded once and shared (DESIGN.md).
+    Compared and hashed by identity: a model is loaded once and shared (docs/design.md).
     """
 
     name: str

@@ -1,4 +1,4 @@
-"""Pose conversions: URDF roll-pitch-yaw, CVectors and homogeneous matrices (LANGUAGE.md A4).
+"""Pose conversions: URDF roll-pitch-yaw, CVectors and homogeneous matrices (docs/language.md A4).
 
 Units are part of every name's contract:
 - `rpy` angles are radians, `R = Rz(yaw) @ Ry(pitch) @ Rx(roll)` (the URDF `rpy` convention);

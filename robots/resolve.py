@@ -1,4 +1,4 @@
-"""Resolve an SRDF against its URDF into a `RobotModel` (LANGUAGE.md A4, A6, A7).
+"""Resolve an SRDF against its URDF into a `RobotModel` (docs/language.md A4, A6, A7).
 
 Group semantics follow MoveIt: a `<joint>` adds that joint; a `<link>` adds the link and
 the joint whose child it is; a `<chain>` adds every joint on the path from base to tip; a

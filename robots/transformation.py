@@ -1,4 +1,4 @@
-"""The Transformation algebra of LANGUAGE.md A5: the one implementation every stage shares.
+"""The Transformation algebra of docs/language.md A5: the one implementation every stage shares.
 
 A Transformation is the value `(s, Q, t, F)`: a positive scale `s`, an orthogonal 3x3 matrix
 `Q`, a translation `t` (metres) and an orthogonal right factor `F`. It maps a pose with position

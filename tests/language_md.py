@@ -1,4 +1,4 @@
-"""The example program of LANGUAGE.md, verbatim, shared by the tests that parse and run it.
+"""The example program of docs/language.md, verbatim, shared by the tests that parse and run it.
 
 (`examples/language_tour.rdsl` is the same program as a runnable example file.)
 """

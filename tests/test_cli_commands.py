@@ -1,4 +1,4 @@
-"""The command line contract (DESIGN.md): output formats, exit codes, files written."""
+"""The command line contract (docs/design.md): output formats, exit codes, files written."""
 
 from __future__ import annotations
 

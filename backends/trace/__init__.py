@@ -1,4 +1,4 @@
-"""The trace back end: the reference interpreter of LANGUAGE.md A9 (DESIGN.md, back ends).
+"""The trace back end: the reference interpreter of docs/language.md A9 (docs/design.md, back ends).
 
 Public API: `run_trace(program, planner, max_time=None, *, start_joints=None) -> TraceResult`,
 `RunError`, the planner protocol (`MotionPlanner`, `PlanRequest`, `PlannedMotion`,

@@ -23,7 +23,7 @@ def span_of(file: str, loc: Loc) -> Span:
 
 
 class RunError(Exception):
-    """A run-time error (LANGUAGE.md A9/A10): stops the run; `trace` holds what ran before."""
+    """A run-time error (docs/language.md A9/A10): stops the run; `trace` holds what ran before."""
 
     def __init__(self, diagnostic: Diagnostic, trace: Trace | None = None) -> None:
         super().__init__(render_text(diagnostic, {}))

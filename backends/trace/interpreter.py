@@ -1,11 +1,10 @@
-"""The reference interpreter of LANGUAGE.md A9 over the lowered program form.
+"""The reference interpreter of docs/language.md A9 over the lowered program form.
 
 `program_events(program)` is a generator: it runs the program and yields, in program order,
 what an executor must act on — a `MotionEvent` per queued motion, a `SyncEvent` per barrier,
 an `IterationEvent` at the start of every `repeat` iteration (so a consumer can cut a
 `repeat` forever at its time limit simply by closing the generator) and a `WarningEvent` for
-run-time warnings. Issuing never waits in Part A, so the executor's reply (`send`) is
-ignored; Part B's getters will yield a query event and receive the value through `send`.
+run-time warnings. Issuing never waits, so the executor's reply (`send`) is ignored.
 
 Semantics implemented here: variables live in frames keyed by `VarId` (a fresh frame per
 call; globals readable and assignable from functions); `int` widens to `float` where the

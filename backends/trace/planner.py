@@ -1,6 +1,6 @@
 """Motion planners: how the trace back end turns a motion request into targets and a duration.
 
-A `MotionPlanner` is the time model of DESIGN.md: `unit` (here: every motion takes 1 s, no
+A `MotionPlanner` is the time model of docs/design.md: `unit` (here: every motion takes 1 s, no
 inverse kinematics) or `model` (IK and ruckig trajectories, in the PyBullet back end). The
 runner asks it once per motion, in program order, with the joint values where the previous
 motion of those joints ended; it answers with SI targets and a duration, or raises

@@ -1,4 +1,4 @@
-"""The scheduling rules of LANGUAGE.md A9 as pure functions over an immutable state.
+"""The scheduling rules of docs/language.md A9 as pure functions over an immutable state.
 
 A motion of component C on joints J may start when
 - every earlier motion whose joints overlap J has ended (the last motion on each joint of J;
@@ -8,7 +8,7 @@ A motion of component C on joints J may start when
   issued before it: their last one is the one that matters);
 - the program has issued it (`not_before`: always 0 in Part A, where issuing never waits; Part
   B's getters will advance it).
-Those motions are its `after` list (DESIGN.md trace format); it starts at the latest of their
+Those motions are its `after` list (docs/design.md trace format); it starts at the latest of their
 ends and ends `duration` later. A sync releases when the motions it covers have ended.
 """
 

@@ -1,4 +1,4 @@
-"""The trace JSON of DESIGN.md (`--trace`, `trace.json`): data classes, writer, reader, checks.
+"""The trace JSON of docs/design.md (`--trace`, `trace.json`): data classes, writer, reader, checks.
 
 ```
 { "robot", "time_model": "unit|model|physics", "makespan",

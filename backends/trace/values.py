@@ -1,4 +1,4 @@
-"""Run-time values and their arithmetic (LANGUAGE.md A3), shared by interpreter and checks.
+"""Run-time values and their arithmetic (docs/language.md A3), shared by interpreter and checks.
 
 Values are `int`, `float`, `CVectorValue`, `JVectorValue` and `Transformation`. Operations
 raise `EvaluationError` (with a diagnostic code) instead of Python exceptions, so the

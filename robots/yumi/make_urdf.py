@@ -1,4 +1,4 @@
-"""Write `yumi.urdf` from the published YuMi kinematics (shared/robots/yumi-kinematics.md).
+"""Write `yumi.urdf` from the published YuMi kinematics (kth-ros-pkg/yumi, BSD-2-Clause).
 
 Run `python robots/yumi/make_urdf.py` to regenerate; a test checks that
 the checked-in URDF equals a fresh generation. Kinematics (joint origins, axes, limits) are

@@ -1,4 +1,4 @@
-"""Components and the `is` graph (analysis/components.py, LANGUAGE.md A6)."""
+"""Components and the `is` graph (analysis/components.py, docs/language.md A6)."""
 
 from __future__ import annotations
 

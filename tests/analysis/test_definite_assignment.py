@@ -1,4 +1,4 @@
-"""Definite assignment (LANGUAGE.md A8): reads before a value, decided statically over
+"""Definite assignment (docs/language.md A8): reads before a value, decided statically over
 structured statements (`repeat (n)` may run zero times); globals read in functions are left
 to the run time; a brute-force path oracle."""
 

@@ -1,4 +1,4 @@
-"""Name binding (LANGUAGE.md A8): scopes, the nearest earlier declaration, duplicates, and
+"""Name binding (docs/language.md A8): scopes, the nearest earlier declaration, duplicates, and
 unknown variables with "did you mean"; a hypothesis oracle for nested scopes."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Statement placement (LANGUAGE.md A7, thesis 3.2.1): declarations and `is` at top level
+"""Statement placement (docs/language.md A7, thesis 3.2.1): declarations and `is` at top level
 only; `return` only last in a non-void function, which must end with one."""
 
 from __future__ import annotations

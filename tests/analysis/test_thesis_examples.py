@@ -1,4 +1,4 @@
-"""The code examples of the thesis (chapters 3 and 5) that are valid under LANGUAGE.md check
+"""The code examples of the thesis (chapters 3 and 5) that are valid under docs/language.md check
 clean, adapted to the YuMi's and the Panda's component names and completed with the
 declarations the thesis leaves out. Examples that need Part B (`getPosition`, `if`,
 `FromFunction`) are not valid under Part A and are left out; their syntax is tested in

@@ -1,4 +1,4 @@
-"""Types (LANGUAGE.md A3, A5) and units (A4): the type of every kind of expression, the
+"""Types (docs/language.md A3, A5) and units (A4): the type of every kind of expression, the
 expected types of every context, mismatch messages naming both types, no cascades, unit
 slots; a hypothesis oracle for number arithmetic."""
 

@@ -1,4 +1,4 @@
-"""From source to trace: the LANGUAGE.md example, checked, lowered and run under `unit`
+"""From source to trace: the docs/language.md example, checked, lowered and run under `unit`
 against the real YuMi; its schedule and mirrored poses worked out by hand."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Exact schedules under the `unit` time model for every rule of LANGUAGE.md A9."""
+"""Exact schedules under the `unit` time model for every rule of docs/language.md A9."""
 
 from __future__ import annotations
 
@@ -72,7 +72,7 @@ def test_sync_holds_the_named_components_only() -> None:
 
 
 def test_sync_with_a_gripper_orders_close_after_arrival() -> None:
-    # the LANGUAGE.md example: the grippers close only once both arms arrived
+    # the docs/language.md example: the grippers close only once both arms arrived
     trace = run_trace(program(
         state("left_gripper", "open", 1), state("right_gripper", "open", 2),   # 0, 1: 0-1
         move("left_arm", A, 3), move("left_arm", A, 4),                        # 2, 3: 0-2

@@ -1,4 +1,4 @@
-"""The A9 rules checked against a brute-force oracle written straight from LANGUAGE.md A9."""
+"""The A9 rules checked against a brute-force oracle written straight from docs/language.md A9."""
 
 from __future__ import annotations
 

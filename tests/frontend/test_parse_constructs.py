@@ -1,4 +1,4 @@
-"""Every construct of LANGUAGE.md A1 (lexical structure) and A2 (grammar) parses to the
+"""Every construct of docs/language.md A1 (lexical structure) and A2 (grammar) parses to the
 expected AST."""
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
-"""The example program of LANGUAGE.md and every code example of the thesis (chapters 3 and
-5) that is valid under LANGUAGE.md parse cleanly, to the expected trees.
+"""The example program of docs/language.md and every code example of the thesis (chapters 3 and
+5) that is valid under docs/language.md parse cleanly, to the expected trees.
 
-Adaptations (LANGUAGE.md wins over the thesis): placeholders such as `[some position]` are
+Adaptations (docs/language.md wins over the thesis): placeholders such as `[some position]` are
 real vectors; `Transform` is the keyword `transform`; Part B constructs (`bool`, `if`,
 comparisons, `A sync B`, `sync` without a list, components as fields) are left out of the
 examples that contain them, and the examples that consist of them are checked to be

@@ -31,7 +31,7 @@ def end(span: Span) -> tuple[int, int]:
     return (span.end_line, span.end_col)
 
 
-ALL_EXAMPLES = {"LANGUAGE.md": LANGUAGE_MD_EXAMPLE, **VALID_EXAMPLES}
+ALL_EXAMPLES = {"docs/language.md": LANGUAGE_MD_EXAMPLE, **VALID_EXAMPLES}
 
 
 @pytest.mark.parametrize("name", sorted(ALL_EXAMPLES))

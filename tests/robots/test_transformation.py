@@ -1,4 +1,4 @@
-"""The Transformation algebra of LANGUAGE.md A5: laws (hypothesis) and hand-computed cases."""
+"""The Transformation algebra of docs/language.md A5: laws (hypothesis) and hand-computed cases."""
 
 from __future__ import annotations
 

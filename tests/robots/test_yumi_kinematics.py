@@ -26,7 +26,7 @@ MIRROR_SIGNS = np.array([-1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
 
 
 def mirror_pose(pose: np.ndarray) -> np.ndarray:
-    """LANGUAGE.md A5 MirrorY: position M p, orientation M R M."""
+    """docs/language.md A5 MirrorY: position M p, orientation M R M."""
     out = np.eye(4)
     out[:3, :3] = MIRROR @ pose[:3, :3] @ MIRROR
     out[:3, 3] = MIRROR @ pose[:3, 3]

@@ -1,4 +1,4 @@
-// rdsl runtime: what the generated program talks to while it runs (LANGUAGE.md A5, A9).
+// rdsl runtime: what the generated program talks to while it runs (docs/language.md A5, A9).
 //
 // The generated program is direct-style C++: it evaluates expressions and, per motion, calls
 // `Runtime::move_to` or `Runtime::state`. Issuing never waits (A9): the Runtime maps a

@@ -1,4 +1,4 @@
-// rdsl runtime: the scheduling rules of LANGUAGE.md A9 (as rdsl.backends.trace.schedule).
+// rdsl runtime: the scheduling rules of docs/language.md A9 (as rdsl.backends.trace.schedule).
 //
 // A motion of component C on joints J waits for
 // - the last earlier motion on each joint of J (components sharing joints never move at the

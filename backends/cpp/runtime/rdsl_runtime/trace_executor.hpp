@@ -1,5 +1,5 @@
 // rdsl runtime: the `trace` executor. No ROS: every motion takes 1 s (the `unit` time model)
-// and the program prints the trace JSON of DESIGN.md to stdout.
+// and the program prints the trace JSON of docs/design.md to stdout.
 //
 // It mirrors rdsl.backends.trace (UnitPlanner and run_trace): JVector targets are converted
 // to SI and checked against the joint limits, Cartesian targets give `target_pose` and no
@@ -171,7 +171,7 @@ class TraceExecutor : public Executor {
     if (stop_now) throw StopRun{};
   }
 
-  /// The trace JSON of DESIGN.md (the keys in the documented order).
+  /// The trace JSON of docs/design.md (the keys in the documented order).
   std::string json() const {
     double makespan = 0.0;
     for (const auto& m : motions_) makespan = std::max(makespan, m.placement.end);

@@ -1,4 +1,4 @@
-// rdsl runtime: Transformations as values (LANGUAGE.md A5) and pose conversions (A4), with Eigen.
+// rdsl runtime: Transformations as values (docs/language.md A5) and pose conversions (A4), with Eigen.
 //
 // The same numerics as rdsl.robots.transformation and rdsl.robots.poses, so target poses agree
 // with the Python back ends within 1e-9: a Transformation is (s, Q, t, F) and maps a pose

@@ -1,4 +1,4 @@
-// rdsl runtime: source locations, run-time errors, values and their arithmetic (LANGUAGE.md A3).
+// rdsl runtime: source locations, run-time errors, values and their arithmetic (docs/language.md A3).
 //
 // Mirrors rdsl.backends.trace.values: `int` is a 64-bit integer whose overflow is an error,
 // `int / int` is a float, vectors add element-wise (equal lengths), and every error carries
@@ -42,7 +42,7 @@ class RunError : public std::runtime_error {
   throw RunError(loc, code, message);
 }
 
-/// A Cartesian pose [x y z roll pitch yaw]: metres and degrees (LANGUAGE.md A4).
+/// A Cartesian pose [x y z roll pitch yaw]: metres and degrees (docs/language.md A4).
 struct CVector {
   std::array<double, 6> values{};
 };
