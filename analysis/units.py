@@ -1,4 +1,4 @@
-"""Units in slots (LANGUAGE.md A4): which numbers are lengths and which angles, and where
+"""Units in slots (docs/language.md A4): which numbers are lengths and which angles, and where
 the other kind is an error.
 
 A number literal's unit makes it a length (`m cm mm`) or an angle (`deg rad`): the table is

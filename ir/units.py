@@ -1,4 +1,4 @@
-"""The unit suffixes of number literals (LANGUAGE.md A1, A4): the one table of them.
+"""The unit suffixes of number literals (docs/language.md A1, A4): the one table of them.
 
 Each suffix makes a literal a length or an angle, and has a factor to the user unit of its
 kind: metres for lengths, degrees for angles (`25 mm` is 0.025, `1 rad` 57.29...). The lexer

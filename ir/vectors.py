@@ -1,4 +1,4 @@
-"""The vector values of the language (LANGUAGE.md A4), in the user units it writes them in."""
+"""The vector values of the language (docs/language.md A4), in the user units it writes them in."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import attrs
 
 @attrs.frozen
 class CVectorValue:
-    """A Cartesian pose `[x y z roll pitch yaw]`: metres and degrees (LANGUAGE.md A4)."""
+    """A Cartesian pose `[x y z roll pitch yaw]`: metres and degrees (docs/language.md A4)."""
 
     values: tuple[float, float, float, float, float, float]
 

@@ -1,4 +1,4 @@
-"""Types (LANGUAGE.md A3, A5): the type of every kind of expression, the expected types of
+"""Types (docs/language.md A3, A5): the type of every kind of expression, the expected types of
 every context, mismatch messages naming both types, no cascades; a hypothesis oracle for
 number arithmetic. (Units, A4: test_units.py.)"""
 

@@ -1,4 +1,4 @@
-"""Units (LANGUAGE.md A4): a unit of the other kind in a known slot is an error, units that
+"""Units (docs/language.md A4): a unit of the other kind in a known slot is an error, units that
 fit and slots that are unknown are accepted; JVector slots follow the receiver's joints."""
 
 from __future__ import annotations
