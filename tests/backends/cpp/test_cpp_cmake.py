@@ -1,0 +1,32 @@
+"""The trace-executor package builds with plain CMake, exactly as documented:
+`cmake -S DIR -B DIR/build && cmake --build DIR/build` gives `DIR/build/rdsl_program`."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+from rdsl.backends.cpp import build_cpp
+from rdsl.robots.model import RobotModel
+from rdsl.running import compile_program
+from tests.backends.cpp.harness import assert_same_run, run_cpp, run_python
+
+EXAMPLE = Path(__file__).resolve().parents[3] / "examples" / "language_tour.rdsl"
+
+
+def test_plain_cmake_build_runs_and_prints_the_trace(yumi: RobotModel, tmp_path: Path) -> None:
+    assert shutil.which("cmake"), "the documented build uses cmake"
+    _, program = compile_program(EXAMPLE, yumi)
+    assert program is not None
+    out = tmp_path / "tour"
+    build_cpp(program, yumi, out, executor="trace")
+    for command in (["cmake", "-S", str(out), "-B", str(out / "build")],
+                    ["cmake", "--build", str(out / "build")]):
+        result = subprocess.run(command, capture_output=True, text=True, timeout=600)
+        assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    exe = out / "build" / "rdsl_program"
+    assert exe.is_file()
+    cpp, status = run_cpp(exe)
+    assert status == 0
+    assert_same_run(cpp, run_python(program, yumi, None))

@@ -1,0 +1,148 @@
+"""Differential test: random well-typed lowered programs run the same as generated C++ and in
+the Python trace back end — the same motions, times, target joints and poses (within 1e-9),
+syncs, warnings and run-time errors (division by zero, joint limits, Scale <= 0 ...).
+
+Angles include the awkward ones (0, +-90, 180 degrees: gimbal lock and +-pi) so the rpy
+conversions of both sides are compared where they are most fragile."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from rdsl.ir import program as ir
+from rdsl.ir import transformation as tf
+from rdsl.ir.program import Loc, TypeName
+from rdsl.ir.vectors import CVectorValue, JVectorValue
+from rdsl.robots.model import RobotModel
+from tests.backends.cpp.harness import Compiler, assert_same_run, run_both
+from tests.backends.trace_builders import COMPONENT_JOINTS, program
+
+AT = Loc(3, 7)
+ANGLES = st.one_of(st.sampled_from([0.0, 90.0, -90.0, 180.0, -180.0, 45.0]),
+                   st.floats(-360, 360, allow_nan=False))
+FLOATS = st.floats(-2, 2, allow_nan=False)
+
+
+def const(value: object, type_: TypeName) -> ir.Const:
+    return ir.Const(value, type_, AT)
+
+
+CONSTANTS: dict[str, st.SearchStrategy[ir.Expr]] = {
+    "int": st.integers(-3, 3).map(lambda n: const(n, "int")),
+    "float": FLOATS.map(lambda x: const(x, "float")),
+    "CVector": st.tuples(FLOATS, FLOATS, FLOATS, ANGLES, ANGLES, ANGLES).map(
+        lambda v: const(CVectorValue(v), "CVector")),
+    "JVector": st.lists(st.floats(-20, 20, allow_nan=False), min_size=7, max_size=7).map(
+        lambda v: const(JVectorValue(tuple(v)), "JVector")),
+    "Transformation": st.sampled_from(
+        [tf.mirror_y(), tf.mirror_x(), tf.rotate_z(30), tf.rotate_y(90), tf.scale(0.5),
+         tf.translate((0.1, -0.05, 0.2))]).map(lambda t: const(t, "Transformation")),
+}
+
+
+def expression(type_: TypeName, variables: dict[TypeName, list[str]],
+               depth: int = 2) -> st.SearchStrategy[ir.Expr]:
+    """A random expression of `type_` over the declared `variables`."""
+    leaves: list[st.SearchStrategy[ir.Expr]] = [CONSTANTS[type_]]
+    if variables.get(type_):
+        leaves.append(st.sampled_from(variables[type_]).map(
+            lambda v: ir.VarRef(v, v.split("@")[0], type_, AT)))
+    leaf = st.one_of(*leaves)
+    if depth == 0:
+        return leaf
+
+    def sub(t: TypeName) -> st.SearchStrategy[ir.Expr]:
+        return expression(t, variables, depth - 1)
+
+    def binary(op: str, a: TypeName, b: TypeName) -> st.SearchStrategy[ir.Expr]:
+        return st.tuples(sub(a), sub(b)).map(
+            lambda p: ir.Binary(op, p[0], p[1], type_, AT))
+
+    compound: list[st.SearchStrategy[ir.Expr]] = []
+    if type_ == "int":
+        compound += [binary(op, "int", "int") for op in "+-*"]
+        compound.append(sub("int").map(lambda e: ir.Unary("-", e, "int", AT)))
+    elif type_ == "float":
+        compound += [binary("/", "int", "int"), binary("+", "float", "int"),
+                     binary("*", "int", "float"), binary("/", "float", "float"),
+                     sub("CVector").map(lambda e: ir.Length(e, AT))]
+    elif type_ in ("CVector", "JVector"):
+        compound += [binary("+", type_, type_), binary("-", type_, type_),
+                     binary("*", "float", type_), binary("/", type_, "int"),
+                     sub(type_).map(lambda e: ir.Unary("-", e, type_, AT))]
+        if type_ == "CVector":
+            compound.append(st.lists(sub("float"), min_size=6, max_size=6).map(
+                lambda es: ir.MakeCVector(tuple(es), AT)))
+    else:
+        compound += [binary("<<", "Transformation", "Transformation"),
+                     sub("CVector").map(lambda e: ir.MakeTransformation("Translate", e, AT)),
+                     sub("float").map(lambda e: ir.MakeTransformation("Scale", e, AT)),
+                     sub("int").map(lambda e: ir.MakeTransformation("RotateX", e, AT)),
+                     sub("float").map(lambda e: ir.MakeTransformation("RotateZ", e, AT))]
+    return st.one_of(leaf, *compound)
+
+
+TYPES: tuple[TypeName, ...] = ("int", "float", "CVector", "JVector", "Transformation")
+
+
+@st.composite
+def statements(draw: st.DrawFn, variables: dict[TypeName, list[str]], line: list[int],
+               depth: int = 0, count: int = 6) -> tuple[ir.Stmt, ...]:
+    """A block of random well-typed statements; `line` numbers them in program order."""
+    out: list[ir.Stmt] = []
+    for _ in range(draw(st.integers(1, count))):
+        line[0] += 1
+        here = Loc(line[0], 1 + 4 * depth)
+        kind = draw(st.sampled_from(["declare", "assign", "move", "move", "jmove", "state",
+                                     "sync", "repeat", "transform"]))
+        if kind == "declare" or (kind == "assign" and not any(variables.values())):
+            type_ = draw(st.sampled_from(TYPES))
+            var = f"x{line[0]}@{line[0]}:1"
+            out.append(ir.Declare(var, var.split("@")[0], type_,
+                                  draw(expression(type_, variables)), here))
+            variables.setdefault(type_, []).append(var)
+        elif kind == "assign":
+            type_ = draw(st.sampled_from([t for t in TYPES if variables.get(t)]))
+            var = draw(st.sampled_from(variables[type_]))
+            out.append(ir.Assign(var, var.split("@")[0], draw(expression(type_, variables)), here))
+        elif kind == "move":
+            arm = draw(st.sampled_from(["left_arm", "right_arm"]))
+            out.append(ir.Motion(arm, "moveTo", draw(expression("CVector", variables)), None,
+                                 COMPONENT_JOINTS[arm], here))
+        elif kind == "jmove":
+            arm = draw(st.sampled_from(["left_arm", "right_arm"]))
+            out.append(ir.Motion(arm, "moveTo", draw(expression("JVector", variables)), None,
+                                 COMPONENT_JOINTS[arm], here))
+        elif kind == "state":
+            group = draw(st.sampled_from(["left_gripper", "right_arm", "both_arms"]))
+            name = "open" if group == "left_gripper" else "ready"
+            out.append(ir.Motion(group, "state", None, name, COMPONENT_JOINTS[group], here))
+        elif kind == "sync":
+            names = draw(st.lists(st.sampled_from(sorted(COMPONENT_JOINTS)), min_size=1,
+                                  max_size=3, unique=True))
+            out.append(ir.Sync(tuple(names), here))
+        elif depth < 2 and kind == "repeat":
+            count_expr = const(draw(st.integers(0, 2)), "int")
+            out.append(ir.Repeat(count_expr, draw(statements(variables, line, depth + 1, 3)),
+                                 here))
+        elif depth < 2:
+            t = draw(expression("Transformation", variables))
+            out.append(ir.Transform(t, draw(statements(variables, line, depth + 1, 3)), here))
+    return tuple(out)
+
+
+@st.composite
+def programs(draw: st.DrawFn) -> ir.Program:
+    return program(*draw(statements({}, [0], 0, 25)))
+
+
+@settings(max_examples=5, deadline=None, suppress_health_check=list(HealthCheck))
+@given(prog=programs())
+def test_random_programs_run_the_same_in_cpp_and_python(
+        prog: ir.Program, yumi: RobotModel, cxx: Compiler,
+        tmp_path_factory: pytest.TempPathFactory) -> None:
+    workdir = tmp_path_factory.mktemp("differential")
+    cpp, py = run_both(prog, yumi, workdir, cxx)
+    assert_same_run(cpp, py)

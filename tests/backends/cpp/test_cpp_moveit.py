@@ -1,0 +1,76 @@
+"""The MoveIt package of every example: its files, and a real g++ `-fsyntax-only` check of
+its C++ against the declaration-only ROS 2 Jazzy / MoveIt 2 headers in
+tests/backends/cpp/fixtures/ros2_api."""
+
+from __future__ import annotations
+
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from rdsl.backends.cpp import build_cpp
+from rdsl.backends.cpp.package import ROS_DEPENDENCIES
+from rdsl.robots import load_robot
+from rdsl.running import compile_program
+from tests.backends.cpp.harness import CXXFLAGS, eigen
+from tests.backends.cpp.test_cpp_examples import EXAMPLES, robot_of
+
+ROS_API = Path(__file__).resolve().parent / "fixtures" / "ros2_api"
+
+
+def syntax_check(package: Path, source: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(["g++", *CXXFLAGS, "-fsyntax-only", "-I", str(ROS_API), "-I",
+                           str(package / "include"), "-isystem", str(eigen()), str(source)],
+                          capture_output=True, text=True, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def checked_mains() -> set[str]:
+    """The texts of src/main.cpp + headers already checked (the same for every package)."""
+    return set()
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
+def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path,
+                                                     checked_mains: set[str]) -> None:
+    model = load_robot(robot_of(path))
+    _, program = compile_program(path, model)
+    assert program is not None
+    package = tmp_path / "pkg"
+    build_cpp(program, model, package)  # executor "moveit" is the default
+    sources = sorted((package / "src").glob("*.cpp"))
+    assert [p.name for p in sources] == sorted([f"{path.stem}.cpp", "main.cpp"])
+    main = package / "src" / "main.cpp"
+    key = main.read_text() + "".join(h.read_text() for h in
+                                     sorted((package / "include").rglob("*.hpp")))
+    for source in sources:
+        if source == main and key in checked_mains:
+            continue  # the identical main.cpp and runtime were checked for an earlier example
+        result = syntax_check(package, source)
+        assert result.returncode == 0, result.stderr[:6000]
+    checked_mains.add(key)
+
+    manifest = ET.parse(package / "package.xml").getroot()
+    assert manifest.findtext("name") == f"rdsl_{path.stem}"
+    assert manifest.findtext("export/build_type") == "ament_cmake"
+    assert set(ROS_DEPENDENCIES) <= {d.text for d in manifest.findall("depend")}
+    cmake = (package / "CMakeLists.txt").read_text()
+    assert "ament_package()" in cmake and "find_package(Eigen3 3.3 REQUIRED NO_MODULE" in cmake
+    assert '#include "rdsl_runtime/moveit_executor.hpp"' in main.read_text()
+    config = (package / "config" / "controllers.yaml").read_text()
+    for component, joints in program.component_joints.items():
+        for joint in joints:
+            assert joint in config, (component, joint)
+
+
+def test_the_fixture_rejects_a_wrong_signature(tmp_path: Path) -> None:
+    """The fixture headers are strict enough to catch a wrong call (a sanity check)."""
+    wrong = tmp_path / "wrong.cpp"
+    wrong.write_text("#include <moveit/move_group_interface/move_group_interface.h>\n"
+                     "void f(moveit::planning_interface::MoveGroupInterface& g) {\n"
+                     "  g.setNamedTarget(42);\n}\n")
+    result = subprocess.run(["g++", "-std=c++17", "-fsyntax-only", "-I", str(ROS_API),
+                             str(wrong)], capture_output=True, text=True, timeout=60)
+    assert result.returncode != 0 and "setNamedTarget" in result.stderr
