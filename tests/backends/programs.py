@@ -1,4 +1,5 @@
-"""Lowered programs built by hand for the PyBullet tests, from a real robot model's groups.
+"""Lowered programs built by hand for the PyBullet and planning tests, from a real robot
+model's groups.
 
 Values are in the language's user units (metres, degrees), as lowering produces them.
 """

@@ -21,7 +21,6 @@ import pytest
 
 from rdsl.api import check_source
 from rdsl.ast_spec import parse
-from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 
 BENCH_DIR = Path(__file__).resolve().parents[2] / "bench"
@@ -33,11 +32,6 @@ def bench() -> Iterator[ModuleType]:
     with pytest.MonkeyPatch.context() as patch:
         patch.syspath_prepend(str(BENCH_DIR))
         yield importlib.import_module("check_bench")
-
-
-@pytest.fixture(scope="module")
-def yumi() -> RobotModel:
-    return load_robot("yumi")
 
 
 def test_generator_is_deterministic_and_exact(bench: ModuleType) -> None:

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from rdsl.robots import load_robot
 from rdsl.running import compile_program
 from tests.backends.cpp.harness import Compiler, assert_same_run, run_both
+from tests.robot_models import model
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[3] / "examples").glob("*.rdsl"))
 
@@ -24,10 +24,10 @@ def test_there_are_examples() -> None:
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
 def test_example_trace_matches_python(path: Path, tmp_path: Path, cxx: Compiler) -> None:
-    model = load_robot(robot_of(path))
-    result, program = compile_program(path, model)
+    robot = model(robot_of(path))
+    result, program = compile_program(path, robot)
     assert program is not None, result.diagnostics
-    cpp, py = run_both(program, model, tmp_path, cxx)
+    cpp, py = run_both(program, robot, tmp_path, cxx)
     assert py.error is None and cpp.error is None
     assert cpp.trace is not None and len(cpp.trace.motions) > 0
     assert_same_run(cpp, py)

@@ -12,10 +12,10 @@ import pytest
 
 from rdsl.backends.cpp import build_cpp
 from rdsl.backends.cpp.package import ROS_DEPENDENCIES
-from rdsl.robots import load_robot
 from rdsl.running import compile_program
 from tests.backends.cpp.harness import CXXFLAGS, eigen
 from tests.backends.cpp.test_cpp_examples import EXAMPLES, robot_of
+from tests.robot_models import model
 
 ROS_API = Path(__file__).resolve().parent / "fixtures" / "ros2_api"
 
@@ -35,11 +35,11 @@ def checked_mains() -> set[str]:
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
 def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path,
                                                      checked_mains: set[str]) -> None:
-    model = load_robot(robot_of(path))
-    _, program = compile_program(path, model)
+    robot = model(robot_of(path))
+    _, program = compile_program(path, robot)
     assert program is not None
     package = tmp_path / "pkg"
-    build_cpp(program, model, package)  # executor "moveit" is the default
+    build_cpp(program, robot, package)  # executor "moveit" is the default
     sources = sorted((package / "src").glob("*.cpp"))
     assert [p.name for p in sources] == sorted([f"{path.stem}.cpp", "main.cpp"])
     main = package / "src" / "main.cpp"

@@ -10,13 +10,13 @@ from PIL import Image
 
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace_format import Trace, read_trace
-from rdsl.robots.library import load_robot
 from rdsl.running import run_file
 from tests.backends.programs import (
     assert_accurate,
     assert_dependencies_respected,
     critical_path,
 )
+from tests.robot_models import model
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[3] / "examples").glob("*.rdsl"))
 
@@ -26,7 +26,7 @@ def robot_of(path: Path) -> str:
 
 
 def run_example(path: Path) -> Trace:
-    outcome = run_file(path, load_robot(robot_of(path)), "pybullet", RunOptions())
+    outcome = run_file(path, model(robot_of(path)), "pybullet", RunOptions())
     errors = [d for d in outcome.diagnostics if d.severity.value == "error"]
     assert not outcome.failed and not errors, errors
     assert outcome.trace is not None

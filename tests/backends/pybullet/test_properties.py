@@ -14,10 +14,10 @@ from rdsl.backends.planning.model_planner import model_planner_for
 from rdsl.backends.pybullet.executor import execute
 from rdsl.backends.registry import RunOptions
 from rdsl.ir.poses import matrix_to_si
-from rdsl.robots.library import load_robot
 from tests.backends.programs import Builder, jv, pose_errors
+from tests.robot_models import model
 
-YUMI = load_robot("yumi")
+YUMI = model("yumi")
 
 
 def arm_targets(arm: str) -> st.SearchStrategy[tuple[float, ...]]:

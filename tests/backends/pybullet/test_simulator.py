@@ -23,8 +23,9 @@ def test_a_gripper_command_drives_its_mimic_finger(yumi: RobotModel) -> None:
     assert sim.time == pytest.approx(1.0)
 
 
-def test_pybullet_and_pinocchio_agree_on_the_tool_centre_point(yumi: RobotModel) -> None:
-    kin = ChainKinematics(yumi, "right_arm")
+def test_pybullet_and_pinocchio_agree_on_the_tool_centre_point(yumi: RobotModel,
+                                                                right_arm: ChainKinematics) -> None:
+    kin = right_arm
     ready = yumi.start_configuration("ready")
     with CollisionChecker(yumi) as twin:
         twin.set_joints(ready)

@@ -20,7 +20,6 @@ from rdsl.backends.planning.planner import unit_planner_for
 from rdsl.backends.trace import run_trace
 from rdsl.ir import program as ir
 from rdsl.ir.program import Loc
-from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 from tests.backends.trace_builders import binary as binary_expr
@@ -51,11 +50,6 @@ void Arm.twice(JVector at)
 left_arm.reach(<0, -60, 30, 0, 40, 0, 30>)
 right_arm.twice(<20, -10, 0, 0, 0, 0, 0>)
 """
-
-
-@pytest.fixture(scope="module")
-def yumi() -> RobotModel:
-    return load_robot("yumi")
 
 
 def _run_source(text: str, model: RobotModel, tmp_path: Path) -> RunError:

@@ -24,7 +24,6 @@ from rdsl.ir import program as ir
 from rdsl.ir.program import Loc
 from rdsl.ir.values import EvaluationError, Value, binary, negate
 from rdsl.ir.vectors import JVectorValue
-from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 from tests.backends.trace_builders import binary as binary_expr
@@ -39,11 +38,6 @@ from tests.backends.trace_builders import (
     unit_planner,
     var,
 )
-
-
-@pytest.fixture(scope="module")
-def yumi() -> RobotModel:
-    return load_robot("yumi")
 
 
 def test_a_3000_term_sum_from_source_runs(yumi: RobotModel, tmp_path: Path) -> None:

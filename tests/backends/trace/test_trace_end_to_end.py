@@ -14,17 +14,11 @@ from rdsl.backends.planning.planner import unit_planner_for
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.trace import run_trace
 from rdsl.backends.trace_format import Trace
-from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 from tests.language_md import LANGUAGE_MD_EXAMPLE
 
 EXAMPLE = LANGUAGE_MD_EXAMPLE
-
-
-@pytest.fixture(scope="module")
-def yumi() -> RobotModel:
-    return load_robot("yumi")
 
 
 def run_source(tmp_path: Path, model: RobotModel, source: str) -> Trace:

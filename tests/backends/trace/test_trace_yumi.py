@@ -13,14 +13,8 @@ from rdsl.backends.planning.planner import joint_specs, unit_planner_for
 from rdsl.backends.trace import run_trace
 from rdsl.ir import program as ir
 from rdsl.ir.program import Loc
-from rdsl.robots.library import load_robot
 from rdsl.robots.model import RobotModel
 from tests.backends.trace_builders import FILE, jv
-
-
-@pytest.fixture(scope="module")
-def yumi() -> RobotModel:
-    return load_robot("yumi")
 
 
 def lowered(model: RobotModel, *body: ir.Stmt) -> ir.Program:
