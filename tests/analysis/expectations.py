@@ -10,14 +10,12 @@ by hand: the expectation sits on the line it is about.
 from __future__ import annotations
 
 import re
-from functools import cache
 
 import attrs
 
 from rdsl.api import check_source
 from rdsl.ast_spec.source import Diagnostic, Severity
-from rdsl.robots.library import load_robot
-from rdsl.robots.model import RobotModel
+from tests.robot_models import model
 
 _MARK = re.compile(r"//\s*([EW]):\s*(.*?)\s*(?=//\s*[EW]:|$)")
 _CODE = re.compile(r"^(.*?)\s*\[([a-z0-9]+(?:-[a-z0-9]+)*)\]$")
@@ -57,11 +55,6 @@ def robot_of(source: str) -> str:
     first = source.splitlines()[0] if source else ""
     match = _ROBOT.match(first)
     return match.group(1) if match else "yumi"
-
-
-@cache
-def model(name: str) -> RobotModel:
-    return load_robot(name)
 
 
 def mismatches(source: str, filename: str) -> list[str]:

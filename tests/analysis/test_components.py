@@ -2,34 +2,14 @@
 
 from __future__ import annotations
 
-from functools import cache
-
 import networkx as nx
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rdsl.analysis import components, language
-from rdsl.ast_spec.parse import parse_program
-from rdsl.ast_spec.rdsl_nodes import Compilation, CompUse
-from rdsl.ast_spec.source import Diagnostic
-from rdsl.robots.library import load_robot
-from rdsl.robots.model import RobotModel
-
-
-@cache
-def robot(name: str) -> RobotModel:
-    return load_robot(name)
-
-
-def analysed(source: str, robot_name: str = "yumi") -> Compilation:
-    parsed = parse_program(source, "test.rdsl")
-    assert parsed.program is not None, parsed.diagnostics
-    return language.analyse(parsed.program, robot(robot_name), "test.rdsl")
-
-
-def reported(root: Compilation, code: str) -> list[Diagnostic]:
-    return [d for d in language.diagnostics(root) if d.code == code]
-
+from rdsl.analysis import components
+from rdsl.ast_spec.rdsl_nodes import CompUse
+from tests.analysis.helpers import analysed, reported
+from tests.robot_models import model as robot
 
 # ---------------------------------------------------------------- which components exist
 

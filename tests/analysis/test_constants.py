@@ -11,23 +11,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rdsl.analysis import constants
-from rdsl.api import check_source
 from rdsl.ast_spec.rdsl_nodes import Compilation, Expr, VarDecl
-from rdsl.ast_spec.source import Diagnostic
 from rdsl.ir import transformation as tf
 from rdsl.ir.vectors import CVectorValue, JVectorValue
-from tests.analysis.expectations import model
-
-
-def analysed(source: str) -> tuple[Compilation, list[Diagnostic]]:
-    result = check_source(source, model("yumi"), "t.rdsl")
-    assert result.compilation is not None, result.diagnostics
-    return result.compilation, result.diagnostics
+from tests.analysis.helpers import checked
 
 
 def value_of(source: str, name: str = "probe") -> object:
     """The folded initialiser of the last declaration of `name` in `source`."""
-    root, _ = analysed(source)
+    root, _ = checked(source)
     (*_, declaration) = [n for n in root.walk() if isinstance(n, VarDecl) and n.name == name]
     assert declaration.init is not None
     return constants.const_value(declaration.init)
@@ -51,7 +43,7 @@ def test_numbers_fold_in_metres_and_degrees(text: str, expected: float) -> None:
 
 
 def test_int_expressions_stay_ints_and_widen_through_float_variables() -> None:
-    root, _ = analysed("int i = 2 * 3\nfloat w = i\nfloat probe = w\n")
+    root, _ = checked("int i = 2 * 3\nfloat w = i\nfloat probe = w\n")
     assert constants.const_value(init_of(root, "i")) == 6
     assert type(constants.const_value(init_of(root, "i"))) is int
     assert type(constants.const_value(init_of(root, "probe"))) is float
@@ -101,9 +93,9 @@ def test_unknown_values_are_none(source: str) -> None:
 
 
 def test_a_never_assigned_variable_folds_through_uses_and_functions() -> None:
-    root, _ = analysed("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
-                       "CVector b = a + a\n"
-                       "float g()\n    float probe = b * 0\n    return 1\n")
+    root, _ = checked("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
+                      "CVector b = a + a\n"
+                      "float g()\n    float probe = b * 0\n    return 1\n")
     value = constants.const_value(init_of(root, "probe"))
     assert value == CVectorValue((0.0,) * 6)
 
@@ -115,15 +107,15 @@ def test_a_never_assigned_variable_folds_through_uses_and_functions() -> None:
      "Scale needs a factor greater than 0, found 0"),
 ])
 def test_a_known_non_positive_scale_is_an_error(source: str, line: int, message: str) -> None:
-    _, diagnostics = analysed(source)
+    _, diagnostics = checked(source)
     assert [(d.code, d.span.line, d.message) for d in diagnostics] == [
         ("scale-not-positive", line, message)]
 
 
 def test_division_by_a_known_zero_is_an_error_an_unknown_divisor_is_not() -> None:
-    _, diagnostics = analysed("float z = 0\nfloat a = 1 / z\nCVector v = "
-                              "[1, 1, 1, 0, 0, 0] / (z * 2)\nfloat m = 0\nm = 1\n"
-                              "float b = 1 / m\n")
+    _, diagnostics = checked("float z = 0\nfloat a = 1 / z\nCVector v = "
+                             "[1, 1, 1, 0, 0, 0] / (z * 2)\nfloat m = 0\nm = 1\n"
+                             "float b = 1 / m\n")
     assert [(d.code, d.span.line) for d in diagnostics] == [("division-by-zero", 2),
                                                            ("division-by-zero", 3)]
 
@@ -181,8 +173,8 @@ def test_composed_literals_fold_like_the_algebra(parts: list[tuple[str, int]]) -
 
 
 def test_a_known_negative_repeat_count_is_an_error() -> None:
-    _, diagnostics = analysed("int k = 2\nrepeat (k - 3)\n    left_arm.home()\n"
-                              "repeat (k - 2)\n    left_arm.home()\n")
+    _, diagnostics = checked("int k = 2\nrepeat (k - 3)\n    left_arm.home()\n"
+                             "repeat (k - 2)\n    left_arm.home()\n")
     assert [(d.code, d.span.line, d.message) for d in diagnostics] == [
         ("negative-repeat-count", 2, "repeat runs its block n >= 0 times, found n = -1")]
 

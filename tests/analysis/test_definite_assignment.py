@@ -12,26 +12,18 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rdsl.analysis import definite_assignment
-from rdsl.api import check_source
-from rdsl.ast_spec.rdsl_nodes import Compilation, Repeat, VarUse
-from rdsl.ast_spec.source import Diagnostic
-from tests.analysis.expectations import model
-
-
-def analysed(source: str) -> tuple[Compilation, list[Diagnostic]]:
-    result = check_source(source, model("yumi"), "t.rdsl")
-    assert result.compilation is not None, result.diagnostics
-    return result.compilation, result.diagnostics
+from rdsl.ast_spec.rdsl_nodes import Repeat, VarUse
+from tests.analysis.helpers import checked
 
 
 def unassigned_lines(source: str) -> list[int]:
-    _, diagnostics = analysed(source)
+    _, diagnostics = checked(source)
     assert all(d.code == "read-before-assignment" for d in diagnostics), diagnostics
     return [d.span.line for d in diagnostics]
 
 
 def test_a_read_before_any_assignment_is_an_error_with_the_declaration_line() -> None:
-    _, diagnostics = analysed("float x\nfloat y = x + 1\nx = 2\nfloat z = x\n")
+    _, diagnostics = checked("float x\nfloat y = x + 1\nx = 2\nfloat z = x\n")
     (d,) = diagnostics
     assert (d.code, d.span.line, d.span.col) == ("read-before-assignment", 2, 11)
     assert d.message == "variable 'x' is read before it has a value"
@@ -54,8 +46,8 @@ def test_a_repeat_counts_only_when_its_body_surely_runs(count: str,
 
 
 def test_body_surely_runs_reads_the_folded_count() -> None:
-    root, _ = analysed("int n = 2\nrepeat (n)\n    left_arm.home()\nrepeat (n - 2)\n"
-                       "    left_arm.home()\n")
+    root, _ = checked("int n = 2\nrepeat (n)\n    left_arm.home()\nrepeat (n - 2)\n"
+                      "    left_arm.home()\n")
     first, second = [s for s in root.walk() if isinstance(s, Repeat)]
     assert definite_assignment.body_surely_runs(first)
     assert not definite_assignment.body_surely_runs(second)
@@ -81,7 +73,7 @@ def test_function_bodies_are_analysed_on_their_own() -> None:
 
 
 def test_a_global_read_in_a_function_is_left_to_the_run_time() -> None:
-    root, diagnostics = analysed("float g\nvoid f()\n    float r = g\nf()\ng = 1\n")
+    root, diagnostics = checked("float g\nvoid f()\n    float r = g\nf()\ng = 1\n")
     assert diagnostics == []
     (use,) = [u for u in root.walk() if isinstance(u, VarUse) and u.name == "g"
               and u.span is not None and u.span.line == 3]
@@ -89,7 +81,7 @@ def test_a_global_read_in_a_function_is_left_to_the_run_time() -> None:
 
 
 def test_read_before_value_marks_exactly_the_reported_uses() -> None:
-    root, _ = analysed("float x\nfloat a = x\nx = 1\nfloat b = x\n")
+    root, _ = checked("float x\nfloat a = x\nx = 1\nfloat b = x\n")
     flagged = [u.span.line for u in root.walk() if isinstance(u, VarUse) and u.span
                and definite_assignment.read_before_value(u)]
     assert flagged == [2]
@@ -197,8 +189,8 @@ def test_the_analysis_agrees_with_enumerating_every_path(ops: list[tuple[str, st
 
 
 def test_checked_at_run_time_marks_globals_read_in_functions_only() -> None:
-    root, _ = analysed("float g = 1\nfloat h(float p)\n    float local = p + g\n"
-                       "    return local\nfloat top = g\n")
+    root, _ = checked("float g = 1\nfloat h(float p)\n    float local = p + g\n"
+                      "    return local\nfloat top = g\n")
     marked = {(u.name, u.span.line) for u in root.walk() if isinstance(u, VarUse)
               and u.span is not None and definite_assignment.checked_at_run_time(u)}
     assert marked == {("g", 3)}

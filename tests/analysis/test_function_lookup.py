@@ -2,29 +2,14 @@
 
 from __future__ import annotations
 
-from functools import cache
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rdsl.analysis import components, language
 from rdsl.analysis import function_lookup as lookup
-from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.rdsl_nodes import Call, Compilation, FuncDecl, PredefinedFunc
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.robots.library import load_robot
-from rdsl.robots.model import RobotModel
-
-
-@cache
-def robot(name: str) -> RobotModel:
-    return load_robot(name)
-
-
-def analysed(source: str, robot_name: str = "yumi") -> Compilation:
-    parsed = parse_program(source, "test.rdsl")
-    assert parsed.program is not None, parsed.diagnostics
-    return language.analyse(parsed.program, robot(robot_name), "test.rdsl")
+from tests.analysis.helpers import analysed
 
 
 def diagnostics(root: Compilation) -> list[tuple[int, str, str]]:

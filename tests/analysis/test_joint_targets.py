@@ -3,27 +3,13 @@
 from __future__ import annotations
 
 import math
-from functools import cache
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rdsl.analysis import joint_targets, language
-from rdsl.ast_spec.parse import parse_program
-from rdsl.ast_spec.rdsl_nodes import Compilation
-from rdsl.robots.library import load_robot
-from rdsl.robots.model import RobotModel
-
-
-@cache
-def robot(name: str) -> RobotModel:
-    return load_robot(name)
-
-
-def analysed(source: str, robot_name: str = "yumi") -> Compilation:
-    parsed = parse_program(source, "test.rdsl")
-    assert parsed.program is not None, parsed.diagnostics
-    return language.analyse(parsed.program, robot(robot_name), "test.rdsl")
+from tests.analysis.helpers import analysed
+from tests.robot_models import model as robot
 
 
 def found(source: str, robot_name: str = "yumi") -> list[tuple[int, int, str, str]]:

@@ -9,7 +9,7 @@ from rdsl.api import check_source
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ir import program as ir
 from rdsl.ir.vectors import CVectorValue
-from tests.analysis.expectations import model
+from tests.robot_models import model
 
 
 def lowered(source: str, robot: str = "yumi") -> ir.Program:

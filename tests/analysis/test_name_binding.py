@@ -9,15 +9,10 @@ from hypothesis import strategies as st
 from rdsl.analysis import name_binding, placement
 from rdsl.api import check_source
 from rdsl.ast_spec.node import Node
-from rdsl.ast_spec.rdsl_nodes import Compilation, FuncDecl, Param, VarDecl, VarUse
+from rdsl.ast_spec.rdsl_nodes import FuncDecl, Param, VarDecl, VarUse
 from rdsl.ast_spec.source import Diagnostic
-from tests.analysis.expectations import model
-
-
-def analysed(source: str) -> tuple[Compilation, list[Diagnostic]]:
-    result = check_source(source, model("yumi"), "t.rdsl")
-    assert result.compilation is not None, result.diagnostics
-    return result.compilation, result.diagnostics
+from tests.analysis.helpers import checked
+from tests.robot_models import model
 
 
 def uses(root: Node, name: str) -> list[VarUse]:
@@ -33,7 +28,7 @@ def codes(diagnostics: list[Diagnostic]) -> list[str]:
 
 
 def test_a_use_refers_to_the_nearest_earlier_declaration_in_enclosing_scopes() -> None:
-    root, diagnostics = analysed(
+    root, diagnostics = checked(
         "float v = 1\n"          # 1
         "repeat (2)\n"           # 2
         "    float w = v\n"      # 3: the global
@@ -45,14 +40,14 @@ def test_a_use_refers_to_the_nearest_earlier_declaration_in_enclosing_scopes() -
 
 
 def test_a_declaration_is_visible_only_from_the_next_statement_on() -> None:
-    root, diagnostics = analysed("float x = 1\nrepeat (1)\n    float x = x + 1\n")
+    root, diagnostics = checked("float x = 1\nrepeat (1)\n    float x = x + 1\n")
     assert not diagnostics
     (use,) = uses(root, "x")
     assert line_of(name_binding.decl(use)) == 1  # the initialiser sees the outer x
 
 
 def test_parameters_are_a_scope_around_the_body() -> None:
-    root, diagnostics = analysed(
+    root, diagnostics = checked(
         "float f(float p)\n"     # 1
         "    float q = p\n"      # 2: the parameter
         "    float p = 2\n"      # 3: a local shadowing it (allowed)
@@ -65,7 +60,7 @@ def test_parameters_are_a_scope_around_the_body() -> None:
 
 
 def test_a_function_sees_the_globals_declared_before_it_only() -> None:
-    root, diagnostics = analysed(
+    root, diagnostics = checked(
         "CVector early = [0.4, 0.2, 0.25, 180, 0, 90]\n"
         "void f()\n"
         "    left_arm.moveTo(early)\n"
@@ -80,8 +75,8 @@ def test_a_function_sees_the_globals_declared_before_it_only() -> None:
 
 
 def test_unknown_variable_suggests_a_close_visible_name() -> None:
-    _, diagnostics = analysed("CVector target = [0.4, 0.2, 0.25, 180, 0, 90]\n"
-                              "left_arm.moveTo(targt)\n")
+    _, diagnostics = checked("CVector target = [0.4, 0.2, 0.25, 180, 0, 90]\n"
+                             "left_arm.moveTo(targt)\n")
     (d,) = diagnostics
     assert d.code == "unknown-variable"
     assert d.message == "unknown variable 'targt'; did you mean 'target'?"
@@ -89,18 +84,18 @@ def test_unknown_variable_suggests_a_close_visible_name() -> None:
 
 
 def test_a_name_declared_later_in_the_scope_gets_a_note() -> None:
-    _, diagnostics = analysed("float y = z\nfloat z = 1\n")
+    _, diagnostics = checked("float y = z\nfloat z = 1\n")
     (d,) = diagnostics
     assert d.code == "unknown-variable" and "declared at line 2" in d.notes[0]
 
 
 def test_a_name_from_a_finished_block_is_unknown() -> None:
-    _, diagnostics = analysed("repeat (2)\n    float inner = 1\nfloat outer = inner\n")
+    _, diagnostics = checked("repeat (2)\n    float inner = 1\nfloat outer = inner\n")
     assert codes(diagnostics) == ["unknown-variable"]
 
 
 def test_an_assignment_target_is_bound_like_a_read() -> None:
-    root, diagnostics = analysed("float a = 1\na = 2\nb = 3\n")
+    root, diagnostics = checked("float a = 1\na = 2\nb = 3\n")
     assert codes(diagnostics) == ["unknown-variable"]
     (a,) = uses(root, "a")
     declaration = name_binding.decl(a)
@@ -109,7 +104,7 @@ def test_an_assignment_target_is_bound_like_a_read() -> None:
 
 
 def test_duplicates_in_one_scope_are_errors_in_different_scopes_not() -> None:
-    _, diagnostics = analysed(
+    _, diagnostics = checked(
         "float a = 1\n"
         "float a = 2\n"                      # duplicate
         "repeat (1)\n"
@@ -122,7 +117,7 @@ def test_duplicates_in_one_scope_are_errors_in_different_scopes_not() -> None:
 
 
 def test_assignments_collects_every_write_of_a_variable() -> None:
-    root, _ = analysed("float a = 1\nfloat b = 2\na = 3\nrepeat (2)\n    a = b\n")
+    root, _ = checked("float a = 1\nfloat b = 2\na = 3\nrepeat (2)\n    a = b\n")
     a, b = (n for n in root.walk() if isinstance(n, VarDecl))
     assert len(name_binding.assignments(a)) == 2
     assert name_binding.assignments(b) == []
@@ -187,7 +182,7 @@ def test_binding_agrees_with_a_scope_stack_oracle(program: list[Op]) -> None:
 
 
 def test_a_component_used_as_a_variable_gets_a_note() -> None:
-    _, diagnostics = analysed("left_arm.moveTo(right_arm)\n")
+    _, diagnostics = checked("left_arm.moveTo(right_arm)\n")
     (d,) = diagnostics
     assert d.code == "unknown-variable"
     assert d.notes == ("'right_arm' is a component of the robot; components are not values",)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from rdsl.api import check_source
-from tests.analysis.expectations import model
+from tests.robot_models import model
 
 
 def notes(source: str, robot: str) -> list[str]:

@@ -6,27 +6,19 @@ from __future__ import annotations
 import pytest
 
 from rdsl.analysis import placement, predefined
-from rdsl.api import check_source
-from rdsl.ast_spec.rdsl_nodes import Compilation, FuncDecl, IsStmt, VarUse
-from rdsl.ast_spec.source import Diagnostic
-from tests.analysis.expectations import model
+from rdsl.ast_spec.rdsl_nodes import FuncDecl, IsStmt, VarUse
+from tests.analysis.helpers import checked
 
 A = "CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
 
 
-def analysed(source: str) -> tuple[Compilation, list[Diagnostic]]:
-    result = check_source(source, model("yumi"), "t.rdsl")
-    assert result.compilation is not None, result.diagnostics
-    return result.compilation, result.diagnostics
-
-
 def found(source: str) -> list[tuple[str, int]]:
-    return [(d.code, d.span.line) for d in analysed(source)[1]]
+    return [(d.code, d.span.line) for d in checked(source)[1]]
 
 
 def test_enclosing_function_is_the_declaration_around_a_node() -> None:
-    root, diagnostics = analysed(A + "float f(float p)\n    repeat (2)\n        float q = p\n"
-                                 "    return p\nfloat top = 1\n")
+    root, diagnostics = checked(A + "float f(float p)\n    repeat (2)\n        float q = p\n"
+                                "    return p\nfloat top = 1\n")
     assert not diagnostics
     (use_in_repeat, use_in_return) = [n for n in root.walk() if isinstance(n, VarUse)]
     (func,) = [n for n in root.walk() if isinstance(n, FuncDecl)]
@@ -44,8 +36,8 @@ def test_functions_and_is_are_rejected_inside_every_kind_of_block(block: str) ->
 
 
 def test_functions_and_is_at_top_level_are_accepted() -> None:
-    root, diagnostics = analysed(A + "left_arm is Arm\nvoid Arm.g()\n    Arm.moveTo(a)\n"
-                                 "left_arm.g()\n")
+    root, diagnostics = checked(A + "left_arm is Arm\nvoid Arm.g()\n    Arm.moveTo(a)\n"
+                                "left_arm.g()\n")
     assert not diagnostics
     assert all(placement.is_top_level(s) for s in root.walk() if isinstance(s, IsStmt))
 
@@ -68,7 +60,7 @@ def test_return_rules(source: str, expected: list[tuple[str, int]]) -> None:
 
 
 def test_messages_name_the_function() -> None:
-    _, diagnostics = analysed("void noisy()\n    return 1\nint quiet()\n    left_arm.home()\n")
+    _, diagnostics = checked("void noisy()\n    return 1\nint quiet()\n    left_arm.home()\n")
     assert [d.message for d in diagnostics] == [
         "void function 'noisy' returns a value",
         "int function 'quiet' does not end with a return statement",
@@ -76,7 +68,7 @@ def test_messages_name_the_function() -> None:
 
 
 def test_predefined_functions_have_empty_bodies_and_need_no_return() -> None:
-    root, diagnostics = analysed("float l = length([0.4, 0.2, 0.25, 180, 0, 90])\n")
+    root, diagnostics = checked("float l = length([0.4, 0.2, 0.25, 180, 0, 90])\n")
     assert not diagnostics
     functions = list(predefined.predefined(root))
     non_void = [f for f in functions if not placement.is_void(f)]
@@ -86,7 +78,7 @@ def test_predefined_functions_have_empty_bodies_and_need_no_return() -> None:
 
 
 def test_predefined_functions_are_not_nested_declarations() -> None:
-    root, _ = analysed("left_arm.home()\n")
+    root, _ = checked("left_arm.home()\n")
     functions = list(predefined.predefined(root))
     assert functions and not any(placement._nested(f) for f in functions)
     assert not any(placement._missing_return(f) for f in functions)

@@ -2,24 +2,10 @@
 
 from __future__ import annotations
 
-from functools import cache
-
 from rdsl.analysis import function_lookup, language, predefined, robot
-from rdsl.ast_spec.parse import parse_program
 from rdsl.ast_spec.rdsl_nodes import Call, Compilation, PredefinedFunc
-from rdsl.robots.library import load_robot
-from rdsl.robots.model import RobotModel
-
-
-@cache
-def model(name: str) -> RobotModel:
-    return load_robot(name)
-
-
-def analysed(source: str, robot_name: str = "yumi") -> Compilation:
-    parsed = parse_program(source, "test.rdsl")
-    assert parsed.program is not None, parsed.diagnostics
-    return language.analyse(parsed.program, model(robot_name), "test.rdsl")
+from tests.analysis.helpers import analysed
+from tests.robot_models import model
 
 
 def texts(root: Compilation) -> list[str]:

@@ -12,9 +12,10 @@ from hypothesis import strategies as st
 
 from rdsl.analysis import constants, types
 from rdsl.api import check_source
-from rdsl.ast_spec.rdsl_nodes import Compilation, Expr, VarDecl
+from rdsl.ast_spec.rdsl_nodes import Expr, VarDecl
 from rdsl.ast_spec.source import Diagnostic
-from tests.analysis.expectations import model
+from tests.analysis.helpers import checked
+from tests.robot_models import model
 
 PRELUDE = ("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
            "JVector q = <0, -130, 30, 0, 40, 0, 135>\n"
@@ -24,16 +25,10 @@ PRELUDE = ("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
 PRELUDE_LINES = PRELUDE.count("\n")
 
 
-def analysed(source: str, robot: str = "yumi") -> tuple[Compilation, list[Diagnostic]]:
-    result = check_source(source, model(robot), "t.rdsl")
-    assert result.compilation is not None, result.diagnostics
-    return result.compilation, result.diagnostics
-
-
 def probe(expression: str, declared: str = "float") -> tuple[Expr, list[Diagnostic]]:
     """The initialiser of `declared probe = expression` after the prelude, and the
     diagnostics of the program (the prelude itself is clean)."""
-    root, diagnostics = analysed(PRELUDE + f"{declared} probe = {expression}\n")
+    root, diagnostics = checked(PRELUDE + f"{declared} probe = {expression}\n")
     declaration = root.program.stmt_list[PRELUDE_LINES]
     assert isinstance(declaration, VarDecl) and declaration.init is not None
     return declaration.init, diagnostics
@@ -124,7 +119,7 @@ def test_initialiser_context_widens_int_only(declared: str, expression: str, ok:
      "the return value of float function 'g' expects float, found CVector"),
 ])
 def test_every_context_reports_a_mismatch_naming_both(statement: str, message: str) -> None:
-    _, diagnostics = analysed(PRELUDE + statement + "\n")
+    _, diagnostics = checked(PRELUDE + statement + "\n")
     assert [(d.code, d.message) for d in diagnostics] == [("type-mismatch", message)]
 
 
@@ -134,12 +129,12 @@ def test_every_context_reports_a_mismatch_naming_both(statement: str, message: s
     "repeat\n    left_arm.moveTo(a)",
 ])
 def test_contexts_accept_their_types(statement: str) -> None:
-    _, diagnostics = analysed(PRELUDE + statement + "\n")
+    _, diagnostics = checked(PRELUDE + statement + "\n")
     assert diagnostics == []
 
 
 def test_call_arguments_are_left_to_overload_resolution() -> None:
-    root, diagnostics = analysed(PRELUDE + "float g(float x)\n    return x\nfloat y = g(n)\n")
+    root, diagnostics = checked(PRELUDE + "float g(float x)\n    return x\nfloat y = g(n)\n")
     assert not diagnostics
     call = root.program.stmt_list[PRELUDE_LINES + 1].init
     (argument,) = call.arg_list
@@ -154,7 +149,7 @@ def test_cvector_needs_six_elements() -> None:
 
 
 def test_void_variables_and_parameters_are_errors() -> None:
-    _, diagnostics = analysed("void x = 1\nvoid g(void p)\n    left_arm.home()\n")
+    _, diagnostics = checked("void x = 1\nvoid g(void p)\n    left_arm.home()\n")
     assert [(d.code, d.span.line) for d in diagnostics] == [("void-variable", 1),
                                                            ("void-variable", 2)]
 
@@ -181,7 +176,7 @@ def test_void_variables_and_parameters_are_errors() -> None:
 ])
 def test_a_unit_of_the_other_kind_in_a_known_slot_is_an_error(statement: str,
                                                                message: str) -> None:
-    _, diagnostics = analysed(statement + "\n")
+    _, diagnostics = checked(statement + "\n")
     assert [(d.code, d.message) for d in diagnostics] == [("unit-mismatch", message)]
 
 
@@ -194,24 +189,24 @@ def test_a_unit_of_the_other_kind_in_a_known_slot_is_an_error(statement: str,
     "left_arm.moveTo(<0 deg, -130, 30, 0, 40, 0, 2 rad>)",
 ])
 def test_units_that_fit_or_slots_that_are_unknown_are_accepted(statement: str) -> None:
-    _, diagnostics = analysed(statement + "\n")
+    _, diagnostics = checked(statement + "\n")
     assert diagnostics == []
 
 
 def test_jvector_slots_follow_the_receivers_joint_types() -> None:
-    root, _ = analysed("// robot: panda\npanda_arm_hand.moveTo(<0, 0, 0, -90, 0, 90, 45, "
-                       "20 mm>)\n", robot="panda")
+    root, _ = checked("// robot: panda\npanda_arm_hand.moveTo(<0, 0, 0, -90, 0, 90, 45, "
+                      "20 mm>)\n", robot="panda")
     (vector,) = [n for n in root.walk() if type(n).__name__ == "JVectorLit"]
     assert types.joint_kinds(vector) == ("angle",) * 7 + ("length",)
     line = "panda_arm_hand.moveTo(<0, 0, 0, -90, 0, 90, 45 mm, 0.01 deg>)"
-    _, diagnostics = analysed(line + "\n", robot="panda")
+    _, diagnostics = checked(line + "\n", robot="panda")
     assert [(d.code, d.span.col) for d in diagnostics] == [
         ("unit-mismatch", line.index("45 mm") + 1), ("unit-mismatch", line.index("0.01") + 1)]
 
 
 def test_translate_with_angles_is_a_warning() -> None:
-    _, diagnostics = analysed("Transformation x = Translate [0.1, 0, 0, 0, 0, 10]\n"
-                              "Transformation y = Translate [0.1, 0, 0, 0, 0, 0]\n")
+    _, diagnostics = checked("Transformation x = Translate [0.1, 0, 0, 0, 0, 10]\n"
+                             "Transformation y = Translate [0.1, 0, 0, 0, 0, 0]\n")
     assert [(d.code, d.severity.value, d.span.line) for d in diagnostics] == [
         ("translate-angles", "warning", 1)]
 
@@ -259,7 +254,7 @@ def test_jvector_lengths_flow_through_variables_and_arithmetic() -> None:
     init, diagnostics = probe("-(q * 2) / 3 + q", "JVector")
     assert not diagnostics
     assert types.jvector_length(init) == 7
-    root, _ = analysed("JVector j = <1, 2>\nj = <1, 2, 3>\nJVector k = j + <1, 2>\n")
+    root, _ = checked("JVector j = <1, 2>\nj = <1, 2, 3>\nJVector k = j + <1, 2>\n")
     (k,) = [n for n in root.walk() if isinstance(n, VarDecl) and n.name == "k"]
     assert k.init is not None and types.jvector_length(k.init.left) is None  # assigned
 
@@ -267,18 +262,18 @@ def test_jvector_lengths_flow_through_variables_and_arithmetic() -> None:
 def test_jvector_slots_of_an_abstract_receiver_are_its_members_joints_when_they_agree() -> None:
     arms = ("left_arm is Arm\nright_arm is Arm\nvoid Arm.bend()\n"
             "    Arm.moveTo(<0, 0, 0, 0, 0, 1 mm, 0>)\n")
-    _, diagnostics = analysed(arms)
+    _, diagnostics = checked(arms)
     assert [(d.code, d.span.line) for d in diagnostics] == [("unit-mismatch", 4)]
     mixed = ("left_arm is Part\nleft_gripper is Part\nvoid Part.poke()\n"
              "    Part.moveTo(<1 mm>)\n")
-    root, _ = analysed(mixed)
+    root, _ = checked(mixed)
     (vector,) = [n for n in root.walk() if type(n).__name__ == "JVectorLit"]
     assert types.joint_kinds(vector) is None  # 7 revolute or 1 prismatic: unknown
 
 
 def test_a_user_function_taking_a_jvector_has_unknown_slots() -> None:
-    _, diagnostics = analysed("void left_arm.wiggle(JVector j)\n    left_arm.moveTo(j)\n"
-                              "left_arm.wiggle(<0, 0, 0, 0, 0, 1 mm, 0>)\n")
+    _, diagnostics = checked("void left_arm.wiggle(JVector j)\n    left_arm.moveTo(j)\n"
+                             "left_arm.wiggle(<0, 0, 0, 0, 0, 1 mm, 0>)\n")
     assert [d.code for d in diagnostics if d.code == "unit-mismatch"] == []
 
 

@@ -19,7 +19,7 @@ from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends.errors import RunError
 from rdsl.backends.planning.planner import unit_planner_for
 from rdsl.backends.trace.runner import run_trace
-from tests.analysis.expectations import model
+from tests.robot_models import model
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.rdsl"))
 YUMI_PROGRAMS = [p.read_text() for p in EXAMPLES if "robot: panda" not in p.read_text()]
