@@ -194,3 +194,14 @@ def flush(node: Node) -> None:
     editing a subtree flush the root unless you know better."""
     for descendant in node.walk():
         descendant._cache = None
+
+
+def memoised(node: Node) -> dict[Any, Any]:
+    """A copy of what is memoised on `node`, keyed as in the memo layout above (`name`, or
+    `(name, *args)`; NTA values and, on a root, collection surveys included). Empty for a node
+    nothing was demanded of, after `flush` and on a fresh `copy()`; the entries of evaluations
+    in progress are left out. For tests and debugging: evaluation never calls it."""
+    cache = node._cache
+    if cache is None:
+        return {}
+    return {key: value for key, value in cache.items() if value is not MISS}

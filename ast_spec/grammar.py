@@ -52,7 +52,7 @@ RESERVED_TYPE_NAMES = frozenset(
 #: Accessor names a component may not have: `Node`'s own attributes and methods, the
 #: constructor's `self`/`span` parameters, and the builtin generated constructors call.
 RESERVED_ACCESSORS = frozenset(
-    {"self", "parent", "span", "children", "child_index", "root", "walk", "copy",
+    {"self", "parent", "span", "children", "child_index", "child_slot", "root", "walk", "copy",
      "tree_equal", "pretty", "set_child", "replace_child", "isinstance"}
 )
 

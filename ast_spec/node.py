@@ -111,6 +111,13 @@ class Node:
         """This node's index among its parent's children (0 for a root)."""
         return self._index
 
+    @property
+    def child_slot(self) -> str | None:
+        """The name of the component this node fills in its parent, as in the grammar (`Args`
+        for an element of `Args:Expr*` and for that `List` itself; for an NTA value its
+        component, or the attribute's name); None for a root."""
+        return self._slot
+
     def root(self) -> Node:
         """The topmost ancestor (the node itself if it has no parent)."""
         node = self

@@ -12,6 +12,7 @@ from typing import Any
 import pytest
 
 from rdsl.aspects import Aspect, AttributeEvaluationError, weave
+from rdsl.aspects.evaluation import memoised
 from rdsl.ast_spec.node import Node
 from tests.framework.fixtures_loader import generate_and_import
 
@@ -136,8 +137,8 @@ def test_only_the_demanding_node_memoises(nodes: ModuleType) -> None:
     leaf = find(tree, nodes.Leaf, name="b")
     assert s.position(leaf) == s.position(leaf) == "item 0"
     assert len(s.runs) == 1
-    assert leaf._cache is not None
-    assert all(node._cache is None for node in tree.walk() if node is not leaf)
+    assert list(memoised(leaf).values()) == ["item 0"]
+    assert all(memoised(node) == {} for node in tree.walk() if node is not leaf)
 
 
 def test_a_detached_subtree_has_no_equation(nodes: ModuleType) -> None:

@@ -9,6 +9,7 @@ from typing import Any
 import pytest
 
 from rdsl.aspects import Aspect, AttributeEvaluationError, flush, weave
+from rdsl.aspects.evaluation import memoised
 from tests.framework.fixtures_loader import generate_and_import
 
 GRAMMAR = """
@@ -121,6 +122,16 @@ def test_flush_of_a_subtree_and_of_the_whole_tree(nodes: ModuleType) -> None:
     assert a.result(right) == -2 and len(a.runs["result"]) == 6
     flush(tree)
     assert a.result(tree.expr) == -1 and len(a.runs["result"]) == 10
+
+
+def test_memoised_is_what_a_node_keeps_until_flush(nodes: ModuleType) -> None:
+    a = arithmetic(nodes)
+    num = nodes.Num(3)
+    assert memoised(num) == {}
+    assert a.result(num) == 3 and a.scaled(num, 2) == 6
+    assert memoised(num) == {"result": 3, ("scaled", 2): 6}
+    flush(num)
+    assert memoised(num) == {}
 
 
 def test_a_subclass_the_weave_never_saw_dispatches_by_its_mro(nodes: ModuleType) -> None:

@@ -125,7 +125,7 @@ def test_generated_classes_build_typed_trees(gen: ModuleType) -> None:
     assert isinstance(root.children()[1], Opt) and len(root.children()) == 3
     assert tail.args_list[0] is a and a.root() is root
     assert (a.name, a.count, a.weight, a.on) == ("a", 1, 2.5, True)
-    assert (tail._slot, a._slot, main_item._slot) == ("Tail", "Args", "Main")
+    assert (tail.child_slot, a.child_slot, main_item.child_slot) == ("Tail", "Args", "Main")
     assert not hasattr(root, "extra")  # NTAs are installed by the attribute engine
     kw = gen.Keyworded("c", 3, leaf(gen))
     assert (kw.class_, kw.return_, kw.lambda_.name) == ("c", 3, "a")

@@ -194,6 +194,7 @@ def test_every_syntax_error_is_reported_after_recovery() -> None:
         ("List ::= <T>;", "grammar-reserved-name", 1, 1, "'List' is reserved"),
         ("A ::= <Parent>;", "grammar-reserved-name", 1, 7, "accessor 'parent'"),
         ("A ::= Span:A;", "grammar-reserved-name", 1, 7, "accessor 'span'"),
+        ("A ::= <ChildSlot>;", "grammar-reserved-name", 1, 7, "accessor 'child_slot'"),
         ("lower ::= <T>;", "grammar-type-name", 1, 1, "upper-case"),
         ("A ::= <T:Foo>;", "grammar-token-type", 1, 7, "'Foo'"),
         ("A ::= <T:list>;", "grammar-token-type", 1, 7, "'list'"),

@@ -13,6 +13,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from rdsl.aspects.evaluation import memoised
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.source import Span
 from tests.ast_spec import fixtures_nodes as m
@@ -36,11 +37,11 @@ def sample() -> m.Program:
 
 
 def check_links(root: Node) -> None:
-    """Every child's parent is the node holding it, at its `_index`."""
+    """Every child's parent is the node holding it, at its `child_index`."""
     for node in root.walk():
         for i, kid in enumerate(node.children()):
             assert kid.parent is node
-            assert kid._index == i == kid.child_index
+            assert kid.child_index == i
 
 
 # ------------------------------------------------------------------ construction
@@ -49,25 +50,25 @@ def check_links(root: Node) -> None:
 def test_constructor_sets_parent_links_slots_and_indices() -> None:
     p = sample()
     check_links(p)
-    assert p.parent is None and p._slot is None and p.root() is p
+    assert p.parent is None and p.child_slot is None and p.root() is p
     decls = p.decl_list
-    assert isinstance(decls, List) and decls._slot == "Decl" and decls.child_index == 0
+    assert isinstance(decls, List) and decls.child_slot == "Decl" and decls.child_index == 0
     x, f = decls
-    assert (x._slot, x.child_index, f._slot, f.child_index) == ("Decl", 0, "Decl", 1)
+    assert (x.child_slot, x.child_index, f.child_slot, f.child_index) == ("Decl", 0, "Decl", 1)
     assert isinstance(f, m.FuncDecl)
-    assert f.body._slot == "Body" and f.body.child_index == 1
-    assert p.main._slot == "Main" and p.main.child_index == 1
+    assert f.body.child_slot == "Body" and f.body.child_index == 1
+    assert p.main.child_slot == "Main" and p.main.child_index == 1
     assign = f.body.stmt_list[0]
     assert isinstance(assign, m.Assign)
-    assert assign.value._slot == "Value"
+    assert assign.value.child_slot == "Value"
     add = assign.value
     assert isinstance(add, m.Add)
-    assert (add.left._slot, add.right._slot) == ("Left", "Right")
+    assert (add.left.child_slot, add.right.child_slot) == ("Left", "Right")
     assert add.right.root() is p
     label = f.body.label
-    assert label is not None and label.name == "l" and label._slot == "Label"
+    assert label is not None and label.name == "l" and label.child_slot == "Label"
     opt = label.parent
-    assert isinstance(opt, Opt) and opt._slot == "Label" and opt.parent is f.body
+    assert isinstance(opt, Opt) and opt.child_slot == "Label" and opt.parent is f.body
 
 
 def test_tokens_spans_and_cache_are_plain_slots() -> None:
@@ -77,7 +78,7 @@ def test_tokens_spans_and_cache_are_plain_slots() -> None:
     assert (x.name, x.type) == ("x", "int")
     assert x.span == Span("s.x", 1, 1, 1, 11)
     assert p.main.span is None
-    assert all(n._cache is None for n in p.walk())
+    assert all(memoised(n) == {} for n in p.walk())
     assert not hasattr(x, "__dict__")
 
 
@@ -136,7 +137,7 @@ def test_a_parentless_list_is_adopted_as_is() -> None:
     args: List[m.Expr] = List([m.IntLit(1), m.IntLit(2)])
     call = m.Call("f", args)
     assert call.args_list is args and args.parent is call
-    assert [a._slot for a in args] == ["Args", "Args"]
+    assert [a.child_slot for a in args] == ["Args", "Args"]
     with pytest.raises(ValueError, match="already has a parent"):
         m.Call("g", args)
 
@@ -157,8 +158,8 @@ def test_child_setters_replace_and_detach() -> None:
     old = assign.value
     new = m.VarUse("z")
     assign.value = new
-    assert assign.value is new and new.parent is assign and new._slot == "Value"
-    assert old.parent is None and old._slot is None
+    assert assign.value is new and new.parent is assign and new.child_slot == "Value"
+    assert old.parent is None and old.child_slot is None
     with pytest.raises(TypeError, match="must be Expr"):
         assign.value = m.Label("l")  # type: ignore[assignment]
     with pytest.raises(ValueError, match="already has a parent"):
@@ -170,7 +171,7 @@ def test_opt_setter_sets_and_clears() -> None:
     assert decl.init is None
     three = m.IntLit(3)
     decl.init = three
-    assert decl.init is three and three._slot == "Init"
+    assert decl.init is three and three.child_slot == "Init"
     assert three.parent is decl.children()[0]
     decl.init = None
     assert decl.init is None and three.parent is None
@@ -188,7 +189,7 @@ def test_list_editing_keeps_indices_and_types() -> None:
     stmts.insert(1, b)
     assert list(stmts) == [a, b, c] and len(stmts) == 3 and stmts[1] is b
     assert [s.child_index for s in stmts] == [0, 1, 2]
-    assert all(s._slot == "Stmt" and s.parent is stmts for s in stmts)
+    assert all(s.child_slot == "Stmt" and s.parent is stmts for s in stmts)
     stmts.remove(a)
     assert list(stmts) == [b, c] and [s.child_index for s in stmts] == [0, 1]
     assert a.parent is None
@@ -208,7 +209,7 @@ def test_set_child_and_replace_child() -> None:
     add.replace_child(right, m.IntLit(5))
     assert isinstance(add.right, m.IntLit) and add.right.value == 5 and right.parent is None
     add.set_child(-2, m.VarUse("v"))
-    assert isinstance(add.left, m.VarUse) and add.left._index == 0
+    assert isinstance(add.left, m.VarUse) and add.left.child_index == 0
     with pytest.raises(IndexError):
         add.set_child(2, m.IntLit(0))
     with pytest.raises(ValueError, match="not a child"):
@@ -222,7 +223,7 @@ def test_set_child_and_replace_child() -> None:
     fresh: List[m.Expr] = List([m.IntLit(7)])
     call = m.Call("f", [m.IntLit(1)])
     call.set_child(0, fresh)
-    assert call.args_list is fresh and fresh[0]._slot == "Args"
+    assert call.args_list is fresh and fresh[0].child_slot == "Args"
 
 
 # ------------------------------------------------------------------ whole trees
@@ -234,13 +235,13 @@ def test_copy_is_deep_fresh_and_detached() -> None:
     c = p.copy()
     assert c.tree_equal(p) and c is not p
     assert not {id(n) for n in c.walk()} & {id(n) for n in p.walk()}
-    assert all(n._cache is None for n in c.walk())
+    assert all(memoised(n) == {} for n in c.walk())
     check_links(c)
     assert [n.span for n in c.walk()] == [n.span for n in p.walk()]
     assign = p.decl_list[1]
     assert isinstance(assign, m.FuncDecl)
     sub = assign.body.copy()
-    assert sub.parent is None and sub._slot is None and sub.child_index == 0
+    assert sub.parent is None and sub.child_slot is None and sub.child_index == 0
     assert sub.tree_equal(assign.body)
 
 

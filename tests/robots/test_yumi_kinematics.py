@@ -125,7 +125,10 @@ def test_tcp_is_between_the_finger_tips(left_arm: ChainKinematics, yumi: RobotMo
     q = [yumi.groups["left_arm"].states["ready"][j] for j in left_arm.joint_names]
     flange_to_tcp = 0.007 + 0.13
     model, data = left_arm.model, left_arm.data
-    pin.framesForwardKinematics(model, data, left_arm._to_pin(np.array(q)))
+    q_pin = pin.neutral(model)  # the group's joints in pinocchio's order, by name
+    for name, value in zip(left_arm.joint_names, q, strict=True):
+        q_pin[model.joints[model.getJointId(name)].idx_q] = value
+    pin.framesForwardKinematics(model, data, q_pin)
     flange = data.oMf[model.getFrameId("yumi_link_7_l")]
     tcp = data.oMf[left_arm.frame_id]
     offset = flange.actInv(tcp).translation
