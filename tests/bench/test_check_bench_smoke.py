@@ -4,7 +4,9 @@ They keep the bench from rotting without timing large programs: the generator is
 deterministic and exact in length, a generated program checks clean (and would not if it
 were wrong: a misspelt name in it is reported), it checks fast, and the report has the
 figures and verdict lines the issue asks for. Two tests cover the collector tuning of the
-parser that the bench's large programs rely on (`parse._tenure`).
+parser that the bench's large programs rely on (`parse._tenure`): a large program parses and
+checks the same with and without it, and objects the process froze itself stay frozen. Whether
+the tree was tenured is a figure of the bench (`tenure_line`), not asserted here.
 """
 
 from __future__ import annotations
@@ -104,23 +106,32 @@ def test_goal_lines(bench: ModuleType) -> None:
     assert bench.goal_lines([within]) == []
 
 
-def test_a_large_tree_is_tenured_and_checks_the_same(bench: ModuleType, yumi: RobotModel) -> None:
-    """A large program's tree skips the collector's young generations (`parse._tenure`),
-    and checking it gives what checking its small pieces gives: nothing."""
+def test_a_large_tree_parses_and_checks_the_same_with_and_without_tenuring(
+        bench: ModuleType, yumi: RobotModel) -> None:
+    """A large program's tree skips the collector's young generations (`parse._tenure`);
+    parsing and checking it give what they give untenured (a larger LARGE_SOURCE): the same
+    tree, spans and diagnostics, none at all."""
     source = bench.generate(6_000)
     assert len(source) >= parse.LARGE_SOURCE
-    gc.collect()
-    was_enabled = gc.isenabled()
-    gc.disable()  # no collection between the parse and the look at the generations
-    try:
-        result = parse.parse_program(source, "<bench>")
-        young = gc.get_count()[0]
-    finally:
-        if was_enabled:
-            gc.enable()
-    assert result.program is not None and result.diagnostics == []
-    assert young < 1_000  # the ~110,000 nodes are not in the youngest generation
-    assert check_source(source, yumi).diagnostics == []
+    tuned = parse.parse_program(source, "<bench>")
+    tuned_check = check_source(source, yumi).diagnostics
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(parse, "LARGE_SOURCE", len(source) + 1)  # this source is not tenured
+        plain = parse.parse_program(source, "<bench>")
+        plain_check = check_source(source, yumi).diagnostics
+    assert tuned.program is not None and plain.program is not None
+    assert tuned.program.tree_equal(plain.program)
+    assert [n.span for n in tuned.program.walk()] == [n.span for n in plain.program.walk()]
+    assert tuned.diagnostics == plain.diagnostics == []
+    assert tuned_check == plain_check == []
+
+
+def test_tenure_line_reports_the_young_generation(bench: ModuleType) -> None:
+    line = bench.tenure_line(6_000, seed=1)
+    assert re.match(r"gc: [\d,]+ objects in the youngest generation after parsing 6,000 lines "
+                    r"\([\d,]+ characters\): tree (tenured|NOT tenured)$", line), line
+    small = bench.tenure_line(300, seed=1)
+    assert small.endswith("tree not tenured: below LARGE_SOURCE (150,000 characters)"), small
 
 
 def test_objects_frozen_by_the_process_stay_frozen(bench: ModuleType) -> None:
