@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from functools import cache
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -11,20 +9,7 @@ from rdsl.analysis import components, language
 from rdsl.analysis import function_lookup as lookup
 from rdsl.ast_spec.rdsl_nodes import Call, Compilation, FuncDecl, PredefinedFunc
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.robots.library import load_robot
-from rdsl.robots.model import RobotModel
-from rdsl.syntax.parse import parse_program
-
-
-@cache
-def robot(name: str) -> RobotModel:
-    return load_robot(name)
-
-
-def analysed(source: str, robot_name: str = "yumi") -> Compilation:
-    parsed = parse_program(source, "test.rdsl")
-    assert parsed.program is not None, parsed.diagnostics
-    return language.analyse(parsed.program, robot(robot_name), "test.rdsl")
+from tests.analysis.helpers import analysed
 
 
 def diagnostics(root: Compilation) -> list[tuple[int, str, str]]:

@@ -12,9 +12,10 @@ from hypothesis import strategies as st
 
 from rdsl.analysis import constants, types, units
 from rdsl.api import check_source
-from rdsl.ast_spec.rdsl_nodes import Compilation, Expr, VarDecl
+from rdsl.ast_spec.rdsl_nodes import Expr, VarDecl
 from rdsl.ast_spec.source import Diagnostic
-from tests.analysis.expectations import model
+from tests.analysis.helpers import checked
+from tests.robot_models import model
 
 PRELUDE = ("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
            "JVector q = <0, -130, 30, 0, 40, 0, 135>\n"
@@ -24,16 +25,10 @@ PRELUDE = ("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
 PRELUDE_LINES = PRELUDE.count("\n")
 
 
-def analysed(source: str, robot: str = "yumi") -> tuple[Compilation, list[Diagnostic]]:
-    result = check_source(source, model(robot), "t.rdsl")
-    assert result.compilation is not None, result.diagnostics
-    return result.compilation, result.diagnostics
-
-
 def probe(expression: str, declared: str = "float") -> tuple[Expr, list[Diagnostic]]:
     """The initialiser of `declared probe = expression` after the prelude, and the
     diagnostics of the program (the prelude itself is clean)."""
-    root, diagnostics = analysed(PRELUDE + f"{declared} probe = {expression}\n")
+    root, diagnostics = checked(PRELUDE + f"{declared} probe = {expression}\n")
     declaration = root.program.stmt_list[PRELUDE_LINES]
     assert isinstance(declaration, VarDecl) and declaration.init is not None
     return declaration.init, diagnostics
@@ -124,7 +119,7 @@ def test_initialiser_context_widens_int_only(declared: str, expression: str, ok:
      "the return value of float function 'g' expects float, found CVector"),
 ])
 def test_every_context_reports_a_mismatch_naming_both(statement: str, message: str) -> None:
-    _, diagnostics = analysed(PRELUDE + statement + "\n")
+    _, diagnostics = checked(PRELUDE + statement + "\n")
     assert [(d.code, d.message) for d in diagnostics] == [("type-mismatch", message)]
 
 
@@ -134,12 +129,12 @@ def test_every_context_reports_a_mismatch_naming_both(statement: str, message: s
     "repeat\n    left_arm.moveTo(a)",
 ])
 def test_contexts_accept_their_types(statement: str) -> None:
-    _, diagnostics = analysed(PRELUDE + statement + "\n")
+    _, diagnostics = checked(PRELUDE + statement + "\n")
     assert diagnostics == []
 
 
 def test_call_arguments_are_left_to_overload_resolution() -> None:
-    root, diagnostics = analysed(PRELUDE + "float g(float x)\n    return x\nfloat y = g(n)\n")
+    root, diagnostics = checked(PRELUDE + "float g(float x)\n    return x\nfloat y = g(n)\n")
     assert not diagnostics
     call = root.program.stmt_list[PRELUDE_LINES + 1].init
     (argument,) = call.arg_list
@@ -154,7 +149,7 @@ def test_cvector_needs_six_elements() -> None:
 
 
 def test_void_variables_and_parameters_are_errors() -> None:
-    _, diagnostics = analysed("void x = 1\nvoid g(void p)\n    left_arm.home()\n")
+    _, diagnostics = checked("void x = 1\nvoid g(void p)\n    left_arm.home()\n")
     assert [(d.code, d.span.line) for d in diagnostics] == [("void-variable", 1),
                                                            ("void-variable", 2)]
 
@@ -163,8 +158,8 @@ def test_void_variables_and_parameters_are_errors() -> None:
 
 
 def test_translate_with_angles_is_a_warning() -> None:
-    _, diagnostics = analysed("Transformation x = Translate [0.1, 0, 0, 0, 0, 10]\n"
-                              "Transformation y = Translate [0.1, 0, 0, 0, 0, 0]\n")
+    _, diagnostics = checked("Transformation x = Translate [0.1, 0, 0, 0, 0, 10]\n"
+                             "Transformation y = Translate [0.1, 0, 0, 0, 0, 0]\n")
     assert [(d.code, d.severity.value, d.span.line) for d in diagnostics] == [
         ("translate-angles", "warning", 1)]
 
@@ -212,7 +207,7 @@ def test_jvector_lengths_flow_through_variables_and_arithmetic() -> None:
     init, diagnostics = probe("-(q * 2) / 3 + q", "JVector")
     assert not diagnostics
     assert types.jvector_length(init) == 7
-    root, _ = analysed("JVector j = <1, 2>\nj = <1, 2, 3>\nJVector k = j + <1, 2>\n")
+    root, _ = checked("JVector j = <1, 2>\nj = <1, 2, 3>\nJVector k = j + <1, 2>\n")
     (k,) = [n for n in root.walk() if isinstance(n, VarDecl) and n.name == "k"]
     assert k.init is not None and types.jvector_length(k.init.left) is None  # assigned
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from rdsl.analysis import units
-from tests.analysis.test_types import analysed
+from tests.analysis.helpers import checked
 
 
 @pytest.mark.parametrize(("statement", "message"), [
@@ -28,7 +28,7 @@ from tests.analysis.test_types import analysed
 ])
 def test_a_unit_of_the_other_kind_in_a_known_slot_is_an_error(statement: str,
                                                                message: str) -> None:
-    _, diagnostics = analysed(statement + "\n")
+    _, diagnostics = checked(statement + "\n")
     assert [(d.code, d.message) for d in diagnostics] == [("unit-mismatch", message)]
 
 
@@ -41,17 +41,17 @@ def test_a_unit_of_the_other_kind_in_a_known_slot_is_an_error(statement: str,
     "left_arm.moveTo(<0 deg, -130, 30, 0, 40, 0, 2 rad>)",
 ])
 def test_units_that_fit_or_slots_that_are_unknown_are_accepted(statement: str) -> None:
-    _, diagnostics = analysed(statement + "\n")
+    _, diagnostics = checked(statement + "\n")
     assert diagnostics == []
 
 
 def test_jvector_slots_follow_the_receivers_joint_types() -> None:
-    root, _ = analysed("// robot: panda\npanda_arm_hand.moveTo(<0, 0, 0, -90, 0, 90, 45, "
+    root, _ = checked("// robot: panda\npanda_arm_hand.moveTo(<0, 0, 0, -90, 0, 90, 45, "
                        "20 mm>)\n", robot="panda")
     (vector,) = [n for n in root.walk() if type(n).__name__ == "JVectorLit"]
     assert units.joint_kinds(vector) == ("angle",) * 7 + ("length",)
     line = "panda_arm_hand.moveTo(<0, 0, 0, -90, 0, 90, 45 mm, 0.01 deg>)"
-    _, diagnostics = analysed(line + "\n", robot="panda")
+    _, diagnostics = checked(line + "\n", robot="panda")
     assert [(d.code, d.span.col) for d in diagnostics] == [
         ("unit-mismatch", line.index("45 mm") + 1), ("unit-mismatch", line.index("0.01") + 1)]
 
@@ -59,16 +59,16 @@ def test_jvector_slots_follow_the_receivers_joint_types() -> None:
 def test_jvector_slots_of_an_abstract_receiver_are_its_members_joints_when_they_agree() -> None:
     arms = ("left_arm is Arm\nright_arm is Arm\nvoid Arm.bend()\n"
             "    Arm.moveTo(<0, 0, 0, 0, 0, 1 mm, 0>)\n")
-    _, diagnostics = analysed(arms)
+    _, diagnostics = checked(arms)
     assert [(d.code, d.span.line) for d in diagnostics] == [("unit-mismatch", 4)]
     mixed = ("left_arm is Part\nleft_gripper is Part\nvoid Part.poke()\n"
              "    Part.moveTo(<1 mm>)\n")
-    root, _ = analysed(mixed)
+    root, _ = checked(mixed)
     (vector,) = [n for n in root.walk() if type(n).__name__ == "JVectorLit"]
     assert units.joint_kinds(vector) is None  # 7 revolute or 1 prismatic: unknown
 
 
 def test_a_user_function_taking_a_jvector_has_unknown_slots() -> None:
-    _, diagnostics = analysed("void left_arm.wiggle(JVector j)\n    left_arm.moveTo(j)\n"
+    _, diagnostics = checked("void left_arm.wiggle(JVector j)\n    left_arm.moveTo(j)\n"
                               "left_arm.wiggle(<0, 0, 0, 0, 0, 1 mm, 0>)\n")
     assert [d.code for d in diagnostics if d.code == "unit-mismatch"] == []
