@@ -32,6 +32,8 @@ class RunOptions:
     record: Path | None = None
     on_collision: str = "warn"  # "warn" | "stop"
     progress: bool = False  # a progress bar (only on a terminal)
+    view: str = "iso"  # pybullet pictures (GIF, final.png): "iso" | "front" | "top"
+    record_size: tuple[int, int] = (640, 480)  # pixels, width x height of those pictures
 
 
 @attrs.frozen

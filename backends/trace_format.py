@@ -4,11 +4,16 @@
 { "robot", "time_model": "unit|model|physics", "makespan",
   "motions": [{ "id", "component", "kind", "line", "col", "joints", "target_joints",
                 "target_pose", "reached_pose", "start", "end", "after",
-                "planned_start", "planned_end" }],
+                "planned_start", "planned_end", "calls"? }],
   "syncs":   [{ "line", "components", "time" }],
-  "events":  [{ "time", "kind", "line", ...kind-specific fields such as "links" }] }
+  "events":  [{ "time", "kind", "line", ...kind-specific fields such as "links" }],
+  "failure"?: { "component", "line", "col", "calls", "time", "after", "code", "message" } }
 ```
 Poses are `[x, y, z, roll, pitch, yaw]` in metres and radians; joint values radians/metres.
+Keys marked `?` are optional (the C++ trace executor writes neither, and traces without
+them stay valid): a motion's `calls` are the source lines of the calls it was issued in,
+innermost first (absent: issued at the top level); `failure` is the motion a run-time error
+stopped the run at (absent: the run did not fail at a motion).
 `parse_trace` checks every field and reports the first problem with its JSON path.
 """
 
@@ -45,6 +50,7 @@ class TraceMotion:
     after: tuple[int, ...]
     planned_start: float
     planned_end: float
+    calls: tuple[int, ...] = ()  # lines of the calls it was issued in, innermost first
 
 
 @attrs.frozen
@@ -67,6 +73,25 @@ class TraceEvent:
 
 
 @attrs.frozen
+class TraceFailure:
+    """The motion a run-time error stopped the run at (an unreachable pose, a collision
+    under `--on-collision stop`), so a timeline can show it where it failed.
+
+    `time`: seconds, when it failed: when it would have started (a motion that could not be
+    planned; it waited for the motions in `after`) or when it was stopped while running;
+    `calls`: as `TraceMotion.calls`; `code` and `message`: the error's diagnostic."""
+
+    component: str
+    line: int
+    col: int
+    time: float
+    code: str
+    message: str
+    calls: tuple[int, ...] = ()
+    after: tuple[int, ...] = ()
+
+
+@attrs.frozen
 class Trace:
     robot: str
     time_model: str
@@ -74,6 +99,7 @@ class Trace:
     motions: tuple[TraceMotion, ...] = ()
     syncs: tuple[TraceSync, ...] = ()
     events: tuple[TraceEvent, ...] = ()
+    failure: TraceFailure | None = None
 
 
 # --- writing -------------------------------------------------------------------------------
@@ -96,6 +122,7 @@ def trace_to_json(trace: Trace) -> dict[str, Any]:
                 "target_pose": _opt_list(m.target_pose), "reached_pose": _opt_list(m.reached_pose),
                 "start": m.start, "end": m.end, "after": list(m.after),
                 "planned_start": m.planned_start, "planned_end": m.planned_end,
+                **({"calls": list(m.calls)} if m.calls else {}),
             }
             for m in trace.motions
         ],
@@ -109,7 +136,13 @@ def trace_to_json(trace: Trace) -> dict[str, Any]:
              **({} if e.message is None else {"message": e.message})}
             for e in trace.events
         ],
+        **({} if trace.failure is None else {"failure": _failure_to_json(trace.failure)}),
     }
+
+
+def _failure_to_json(f: TraceFailure) -> dict[str, Any]:
+    return {"component": f.component, "line": f.line, "col": f.col, "calls": list(f.calls),
+            "time": f.time, "after": list(f.after), "code": f.code, "message": f.message}
 
 
 def dumps(trace: Trace) -> str:
@@ -179,8 +212,12 @@ _MOTION_KEYS = ("id", "component", "kind", "line", "col", "joints", "target_join
                 "planned_end")
 
 
+def _ints(data: object, path: str) -> tuple[int, ...]:
+    return tuple(_int(v, f"{path}[{i}]") for i, v in enumerate(_list(data, path)))
+
+
 def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
-    d = _obj(data, path, _MOTION_KEYS)
+    d = _obj(data, path, _MOTION_KEYS, ("calls",))
     joints = tuple(_str(j, f"{path}.joints[{i}]") for i, j in enumerate(_list(d["joints"],
                                                                               f"{path}.joints")))
     m = TraceMotion(
@@ -195,6 +232,7 @@ def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
                                                                            f"{path}.after"))),
         planned_start=_num(d["planned_start"], f"{path}.planned_start"),
         planned_end=_num(d["planned_end"], f"{path}.planned_end"),
+        calls=_ints(d.get("calls", []), f"{path}.calls"),
     )
     if m.id in earlier:
         raise TraceFormatError(f"{path}.id: motion id {m.id} appears twice")
@@ -208,7 +246,8 @@ def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
 
 def parse_trace(data: object) -> Trace:
     """A trace from its JSON object, checked field by field (TraceFormatError otherwise)."""
-    d = _obj(data, "trace", ("robot", "time_model", "makespan", "motions", "syncs", "events"))
+    d = _obj(data, "trace", ("robot", "time_model", "makespan", "motions", "syncs", "events"),
+             ("failure",))
     time_model = _str(d["time_model"], "trace.time_model")
     if time_model not in TIME_MODELS:
         raise _fail("trace.time_model", " or ".join(TIME_MODELS), time_model)
@@ -238,8 +277,25 @@ def parse_trace(data: object) -> Trace:
     makespan = _num(d["makespan"], "trace.makespan")
     if makespan < 0:
         raise _fail("trace.makespan", "a number >= 0", makespan)
+    failure = None if "failure" not in d else _failure(d["failure"], "trace.failure", earlier)
     return Trace(_str(d["robot"], "trace.robot"), time_model, makespan, tuple(motions),
-                 tuple(syncs), tuple(events))
+                 tuple(syncs), tuple(events), failure)
+
+
+_FAILURE_KEYS = ("component", "line", "col", "calls", "time", "after", "code", "message")
+
+
+def _failure(data: object, path: str, motions: set[int]) -> TraceFailure:
+    d = _obj(data, path, _FAILURE_KEYS)
+    after = _ints(d["after"], f"{path}.after")
+    for i, a in enumerate(after):
+        if a not in motions:
+            raise TraceFormatError(f"{path}.after[{i}]: {a} is not the id of a motion")
+    return TraceFailure(
+        component=_str(d["component"], f"{path}.component"), line=_int(d["line"], f"{path}.line"),
+        col=_int(d["col"], f"{path}.col"), time=_num(d["time"], f"{path}.time"),
+        code=_str(d["code"], f"{path}.code"), message=_str(d["message"], f"{path}.message"),
+        calls=_ints(d["calls"], f"{path}.calls"), after=after)
 
 
 def loads(text: str) -> Trace:

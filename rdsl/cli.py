@@ -16,11 +16,12 @@ from pathlib import Path
 from rdsl import __version__
 from rdsl.api import InputError, check_file, resolve_robot
 from rdsl.ast_spec.source import Diagnostic, Span, error, render_all_text, render_json
+from rdsl.backends.pybullet.camera import VIEWS
 from rdsl.backends.registry import RunOptions
 from rdsl.ir import errorcodes
 from rdsl.robots.library import ROBOT_NAMES
 from rdsl.robots.model import RobotModel
-from rdsl.usage import Given, option_problems, output_problems
+from rdsl.usage import Given, option_problems, output_problems, parse_size
 
 EXIT_OK = 0
 EXIT_PROGRAM_ERRORS = 1
@@ -97,6 +98,11 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--on-collision", choices=("warn", "stop"),
                         help="pybullet: what a collision between robot links does "
                         "(default: warn)")
+    parser.add_argument("--view", choices=tuple(VIEWS),
+                        help="pybullet pictures (the --record GIF, build's final.png): where "
+                        "the camera looks from (default: iso; top and front show mirroring)")
+    parser.add_argument("--record-size", metavar="WxH",
+                        help="pybullet pictures: width x height in pixels (default: 640x480)")
 
 
 def report(diagnostics: Sequence[Diagnostic], sources: dict[str, str], fmt: str) -> None:
@@ -135,7 +141,8 @@ def given_options(args: argparse.Namespace) -> Given:
                  max_time=args.max_time, gui=args.gui, record=args.record,
                  on_collision=args.on_collision, start_state=args.start_state,
                  executor=getattr(args, "executor", None), trace=getattr(args, "trace", None),
-                 timeline=getattr(args, "timeline", None), output=getattr(args, "output", None))
+                 timeline=getattr(args, "timeline", None), output=getattr(args, "output", None),
+                 view=args.view, record_size=args.record_size)
 
 
 def check_usage(args: argparse.Namespace) -> None:
@@ -170,10 +177,13 @@ def run_check(args: argparse.Namespace) -> int:
 
 
 def run_options(args: argparse.Namespace) -> RunOptions:
+    """The RunOptions of parsed arguments that `check_usage` accepted."""
+    size = RunOptions().record_size if args.record_size is None else parse_size(args.record_size)
+    assert size is not None, "check_usage refuses a bad --record-size"
     return RunOptions(time_model=args.time_model or "model", start_state=args.start_state,
                       max_time=args.max_time, gui=args.gui, record=args.record,
                       on_collision=args.on_collision or "warn",
-                      progress=sys.stdout.isatty())
+                      progress=sys.stdout.isatty(), view=args.view or "iso", record_size=size)
 
 
 def start_state_problem(model: RobotModel, state: str | None) -> Diagnostic | None:

@@ -35,6 +35,8 @@ class Given:
     trace: Path | None = None
     timeline: Path | None = None
     output: Path | None = None
+    view: str | None = None
+    record_size: str | None = None  # as written: WIDTHxHEIGHT
 
 
 def option_problems(given: Given) -> list[str]:
@@ -46,6 +48,10 @@ def option_problems(given: Given) -> list[str]:
                                            and given.max_time > 0):
         problems.append(f"--max-time must be a number of seconds greater than 0, "
                         f"got {given.max_time:g}")
+    if given.record_size is not None and parse_size(given.record_size) is None:
+        low, high = SIZE_RANGE
+        problems.append(f"--record-size must be WIDTHxHEIGHT in pixels, each from {low} to "
+                        f"{high} (e.g. 640x480), got {given.record_size!r}")
     problems.extend(_ignored(given))
     return problems
 
@@ -66,8 +72,33 @@ def _ignored(given: Given) -> Iterator[str]:
             if value:
                 yield (f"{flag} has no effect with {where}: give it to the built program "
                        f"(rdsl_program {flag} ...)")
+    for flag, value in (("--view", given.view is not None),
+                        ("--record-size", given.record_size is not None)):
+        if not value:
+            continue
+        if not simulated:
+            yield f"{flag} has no effect with {where}: only the PyBullet back end draws pictures"
+        elif given.command == "run" and given.record is None:
+            yield (f"{flag} has no effect without --record: it sets up the recording's "
+                   f"pictures (rdsl build --backend pybullet uses it for final.png)")
     if given.executor is not None and given.backend != "cpp":
         yield f"--executor has no effect with {where}: it chooses the C++ package's executor"
+
+
+SIZE_RANGE = (16, 4096)
+"""Pixels: the smallest and the largest width or height of `--record-size`."""
+
+
+def parse_size(text: str) -> tuple[int, int] | None:
+    """`640x480` -> (640, 480) (width, height in pixels); None unless `text` is
+    WIDTHxHEIGHT with both within SIZE_RANGE."""
+    width, sep, height = text.strip().lower().partition("x")
+    if not (sep and width.isascii() and width.isdigit() and height.isascii()
+            and height.isdigit()):
+        return None
+    size = int(width), int(height)
+    low, high = SIZE_RANGE
+    return size if all(low <= v <= high for v in size) else None
 
 
 def output_problems(given: Given) -> list[str]:

@@ -29,8 +29,9 @@ robots; it would mean the controller cannot hold the target).
 
 from __future__ import annotations
 
+import math
 import time as wallclock
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -42,6 +43,17 @@ from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.backends.errors import RunError, RunInterrupted, run_error
 from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
 from rdsl.backends.planning.trajectory import JointTrajectory, trajectory_for
+from rdsl.backends.pybullet.camera import Camera, frame_camera
+from rdsl.backends.pybullet.recording import (
+    GRID_SPACING,
+    GifFrames,
+    Label,
+    Overlay,
+    Picture,
+    axes,
+    write_gif,
+    write_png,
+)
 from rdsl.backends.pybullet.simulator import (
     CollisionChecker,
     PyBulletError,
@@ -51,12 +63,12 @@ from rdsl.backends.pybullet.simulator import (
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.result import RunResult
 from rdsl.backends.trace.runner import run_trace
-from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion, TraceSync
-from rdsl.ir.poses import matrix_to_si
+from rdsl.backends.trace_format import Trace, TraceEvent, TraceFailure, TraceMotion, TraceSync
+from rdsl.ir.poses import matrix_to_si, rpy_to_matrix
 from rdsl.ir.program import Loc, Program
 from rdsl.robots.model import RobotModel
 
-FrameSink = Callable[[npt.NDArray[np.uint8]], None]
+FrameSink = Callable[[Picture], None]
 
 
 @attrs.frozen
@@ -68,7 +80,6 @@ class ExecutorSettings:
     settle_timeout: float = 2.0  # s after the trajectory's end
     collision_every: int = 4  # steps between two collision checks (1/60 s at 240 Hz)
     frame_interval: float = 0.1  # s of simulated time between recorded frames
-    frame_size: tuple[int, int] = (320, 240)
     simulation: SimulationConfig = attrs.field(factory=SimulationConfig)
 
 
@@ -97,6 +108,7 @@ class _Execution:
     plan: Trace
     pending: list[TraceMotion]
     frame_sink: FrameSink | None = None
+    pictures: Pictures | None = None  # the camera and what is drawn over its images
     running: dict[int, _Running] = attrs.field(factory=dict)
     finished: dict[int, TraceMotion] = attrs.field(factory=dict)
     events: list[TraceEvent] = attrs.field(factory=list)
@@ -222,11 +234,10 @@ class _Execution:
     # --- output --------------------------------------------------------------------------
 
     def frame(self, force: bool = False) -> None:
-        if self.frame_sink is None:
+        if self.frame_sink is None or self.pictures is None:
             return
         if force or self.sim.time + 1e-9 >= self.next_frame:
-            width, height = self.settings.frame_size
-            self.frame_sink(self.sim.render(width, height))
+            self.frame_sink(self.pictures.take(self.sim))
             self.next_frame += self.settings.frame_interval
 
     def trace(self) -> Trace:
@@ -267,6 +278,123 @@ def _measured_sync(sync: TraceSync, motions: tuple[TraceMotion, ...]) -> TraceSy
     return attrs.evolve(sync, time=max(covered, default=0.0))
 
 
+def _stopped_at(err: RunError, run: _Execution) -> Trace | None:
+    """The trace of a run an error stopped while motions ran, naming as its `failure` the
+    running motion at the error's line (the earliest issued one), cut at the stop."""
+    trace = err.trace
+    line = err.diagnostic.span.line
+    stopped = sorted((r for r in run.running.values() if r.plan.line == line),
+                     key=lambda r: r.plan.id)
+    if trace is None or not stopped:
+        return trace
+    plan = stopped[0].plan
+    return attrs.evolve(trace, failure=TraceFailure(
+        plan.component, plan.line, plan.col, run.sim.time, err.diagnostic.code,
+        err.diagnostic.message, plan.calls, plan.after))
+
+
+def _measured_failure(plan: Trace, simulated: Trace) -> Trace:
+    """The simulated trace of a plan that failed at a motion, with that failure at its
+    measured time: when the motions it waited for finished in simulation."""
+    failure = plan.failure
+    if failure is None:
+        return simulated
+    ends = {m.id: m.end for m in simulated.motions}
+    time = max((ends[a] for a in failure.after if a in ends), default=0.0)
+    return attrs.evolve(simulated, failure=attrs.evolve(failure, time=time))
+
+
+@attrs.frozen
+class Pictures:
+    """The camera of a run's pictures and what is drawn over them (`recording.Overlay`).
+
+    The camera is placed once, before the run (so frames line up), on the robot's base and
+    the workspace of the components that move: the bounding boxes of their links in the
+    start state, at every planned target and on the way there (joint-space interpolation,
+    sampled), and the Cartesian targets. Nothing moves: the whole robot."""
+
+    camera: Camera
+    overlay: Overlay
+
+    SAMPLES_PER_MOTION = 4  # configurations looked at on the way to each target
+    MAX_CONFIGURATIONS = 1500  # more motions than this: only their targets
+
+    @classmethod
+    def framed(cls, sim: Simulation, plan: Trace, start: Mapping[str, float], view: str,
+               size: tuple[int, int]) -> Pictures:
+        """Frame the camera (see the class docstring). Moves the simulated joints: call it
+        before the simulation is reset to its start."""
+        configurations = _configurations(plan, start, cls.SAMPLES_PER_MOTION,
+                                         cls.MAX_CONFIGURATIONS)
+        moving = {j for m in plan.motions for j in m.joints}
+        links = sim.links_moved_by(moving) if moving else None
+        base_box = sim.link_points([start], [-1])
+        targets = _targets(plan)
+        moved = sim.link_points(configurations, links)
+        positions = np.array([t[:3] for t in targets]).reshape(-1, 3)
+        everything = np.concatenate([moved, base_box, positions])
+        size_m = max(float(np.ptp(everything, axis=0).max()), 0.2)
+        axis_length = float(np.clip(0.2 * size_m, 0.1, 0.3))
+        target_length = float(np.clip(0.05 * size_m, 0.025, 0.06))
+        base_axes = axes((0.0, 0.0, 0.0), np.eye(3), axis_length, width=3.0)
+        points = np.concatenate([everything, [s.end for s in base_axes]])
+        camera = frame_camera(points, view, *size)
+        floor_z = float(base_box[:, 2].min())
+        spread = max(0.2, 0.25 * size_m)
+        low = np.floor((points[:, :2].min(axis=0) - spread) / GRID_SPACING) * GRID_SPACING
+        high = np.ceil((points[:, :2].max(axis=0) + spread) / GRID_SPACING) * GRID_SPACING
+        segments = list(base_axes)
+        for pose in targets:
+            segments.extend(axes(pose[:3], rpy_to_matrix(*pose[3:]), target_length, width=2.0))
+        labels = [Label(s.end, name, s.colour) for s, name in zip(base_axes, "xyz",
+                                                                     strict=True)]
+        overlay = Overlay(camera, floor_z=floor_z,
+                          extent=(float(low[0]), float(high[0]), float(low[1]), float(high[1])),
+                          segments=segments, labels=labels,
+                          caption=f"{view} view, grid {GRID_SPACING * 100:g} cm")
+        return cls(camera, overlay)
+
+    def take(self, sim: Simulation) -> Picture:
+        """A picture of the simulation now, with the overlay and the simulated time."""
+        rgb, depth, background = sim.snapshot(self.camera)
+        return Picture(self.overlay.draw(rgb, depth, background, sim.time), ~background)
+
+
+def _configurations(plan: Trace, start: Mapping[str, float], samples: int,
+                    limit: int) -> list[dict[str, float]]:
+    """The joint values at the start and after each planned motion, in issue order, with
+    `samples` - 1 joint-space interpolations on the way to each target; of more motions
+    than `limit`, only the targets of every k-th, so that at most about `limit` are kept."""
+    motions = [m for m in sorted(plan.motions, key=lambda m: m.id)
+               if m.target_joints is not None]
+    steps = samples if len(motions) * samples <= limit else 1
+    stride = max(1, math.ceil(len(motions) / limit))
+    now = dict(start)
+    found = [dict(now)]
+    for index, m in enumerate(motions):
+        assert m.target_joints is not None
+        before = [now.get(j, q) for j, q in zip(m.joints, m.target_joints, strict=True)]
+        for k in range(1, steps + 1):
+            s = k / steps
+            now.update({j: a + s * (b - a)
+                        for j, a, b in zip(m.joints, before, m.target_joints, strict=True)})
+            if index % stride == 0 or index == len(motions) - 1:
+                found.append(dict(now))
+    return found
+
+
+MAX_TARGET_FRAMES = 500
+
+
+def _targets(plan: Trace) -> list[tuple[float, ...]]:
+    """The Cartesian targets of the plan's motions (metres, radians), each once."""
+    seen: dict[tuple[float, ...], None] = {}
+    for m in plan.motions:
+        if m.target_pose is not None and len(seen) < MAX_TARGET_FRAMES:
+            seen.setdefault(tuple(round(v, 6) for v in m.target_pose), None)
+    return list(seen)
+
+
 @attrs.frozen
 class Simulated:
     """A simulated run: its result and the measured joint values at the end (SI, by name)."""
@@ -302,19 +430,22 @@ def simulate(program: Program, model: RobotModel, plan: Trace, planner: ModelPla
     settings = settings or ExecutorSettings()
     with Simulation(model, gui=options.gui, config=settings.simulation) as sim, \
             CollisionChecker(model) as checker:
-        sim.reset(planner.start)
+        pictures = None if frame_sink is None and final_frame is None else \
+            Pictures.framed(sim, plan, planner.start, options.view, options.record_size)
+        sim.reset(planner.start)  # after framing, which moved the joints
         run = _Execution(program, model, planner, sim, checker, options, settings, plan,
-                         sorted(plan.motions, key=lambda m: m.id), frame_sink)
+                         sorted(plan.motions, key=lambda m: m.id), frame_sink, pictures)
         try:
             _run_loop(run, sim, plan, options, settings)
+        except RunError as err:  # a collision under "stop": the motion it stopped, in red
+            raise RunError(err.diagnostic, _stopped_at(err, run)) from None
         except RunInterrupted:
             raise
         except KeyboardInterrupt:  # Ctrl-C: keep what was simulated so far
             raise RunInterrupted(run.trace()) from None
         finally:  # also when a collision stops the run: show where it stopped
-            if final_frame is not None:
-                width, height = settings.frame_size
-                final_frame(sim.render(width * 2, height * 2))
+            if final_frame is not None and pictures is not None:
+                final_frame(pictures.take(sim))
         final_joints, _ = sim.joint_state()
         return Simulated(RunResult(run.trace(), tuple(run.warnings)), final_joints)
 
@@ -369,9 +500,9 @@ def execute(program: Program, model: RobotModel, options: RunOptions,
                        ) from None
     settings = settings or ExecutorSettings()
     planner = model_planner_for(model, options.start_state)
-    frames: list[npt.NDArray[np.uint8]] = []
-    finals: list[npt.NDArray[np.uint8]] = []
-    sink = frames.append if options.record is not None else None
+    frames = GifFrames()
+    finals: list[Picture] = []
+    sink = frames.add if options.record is not None else None
     final = finals.append if final_image is not None else None
     planning_error: RunError | None = None
     try:
@@ -391,22 +522,18 @@ def execute(program: Program, model: RobotModel, options: RunOptions,
         _write_images(program.file, None if result is None else result.trace, options.record,
                       frames, settings.frame_interval, final_image, finals)
     if planning_error is not None:
-        raise RunError(planning_error.diagnostic, result.trace)
+        raise RunError(planning_error.diagnostic, _measured_failure(plan, result.trace))
     return RunResult(result.trace, (*plan_warnings, *result.warnings))
 
 
-def _write_images(file: str, trace: Trace | None, record: Path | None,
-                  frames: list[npt.NDArray[np.uint8]],
-                  interval: float, final_image: Path | None,
-                  finals: list[npt.NDArray[np.uint8]]) -> None:
+def _write_images(file: str, trace: Trace | None, record: Path | None, frames: GifFrames,
+                  interval: float, final_image: Path | None, finals: list[Picture]) -> None:
     """Write the GIF and the final image; an unwritable path is a RunError naming it."""
-    from rdsl.backends.pybullet.recording import write_gif, write_png
-
     jobs: list[tuple[Path, Callable[[Path], None]]] = []
     if record is not None and frames:
         jobs.append((record, lambda path: write_gif(path, frames, interval)))
     if final_image is not None and finals:
-        jobs.append((final_image, lambda path: write_png(path, finals[-1])))
+        jobs.append((final_image, lambda path: write_png(path, finals[-1].image)))
     for path, write in jobs:
         try:
             write(path)

@@ -34,6 +34,7 @@ import attrs
 import numpy as np
 import numpy.typing as npt
 
+from rdsl.backends.pybullet.camera import DEFAULT_VIEW, Camera, frame_camera
 from rdsl.robots.model import RobotModel
 
 TIME_STEP = 1.0 / 240.0
@@ -140,7 +141,6 @@ class Simulation:
             raise
         self.time = 0.0
         self.steps = 0
-        self._view: list[float] | None = None
 
     def _setup(self) -> None:
         c, cfg = self.client, self.config
@@ -321,38 +321,71 @@ class Simulation:
 
     # --- images ------------------------------------------------------------------------
 
-    def render(self, width: int = 320, height: int = 240) -> npt.NDArray[np.uint8]:
-        """An RGB image (height x width x 3) of the robot, by PyBullet's TinyRenderer (CPU,
-        headless), from a fixed camera in front of the robot that sees everything the robot
-        can reach (so that frames line up and a stretched arm stays in the picture)."""
-        if self._view is None:  # aimed at the robot's middle, as far as it can reach
-            lows, highs = zip(*(pybullet.getAABB(self.body, index, physicsClientId=self.client)
-                                for index in self.link_names), strict=True)
-            target = (np.min(lows, axis=0) + np.max(highs, axis=0)) / 2.0
-            direction = np.array([1.0, 0.6, 0.5]) / np.linalg.norm([1.0, 0.6, 0.5])
-            eye = target + direction * 1.15 * max(self._reach(), 0.3)
-            self._view = pybullet.computeViewMatrix(eye.tolist(), target.tolist(),
-                                                    [0.0, 0.0, 1.0], physicsClientId=self.client)
-        view = self._view
-        projection = pybullet.computeProjectionMatrixFOV(45.0, width / height, 0.05, 20.0,
-                                                         physicsClientId=self.client)
-        _, _, rgba, _, _ = pybullet.getCameraImage(
-            width, height, view, projection, renderer=pybullet.ER_TINY_RENDERER,
-            physicsClientId=self.client)
+    def snapshot(self, camera: Camera) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.float32],
+                                                npt.NDArray[np.bool_]]:
+        """The robot seen by `camera`, by PyBullet's TinyRenderer (CPU, headless): the RGB
+        image (height x width x 3), the depth buffer (OpenGL's [0, 1] values,
+        `Camera.linear_depth` gives metres) and the mask of pixels that show no body."""
+        width, height = camera.width, camera.height
+        _, _, rgba, depth, segmentation = pybullet.getCameraImage(
+            width, height, camera.view_matrix(), camera.projection_matrix(),
+            renderer=pybullet.ER_TINY_RENDERER, physicsClientId=self.client)
         image = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)
-        return np.ascontiguousarray(image[:, :, :3])
+        return (np.ascontiguousarray(image[:, :, :3]),
+                np.asarray(depth, dtype=np.float32).reshape(height, width),
+                np.asarray(segmentation).reshape(height, width) < 0)
 
-    def _reach(self) -> float:
-        """An upper bound of how far from the base any link origin can get (metres): the
-        longest sum of joint offsets along a path from the root."""
-        reach: dict[int, float] = {-1: 0.0}
-        for index in sorted(self.link_names):
-            if index < 0:
-                continue
-            info = pybullet.getJointInfo(self.body, index, physicsClientId=self.client)
-            offset = float(np.linalg.norm(info[14]))
-            reach[index] = reach.get(int(info[16]), 0.0) + offset
-        return max(reach.values()) + 0.1
+    def render(self, width: int = 320, height: int = 240,
+               camera: Camera | None = None) -> npt.NDArray[np.uint8]:
+        """An RGB image (height x width x 3) of the robot as it is now, from `camera`
+        (default: the iso view framed on the whole robot as it stands)."""
+        if camera is None:
+            camera = frame_camera(self.link_points([{}], None), DEFAULT_VIEW, width, height)
+        return self.snapshot(camera)[0]
+
+    def links_moved_by(self, joints: Iterable[str]) -> list[int]:
+        """The link indices that move when these joints (and their mimics) move: every
+        link below one of them (with fixed links merged, a link stands for its merged
+        children too)."""
+        moving = set(joints)
+        moving |= {n for n, j in self.model.joints.items() if j.mimic in moving}
+        moved_index = {self.joint_index[n] for n in moving if n in self.joint_index}
+        found = []
+        for index in sorted(i for i in self.link_names if i >= 0):
+            current = index
+            while current >= 0 and current not in moved_index:
+                current = int(pybullet.getJointInfo(self.body, current,
+                                                    physicsClientId=self.client)[16])
+            if current >= 0:
+                found.append(index)
+        return found
+
+    def link_points(self, configurations: Iterable[Mapping[str, float]],
+                    links: Sequence[int] | None) -> npt.NDArray[np.float64]:
+        """The corners of the world bounding boxes of `links` (link indices, -1 the base;
+        None: every link), with the joints at each configuration in turn (name -> SI value;
+        joints not named stay): an n x 3 array in metres, for framing the camera.
+
+        It moves the joints: call it before `reset` sets the start state."""
+        chosen = sorted(self.link_names) if links is None else list(links)
+        corners: list[npt.NDArray[np.float64]] = []
+        c = self.client
+        for configuration in configurations:
+            values = dict(configuration)
+            for name, joint in self.model.joints.items():  # the mimics follow their joints
+                if joint.mimic is not None and joint.mimic in values:
+                    values[name] = joint.mimic_multiplier * values[joint.mimic] \
+                        + joint.mimic_offset
+            for name, value in values.items():
+                if name in self.joint_index:
+                    pybullet.resetJointState(self.body, self.joint_index[name], value, 0.0,
+                                             physicsClientId=c)
+            for index in chosen:
+                low, high = pybullet.getAABB(self.body, index, physicsClientId=c)
+                box = np.array([low, high], dtype=float)
+                corners.append(np.array([[box[i, 0], box[j, 1], box[k, 2]]
+                                         for i in (0, 1) for j in (0, 1) for k in (0, 1)]))
+        return np.concatenate(corners) if corners else np.zeros((0, 3))
 
     # --- lifetime ----------------------------------------------------------------------
 

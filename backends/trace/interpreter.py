@@ -11,6 +11,8 @@ call; globals readable and assignable from functions); `int` widens to `float` w
 declared type is float; `repeat (n)` with n >= 0; the transformation context is dynamic: a
 `transform` block runs its body under `current << block`, and a called function inherits the
 caller's current transformation. Cartesian targets are mapped by it; joint targets are not.
+Each motion carries the lines of the calls it was issued in, innermost first (`calls`), so
+a timeline can label it `L18 ← L30`.
 Run-time errors raise `RunError` with a `FILE:LINE:COL` diagnostic; one inside a function
 gets a note per call it happened inside, innermost first (`in reach (on left_arm), called at
 line 15:1`), also when the consumer throws it back in at the event that caused it (the runner
@@ -65,6 +67,7 @@ class MotionEvent:
     transformation: Transformation
     state: str | None
     loc: Loc
+    calls: tuple[int, ...] = ()  # lines of the calls it was issued in, innermost first
 
     def describe(self) -> str:
         """The motion as the program wrote it, for messages: `left_arm.moveTo([0.4 ...])`."""
@@ -155,6 +158,7 @@ class _Env:
     transformation: Transformation
     depth: int
     cursor: _Cursor
+    calls: tuple[int, ...] = ()  # lines of the calls being run, innermost first
 
 
 class Interpreter:
@@ -244,7 +248,7 @@ class Interpreter:
                                   f"{m.component}.moveTo needs a CVector or a JVector, "
                                   f"got {describe(value)}")
         return MotionEvent(m.component, m.kind, m.joints, target, written, env.transformation,
-                           m.state, m.loc)
+                           m.state, m.loc, env.calls)
 
     def _repeat(self, r: ir.Repeat, env: _Env) -> _Stmts:
         count_expr, count = r.count, None
@@ -298,7 +302,8 @@ class Interpreter:
         frame = _Frame(env.frame.globals, self.global_ids)
         for param, value in zip(function.params, arguments, strict=True):
             frame.declare(param.var, widen(value, param.type))
-        inner = attrs.evolve(env, frame=frame, depth=env.depth + 1)
+        inner = attrs.evolve(env, frame=frame, depth=env.depth + 1,
+                             calls=(loc.line, *env.calls))
         try:
             returned = yield from self._block(function.body, inner)
         except RunError as err:

@@ -4,7 +4,8 @@ It pulls the interpreter's events in program order, asks the planner for each mo
 targets and duration (starting from where the previous motion of those joints ended),
 places the motion by the A9 rules (`schedule`), and records the trace. A motion the planner
 rejects is thrown back into the interpreter at that motion, so its error gets the same
-call-chain notes as the interpreter's own run-time errors.
+call-chain notes as the interpreter's own run-time errors; the trace attached to the error
+names that motion as its `failure`, at the time it would have started.
 
 Time limit: a motion that would start at or after `max_time`, and a sync releasing after
 it, are not executed (a `time-limit` event records the first motion not run). A `repeat`
@@ -35,7 +36,7 @@ from rdsl.backends.trace.interpreter import (
     program_events,
 )
 from rdsl.backends.trace.schedule import ScheduleState, place_motion, place_sync
-from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion, TraceSync
+from rdsl.backends.trace_format import Trace, TraceEvent, TraceFailure, TraceMotion, TraceSync
 from rdsl.ir.program import Loc, Program
 from rdsl.ir.walk import has_forever_repeat
 
@@ -60,6 +61,7 @@ class _Recorder:
     syncs: list[TraceSync] = attrs.field(factory=list)
     events: list[TraceEvent] = attrs.field(factory=list)
     warnings: list[Diagnostic] = attrs.field(factory=list)
+    failure: TraceFailure | None = None  # the motion that could not be planned
 
     def _runs(self, time: float) -> bool:
         return self.limit is None or time < self.limit
@@ -67,7 +69,7 @@ class _Recorder:
     def trace(self) -> Trace:
         makespan = max((m.end for m in self.motions), default=0.0)
         return Trace(self.program.robot, self.planner.time_model, makespan,
-                     tuple(self.motions), tuple(self.syncs), tuple(self.events))
+                     tuple(self.motions), tuple(self.syncs), tuple(self.events), self.failure)
 
     def _plan(self, event: MotionEvent) -> PlannedMotion:
         request = PlanRequest(event.component, event.kind, event.joints,
@@ -76,13 +78,24 @@ class _Recorder:
         try:
             planned = self.planner.plan(request)
         except PlanningError as err:
-            raise run_error(self.program.file, event.loc, err.code,
-                            f"{event.describe()}: {err.message}") from None
+            message = f"{event.describe()}: {err.message}"
+            self.failed(event, err.code, message)
+            raise run_error(self.program.file, event.loc, err.code, message) from None
         if not (math.isfinite(planned.duration) and planned.duration >= 0):
-            raise run_error(self.program.file, event.loc, "planning-failed",
-                            f"{event.describe()}: the planner gave the duration "
-                            f"{planned.duration}")
+            message = f"{event.describe()}: the planner gave the duration {planned.duration}"
+            self.failed(event, "planning-failed", message)
+            raise run_error(self.program.file, event.loc, "planning-failed", message)
         return planned
+
+    def failed(self, event: MotionEvent, code: str, message: str) -> None:
+        """Record the motion that could not be planned, at the time it would have started
+        (after the motions it waits for by A9)."""
+        placement, _ = place_motion(self.schedule, self.issued, event.component, event.joints,
+                                    0.0)
+        recorded = {m.id for m in self.motions}
+        self.failure = TraceFailure(
+            event.component, event.loc.line, event.loc.col, placement.start, code, message,
+            event.calls, tuple(a for a in placement.after if a in recorded))
 
     def motion(self, event: MotionEvent) -> None:
         """Plan and place one motion; record it if it starts before the time limit."""
@@ -105,7 +118,7 @@ class _Recorder:
             col=event.loc.col, joints=event.joints, target_joints=targets,
             target_pose=planned.target_pose, reached_pose=None, start=placement.start,
             end=placement.end, after=placement.after, planned_start=placement.start,
-            planned_end=placement.end))
+            planned_end=placement.end, calls=event.calls))
 
     def sync(self, event: SyncEvent) -> None:
         time, self.schedule = place_sync(self.schedule, event.components)
@@ -189,6 +202,8 @@ def run_trace(
                 if verdict != "go on":
                     break
     except RunError as err:
+        if rec.failure is not None:  # the message as the user sees it, call notes aside
+            rec.failure = attrs.evolve(rec.failure, message=err.diagnostic.message)
         raise RunError(err.diagnostic, rec.trace()) from None
     except RunInterrupted:
         raise

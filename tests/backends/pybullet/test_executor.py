@@ -172,7 +172,7 @@ def test_recording_writes_an_animated_gif(yumi: RobotModel, tmp_path: Path) -> N
     result = execute(program, yumi, RunOptions(record=gif))
     with Image.open(gif) as image:
         frames = int(getattr(image, "n_frames", 1))
-        assert image.size == (320, 240)
+        assert image.size == (640, 480)  # the default --record-size
     expected = math.floor(result.trace.makespan / 0.1) + 1
     assert frames >= 5 and abs(frames - expected) <= 2
 

@@ -111,7 +111,7 @@ def test_timeline_is_well_formed_svg_with_one_bar_per_motion(tmp_path: Path) -> 
     bars = root.findall(f".//{SVG}rect[@class='motion']")
     assert len(bars) == len(trace.motions) == 5
     groups = root.findall(f".//{SVG}g[@class='motion']")
-    labels = [text.text for g in groups for text in g.findall(f"{SVG}text")]
+    labels = [text.text for g in groups for text in g.findall(f"{SVG}text[@class='chain']")]
     assert labels == ["L1", "L2", "L3", "L6", "L6"]
     rows = [t.text for t in root.findall(f".//{SVG}text[@class='component']")]
     assert rows == ["left_gripper", "left_arm", "right_arm", "both_arms"]
@@ -129,7 +129,7 @@ def test_timeline_is_well_formed_svg_with_one_bar_per_motion(tmp_path: Path) -> 
 
 def test_empty_trace_timeline_and_summary() -> None:
     empty = run_trace(program(), unit_planner()).trace
-    assert ET.fromstring(timeline_svg(empty)).findall(f".//{SVG}rect") == []
+    assert ET.fromstring(timeline_svg(empty)).findall(f".//{SVG}rect[@class='motion']") == []
     assert "0 motions, 0 syncs" in render_summary(empty)
 
 
