@@ -78,13 +78,23 @@ class Camera:
         m[3, 2] = -1.0
         return m
 
+    def renderer_projection(self) -> FloatArray:
+        """`projection()` moved by half a pixel for TinyRenderer, which samples pixel (i, j)
+        at (i, j + 1) of `project`'s coordinates instead of its centre (i + 0.5, j + 0.5):
+        so its pixels and `project`'s agree, and a picture mirrored about the image's
+        middle is one mirrored by `numpy.fliplr`."""
+        m = self.projection()
+        m[0, 2] += 1.0 / self.width  # x in NDC moves by -1/W: half a pixel to the left
+        m[1, 2] += 1.0 / self.height  # y in NDC moves by -1/H: half a pixel down the image
+        return m
+
     def view_matrix(self) -> list[float]:
         """`view()` as PyBullet takes it: 16 floats, column-major."""
         return [float(v) for v in self.view().T.reshape(16)]
 
     def projection_matrix(self) -> list[float]:
-        """`projection()` as PyBullet takes it: 16 floats, column-major."""
-        return [float(v) for v in self.projection().T.reshape(16)]
+        """`renderer_projection()` as PyBullet takes it: 16 floats, column-major."""
+        return [float(v) for v in self.renderer_projection().T.reshape(16)]
 
     def project(self, points: npt.ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
         """World points (n x 3) -> pixel x, pixel y (continuous: pixel (i, j) covers
@@ -119,6 +129,19 @@ class Camera:
         directions = (forward[None, None, :] + xs[None, :, None] * right[None, None, :]
                       + ys[:, None, None] * up[None, None, :])
         return eye, directions / np.linalg.norm(directions, axis=2, keepdims=True)
+
+
+    def floor_seen(self, z: float) -> tuple[FloatArray, FloatArray] | None:
+        """The (x, y) bounds (metres) of where the picture's rays meet the plane at height
+        `z` (rays that never meet it are left out); None if none does."""
+        eye, rays = self.rays()
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (z - eye[2]) / rays[..., 2]
+        hits = (t > 0) & np.isfinite(t)
+        if not hits.any():
+            return None
+        xy = eye[:2] + t[hits][:, None] * rays[hits][:, :2]
+        return xy.min(axis=0), xy.max(axis=0)
 
 
 def frame_camera(points: npt.ArrayLike, view: str, width: int, height: int,

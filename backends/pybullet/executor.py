@@ -22,6 +22,11 @@ links, the time and the source line of the running motion that moves one of them
 `on_collision="stop"` ends the run with a RunError (the trace so far attached); "warn" adds
 a warning and goes on (the links pass through each other: see `simulator.py`).
 
+Pictures (the `--record` GIF, build's final.png): `Pictures.framed` places one camera before
+the run on the workspace of the moving components, and every picture gets the floor grid,
+the base axes and the targets' frames drawn in (`camera.py`, `recording.py`). A run-time
+error that stops the run at a motion names it as the trace's `failure` (for the timeline).
+
 A motion that has not settled `settle_timeout` seconds after its trajectory ended is taken
 as finished and recorded as a `not-settled` event (it does not happen with the library
 robots; it would mean the controller cannot hold the target).
@@ -317,7 +322,7 @@ class Pictures:
     overlay: Overlay
 
     SAMPLES_PER_MOTION = 4  # configurations looked at on the way to each target
-    MAX_CONFIGURATIONS = 1500  # more motions than this: only their targets
+    MAX_CONFIGURATIONS = 1500  # at most about this many (then targets only, of every k-th)
 
     @classmethod
     def framed(cls, sim: Simulation, plan: Trace, start: Mapping[str, float], view: str,
@@ -340,9 +345,16 @@ class Pictures:
         points = np.concatenate([everything, [s.end for s in base_axes]])
         camera = frame_camera(points, view, *size)
         floor_z = float(base_box[:, 2].min())
+        # the grid: under everything framed and as far as the picture shows the floor, but
+        # not on toward the horizon
+        low, high = points[:, :2].min(axis=0), points[:, :2].max(axis=0)
         spread = max(0.2, 0.25 * size_m)
-        low = np.floor((points[:, :2].min(axis=0) - spread) / GRID_SPACING) * GRID_SPACING
-        high = np.ceil((points[:, :2].max(axis=0) + spread) / GRID_SPACING) * GRID_SPACING
+        seen = camera.floor_seen(floor_z)
+        if seen is not None:
+            low = np.maximum(np.minimum(low - spread, seen[0]), low - size_m)
+            high = np.minimum(np.maximum(high + spread, seen[1]), high + size_m)
+        low = np.floor(low / GRID_SPACING) * GRID_SPACING
+        high = np.ceil(high / GRID_SPACING) * GRID_SPACING
         segments = list(base_axes)
         for pose in targets:
             segments.extend(axes(pose[:3], rpy_to_matrix(*pose[3:]), target_length, width=2.0))
@@ -397,10 +409,12 @@ def _targets(plan: Trace) -> list[tuple[float, ...]]:
 
 @attrs.frozen
 class Simulated:
-    """A simulated run: its result and the measured joint values at the end (SI, by name)."""
+    """A simulated run: its result, the measured joint values at the end (SI, by name) and
+    the camera its pictures were taken with (None: no pictures were asked for)."""
 
     result: RunResult
     final_joints: dict[str, float]
+    camera: Camera | None = None
 
 
 @contextmanager
@@ -447,7 +461,8 @@ def simulate(program: Program, model: RobotModel, plan: Trace, planner: ModelPla
             if final_frame is not None and pictures is not None:
                 final_frame(pictures.take(sim))
         final_joints, _ = sim.joint_state()
-        return Simulated(RunResult(run.trace(), tuple(run.warnings)), final_joints)
+        return Simulated(RunResult(run.trace(), tuple(run.warnings)), final_joints,
+                         None if pictures is None else pictures.camera)
 
 
 def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions,
