@@ -34,6 +34,7 @@ import attrs
 import numpy as np
 import numpy.typing as npt
 
+from rdsl.robots.collision_matrix import CONTACT_DEPTH
 from rdsl.robots.model import RobotModel
 
 TIME_STEP = 1.0 / 240.0
@@ -378,12 +379,14 @@ class CollisionChecker:
     """Which robot links overlap in a configuration: a second PyBullet client, never stepped
     (a kinematic twin of the simulated robot, with every URDF link kept).
 
-    The robot is loaded with self-collision on; the SRDF's disabled pairs and adjacent links
-    are filtered out. `contacts(positions)` sets the joints, runs PyBullet's collision
-    detection and returns the touching link pairs (penetration depth > `tolerance` metres).
+    The robot is loaded with self-collision on; the SRDF's disabled pairs (computed by
+    `rdsl.robots.collision_matrix` for the library robots, with this loading and criterion)
+    and URDF parent/child pairs are filtered out. `contacts(positions)` sets the joints, runs
+    PyBullet's collision detection and returns the touching link pairs (penetration depth >
+    `tolerance` metres).
     """
 
-    def __init__(self, model: RobotModel, tolerance: float = 1e-4) -> None:
+    def __init__(self, model: RobotModel, tolerance: float = CONTACT_DEPTH) -> None:
         self.model = model
         self.tolerance = tolerance
         self.client = _connect(False)

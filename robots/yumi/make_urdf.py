@@ -1,10 +1,15 @@
 """Write `yumi.urdf` from the published YuMi kinematics (kth-ros-pkg/yumi, BSD-2-Clause).
 
-Run `python robots/yumi/make_urdf.py` to regenerate; a test checks that
-the checked-in URDF equals a fresh generation. Kinematics (joint origins, axes, limits) are
-the published figures; shapes and inertias are this project's simple approximations:
-a cylinder per arm link from its joint to the next joint, boxes for body, gripper and
-fingers, solid-body inertias about the shape's centre, so that PyBullet can simulate it.
+Run `python robots/yumi/make_urdf.py` to regenerate: it writes `yumi.urdf`, then recomputes
+the `disable_collisions` of `yumi.srdf` from the new shapes
+(`python -m rdsl.robots.collision_matrix yumi.urdf yumi.srdf`, 5,000 samples, seed 0), so
+the two files stay consistent; tests check that both checked-in files equal a fresh
+generation. `python robots/yumi/make_urdf.py OUT.urdf` writes only that URDF.
+
+Kinematics (joint origins, axes, limits) are the published figures; shapes and inertias are
+this project's simple approximations: a cylinder per arm link from its joint to the next
+joint, boxes for body, gripper and fingers, solid-body inertias about the shape's centre, so
+that PyBullet can simulate it.
 """
 
 from __future__ import annotations
@@ -167,9 +172,14 @@ def urdf_text() -> str:
 
 
 def main(argv: list[str]) -> int:
-    target = Path(argv[1]) if len(argv) > 1 else Path(__file__).with_name("yumi.urdf")
-    target.write_text(urdf_text(), encoding="utf-8")
-    return 0
+    if len(argv) > 1:
+        Path(argv[1]).write_text(urdf_text(), encoding="utf-8")
+        return 0
+    urdf = Path(__file__).with_name("yumi.urdf")
+    urdf.write_text(urdf_text(), encoding="utf-8")
+    from rdsl.robots.collision_matrix import main as collision_matrix
+
+    return collision_matrix([str(urdf), str(urdf.with_name("yumi.srdf"))])
 
 
 if __name__ == "__main__":
