@@ -30,7 +30,7 @@ class RunOptions:
     max_time: float | None = None  # seconds of program time
     gui: bool = False
     record: Path | None = None
-    on_collision: str = "warn"  # "warn" | "stop"
+    on_collision: str = "stop"  # "stop": a collision ends the run with an error | "warn"
     progress: bool = False  # a progress bar (only on a terminal)
 
 

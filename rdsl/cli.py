@@ -95,8 +95,8 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--record", type=Path, metavar="OUT.gif",
                         help="pybullet: record the run as an animated GIF")
     parser.add_argument("--on-collision", choices=("warn", "stop"),
-                        help="pybullet: what a collision between robot links does "
-                        "(default: warn)")
+                        help="pybullet: what a collision between robot links does: stop "
+                        "(default) ends the run with an error, warn reports it and goes on")
 
 
 def report(diagnostics: Sequence[Diagnostic], sources: dict[str, str], fmt: str) -> None:
@@ -172,7 +172,7 @@ def run_check(args: argparse.Namespace) -> int:
 def run_options(args: argparse.Namespace) -> RunOptions:
     return RunOptions(time_model=args.time_model or "model", start_state=args.start_state,
                       max_time=args.max_time, gui=args.gui, record=args.record,
-                      on_collision=args.on_collision or "warn",
+                      on_collision=args.on_collision or "stop",
                       progress=sys.stdout.isatty())
 
 

@@ -15,7 +15,8 @@ class PyBulletBackend:
     """Plans with the `model` time model, then simulates in PyBullet (time model `physics`).
 
     `options.gui` opens a window, `options.record` writes an animated GIF,
-    `options.on_collision` is "warn" or "stop", `options.progress` shows a progress bar;
+    `options.on_collision` is "stop" (the default: a collision ends the run) or "warn",
+    `options.progress` shows a progress bar;
     `options.time_model` is ignored (the simulation measures the times).
     """
 
@@ -23,7 +24,7 @@ class PyBulletBackend:
 
     def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
         """Run the program in simulation; RunError (with the trace so far) on a run-time
-        error or, under "stop", a collision."""
+        error or, under "stop" (the default), a collision."""
         return execute(program, model, options)
 
     def build(self, program: Program, model: RobotModel, out_dir: Path,

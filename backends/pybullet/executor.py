@@ -18,9 +18,11 @@
 
 Collisions between robot links (the SRDF's disabled pairs and adjacent links excepted) are
 checked every `collision_every` steps; a pair that starts touching is an event with the two
-links, the time and the source line of the running motion that moves one of them.
-`on_collision="stop"` ends the run with a RunError (the trace so far attached); "warn" adds
-a warning and goes on (the links pass through each other: see `simulator.py`).
+links and the time, and a message naming, for each link, its component and the motion moving
+it (its line), or the motion that last moved it, or that no component moves it (the base).
+`on_collision="stop"` (the default) ends the run with a RunError at the line of the first
+issued motion involved (the trace so far attached); "warn" adds a warning and goes on (the
+links pass through each other: see `simulator.py`).
 
 A motion that has not settled `settle_timeout` seconds after its trajectory ended is taken
 as finished and recorded as a `not-settled` event (it does not happen with the library
@@ -39,7 +41,7 @@ import numpy as np
 import numpy.typing as npt
 
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
-from rdsl.backends.errors import RunError, RunInterrupted, run_error
+from rdsl.backends.errors import RunError, RunInterrupted
 from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
 from rdsl.backends.planning.trajectory import JointTrajectory, trajectory_for
 from rdsl.backends.pybullet.simulator import (
@@ -198,26 +200,41 @@ class _Execution:
         self.touching = now
 
     def collision(self, pair: tuple[str, str]) -> None:
-        run = self.culprit(pair)
-        loc = Loc(run.plan.line, run.plan.col) if run is not None else Loc(1, 1)
-        what = "" if run is None else f" while {run.plan.component} (line {loc.line}) moves"
-        message = (f"links {pair[0]} and {pair[1]} collide at t = {self.sim.time:.3f} s"
-                   f"{what}")
+        """Report two links that started touching: an event, and a warning or (under
+        "stop") a RunError, naming each link's component, the motion moving it (its line)
+        or the motion that last moved it, and a link that no component moves as such."""
+        sides = sorted((self.involved(link) for link in pair), key=_Side.order)
+        moving = [s.running for s in sides if s.running is not None]
+        primary = moving[0].plan if moving else None
+        loc = Loc(primary.line, primary.col) if primary is not None else Loc(1, 1)
+        message = (f"collision at t = {self.sim.time:.3f} s between "
+                   f"{sides[0].describe()} and {sides[1].describe()}")
+        notes = tuple(f"{r.plan.component} moves here: line {r.plan.line}:{r.plan.col}"
+                      for r in moving[1:] if r.plan.id != moving[0].plan.id)
         self.events.append(TraceEvent(self.sim.time, "collision", loc.line, pair, message))
         if self.options.on_collision == "stop":
-            raise RunError(run_error(self.program.file, loc, "collision", message).diagnostic,
-                           self.trace())
-        diagnostic = warning(Span.point(self.program.file, loc.line, loc.col), "collision",
-                             message)
-        self.warnings.append(diagnostic)
+            raise RunError(error(Span.point(self.program.file, loc.line, loc.col),
+                                 "collision", message, *notes), self.trace())
+        self.warnings.append(warning(Span.point(self.program.file, loc.line, loc.col),
+                                     "collision", message, *notes))
 
-    def culprit(self, pair: tuple[str, str]) -> _Running | None:
-        """The running motion that moves one of the links (the earliest issued one)."""
-        moved = [r for r in sorted(self.running.values(), key=lambda r: r.plan.id)
-                 if any(_moves(self.model, r.plan.joints, link) for link in pair)]
-        if moved:
-            return moved[0]
-        return max(self.running.values(), key=lambda r: r.start, default=None)
+    def involved(self, link: str) -> _Side:
+        """Who `link` belongs to at this instant: the running motion that moves it through
+        the joint nearest to it, else the component owning that joint and the finished
+        motion that last moved it, else nobody (a fixed part such as the base)."""
+        path = _joints_above(self.model, link)
+        for joint in path:
+            for run in sorted(self.running.values(), key=lambda r: r.plan.id):
+                if joint in run.plan.joints:
+                    return _Side(link, run.plan.component, run, None)
+        actuated = next((j for j in path if self.model.joints[j].is_actuated), None)
+        if actuated is None:
+            return _Side(link, None, None, None)
+        owners = [g for g in self.model.groups.values() if actuated in g.joints]
+        owner = min(owners, key=lambda g: len(g.joints)).name if owners else None
+        done = [m for m in self.finished.values() if set(m.joints) & set(path)]
+        last = max(done, key=lambda m: (m.end, m.id)) if done else None
+        return _Side(link, owner, None, last)
 
     # --- output --------------------------------------------------------------------------
 
@@ -243,16 +260,46 @@ class _Execution:
                      ordered, syncs, tuple(events))
 
 
-def _moves(model: RobotModel, joints: tuple[str, ...], link: str) -> bool:
-    """Whether moving `joints` moves `link` (one of them is on its path from the root)."""
+@attrs.frozen
+class _Side:
+    """One link of a collision: its component (None: no component moves it), the running
+    motion moving it, or else the finished motion that last moved it."""
+
+    link: str
+    component: str | None
+    running: _Running | None
+    last: TraceMotion | None
+
+    def order(self) -> tuple[int, int, str]:
+        """Moving links first (in the order their motions were issued), fixed parts last."""
+        if self.running is not None:
+            return (0, self.running.plan.id, self.link)
+        return (1 if self.component is not None else 2, 0, self.link)
+
+    def describe(self) -> str:
+        if self.component is None:
+            return f"{self.link} (a fixed part of the robot: no component moves it)"
+        if self.running is not None:
+            plan = self.running.plan
+            return f"{self.component} (link {self.link}, moving: line {plan.line})"
+        since = ("at its start state" if self.last is None
+                 else f"at rest after line {self.last.line}")
+        return f"{self.component} (link {self.link}, {since})"
+
+
+def _joints_above(model: RobotModel, link: str) -> list[str]:
+    """The non-fixed joints on the path from `link` up to the root, nearest first; a mimic
+    joint is replaced by the joint it mimics (a motion drives that one)."""
     parent_of = {j.child_link: j for j in model.joints.values()}
-    wanted = set(joints)
+    path: list[str] = []
     current = parent_of.get(link)
     while current is not None:
-        if current.name in wanted or (current.mimic is not None and current.mimic in wanted):
-            return True
+        if current.type != "fixed":
+            name = current.mimic if current.mimic in model.joints else current.name
+            assert name is not None
+            path.append(name)
         current = parent_of.get(current.parent_link)
-    return False
+    return path
 
 
 def _measured_sync(sync: TraceSync, motions: tuple[TraceMotion, ...]) -> TraceSync:

@@ -126,8 +126,9 @@ def crossing_program(model: RobotModel) -> ir.Program:
                      b.move("right_arm", jv(80, -130, -135, 30, 0, 40, 0), 4))
 
 
-def test_colliding_arms_are_reported_and_the_run_goes_on(yumi: RobotModel) -> None:
-    result = get_backend("pybullet").run(crossing_program(yumi), yumi, RunOptions())
+def test_colliding_arms_are_reported_and_the_run_goes_on_under_warn(yumi: RobotModel) -> None:
+    result = get_backend("pybullet").run(crossing_program(yumi), yumi,
+                                         RunOptions(on_collision="warn"))
     collisions = [e for e in result.trace.events if e.kind == "collision"]
     between = [e for e in collisions if e.links is not None and
                {e.links[0][-1], e.links[1][-1]} == {"l", "r"}]
@@ -138,15 +139,58 @@ def test_colliding_arms_are_reported_and_the_run_goes_on(yumi: RobotModel) -> No
     assert len(result.trace.motions) == 2  # both motions ran to their end
 
 
-def test_a_collision_stops_the_run_when_asked(yumi: RobotModel) -> None:
+def test_a_collision_stops_the_run_by_default_naming_both_arms_links_and_lines(
+        yumi: RobotModel) -> None:
+    assert RunOptions().on_collision == "stop"
     with pytest.raises(RunError) as caught:
-        execute(crossing_program(yumi), yumi, RunOptions(on_collision="stop"))
+        execute(crossing_program(yumi), yumi, RunOptions())
     error = caught.value
-    assert error.diagnostic.code == "collision" and error.diagnostic.span.line in (3, 4)
-    assert "collide" in error.diagnostic.message
+    diagnostic = error.diagnostic
+    assert diagnostic.code == "collision" and diagnostic.span.line == 3  # the first issued
     assert error.trace is not None and error.trace.time_model == "physics"
     stop = [e for e in error.trace.events if e.kind == "collision"][-1]
     assert error.trace.makespan == pytest.approx(stop.time)
+    assert stop.links is not None
+    left = next(link for link in stop.links if link.endswith("_l"))
+    right = next(link for link in stop.links if link.endswith("_r"))
+    assert diagnostic.message == (
+        f"collision at t = {stop.time:.3f} s between left_arm (link {left}, moving: line 3) "
+        f"and right_arm (link {right}, moving: line 4)")
+    assert diagnostic.notes == ("right_arm moves here: line 4:5",)
+
+
+def body_then_resting_arm_program(model: RobotModel) -> ir.Program:
+    """The right arm swings into the body and stays there; after a sync the left arm swings
+    into the resting right arm (and the body)."""
+    b = Builder(model)
+    return b.program(b.move("right_arm", jv(80, -130, -135, 30, 0, 40, 0), 3),
+                     b.sync("left_arm", "right_arm", line=4),
+                     b.move("left_arm", jv(-80, -130, 135, 30, 0, 40, 0), 5))
+
+
+def test_a_collision_with_the_base_names_the_base_as_a_fixed_part(yumi: RobotModel) -> None:
+    with pytest.raises(RunError) as caught:
+        execute(body_then_resting_arm_program(yumi), yumi, RunOptions())
+    diagnostic = caught.value.diagnostic
+    assert diagnostic.span.line == 3
+    assert diagnostic.message.endswith(
+        "and yumi_body (a fixed part of the robot: no component moves it)")
+    assert "between right_arm (link yumi_link_" in diagnostic.message
+    assert "_r, moving: line 3)" in diagnostic.message
+
+
+def test_a_resting_arm_that_is_hit_is_named_with_the_line_that_put_it_there(
+        yumi: RobotModel) -> None:
+    result = execute(body_then_resting_arm_program(yumi), yumi,
+                     RunOptions(on_collision="warn"))
+    later = [e for e in result.trace.events if e.kind == "collision" and e.line == 5
+             and e.links is not None and "yumi_body" not in e.links]
+    assert later
+    assert all(e.message is not None and "left_arm (link " in e.message
+               and ", moving: line 5) and right_arm (link " in e.message
+               and ", at rest after line 3)" in e.message for e in later), later
+    warned = {(w.span.line, w.message) for w in result.warnings}
+    assert all((e.line, e.message) in warned for e in later)
 
 
 def test_an_unreachable_pose_stops_the_run_after_simulating_what_came_before(

@@ -35,7 +35,8 @@ def test_random_joint_targets_are_reached_in_about_the_planned_time(
     program = b.program(b.move("left_arm", jv(*left), 2), b.move("right_arm", jv(*right), 3),
                         b.sync("left_arm", "right_arm", line=4),
                         b.state("left_arm", "home", 5))
-    trace = execute(program, YUMI, RunOptions()).trace
+    # random targets may make the arms collide: this property is about accuracy and timing
+    trace = execute(program, YUMI, RunOptions(on_collision="warn")).trace
     kin = model_planner_for(YUMI).kinematics("left_arm")
     first = trace.motions[0]
     expected = matrix_to_si(kin.fk(np.radians(left)))
