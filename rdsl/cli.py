@@ -96,8 +96,8 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--record", type=Path, metavar="OUT.gif",
                         help="pybullet: record the run as an animated GIF")
     parser.add_argument("--on-collision", choices=("warn", "stop"),
-                        help="pybullet: what a collision between robot links does "
-                        "(default: warn)")
+                        help="pybullet: what a collision between robot links does: stop "
+                        "(default) ends the run with an error, warn reports it and goes on")
     parser.add_argument("--view", choices=tuple(VIEWS),
                         help="pybullet pictures (the --record GIF, build's final.png): where "
                         "the camera looks from (default: iso; top and front show mirroring)")
@@ -182,7 +182,7 @@ def run_options(args: argparse.Namespace) -> RunOptions:
     assert size is not None, "check_usage refuses a bad --record-size"
     return RunOptions(time_model=args.time_model or "model", start_state=args.start_state,
                       max_time=args.max_time, gui=args.gui, record=args.record,
-                      on_collision=args.on_collision or "warn",
+                      on_collision=args.on_collision or "stop",
                       progress=sys.stdout.isatty(), view=args.view or "iso", record_size=size)
 
 
