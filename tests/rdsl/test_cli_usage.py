@@ -123,9 +123,10 @@ def test_ctrl_c_keeps_the_trace_and_timeline_so_far(tmp_path, capsys):
 
 def test_ctrl_c_in_simulation_keeps_the_recording_so_far(tmp_path, capsys):
     trace, gif = tmp_path / "t.json", tmp_path / "r.gif"
-    argv = ["run", program(tmp_path, FOREVER), "--max-time", "400", "--trace", str(trace),
-            "--record", str(gif)]
-    timer = _interrupt_after(8.0)  # planning 400 s of motions takes a few seconds at most
+    # Small frames: the recording so far is held in memory until it is written.
+    argv = ["run", program(tmp_path, FOREVER), "--max-time", "120", "--trace", str(trace),
+            "--record", str(gif), "--record-size", "80x60"]
+    timer = _interrupt_after(6.0)  # planning 120 s of motions takes well under a second
     try:
         code = main(argv)
     finally:
@@ -133,7 +134,7 @@ def test_ctrl_c_in_simulation_keeps_the_recording_so_far(tmp_path, capsys):
     assert code == 130, capsys.readouterr().err
     ran = json.loads(trace.read_text())
     assert ran["time_model"] == "physics" and ran["motions"]
-    assert ran["makespan"] < 400
+    assert ran["makespan"] < 120
     assert gif.read_bytes()[:6] in (b"GIF87a", b"GIF89a")
 
 
