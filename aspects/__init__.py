@@ -14,9 +14,11 @@ limit), `state`, `weave` (checks and installation), `profiling`, `errors`.
 """
 
 from rdsl.aspects.aspect import Aspect, Attribute, Coll, Inh, Syn
+from rdsl.aspects.circular import set_iteration_limit
 from rdsl.aspects.errors import (
     AttributeCycleError,
     AttributeEvaluationError,
+    CircularNonConvergence,
     CycleStep,
     WeaveError,
     WeaveProblem,
@@ -30,6 +32,7 @@ __all__ = [
     "Attribute",
     "AttributeCycleError",
     "AttributeEvaluationError",
+    "CircularNonConvergence",
     "Coll",
     "CycleStep",
     "Inh",
@@ -42,5 +45,6 @@ __all__ = [
     "flush",
     "format_table",
     "profiling",
+    "set_iteration_limit",
     "weave",
 ]

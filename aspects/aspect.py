@@ -24,6 +24,7 @@ Every record keeps the module, file and line it was declared at, for weave-time 
 
 from __future__ import annotations
 
+import copy
 import sys
 from collections.abc import Callable
 from typing import Any, ParamSpec, Protocol, TypeVar, cast
@@ -78,12 +79,13 @@ class Attribute:
 
     __slots__ = ("name", "kind", "on", "module", "file", "line", "arity", "circular", "bottom",
                  "initial", "add", "equations", "contributions", "accessor", "install",
-                 "qualified_name")
+                 "qualified_name", "make_bottom", "max_iterations")
 
     def __init__(self, name: str, kind: str, on: type, module: str, where: tuple[str, int],
                  arity: int | None, *, circular: bool = False, bottom: Any = None,
                  initial: Callable[[], Any] | None = None,
-                 add: Callable[[Any, Any], Any] | None = None) -> None:
+                 add: Callable[[Any, Any], Any] | None = None,
+                 max_iterations: int | None = None) -> None:
         self.name = name
         self.kind = kind
         self.on = on
@@ -92,6 +94,9 @@ class Attribute:
         self.arity = arity
         self.circular = circular
         self.bottom = bottom
+        self.make_bottom = bottom_factory(bottom)
+        """A fresh bottom value per circular entry (see `bottom_factory`)."""
+        self.max_iterations = max_iterations
         self.initial = initial
         self.add = add
         self.equations: list[Equation] = []
@@ -101,6 +106,21 @@ class Attribute:
 
     def __repr__(self) -> str:
         return f"<{self.kind} attribute {self.qualified_name}>"
+
+
+_IMMUTABLE = (bool, int, float, complex, str, bytes, frozenset, tuple, type(None))
+
+
+def bottom_factory(bottom: Any) -> Callable[[], Any]:
+    """How a circular attribute gets its bottom value for each entry: a callable `bottom`
+    (`set`, `dict`, `lambda: [0]`) is a factory and is called; an immutable value is shared;
+    any other value (a `set()`, a list) is shallow-copied, so equations that mutate their
+    approximation cannot change the bottom of other nodes or trees."""
+    if callable(bottom) and not isinstance(bottom, type(None)):
+        return cast(Callable[[], Any], bottom)
+    if isinstance(bottom, _IMMUTABLE):
+        return lambda: bottom
+    return lambda: copy.copy(bottom)
 
 
 def source_of(fn: Callable[..., Any]) -> tuple[str, int]:
@@ -177,12 +197,16 @@ class Aspect:
 
         return declare
 
-    def circular(self, on: type, *, bottom: Any,
-                 name: str | None = None) -> Callable[[Callable[P, R]], Syn[P, R]]:
-        """Declare a circular synthesized attribute: the least fixpoint from `bottom`."""
+    def circular(self, on: type, *, bottom: Any, name: str | None = None,
+                 max_iterations: int | None = None) -> Callable[[Callable[P, R]], Syn[P, R]]:
+        """Declare a circular synthesized attribute: the least fixpoint from `bottom` (a
+        value, copied per entry if mutable, or a factory such as `set`). `max_iterations`
+        overrides the process-wide iteration limit for circles this attribute drives."""
 
         def declare(fn: Callable[P, R]) -> Syn[P, R]:
-            return cast(Syn[P, R], self._declare_syn(fn, on, name, "syn", True, bottom))
+            accessor = self._declare_syn(fn, on, name, "syn", True, bottom)
+            accessor.attribute.max_iterations = max_iterations
+            return cast(Syn[P, R], accessor)
 
         return declare
 
@@ -196,11 +220,11 @@ class Aspect:
         return declare
 
     def inh(self, name: str, on: type, *, circular: bool = False, bottom: Any = None,
-            params: int | None = None) -> Inh:
+            params: int | None = None, max_iterations: int | None = None) -> Inh:
         """Declare an inherited attribute `name` that nodes of class `on` can demand.
         `params` (optional) is its number of parameters, for a specialised accessor."""
         attribute = Attribute(name, "inh", on, self.module, _caller(), params,
-                              circular=circular, bottom=bottom)
+                              circular=circular, bottom=bottom, max_iterations=max_iterations)
         self.attributes.append(attribute)
         accessor: Any = attribute.accessor
 

@@ -16,7 +16,9 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import TYPE_CHECKING, Any
 
-from rdsl.aspects.evaluation import Evaluator, run
+from rdsl.aspects.errors import AttributeEvaluationError
+from rdsl.aspects.evaluation import Evaluator, run, where
+from rdsl.aspects.state import current_state
 
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute, Contribution
@@ -44,7 +46,14 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors) -> Evaluato
     name = attribute.name
     survey_key = f"#survey {name}"  # not an identifier: cannot clash with an attribute
 
+    target_type: Any = attribute.on
+
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
+        if not isinstance(node, target_type):
+            raise AttributeEvaluationError(
+                f"collection {attribute.qualified_name} is declared on {target_type.__name__} "
+                f"({attribute.file}:{attribute.line}) and was demanded on {where(node)}, "
+                "which is not one of its targets")
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
@@ -63,6 +72,9 @@ def _collect(attribute: Attribute, contributors: Contributors, survey_key: str,
     survey = root_cache.get(survey_key)
     if survey is None:
         survey = root_cache[survey_key] = _survey(attribute, contributors, root)
+        circle = current_state().circle
+        if circle is not None:  # it may have read approximations: as tentative as they are
+            circle.tentative.append((root_cache, survey_key))
     found = survey.get(id(node))
     if found is None:
         assert attribute.initial is not None
@@ -83,6 +95,12 @@ def _survey(attribute: Attribute, contributors: Contributors,
             if when is not None and not when(node):
                 continue
             target = root if contribution.to is None else contribution.to(node)
+            if not isinstance(target, attribute.on):
+                raise AttributeEvaluationError(
+                    f"contribution to collection {attribute.qualified_name} from {where(node)} "
+                    f"(declared at {contribution.file}:{contribution.line}, aspect "
+                    f"{contribution.module}): its `to` gave {_describe(target)}, not a "
+                    f"{attribute.on.__name__} (the collection's targets)")
             value = contribution.fn(node)
             slot = collected.get(id(target))
             accumulated = initial() if slot is None else slot[1]
@@ -92,3 +110,11 @@ def _survey(attribute: Attribute, contributors: Contributors,
                     accumulated = result
             collected[id(target)] = (target, accumulated)
     return collected
+
+
+def _describe(value: Any) -> str:
+    if value is None:
+        return "None"
+    if hasattr(value, "_kids"):
+        return where(value)
+    return f"a {type(value).__name__}"

@@ -63,9 +63,13 @@ class AttributeCycleError(Exception):
     """A non-circular attribute depends on itself; `steps` is the cycle, first step repeated
     last. Declare the attribute `circular` if a fixpoint is what was meant."""
 
-    def __init__(self, steps: Sequence[CycleStep]) -> None:
+    def __init__(self, steps: Sequence[CycleStep], path: str = "", *,
+                 through_non_circular: bool = False) -> None:
         self.steps = tuple(steps)
-        lines = [f"attribute cycle: {self.steps[0].attribute} depends on itself "
+        self.path = path
+        """The tree path of the node whose attribute closed the cycle."""
+        at = f" on {self.steps[0].node_type} (path {path})" if path else ""
+        lines = [f"attribute cycle: {self.steps[0].attribute}{at} depends on itself "
                  f"({len(self.steps) - 1} step{'s' if len(self.steps) != 2 else ''}):"]
         shown: list[str] = [f"  {s}" for s in self.steps]
         if len(shown) > _SHOWN_STEPS:
@@ -73,10 +77,23 @@ class AttributeCycleError(Exception):
             hidden = len(shown) - 2 * half
             shown = [*shown[:half], f"  ... {hidden} more steps ...", *shown[-half:]]
         lines.extend(shown)
-        lines.append("  (declare the attribute circular if a fixpoint is meant)")
+        if through_non_circular:
+            lines.append("  (a non-circular attribute of this cycle reads the approximation "
+                         "of a circular one: declare every attribute of the cycle circular)")
+        else:
+            lines.append("  (declare the attribute circular if a fixpoint is meant)")
         super().__init__("\n".join(lines))
 
 
 class AttributeEvaluationError(RuntimeError):
     """An attribute was demanded where it cannot be evaluated: before weaving, on a node type
     it is not declared on, or (inherited) with no equation above the node."""
+
+
+class CircularNonConvergence(AttributeEvaluationError):
+    """A circle ran past its iteration limit; `changing` lists (attribute, node) of what
+    still changed in the last iteration."""
+
+    def __init__(self, message: str, changing: Sequence[tuple[str, str]]) -> None:
+        super().__init__(message)
+        self.changing = tuple(changing)

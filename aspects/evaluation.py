@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeCycleError, AttributeEvaluationError, CycleStep
 from rdsl.aspects.profiling import active_profile
-from rdsl.aspects.state import MISS, STATE, current_state
+from rdsl.aspects.state import MISS, STATE, active_language, current_state
 
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
@@ -64,10 +64,83 @@ def not_woven(attribute: Attribute) -> Evaluator:
     def evaluator(node: Any, args: tuple[Any, ...]) -> Any:
         raise AttributeEvaluationError(
             f"attribute {attribute.qualified_name} (declared at {attribute.file}:"
-            f"{attribute.line}) was demanded before its aspect was woven: call "
-            "rdsl.aspects.weave(nodes_module, aspect_module, ...) first")
+            f"{attribute.line}) is not woven yet: it was demanded on {where(node)} before "
+            "its aspect was woven; call rdsl.aspects.weave(nodes_module, aspect_module, ...) "
+            "or build a rdsl.aspects.Language(...) and evaluate inside `with language:`")
 
     return evaluator
+
+
+ALLOWED_ARGUMENTS = ("parameters must be hashable and positional: nodes, str, int, float, "
+                     "bool, None, enums, or tuples/frozensets of them")
+
+
+def bad_arguments(attribute: Attribute, node: Any, args: tuple[Any, ...],
+                  problem: str) -> AttributeEvaluationError:
+    """The error for a demand whose arguments cannot be memo keys (or are keywords)."""
+    shown = ", ".join(f"{type(a).__name__}" for a in args)
+    return AttributeEvaluationError(
+        f"attribute {attribute.qualified_name} demanded on {where(node)} with arguments "
+        f"({shown}): {problem}; {ALLOWED_ARGUMENTS}")
+
+
+def memo_key(name: str, args: tuple[Any, ...]) -> Any:
+    """The memo key of a parameterised attribute: its name, the arguments, then their
+    classes, so `1`, `True` and `1.0` (equal and of equal hash) stay apart."""
+    if len(args) == 1:
+        arg = args[0]
+        return (name, arg, arg.__class__)
+    return (name, *args, *[a.__class__ for a in args])
+
+
+def user_key(key: Any) -> Any:
+    """A memo key as `memoised` shows it: `name` or `(name, *args)` (classes dropped)."""
+    if isinstance(key, tuple) and len(key) >= 3 and len(key) % 2 == 1:
+        count = (len(key) - 1) // 2
+        return key[:1 + count]
+    return key
+
+
+def path_of(node: Any) -> str:
+    """The child path of `node` from its root: `Root.stmt_list[2].expr` (component accessor
+    names, list positions in brackets; NTA values by their component name)."""
+    steps: list[str] = []
+    current = node
+    while current.parent is not None:
+        parent = current.parent
+        from rdsl.ast_spec.node import List, Opt  # noqa: PLC0415 - cycle at import time
+        if isinstance(parent, List):
+            steps.append(f"[{current._index}]")
+        elif isinstance(parent, Opt):
+            pass
+        else:
+            steps.append("." + _component_accessor(parent, current))
+        current = parent
+    steps.append(type(current).__name__)
+    return "".join(reversed(steps))
+
+
+def _component_accessor(parent: Any, child: Any) -> str:
+    specs = parent._kid_specs
+    index = child._index
+    if 0 <= index < len(specs) and index < len(parent._kids) and parent._kids[index] is child:
+        return str(specs[index].accessor)
+    slot = child._slot
+    for spec in type(parent).__ast_children__:
+        if spec.name == slot:
+            return str(spec.accessor)
+    return str(slot)
+
+
+def where(node: Any) -> str:
+    """A node as run-time messages name it: type, source span if any, tree path."""
+    span = getattr(node, "span", None)
+    at = f" at {span.file}:{span.line}:{span.col}" if span is not None else ""
+    try:
+        path = path_of(node)
+    except AttributeError:  # not a node
+        return f"{type(node).__name__} (not a node)"
+    return f"{type(node).__name__}{at} (path {path})"
 
 
 def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[..., Any],
@@ -76,10 +149,13 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
 
     `arity` is the number of parameters after the node when known (0 and 1 get specialised
     accessors), None for the generic `(node, *args)` one. All share the memo layout above.
+    On a miss, the evaluator comes from the active `Language` (a `with language:` block) if
+    there is one, else from the default language (what `weave` installs).
     """
     name = attribute.name
     evaluate: Evaluator = not_woven(attribute)
     profile = active_profile
+    language_of = active_language
     miss = MISS
 
     def install(evaluator: Evaluator) -> None:
@@ -92,6 +168,9 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             profiler.hit(attribute)
         return value
 
+    def unhashable(node: Any, args: tuple[Any, ...]) -> Any:
+        raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
+
     if arity == 0:
 
         def accessor0(node: Any) -> Any:
@@ -100,31 +179,56 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                 value = cache.get(name, miss)
                 if value is not miss:
                     return value if profile() is None else hit(value)
+            language = language_of()
+            if language is not None:
+                return language.miss(attribute, node, ())
             return evaluate(node, ())
 
-        return accessor0, install
+        return _named(accessor0, name), install
 
     if arity == 1:
 
         def accessor1(node: Any, arg: Any) -> Any:
             cache = node._cache
             if cache is not None:
-                value = cache.get((name, arg), miss)
+                try:
+                    value = cache.get((name, arg, arg.__class__), miss)
+                except TypeError:
+                    return unhashable(node, (arg,))
                 if value is not miss:
                     return value if profile() is None else hit(value)
+            language = language_of()
+            if language is not None:
+                return language.miss(attribute, node, (arg,))
             return evaluate(node, (arg,))
 
-        return accessor1, install
+        return _named(accessor1, name), install
 
     def accessor(node: Any, *args: Any) -> Any:
         cache = node._cache
         if cache is not None:
-            value = cache.get((name, *args), miss)
+            try:
+                value = cache.get(memo_key(name, args), miss)
+            except TypeError:
+                return unhashable(node, args)
             if value is not miss:
                 return value if profile() is None else hit(value)
+        language = language_of()
+        if language is not None:
+            return language.miss(attribute, node, args)
         return evaluate(node, args)
 
-    return accessor, install
+    return _named(accessor, name), install
+
+
+def _named(fn: Callable[..., Any], name: str) -> Callable[..., Any]:
+    """`fn` with its code renamed to `name`, so that Python's own call errors (a keyword
+    argument, a wrong number of arguments) name the attribute."""
+    try:
+        fn.__code__ = fn.__code__.replace(co_name=name, co_qualname=name)
+    except (AttributeError, TypeError, ValueError):  # pragma: no cover - older Pythons
+        pass
+    return fn
 
 
 def memo_slot(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> tuple[dict[Any, Any],
@@ -135,7 +239,12 @@ def memo_slot(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> tuple[
         cache = node._cache = {}
     if attribute.arity == 0:
         return cache, attribute.name
-    return cache, (attribute.name, *args)
+    try:
+        key = memo_key(attribute.name, args)
+        hash(key)
+    except TypeError:
+        raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
+    return cache, key
 
 
 def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
@@ -153,6 +262,8 @@ def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
         return continue_deep(state, run, (attribute, memo, key, node, args, equation, call_args))
     memo[key] = MISS
     stack.append((node, attribute, args))
+    circle = state.circle
+    hidden = circle.mask() if circle is not None and circle.active else None
     try:
         profiler = active_profile()
         if profiler is None:
@@ -165,14 +276,16 @@ def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
         raise
     finally:
         stack.pop()
+        if hidden is not None:
+            circle.unmask(hidden)  # type: ignore[union-attr]
     memo[key] = value
-    circle = state.circle
     if circle is not None:
         circle.tentative.append((memo, key))
     return value
 
 
-def cycle_error(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> AttributeCycleError:
+def cycle_error(node: Node, attribute: Attribute, args: tuple[Any, ...], *,
+                through_non_circular: bool = False) -> AttributeCycleError:
     """The error for demanding `attribute(args)` on `node` while it is being evaluated."""
     stack = current_state().stack
     start = 0
@@ -184,7 +297,7 @@ def cycle_error(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> Attr
     steps = [CycleStep(type(n).__name__, a.name, tuple(a_args), n.span)
              for n, a, a_args in stack[start:]]
     steps.append(CycleStep(type(node).__name__, attribute.name, tuple(args), node.span))
-    return AttributeCycleError(steps)
+    return AttributeCycleError(steps, path_of(node), through_non_circular=through_non_circular)
 
 
 def flush(node: Node) -> None:
@@ -204,4 +317,4 @@ def memoised(node: Node) -> dict[Any, Any]:
     cache = node._cache
     if cache is None:
         return {}
-    return {key: value for key, value in cache.items() if value is not MISS}
+    return {user_key(key): value for key, value in cache.items() if value is not MISS}

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
-from rdsl.aspects.evaluation import Evaluator, cycle_error
+from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, memo_key, where
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Opt
@@ -88,8 +88,12 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
-        key = name if flat else (name, *args)
-        if key in cache:  # in progress (a circular attribute's entry is never absent here)
+        key = name if flat else memo_key(name, args)
+        try:
+            in_progress = key in cache
+        except TypeError:
+            raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
+        if in_progress:  # in progress (a circular attribute's entry is never absent here)
             raise cycle_error(node, attribute, args)
         # the walk up to the nearest equation for the child we come through
         child = current = node
@@ -120,6 +124,8 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
             return continue_deep(state, evaluate, (node, args))
         cache[key] = MISS
         stack.append((node, attribute, args))
+        circle = state.circle
+        hidden = circle.mask() if circle is not None and circle.active else None
         try:
             profiler = profile()
             if profiler is not None:
@@ -132,19 +138,18 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
             raise
         finally:
             stack.pop()
+            if hidden is not None:
+                circle.unmask(hidden)  # type: ignore[union-attr]
         cache[key] = value
-        if state.circle is not None:
-            state.circle.tentative.append((cache, key))
+        if circle is not None:
+            circle.tentative.append((cache, key))
         return value
 
     return evaluate
 
 
 def _no_equation(attribute: Attribute, node: Any, top: Any) -> AttributeEvaluationError:
-    where = ""
-    if node.span is not None:
-        where = f" at {node.span.file}:{node.span.line}:{node.span.col}"
     return AttributeEvaluationError(
         f"no equation for inherited attribute {attribute.qualified_name} above "
-        f"{type(node).__name__}{where}: the walk up ended at the root "
-        f"{type(top).__name__} (is the node in a complete tree?)")
+        f"{where(node)}: the walk up ended at the root {type(top).__name__} "
+        "(is the node in a complete tree?)")

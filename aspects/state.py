@@ -27,14 +27,44 @@ class Circle:
     """A fixpoint iteration in progress (JastAdd-style: all circular attributes demanded
     while it runs iterate together until none changes)."""
 
-    __slots__ = ("changed", "tentative", "values")
+    __slots__ = ("active", "changed", "changes", "iterations", "tentative", "values")
 
     def __init__(self) -> None:
         self.changed = False
+        self.changes: list[tuple[Any, Attribute, tuple[Any, ...]]] = []
+        """(node, attribute, args) of each circular value that changed in this iteration
+        (named by the error of an iteration that does not converge)."""
+        self.iterations = 0
+        self.active: list[list[Any]] = []
+        """[memo, key, saved] of each circular attribute whose equation is running; `saved`
+        is its approximation while a non-circular evaluation hides it (else MISS)."""
         self.tentative: list[tuple[dict[Any, Any], Any]] = []
         """Memo entries made in the current iteration; dropped before the next one."""
         self.values: dict[tuple[int, Any], tuple[dict[Any, Any], Any]] = {}
         """(id(memo dict), key) -> (memo dict, approximation) of each circular attribute."""
+
+
+    def mask(self) -> list[list[Any]] | None:
+        """Hide the approximations of the circular attributes now running from a
+        non-circular evaluation starting inside the circle: demanding one of them from it
+        is a cycle through a non-circular attribute, an error in any demand order."""
+        hidden: list[list[Any]] | None = None
+        for entry in self.active:
+            if entry[2] is MISS:
+                memo, key = entry[0], entry[1]
+                entry[2] = memo.get(key, MISS)
+                memo[key] = MISS
+                if hidden is None:
+                    hidden = []
+                hidden.append(entry)
+        return hidden
+
+    @staticmethod
+    def unmask(hidden: list[list[Any]]) -> None:
+        """Undo `mask`."""
+        for entry in hidden:
+            entry[0][entry[1]] = entry[2]
+            entry[2] = MISS
 
 
 class EvalState:
@@ -57,6 +87,14 @@ class EvalState:
 
 STATE: ContextVar[EvalState | None] = ContextVar("rdsl_aspects_state", default=None)
 """The evaluation state of the current context (read it with `current_state()`)."""
+
+
+LANGUAGE: ContextVar[Any] = ContextVar("rdsl_aspects_language", default=None)
+"""The `Language` a `with language:` block made active in this context (None: the default
+language, whose evaluators `weave` installs into the accessors themselves)."""
+
+active_language = LANGUAGE.get
+"""The active `Language` of this context, or None (read on every attribute miss)."""
 
 
 def current_state() -> EvalState:

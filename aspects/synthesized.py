@@ -17,7 +17,14 @@ from typing import TYPE_CHECKING, Any
 from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
-from rdsl.aspects.evaluation import Evaluator, cycle_error, memo_slot
+from rdsl.aspects.evaluation import (
+    Evaluator,
+    bad_arguments,
+    cycle_error,
+    memo_key,
+    memo_slot,
+    where,
+)
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Node, Opt
@@ -71,10 +78,17 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
-        key = name if flat else (name, *args)
-        if key in cache:
+        key = name if flat else memo_key(name, args)
+        try:
+            in_progress = key in cache
+        except TypeError:
+            raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
+        if in_progress:
             raise cycle_error(node, attribute, args)
-        equation = dispatch[node.__class__]
+        try:
+            equation = dispatch[node.__class__]
+        except AttributeEvaluationError as exc:
+            raise AttributeEvaluationError(f"{exc} (demanded on {where(node)})") from None
         state = state_of()
         if state is None:
             state = current_state()
@@ -83,6 +97,8 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
             return continue_deep(state, evaluate, (node, args))
         cache[key] = MISS
         stack.append((node, attribute, args))
+        circle = state.circle
+        hidden = circle.mask() if circle is not None and circle.active else None
         try:
             profiler = profile()
             if profiler is not None:
@@ -97,9 +113,11 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
             raise
         finally:
             stack.pop()
+            if hidden is not None:
+                circle.unmask(hidden)  # type: ignore[union-attr]
         cache[key] = value
-        if state.circle is not None:
-            state.circle.tentative.append((cache, key))
+        if circle is not None:
+            circle.tentative.append((cache, key))
         return value
 
     return evaluate
@@ -108,7 +126,10 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
 def _circular_syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         memo, key = memo_slot(node, attribute, args)
-        equation = dispatch[node.__class__]
+        try:
+            equation = dispatch[node.__class__]
+        except AttributeEvaluationError as exc:
+            raise AttributeEvaluationError(f"{exc} (demanded on {where(node)})") from None
         return run_circular(attribute, memo, key, node, args, equation, (node, *args))
 
     return evaluate
@@ -132,11 +153,21 @@ def adopt(parent: Node, slot: str, value: Any, attribute: Attribute) -> None:
         return
     if not isinstance(value, Node):
         raise AttributeEvaluationError(
-            f"NTA {attribute.qualified_name} must return a node, got {type(value).__name__}")
-    if value.parent is not None and value.parent is not parent:
+            f"NTA {attribute.qualified_name} on {where(parent)} must return a node, got "
+            f"{type(value).__name__}")
+    if value.parent is not None:
+        what = "a parsed child of the node it is computed on" if value.parent is parent \
+            else f"a node that already has a parent ({type(value.parent).__name__})"
         raise AttributeEvaluationError(
-            f"NTA {attribute.qualified_name} returned {value!r}, which already has a parent "
-            f"({value.parent!r}); an NTA builds a fresh subtree (use copy())")
+            f"NTA {attribute.qualified_name} on {where(parent)} returned {value!r}, {what}: "
+            "an NTA must return a fresh tree (build new nodes, or use copy())")
+    top: Node | None = parent
+    while top is not None:
+        if top is value:
+            raise AttributeEvaluationError(
+                f"NTA {attribute.qualified_name} on {where(parent)} returned {value!r}, the "
+                "root of the node's own tree: an NTA must return a fresh tree (use copy())")
+        top = top.parent
     value.parent = parent
     value._slot = slot
     value._index = len(parent._kids)

@@ -21,6 +21,7 @@ accessor is installed as a method on the generated classes it is declared on (no
 
 from __future__ import annotations
 
+import inspect
 import typing
 from collections.abc import Callable, Mapping, Sequence
 from types import ModuleType
@@ -240,6 +241,8 @@ class _Weaver:
                                    f"{which} (the first is at {first.file}:{first.line})")
                 continue
             seen[(e.on, slot)] = e
+            if not self.check_child_parameter(a, e):
+                continue
             arity = positional_arity(e.fn, 2)
             if arity is None:
                 continue
@@ -248,6 +251,35 @@ class _Weaver:
                 self.eq_problem(e, f"equation for `{a.name}` on {e.on.__name__} takes {arity} "
                                    f"parameter(s) after (node, child), others take {expected}")
             arities.setdefault(arity, e)
+
+    def check_child_parameter(self, a: Attribute, e: Equation) -> bool:
+        """An inherited equation takes (node, child, *params): report one whose second
+        parameter is missing or is annotated with a type that is not a node class (a
+        forgotten `child`), naming the equation by module and line. False if reported."""
+        where = f"(equation {getattr(e.fn, '__qualname__', '?')})"
+        try:
+            params = list(inspect.signature(e.fn).parameters.values())
+        except (TypeError, ValueError):
+            return True
+        positional = [p for p in params if p.kind in (inspect.Parameter.POSITIONAL_ONLY,
+                                                      inspect.Parameter.POSITIONAL_OR_KEYWORD)]
+        if len(positional) < 2 and not any(p.kind is inspect.Parameter.VAR_POSITIONAL
+                                           for p in params):
+            self.eq_problem(e, f"inherited equation for `{a.name}` on {_name(e.on)} takes "
+                               f"{len(positional)} parameter(s): it must take (node, child, "
+                               f"*params) {where}")
+            return False
+        if len(positional) < 2:
+            return True
+        hint = _parameter_hint(e.fn, positional[1].name)
+        if isinstance(hint, type) and hint not in (object, Any) and not issubclass(hint, Node):
+            self.eq_problem(e, f"inherited equation for `{a.name}` on {_name(e.on)}: its "
+                               f"second parameter `{positional[1].name}` is annotated "
+                               f"{hint.__name__}, but it receives the child the demand comes "
+                               f"through (a node); was the `child` parameter forgotten? "
+                               f"{where}")
+            return False
+        return True
 
     def check_contributions(self, a: Attribute) -> None:
         for c in self.contributions[a.name]:
@@ -282,8 +314,10 @@ class _Weaver:
         return InhTable(declared, lambda cls: self.child_slots(cls).values(),
                         [*self.classes, List, Opt])
 
-    def possible_parents(self) -> dict[type, list[tuple[type, str]]]:
-        """Concrete class -> (concrete parent class, component name) it can fill."""
+    def possible_parents(self, unknown_ntas: bool = True) -> dict[type, list[tuple[type, str]]]:
+        """Concrete class -> (concrete parent class, component name) it can fill. An NTA
+        whose node type cannot be told from its return annotation may hold any node type
+        (`unknown_ntas`), so its host is a possible parent of every class."""
         parents: dict[type, list[tuple[type, str]]] = {c: [] for c in self.concrete}
         for p in self.concrete:
             for spec in _components(p):
@@ -292,7 +326,10 @@ class _Weaver:
                 nta = self.attributes[name]
                 if issubclass(p, nta.on) and not any(s.kind == "nta" and s.accessor == name
                                                      for s in _components(p)):
-                    self._add_edges(parents, p, slot, _nta_element_type(nta))
+                    element = _nta_element_type(nta)
+                    if element is None and unknown_ntas:
+                        element = Node
+                    self._add_edges(parents, p, slot, element)
         return parents
 
     def _add_edges(self, parents: dict[type, list[tuple[type, str]]], parent: type, slot: str,
@@ -314,6 +351,7 @@ class _Weaver:
             return fn is not None
 
         parents = self.possible_parents()
+        roots = {c for c, ps in self.possible_parents(unknown_ntas=False).items() if not ps}
         demanding = [c for c in self.concrete if issubclass(c, a.on)]
         via: dict[type, tuple[type, str] | None] = {c: None for c in demanding}
         """class -> (a child class that needs the attribute through it, component)"""
@@ -331,7 +369,7 @@ class _Weaver:
                 elif via[parent] is None:
                     via[parent] = (cls, slot)
         for root in self.concrete:
-            if root in broadcast and not parents[root]:
+            if root in broadcast and root in roots:
                 steps: list[str] = []
                 node: type = root
                 seen = {root}
@@ -366,6 +404,18 @@ class _Weaver:
                 a.install(syn_evaluator(a, Dispatch(a, by_class, everything)))
             for cls in self.classes_under(a.on):
                 setattr(cls, a.name, a.accessor)
+
+
+def _parameter_hint(fn: Callable[..., Any], name: str) -> Any:
+    """The annotation of parameter `name` of `fn`, resolved in the function's globals (a
+    string annotation that does not resolve gives None: nothing to check)."""
+    annotation = getattr(fn, "__annotations__", {}).get(name)
+    if isinstance(annotation, str):
+        try:
+            return eval(annotation, getattr(fn, "__globals__", {}))  # noqa: S307 - own code
+        except Exception:  # noqa: BLE001 - unresolvable: nothing to check
+            return None
+    return annotation
 
 
 def _accessor(cls: type, slot: str) -> str:

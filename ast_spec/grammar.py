@@ -335,6 +335,7 @@ class _Parser:
     def __init__(self, toks: list[_Tok]) -> None:
         self.toks = toks
         self.pos = 0
+        self.diags: list[Diagnostic] = []
 
     def peek(self, ahead: int = 0) -> _Tok:
         return self.toks[min(self.pos + ahead, len(self.toks) - 1)]
@@ -358,8 +359,30 @@ class _Parser:
         if self.peek().kind == ";":
             self.take()
 
+    def starts_production(self) -> bool:
+        """Whether the next token begins a new declaration on a line after the previous
+        token (`Name ::=`, `Name : Super ::=`, `abstract Name`): then a `;` is missing."""
+        tok = self.peek()
+        if tok.kind != "ident" or self.pos == 0 or \
+                tok.span.line <= self.toks[self.pos - 1].span.line:
+            return False
+        nxt = self.peek(1)
+        if nxt.kind == "::=" or (tok.text == "abstract" and nxt.kind == "ident"):
+            return True
+        return nxt.kind == ":" and self.peek(2).kind == "ident" and self.peek(3).kind == "::="
+
+    def missing_semicolon(self, name: _Tok) -> Diagnostic:
+        last = self.toks[self.pos - 1].span
+        at = Span(last.file, last.end_line, last.end_col, last.end_line, last.end_col)
+        after = "at the end of the file" if self.peek().kind == "eof" else \
+            f"before the next declaration on line {self.peek().span.line}"
+        return error(at, "grammar-syntax",
+                     f"missing ';' at the end of the declaration of {name.text} "
+                     f"(line {name.span.line}), {after}")
+
     def productions(self, diags: list[Diagnostic]) -> list[TypeDecl]:
         out: list[TypeDecl] = []
+        self.diags = diags
         while self.peek().kind != "eof":
             try:
                 out.append(self.production())
@@ -384,8 +407,16 @@ class _Parser:
         if has_body:
             self.take()
             while self.peek().kind not in (";", "eof"):
+                if self.starts_production():
+                    break
                 components.append(self.component())
-        self.expect(";", "';'" if has_body else "';' or '::='")
+        if self.peek().kind != ";" and (self.starts_production() or (
+                self.peek().kind == "eof" and self.pos > 0) or (
+                not has_body and self.peek().kind == "ident" and self.pos > 0
+                and self.peek().span.line > self.toks[self.pos - 1].span.line)):
+            self.diags.append(self.missing_semicolon(name))  # reported once, parsing goes on
+        else:
+            self.expect(";", "';'" if has_body else "';' or '::='")
         return TypeDecl(name.text, abstract, super_name.text if super_name else None,
                         tuple(components), name.span,
                         super_name.span if super_name else None)

@@ -10,6 +10,7 @@ from typing import Any
 import pytest
 
 from rdsl.aspects import Aspect, AttributeCycleError, weave
+from rdsl.aspects.evaluation import memoised
 from rdsl.ast_spec.source import Span
 from tests.framework.fixtures_loader import generate_and_import
 
@@ -51,7 +52,8 @@ def test_a_two_step_cycle_lists_both_steps_with_spans(nodes: ModuleType) -> None
             ("Cell", "pong", ()), ("Cell", "ping", (1,)), ("Cell", "pong", ())]
         assert all(s.span == span(4) for s in steps)
     message = str(caught.value).splitlines()
-    assert message[0] == "attribute cycle: pong depends on itself (2 steps):"
+    assert message[0] == ("attribute cycle: pong on Cell (path Root.cell) depends on itself "
+                          "(2 steps):")
     assert message[1:4] == ["  Cell.pong() at cells.txt:4:3", "  Cell.ping(1) at cells.txt:4:3",
                             "  Cell.pong() at cells.txt:4:3"]
     assert "declare the attribute circular" in message[-1]
@@ -110,8 +112,9 @@ def test_a_cycle_closing_10000_levels_down_is_reported_not_a_recursion_error(
 
 
 def test_a_non_circular_attribute_on_a_cycle_of_circular_ones(nodes: ModuleType) -> None:
-    """Demanded through the circular one, it is re-evaluated in every iteration; demanded
-    first, it depends on itself before any circle runs: a cycle (declare it circular)."""
+    """Issue 10, defect 5: a non-circular attribute on a cycle is an AttributeCycleError in
+    any demand order (it used to give a value when the circular one was demanded first, and
+    a cycle error when the non-circular one was)."""
     n = nodes
     aspect = Aspect("tests.mixed")
 
@@ -124,10 +127,17 @@ def test_a_non_circular_attribute_on_a_cycle_of_circular_ones(nodes: ModuleType)
         return bounded(c.next) if c.next is not None else bounded(c)
 
     weave(n, aspect)
-    b = n.Cell("b", None)
-    a = n.Cell("a", b)
-    n.Root(a)
-    assert bounded(a) == 3 and bounded(b) == 3 and helper(a) == 3
+    for first in (bounded, helper):
+        b = n.Cell("b", None)
+        a = n.Cell("a", b)
+        n.Root(a)
+        with pytest.raises(AttributeCycleError) as caught:
+            first(a)
+        assert [s.attribute for s in caught.value.steps][-1] == caught.value.steps[0].attribute
+        assert {s.attribute for s in caught.value.steps} == {"helper", "bounded"}
+        with pytest.raises(AttributeCycleError):  # and again: nothing stale was memoised
+            bounded(b)
+        assert memoised(a) == {} and memoised(b) == {}
     other = n.Cell("x", None)
     n.Root(other)
     with pytest.raises(AttributeCycleError) as caught:

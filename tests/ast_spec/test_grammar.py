@@ -150,7 +150,7 @@ def test_render_reads_back_to_the_same_types() -> None:
     [
         ("A ::= B @ C;\nB; C;", 1, 9, "unexpected character '@'"),
         ("A;\n/* never closed\n", 2, 1, "unterminated /* comment"),
-        ("A ::= <T>\n", 2, 1, "expected ';', found end of file"),
+        ("A ::= <T>\n", 1, 10, "missing ';' at the end of the declaration of A"),
         ("A ::= B:;\nB;", 1, 9, "expected a type name after ':'"),
         ("A : ;", 1, 5, "expected a supertype name"),
         ("A ::= [B;\nB;", 1, 9, "expected ']'"),
@@ -161,7 +161,7 @@ def test_render_reads_back_to_the_same_types() -> None:
         ("A ::= * ;", 1, 7, "expected a component or ';'"),
         ("A B;", 1, 3, "expected ';' or '::='"),
         ("::= A;", 1, 1, "expected a type name"),
-        ("A", 1, 2, "found end of file"),
+        ("A", 1, 2, "missing ';' at the end of the declaration of A (line 1), at the end"),
     ],
 )
 def test_syntax_errors_have_line_and_column(text: str, line: int, col: int,
@@ -273,3 +273,30 @@ def test_any_text_gives_a_grammar_or_positioned_diagnostics(text: str) -> None:
             assert d.span.file == "fuzz.ast"
             assert 1 <= d.span.line <= len(lines)
             assert 1 <= d.span.col <= len(lines[d.span.line - 1]) + 1
+
+
+@pytest.mark.parametrize(
+    ("text", "line", "col"),
+    [
+        ("A ::= <X>\nB ::= <Y>;\n", 1, 10),
+        ("abstract A\nB : A ::= <Y>;\n", 1, 11),
+        ("A ::= C\nabstract C;\n", 1, 8),
+        ("A ::= C\nC : B ::= <Z>;\nB;\n", 1, 8),
+    ],
+)
+def test_a_missing_semicolon_is_reported_as_such_once(text: str, line: int, col: int) -> None:
+    """Issue 10: a `;` forgotten at the end of a line is one diagnostic that says so, at the
+    end of that line (it used to be 'expected a component or ';', found '::='' on the next
+    one); the declarations after it are still read and checked."""
+    with pytest.raises(GrammarError) as caught:
+        parse_grammar(text, "x.ast")
+    diags = caught.value.diagnostics
+    assert len(diags) == 1
+    assert diags[0].message.startswith("missing ';' at the end of the declaration of A (line 1)")
+    assert (diags[0].span.line, diags[0].span.col) == (line, col)
+
+
+def test_a_component_on_the_next_line_is_no_missing_semicolon() -> None:
+    """A production may go on over several lines: `Y:Z;` on the next line is a component."""
+    grammar = parse_grammar("A ::= X\n  Y:Z;\nX; Z;", "x.ast")
+    assert [c.name for c in grammar.types[0].components] == ["X", "Y"]
