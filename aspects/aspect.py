@@ -182,6 +182,9 @@ class Aspect:
         """Equations for attributes named by string (`eq`), resolved at weave time."""
         self.contributions: list[Contribution] = []
         """Contributions to collections named by string (`contribute`)."""
+        self.refinements: list[Equation] = []
+        """Equations that refine an equation of another aspect (`refine`); their `fn` takes
+        the refined equation first."""
 
     def __repr__(self) -> str:
         return f"<Aspect {self.module}>"
@@ -267,6 +270,19 @@ class Aspect:
 
         def add(fn: F) -> F:
             self.equations.append(Equation(attribute, on, child, fn, self.module))
+            return fn
+
+        return add
+
+    def refine(self, attribute: str, on: type, child: str | None = None) -> Callable[[F], F]:
+        """Refine the equation of `attribute` on class `on` (and `child`, for an inherited
+        one) that another woven aspect declares, JastAdd's `refine ... refined()`: the
+        decorated function takes the refined equation first, then the equation's own
+        parameters, and may call it: `def _(refined, node, *params): ... refined(node)`.
+        Refinements apply in weave order (a later aspect refines the earlier refinement)."""
+
+        def add(fn: F) -> F:
+            self.refinements.append(Equation(attribute, on, child, fn, self.module))
             return fn
 
         return add

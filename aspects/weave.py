@@ -21,45 +21,144 @@ accessor is installed as a method on the generated classes it is declared on (no
 
 from __future__ import annotations
 
+import functools
 import inspect
+import threading
 import typing
 from collections.abc import Callable, Mapping, Sequence
 from types import ModuleType
 from typing import Any
 
-import attrs
-
 from rdsl.aspects.aspect import Aspect, Attribute, Contribution, Equation
 from rdsl.aspects.collection import Contributors, coll_evaluator
-from rdsl.aspects.errors import WeaveError, WeaveProblem
-from rdsl.aspects.evaluation import positional_arity
+from rdsl.aspects.errors import AttributeEvaluationError, WeaveError, WeaveProblem
+from rdsl.aspects.evaluation import Evaluator, positional_arity, where
 from rdsl.aspects.inherited import ALL_CHILDREN, TRANSPARENT, InhTable, inh_evaluator
+from rdsl.aspects.state import LANGUAGE
 from rdsl.aspects.synthesized import Dispatch, nta_equation, syn_evaluator
 from rdsl.ast_spec.node import List, Node, Opt
 
 
-@attrs.frozen
 class Language:
-    """The result of a weave: node classes and the attributes installed on them."""
+    """A woven language: node classes, aspects, and the evaluators of their attributes.
 
-    nodes: ModuleType
-    aspects: tuple[Aspect, ...]
-    attributes: Mapping[str, Attribute]
+    `Language(nodes_module, *aspects)` checks and weaves like `weave` but installs nothing
+    process-wide: its evaluators are used inside `with language:` blocks only, so several
+    languages, or two variants of one (a base and an extension of the same node classes),
+    live side by side in one process, each with its own equations. Memoised values live on
+    the trees, so each language's trees have their own caches; a tree is evaluated by one
+    language (flush it, or `copy()` it, before evaluating it with another).
+
+    Outside any `with` block the *default* language answers: the union of every `weave`
+    call of the process, one set of equations per node module (a second `weave` of the
+    same node module replaces the first one's attributes it redeclares).
+    """
+
+    def __init__(self, nodes: ModuleType, *aspects: ModuleType | Aspect,
+                 name: str | None = None) -> None:
+        weaver = _Weaver(nodes, [_as_aspect(a) for a in aspects])
+        weaver.check()
+        if weaver.problems:  # in source order: file, then line
+            raise WeaveError(sorted(weaver.problems, key=lambda p: (p.file, p.line)))
+        self.nodes = nodes
+        self.aspects: tuple[Aspect, ...] = tuple(weaver.aspects)
+        self.attributes: Mapping[str, Attribute] = dict(weaver.attributes)
+        self.name = name or f"Language({nodes.__name__})"
+        self.evaluators: dict[Attribute, Evaluator] = weaver.evaluators()
+        """Attribute -> its evaluator in this language (the miss path of its accessor)."""
+        weaver.install_methods()
+        self._tokens = threading.local()
+
+    def __repr__(self) -> str:
+        return f"<{self.name}: {len(self.attributes)} attributes>"
 
     def attribute(self, name: str) -> Attribute:
         """The record of attribute `name` (KeyError if this weave has none)."""
         return self.attributes[name]
 
+    def miss(self, attribute: Attribute, node: Any, args: tuple[Any, ...]) -> Any:
+        """Evaluate `attribute(node, *args)` with this language's equations (called by the
+        accessors on a miss while this language is active)."""
+        evaluator = self.evaluators.get(attribute)
+        if evaluator is None:
+            raise AttributeEvaluationError(
+                f"attribute {attribute.qualified_name} (declared at {attribute.file}:"
+                f"{attribute.line}) is not part of {self.name}, the active language; it was "
+                f"demanded on {where(node)}")
+        return evaluator(node, args)
+
+    def __enter__(self) -> Language:
+        stack = getattr(self._tokens, "stack", None)
+        if stack is None:
+            stack = self._tokens.stack = []
+        stack.append(LANGUAGE.set(self))
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        LANGUAGE.reset(self._tokens.stack.pop())
+
+
+class _DefaultLanguage:
+    """What `weave` installs into the accessors: per attribute, the evaluator of each node
+    module it was woven for (a dispatch by node class when there are several)."""
+
+    def __init__(self) -> None:
+        self.woven: dict[Attribute, dict[ModuleType, Evaluator]] = {}
+
+    def adopt(self, language: Language) -> None:
+        for attribute, evaluator in language.evaluators.items():
+            per_module = self.woven.setdefault(attribute, {})
+            per_module.pop(language.nodes, None)  # the latest weave of a module goes last
+            per_module[language.nodes] = evaluator
+            if len(per_module) == 1:
+                attribute.install(evaluator)
+            else:
+                attribute.install(_by_module(per_module))
+
+
+def _by_module(per_module: Mapping[ModuleType, Evaluator]) -> Evaluator:
+    """One evaluator over several node modules: by the class of the node (of its nearest
+    ancestor that is not a `List`/`Opt`, which all modules share; else the latest weave)."""
+    table: dict[type, Evaluator] = {}
+    for module, evaluator in per_module.items():
+        for cls in getattr(module, "NODE_CLASSES", {}).values():
+            table[cls] = evaluator
+    latest = list(per_module.values())[-1]
+
+    def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
+        evaluator = table.get(node.__class__)
+        if evaluator is None:
+            evaluator = _resolve(node)
+        return evaluator(node, args)
+
+    def _resolve(node: Any) -> Evaluator:
+        for klass in type(node).__mro__:
+            found = table.get(klass)
+            if found is not None:
+                return found
+        current = node.parent
+        while current is not None:
+            found = table.get(current.__class__)
+            if found is not None:
+                return found
+            current = current.parent
+        return latest
+
+    return evaluate
+
+
+DEFAULT = _DefaultLanguage()
+"""The process-global language `weave` adds to."""
+
 
 def weave(nodes_module: ModuleType, *aspects: ModuleType | Aspect) -> Language:
     """Check `aspects` (modules with an `aspect` attribute, or `Aspect`s) against the node
-    classes of `nodes_module` (a generated module with `NODE_CLASSES`) and install them."""
-    weaver = _Weaver(nodes_module, [_as_aspect(a) for a in aspects])
-    weaver.check()
-    if weaver.problems:  # in source order: file, then line
-        raise WeaveError(sorted(weaver.problems, key=lambda p: (p.file, p.line)))
-    weaver.install()
-    return Language(nodes_module, tuple(weaver.aspects), dict(weaver.attributes))
+    classes of `nodes_module` (a generated module with `NODE_CLASSES`) and install them in
+    the default language (see `Language`), which answers outside `with language:` blocks."""
+    language = Language(nodes_module, *aspects, name=f"the default language "
+                                                    f"({nodes_module.__name__})")
+    DEFAULT.adopt(language)
+    return language
 
 
 def _as_aspect(item: ModuleType | Aspect) -> Aspect:
@@ -155,13 +254,36 @@ class _Weaver:
                                        "not equations")
                     continue
                 self.equations[e.attribute].append(e)
-            for c in aspect.contributions:
+            for c in aspect.contributions:  # (refinements below, once all equations are in)
                 target_attr = self.attributes.get(c.attribute)
                 if target_attr is None or target_attr.kind != "coll":
                     what = "unknown" if target_attr is None else "non-collection"
                     self.eq_problem(c, f"contribution to {what} attribute `{c.attribute}`")
                     continue
                 self.contributions[c.attribute].append(c)
+        for aspect in self.aspects:
+            for r in aspect.refinements:
+                self.apply_refinement(r)
+
+    def apply_refinement(self, r: Equation) -> None:
+        """Replace the equation `r` refines by one that calls `r.fn(refined, ...)`."""
+        equations = self.equations.get(r.attribute)
+        if equations is None:
+            self.eq_problem(r, f"refinement of unknown attribute `{r.attribute}` (no woven "
+                               "aspect declares it)")
+            return
+        for i, e in enumerate(equations):
+            if e.on is r.on and e.child == r.child:
+                refined = functools.partial(r.fn, e.fn)
+                functools.update_wrapper(refined, r.fn)
+                del refined.__wrapped__  # type: ignore[attr-defined]  # signature: no `refined`
+                equations[i] = Equation(r.attribute, r.on, r.child, refined, r.module,
+                                        (r.file, r.line))
+                return
+        child = f", child `{r.child}`" if r.child is not None else ""
+        self.eq_problem(r, f"refinement of `{r.attribute}` on {_name(r.on)}{child}: no woven "
+                           "aspect declares an equation there to refine (refine names the "
+                           "class of an existing equation; add a new one with `eq`)")
 
     def classes_under(self, base: type) -> list[type]:
         return [c for c in self.classes if issubclass(c, base)]
@@ -386,14 +508,15 @@ class _Weaver:
 
     # ------------------------------------------------------------ installation
 
-    def install(self) -> None:
+    def evaluators(self) -> dict[Attribute, Evaluator]:
+        """The evaluator of every attribute of this weave."""
         everything = [*self.classes, List, Opt]
+        out: dict[Attribute, Evaluator] = {}
         for a in self.attributes.values():
             if a.kind == "inh":
-                a.install(inh_evaluator(a, self.inh_table(a)))
+                out[a] = inh_evaluator(a, self.inh_table(a))
             elif a.kind == "coll":
-                a.install(coll_evaluator(a, Contributors(self.contributions[a.name],
-                                                         everything)))
+                out[a] = coll_evaluator(a, Contributors(self.contributions[a.name], everything))
             else:
                 by_class: dict[type, Callable[..., Any]] = {}
                 for e in self.equations[a.name]:
@@ -401,7 +524,13 @@ class _Weaver:
                     if a.kind == "nta":
                         fn = nta_equation(fn, self.nta_slots.get(a.name, a.name), a)
                     by_class[e.on] = fn
-                a.install(syn_evaluator(a, Dispatch(a, by_class, everything)))
+                out[a] = syn_evaluator(a, Dispatch(a, by_class, everything))
+        return out
+
+    def install_methods(self) -> None:
+        """Make every attribute a method of the generated classes it is declared on (the
+        accessor is the same in every language: it finds the evaluator on a miss)."""
+        for a in self.attributes.values():
             for cls in self.classes_under(a.on):
                 setattr(cls, a.name, a.accessor)
 
