@@ -24,6 +24,7 @@ from rdsl.aspects.errors import (
     WeaveProblem,
 )
 from rdsl.aspects.evaluation import flush
+from rdsl.aspects.incremental import Recorder, recording
 from rdsl.aspects.profiling import Profile, ProfileRow, format_table, profiling
 from rdsl.aspects.weave import Language, weave
 
@@ -39,12 +40,14 @@ __all__ = [
     "Language",
     "Profile",
     "ProfileRow",
+    "Recorder",
     "Syn",
     "WeaveError",
     "WeaveProblem",
     "flush",
     "format_table",
     "profiling",
+    "recording",
     "set_iteration_limit",
     "weave",
 ]

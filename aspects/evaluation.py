@@ -162,10 +162,10 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
         nonlocal evaluate
         evaluate = evaluator
 
-    def hit(value: Any) -> Any:
+    def hit(value: Any, node: Any, key: Any) -> Any:
         profiler = profile()
         if profiler is not None:
-            profiler.hit(attribute)
+            profiler.hit(attribute, node, key)
         return value
 
     def unhashable(node: Any, args: tuple[Any, ...]) -> Any:
@@ -178,7 +178,7 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if cache is not None:
                 value = cache.get(name, miss)
                 if value is not miss:
-                    return value if profile() is None else hit(value)
+                    return value if profile() is None else hit(value, node, name)
             language = language_of()
             if language is not None:
                 return language.miss(attribute, node, ())
@@ -196,7 +196,8 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                 except TypeError:
                     return unhashable(node, (arg,))
                 if value is not miss:
-                    return value if profile() is None else hit(value)
+                    return value if profile() is None else \
+                        hit(value, node, (name, arg, arg.__class__))
             language = language_of()
             if language is not None:
                 return language.miss(attribute, node, (arg,))
@@ -212,7 +213,7 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             except TypeError:
                 return unhashable(node, args)
             if value is not miss:
-                return value if profile() is None else hit(value)
+                return value if profile() is None else hit(value, node, memo_key(name, args))
         language = language_of()
         if language is not None:
             return language.miss(attribute, node, args)

@@ -46,8 +46,8 @@ class Profile:
             row = self._counts[attribute] = [0, 0, 0.0]
         return row
 
-    def hit(self, attribute: Attribute) -> None:
-        """Count a demand answered from the memo table."""
+    def hit(self, attribute: Attribute, node: Any = None, key: Any = None) -> None:
+        """Count a demand answered from the memo table (`key` on `node`)."""
         self._row(attribute)[1] += 1
 
     def timed(self, attribute: Attribute, equation: Callable[..., Any],

@@ -78,7 +78,13 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
-        key = name if flat else memo_key(name, args)
+        if flat:
+            key: Any = name
+        elif len(args) == 1:
+            arg = args[0]
+            key = (name, arg, arg.__class__)  # memo_key, inlined
+        else:
+            key = memo_key(name, args)
         try:
             in_progress = key in cache
         except TypeError:

@@ -1,0 +1,195 @@
+"""Dependency recording and `invalidate` (issue 10): on random let-programs and random edits
+(tokens, replaced children, list inserts and removals), incremental results equal a fresh
+evaluation of the edited tree; values that read nothing edited stay memoised; the graph
+exports as JSON and DOT."""
+
+from __future__ import annotations
+
+import json
+from types import ModuleType, SimpleNamespace
+from typing import Any
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from rdsl.aspects import Aspect, Language, recording
+from rdsl.aspects.evaluation import memoised, path_of
+from tests.framework.fixtures_loader import generate_and_import
+
+GRAMMAR = """
+Prog ::= Stmt*;
+abstract Stmt;
+Let : Stmt ::= <Name> Expr;
+Print : Stmt ::= Expr;
+abstract Expr;
+Num : Expr ::= <Val:int>;
+Var : Expr ::= <Name>;
+Add : Expr ::= Left:Expr Right:Expr;
+"""
+
+NAMES = ["a", "b", "c"]
+
+
+@pytest.fixture(scope="module")
+def lang(tmp_path_factory: pytest.TempPathFactory) -> SimpleNamespace:
+    n = generate_and_import(GRAMMAR, tmp_path_factory.mktemp("inc"), "incremental_nodes")
+    aspect = Aspect("tests.incremental")
+    lookup = aspect.inh("lookup", on=n.Expr, params=1)
+
+    @lookup.equation(n.Prog, child="stmt_list")
+    def _(prog: Any, child: Any, name: str) -> Any:
+        found = None
+        for stmt in prog.stmt_list[: child.child_index]:
+            if isinstance(stmt, n.Let) and stmt.name == name:
+                found = stmt
+        return found
+
+    @aspect.syn(n.Var)
+    def decl(var: Any) -> Any:
+        return lookup(var, var.name)
+
+    @aspect.syn(n.Expr)
+    def value(e: Any) -> int:
+        raise NotImplementedError
+
+    @value.equation(n.Num)
+    def _(e: Any) -> int:
+        return int(e.val)
+
+    @value.equation(n.Var)
+    def _(e: Any) -> int:
+        let = decl(e)
+        return int(value(let.expr)) if let is not None else 0
+
+    @value.equation(n.Add)
+    def _(e: Any) -> int:
+        return int(value(e.left)) + int(value(e.right))
+
+    @aspect.syn(n.Prog)
+    def output(prog: Any) -> list[int]:
+        return [value(s.expr) for s in prog.stmt_list if isinstance(s, n.Print)]
+
+    unknown = aspect.coll("unknown", on=n.Prog, initial=list, add=list.append)
+
+    @unknown.contribution(n.Var, when=lambda var: decl(var) is None)
+    def _(var: Any) -> str:
+        return str(var.name)
+
+    language = Language(n, aspect, name="incremental test language")
+    return SimpleNamespace(n=n, language=language, decl=decl, value=value, output=output,
+                           unknown=unknown)
+
+
+def exprs(depth: int = 0) -> st.SearchStrategy[Any]:
+    leaf = st.one_of(st.tuples(st.just("num"), st.integers(0, 9)),
+                     st.tuples(st.just("var"), st.sampled_from(NAMES)))
+    if depth >= 3:
+        return leaf
+    return st.one_of(leaf, st.tuples(st.just("add"), exprs(depth + 1), exprs(depth + 1)))
+
+
+stmts = st.one_of(st.tuples(st.just("let"), st.sampled_from(NAMES), exprs()),
+                  st.tuples(st.just("print"), exprs()))
+
+
+def build_expr(n: ModuleType, spec: Any) -> Any:
+    if spec[0] == "num":
+        return n.Num(spec[1])
+    if spec[0] == "var":
+        return n.Var(spec[1])
+    return n.Add(build_expr(n, spec[1]), build_expr(n, spec[2]))
+
+
+def build_stmt(n: ModuleType, spec: Any) -> Any:
+    if spec[0] == "let":
+        return n.Let(spec[1], build_expr(n, spec[2]))
+    return n.Print(build_expr(n, spec[1]))
+
+
+def observe(lang: SimpleNamespace, prog: Any) -> list[Any]:
+    """Everything the attributes say about the tree, nodes named by their paths."""
+    n = lang.n
+    seen: list[Any] = [lang.output(prog), lang.unknown(prog)]
+    for node in prog.walk():
+        if isinstance(node, n.Expr):
+            seen.append((path_of(node), lang.value(node)))
+        if isinstance(node, n.Var):
+            found = lang.decl(node)
+            seen.append((path_of(node), None if found is None else path_of(found)))
+    return seen
+
+
+def edit(lang: SimpleNamespace, prog: Any, choice: int, kind: str, spec: Any) -> Any:
+    """Apply one edit; return the node whose children or tokens changed."""
+    n = lang.n
+    nodes = list(prog.walk())
+    if kind == "token":
+        candidates = [x for x in nodes if isinstance(x, n.Num | n.Var | n.Let)]
+        if not candidates:
+            return prog
+        target = candidates[choice % len(candidates)]
+        if isinstance(target, n.Num):
+            target.val = (target.val + 1 + choice) % 10
+        else:
+            target.name = NAMES[(NAMES.index(target.name) + 1) % len(NAMES)]
+        return target
+    if kind == "replace":
+        candidates = [x for x in nodes if isinstance(x, n.Expr)]
+        if not candidates:
+            return prog
+        old = candidates[choice % len(candidates)]
+        parent = old.parent
+        parent.replace_child(old, build_expr(n, spec[2] if spec[0] == "let" else spec[1]))
+        return parent
+    stmt_list = prog.stmt_list
+    if kind == "insert" or len(stmt_list) == 0:
+        stmt_list.insert(choice % (len(stmt_list) + 1), build_stmt(n, spec))
+    else:
+        stmt_list.remove(stmt_list[choice % len(stmt_list)])
+    return stmt_list
+
+
+@settings(max_examples=120, deadline=None)
+@given(program=st.lists(stmts, min_size=1, max_size=6),
+       edits=st.lists(st.tuples(st.integers(0, 50),
+                                st.sampled_from(["token", "replace", "insert", "remove"]),
+                                stmts), min_size=1, max_size=5))
+def test_incremental_results_equal_a_fresh_evaluation(lang: SimpleNamespace,
+                                                      program: list[Any],
+                                                      edits: list[Any]) -> None:
+    n = lang.n
+    prog = n.Prog([build_stmt(n, s) for s in program])
+    with lang.language, recording() as deps:
+        observe(lang, prog)
+        for choice, kind, spec in edits:
+            changed = edit(lang, prog, choice, kind, spec)
+            deps.invalidate(changed)
+            incremental = observe(lang, prog)
+            fresh = observe(lang, prog.copy())
+            assert incremental == fresh
+
+
+def test_values_that_read_nothing_edited_stay_memoised(lang: SimpleNamespace) -> None:
+    n = lang.n
+    kept_num = n.Num(7)
+    edited = n.Num(1)
+    prog = n.Prog([n.Let("a", n.Add(kept_num, n.Num(2))), n.Print(n.Var("a")),
+                   n.Print(edited)])
+    with lang.language, recording() as deps:
+        assert lang.output(prog) == [9, 1]
+        edited.val = 5
+        flushed = deps.invalidate(edited)
+        assert memoised(kept_num) == {"value": 7}          # not re-evaluated
+        assert "value" in memoised(prog.stmt_list[0].expr)  # the let's Add: untouched
+        assert memoised(edited) == {} and "output" not in memoised(prog)
+        assert 0 < flushed
+        assert lang.output(prog) == [9, 5]
+        entries = json.loads(deps.to_json())
+        assert "Num@Prog.stmt_list[0].expr.left.value" in entries["entries"]
+        assert ["Var@Prog.stmt_list[1].expr.decl", "Var@Prog.stmt_list[1].expr.value"] \
+            in entries["edges"]
+        dot = deps.to_dot()
+        assert dot.startswith("digraph dependencies {") and dot.endswith("}")
+        assert '"Var@Prog.stmt_list[1].expr.decl" -> "Var@Prog.stmt_list[1].expr.value";' \
+            in dot
