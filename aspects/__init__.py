@@ -25,7 +25,7 @@ from rdsl.aspects.errors import (
 )
 from rdsl.aspects.evaluation import flush
 from rdsl.aspects.incremental import Recorder, recording
-from rdsl.aspects.profiling import Profile, ProfileRow, format_table, profiling
+from rdsl.aspects.profiling import Event, Profile, ProfileRow, dump, format_table, profiling
 from rdsl.aspects.weave import Language, weave
 
 __all__ = [
@@ -36,6 +36,7 @@ __all__ = [
     "CircularNonConvergence",
     "Coll",
     "CycleStep",
+    "Event",
     "Inh",
     "Language",
     "Profile",
@@ -44,6 +45,7 @@ __all__ = [
     "Syn",
     "WeaveError",
     "WeaveProblem",
+    "dump",
     "flush",
     "format_table",
     "profiling",

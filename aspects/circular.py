@@ -129,6 +129,9 @@ def _drive(state: EvalState, attribute: Attribute, memo: dict[Any, Any], key: An
                 circle.changed = True
                 circle.changes.append((node, attribute, args))
             if not circle.changed:
+                profiler = active_profile()
+                if profiler is not None:
+                    profiler.fixpoint(attribute, circle.iterations)
                 break
             if circle.iterations >= limit:
                 raise _not_converging(circle, attribute, node, limit)

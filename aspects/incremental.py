@@ -86,6 +86,11 @@ class Recorder:
             return self.inner.timed(attribute, equation, call_args)
         return equation(*call_args)
 
+    def fixpoint(self, attribute: Attribute, iterations: int) -> None:
+        """A circle finished (passed on to an enclosing profile)."""
+        if self.inner is not None:
+            self.inner.fixpoint(attribute, iterations)
+
     # ------------------------------------------------------------ invalidation
 
     def invalidate(self, *changed: Any) -> int:

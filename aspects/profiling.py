@@ -29,16 +29,28 @@ ProfileRow = tuple[str, int, int, float]
 """(attribute qualified name, evaluations, cache hits, seconds)."""
 
 
+Event = tuple[str, str, str, float]
+"""(kind, attribute qualified name, node type, perf_counter seconds); kind is "start",
+"end", "error" (an equation ran), "hit" (a memoised value was reused) or "fixpoint" (a
+circle finished: the node type field then says how many iterations, as text)."""
+
+
 class Profile:
-    """The counters of one `profiling()` block. Read them with `table()`."""
+    """The counters of one `profiling()` block. Read them with `table()`, the fixpoint
+    iteration counts with `fixpoints()`, and (with `profiling(events=True)`) the events with
+    `events`."""
 
-    __slots__ = ("_counts", "_child_seconds")
+    __slots__ = ("_counts", "_child_seconds", "_fixpoints", "events")
 
-    def __init__(self) -> None:
+    def __init__(self, events: bool = False) -> None:
         self._counts: dict[Attribute, list[float]] = {}
         """attribute -> [evaluations, hits, self seconds]"""
         self._child_seconds: list[float] = []
         """Per running equation, the seconds its demanded equations took (to subtract)."""
+        self._fixpoints: dict[Attribute, list[int]] = {}
+        """circular attribute that drove a circle -> the iteration count of each circle."""
+        self.events: list[Event] | None = [] if events else None
+        """The events in order (None unless asked for: they cost memory per demand)."""
 
     def _row(self, attribute: Attribute) -> list[float]:
         row = self._counts.get(attribute)
@@ -49,6 +61,20 @@ class Profile:
     def hit(self, attribute: Attribute, node: Any = None, key: Any = None) -> None:
         """Count a demand answered from the memo table (`key` on `node`)."""
         self._row(attribute)[1] += 1
+        if self.events is not None:
+            self.events.append(("hit", attribute.qualified_name, type(node).__name__,
+                                perf_counter()))
+
+    def fixpoint(self, attribute: Attribute, iterations: int) -> None:
+        """A circle driven by `attribute` finished after `iterations` iterations."""
+        self._fixpoints.setdefault(attribute, []).append(iterations)
+        if self.events is not None:
+            self.events.append(("fixpoint", attribute.qualified_name, str(iterations),
+                                perf_counter()))
+
+    def fixpoints(self) -> dict[str, list[int]]:
+        """Per circular attribute that drove circles, the iteration count of each."""
+        return {a.qualified_name: list(c) for a, c in self._fixpoints.items()}
 
     def timed(self, attribute: Attribute, equation: Callable[..., Any],
               call_args: tuple[Any, ...]) -> Any:
@@ -57,14 +83,25 @@ class Profile:
         row[0] += 1
         children = self._child_seconds
         children.append(0.0)
+        events = self.events
+        node_type = type(call_args[-1] if attribute.kind == "coll" else call_args[0]).__name__
         start = perf_counter()
+        if events is not None:
+            events.append(("start", attribute.qualified_name, node_type, start))
+        ok = False
         try:
-            return equation(*call_args)
+            value = equation(*call_args)
+            ok = True
+            return value
         finally:
-            elapsed = perf_counter() - start
+            end = perf_counter()
+            elapsed = end - start
             row[2] += elapsed - children.pop()
             if children:
                 children[-1] += elapsed
+            if events is not None:
+                events.append(("end" if ok else "error", attribute.qualified_name, node_type,
+                               end))
 
     def table(self) -> list[ProfileRow]:
         """One row per attribute demanded in the block, the most expensive first."""
@@ -80,10 +117,11 @@ active_profile = _ACTIVE.get
 
 
 @contextmanager
-def profiling() -> Iterator[Profile]:
+def profiling(*, events: bool = False) -> Iterator[Profile]:
     """Count and time attribute evaluations inside the block; nested blocks each get their
-    own profile (the inner one hides the outer one while it runs)."""
-    profile = Profile()
+    own profile (the inner one hides the outer one while it runs). With `events=True` the
+    profile also keeps every start, end, hit and fixpoint event in order (`events`)."""
+    profile = Profile(events)
     token = _ACTIVE.set(profile)
     try:
         yield profile
@@ -105,3 +143,41 @@ def format_table(rows: Sequence[ProfileRow]) -> str:
 
     rule = "  ".join("-" * w for w in widths)
     return "\n".join([line(header), rule, *(line(r) for r in body), rule, line(total)])
+
+
+def dump(node: Any, *attributes: Callable[..., Any]) -> str:
+    """The subtree of `node` like `Node.pretty`, plus its NTA values (marked `/name/`, the
+    ones memoised so far) and, on each node of a type an attribute is declared on, the
+    values of the chosen parameterless `attributes` (evaluated on demand: `name=value`).
+    For debugging and teaching: which NTAs exist and what an attribute says where."""
+    from rdsl.ast_spec.node import List, Opt  # noqa: PLC0415 - the node base imports nothing
+
+    lines: list[str] = []
+    stack: list[tuple[Any, int, str]] = [(node, 0, "")]
+    while stack:
+        current, depth, label = stack.pop()
+        parts = [current._pretty_head(False)]
+        for accessor in attributes:
+            record = getattr(accessor, "attribute", None)
+            if record is not None and isinstance(current, record.on):
+                parts.append(f"{record.name}={accessor(current)!r}")
+        lines.append("  " * depth + label + " ".join(parts))
+        kids: list[tuple[Any, str]] = []
+        transparent = isinstance(current, List | Opt)
+        for i, kid in enumerate(current._kids):
+            kids.append((kid, "" if transparent else current._kid_specs[i].accessor + ": "))
+        cache = current._cache or {}
+        for key, value in cache.items():
+            if hasattr(value, "_kids") and value.parent is current and \
+                    not any(value is k for k in current._kids):
+                kids.append((value, f"/{_label(key)}/: "))
+        for kid, kid_label in reversed(kids):
+            stack.append((kid, depth + 1, kid_label))
+    return "\n".join(lines)
+
+
+def _label(key: Any) -> str:
+    if isinstance(key, tuple):
+        count = (len(key) - 1) // 2
+        return f"{key[0]}({', '.join(repr(a) for a in key[1:1 + count])})"
+    return str(key)
