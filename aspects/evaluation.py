@@ -162,12 +162,6 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
         nonlocal evaluate
         evaluate = evaluator
 
-    def hit(value: Any, node: Any, key: Any) -> Any:
-        profiler = profile()
-        if profiler is not None:
-            profiler.hit(attribute, node, key)
-        return value
-
     def unhashable(node: Any, args: tuple[Any, ...]) -> Any:
         raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
 
@@ -178,7 +172,10 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if cache is not None:
                 value = cache.get(name, miss)
                 if value is not miss:
-                    return value if profile() is None else hit(value, node, name)
+                    profiler = profile()
+                    if profiler is not None:
+                        profiler.hit(attribute, node, name)
+                    return value
             language = language_of()
             if language is not None:
                 return language.miss(attribute, node, ())
@@ -196,8 +193,10 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                 except TypeError:
                     return unhashable(node, (arg,))
                 if value is not miss:
-                    return value if profile() is None else \
-                        hit(value, node, (name, arg, arg.__class__))
+                    profiler = profile()
+                    if profiler is not None:
+                        profiler.hit(attribute, node, (name, arg, arg.__class__))
+                    return value
             language = language_of()
             if language is not None:
                 return language.miss(attribute, node, (arg,))
@@ -213,7 +212,10 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             except TypeError:
                 return unhashable(node, args)
             if value is not miss:
-                return value if profile() is None else hit(value, node, memo_key(name, args))
+                profiler = profile()
+                if profiler is not None:
+                    profiler.hit(attribute, node, memo_key(name, args))
+                return value
         language = language_of()
         if language is not None:
             return language.miss(attribute, node, args)

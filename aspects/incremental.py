@@ -44,10 +44,28 @@ Entry = tuple[Any, Any]
 
 
 class Recorder:
-    """The dependencies recorded by one `recording()` block (see the module docs)."""
+    """The dependencies recorded by one `recording()` block (see the module docs).
+
+    While evaluating, the recorder only appends to two flat lists (cheap); the indexes
+    `invalidate` and `graph` need are built from them on first use after evaluation."""
 
     def __init__(self, inner: Profile | None) -> None:
         self.inner = inner
+        # While evaluating, only flat lists of existing objects and ints grow: no new
+        # container per demand, so the cyclic collector has nothing new to scan.
+        self._nodes: list[Any] = []
+        self._keys: list[Any] = []
+        self._hosts: list[Any] = []
+        self._kinds: list[str] = []
+        self._parents: list[int] = []
+        """Per equation run i: its entry (_nodes[i], _keys[i]), host, kind, and the index
+        of the run that demanded it (-1: none)."""
+        self._hit_nodes: list[Any] = []
+        self._hit_keys: list[Any] = []
+        self._hit_readers: list[int] = []
+        """Per reuse of a memoised value: its entry and the index of the run that read it."""
+        self._running: list[int] = []
+        """The indices of the runs whose equations are running, innermost last."""
         self.readers: dict[Entry, set[Entry]] = {}
         """entry -> the entries whose equations read it."""
         self.hosted: dict[Any, set[Entry]] = {}
@@ -63,9 +81,11 @@ class Recorder:
 
     def hit(self, attribute: Attribute, node: Any = None, key: Any = None) -> None:
         """A memoised value was read: an edge from the running evaluation to it."""
-        stack = current_state().stack
-        if stack and node is not None:
-            self.readers.setdefault((node, key), set()).add(_entry(stack[-1]))
+        running = self._running
+        if running:
+            self._hit_nodes.append(node)
+            self._hit_keys.append(key)
+            self._hit_readers.append(running[-1])
         if self.inner is not None:
             self.inner.hit(attribute, node, key)
 
@@ -73,23 +93,58 @@ class Recorder:
               call_args: tuple[Any, ...]) -> Any:
         """Run one equation, recording its entry, host and reader."""
         state = STATE.get() or current_state()
-        stack = state.stack
-        entry = _entry(stack[-1])
-        node = entry[0]
-        host = node if attribute.kind in ("coll",) else call_args[0]
-        self.hosted.setdefault(host, set()).add(entry)
-        self.keys.setdefault(node, set()).add(entry[1])
-        self.kinds[entry] = attribute.kind
-        if len(stack) >= 2:
-            self.readers.setdefault(entry, set()).add(_entry(stack[-2]))
-        if self.inner is not None:
-            return self.inner.timed(attribute, equation, call_args)
-        return equation(*call_args)
+        node, _, args = state.stack[-1]
+        kind = attribute.kind
+        index = len(self._nodes)
+        self._nodes.append(node)
+        self._keys.append(attribute.name if attribute.arity == 0 else
+                          memo_key(attribute.name, args))
+        self._hosts.append(node if kind == "coll" else call_args[0])
+        self._kinds.append(kind)
+        running = self._running
+        self._parents.append(running[-1] if running else -1)
+        running.append(index)
+        try:
+            if self.inner is not None:
+                return self.inner.timed(attribute, equation, call_args)
+            return equation(*call_args)
+        finally:
+            running.pop()
 
     def fixpoint(self, attribute: Attribute, iterations: int) -> None:
         """A circle finished (passed on to an enclosing profile)."""
         if self.inner is not None:
             self.inner.fixpoint(attribute, iterations)
+
+    def _index(self) -> None:
+        """Fold what was recorded since the last call into the indexes (the run lists are
+        kept while an evaluation is running, for the indices they hold)."""
+        readers, hosted, keys, kinds = self.readers, self.hosted, self.keys, self.kinds
+        entries = list(zip(self._nodes, self._keys, strict=True))
+
+        def add(read: Entry, reader: Entry) -> None:
+            found = readers.get(read)
+            if found is None:
+                readers[read] = {reader}
+            else:
+                found.add(reader)
+
+        for i, entry in enumerate(entries):
+            hosted.setdefault(self._hosts[i], set()).add(entry)
+            keys.setdefault(entry[0], set()).add(entry[1])
+            kinds[entry] = self._kinds[i]
+            parent = self._parents[i]
+            if parent >= 0:
+                add(entry, entries[parent])
+        for node, key, reader in zip(self._hit_nodes, self._hit_keys, self._hit_readers,
+                                     strict=True):
+            add((node, key), entries[reader])
+        self._hit_nodes.clear()
+        self._hit_keys.clear()
+        self._hit_readers.clear()
+        if not self._running:
+            for run_list in (self._nodes, self._keys, self._hosts, self._kinds, self._parents):
+                run_list.clear()
 
     # ------------------------------------------------------------ invalidation
 
@@ -99,6 +154,7 @@ class Recorder:
         module docs); returns how many memoised values were flushed."""
         if not changed:
             return 0
+        self._index()
         work: list[Entry] = []
         for node in changed:
             current = node
@@ -142,6 +198,7 @@ class Recorder:
     def graph(self) -> tuple[list[str], list[tuple[str, str]]]:
         """(entries, edges read -> reader) of the recorded graph, entries as
         `Type@path.attribute(args)` labels, sorted."""
+        self._index()
         labels: dict[Entry, str] = {}
 
         def label(entry: Entry) -> str:

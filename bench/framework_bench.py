@@ -23,6 +23,7 @@ environment is unusable (no Python 3.13, pastadd not installable).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import gc
 import json
 import os
@@ -93,8 +94,9 @@ def summarize(name: str, runs: Sequence[Run]) -> Summary:
 # ---------------------------------------------------------------- the rdsl half
 
 
-def rdsl_run(spec: Spec) -> Run:
-    """Build the rdsl PicoJava tree for `spec` and evaluate it once, timed."""
+def rdsl_run(spec: Spec, record: bool = False) -> Run:
+    """Build the rdsl PicoJava tree for `spec` and evaluate it once, timed; with `record`,
+    inside `rdsl.aspects.recording()` (dependency recording for incremental evaluation)."""
     if str(REPO_DIR) not in sys.path:
         sys.path.insert(0, str(REPO_DIR))  # `examples` is a folder of the checkout
     try:
@@ -107,9 +109,12 @@ def rdsl_run(spec: Spec) -> Run:
     program = build_tree(spec)
     built = time.process_time()
     uses = id_uses(program)
+    from rdsl.aspects import recording  # noqa: PLC0415 - after the sys.path set-up above
+
     evaluating = time.process_time()
-    resolved = sum(1 for use in uses if decl(use) is not None)
-    error_count = len(errors(program))
+    with recording() if record else contextlib.nullcontext():
+        resolved = sum(1 for use in uses if decl(use) is not None)
+        error_count = len(errors(program))
     done = time.process_time()
     return Run(built - start, done - evaluating, len(uses), resolved, error_count)
 
@@ -272,7 +277,25 @@ def main(argv: Sequence[str] | None = None) -> int:
         for disagreement in disagreements:
             print(f"  {disagreement}", file=sys.stderr)
         return 1
-    for line in report_lines(spec, args.seed, args.repeat, expected, summaries):
+    try:
+        recorded = summarize("rdsl, recording",
+                             repeated(args.repeat, lambda: rdsl_run(spec, record=True)))
+    except BenchError as problem:
+        print(f"framework_bench: {problem}", file=sys.stderr)
+        return 2
+    for disagreement in agreement_problems(expected, [recorded]):
+        print(f"framework_bench: recording changed the analysis: {disagreement}",
+              file=sys.stderr)
+        return 1
+    lines = report_lines(spec, args.seed, args.repeat, expected, summaries)
+    cost = recorded.eval_seconds / summaries[0].eval_seconds - 1
+    recording_line = (f"rdsl evaluation with dependency recording: {recorded.eval_seconds:.3f}s "
+                      f"({cost:+.0%} over recording off)")
+    if len(summaries) > 1:  # the speedup line stays last
+        lines.insert(len(lines) - 1, recording_line)
+    else:
+        lines.append(recording_line)
+    for line in lines:
         print(line)
     return 0
 
