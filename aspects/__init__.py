@@ -8,9 +8,11 @@
 
 See docs/framework.md for the whole picture and docs/design.md ("The framework") for the
 contract.
-Modules, one concern each: `aspect` (declarations), `evaluation` (memo, cycles, flush),
-`synthesized`, `inherited`, `collection`, `circular`, `deep` (chains past the recursion
-limit), `state`, `weave` (checks and installation), `profiling`, `errors`.
+Modules, one concern each: `aspect` (declarations, refine), `evaluation` (memo, cycles,
+flush, messages), `synthesized`, `inherited`, `collection`, `circular` (fixpoints, the
+iteration limit), `deep` (chains past the recursion limit), `state`, `weave` (checks,
+`Language` objects and the default language), `incremental` (dependency recording,
+`invalidate`, graph export), `profiling` (counts, events, `dump`), `errors`.
 """
 
 from rdsl.aspects.aspect import Aspect, Attribute, Coll, Inh, Syn

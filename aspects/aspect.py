@@ -116,7 +116,7 @@ def bottom_factory(bottom: Any) -> Callable[[], Any]:
     (`set`, `dict`, `lambda: [0]`) is a factory and is called; an immutable value is shared;
     any other value (a `set()`, a list) is shallow-copied, so equations that mutate their
     approximation cannot change the bottom of other nodes or trees."""
-    if callable(bottom) and not isinstance(bottom, type(None)):
+    if callable(bottom):
         return cast(Callable[[], Any], bottom)
     if isinstance(bottom, _IMMUTABLE):
         return lambda: bottom

@@ -33,6 +33,7 @@ from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeCycleError, AttributeEvaluationError, CycleStep
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, active_language, current_state
+from rdsl.ast_spec.node import List, Opt
 
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
@@ -108,7 +109,6 @@ def path_of(node: Any) -> str:
     current = node
     while current.parent is not None:
         parent = current.parent
-        from rdsl.ast_spec.node import List, Opt  # noqa: PLC0415 - cycle at import time
         if isinstance(parent, List):
             steps.append(f"[{current._index}]")
         elif isinstance(parent, Opt):
