@@ -21,44 +21,144 @@ accessor is installed as a method on the generated classes it is declared on (no
 
 from __future__ import annotations
 
+import functools
+import inspect
+import threading
 import typing
 from collections.abc import Callable, Mapping, Sequence
 from types import ModuleType
 from typing import Any
 
-import attrs
-
 from rdsl.aspects.aspect import Aspect, Attribute, Contribution, Equation
 from rdsl.aspects.collection import Contributors, coll_evaluator
-from rdsl.aspects.errors import WeaveError, WeaveProblem
-from rdsl.aspects.evaluation import positional_arity
+from rdsl.aspects.errors import AttributeEvaluationError, WeaveError, WeaveProblem
+from rdsl.aspects.evaluation import Evaluator, positional_arity, where
 from rdsl.aspects.inherited import ALL_CHILDREN, TRANSPARENT, InhTable, inh_evaluator
+from rdsl.aspects.state import LANGUAGE
 from rdsl.aspects.synthesized import Dispatch, nta_equation, syn_evaluator
 from rdsl.ast_spec.node import List, Node, Opt
 
 
-@attrs.frozen
 class Language:
-    """The result of a weave: node classes and the attributes installed on them."""
+    """A woven language: node classes, aspects, and the evaluators of their attributes.
 
-    nodes: ModuleType
-    aspects: tuple[Aspect, ...]
-    attributes: Mapping[str, Attribute]
+    `Language(nodes_module, *aspects)` checks and weaves like `weave` but installs nothing
+    process-wide: its evaluators are used inside `with language:` blocks only, so several
+    languages, or two variants of one (a base and an extension of the same node classes),
+    live side by side in one process, each with its own equations. Memoised values live on
+    the trees, so each language's trees have their own caches; a tree is evaluated by one
+    language (flush it, or `copy()` it, before evaluating it with another).
+
+    Outside any `with` block the *default* language answers: the union of every `weave`
+    call of the process, one set of equations per node module (a second `weave` of the
+    same node module replaces the first one's attributes it redeclares).
+    """
+
+    def __init__(self, nodes: ModuleType, *aspects: ModuleType | Aspect,
+                 name: str | None = None) -> None:
+        weaver = _Weaver(nodes, [_as_aspect(a) for a in aspects])
+        weaver.check()
+        if weaver.problems:  # in source order: file, then line
+            raise WeaveError(sorted(weaver.problems, key=lambda p: (p.file, p.line)))
+        self.nodes = nodes
+        self.aspects: tuple[Aspect, ...] = tuple(weaver.aspects)
+        self.attributes: Mapping[str, Attribute] = dict(weaver.attributes)
+        self.name = name or f"Language({nodes.__name__})"
+        self.evaluators: dict[Attribute, Evaluator] = weaver.evaluators()
+        """Attribute -> its evaluator in this language (the miss path of its accessor)."""
+        weaver.install_methods()
+        self._tokens = threading.local()
+
+    def __repr__(self) -> str:
+        return f"<{self.name}: {len(self.attributes)} attributes>"
 
     def attribute(self, name: str) -> Attribute:
         """The record of attribute `name` (KeyError if this weave has none)."""
         return self.attributes[name]
 
+    def miss(self, attribute: Attribute, node: Any, args: tuple[Any, ...]) -> Any:
+        """Evaluate `attribute(node, *args)` with this language's equations (called by the
+        accessors on a miss while this language is active)."""
+        evaluator = self.evaluators.get(attribute)
+        if evaluator is None:
+            raise AttributeEvaluationError(
+                f"attribute {attribute.qualified_name} (declared at {attribute.file}:"
+                f"{attribute.line}) is not part of {self.name}, the active language; it was "
+                f"demanded on {where(node)}")
+        return evaluator(node, args)
+
+    def __enter__(self) -> Language:
+        stack = getattr(self._tokens, "stack", None)
+        if stack is None:
+            stack = self._tokens.stack = []
+        stack.append(LANGUAGE.set(self))
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        LANGUAGE.reset(self._tokens.stack.pop())
+
+
+class _DefaultLanguage:
+    """What `weave` installs into the accessors: per attribute, the evaluator of each node
+    module it was woven for (a dispatch by node class when there are several)."""
+
+    def __init__(self) -> None:
+        self.woven: dict[Attribute, dict[ModuleType, Evaluator]] = {}
+
+    def adopt(self, language: Language) -> None:
+        for attribute, evaluator in language.evaluators.items():
+            per_module = self.woven.setdefault(attribute, {})
+            per_module.pop(language.nodes, None)  # the latest weave of a module goes last
+            per_module[language.nodes] = evaluator
+            if len(per_module) == 1:
+                attribute.install(evaluator)
+            else:
+                attribute.install(_by_module(per_module))
+
+
+def _by_module(per_module: Mapping[ModuleType, Evaluator]) -> Evaluator:
+    """One evaluator over several node modules: by the class of the node (of its nearest
+    ancestor that is not a `List`/`Opt`, which all modules share; else the latest weave)."""
+    table: dict[type, Evaluator] = {}
+    for module, evaluator in per_module.items():
+        for cls in getattr(module, "NODE_CLASSES", {}).values():
+            table[cls] = evaluator
+    latest = list(per_module.values())[-1]
+
+    def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
+        evaluator = table.get(node.__class__)
+        if evaluator is None:
+            evaluator = _resolve(node)
+        return evaluator(node, args)
+
+    def _resolve(node: Any) -> Evaluator:
+        for klass in type(node).__mro__:
+            found = table.get(klass)
+            if found is not None:
+                return found
+        current = node.parent
+        while current is not None:
+            found = table.get(current.__class__)
+            if found is not None:
+                return found
+            current = current.parent
+        return latest
+
+    return evaluate
+
+
+DEFAULT = _DefaultLanguage()
+"""The process-global language `weave` adds to."""
+
 
 def weave(nodes_module: ModuleType, *aspects: ModuleType | Aspect) -> Language:
     """Check `aspects` (modules with an `aspect` attribute, or `Aspect`s) against the node
-    classes of `nodes_module` (a generated module with `NODE_CLASSES`) and install them."""
-    weaver = _Weaver(nodes_module, [_as_aspect(a) for a in aspects])
-    weaver.check()
-    if weaver.problems:  # in source order: file, then line
-        raise WeaveError(sorted(weaver.problems, key=lambda p: (p.file, p.line)))
-    weaver.install()
-    return Language(nodes_module, tuple(weaver.aspects), dict(weaver.attributes))
+    classes of `nodes_module` (a generated module with `NODE_CLASSES`) and install them in
+    the default language (see `Language`), which answers outside `with language:` blocks."""
+    language = Language(nodes_module, *aspects, name=f"the default language "
+                                                    f"({nodes_module.__name__})")
+    DEFAULT.adopt(language)
+    return language
 
 
 def _as_aspect(item: ModuleType | Aspect) -> Aspect:
@@ -154,13 +254,36 @@ class _Weaver:
                                        "not equations")
                     continue
                 self.equations[e.attribute].append(e)
-            for c in aspect.contributions:
+            for c in aspect.contributions:  # (refinements below, once all equations are in)
                 target_attr = self.attributes.get(c.attribute)
                 if target_attr is None or target_attr.kind != "coll":
                     what = "unknown" if target_attr is None else "non-collection"
                     self.eq_problem(c, f"contribution to {what} attribute `{c.attribute}`")
                     continue
                 self.contributions[c.attribute].append(c)
+        for aspect in self.aspects:
+            for r in aspect.refinements:
+                self.apply_refinement(r)
+
+    def apply_refinement(self, r: Equation) -> None:
+        """Replace the equation `r` refines by one that calls `r.fn(refined, ...)`."""
+        equations = self.equations.get(r.attribute)
+        if equations is None:
+            self.eq_problem(r, f"refinement of unknown attribute `{r.attribute}` (no woven "
+                               "aspect declares it)")
+            return
+        for i, e in enumerate(equations):
+            if e.on is r.on and e.child == r.child:
+                refined = functools.partial(r.fn, e.fn)
+                functools.update_wrapper(refined, r.fn)
+                del refined.__wrapped__  # type: ignore[attr-defined]  # signature: no `refined`
+                equations[i] = Equation(r.attribute, r.on, r.child, refined, r.module,
+                                        (r.file, r.line))
+                return
+        child = f", child `{r.child}`" if r.child is not None else ""
+        self.eq_problem(r, f"refinement of `{r.attribute}` on {_name(r.on)}{child}: no woven "
+                           "aspect declares an equation there to refine (refine names the "
+                           "class of an existing equation; add a new one with `eq`)")
 
     def classes_under(self, base: type) -> list[type]:
         return [c for c in self.classes if issubclass(c, base)]
@@ -240,6 +363,8 @@ class _Weaver:
                                    f"{which} (the first is at {first.file}:{first.line})")
                 continue
             seen[(e.on, slot)] = e
+            if not self.check_child_parameter(a, e):
+                continue
             arity = positional_arity(e.fn, 2)
             if arity is None:
                 continue
@@ -248,6 +373,35 @@ class _Weaver:
                 self.eq_problem(e, f"equation for `{a.name}` on {e.on.__name__} takes {arity} "
                                    f"parameter(s) after (node, child), others take {expected}")
             arities.setdefault(arity, e)
+
+    def check_child_parameter(self, a: Attribute, e: Equation) -> bool:
+        """An inherited equation takes (node, child, *params): report one whose second
+        parameter is missing or is annotated with a type that is not a node class (a
+        forgotten `child`), naming the equation by module and line. False if reported."""
+        where = f"(equation {getattr(e.fn, '__qualname__', '?')})"
+        try:
+            params = list(inspect.signature(e.fn).parameters.values())
+        except (TypeError, ValueError):
+            return True
+        positional = [p for p in params if p.kind in (inspect.Parameter.POSITIONAL_ONLY,
+                                                      inspect.Parameter.POSITIONAL_OR_KEYWORD)]
+        if len(positional) < 2 and not any(p.kind is inspect.Parameter.VAR_POSITIONAL
+                                           for p in params):
+            self.eq_problem(e, f"inherited equation for `{a.name}` on {_name(e.on)} takes "
+                               f"{len(positional)} parameter(s): it must take (node, child, "
+                               f"*params) {where}")
+            return False
+        if len(positional) < 2:
+            return True
+        hint = _parameter_hint(e.fn, positional[1].name)
+        if isinstance(hint, type) and hint not in (object, Any) and not issubclass(hint, Node):
+            self.eq_problem(e, f"inherited equation for `{a.name}` on {_name(e.on)}: its "
+                               f"second parameter `{positional[1].name}` is annotated "
+                               f"{hint.__name__}, but it receives the child the demand comes "
+                               f"through (a node); was the `child` parameter forgotten? "
+                               f"{where}")
+            return False
+        return True
 
     def check_contributions(self, a: Attribute) -> None:
         for c in self.contributions[a.name]:
@@ -282,8 +436,10 @@ class _Weaver:
         return InhTable(declared, lambda cls: self.child_slots(cls).values(),
                         [*self.classes, List, Opt])
 
-    def possible_parents(self) -> dict[type, list[tuple[type, str]]]:
-        """Concrete class -> (concrete parent class, component name) it can fill."""
+    def possible_parents(self, unknown_ntas: bool = True) -> dict[type, list[tuple[type, str]]]:
+        """Concrete class -> (concrete parent class, component name) it can fill. An NTA
+        whose node type cannot be told from its return annotation may hold any node type
+        (`unknown_ntas`), so its host is a possible parent of every class."""
         parents: dict[type, list[tuple[type, str]]] = {c: [] for c in self.concrete}
         for p in self.concrete:
             for spec in _components(p):
@@ -292,7 +448,10 @@ class _Weaver:
                 nta = self.attributes[name]
                 if issubclass(p, nta.on) and not any(s.kind == "nta" and s.accessor == name
                                                      for s in _components(p)):
-                    self._add_edges(parents, p, slot, _nta_element_type(nta))
+                    element = _nta_element_type(nta)
+                    if element is None and unknown_ntas:
+                        element = Node
+                    self._add_edges(parents, p, slot, element)
         return parents
 
     def _add_edges(self, parents: dict[type, list[tuple[type, str]]], parent: type, slot: str,
@@ -314,6 +473,7 @@ class _Weaver:
             return fn is not None
 
         parents = self.possible_parents()
+        roots = {c for c, ps in self.possible_parents(unknown_ntas=False).items() if not ps}
         demanding = [c for c in self.concrete if issubclass(c, a.on)]
         via: dict[type, tuple[type, str] | None] = {c: None for c in demanding}
         """class -> (a child class that needs the attribute through it, component)"""
@@ -331,7 +491,7 @@ class _Weaver:
                 elif via[parent] is None:
                     via[parent] = (cls, slot)
         for root in self.concrete:
-            if root in broadcast and not parents[root]:
+            if root in broadcast and root in roots:
                 steps: list[str] = []
                 node: type = root
                 seen = {root}
@@ -348,14 +508,15 @@ class _Weaver:
 
     # ------------------------------------------------------------ installation
 
-    def install(self) -> None:
+    def evaluators(self) -> dict[Attribute, Evaluator]:
+        """The evaluator of every attribute of this weave."""
         everything = [*self.classes, List, Opt]
+        out: dict[Attribute, Evaluator] = {}
         for a in self.attributes.values():
             if a.kind == "inh":
-                a.install(inh_evaluator(a, self.inh_table(a)))
+                out[a] = inh_evaluator(a, self.inh_table(a))
             elif a.kind == "coll":
-                a.install(coll_evaluator(a, Contributors(self.contributions[a.name],
-                                                         everything)))
+                out[a] = coll_evaluator(a, Contributors(self.contributions[a.name], everything))
             else:
                 by_class: dict[type, Callable[..., Any]] = {}
                 for e in self.equations[a.name]:
@@ -363,9 +524,27 @@ class _Weaver:
                     if a.kind == "nta":
                         fn = nta_equation(fn, self.nta_slots.get(a.name, a.name), a)
                     by_class[e.on] = fn
-                a.install(syn_evaluator(a, Dispatch(a, by_class, everything)))
+                out[a] = syn_evaluator(a, Dispatch(a, by_class, everything))
+        return out
+
+    def install_methods(self) -> None:
+        """Make every attribute a method of the generated classes it is declared on (the
+        accessor is the same in every language: it finds the evaluator on a miss)."""
+        for a in self.attributes.values():
             for cls in self.classes_under(a.on):
                 setattr(cls, a.name, a.accessor)
+
+
+def _parameter_hint(fn: Callable[..., Any], name: str) -> Any:
+    """The annotation of parameter `name` of `fn`, resolved in the function's globals (a
+    string annotation that does not resolve gives None: nothing to check)."""
+    annotation = getattr(fn, "__annotations__", {}).get(name)
+    if isinstance(annotation, str):
+        try:
+            return eval(annotation, getattr(fn, "__globals__", {}))  # noqa: S307 - own code
+        except Exception:  # noqa: BLE001 - unresolvable: nothing to check
+            return None
+    return annotation
 
 
 def _accessor(cls: type, slot: str) -> str:
