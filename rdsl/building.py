@@ -19,7 +19,8 @@ from rdsl.running import compile_program
 
 
 class BuildError(Exception):
-    """The output directory cannot be written (exists and is not rdsl's, or is a file)."""
+    """The output directory cannot be written: not rdsl's, a file, or a generated file in it
+    was edited (the message names the files), or writing failed."""
 
 
 @attrs.frozen
@@ -51,6 +52,6 @@ def build_file(path: Path, model: RobotModel, backend: str, out_dir: Path,
     except RunError as err:
         diagnostics.append(err.diagnostic)
         return BuildOutcome(tuple(diagnostics), result.sources, failed=True)
-    except (FileExistsError, NotADirectoryError, PermissionError) as err:
+    except OSError as err:  # a refusal (FileExistsError naming the files) or a failed write
         raise BuildError(str(err)) from None
     return BuildOutcome(tuple(diagnostics), result.sources, failed=False)

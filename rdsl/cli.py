@@ -73,12 +73,13 @@ def build_parser() -> argparse.ArgumentParser:
     build.add_argument("--backend", choices=("cpp", "pybullet"), required=True)
     add_robot_arguments(build)
     build.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
-                       help="the directory to write (refused if rdsl did not create it, "
-                       "unless --force)")
+                       help="the directory to write; a rebuild rewrites only the files rdsl "
+                       "generated (a directory rdsl did not create is refused unless --force)")
     build.add_argument("--executor", choices=("moveit", "trace"),
                        help="cpp: execute with MoveIt (default) or print a trace, no ROS")
     build.add_argument("--force", action="store_true",
-                       help="write into DIR even if rdsl did not create it")
+                       help="overwrite generated files you edited, and write into DIR even "
+                       "if rdsl did not create it (no other file is touched)")
     add_run_arguments(build)
     return parser
 

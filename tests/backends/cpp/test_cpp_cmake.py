@@ -27,6 +27,15 @@ def test_plain_cmake_build_runs_and_prints_the_trace(yumi: RobotModel, tmp_path:
         assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     exe = out / "build" / "rdsl_program"
     assert exe.is_file()
+    # Building the package again keeps DIR/build; unchanged files keep their times, so the
+    # CMake build there has nothing to redo.
+    compiled = exe.stat().st_mtime_ns
+    build_cpp(program, yumi, out, executor="trace")
+    assert (out / "build" / "CMakeCache.txt").is_file()
+    again = subprocess.run(["cmake", "--build", str(out / "build")], capture_output=True,
+                           text=True, timeout=600)
+    assert again.returncode == 0, again.stdout[-3000:] + again.stderr[-3000:]
+    assert exe.stat().st_mtime_ns == compiled
     cpp, status = run_cpp(exe)
     assert status == 0
     assert_same_run(cpp, run_python(program, yumi, None))
