@@ -28,6 +28,7 @@ def language() -> Language:
         name_binding,
         placement,
         predefined,
+        reach,
         robot,
         types,
         units,
@@ -46,6 +47,7 @@ def language() -> Language:
         units,
         constants,
         joint_targets,
+        reach,
         definite_assignment,
     )
 

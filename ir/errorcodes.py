@@ -249,9 +249,9 @@ CALL_DEPTH = _code("call-depth", "calls nest deeper than 100 (unbounded recursio
                    "run-time")
 NESTING_TOO_DEEP = _code(
     "nesting-too-deep", "calls and blocks nest too deeply for the interpreter", "run-time")
-UNREACHABLE_POSE = _code(
-    "unreachable-pose", "inverse kinematics finds no configuration for a Cartesian target",
-    "run-time")
+UNREACHABLE_POSE = _code(  # static: rdsl check finds targets beyond reach (analysis/reach.py)
+    "unreachable-pose", "no configuration puts the tool at a Cartesian target: beyond the "
+    "chain's reach (check), or no inverse kinematics solution (run time)", "static")
 PLANNING_FAILED = _code(
     "planning-failed", "the planner or the robot could not carry out a motion", "run-time")
 UNKNOWN_JOINT = _code(

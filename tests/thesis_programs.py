@@ -19,9 +19,10 @@ CVector D = [0.35, -0.25, 0.20, 180, 0, -90]
 """
 
 EXAMPLES = {
-    # 3.1, as in the thesis (2-space indentation).
+    # 3.1, as in the thesis (2-space indentation), but for x: the thesis's position
+    # [1.0, 2.0, 3.0] is beyond the YuMi arm's reach (`unreachable-pose`, analysis/reach.py).
     "3.1": """\
-CVector x = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+CVector x = [0.4, 0.2, 0.3, 4.0, 5.0, 6.0]
 JVector y = <1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0>
 
 left_arm.moveTo(x)
