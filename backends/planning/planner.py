@@ -1,7 +1,8 @@
 """Motion planners: how the trace back end turns a motion request into targets and a duration.
 
-A `MotionPlanner` is the time model of docs/design.md: `unit` (here: every motion takes 1 s, no
-inverse kinematics) or `model` (IK and ruckig trajectories, in the PyBullet back end). The
+A `MotionPlanner` is the time model of docs/design.md: `unit` (here: every motion takes 1 s)
+or `model` (ruckig trajectories, model_planner.py). Both solve the inverse kinematics of
+Cartesian targets with the same solver (cartesian.py), so both refuse an unreachable pose. The
 runner asks it once per motion, in program order, with the joint values where the previous
 motion of those joints ended; it answers with SI targets and a duration, or raises
 `PlanningError` with a message that the runner turns into a `FILE:LINE:COL` diagnostic.
@@ -19,6 +20,7 @@ from rdsl.ir.poses import Pose6, cvector_to_matrix, matrix_to_si
 from rdsl.ir.vectors import CVectorValue, JVectorValue
 
 if TYPE_CHECKING:
+    from rdsl.backends.planning.cartesian import CartesianSolver
     from rdsl.robots.model import RobotModel
 
 JointKind = Literal["revolute", "continuous", "prismatic"]
@@ -137,17 +139,22 @@ def cvector_pose_si(value: CVectorValue) -> Pose6:
 
 @attrs.frozen
 class UnitPlanner:
-    """The `unit` time model: every motion takes exactly `duration` (1 s); no kinematics.
+    """The `unit` time model: every motion takes exactly `duration` (1 s).
 
     JVector targets are converted with the given joint kinds and checked against their limits;
-    CVector targets give `target_pose` and no `target_joints`; named states give the SRDF
-    joint values when `states[component][state]` is known (joints the state omits keep their
-    start value), else no `target_joints`.
+    CVector targets give `target_pose` and the joint targets the `solver` finds by inverse
+    kinematics, exactly as under the `model` time model (an unreachable pose is the same
+    `unreachable-pose` error); named states give the SRDF joint values when
+    `states[component][state]` is known (joints the state omits keep their start value),
+    else no `target_joints`. Without a solver (a planner built from joint specs alone, for
+    the interpreter's tests, with no robot to solve for) CVector targets get no
+    `target_joints`; `unit_planner_for` always gives one.
     """
 
     joints: Mapping[str, JointSpec] = attrs.field(factory=dict)
     states: Mapping[str, Mapping[str, Mapping[str, float]]] = attrs.field(factory=dict)
     duration: float = 1.0
+    solver: CartesianSolver | None = None
 
     @property
     def time_model(self) -> str:
@@ -159,7 +166,11 @@ class UnitPlanner:
             values = jvector_to_si(target, request.joints, self.joints, request.component)
             return PlannedMotion(values, None, self.duration)
         if isinstance(target, CVectorValue):
-            return PlannedMotion(None, cvector_pose_si(target), self.duration)
+            pose = cvector_pose_si(target)
+            if self.solver is None:
+                return PlannedMotion(None, pose, self.duration)
+            start = self.solver.start_of(request)
+            return PlannedMotion(self.solver.solve(request, target, start), pose, self.duration)
         return PlannedMotion(self._state_joints(request), None, self.duration)
 
     def _state_joints(self, request: PlanRequest) -> tuple[float, ...] | None:
@@ -187,7 +198,12 @@ def joint_specs(model: RobotModel) -> dict[str, JointSpec]:
     return specs
 
 
-def unit_planner_for(model: RobotModel) -> UnitPlanner:
-    """The `unit` time model for a robot: its joint kinds and limits and its SRDF states."""
+def unit_planner_for(model: RobotModel, start_state: str | None = None) -> UnitPlanner:
+    """The `unit` time model for a robot: its joint kinds and limits, its SRDF states, and
+    inverse kinematics with the redundancy pulled toward `start_state` (default: the
+    robot's), as `model_planner_for` does."""
+    from rdsl.backends.planning.cartesian import CartesianSolver  # pinocchio: on demand
+
     states = {name: group.states for name, group in model.groups.items()}
-    return UnitPlanner(joint_specs(model), states)
+    solver = CartesianSolver(model, model.start_configuration(start_state))
+    return UnitPlanner(joint_specs(model), states, solver=solver)

@@ -14,10 +14,10 @@ from rdsl.robots.model import RobotModel
 
 def planner_for(model: RobotModel, time_model: str,
                 start_state: str | None = None) -> MotionPlanner:
-    """`unit`: every motion takes 1 s; `model`: the planned trajectory duration (IK + ruckig,
-    the redundant joints pulled toward `start_state`)."""
+    """`unit`: every motion takes 1 s; `model`: the planned trajectory duration (ruckig).
+    Both solve Cartesian targets by IK, the redundant joints pulled toward `start_state`."""
     if time_model == "unit":
-        return unit_planner_for(model)
+        return unit_planner_for(model, start_state)
     from rdsl.backends.planning.model_planner import model_planner_for
 
     return model_planner_for(model, start_state)

@@ -1,4 +1,4 @@
-"""The `model` time model: IK for Cartesian targets, ruckig durations, clear errors."""
+"""The time models: IK for Cartesian targets (both), ruckig durations (`model`), clear errors."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import pytest
 
 from rdsl.backends.errors import RunError
 from rdsl.backends.planning.model_planner import model_planner_for
-from rdsl.backends.planning.planner import PlanningError, PlanRequest
+from rdsl.backends.planning.planner import PlanningError, PlanRequest, unit_planner_for
 from rdsl.backends.planning.trajectory import rest_to_rest_duration
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.trace import run_trace
@@ -88,3 +88,61 @@ def test_an_unreachable_target_stops_the_planned_run_at_its_line(yumi: RobotMode
         run_trace(program, model_planner_for(yumi), start_joints=yumi.start_configuration())
     assert caught.value.diagnostic.span.line == 7
     assert caught.value.diagnostic.code == "unreachable-pose"
+
+
+# --- the `unit` time model solves the same IK ------------------------------------------------
+
+
+def test_the_unit_time_model_solves_ik_like_the_model_time_model(yumi: RobotModel,
+                                                                  panda: RobotModel) -> None:
+    b = Builder(yumi)
+    program = b.program(b.move("left_arm", cv(*PICK), 3),
+                        b.transform(mirror_y(), b.move("right_arm", cv(*PICK), 5), line=4),
+                        b.move("left_arm", cv(0.35, 0.25, 0.3, 180, 0, 45), 6),
+                        b.state("left_gripper", "open", 7))
+    start = yumi.start_configuration()
+    unit = run_trace(program, unit_planner_for(yumi), start_joints=start).trace
+    model = run_trace(program, model_planner_for(yumi), start_joints=start).trace
+    assert [m.target_joints for m in unit.motions] == [m.target_joints for m in model.motions]
+    assert all(m.target_joints is not None for m in unit.motions)
+    assert [m.end - m.start for m in unit.motions] == [1.0, 1.0, 1.0, 1.0]  # exactly 1 s
+    # the Panda's hand keeps its value while panda_arm_hand moves (the rest rule)
+    p = Builder(panda)
+    hand = p.program(p.move("panda_arm_hand", cv(0.5, 0.1, 0.4, 180, 0, 0), 2))
+    start = panda.start_configuration()
+    (moved,) = run_trace(hand, unit_planner_for(panda), start_joints=start).trace.motions
+    assert moved.target_joints is not None
+    assert moved.target_joints[-1] == start["panda_finger_joint1"]
+
+
+def test_an_unreachable_pose_fails_under_the_unit_time_model_too(yumi: RobotModel) -> None:
+    b = Builder(yumi)
+    program = b.program(b.move("left_arm", cv(*PICK), 2),
+                        b.move("left_arm", cv(0.7, 0.2, 0.4, 180, 0, 90), 7))  # inside the sphere
+    start = yumi.start_configuration()
+    errors = []
+    for planner in (unit_planner_for(yumi), model_planner_for(yumi)):
+        with pytest.raises(RunError) as caught:
+            run_trace(program, planner, start_joints=start)
+        errors.append(caught.value)
+    unit, model = errors
+    assert unit.diagnostic.code == "unreachable-pose" and unit.diagnostic.span.line == 7
+    assert unit.diagnostic.message == model.diagnostic.message
+    assert "is not reachable by left_arm: the closest configuration found is" in \
+        unit.diagnostic.message
+    # the trace so far is kept, with the first motion's joint targets
+    assert unit.trace is not None and len(unit.trace.motions) == 1
+    assert unit.trace.motions[0].target_joints is not None
+
+
+def test_the_unit_time_model_pulls_toward_the_chosen_start_state(yumi: RobotModel) -> None:
+    b = Builder(yumi)
+    program = b.program(b.move("left_arm", cv(*PICK), 2))
+    for state in ("home", "ready"):
+        start = yumi.start_configuration(state)
+        unit = run_trace(program, unit_planner_for(yumi, state), start_joints=start).trace
+        model = run_trace(program, model_planner_for(yumi, state), start_joints=start).trace
+        assert unit.motions[0].target_joints == model.motions[0].target_joints
+    result = get_backend("trace").run(program, yumi, RunOptions(time_model="unit",
+                                                                start_state="ready"))
+    assert result.trace.motions[0].target_joints == model.motions[0].target_joints

@@ -14,6 +14,8 @@ from rdsl.backends.planning.planner import unit_planner_for
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.trace import run_trace
 from rdsl.backends.trace_format import Trace
+from rdsl.ir.poses import angular_distance, cvector_to_matrix
+from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 from tests.language_md import LANGUAGE_MD_EXAMPLE
@@ -57,9 +59,15 @@ def test_language_example_mirrored_targets(tmp_path: Path, yumi: RobotModel) -> 
                 4: (0.4, -0.2, 0.2, pi, 0, -pi / 2), 5: (0.4, -0.2, 0.1, pi, 0, -pi / 2),
                 8: (0.4, 0.2, 0.25, pi, 0, pi / 2)}
     for i, pose in expected.items():
-        target = motions[i].target_pose
-        assert target is not None and motions[i].target_joints is None
+        target, joints = motions[i].target_pose, motions[i].target_joints
+        assert target is not None and joints is not None
         np.testing.assert_allclose(np.array(target), np.array(pose), atol=1e-12)
+        # the unit time model solves IK too: its joint targets put the TCP at the pose
+        # (within the IK's 0.1 mm and 0.1 degree)
+        reached = ChainKinematics(yumi, motions[i].component).fk(joints)
+        wanted = cvector_to_matrix([*pose[:3], *np.degrees(pose[3:])])
+        assert np.linalg.norm(reached[:3, 3] - wanted[:3, 3]) < 1e-4
+        assert angular_distance(reached[:3, :3], wanted[:3, :3]) < math.radians(0.1)
     # the JVector is in the YuMi's chain order 1, 2, 7, 3, 4, 5, 6, converted to radians
     right = motions[9].target_joints
     assert right is not None
