@@ -227,6 +227,93 @@ class ChainKinematics:
         return IkResult(q[perm], pos_err, rot_err, iteration, False)
 
 
+    @property
+    def restart_seeds(self) -> tuple[FloatArray, ...]:
+        """The fixed restart configurations `ik` tries after the seed and the rest (JVector
+        order, SI), in the order it tries them."""
+        return tuple(self._restart_seeds)
+
+    def chain_description(self) -> KinematicChain:
+        """The reduced model and the IK's settings as plain data, for a port of `fk`/`ik`
+        (the C++ runtime's kinematics.hpp): everything the iteration reads, exactly."""
+        joints = []
+        for jid in range(1, self.model.njoints):
+            joint = self.model.joints[jid]
+            kind, axis = _joint_kind(joint.shortname(), joint)
+            placement = self.model.jointPlacements[jid]
+            joints.append(ChainJoint(
+                self.model.names[jid], int(self.model.parents[jid]) - 1, kind, axis,
+                _floats(placement.rotation.reshape(9)), _floats(placement.translation)))
+        frame = self.model.frames[self.frame_id]
+        return KinematicChain(
+            group=self.group, joints=tuple(joints),
+            jvector_to_model=tuple(int(i) for i in self._perm),
+            tcp_link=self.tcp_link, tcp_joint=int(frame.parentJoint) - 1,
+            tcp_rotation=_floats(frame.placement.rotation.reshape(9)),
+            tcp_translation=_floats(frame.placement.translation),
+            lower=_floats(self.lower), upper=_floats(self.upper),
+            restart_seeds=tuple(_floats(q) for q in self._restart_seeds),
+            max_iterations=self.max_iterations, pull_gain=self.pull_gain,
+            damping_gain=self.damping_gain, max_step=self.max_step)
+
+
+@attrs.frozen
+class ChainJoint:
+    """One joint of a reduced chain model, in model order: its `parent` (the index of the
+    previous joint of the model, -1 for the base frame), its kind ("revolute" or
+    "prismatic") and unit `axis` in its own frame, and its placement in the parent joint's
+    frame: a row-major rotation (9 numbers) and a translation (metres)."""
+
+    name: str
+    parent: int
+    kind: str
+    axis: tuple[float, float, float]
+    rotation: tuple[float, ...]
+    translation: tuple[float, ...]
+
+
+@attrs.frozen
+class KinematicChain:
+    """A `ChainKinematics` as data (`chain_description`): the joints in model order (fixed
+    joints merged into the placements, joints outside the group locked at their start
+    value), `jvector_to_model[k]` the model index of JVector joint k, the TCP frame (parent
+    joint and placement), the limits and restart seeds in JVector order (SI), the tuning."""
+
+    group: str
+    joints: tuple[ChainJoint, ...]
+    jvector_to_model: tuple[int, ...]
+    tcp_link: str
+    tcp_joint: int
+    tcp_rotation: tuple[float, ...]
+    tcp_translation: tuple[float, ...]
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    restart_seeds: tuple[tuple[float, ...], ...]
+    max_iterations: int
+    pull_gain: float
+    damping_gain: float
+    max_step: float
+
+
+_ALIGNED_AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
+
+
+def _joint_kind(shortname: str, joint: pin.JointModel) -> tuple[str, tuple[float, float, float]]:
+    """The kind and axis of a one-variable pinocchio joint (ValueError for another)."""
+    for prefix, kind in (("JointModelR", "revolute"), ("JointModelP", "prismatic")):
+        aligned = shortname.removeprefix(prefix)
+        if aligned in _ALIGNED_AXES:
+            return kind, _ALIGNED_AXES[aligned]
+    if shortname in ("JointModelRevoluteUnaligned", "JointModelPrismaticUnaligned"):
+        kind = "revolute" if "Revolute" in shortname else "prismatic"
+        x, y, z = (float(v) for v in joint.extract().axis)
+        return kind, (x, y, z)
+    raise ValueError(f"a {shortname} joint has no port to the C++ kinematics")
+
+
+def _floats(values: FloatArray) -> tuple[float, ...]:
+    return tuple(float(v) for v in np.asarray(values, dtype=float).reshape(-1))
+
 def _step(jac: FloatArray, e: FloatArray, damping: float, pull: FloatArray) -> FloatArray:
     """The damped least-squares step toward `e`, plus `pull` projected into the null space."""
     solved = np.linalg.solve(jac @ jac.T + damping * _EYE6, np.column_stack((e, jac)))

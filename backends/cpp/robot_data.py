@@ -2,8 +2,13 @@
 
 The C++ program does not read URDF or SRDF files: the joints of every component (in JVector
 order), the joint kinds and limits, the SRDF states, the default start state, the tool centre
-points and the controllers are written into it as data (`RobotDescription`), so the trace
-executor computes the same targets as `rdsl.backends.trace.unit_planner_for(model)`.
+points, the kinematic chain of every chain group and the controllers are written into it as
+data (`RobotDescription`), so the trace executor computes the same targets as
+`rdsl.backends.trace.unit_planner_for(model)`. A chain is what the Python IK computes with
+(`rdsl.robots.kinematics.KinematicChain`: pinocchio's reduced model of the group, the joint
+placements as exact doubles, the restart seeds, the tuning) plus which joints the IK pulls
+toward the start state (`rdsl.backends.planning.cartesian`): the C++ port (kinematics.hpp)
+then repeats the Python iteration on the same numbers.
 
 Controllers (MoveIt executor): one FollowJointTrajectory controller per SRDF group without
 subgroups, named `<group>_controller`; a group made of subgroups (the YuMi's `both_arms`) is
@@ -19,9 +24,11 @@ import math
 import attrs
 
 from rdsl.backends.cpp.literals import cpp_double, cpp_string
+from rdsl.backends.planning.cartesian import tcp_path_joints
 from rdsl.backends.planning.planner import joint_specs
 from rdsl.ir import program as ir
 from rdsl.ir.walk import bodies, statements
+from rdsl.robots.kinematics import ChainKinematics, KinematicChain
 from rdsl.robots.model import RobotModel
 
 
@@ -42,6 +49,13 @@ def component_joints(program: ir.Program) -> dict[str, tuple[str, ...]]:
             if isinstance(s, ir.Motion):
                 joints.setdefault(s.component, s.joints)
     return joints
+
+
+def moved_components(program: ir.Program) -> frozenset[str]:
+    """The components a `moveTo` of the program moves: those whose chain the trace executor
+    may need (the chain data is left out for the others, to keep the program small)."""
+    return frozenset(s.component for body in bodies(program) for s in statements(body)
+                     if isinstance(s, ir.Motion) and s.kind == "moveTo")
 
 
 def controllers_for(model: RobotModel, joints: dict[str, tuple[str, ...]]) -> list[Controller]:
@@ -73,6 +87,43 @@ def _limit(x: float | None) -> str:
         else cpp_double(x)
 
 
+def _doubles(values: tuple[float, ...] | list[float]) -> str:
+    return "{" + ", ".join(cpp_double(v) for v in values) + "}"
+
+
+def chain_source(model: RobotModel, chain: KinematicChain) -> list[str]:
+    """The statements that fill `robot.chains[group]` (inside `robot_description()`)."""
+    group = model.groups[chain.group]
+    on_path = tcp_path_joints(model, chain.tcp_link)
+    out = ["  {",
+           f"    rdsl_rt::Chain& chain = robot.chains[{cpp_string(chain.group)}];",
+           f"    chain.tcp_link = {cpp_string(chain.tcp_link)};"]
+    for j in chain.joints:
+        out.append(f"    chain.joints.push_back(rdsl_rt::ChainJoint{{{cpp_string(j.name)}, "
+                   f"{j.parent}, {'true' if j.kind == 'prismatic' else 'false'}, "
+                   f"{_doubles(j.axis)}, {_doubles(j.rotation)}, {_doubles(j.translation)}}});")
+    order = ", ".join(str(i) for i in chain.jvector_to_model)
+    out += [f"    chain.jvector_to_model = {{{order}}};",
+            f"    chain.tcp_joint = {chain.tcp_joint};",
+            f"    chain.tcp_rotation = {_doubles(chain.tcp_rotation)};",
+            f"    chain.tcp_translation = {_doubles(chain.tcp_translation)};",
+            f"    chain.lower = {_doubles(chain.lower)};",
+            f"    chain.upper = {_doubles(chain.upper)};",
+            "    chain.rest_on_path = {" + ", ".join(
+                "true" if j in on_path else "false" for j in group.joints) + "};",
+            f"    chain.max_iterations = {chain.max_iterations};",
+            f"    chain.pull_gain = {cpp_double(chain.pull_gain)};",
+            f"    chain.damping_gain = {cpp_double(chain.damping_gain)};",
+            f"    chain.max_step = {cpp_double(chain.max_step)};",
+            "    static const double seeds[] = {"]
+    out += [f"        {', '.join(cpp_double(v) for v in seed)}," for seed in chain.restart_seeds]
+    out += ["    };",
+            f"    chain.restart_seeds = rdsl_rt::rows_of(seeds, {len(chain.restart_seeds)}, "
+            f"{len(chain.jvector_to_model)});",
+            "  }"]
+    return out
+
+
 def description_source(program: ir.Program, model: RobotModel,
                        has_forever_repeat: bool) -> list[str]:
     """A C++ function `robot_description()` returning the program's RobotDescription."""
@@ -89,6 +140,10 @@ def description_source(program: ir.Program, model: RobotModel,
     for name, group in model.groups.items():
         if group.tcp_link:
             out.append(f"  robot.tcp_links[{cpp_string(name)}] = {cpp_string(group.tcp_link)};")
+    moved = moved_components(program)
+    for name in model.chain_groups():
+        if name in moved:
+            out += chain_source(model, ChainKinematics(model, name).chain_description())
     for name, spec in joint_specs(model).items():
         out.append(f"  robot.joints[{cpp_string(name)}] = rdsl_rt::JointSpec{{"
                    f"{cpp_string(spec.kind)}, {_limit(spec.lower)}, {_limit(spec.upper)}}};")

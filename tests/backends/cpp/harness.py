@@ -4,7 +4,9 @@
 executor, compiles `src/*.cpp` with `g++ -std=c++17 -Wall -Wextra -Werror -O0`, runs it, and
 runs the Python trace back end (`unit` time model, the robot's start state) on the same program.
 `assert_same_run` then demands the same motions in the same order with the same times and
-`after` lists, target joints and poses within 1e-9, the same syncs, events and diagnostic.
+`after` lists, target poses and the target joints of joint motions within 1e-9, the joint
+targets of Cartesian motions (each side's own inverse kinematics) within 1e-6
+(`rdsl.backends.compare.IK_JOINT_TOL`), the same syncs, events and diagnostic.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from pathlib import Path
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic
+from rdsl.backends.compare import IK_JOINT_TOL
 from rdsl.backends.cpp import build_cpp
 from rdsl.backends.cpp.package import eigen_include_dir
 from rdsl.backends.errors import RunError
@@ -132,7 +135,8 @@ def run_both(program: ir.Program, model: RobotModel, workdir: Path, cxx: Compile
     return cpp, run_python(program, model, max_time)
 
 
-def _close(a: tuple[float, ...] | None, b: tuple[float, ...] | None, angles: bool) -> bool:
+def _close(a: tuple[float, ...] | None, b: tuple[float, ...] | None, angles: bool,
+           tol: float = TOL) -> bool:
     if a is None or b is None:
         return a is b
     if len(a) != len(b):
@@ -141,7 +145,7 @@ def _close(a: tuple[float, ...] | None, b: tuple[float, ...] | None, angles: boo
         d = x - y
         if angles and i >= 3:  # roll, pitch, yaw: the same angle may be written as +-pi
             d = math.remainder(d, 2 * math.pi)
-        if abs(d) > TOL:
+        if abs(d) > tol:
             return False
     return True
 
@@ -154,7 +158,9 @@ def assert_same_trace(cpp: Trace, py: Trace) -> None:
             (b.id, b.component, b.kind, b.line, b.col, b.joints)
         assert (a.start, a.end, a.after, a.planned_start, a.planned_end) == \
             (b.start, b.end, b.after, b.planned_start, b.planned_end), f"motion {a.id}"
-        assert _close(a.target_joints, b.target_joints, angles=False), \
+        solved = b.target_pose is not None  # a Cartesian motion: joints found by IK
+        assert _close(a.target_joints, b.target_joints, angles=False,
+                      tol=IK_JOINT_TOL if solved else TOL), \
             (a.id, a.target_joints, b.target_joints)
         assert _close(a.target_pose, b.target_pose, angles=True), \
             (a.id, a.target_pose, b.target_pose)

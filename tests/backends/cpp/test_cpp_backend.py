@@ -24,7 +24,7 @@ def test_cpp_backend_runs_an_example_like_the_trace_backend(yumi: RobotModel) ->
     assert lowered is not None
     options = RunOptions(time_model="unit", start_state="ready", max_time=7.0)
     ran = get_backend("cpp").run(lowered, yumi, options)
-    expected = run_trace(lowered, unit_planner_for(yumi), 7.0,
+    expected = run_trace(lowered, unit_planner_for(yumi, "ready"), 7.0,
                          start_joints=yumi.start_configuration("ready")).trace
     assert len(ran.trace.motions) == 7 and ran.trace.events[0].kind == "time-limit"
     assert_same_trace(ran.trace, expected)

@@ -1,6 +1,7 @@
 """Differential test: random well-typed lowered programs run the same as generated C++ and in
-the Python trace back end — the same motions, times, target joints and poses (within 1e-9),
-syncs, warnings and run-time errors (division by zero, joint limits, Scale <= 0 ...).
+the Python trace back end — the same motions, times, target poses and joint targets (within
+1e-9; those solved by inverse kinematics within 1e-6), syncs, warnings and run-time errors
+(division by zero, joint limits, Scale <= 0, unreachable poses ...).
 
 Angles include the awkward ones (0, +-90, 180 degrees: gimbal lock and +-pi) so the rpy
 conversions of both sides are compared where they are most fragile."""
@@ -23,6 +24,15 @@ AT = Loc(3, 7)
 ANGLES = st.one_of(st.sampled_from([0.0, 90.0, -90.0, 180.0, -180.0, 45.0]),
                    st.floats(-360, 360, allow_nan=False))
 FLOATS = st.floats(-2, 2, allow_nan=False)
+
+
+#: Cartesian targets in front of the YuMi, most within both arms' reach, so that random
+#: programs run on past their first Cartesian motion (IK in both back ends); the
+#: transformations around them and random CVectors give unreachable ones too.
+REACHABLE = st.tuples(st.floats(0.3, 0.5), st.floats(-0.3, 0.3), st.floats(0.1, 0.4),
+                      st.sampled_from([180.0, 170.0]), st.sampled_from([0.0, 10.0]),
+                      st.sampled_from([0.0, 45.0, 90.0, -90.0])).map(
+    lambda v: ir.Const(CVectorValue(v), "CVector", AT))
 
 
 def const(value: object, type_: TypeName) -> ir.Const:
@@ -109,8 +119,9 @@ def statements(draw: st.DrawFn, variables: dict[TypeName, list[str]], line: list
             out.append(ir.Assign(var, var.split("@")[0], draw(expression(type_, variables)), here))
         elif kind == "move":
             arm = draw(st.sampled_from(["left_arm", "right_arm"]))
-            out.append(ir.Motion(arm, "moveTo", draw(expression("CVector", variables)), None,
-                                 COMPONENT_JOINTS[arm], here))
+            computed = draw(st.integers(0, 9)) == 0  # one target in ten an expression
+            target = draw(expression("CVector", variables) if computed else REACHABLE)
+            out.append(ir.Motion(arm, "moveTo", target, None, COMPONENT_JOINTS[arm], here))
         elif kind == "jmove":
             arm = draw(st.sampled_from(["left_arm", "right_arm"]))
             out.append(ir.Motion(arm, "moveTo", draw(expression("JVector", variables)), None,

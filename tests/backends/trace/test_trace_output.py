@@ -10,7 +10,7 @@ from pathlib import Path
 import attrs
 import pytest
 
-from rdsl.backends.compare import trace_differences
+from rdsl.backends.compare import IK_JOINT_TOL, trace_differences
 from rdsl.backends.summary import render_summary
 from rdsl.backends.timeline import timeline_svg, write_timeline
 from rdsl.backends.trace import run_trace
@@ -18,6 +18,7 @@ from rdsl.backends.trace_format import (
     Trace,
     TraceEvent,
     TraceFormatError,
+    TraceMotion,
     dumps,
     loads,
     read_trace,
@@ -169,3 +170,25 @@ def test_trace_differences_compare_poses_as_poses() -> None:
     diffs = trace_differences(trace, fewer)
     assert diffs[0] == "5 motions != 2" and "target_pose" in diffs[1]
     assert diffs[-1] == "1 syncs != 0"
+
+
+def test_ik_joint_targets_are_compared_within_the_ik_tolerance() -> None:
+    trace = sample()
+    moved = trace.motions[1]  # a Cartesian motion (it has a target pose)
+    joint = next(m for m in trace.motions if m.target_pose is None and m.target_joints)
+    assert moved.target_pose is not None and joint.target_joints is not None
+
+    def shifted(motion: TraceMotion, by: float) -> TraceMotion:
+        joints = motion.target_joints or (0.0,) * len(motion.joints)
+        return attrs.evolve(motion, target_joints=tuple(v + by for v in joints))
+
+    def differences(motion: TraceMotion, by: float) -> list[str]:
+        expected = attrs.evolve(trace, motions=tuple(
+            shifted(m, 0.0) if m.id == motion.id else m for m in trace.motions))
+        actual = attrs.evolve(trace, motions=tuple(
+            shifted(m, by) if m.id == motion.id else m for m in trace.motions))
+        return trace_differences(expected, actual)
+
+    assert differences(moved, 0.5 * IK_JOINT_TOL) == []  # two IK solvers: within 1e-6
+    assert len(differences(moved, 2 * IK_JOINT_TOL)) == 1
+    assert len(differences(joint, 0.5 * IK_JOINT_TOL)) == 1  # a JVector: within 1e-9

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "rdsl_runtime/chain.hpp"
 #include "rdsl_runtime/transformation.hpp"
 #include "rdsl_runtime/values.hpp"
 
@@ -45,6 +46,7 @@ struct RobotDescription {
   std::vector<std::string> components;                            // SRDF order
   std::map<std::string, std::vector<std::string>> component_joints;  // JVector order
   std::map<std::string, std::string> tcp_links;                   // chains only
+  std::map<std::string, Chain> chains;  // chains only: their kinematics (kinematics.hpp)
   std::map<std::string, JointSpec> joints;
   std::map<std::string, std::map<std::string, std::map<std::string, double>>> states;
   std::map<std::string, double> start_joints;  // the default start state, SI

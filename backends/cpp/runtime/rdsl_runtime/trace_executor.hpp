@@ -2,9 +2,12 @@
 // and the program prints the trace JSON of docs/design.md to stdout.
 //
 // It mirrors rdsl.backends.trace (UnitPlanner and run_trace): JVector targets are converted
-// to SI and checked against the joint limits, Cartesian targets give `target_pose` and no
-// `target_joints`, named states give the SRDF values (joints a state omits keep their start
-// value). Time limit (`--max-time S`; 60 s for a program with a `repeat` forever): a motion
+// to SI and checked against the joint limits, Cartesian targets give `target_pose` and the
+// joint targets of the inverse kinematics (kinematics.hpp, a port of the Python solver:
+// seeded where the previous motion of the joints ended, the redundancy of the joints on the
+// path to the TCP pulled toward the run's start state; an unreachable pose is an
+// `unreachable-pose` error with the Python message), named states give the SRDF values
+// (joints a state omits keep their start value). Time limit (`--max-time S`; 60 s for a program with a `repeat` forever): a motion
 // starting at or after it, or a sync releasing after it, is not run; a long `repeat` ends the
 // run once a whole iteration ran nothing, and a `repeat` forever after 10,000 idle iterations.
 #pragma once
@@ -24,6 +27,7 @@
 #include <vector>
 
 #include "rdsl_runtime/joints.hpp"
+#include "rdsl_runtime/kinematics.hpp"
 #include "rdsl_runtime/runtime.hpp"
 #include "rdsl_runtime/schedule.hpp"
 
@@ -105,7 +109,7 @@ class TraceExecutor : public Executor {
   /// `start`: the SI joint values the run starts from (A9: a named SRDF state).
   TraceExecutor(const RobotDescription& robot, std::optional<double> max_time,
                 const std::map<std::string, double>& start)
-      : robot_(robot), limit_(max_time) {
+      : robot_(robot), limit_(max_time), start_(start) {
     if (!limit_ && robot.has_forever_repeat) limit_ = kDefaultForeverLimit;
     for (const auto& entry : start) joints_now_[entry.first] = entry.second;
   }
@@ -232,7 +236,7 @@ class TraceExecutor : public Executor {
     events_.push_back(TraceEvent{time, kind, loc.line, message});
   }
 
-  void plan(const MotionEvent& m, TraceMotion& t) const {
+  void plan(const MotionEvent& m, TraceMotion& t) {
     if (m.joint_target) {
       t.target_joints = jvector_to_si(robot_, m, *m.joint_target);
     } else if (m.cartesian) {
@@ -240,9 +244,67 @@ class TraceExecutor : public Executor {
         motion_error(m, "unreachable-pose", "the pose " + pose_list(*m.cartesian) + " is not finite");
       }
       t.target_pose = pose_to_si(cvector_to_pose(*m.cartesian));
+      t.target_joints = solve(m, *m.cartesian);
     } else {
       t.target_joints = state_joints(m);
     }
+  }
+
+  /// `[x, y, z, roll, pitch, yaw]` as Python's describe_pose writes it (`.4g`).
+  static std::string describe_pose(const CVector& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < 6; ++i) {
+      char buffer[40];
+      std::snprintf(buffer, sizeof buffer, "%.4g", v.values[i]);
+      out += (i ? ", " : "") + std::string(buffer);
+    }
+    return out + "]";
+  }
+
+  /// A tuple of names as Python's repr writes it: `('a', 'b')`, `('a',)`.
+  static std::string python_tuple(const std::vector<std::string>& names) {
+    std::string out = "(";
+    for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", '" : "'") + names[i] + "'";
+    return out + (names.size() == 1 ? ",)" : ")");
+  }
+
+  /// The joint targets of a Cartesian motion (rdsl.backends.planning.cartesian).
+  std::vector<double> solve(const MotionEvent& m, const CVector& target) {
+    auto found = robot_.chains.find(m.component);
+    if (found == robot_.chains.end()) {
+      motion_error(m, "unreachable-pose", m.component + " has no tool centre point to place at " +
+                                              describe_pose(target));
+    }
+    const Chain& chain = found->second;
+    std::vector<std::string> names;
+    for (int k : chain.jvector_to_model) names.push_back(chain.joints[k].name);
+    if (names != m.joints) {
+      motion_error(m, "planning-failed", "the joints of " + m.component + " are " +
+                                             python_tuple(names) + ", the motion names " +
+                                             python_tuple(m.joints));
+    }
+    std::vector<double> start, rest;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      auto now = joints_now_.find(names[k]);
+      auto initial = start_.find(names[k]);
+      const double s = now != joints_now_.end() && now->second ? *now->second
+                       : initial != start_.end()              ? initial->second
+                                                              : 0.0;
+      start.push_back(s);
+      rest.push_back(chain.rest_on_path[k] && initial != start_.end() ? initial->second : s);
+    }
+    ChainSolver& solver = solvers_.try_emplace(m.component, chain).first->second;
+    const Pose pose = cvector_to_pose(target);
+    const IkResult result = solver.ik(pose.position, pose.rotation, start, rest);
+    if (!result.ok) {
+      char figures[96];
+      std::snprintf(figures, sizeof figures, "%.1f mm and %.1f degrees away",
+                    result.position_error * 1000, result.orientation_error * kRadToDeg);
+      motion_error(m, "unreachable-pose",
+                   "the pose " + describe_pose(target) + " (metres, degrees) is not reachable by " +
+                       m.component + ": the closest configuration found is " + figures);
+    }
+    return result.q;
   }
 
   std::optional<std::vector<double>> state_joints(const MotionEvent& m) const {
@@ -266,6 +328,8 @@ class TraceExecutor : public Executor {
 
   const RobotDescription& robot_;
   std::optional<double> limit_;
+  std::map<std::string, double> start_;  // the run's start state: the IK's rest
+  std::map<std::string, ChainSolver> solvers_;
   std::map<std::string, std::optional<double>> joints_now_;
   ScheduleState schedule_;
   long issued_ = 0;
