@@ -119,9 +119,28 @@ def _load(model: RobotModel, client: int, flags: int = 0) -> tuple[int, dict[str
     links: dict[int, str] = {-1: model.base_link}
     for i in range(pybullet.getNumJoints(body, physicsClientId=client)):
         info = pybullet.getJointInfo(body, i, physicsClientId=client)
-        joints[info[1].decode()] = i
+        name = info[1].decode()
+        joints[name] = i
         links[i] = info[12].decode()
+        _use_model_limits(model, body, i, name, (float(info[8]), float(info[9])), client)
     return int(body), joints, links
+
+
+def _use_model_limits(model: RobotModel, body: int, index: int, name: str,
+                      in_file: tuple[float, float], client: int) -> None:
+    """Give PyBullet the model's position limits of a joint where they differ from the
+    file's: the model's are the robot's (the library's Panda has Franka's published limits,
+    narrower than those of PyBullet's panda.urdf), and PyBullet's limit constraint then
+    stops the joint there. Continuous joints (infinite limits) are left unlimited."""
+    joint = model.joints.get(name)
+    if joint is None or joint.type not in ("revolute", "prismatic"):
+        return
+    if not (np.isfinite(joint.lower) and np.isfinite(joint.upper)):
+        return
+    if max(abs(joint.lower - in_file[0]), abs(joint.upper - in_file[1])) > 1e-9:
+        pybullet.changeDynamics(body, index, jointLowerLimit=joint.lower,
+                                jointUpperLimit=joint.upper, physicsClientId=client)
+
 
 
 class Simulation:

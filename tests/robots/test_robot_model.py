@@ -101,8 +101,9 @@ def test_start_configuration_rule(yumi: RobotModel) -> None:
 
 def test_zero_is_clamped_into_limits(panda: RobotModel) -> None:
     start = panda.start_configuration("open")  # the arm has no `open`: its joints start at 0
-    assert start["panda_joint4"] == 0.0 and start["panda_finger_joint1"] == 0.04
-    assert panda.joints["panda_joint4"].upper == 0.0
+    # joint 4 of the Panda never reaches 0: Franka's upper limit is -4 degrees
+    assert start["panda_joint4"] == panda.joints["panda_joint4"].upper == -0.0698
+    assert start["panda_joint1"] == 0.0 and start["panda_finger_joint1"] == 0.04
 
 
 def test_joints_overlap(yumi: RobotModel, panda: RobotModel) -> None:
