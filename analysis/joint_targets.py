@@ -6,6 +6,10 @@ that is known statically must lie within that joint's URDF limits (`joint-limit`
 in user units: degrees for revolute joints, metres for prismatic ones; the message shows the
 limit in the same units.
 
+A component whose SRDF group has no actuated joint (only fixed, mimic, passive or virtual
+ones: the PR2's `base`, made of its virtual joint) cannot move: every motion of it
+(`moveTo`, a named state) is `component-cannot-move`, naming its joints and why none moves.
+
 Checked when the JVector is known here: a JVector literal written as the argument (its length
 always; each element whose value `constants.const_value` knows), or any argument whose whole
 value is known (a variable with a known value). A call `X.moveTo(j)` on an abstract X inside a
@@ -106,6 +110,8 @@ def target_problems(model: RobotModel, component: str, target: JointTarget, at: 
     joints = [model.joints[j] for j in model.groups[component].joints]
     on = component if abstract is None else f"{component} (a member of {abstract})"
     assert at.span is not None
+    if not joints:
+        return []  # `component-cannot-move` says it, at the call
     if target.length != len(joints):
         names = ", ".join(j.name for j in joints)
         return [error(at.span, "jvector-length",
@@ -151,3 +157,45 @@ def joint_target_problems(call: Call) -> tuple[Diagnostic, ...]:
 @aspect.contribute("problems", on=Call, each=True)
 def _joint_targets(call: Call) -> tuple[Diagnostic, ...]:
     return joint_target_problems(call)
+
+
+_MOTIONS = frozenset({predefined_.MOVE_JOINTS, predefined_.MOVE_POSE, predefined_.STATE})
+
+
+def cannot_move_message(model: RobotModel, component: str, abstract: str | None) -> str:
+    """Why `component` cannot move: its group has no actuated joint (names each joint)."""
+    group = model.groups[component]
+    on = component if abstract is None else f"{component} (a member of {abstract})"
+    why = "; ".join(f"{j} is {model.why_not_actuated(j)}" for j in group.other_joints)
+    return (f"{on} cannot move: its SRDF group has no actuated joint"
+            + (f" ({why})" if why else " (it has no joints)"))
+
+
+@aspect.syn(Call)
+def cannot_move_problems(call: Call) -> tuple[Diagnostic, ...]:
+    """`component-cannot-move` for a predefined motion of a component without actuated
+    joints: the group that declares it, or each concrete member of an abstract receiver."""
+    target = function_lookup_.resolve(call)
+    if not isinstance(target, PredefinedFunc) or target.kind not in _MOTIONS:
+        return ()
+    if call.receiver is None or target.receiver is None:
+        return ()
+    component = components_.component_of(call.receiver)
+    if component is None:
+        return ()
+    model = robot_.robot_model(call)
+    if component.is_concrete:
+        moved: tuple[str, ...] = (target.receiver.name,)
+        abstract = None
+    else:
+        moved = components_.concrete_members(components_.compilation_of(call), component.name)
+        abstract = component.name
+    span = call.span
+    assert span is not None
+    return tuple(error(span, "component-cannot-move", cannot_move_message(model, c, abstract))
+                 for c in moved if c in model.groups and not model.groups[c].can_move)
+
+
+@aspect.contribute("problems", on=Call, each=True)
+def _cannot_move(call: Call) -> tuple[Diagnostic, ...]:
+    return cannot_move_problems(call)

@@ -122,6 +122,9 @@ JVECTOR_LENGTH = _code(
     "static")
 JOINT_LIMIT = _code(
     "joint-limit", "a JVector value lies outside the joint's limits", "static")
+COMPONENT_CANNOT_MOVE = _code(
+    "component-cannot-move", "a motion of a component without actuated joints (an SRDF "
+    "group of fixed, passive or virtual joints only)", "static")
 
 # names and definite assignment
 UNKNOWN_VARIABLE = _code(

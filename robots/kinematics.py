@@ -6,6 +6,12 @@ centre point frame (docs/language.md A4). Poses are 4x4 homogeneous matrices of 
 robot's base frame (the URDF root link), joint vectors are numpy arrays in the group's JVector
 order, SI units.
 
+Continuous joints (unbounded revolute, e.g. the PR2's forearm and wrist rolls) are one value,
+the angle, in a joint vector as in a JVector and in MoveIt; pinocchio represents them by two
+configuration values (cos, sin), which only this module sees: FK and IK work on angles and
+convert. An angle of a continuous joint is not wrapped (400 degrees is a turn and 40 more);
+the IK answers, for each continuous joint, the angle within half a turn of the seed's.
+
 Inverse kinematics (`ik`) is a damped least-squares (Levenberg-Marquardt) iteration on the
 6-D error [position; orientation], with the damping growing with the squared error so that
 it is Gauss-Newton near the solution; joint limits are respected by projecting every step
@@ -51,10 +57,15 @@ class IkResult:
     ok: bool
 
 
+class KinematicsError(ValueError):
+    """The kinematics of a group cannot be built; the message says why (for a diagnostic)."""
+
+
 class ChainKinematics:
     """FK and IK of one group's tool centre point; build once per group and reuse.
 
-    Raises ValueError for a group without a TCP, `RobotLoadError` if pinocchio rejects the
+    Raises `KinematicsError` for a group without a TCP or with a joint pinocchio models
+    otherwise than as one value (or one angle), `RobotLoadError` if pinocchio rejects the
     URDF (after the loader's own checks this should not happen).
 
     Not thread-safe (it keeps one pinocchio Data workspace); create one per thread.
@@ -78,9 +89,12 @@ class ChainKinematics:
         damping_gain: float = 0.01,
         max_step: float = 1.0,
     ) -> None:
-        g = robot.groups[group]
+        g = robot.groups.get(group)
+        if g is None:
+            raise KinematicsError(f"the robot has no group {group!r}")
         if g.tcp_link is None:
-            raise ValueError(f"group {group!r} has no tool centre point (not a single chain)")
+            raise KinematicsError(
+                f"group {group!r} has no tool centre point (it is not a single chain)")
         data, root = parse_xml_file(Path(robot.urdf_path))  # safe parse before pinocchio
         try:
             full = pin.buildModelFromXML(data.decode("utf-8", errors="replace"))
@@ -93,21 +107,51 @@ class ChainKinematics:
         q_ref = pin.neutral(full)
         for jid in range(1, full.njoints):
             name = full.names[jid]
-            if name in start and full.joints[jid].nq == 1:
-                q_ref[full.joints[jid].idx_q] = start[name]
+            if name in start:
+                _set_angle(q_ref, full.joints[jid], start[name])
         keep = set(g.joints)
+        missing = keep - set(full.names)
+        if missing:
+            raise KinematicsError(f"group {group!r}: pinocchio has no joint "
+                                  f"{', '.join(sorted(missing))}")
         lock = [jid for jid in range(1, full.njoints) if full.names[jid] not in keep]
-        self.model = pin.buildReducedModel(full, lock, q_ref) if lock else full
+        try:
+            self.model = pin.buildReducedModel(full, lock, q_ref) if lock else full
+        except (RuntimeError, ValueError):
+            # pinocchio cannot reduce some URDFs (a link with the name of a joint: ANYmal C):
+            # then the whole model is used, the other joints held at q_ref.
+            self.model = full
         self.data = self.model.createData()
-        order = [self.model.names[jid] for jid in range(1, self.model.njoints)]
-        if sorted(order) != sorted(g.joints) or self.model.nq != len(g.joints):
-            raise ValueError(f"group {group!r}: joints {g.joints} are not all 1-DoF URDF joints")
-        # pinocchio orders joints depth first, as the group does for a chain; map anyway.
-        self._perm = np.array([order.index(j) for j in g.joints])
+        self._q_base: FloatArray = (q_ref if self.model is full else pin.neutral(self.model))
+        # Joint vectors here are in "pin order": the group's joints sorted as pinocchio
+        # orders their velocities (one value per joint, the angle of a continuous one);
+        # `_perm` maps JVector order to it, `_columns` are their Jacobian columns.
+        index = {self.model.names[jid]: self.model.joints[jid]
+                 for jid in range(1, self.model.njoints)}
+        for name in g.joints:
+            if (index[name].nq, index[name].nv) not in ((1, 1), (2, 1)):
+                raise KinematicsError(f"group {group!r}: pinocchio models joint {name!r} with "
+                                      f"{index[name].nq} values; rdsl handles joints of one")
+        by_v = sorted(g.joints, key=lambda j: index[j].idx_v)
+        self._perm = np.array([by_v.index(j) for j in g.joints], dtype=np.intp)
+        self._columns = np.array([index[j].idx_v for j in by_v], dtype=np.intp)
+        self._all_columns = self.model.nv == len(g.joints)
+        plain = [k for k, j in enumerate(by_v) if index[j].nq == 1]
+        rolls = [k for k, j in enumerate(by_v) if index[j].nq == 2]
+        self._plain_v = np.array(plain, dtype=np.intp)
+        self._plain_q = np.array([index[by_v[k]].idx_q for k in plain], dtype=np.intp)
+        self._roll_v = np.array(rolls, dtype=np.intp)
+        self._roll_q = np.array([index[by_v[k]].idx_q for k in rolls], dtype=np.intp)
+        self._unwrapped = not rolls and self._all_columns  # configuration == joint vector
+        self.continuous: npt.NDArray[np.bool_] = np.array(
+            [index[j].nq == 2 for j in g.joints], dtype=bool)
+        """Per joint (JVector order): whether it is continuous (pinocchio's cos, sin)."""
+        if not self.model.existFrame(g.tcp_link, pin.FrameType.BODY):
+            raise KinematicsError(f"group {group!r}: pinocchio has no link {g.tcp_link!r}")
         self.group = group
         self.joint_names: tuple[str, ...] = g.joints
         self.tcp_link: str = g.tcp_link
-        self.frame_id = self.model.getFrameId(g.tcp_link)
+        self.frame_id = self.model.getFrameId(g.tcp_link, pin.FrameType.BODY)
         self.lower: FloatArray = np.array([robot.joints[j].lower for j in g.joints])
         self.upper: FloatArray = np.array([robot.joints[j].upper for j in g.joints])
         self.max_iterations = max_iterations
@@ -126,13 +170,27 @@ class ChainKinematics:
         return len(self.joint_names)
 
     def _to_pin(self, q: FloatArray) -> FloatArray:
+        """JVector order -> pin order (one value per joint)."""
         out = np.empty(self.dof)
         out[self._perm] = q
         return out
 
+    def configuration(self, v: FloatArray) -> FloatArray:
+        """Pinocchio's configuration vector for the group's joint values in pin order: the
+        values themselves, with (cos, sin) in place of the angle of a continuous joint, and
+        every other joint of the model (if any) at its start value."""
+        if self._unwrapped:
+            return v
+        out = self._q_base.copy()
+        out[self._plain_q] = v[self._plain_v]
+        angles = v[self._roll_v]
+        out[self._roll_q] = np.cos(angles)
+        out[self._roll_q + 1] = np.sin(angles)
+        return out
+
     def fk(self, q: Sequence[float] | FloatArray) -> FloatArray:
         """The TCP pose (4x4) in the base frame for joint values `q` (JVector order, SI)."""
-        qp = self._to_pin(np.asarray(q, dtype=float))
+        qp = self.configuration(self._to_pin(np.asarray(q, dtype=float)))
         pin.forwardKinematics(self.model, self.data, qp)
         pin.updateFramePlacement(self.model, self.data, self.frame_id)
         return np.array(self.data.oMf[self.frame_id].homogeneous)
@@ -175,7 +233,11 @@ class ChainKinematics:
             if result.ok:
                 break
         assert best is not None
-        return attrs.evolve(best, iterations=total)
+        q = best.q
+        if self.continuous.any():  # the turn of each continuous joint nearest the seed's
+            turns = np.round((q - seed_q) / (2.0 * math.pi))
+            q = np.where(self.continuous, q - 2.0 * math.pi * turns, q)
+        return attrs.evolve(best, q=q, iterations=total)
 
     def _solve(
         self, p_target: FloatArray, r_target: FloatArray, start: FloatArray, rest: FloatArray
@@ -188,8 +250,11 @@ class ChainKinematics:
         e = np.empty(6)
         best = (math.inf, math.inf, math.inf, q)  # (squared error, position, angle, q)
         stalled = 0
+        config = self.configuration
         for iteration in range(1, self.max_iterations + 1):
-            jac = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)
+            jac = pin.computeFrameJacobian(model, data, config(q), fid, pin.LOCAL_WORLD_ALIGNED)
+            if not self._all_columns:
+                jac = jac[:, self._columns]
             placement = data.oMf[fid]
             rot = placement.rotation
             e[:3] = p_target - placement.translation
@@ -225,6 +290,16 @@ class ChainKinematics:
             q = np.minimum(np.maximum(q + dq, lo), hi)
         _, pos_err, rot_err, q = best  # the closest configuration this attempt met
         return IkResult(q[perm], pos_err, rot_err, iteration, False)
+
+
+def _set_angle(q: FloatArray, joint: pin.JointModel, value: float) -> None:
+    """Write one joint's value into a full configuration vector: the value of a one-value
+    joint, (cos, sin) of a continuous one; other joints (planar, floating) keep theirs."""
+    if joint.nq == 1:
+        q[joint.idx_q] = value
+    elif joint.nq == 2 and joint.nv == 1:
+        q[joint.idx_q] = math.cos(value)
+        q[joint.idx_q + 1] = math.sin(value)
 
 
 def _step(jac: FloatArray, e: FloatArray, damping: float, pull: FloatArray) -> FloatArray:

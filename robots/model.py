@@ -56,6 +56,9 @@ class Group:
     - `is_chain`: the group is an SRDF chain or contains exactly one chain; such a group
       offers `moveTo(CVector)` (A7).
     - `states`: SRDF group_state name -> joint name -> value (SI).
+    - `other_joints`: the group's joints that a JVector does not set (fixed, mimic, passive
+      and the SRDF's virtual joints), in tree order. A group with `joints == ()` is a
+      component that cannot move (`can_move`); these say why.
     """
 
     name: str
@@ -66,6 +69,12 @@ class Group:
     tcp_link: str | None
     is_chain: bool
     states: dict[str, dict[str, float]]
+    other_joints: tuple[str, ...] = ()
+
+    @property
+    def can_move(self) -> bool:
+        """Whether the group has an actuated joint (a JVector of at least one value)."""
+        return bool(self.joints)
 
 
 @attrs.frozen
@@ -151,6 +160,19 @@ class RobotModel:
         if not found and name:
             raise KeyError(f"no group of robot {self.name!r} has a state {name!r}")
         return values
+
+    def why_not_actuated(self, joint: str) -> str:
+        """Why a joint of a group is not in its JVector, in a few words (for messages)."""
+        if any(v.name == joint for v in self.virtual_joints) and joint not in self.joints:
+            return "a virtual joint of the SRDF, and rdsl never moves the robot's base"
+        if joint in self.passive_joints:
+            return "passive"
+        found = self.joints.get(joint)
+        if found is None:
+            return "unknown"
+        if found.mimic is not None:
+            return f"a mimic of {found.mimic}"
+        return found.type  # fixed, floating or planar
 
     def joints_overlap(self, g1: str, g2: str) -> bool:
         """Whether two groups share an actuated joint (their motions never run together, A9)."""

@@ -7,6 +7,18 @@ mimic, not an SRDF passive joint) are a group's `joints`. Their order (the JVect
 for a group with subgroups, the subgroups' joints in the order the subgroups are listed,
 then the group's own further joints; otherwise URDF tree order, which is base to tip along a
 chain. Every name is checked; all problems are reported together.
+
+As in MoveIt (srdfdom and moveit_core's RobotModel):
+- the SRDF's own `virtual_joint`s are joints too: a group, a `passive_joint` and a
+  group_state may name one. rdsl never moves the robot's base (the URDF root link is the
+  fixed base frame), so a virtual joint is never actuated: a group of it alone (the PR2's
+  `base`) is a component that cannot move (its `other_joints` say why), and a state's
+  value for it is ignored, as is a state's value for a passive or mimic joint of the group
+  (MoveIt sets those; rdsl derives a mimic from its joint and never moves a passive one);
+- a group without `<chain>` and subgroups whose joints (those it lists and the parents of
+  the links it lists) all lie on one path from the root, with at least one actuated joint,
+  is a chain from the parent link of its first joint to the child link of its last one
+  (MoveIt's JointModelGroup computes `isChain()` so): it offers `moveTo(CVector)`.
 """
 
 from __future__ import annotations
@@ -22,6 +34,11 @@ from rdsl.robots.model import EndEffector, Group, Joint, RobotModel, VirtualJoin
 from rdsl.robots.srdf import SrdfDocument, SrdfGroup, SrdfName, SrdfStateValue, Where
 from rdsl.robots.urdf import UrdfDocument
 
+VIRTUAL_JOINT_TYPES = frozenset({"fixed", "floating", "planar"})
+"""The virtual joint types srdfdom accepts."""
+PINOCCHIO_ROOT_JOINT = "root_joint"
+"""The joint pinocchio adds for a free-flyer base; SRDFs written for pinocchio name it."""
+
 
 @attrs.frozen
 class _Parts:
@@ -31,6 +48,8 @@ class _Parts:
     links: tuple[str, ...]
     chains: tuple[tuple[str, str], ...]
     subgroups: tuple[str, ...]
+    other_joints: tuple[str, ...]
+    """The group's joints that are not actuated (fixed, mimic, passive, virtual)."""
 
 
 class _Resolver:
@@ -44,6 +63,7 @@ class _Resolver:
             j.child_link: i for i, j in enumerate(urdf.joints.values())
         }
         self.passive = {p.name for p in srdf.passive_joints}
+        self.virtual = {v.name: v for v in srdf.virtual_joints}
         self.declared = {g.name: g for g in srdf.groups}
         self.done: dict[str, _Parts] = {}
         self.active: list[str] = []
@@ -62,11 +82,20 @@ class _Resolver:
             return False
         return bool(ref.name)
 
-    def joint(self, ref: SrdfName, context: str) -> bool:
+    def joint(self, ref: SrdfName, context: str, virtual: bool = False) -> bool:
+        """Whether `ref` names a URDF joint (or, with `virtual`, a virtual joint of the
+        SRDF); else a diagnostic."""
+        if virtual and ref.name in self.virtual and ref.name not in self.urdf.joints:
+            return True
         if ref.name and ref.name not in self.urdf.joints:
+            hint = _suggest(ref.name, self.urdf.joints)
+            if ref.name == PINOCCHIO_ROOT_JOINT:
+                hint = (f"; {PINOCCHIO_ROOT_JOINT!r} is the name pinocchio gives the free-flyer "
+                        "joint it adds to a floating base: a MoveIt SRDF declares it as a "
+                        "<virtual_joint>")
             self.fail(ref.where, "robot-unknown-joint",
                       f"{context} names joint {ref.name!r}, which the URDF does not have"
-                      + _suggest(ref.name, self.urdf.joints))
+                      + hint)
             return False
         return bool(ref.name)
 
@@ -110,8 +139,13 @@ class _Resolver:
         all_joints: set[str] = set()
         own_links: set[str] = set()
         chains: list[tuple[str, str]] = []
+        virtual: list[str] = []
         for ref in g.joints:
-            if self.joint(ref, context):
+            if ref.name in self.virtual and ref.name not in self.urdf.joints:
+                virtual.append(ref.name)  # MoveIt adds its child link, rdsl never moves it
+                if self.virtual[ref.name].child_link in self.urdf.links:
+                    own_links.add(self.virtual[ref.name].child_link)
+            elif self.joint(ref, context):
                 all_joints.add(ref.name)
         for ref in g.links:
             if self.link(ref, context):
@@ -125,10 +159,15 @@ class _Resolver:
                 if path is not None:
                     all_joints.update(path)
                     own_chains.append((base.name, tip.name))
+        if not g.chains and not g.subgroups:
+            serial = self.serial_chain(all_joints)
+            if serial is not None:
+                own_chains.append(serial)
         own_links.update(self.urdf.joints[j].child_link for j in all_joints)
         joints: list[str] = []
         links: list[str] = []
         subgroups: list[str] = []
+        others: list[str] = []
         for ref in g.subgroups:
             if ref.name not in self.declared:
                 self.fail(ref.where, "robot-unknown-group",
@@ -140,13 +179,39 @@ class _Resolver:
                 continue
             subgroups.append(ref.name)
             joints.extend(j for j in sub.joints if j not in joints)
+            others.extend(j for j in sub.other_joints if j not in others)
             links.extend(k for k in sub.links if k not in links)
             chains.extend(c for c in sub.chains if c not in chains)
         ordered = sorted(all_joints, key=self.joint_rank.__getitem__)
         joints.extend(j for j in ordered if self.actuated(self.urdf.joints[j]) and j not in joints)
         links.extend(k for k in sorted(own_links, key=self.link_rank.__getitem__) if k not in links)
         chains.extend(c for c in own_chains if c not in chains)
-        return _Parts(tuple(joints), tuple(links), tuple(chains), tuple(subgroups))
+        others.extend(j for j in [*virtual, *ordered]
+                      if j not in joints and j not in others
+                      and (j in self.virtual or not self.actuated(self.urdf.joints[j])))
+        return _Parts(tuple(joints), tuple(links), tuple(chains), tuple(subgroups),
+                      tuple(others))
+
+    def serial_chain(self, joints: set[str]) -> tuple[str, str] | None:
+        """(base, tip) if these URDF joints lie on one path from the root and one of them
+        is actuated (MoveIt's `isChain()`); else None. Base: the parent link of the first
+        joint; tip: the child link of the last."""
+        ordered = sorted(joints, key=self.joint_rank.__getitem__)
+        if not any(self.actuated(self.urdf.joints[j]) for j in ordered):
+            return None
+        for upper, lower in zip(ordered, ordered[1:], strict=False):
+            if upper not in self.ancestors(lower):
+                return None
+        return (self.urdf.joints[ordered[0]].parent_link, self.urdf.joints[ordered[-1]].child_link)
+
+    def ancestors(self, joint: str) -> set[str]:
+        """The joints on the path from the root to `joint`'s parent link."""
+        found: set[str] = set()
+        above = self.parent_joint.get(self.urdf.joints[joint].parent_link)
+        while above is not None and above not in found:
+            found.add(above)
+            above = self.parent_joint.get(self.urdf.joints[above].parent_link)
+        return found
 
     def states(self, parts: dict[str, _Parts]) -> dict[str, dict[str, dict[str, float]]]:
         result: dict[str, dict[str, dict[str, float]]] = {name: {} for name in parts}
@@ -159,11 +224,16 @@ class _Resolver:
             if state.group not in parts or state.group in self.broken:
                 continue
             wanted = parts[state.group].joints
+            ignored = {j for j in parts[state.group].other_joints
+                       if j in self.passive or j in self.virtual
+                       or (j in self.urdf.joints and self.urdf.joints[j].mimic is not None)}
             values: dict[str, float] = {}
             for v in state.values:
                 label = f"group_state {state.name!r} of {state.group!r}"
-                if not self.joint(SrdfName(v.joint, v.where), label):
+                if not self.joint(SrdfName(v.joint, v.where), label, virtual=True):
                     continue
+                if v.joint in ignored:
+                    continue  # a passive, virtual or mimic joint of the group: not set by rdsl
                 if v.joint not in wanted:
                     self.fail(v.where, "robot-state-joint",
                               f"{label} sets joint {v.joint!r}, which is not an actuated joint "
@@ -227,8 +297,15 @@ def resolve_model(
     effectors = r.effectors()
     for v in srdf.virtual_joints:
         r.link(SrdfName(v.child_link, v.where), f"virtual_joint {v.name!r}")
+        if v.type and v.type not in VIRTUAL_JOINT_TYPES:
+            r.fail(v.where, "robot-srdf",
+                   f"virtual_joint {v.name!r} has type {v.type!r}; MoveIt knows "
+                   + ", ".join(sorted(VIRTUAL_JOINT_TYPES)))
+        if v.name in urdf.joints:
+            r.fail(v.where, "robot-srdf",
+                   f"virtual_joint {v.name!r} has the name of a joint of the URDF")
     for passive in srdf.passive_joints:
-        r.joint(passive, "passive_joint")
+        r.joint(passive, "passive_joint", virtual=True)
     disabled: set[frozenset[str]] = set()
     for d in srdf.disabled_collisions:
         a = r.link(SrdfName(d.link1, d.where), "disable_collisions")
@@ -248,7 +325,7 @@ def resolve_model(
         if tcp is None and len(p.chains) == 1:
             tcp = p.chains[0][1]
         groups[name] = Group(name, p.joints, p.links, p.chains, p.subgroups, tcp,
-                             len(p.chains) == 1, states[name])
+                             len(p.chains) == 1, states[name], p.other_joints)
     return RobotModel(
         name=srdf.name or urdf.name,
         urdf_path=urdf.file,

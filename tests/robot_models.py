@@ -16,5 +16,10 @@ from rdsl.robots.model import RobotModel
 
 @cache
 def model(name: str) -> RobotModel:
-    """The library robot `name` ("yumi" or "panda"), loaded on first use."""
+    """The library robot `name` ("yumi" or "panda"), loaded on first use; "pr2" is the PR2
+    of the test dependency example-robot-data (its MoveIt SRDF `pr2_manipulation.srdf`)."""
+    if name == "pr2":
+        from tests.robots.example_robot_data import pr2
+
+        return pr2()
     return load_robot(name)

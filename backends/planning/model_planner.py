@@ -33,7 +33,8 @@ from rdsl.backends.planning.planner import (
 from rdsl.backends.planning.trajectory import TrajectoryError, rest_to_rest_duration
 from rdsl.ir.poses import cvector_to_matrix
 from rdsl.ir.vectors import CVectorValue, JVectorValue
-from rdsl.robots.kinematics import ChainKinematics
+from rdsl.robots.errors import RobotLoadError
+from rdsl.robots.kinematics import ChainKinematics, KinematicsError
 from rdsl.robots.limits import JointLimits, joint_limits
 from rdsl.robots.model import RobotModel
 
@@ -62,10 +63,20 @@ class ModelPlanner:
         return "model"
 
     def kinematics(self, group: str) -> ChainKinematics:
-        """The FK/IK of a group's TCP, built on first use and kept for the planner's life."""
+        """The FK/IK of a group's TCP, built on first use and kept for the planner's life.
+
+        A group whose kinematics cannot be built (pinocchio rejects the URDF or models a
+        joint otherwise than rdsl can) is a PlanningError that says why, not a traceback.
+        """
         found = self._kinematics.get(group)
         if found is None:
-            found = self._kinematics[group] = ChainKinematics(self.model, group)
+            try:
+                found = ChainKinematics(self.model, group)
+            except KinematicsError as err:
+                raise PlanningError(f"no kinematics for {group}: {err}") from None
+            except RobotLoadError as err:
+                raise PlanningError(f"no kinematics for {group}: {err}") from None
+            self._kinematics[group] = found
         return found
 
     def _start_of(self, request: PlanRequest) -> tuple[float, ...]:

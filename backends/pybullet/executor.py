@@ -41,6 +41,7 @@ import numpy.typing as npt
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.backends.errors import RunError, RunInterrupted, run_error
 from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
+from rdsl.backends.planning.planner import PlanningError
 from rdsl.backends.planning.trajectory import JointTrajectory, trajectory_for
 from rdsl.backends.pybullet.simulator import (
     CollisionChecker,
@@ -185,7 +186,10 @@ class _Execution:
         group = self.model.groups.get(plan.component)
         if group is None or group.tcp_link is None or not group.is_chain:
             return None
-        kin = self.planner.kinematics(plan.component)
+        try:
+            kin = self.planner.kinematics(plan.component)
+        except PlanningError:  # no kinematics for it (a planned CVector motion reports why)
+            return None
         return matrix_to_si(kin.fk(kin.joint_vector(positions)))
 
     # --- collisions ----------------------------------------------------------------------

@@ -26,14 +26,18 @@ import ctypes
 import itertools
 import os
 import sys
+import tempfile
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
+from pathlib import Path
 from types import TracebackType
 
 import attrs
 import numpy as np
 import numpy.typing as npt
 
+from rdsl.robots.errors import RobotLoadError
+from rdsl.robots.meshes import urdf_with_resolved_meshes
 from rdsl.robots.model import RobotModel
 
 TIME_STEP = 1.0 / 240.0
@@ -108,13 +112,37 @@ with _quiet(2):  # importing PyBullet prints "pybullet build time: ..." on stder
 
 def _load(model: RobotModel, client: int, flags: int = 0) -> tuple[int, dict[str, int],
                                                                   dict[int, str]]:
-    """Load the robot; return its body, joint name -> index, link index -> link name."""
+    """Load the robot; return its body, joint name -> index, link index -> link name.
+
+    Mesh names are resolved by rdsl (`rdsl.robots.meshes`: `package://` URIs next to the
+    URDF): for a URDF with `package://` or `file://` names PyBullet loads a copy that names
+    the files found, and a mesh that is not found is a PyBulletError naming its line
+    (PyBullet itself says only "Cannot load URDF file")."""
     try:
-        with _quiet():
-            body = pybullet.loadURDF(model.urdf_path, useFixedBase=True, flags=flags,
+        resolved = urdf_with_resolved_meshes(Path(model.urdf_path))
+    except RobotLoadError as err:
+        raise PyBulletError(str(err)) from None
+    missing = resolved.missing
+    # Only file names relative to the URDF: PyBullet reads the file itself.
+    copied = resolved.text if resolved.needs_copy else None
+    if missing:
+        first = missing[0]
+        more = f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""
+        raise PyBulletError(f"{model.urdf_path}:{first.line}:{first.col}: mesh {first.uri!r} "
+                            f"not found next to the URDF{more}")
+    try:
+        with tempfile.TemporaryDirectory(prefix="rdsl-urdf-") as folder, _quiet():
+            path = model.urdf_path
+            if copied is not None:  # the copy lives as long as PyBullet reads it
+                path = str(Path(folder) / Path(model.urdf_path).name)
+                Path(path).write_text(copied, encoding="utf-8")
+            body = pybullet.loadURDF(path, useFixedBase=True, flags=flags,
                                      physicsClientId=client)
     except pybullet.error as err:
         raise PyBulletError(f"{model.urdf_path}: PyBullet cannot load the URDF ({err})") from None
+    except OSError as err:
+        raise PyBulletError(f"cannot write a copy of {model.urdf_path} for PyBullet: "
+                            f"{err.strerror or err}") from None
     joints: dict[str, int] = {}
     links: dict[int, str] = {-1: model.base_link}
     for i in range(pybullet.getNumJoints(body, physicsClientId=client)):
@@ -140,7 +168,6 @@ def _use_model_limits(model: RobotModel, body: int, index: int, name: str,
     if max(abs(joint.lower - in_file[0]), abs(joint.upper - in_file[1])) > 1e-9:
         pybullet.changeDynamics(body, index, jointLowerLimit=joint.lower,
                                 jointUpperLimit=joint.upper, physicsClientId=client)
-
 
 
 class Simulation:
