@@ -69,7 +69,7 @@ int passes = 2
 
 # Joint targets within the YuMi's arm limits (degrees): seven joints per arm.
 ARM_JOINTS = (
-    "<0, -130, 30, 0, 40, 0, 135>",
+    "<0, -130, 135, 30, 0, 40, 0>",
     "<10, -110, 25, -20, 35, 15, 90>",
     "<-15, -120, 40, 10, 50, -5, 120>",
 )

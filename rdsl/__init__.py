@@ -4,7 +4,7 @@ The public Python API (`check`, `check_source`, `check_file`, `resolve_robot`) l
 `rdsl.api` and is re-exported here lazily, so `import rdsl` stays cheap for the command line.
 
     >>> import rdsl
-    >>> rdsl.check("left_arm.moveTo(<0, -130, 30, 0, 40, 0, 135>)", robot="yumi")
+    >>> rdsl.check("left_arm.moveTo(<0, -130, 135, 30, 0, 40, 0>)", robot="yumi")
     []
 """
 

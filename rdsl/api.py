@@ -1,7 +1,7 @@
 """The public Python API: check a program against a robot, from text or from a file.
 
     >>> import rdsl
-    >>> [d.code for d in rdsl.check("left_arm.moveTo(<0, -130, 30, 0, 40, 0, 135>)")]
+    >>> [d.code for d in rdsl.check("left_arm.moveTo(<0, -130, 135, 30, 0, 40, 0>)")]
     []
 """
 

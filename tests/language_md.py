@@ -26,5 +26,5 @@ right_gripper.close()
 sync [left_arm left_gripper right_arm right_gripper]
 repeat (3)
     left_arm.moveTo(above)
-    right_arm.moveTo(<0, -130, 30, 0, 40, 0, 135>)
+    right_arm.moveTo(<0, -130, -135, 30, 0, 40, 0>)   // joint order 1, 2, 7, 3, 4, 5, 6
 """

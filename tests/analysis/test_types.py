@@ -18,7 +18,7 @@ from tests.analysis.helpers import checked
 from tests.robot_models import model
 
 PRELUDE = ("CVector a = [0.4, 0.2, 0.25, 180, 0, 90]\n"
-           "JVector q = <0, -130, 30, 0, 40, 0, 135>\n"
+           "JVector q = <0, -130, 135, 30, 0, 40, 0>\n"
            "Transformation t = MirrorY\n"
            "int n = 3\n"
            "float f = 1.5\n")

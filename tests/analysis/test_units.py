@@ -38,7 +38,7 @@ def test_a_unit_of_the_other_kind_in_a_known_slot_is_an_error(statement: str,
     "float x = 1 m + 2 mm",
     "float d = 5 cm\nd = 1 deg\nCVector x = [0, 0, 0, d, 0, 0]",  # assigned: kind unknown
     "JVector j = <1 mm, 2 deg>",                                   # no receiver: slots unknown
-    "left_arm.moveTo(<0 deg, -130, 30, 0, 40, 0, 2 rad>)",
+    "left_arm.moveTo(<0 deg, -130, 2 rad, 30, 0, 40, 0>)",
 ])
 def test_units_that_fit_or_slots_that_are_unknown_are_accepted(statement: str) -> None:
     _, diagnostics = checked(statement + "\n")

@@ -29,6 +29,6 @@ def test_console_script_runs():
 def test_public_api_check_returns_diagnostics():
     import rdsl
 
-    assert rdsl.check("left_arm.moveTo(<0, -130, 30, 0, 40, 0, 135>)\n") == []
+    assert rdsl.check("left_arm.moveTo(<0, -130, 135, 30, 0, 40, 0>)\n") == []
     (problem,) = rdsl.check("left_arm.moveTo(targt)\n")
     assert (problem.code, problem.span.line, problem.span.col) == ("unknown-variable", 1, 17)

@@ -10,7 +10,7 @@ import pytest
 from rdsl.cli import main
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-GOOD = "left_arm.moveTo(<0, -130, 30, 0, 40, 0, 135>)\n"
+GOOD = "left_arm.moveTo(<0, -130, 135, 30, 0, 40, 0>)\n"
 BAD = "CVector p = [1, 2, 3]\nleft_arm.moveTo(q)\n"
 
 
@@ -100,7 +100,7 @@ def test_run_trace_backend_writes_trace_and_timeline(tmp_path, capsys):
 
 def test_run_time_error_exits_1_with_the_trace_so_far(tmp_path, capsys):
     program = write(tmp_path, "void go(float a)\n"
-                              "    left_arm.moveTo(<a, -130, 30, 0, 40, 0, 135>)\n"
+                              "    left_arm.moveTo(<a, -130, 135, 30, 0, 40, 0>)\n"
                               "go(10)\ngo(500)\n")
     trace_path = tmp_path / "t.json"
     code = main(["run", str(program), "--backend", "trace", "--time-model", "unit",

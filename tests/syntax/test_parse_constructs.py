@@ -203,7 +203,7 @@ def test_transformation_literals(source: str, tree: str) -> None:
     ("[1\n   2\n 3]", "(CVectorLit [1 2 3])"),
     ("[0,1.5,0,0,0,0]*height", "(Mul (CVectorLit [0 1.5 0 0 0 0]) height)"),
     ("<1 2 3>", "(JVectorLit [1 2 3])"),
-    ("<0, -130, 30, 0, 40, 0, 135>", "(JVectorLit [0 (Neg 130) 30 0 40 0 135])"),
+    ("<0, -130, 135, 30, 0, 40, 0>", "(JVectorLit [0 (Neg 130) 135 30 0 40 0])"),
     ("<1.57 rad, -90 deg, 0.02 m>", "(JVectorLit [1.57rad (Neg 90deg) 0.02m])"),
     ("<a (b + 1) -2>", "(JVectorLit [a (Add b 1) (Neg 2)])"),
     ("<1\n 2>", "(JVectorLit [1 2])"),

@@ -35,7 +35,7 @@ def test_language_md_example() -> None:
         "(CallStmt (Call close @right_gripper []))",
         "(Sync [@left_arm @left_gripper @right_arm @right_gripper])",
         "(Repeat 3 (Block [(CallStmt (Call moveTo @left_arm [above])) "
-        "(CallStmt (Call moveTo @right_arm [(JVectorLit [0 (Neg 130) 30 0 40 0 135])]))]))",
+        "(CallStmt (Call moveTo @right_arm [(JVectorLit [0 (Neg 130) (Neg 135) 30 0 40 0])]))]))",
     ]
 
 

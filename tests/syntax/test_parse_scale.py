@@ -17,7 +17,7 @@ void Arm.reach{i}(CVector at, float h)
         MirrorY
             Arm.moveTo(at)
     transform (RotateY 45 << Scale 0.5)
-        Arm.moveTo(<0, -130, 30, 0, 40, 0, 135>)
+        Arm.moveTo(<0, -130, 135, 30, 0, 40, 0>)
 sync [left_arm right_arm]
 """
 

@@ -67,7 +67,7 @@ def _error_program(kind: str) -> ir.Program:
                        repeat(var("n", "int", 2, line=3), move("left_arm", A, 4), line=3))
     if kind == "joint-limit":
         return program(move("right_arm", A, 1),
-                       move("left_arm", jv(0, -130, 30, 0, 40, 0, 999), 2))
+                       move("left_arm", jv(0, -130, 135, 30, 0, 40, 999), 2))
     if kind == "read-before-assignment":  # a global read by a function called before it is set
         reach = function("reach()", None, (), "void", move("left_arm", var("g", "CVector", 3, 5),
                                                            5, 3), line=4)
@@ -126,7 +126,7 @@ def test_errors_are_reported_like_python(yumi: RobotModel, tmp_path: Path,
     assert isinstance(cpp, Outcome) and cpp.error is not None
     file, line, col, code, message = cpp.error
     assert (file, line, col, code) == ("test.rdsl", 2, 1, "joint-limit")
-    assert message.startswith("left_arm.moveTo(<0 -130 30 0 40 0 999>): joint 7 of left_arm")
+    assert message.startswith("left_arm.moveTo(<0 -130 135 30 0 40 999>): joint 7 of left_arm")
 
 
 def test_a_very_deep_expression_is_written_flat_and_runs(yumi: RobotModel, tmp_path: Path,

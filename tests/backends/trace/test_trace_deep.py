@@ -43,7 +43,7 @@ from tests.backends.trace_builders import (
 def test_a_3000_term_sum_from_source_runs(yumi: RobotModel, tmp_path: Path) -> None:
     source = tmp_path / "deep.rdsl"
     source.write_text("void f(float a)\n    left_arm.moveTo(<(a" + " + a" * 3000
-                      + "), -130, 30, 0, 40, 0, 135>)\nf(0.001)\n")
+                      + "), -130, 135, 30, 0, 40, 0>)\nf(0.001)\n")
     _, lowered = compile_program(source, yumi)
     assert lowered is not None
     result = run_trace(lowered, unit_planner_for(yumi), start_joints=yumi.start_configuration())

@@ -63,7 +63,11 @@ def test_language_example_mirrored_targets(tmp_path: Path, yumi: RobotModel) -> 
     # the JVector is in the YuMi's chain order 1, 2, 7, 3, 4, 5, 6, converted to radians
     right = motions[9].target_joints
     assert right is not None
-    np.testing.assert_allclose(right, np.radians([0, -130, 30, 0, 40, 0, 135]), atol=1e-12)
+    np.testing.assert_allclose(right, np.radians([0, -130, -135, 30, 0, 40, 0]), atol=1e-12)
+    # ... and it is the right arm's `home` (the SRDF stores it rounded to 1e-6 rad)
+    home = yumi.groups["right_arm"].states["home"]
+    np.testing.assert_allclose(right, [home[j] for j in yumi.groups["right_arm"].joints],
+                               atol=1e-6)
     # named states come from the SRDF
     assert motions[0].target_joints == (yumi.groups["left_gripper"].states["open"]
                                         ["gripper_l_joint"],)

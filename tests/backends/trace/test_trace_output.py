@@ -43,7 +43,7 @@ def sample() -> Trace:
     prog = program(
         state("left_gripper", "open", 1),
         move("left_arm", cv(0.4, 0.2, 0.25, 180, 0, 90), 2),
-        move("right_arm", jv(0, -130, 30, 0, 40, 0, 135), 3),
+        move("right_arm", jv(0, -130, -135, 30, 0, 40, 0), 3),
         sync("left_arm", "left_gripper", "right_arm", line=4),
         repeat(num(2), move("both_arms", jv(*[0] * 14), 6), line=5),
     )

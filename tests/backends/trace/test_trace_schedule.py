@@ -17,7 +17,7 @@ from tests.backends.trace_builders import (
     unit_planner,
 )
 
-HOME = jv(0, -130, 30, 0, 40, 0, 135)
+HOME = jv(0, -130, 135, 30, 0, 40, 0)  # the left arm's home, joint order 1, 2, 7, 3, 4, 5, 6
 A = cv(0.4, 0.2, 0.25, 180, 0, 90)
 B = cv(0.4, -0.2, 0.25, 180, 0, -90)
 
