@@ -109,6 +109,8 @@ def chain_source(model: RobotModel, chain: KinematicChain) -> list[str]:
             f"    chain.tcp_translation = {_doubles(chain.tcp_translation)};",
             f"    chain.lower = {_doubles(chain.lower)};",
             f"    chain.upper = {_doubles(chain.upper)};",
+            "    chain.continuous = {" + ", ".join(
+                "true" if c else "false" for c in chain.continuous) + "};",
             "    chain.rest_on_path = {" + ", ".join(
                 "true" if j in on_path else "false" for j in group.joints) + "};",
             f"    chain.max_iterations = {chain.max_iterations};",

@@ -25,7 +25,8 @@ import numpy as np
 from rdsl.backends.planning.planner import PlanningError, PlanRequest
 from rdsl.ir.poses import cvector_to_matrix
 from rdsl.ir.vectors import CVectorValue
-from rdsl.robots.kinematics import ChainKinematics
+from rdsl.robots.errors import RobotLoadError
+from rdsl.robots.kinematics import ChainKinematics, KinematicsError
 from rdsl.robots.model import RobotModel
 
 
@@ -58,10 +59,18 @@ class CartesianSolver:
         self._kinematics: dict[str, ChainKinematics] = {}
 
     def kinematics(self, group: str) -> ChainKinematics:
-        """The FK/IK of a group's TCP, built on first use and kept for the solver's life."""
+        """The FK/IK of a group's TCP, built on first use and kept for the solver's life.
+
+        A group whose kinematics cannot be built (pinocchio rejects the URDF or models a
+        joint otherwise than rdsl can) is a PlanningError that says why, not a traceback.
+        """
         found = self._kinematics.get(group)
         if found is None:
-            found = self._kinematics[group] = ChainKinematics(self.model, group)
+            try:
+                found = ChainKinematics(self.model, group)
+            except (KinematicsError, RobotLoadError) as err:
+                raise PlanningError(f"no kinematics for {group}: {err}") from None
+            self._kinematics[group] = found
         return found
 
     def start_of(self, request: PlanRequest) -> tuple[float, ...]:

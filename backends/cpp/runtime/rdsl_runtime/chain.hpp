@@ -34,6 +34,7 @@ struct Chain {
   std::vector<double> lower;          // JVector order, SI (+-infinity: unbounded)
   std::vector<double> upper;
   std::vector<std::vector<double>> restart_seeds;  // JVector order, tried in this order
+  std::vector<bool> continuous;       // JVector order: unbounded revolute (no wrapping)
   std::vector<bool> rest_on_path;     // JVector order: pulled toward the start state
   int max_iterations = 80;
   double pull_gain = 0.02;

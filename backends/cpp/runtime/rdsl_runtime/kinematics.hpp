@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "rdsl_runtime/chain.hpp"
+#include "rdsl_runtime/transformation.hpp"  // kPi
 
 namespace rdsl_rt {
 
@@ -224,6 +225,14 @@ class ChainSolver {
         have = true;
       }
       if (result.ok) break;
+    }
+    // A continuous joint's answer is the turn nearest the seed's (as ChainKinematics.ik:
+    // numpy's round is to the nearest even integer on ties, as nearbyint by default).
+    for (std::size_t k = 0; k < best.q.size() && k < chain_.continuous.size(); ++k) {
+      if (chain_.continuous[k]) {
+        const double turns = std::nearbyint((best.q[k] - seed_q[k]) / (2.0 * kPi));
+        best.q[k] -= 2.0 * kPi * turns;
+      }
     }
     return best;
   }
