@@ -106,9 +106,12 @@ def test_joints_that_branch_or_do_not_move_are_no_chain(rover: RobotModel) -> No
 
 
 def test_a_chain_of_joints_offers_cartesian_motions(rover: RobotModel) -> None:
-    result = check_source("arm.moveTo([0.1, 0, 0.2, 0, 0, 0])\narm.moveTo(<10, 20, 400>)\n"
-                          "hand.moveTo([0.1, 0, 0.2, 0, 0, 0])\n", rover, "p.rdsl")
+    # within the arm's reach (0.1 m around j1): the check does not refuse the target
+    result = check_source("arm.moveTo([0.05, 0, 0.05, 0, 0, 0])\narm.moveTo(<10, 20, 400>)\n"
+                          "hand.moveTo([0.05, 0, 0.05, 0, 0, 0])\n", rover, "p.rdsl")
     assert [(d.span.line, d.code) for d in result.diagnostics] == [(3, "no-matching-overload")]
+    far = check_source("arm.moveTo([0.1, 0, 0.2, 0, 0, 0])\n", rover, "p.rdsl")
+    assert [d.code for d in far.diagnostics] == ["unreachable-pose"]  # a chain, so checked
 
 
 def test_a_motion_of_a_group_that_cannot_move_is_reported_at_the_call(
