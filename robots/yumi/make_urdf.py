@@ -14,6 +14,7 @@ that PyBullet can simulate it.
 
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 from pathlib import Path
@@ -172,8 +173,15 @@ def urdf_text() -> str:
 
 
 def main(argv: list[str]) -> int:
-    if len(argv) > 1:
-        Path(argv[1]).write_text(urdf_text(), encoding="utf-8")
+    """`python make_urdf.py [OUT.urdf]`: write the URDF to OUT.urdf, or, without an argument,
+    regenerate the checked-in yumi.urdf and the disabled collision pairs of yumi.srdf."""
+    parser = argparse.ArgumentParser(prog="make_urdf.py", description=main.__doc__)
+    parser.add_argument("output", nargs="?", type=Path,
+                        help="where to write the URDF (default: the checked-in yumi.urdf, "
+                        "and then yumi.srdf's disable_collisions are recomputed)")
+    args = parser.parse_args(argv[1:])
+    if args.output is not None:
+        args.output.write_text(urdf_text(), encoding="utf-8")
         return 0
     urdf = Path(__file__).with_name("yumi.urdf")
     urdf.write_text(urdf_text(), encoding="utf-8")

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import importlib.util
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -119,6 +121,14 @@ def test_checked_in_urdf_is_the_generated_one() -> None:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     assert module.urdf_text() == Path(urdf).read_text(encoding="utf-8")
+
+
+def test_generator_help_writes_no_file(tmp_path: Path) -> None:
+    urdf, _ = robot_files("yumi")
+    ran = subprocess.run([sys.executable, str(urdf.with_name("make_urdf.py")), "--help"],
+                         capture_output=True, text=True, cwd=tmp_path, timeout=60)
+    assert ran.returncode == 0 and "usage: make_urdf.py" in ran.stdout
+    assert list(tmp_path.iterdir()) == []  # once, "--help" was taken as the output file
 
 
 def test_tcp_is_between_the_finger_tips(left_arm: ChainKinematics, yumi: RobotModel) -> None:
