@@ -175,6 +175,18 @@ BAD_CHARACTER = _code(
 BAD_NUMBER = _code(
     "bad-number", "digits followed by something that makes no number", "static")
 BAD_ENCODING = _code("bad-encoding", "the source is not valid UTF-8", "static")
+BAD_ESCAPE = _code(
+    "bad-escape", "a backslash in a string literal that starts no escape", "static")
+UNTERMINATED_STRING = _code(
+    "unterminated-string", "a string literal not closed on its line", "static")
+CHAINED_COMPARISON = _code(
+    "chained-comparison", "comparisons chained without `&&` (`a < b < c`)", "static")
+PART_B_KEYWORD = _code(
+    "part-b-keyword", "a Part B keyword used as a name in a Part A program", "static")
+# TEMPORARY (issue 11): removed when the Part B analyses exist (analysis/part_b_pending.py).
+PART_B_NOT_YET = _code(
+    "part-b-not-yet", "a Part B construct that analysis does not check yet (temporary)",
+    "static")
 
 # --- static: the input and the command line -----------------------------------------------
 

@@ -10,6 +10,9 @@ zero-width point where they would be when empty; `Program` covers the whole file
 Binary operators arrive as a flat chain `[operand, op, operand, op, ...]` (an expression
 without operators is just its operand) and are grouped by
 `PRECEDENCE` with an explicit operator stack (never recursion: a 100,000-term sum is fine).
+
+The one error the grammar lets through on purpose, a chained comparison `a < b < c`, is
+collected in `diagnostics`; the parser then reports it and returns no tree.
 """
 
 from __future__ import annotations
@@ -19,18 +22,29 @@ from typing import Any, Final
 
 from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.node import Node
-from rdsl.ast_spec.source import Span
+from rdsl.ast_spec.source import Diagnostic, Span, error
 from rdsl.syntax.lexer import Token, is_int_text
 
-#: Binary operators by token type: (precedence, node class); higher binds tighter, all are
-#: left-associative (docs/language.md A2).
+#: Binary operators by token type: (precedence, node class); higher binds tighter
+#: (docs/language.md A2, B1). All are left-associative except the comparisons
+#: (`COMPARISON`), which do not associate: `a < b < c` is `chained-comparison`.
 PRECEDENCE: Final[dict[str, tuple[int, type[ast.Binary]]]] = {
-    "COMPOSE": (1, ast.Compose),
-    "PLUS": (2, ast.Add),
-    "MINUS": (2, ast.Sub),
-    "STAR": (3, ast.Mul),
-    "SLASH": (3, ast.Div),
+    "OR": (1, ast.Or),
+    "AND": (2, ast.And),
+    "EQEQ": (3, ast.Eq),
+    "NE": (3, ast.Ne),
+    "LT": (3, ast.Lt),
+    "LE": (3, ast.Le),
+    "GT": (3, ast.Gt),
+    "GE": (3, ast.Ge),
+    "COMPOSE": (4, ast.Compose),
+    "PLUS": (5, ast.Add),
+    "MINUS": (5, ast.Sub),
+    "STAR": (6, ast.Mul),
+    "SLASH": (6, ast.Div),
 }
+#: The precedence level of the non-associative comparisons.
+COMPARISON: Final = 3
 
 _ROTATIONS: Final[dict[str, type[ast.RotateLit]]] = {
     "RotateX": ast.RotateXLit, "RotateY": ast.RotateYLit, "RotateZ": ast.RotateZLit}
@@ -46,6 +60,7 @@ class Builder:
     def __init__(self, filename: str, text: str) -> None:
         self.filename = filename
         self.text = text
+        self.diagnostics: list[Diagnostic] = []
 
     def callback(self, name: str) -> Callable[[Values], Any]:
         """The method building production `name` (a rule name or alias of `rdsl.lark`)."""
@@ -75,6 +90,11 @@ class Builder:
 
     def point_after(self, tok: Token) -> Span:
         return Span(self.filename, tok.end_line, tok.end_column, tok.end_line, tok.end_column)
+
+    def point_after_node(self, node: Node) -> Span:
+        assert node.span is not None
+        return Span(self.filename, node.span.end_line, node.span.end_col, node.span.end_line,
+                    node.span.end_col)
 
     def point_at(self, tok: Token) -> Span:
         return Span(self.filename, tok.line, tok.column, tok.line, tok.column)
@@ -149,6 +169,17 @@ class Builder:
         tok: Token = s[0]
         return ast.TypeUse(tok.value, span=self.tok_span(tok))
 
+    def p_component_type(self, s: Values) -> ast.ComponentTypeUse:  # NAME
+        tok: Token = s[0]
+        span = self.tok_span(tok)
+        return ast.ComponentTypeUse(tok.value, ast.CompUse(tok.value, span=span), span=span)
+
+    def p_jvector_type(self, s: Values) -> ast.JVectorTypeUse:  # JVECTOR < NAME >
+        keyword, _, name, closer = s
+        return ast.JVectorTypeUse(keyword.value,
+                                  ast.CompUse(name.value, span=self.tok_span(name)),
+                                  span=self.span_of(keyword, closer))
+
     def p_var_decl(self, s: Values) -> ast.VarDecl:  # type NAME
         type_use, name = s
         node = ast.VarDecl(type_use, name.value, None, span=self.span_of(type_use, name))
@@ -178,6 +209,71 @@ class Builder:
         comps = [ast.CompUse(n.value, span=self.tok_span(n)) for n in names]
         node = ast.Sync(comps, span=self.span_of(s[0], s[3]))
         node.component_list.span = self.items_span(comps, self.point_after(s[1]))
+        return node
+
+    def comp_list(self, names: list[Token]) -> list[ast.CompUse]:
+        """The `CompUse` of each name of a component list (`sync`, `together`)."""
+        return [ast.CompUse(n.value, span=self.tok_span(n)) for n in names]
+
+    def p_sync_all(self, s: Values) -> ast.SyncAll:  # SYNC
+        return ast.SyncAll(span=self.tok_span(s[0]))
+
+    def p_sync_after(self, s: Values) -> ast.SyncAfter:  # SYNC [ names ] AFTER [ names ]
+        held = self.comp_list(s[2])
+        after = self.comp_list(s[6])
+        node = ast.SyncAfter(held, after, span=self.span_of(s[0], s[7]))
+        node.component_list.span = self.items_span(held, self.point_after(s[1]))
+        node.after_list.span = self.items_span(after, self.point_after(s[5]))
+        return node
+
+    def p_if_then(self, s: Values) -> ast.If:  # IF expr block
+        keyword, cond, then = s
+        node = ast.If(cond, then, None, span=self.span_of(keyword, then))
+        self.set_opt_span(node, 2, self.point_after_node(then))
+        return node
+
+    def p_if_else(self, s: Values) -> ast.If:  # IF expr block ELSE block
+        keyword, cond, then, _, other = s
+        node = ast.If(cond, then, other, span=self.span_of(keyword, other))
+        self.set_opt_span(node, 2, other.span)
+        return node
+
+    def p_if_else_if(self, s: Values) -> ast.If:  # IF expr block ELSE if_stmt
+        keyword, cond, then, _, chain = s
+        other = ast.Block([chain], span=chain.span)
+        other.stmt_list.span = chain.span
+        node = ast.If(cond, then, other, span=self.span_of(keyword, chain))
+        self.set_opt_span(node, 2, other.span)
+        return node
+
+    def p_while_stmt(self, s: Values) -> ast.While:  # WHILE expr block
+        keyword, cond, body = s
+        return ast.While(cond, body, span=self.span_of(keyword, body))
+
+    def p_follows(self, s: Values) -> ast.Follows:  # NAME FOLLOWS NAME block
+        follower, _, master, body = s
+        return ast.Follows(ast.CompUse(follower.value, span=self.tok_span(follower)),
+                           ast.CompUse(master.value, span=self.tok_span(master)), body,
+                           span=self.span_of(follower, body))
+
+    def p_together(self, s: Values) -> ast.Together:  # TOGETHER [ names ] block
+        comps = self.comp_list(s[2])
+        node = ast.Together(comps, s[4], span=self.span_of(s[0], s[4]))
+        node.component_list.span = self.items_span(comps, self.point_after(s[1]))
+        return node
+
+    def p_abstract_comp(self, s: Values) -> ast.AbstractComp:  # ABSTRACT NAME
+        keyword, name = s
+        return ast.AbstractComp(ast.CompUse(name.value, span=self.tok_span(name)),
+                                span=self.span_of(keyword, name))
+
+    def p_abstract_func(self, s: Values) -> ast.AbstractFunc:
+        # ABSTRACT type NAME . NAME ( params )
+        keyword, return_type, recv, _, name, lpar, params, rpar = s
+        receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
+        node = ast.AbstractFunc(return_type, receiver, name.value, params,
+                                span=self.span_of(keyword, rpar))
+        node.param_list.span = self.items_span(params, self.point_after(lpar))
         return node
 
     def p_is_stmt(self, s: Values) -> ast.IsStmt:  # NAME IS NAME
@@ -245,8 +341,16 @@ class Builder:
         chain: list[Any] = s[0]
         operands: list[ast.Expr] = [chain[0]]
         operators: list[tuple[int, type[ast.Binary]]] = []
+        previous_comparison: Token | None = None  # the last comparison at this level
         for k in range(1, len(chain), 2):
-            entry = PRECEDENCE[chain[k].type]
+            op: Token = chain[k]
+            entry = PRECEDENCE[op.type]
+            if entry[0] < COMPARISON:
+                previous_comparison = None
+            elif entry[0] == COMPARISON:
+                if previous_comparison is not None:
+                    self._chained(previous_comparison, op)
+                previous_comparison = op
             while operators and operators[-1][0] >= entry[0]:
                 self._reduce(operands, operators.pop()[1])
             operators.append(entry)
@@ -254,6 +358,14 @@ class Builder:
         while operators:
             self._reduce(operands, operators.pop()[1])
         return operands[0]
+
+    def _chained(self, first: Token, second: Token) -> None:
+        """`a < b < c`: comparisons do not associate (B1); the fix is `&&`."""
+        self.diagnostics.append(error(
+            self.tok_span(second), "chained-comparison",
+            f"comparisons do not chain: '{first.value}' and then '{second.value}' at the "
+            f"same level; write 'a {first.value} b && b {second.value} c', or parenthesise",
+            "rdsl reads a < b < c neither as (a < b) < c nor as a < b && b < c"))
 
     def _reduce(self, operands: list[ast.Expr], cls: type[ast.Binary]) -> None:
         right = operands.pop()
@@ -263,6 +375,26 @@ class Builder:
 
     def p_neg(self, s: Values) -> ast.Neg:  # MINUS operand
         return ast.Neg(s[1], span=self.span_of(s[0], s[1]))
+
+    def p_not(self, s: Values) -> ast.Not:  # BANG operand
+        return ast.Not(s[1], span=self.span_of(s[0], s[1]))
+
+    def p_string(self, s: Values) -> ast.StringLit:
+        tok: Token = s[0]
+        return ast.StringLit(tok.value, span=self.tok_span(tok))
+
+    def p_boolean(self, s: Values) -> ast.BoolLit:
+        tok: Token = s[0]
+        return ast.BoolLit(tok.value == "true", span=self.tok_span(tok))
+
+    def p_name_field(self, s: Values) -> ast.Field:  # NAME . NAME
+        target, _, name = s
+        var = ast.VarUse(target.value, span=self.tok_span(target))
+        return ast.Field(var, name.value, span=self.span_of(target, name))
+
+    def p_field(self, s: Values) -> ast.Field:  # postfix . NAME
+        target, _, name = s
+        return ast.Field(target, name.value, span=self.span_of(target, name))
 
     def p_var(self, s: Values) -> ast.VarUse:
         tok: Token = s[0]
@@ -290,17 +422,30 @@ class Builder:
 
     def p_call(self, s: Values) -> ast.Call:  # NAME ( args )
         name, lpar, args, rpar = s
-        node = ast.Call(None, name.value, args, span=self.span_of(name, rpar))
+        node = ast.Call(None, name.value, args, None, span=self.span_of(name, rpar))
         node.arg_list.span = self.items_span(args, self.point_after(lpar))
         self.set_opt_span(node, 0, self.point_at(name))
+        self.set_opt_span(node, 2, self.point_at(name))
         return node
 
     def p_method_call(self, s: Values) -> ast.Call:  # NAME . NAME ( args )
         recv, _, name, lpar, args, rpar = s
         receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
-        node = ast.Call(receiver, name.value, args, span=self.span_of(recv, rpar))
+        node = ast.Call(receiver, name.value, args, None, span=self.span_of(recv, rpar))
         node.arg_list.span = self.items_span(args, self.point_after(lpar))
         self.set_opt_span(node, 0, receiver.span or self.point_at(recv))
+        self.set_opt_span(node, 2, self.point_at(recv))
+        return node
+
+    def p_receiver_call(self, s: Values) -> ast.Call:  # postfix . NAME ( args )
+        target, _, name, lpar, args, rpar = s
+        node = ast.Call(None, name.value, args, target, span=self.span_of(target, rpar))
+        node.arg_list.span = self.items_span(args, self.point_after(lpar))
+        assert target.span is not None
+        start = Span(self.filename, target.span.line, target.span.col, target.span.line,
+                     target.span.col)
+        self.set_opt_span(node, 0, start)
+        self.set_opt_span(node, 2, target.span)
         return node
 
     def p_cvector(self, s: Values) -> ast.CVectorLit:  # [ elements ]
@@ -322,6 +467,9 @@ class Builder:
     def p_rotate(self, s: Values) -> ast.RotateLit:
         node: ast.RotateLit = _ROTATIONS[s[0].value](s[1], span=self.span_of(s[0], s[1]))
         return node
+
+    def p_pose(self, s: Values) -> ast.PoseLit:
+        return ast.PoseLit(s[1], span=self.span_of(s[0], s[1]))
 
     def p_mirror(self, s: Values) -> ast.MirrorLit:
         node: ast.MirrorLit = _MIRRORS[s[0].value](span=self.tok_span(s[0]))

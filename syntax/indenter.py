@@ -13,13 +13,14 @@ open brackets:
   block, and both columns count as that block's for as long as it lasts, so one
   misaligned line or run of lines gives one diagnostic).
 - Brackets. Inside `( )`, `[ ]` and the `< >` of a JVector line breaks and indentation are
-  white space. A line that starts with a statement keyword (`repeat sync return transform`)
+  white space. A line that starts with a statement keyword (`repeat sync return transform`,
+  `if else while together abstract`)
   or a declaration (`T name =`, `T name(`, `T name` alone) while a bracket is open ends the
   bracket: `unclosed-bracket` at the opening bracket, and the line is read as a new
   statement, so a missing `)` costs one diagnostic, not the rest of the file.
 - `<` and `>`. `<` where an operand is expected (after an operator, `(`, `[`, `,`, `=`, a
-  keyword, or at the start of a line) opens a JVector (`JV_OPEN`); after an operand it is the
-  comparison `LT` (which no rule accepts), except directly inside a vector, where a `<` with
+  keyword, a type (`JVector<C>`), or at the start of a line) opens a JVector (`JV_OPEN`);
+  after an operand it is the comparison `LT` (B1), except directly inside a vector, where a `<` with
   white space before it and none after it starts a new element, as `-` does (`[a <1 2>]`).
   `>` closes the JVector when the innermost open bracket is a JVector's `<` (`JV_CLOSE`),
   else it is `GT`.
@@ -43,16 +44,19 @@ from rdsl.syntax.lexer import Token
 #: Token types after which an operand has ended (so `<` is a comparison and white space
 #: before another operand separates vector elements).
 OPERAND_END: Final = frozenset(
-    {"NAME", "NUMBER", "UNIT", "RPAR", "RSQB", "JV_CLOSE", "MIRROR"}
+    {"NAME", "NUMBER", "UNIT", "RPAR", "RSQB", "JV_CLOSE", "MIRROR", "STRING", "BOOLEAN"}
 )
-#: Token types that start an operand.
+#: Token types that start an operand (`!` too: it is never a binary operator, so `[a !b]`
+#: is two elements).
 OPERAND_START: Final = frozenset(
-    {"NAME", "NUMBER", "LPAR", "LSQB", "JV_OPEN", "SCALE", "TRANSLATE", "ROTATE", "MIRROR"}
+    {"NAME", "NUMBER", "LPAR", "LSQB", "JV_OPEN", "SCALE", "TRANSLATE", "ROTATE", "MIRROR",
+     "POSE", "STRING", "BOOLEAN", "BANG"}
 )
 #: Tokens that only ever start a statement: seeing one first on a line inside brackets means
 #: a bracket was left open (so does a type that starts a declaration, see
 #: `_starts_statement`).
-STATEMENT_ONLY: Final = frozenset({"REPEAT", "SYNC", "RETURN", "TRANSFORM"})
+STATEMENT_ONLY: Final = frozenset({"REPEAT", "SYNC", "RETURN", "TRANSFORM", "IF", "ELSE",
+                                    "WHILE", "TOGETHER", "ABSTRACT"})
 
 _CLOSER: Final = {"LPAR": "RPAR", "LSQB": "RSQB", "JV_OPEN": "JV_CLOSE"}
 _SHOW: Final = {"LPAR": "(", "LSQB": "[", "JV_OPEN": "<"}
@@ -258,7 +262,13 @@ def _starts_statement(raw: Sequence[Token], i: int) -> bool:
     kind = raw[i].type
     if kind in STATEMENT_ONLY:
         return True
-    if kind != "TYPE" or i + 1 >= len(raw) or raw[i + 1].type != "NAME":
+    if kind == "JVECTOR" and raw[i + 1:i + 2] and raw[i + 1].type == "LT":
+        i += 3  # `JVector<C> name`: look at what follows `>` as after a type
+        if i >= len(raw) or raw[i].type != "GT":
+            return False
+    elif kind not in ("TYPE", "JVECTOR"):
+        return False
+    if i + 1 >= len(raw) or raw[i + 1].type != "NAME":
         return False
     return i + 2 >= len(raw) or raw[i + 2].type in ("EQUAL", "LPAR", "DOT", "NEWLINE")
 

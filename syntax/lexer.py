@@ -4,7 +4,9 @@ One compiled regular expression splits the text; this module then gives each pie
 terminal name (the names `rdsl.lark` declares) and reports what is wrong without stopping:
 `bad-character` (including NUL), `bad-encoding` (bytes that were not UTF-8, decoded with
 `surrogateescape`, or U+FFFD, which decoders put in their place), `bad-number` (`1e`,
-`1.2.3`, `12abc`), `unterminated-comment`. Inside comments any character is allowed.
+`1.2.3`, `12abc`), `unterminated-comment`, and for string literals (B1) `bad-escape` (a
+backslash not followed by `" \\ n t`) and `unterminated-string` (no closing `"` on the
+line). Inside comments any character is allowed.
 
 The result still contains `NEWLINE` tokens; the off-side rule, brackets and vector element
 separation are `rdsl.syntax.indenter`'s job. White space and comments leave no token.
@@ -59,7 +61,7 @@ class Token:
         return f"Token({self.type!r}, {self.value!r}, {self.line}:{self.column})"
 
 
-#: Reserved words (docs/language.md A1) and the terminal each becomes.
+#: Reserved words (docs/language.md A1, B1) and the terminal each becomes.
 KEYWORDS: Final[dict[str, str]] = {
     "is": "IS",
     "sync": "SYNC",
@@ -70,7 +72,7 @@ KEYWORDS: Final[dict[str, str]] = {
     "float": "TYPE",
     "int": "TYPE",
     "CVector": "TYPE",
-    "JVector": "TYPE",
+    "JVector": "JVECTOR",  # a type, and the one that takes `<C>` (B2)
     "Transformation": "TYPE",
     "Scale": "SCALE",
     "Translate": "TRANSLATE",
@@ -80,11 +82,32 @@ KEYWORDS: Final[dict[str, str]] = {
     "MirrorX": "MIRROR",
     "MirrorY": "MIRROR",
     "MirrorZ": "MIRROR",
+    # Part B (docs/language.md B1).
+    "bool": "TYPE",
+    "Object": "TYPE",
+    "true": "BOOLEAN",
+    "false": "BOOLEAN",
+    "if": "IF",
+    "else": "ELSE",
+    "while": "WHILE",
+    "abstract": "ABSTRACT",
+    "follows": "FOLLOWS",
+    "together": "TOGETHER",
+    "after": "AFTER",
+    "Pose": "POSE",
 }
 
+#: The keywords Part B adds (docs/language.md B1): a Part A program that uses one as a name
+#: gets the diagnostic `part-b-keyword`, which names it.
+PART_B_KEYWORDS: Final = frozenset({
+    "bool", "true", "false", "if", "else", "while", "abstract", "follows", "together",
+    "after", "Pose", "Object"})
+
+#: The escapes of string literals (B1) and the character each stands for.
+ESCAPES: Final[dict[str, str]] = {'"': '"', "\\": "\\", "n": "\n", "t": "\t"}
+
 #: Operators and punctuation. `<` and `>` are classified further by the indenter (vector
-#: bracket or comparison); `<= >= == != && || !` are lexed too, and rejected by the grammar
-#: with a syntax error whose note says they are not in the language.
+#: bracket or comparison).
 OPERATORS: Final[dict[str, str]] = {
     "<<": "COMPOSE",
     "<=": "LE",
@@ -128,6 +151,9 @@ _TOKEN_RE: Final = re.compile(
     r"|(?P<NUMBER>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][+-]?[0-9]+)?)(?![A-Za-z0-9_.])"
     r"|(?P<NUMBER_SUFFIX>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)[A-Za-z0-9_.]*)"
     r"|(?P<NAME>[A-Za-z_][A-Za-z0-9_]*)"
+    r"|(?P<STRING>\"(?:[^\"\\" + _NEWLINE_CHARS + r"]|\\[^" + _NEWLINE_CHARS + r"])*\")"
+    r"|(?P<OPEN_STRING>\"(?:[^\"\\" + _NEWLINE_CHARS + r"]|\\[^" + _NEWLINE_CHARS
+    + r"])*\\?)"
     r"|(?P<OP>" + _OPS_PATTERN + r")"
     r"|(?P<BAD>[^ \t]))"
     r"|[ \t]+"
@@ -196,6 +222,10 @@ def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
         elif kind == "NUMBER_SUFFIX":  # a unit glued on (`25mm`), or junk
             last_number_line = line
             _number(value, filename, start, line, col, tokens, diagnostics)
+        elif kind in ("STRING", "OPEN_STRING"):
+            last_number_line = -1
+            append(_string(value, kind == "STRING", filename, start, line, col, end,
+                           diagnostics))
         elif kind == "NEWLINE":
             append(Token("NEWLINE", value, start, line, col, line, col + 1, end))
             line += 1
@@ -237,6 +267,49 @@ def _number(value: str, filename: str, start: int, line: int, col: int,
     tokens.append(Token("NUMBER", digits, start, line, col, line, dcol, split))
     if unit:
         tokens.append(Token("UNIT", unit, split, line, dcol, line, dcol + len(unit), end))
+
+
+def _string(value: str, closed: bool, filename: str, start: int, line: int, col: int,
+            end: int, diagnostics: list[Diagnostic]) -> Token:
+    """A string literal (B1): its token carries the decoded text. A bad escape, a missing
+    closing quote and bytes that are not UTF-8 are reported; the token is produced anyway,
+    so parsing goes on."""
+    end_col = col + len(value)
+    if not closed:
+        diagnostics.append(error(
+            Span(filename, line, col, line, col + 1), "unterminated-string",
+            "this string is not closed by '\"' on its line (strings end on the line they "
+            "start)"))
+    body = value[1:-1] if closed else value[1:]
+    decoded: list[str] = []
+    k = 0
+    while k < len(body):
+        ch = body[k]
+        if ch == "\\" and k + 1 < len(body):
+            esc = body[k + 1]
+            if esc in ESCAPES:
+                decoded.append(ESCAPES[esc])
+            else:
+                at = col + 1 + k
+                diagnostics.append(error(
+                    Span(filename, line, at, line, at + 2), "bad-escape",
+                    f"'\\{_shown(esc)}' is not an escape: a string knows \\\", \\\\, "
+                    f"\\n and \\t (write \\\\ for a backslash)"))
+            k += 2
+            continue
+        if ch == "\\":  # a backslash just before the end of an unterminated string
+            k += 1
+            continue
+        if "\udc80" <= ch <= "\udcff" or ch == "\ufffd" or ch == "\x00":
+            at = col + 1 + k
+            diagnostics.append(_bad_characters(ch, filename, line, at))
+        decoded.append(ch)
+        k += 1
+    return Token("STRING", "".join(decoded), start, line, col, line, end_col, end)
+
+
+def _shown(ch: str) -> str:
+    return ch if ch.isascii() and ch.isprintable() else f"U+{ord(ch):04X}"
 
 
 def _bad_characters(run: str, filename: str, line: int, col: int) -> Diagnostic:

@@ -34,7 +34,7 @@ from rdsl.ast_spec.source import Diagnostic, Span, error, has_errors, sort_diagn
 from rdsl.syntax.builder import Builder
 from rdsl.syntax.indenter import Layout, layout
 from rdsl.syntax.lark_tables import Tables, tables
-from rdsl.syntax.lexer import Token, tokenize
+from rdsl.syntax.lexer import PART_B_KEYWORDS, Token, tokenize
 
 
 @attrs.frozen
@@ -82,7 +82,10 @@ def _parse(text: str, filename: str) -> ParseResult:
     diagnostics = lexical + lay.diagnostics
     program: ast.Program | None = None
     if not has_errors(diagnostics):
-        program = _build(lalr, lay.tokens, Builder(filename, text))
+        builder = Builder(filename, text)
+        program = _build(lalr, lay.tokens, builder)
+        if program is not None and builder.diagnostics:  # a chained comparison, ...
+            return ParseResult(None, sort_diagnostics(diagnostics + builder.diagnostics))
     if program is None:
         lexical_lines = frozenset(d.span.line for d in lexical) | lay.tab_lines
         syntax, skipped = _recover(lalr, lay, filename, lexical_lines)
@@ -223,8 +226,9 @@ def _recover(tables: Tables, lay: Layout, filename: str,
             continue
         if not (lay.is_quiet(i) or tok.line in lexical_lines):  # else: already reported
             expected = _expected_before(tables, checkpoint, tokens, i)
-            first = tokens[checkpoint.index] if checkpoint.index < n else tok
-            diagnostics.append(_syntax_error(expected, tok, first, filename))
+            before = tokens[checkpoint.index:i]  # the failed statement up to the error
+            diagnostics.append(_part_b_keyword(expected, tok, before, filename)
+                               or _syntax_error(expected, tok, before, filename))
         if i >= n:
             return diagnostics, skipped
         resume = _resume_at(tokens, depth_before, i, checkpoint.depth)
@@ -287,12 +291,40 @@ def _end_token(tokens: Sequence[Token]) -> Token:
 # ---------------------------------------------------------------------- messages
 
 
-def _syntax_error(expected: set[str], tok: Token, first: Token, filename: str) -> Diagnostic:
-    """The diagnostic for a syntax error at `tok`, where `expected` could have come, in the
-    statement that starts with `first`."""
-    span = Span(filename, tok.line, tok.column, tok.end_line,
+def _error_span(tok: Token, filename: str) -> Span:
+    return Span(filename, tok.line, tok.column, tok.end_line,
                 max(tok.end_column, tok.column + 1) if tok.end_line == tok.line
                 else tok.end_column)
+
+
+#: Tokens that, right after a Part B keyword, show it was meant as a name (`if = 2`,
+#: `abstract(3)`, `true.x`).
+_AFTER_A_NAME: Final = frozenset({"EQUAL", "LPAR", "DOT", "IS"})
+
+
+def _part_b_keyword(expected: set[str], tok: Token, before: Sequence[Token],
+                    filename: str) -> Diagnostic | None:
+    """`part-b-keyword` (B1): a Part A program that uses a word Part B made a keyword as a
+    name. Recognised where a name was expected and a Part B keyword came (`float if = 2`),
+    or where the token after a Part B keyword is one that follows names (`if = 2`)."""
+    if tok.value in PART_B_KEYWORDS and tok.type != "NAME" and "NAME" in expected:
+        word, at = tok.value, tok
+    elif (tok.type in _AFTER_A_NAME and before and before[-1].value in PART_B_KEYWORDS
+          and before[-1].type != "NAME"):
+        word, at = before[-1].value, before[-1]
+    else:
+        return None
+    return error(_error_span(at, filename), "part-b-keyword",
+                 f"'{word}' is a keyword of the Part B language (docs/language.md B1) and "
+                 f"cannot be a name: rename it",
+                 "the keywords of Part B: " + " ".join(sorted(PART_B_KEYWORDS, key=str.lower)))
+
+
+def _syntax_error(expected: set[str], tok: Token, before: Sequence[Token],
+                  filename: str) -> Diagnostic:
+    """The diagnostic for a syntax error at `tok`, where `expected` could have come, in the
+    statement whose tokens up to `tok` are `before`."""
+    span = _error_span(tok, filename)
     notes: list[str] = []
     if tok.type == "_INDENT":
         message = "unexpected indentation: this line is indented deeper than the one above"
@@ -308,24 +340,22 @@ def _syntax_error(expected: set[str], tok: Token, first: Token, filename: str) -
                      "write <(a + b) ...>")
     if tok.type == "COMMA" and tok.value == "":
         notes.append("inside [ ] and < >, white space separates elements")
-    if tok.type in _PART_B_OPERATORS or (first.type == "NAME" and first.value in _PART_B_WORDS):
-        notes.append("bool, if/else, while, comparisons and && || ! are not in the language "
-                     "yet (docs/language.md Part B)")
+    words = [t.value for t in (*before, tok) if t.value in PART_B_KEYWORDS and t.type != "NAME"]
+    if words:
+        notes.append(f"'{words[0]}' is a keyword of the Part B language (docs/language.md "
+                     f"B1): where it is meant as a name, rename it")
     return error(span, "syntax-error", message, *notes)
-
-
-#: Tokens and statement-starting words of Part B, which get a note saying so.
-_PART_B_OPERATORS: Final = frozenset({"LT", "GT", "LE", "GE", "EQEQ", "NE", "AND", "OR",
-                                      "BANG"})
-_PART_B_WORDS: Final = frozenset({"if", "else", "while", "bool"})
 
 
 #: How terminals read in messages.
 _WORDS: Final = {
     "NAME": "a name", "NUMBER": "a number", "UNIT": "a unit",
-    "TYPE": "a type", "IS": "'is'", "SYNC": "'sync'", "REPEAT": "'repeat'",
+    "TYPE": "a type", "JVECTOR": "a type", "IS": "'is'", "SYNC": "'sync'", "REPEAT": "'repeat'",
     "TRANSFORM": "'transform'", "RETURN": "'return'", "SCALE": "'Scale'",
-    "TRANSLATE": "'Translate'", "ROTATE": "'RotateX', 'RotateY' or 'RotateZ'",
+    "TRANSLATE": "'Translate'", "POSE": "'Pose'", "STRING": "a string",
+    "BOOLEAN": "'true' or 'false'", "IF": "'if'", "ELSE": "'else'", "WHILE": "'while'",
+    "ABSTRACT": "'abstract'", "FOLLOWS": "'follows'", "TOGETHER": "'together'",
+    "AFTER": "'after'", "ROTATE": "'RotateX', 'RotateY' or 'RotateZ'",
     "MIRROR": "'MirrorX', 'MirrorY' or 'MirrorZ'", "COMPOSE": "'<<'", "PLUS": "'+'",
     "MINUS": "'-'", "STAR": "'*'", "SLASH": "'/'", "EQUAL": "'='", "DOT": "'.'",
     "COMMA": "','", "LPAR": "'('", "RPAR": "')'", "LSQB": "'['", "RSQB": "']'",
@@ -334,13 +364,14 @@ _WORDS: Final = {
     "_NL": "the end of the line", "_INDENT": "an indented block",
     "_DEDENT": "the end of the block", "$END": "the end of the file",
 }
-_OPERATORS: Final = frozenset({"COMPOSE", "PLUS", "MINUS", "STAR", "SLASH"})
+_OPERATORS: Final = frozenset({"COMPOSE", "PLUS", "MINUS", "STAR", "SLASH", "OR", "AND",
+                               "EQEQ", "NE", "LT", "LE", "GT", "GE"})
 _EXPRESSION_START: Final = frozenset(
     {"NAME", "NUMBER", "LPAR", "LSQB", "JV_OPEN", "MINUS", "SCALE", "TRANSLATE", "ROTATE",
-     "MIRROR"})
+     "MIRROR", "POSE", "STRING", "BOOLEAN", "BANG"})
 _STATEMENT_START_TOKENS: Final = frozenset(
-    {"TYPE", "NAME", "RETURN", "SYNC", "REPEAT", "TRANSFORM", "SCALE", "TRANSLATE", "ROTATE",
-     "MIRROR"})
+    {"TYPE", "JVECTOR", "NAME", "RETURN", "SYNC", "REPEAT", "TRANSFORM", "SCALE", "TRANSLATE", "ROTATE",
+     "MIRROR", "POSE", "IF", "WHILE", "TOGETHER", "ABSTRACT"})
 #: Order of mention: punctuation that closes something first, layout last.
 _ORDER: Final = ["RPAR", "RSQB", "JV_CLOSE", "COMMA", "LPAR", "EQUAL", "DOT", "IS"]
 
@@ -356,8 +387,10 @@ def describe_expected(expected: set[str]) -> str:
         expected -= _EXPRESSION_START
         phrases.append("an expression")
     if _OPERATORS <= expected:
-        expected -= _OPERATORS
+        expected -= _OPERATORS | {"DOT"}  # after an operand: a binary operator or `.`
         phrases.append("an operator")
+    if "TYPE" in expected:
+        expected.discard("JVECTOR")  # one of the types
     ordered = sorted(expected, key=lambda t: (_ORDER.index(t) if t in _ORDER else len(_ORDER),
                                               t.startswith("_") or t == "$END", t))
     phrases += [_WORDS.get(t, t) for t in ordered]
@@ -375,12 +408,16 @@ def describe_token(tok: Token) -> str:
         return f"name '{tok.value}'"
     if kind == "NUMBER":
         return f"number {tok.value}"
-    if kind == "TYPE":
+    if kind in ("TYPE", "JVECTOR"):
         return f"type '{tok.value}'"
     if kind == "UNIT":
         return f"unit '{tok.value}'"
     if kind == "COMMA" and tok.value == "":
         return "another element"
+    if kind == "STRING":
+        return "a string"
+    if kind == "BOOLEAN":
+        return f"'{tok.value}'"
     if kind in ("ROTATE", "MIRROR"):
         return f"'{tok.value}'"
     return _WORDS.get(kind, repr(tok.value))

@@ -1,8 +1,10 @@
 """A compact, readable rendering of rdsl ASTs for test assertions.
 
-`VarUse` is its name, `CompUse` `@name`, `TypeUse` `:name`, `NumLit` its text and unit
-(`90deg`), a `List` `[...]`, an empty `Opt` `_`; every other node is
-`(Class token... child...)`.
+`VarUse` is its name, `CompUse` `@name`, `TypeUse` `:name` (a component type `:@Arm`,
+`JVector<C>` `:JVector<@C>`), `NumLit` its text and unit (`90deg`), `StringLit` its value in
+double quotes (Python's escapes), a `List` `[...]`, an empty `Opt` `_`; every other node is
+`(Class token... child...)`, except that a `Call` without a `ReceiverExpr` (every Part A
+call) leaves that child out.
 """
 
 from __future__ import annotations
@@ -21,13 +23,23 @@ def sexpr(node: Node) -> str:
         return node.name
     if isinstance(node, ast.CompUse):
         return "@" + node.name
+    if isinstance(node, ast.ComponentTypeUse):
+        return ":" + sexpr(node.component)
+    if isinstance(node, ast.JVectorTypeUse):
+        return f":{node.name}<{sexpr(node.of)}>"
     if isinstance(node, ast.TypeUse):
         return ":" + node.name
+    if isinstance(node, ast.StringLit):
+        return '"' + node.value.encode("unicode_escape").decode("ascii").replace('"', '\\"') + '"'
+
     if isinstance(node, ast.NumLit):
         return node.text + node.unit
     parts = [type(node).__name__]
     parts += [str(getattr(node, t.accessor)) for t in type(node).__ast_tokens__]
-    parts += [sexpr(k) for k in node.children()]
+    kids = node.children()
+    if isinstance(node, ast.Call) and node.receiver_expr is None:
+        kids = kids[:2]
+    parts += [sexpr(k) for k in kids]
     return "(" + " ".join(parts) + ")"
 
 
