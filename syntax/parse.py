@@ -79,7 +79,11 @@ def _parse(text: str, filename: str) -> ParseResult:
     raw, lexical = tokenize(text, filename)
     lay = layout(raw, text, filename)
     lalr = tables()
-    diagnostics = lexical + lay.diagnostics
+    # A string left open swallows the rest of its line, brackets included: an unclosed
+    # bracket on that line is a consequence, not a second error.
+    open_strings = {d.span.line for d in lexical if d.code == "unterminated-string"}
+    diagnostics = lexical + [d for d in lay.diagnostics
+                             if not (d.code == "unclosed-bracket" and d.span.line in open_strings)]
     program: ast.Program | None = None
     if not has_errors(diagnostics):
         builder = Builder(filename, text)
@@ -227,7 +231,8 @@ def _recover(tables: Tables, lay: Layout, filename: str,
         if not (lay.is_quiet(i) or tok.line in lexical_lines):  # else: already reported
             expected = _expected_before(tables, checkpoint, tokens, i)
             before = tokens[checkpoint.index:i]  # the failed statement up to the error
-            diagnostics.append(_part_b_keyword(expected, tok, before, filename)
+            following = tokens[i + 1] if i + 1 < n else end
+            diagnostics.append(_part_b_keyword(expected, tok, before, following, filename)
                                or _syntax_error(expected, tok, before, filename))
         if i >= n:
             return diagnostics, skipped
@@ -302,12 +307,15 @@ def _error_span(tok: Token, filename: str) -> Span:
 _AFTER_A_NAME: Final = frozenset({"EQUAL", "LPAR", "DOT", "IS"})
 
 
-def _part_b_keyword(expected: set[str], tok: Token, before: Sequence[Token],
+def _part_b_keyword(expected: set[str], tok: Token, before: Sequence[Token], following: Token,
                     filename: str) -> Diagnostic | None:
     """`part-b-keyword` (B1): a Part A program that uses a word Part B made a keyword as a
-    name. Recognised where a name was expected and a Part B keyword came (`float if = 2`),
-    or where the token after a Part B keyword is one that follows names (`if = 2`)."""
-    if tok.value in PART_B_KEYWORDS and tok.type != "NAME" and "NAME" in expected:
+    name. Recognised where a name was expected inside a statement and a Part B keyword came
+    (`float if = 2`), or at the start of a statement when a token that follows names comes
+    next (`else = 2`), or where the token after a Part B keyword is one that follows names
+    (`if = 2`)."""
+    if (tok.value in PART_B_KEYWORDS and tok.type != "NAME" and "NAME" in expected
+            and (before or following.type in _AFTER_A_NAME)):
         word, at = tok.value, tok
     elif (tok.type in _AFTER_A_NAME and before and before[-1].value in PART_B_KEYWORDS
           and before[-1].type != "NAME"):
@@ -340,6 +348,9 @@ def _syntax_error(expected: set[str], tok: Token, before: Sequence[Token],
                      "write <(a + b) ...>")
     if tok.type == "COMMA" and tok.value == "":
         notes.append("inside [ ] and < >, white space separates elements")
+    if tok.type == "ELSE" and not before:
+        notes.append("'else' continues an 'if': it stands at the indentation of its 'if', "
+                     "right after the 'if' block")
     words = [t.value for t in (*before, tok) if t.value in PART_B_KEYWORDS and t.type != "NAME"]
     if words:
         notes.append(f"'{words[0]}' is a keyword of the Part B language (docs/language.md "

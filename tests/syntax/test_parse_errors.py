@@ -36,13 +36,13 @@ def only(text: str) -> tuple[int, int, str, str]:
 @pytest.mark.parametrize("text, line, col, expected", [
     ("repeat 3\n    f()\n", 1, 8, "expected '(' or the end of the line, found number 3"),
     ("x = \n", 1, 5, "expected an expression, found the end of the line"),
-    ("f() g()\n", 1, 5, "expected the end of the line, found name 'g'"),
+    ("f() g()\n", 1, 5, "expected '.' or the end of the line, found name 'g'"),
     ("left_arm is\n", 1, 12, "expected a name, found the end of the line"),
     ("CVector = 3\n", 1, 9, "expected a name, found '='"),
     ("void f(CVector)\n    g()\n", 1, 15, "expected a name, found ')'"),
     ("sync []\n", 1, 7, "expected a name, found ']'"),
     ("sync [a.b]\n", 1, 8, "expected ']' or ',', found '.'"),
-    ("a.b.c()\n", 1, 4, "expected '(', found '.'"),
+    ("a.b.c\n", 1, 6, "expected '(' or '.', found the end of the line"),
     ("f(1 2)\n", 1, 5, "expected an operator, ')', ',' or a unit, found number 2"),
     ("x = (1 + 2))\n", 1, 12, "expected an operator or the end of the line, found ')'"),
     ("return\n", 1, 7, "expected an expression, found the end of the line"),
@@ -52,8 +52,13 @@ def only(text: str) -> tuple[int, int, str, str]:
     ("f()\n    g()\n", 2, 5, "unexpected indentation"),
     ("    f()\n", 1, 5, "unexpected indentation"),
     ("[1 2 3]\n", 1, 1, "expected a statement or the end of the file, found '['"),
-    ("float x = 1 < 2\n", 1, 13, "expected an operator, a unit or the end of the line, "
-                                 "found '<'"),
+    ("float x = 1 2\n", 1, 13, "expected an operator, a unit or the end of the line, "
+                               "found number 2"),
+    ("if x\nf()\n", 2, 1, "expected an indented block, found name 'f'"),
+    ("else\n    f()\n", 1, 1, "expected a statement or the end of the file, found 'else'"),
+    ("sync [a] after\n", 1, 15, "expected '['"),
+    ("abstract float f(int x)\n", 1, 17, "expected '.', found '('"),
+    ("left_arm follows\n", 1, 17, "expected a name"),
     ("f(<1 + 2>)\n", 1, 6, "expected '>', ',' or a unit, found '+'"),
 ])
 def test_syntax_error(text: str, line: int, col: int, expected: str) -> None:
@@ -67,12 +72,53 @@ def test_jvector_operator_hint() -> None:
     assert any("parenthesised expression" in note for note in d.notes)
 
 
-@pytest.mark.parametrize("text", ["bool b = x\n", "while (x > 1)\n    f()\n",
-                                  "x = a && b\n", "if c\n    f()\n"])
-def test_part_b_syntax_gets_a_note_saying_so(text: str) -> None:
-    result = parse_program(text, "e.rdsl")
-    assert result.diagnostics
-    assert any("Part B" in note for note in result.diagnostics[0].notes)
+@pytest.mark.parametrize("text, col, word", [
+    ("float if = 2\n", 7, "if"),
+    ("if = 2\n", 1, "if"),
+    ("x = while + 1\n", 5, "while"),
+    ("f(after)\n", 3, "after"),
+    ("abstract(3)\n", 1, "abstract"),
+    ("void Arm.follows()\n    f()\n", 10, "follows"),
+    ("void together(float x)\n    f()\n", 6, "together"),
+    ("true = 1\n", 1, "true"),
+    ("else = 1\n", 1, "else"),
+    ("after(1)\n", 1, "after"),
+    ("float Object = 1\n", 7, "Object"),
+    ("bool(3)\n", 1, "bool"),
+    ("CVector Pose = [1 2 3 4 5 6]\n", 9, "Pose"),
+    ("float else\n", 7, "else"),
+    ("left_arm is false\n", 13, "false"),
+])
+def test_a_part_b_keyword_as_a_name_is_part_b_keyword(text: str, col: int, word: str) -> None:
+    line, got_col, code, message = only(text)
+    assert (line, got_col, code) == (1, col, "part-b-keyword")
+    assert message.startswith(f"'{word}' is a keyword of the Part B language")
+
+
+def test_other_errors_in_a_statement_with_a_part_b_keyword_have_a_note() -> None:
+    (d,) = parse_program("Pose(1, 2)\n", "e.rdsl").diagnostics
+    assert d.code == "syntax-error"
+    assert d.notes == ("'Pose' is a keyword of the Part B language (docs/language.md B1): "
+                       "where it is meant as a name, rename it",)
+
+
+@pytest.mark.parametrize("text, col", [
+    ("bool b = a < b < c\n", 16),
+    ("bool b = a == b != c\n", 17),
+    ("bool b = x && a <= b > c\n", 22),
+    ("f(a < b < c)\n", 9),
+    ("bool b = 1 + a < b - 2 >= c\n", 24),
+])
+def test_chained_comparison(text: str, col: int) -> None:
+    line, got_col, code, message = only(text)
+    assert (line, got_col, code) == (1, col, "chained-comparison")
+    assert message.startswith("comparisons do not chain")
+
+
+@pytest.mark.parametrize("text", ["bool b = (a < b) < c\n", "bool b = a < b && b < c\n",
+                                  "bool b = a < (b < c)\n", "bool b = a < b || c > d\n"])
+def test_comparisons_in_parentheses_or_joined_by_and_or_do_not_chain(text: str) -> None:
+    assert parse_program(text, "e.rdsl").diagnostics == []
 
 
 def test_misuse_of_the_api_is_an_internal_error_diagnostic_not_an_exception() -> None:
@@ -287,6 +333,9 @@ def test_every_code_is_kebab_case() -> None:
     texts = ["repeat 3\n", "repeat\n\tf()\n", "repeat\n  f()\n g()\n", "/*", "@", "1e",
              "f(\n"]
     codes = set().union(*(_codes(parse_program(t, "e.rdsl")) for t in texts))
+    texts += ['print("\\q")\n', 'print("a\n', "float if\n", "bool b = a < b < c\n"]
+    codes = set().union(*(_codes(parse_program(t, "e.rdsl")) for t in texts))
     assert codes == {"syntax-error", "tab-indent", "bad-dedent", "unterminated-comment",
-                     "bad-character", "bad-number", "unclosed-bracket"}
+                     "bad-character", "bad-number", "unclosed-bracket", "bad-escape",
+                     "unterminated-string", "part-b-keyword", "chained-comparison"}
     assert all(re.fullmatch(r"[a-z]+(-[a-z]+)*", c) for c in codes)

@@ -237,29 +237,36 @@ def test_thesis_5_5_4_trees() -> None:
     assert stmts(THESIS_5_5_4_VARIABLES)[2] == "(VarDecl g :Transformation (RotateYLit (Neg 30)))"
 
 
-# Examples that are Part B (or placeholders) in the thesis: rejected, with a diagnostic on
-# the first offending line, never an exception.
+# Examples that are Part B in the thesis: they parse (docs/language.md B1). The thesis's
+# `right_arm sync left_arm` is written `sync [right_arm] after [left_arm]` in rdsl (B4), and
+# its placeholder `if ([condition])` is left out.
 PART_B_EXAMPLES = {
     "5.2.3 bool and comparison": (
         "bool Arm.blockIsPresent(CVector position, float height)\n"
         "    Arm.moveTo(position + [0,1.5,0,0,0,0]*height)\n"
         "    Arm.contactMove(position)\n"
-        "    return length(Arm.getPosition() - position) > height/2\n", 1),
-    "5.3.1 asymmetric sync": ("repeat (5)\n  left_arm.prepare_sandwich()\n"
-                              "  right_arm sync left_arm\n"
-                              "  right_arm.place_sandwich_in_box()\n", 3),
-    "5.3.1 universal sync": ("sync\n", 1),
-    # `if (...)` reads as a call of a function `if`; its block is the error.
-    "5.5.4 if": ("if ([condition])\n  f = g\n", 2),
-    "5.4.1 component field": ("void Arm.pickUp()\n    Arm.hand.grab()\n", 2),
+        "    return length(Arm.getPosition() - position) > height/2\n",
+        ["(FuncDecl blockIsPresent :bool @Arm [(Param position :CVector) "
+         "(Param height :float)] (Block [(CallStmt (Call moveTo @Arm [(Add position (Mul "
+         "(CVectorLit [0 1.5 0 0 0 0]) height))])) (CallStmt (Call contactMove @Arm "
+         "[position])) (Return (Gt (Call length _ [(Sub (Call getPosition @Arm []) "
+         "position)]) (Div height 2)))]))"]),
+    "5.3.1 asymmetric sync": (
+        "repeat (5)\n  left_arm.prepare_sandwich()\n"
+        "  sync [right_arm] after [left_arm]\n"
+        "  right_arm.place_sandwich_in_box()\n",
+        ["(Repeat 5 (Block [(CallStmt (Call prepare_sandwich @left_arm [])) "
+         "(SyncAfter [@right_arm] [@left_arm]) "
+         "(CallStmt (Call place_sandwich_in_box @right_arm []))]))"]),
+    "5.3.1 universal sync": ("sync\n", ["(SyncAll)"]),
+    "5.4.1 component field": (
+        "void Arm.pickUp()\n    Arm.hand.grab()\n",
+        ["(FuncDecl pickUp :void @Arm [] (Block [(CallStmt (Call grab _ [] "
+         "(Field hand Arm)))]))"]),
 }
 
 
 @pytest.mark.parametrize("section", sorted(PART_B_EXAMPLES))
-def test_part_b_examples_are_syntax_errors_for_now(section: str) -> None:
-    text, line = PART_B_EXAMPLES[section]
-    result = parse_program(text, "b.rdsl")
-    assert result.program is None
-    assert result.diagnostics
-    assert result.diagnostics[0].code == "syntax-error"
-    assert result.diagnostics[0].span.line == line
+def test_part_b_examples_of_the_thesis_parse(section: str) -> None:
+    text, trees = PART_B_EXAMPLES[section]
+    assert stmts(text) == trees

@@ -15,7 +15,8 @@ from rdsl.syntax.parse import ParseResult, parse_bytes, parse_program
 from tests.syntax.test_parse_examples import LANGUAGE_MD_EXAMPLE, VALID_EXAMPLES
 
 CODES = {"syntax-error", "tab-indent", "bad-dedent", "unterminated-comment", "bad-character",
-         "bad-number", "bad-encoding", "unclosed-bracket"}
+         "bad-number", "bad-encoding", "unclosed-bracket", "bad-escape", "unterminated-string",
+         "part-b-keyword", "chained-comparison"}
 #: RDSL_FUZZ=n runs n examples per test (default 150; thousands for a long search).
 FUZZ = settings(max_examples=int(os.environ.get("RDSL_FUZZ", "150")), deadline=None,
                 suppress_health_check=[HealthCheck.too_slow])

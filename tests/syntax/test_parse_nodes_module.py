@@ -31,7 +31,7 @@ def test_the_node_module_imports_the_robot_model_for_type_checking_only() -> Non
 
 
 @pytest.mark.parametrize("name", ["Stmt", "Expr", "Binary", "Unary", "TransformLit",
-                                  "RotateLit", "MirrorLit"])
+                                  "RotateLit", "MirrorLit", "Compare", "Logic"])
 def test_abstract_node_kinds_cannot_be_built(name: str) -> None:
     with pytest.raises(TypeError):
         ast.NODE_CLASSES[name]()
@@ -41,4 +41,4 @@ def test_every_transformation_constructor_is_its_own_node_kind() -> None:
     kinds = {cls.__name__ for cls in ast.NODE_CLASSES.values()
              if issubclass(cls, ast.TransformLit) and not cls.__ast_abstract__}
     assert kinds == {"ScaleLit", "TranslateLit", "RotateXLit", "RotateYLit", "RotateZLit",
-                     "MirrorXLit", "MirrorYLit", "MirrorZLit"}
+                     "MirrorXLit", "MirrorYLit", "MirrorZLit", "PoseLit"}
