@@ -231,11 +231,12 @@ _GRAMMAR_SOURCE = (
     '// `true`, `false` (B2).\n'
     'BoolLit : Expr ::= <Value:bool>;\n'
     '\n'
-    '// `"..."` (B1): `Value` is the decoded text (the escapes \\" \\\\ \\n \\t re'
-    'placed). Strings are\n'
-    '// only allowed as arguments of `print` (B7): the parser accepts one whe'
-    'rever a primary may\n'
-    '// stand, and analysis reports every other use (issue 11).\n'
+    '// `"..."` (B1): `Value` is the decoded text (with the escapes \\" \\\\ \\n '
+    '\\t\n'
+    '// replaced). Strings are only allowed as arguments of `print` (B7): the'
+    ' parser accepts\n'
+    '// one wherever a primary may stand, and analysis reports every other us'
+    'e (issue 11).\n'
     'StringLit : Expr ::= <Value>;\n'
     '\n'
     'abstract Binary : Expr ::= Left:Expr Right:Expr;\n'
@@ -1726,9 +1727,9 @@ class BoolLit(Expr):
 
 
 class StringLit(Expr):
-    """`"..."` (B1): `Value` is the decoded text (the escapes \\" \\\\ \\n \\t replaced). Strings are
-    only allowed as arguments of `print` (B7): the parser accepts one wherever a primary may
-    stand, and analysis reports every other use (issue 11).
+    """`"..."` (B1): `Value` is the decoded text (with the escapes \\" \\\\ \\n \\t
+    replaced). Strings are only allowed as arguments of `print` (B7): the parser accepts
+    one wherever a primary may stand, and analysis reports every other use (issue 11).
 
     `StringLit : Expr ::= <Value:str>;`
     """

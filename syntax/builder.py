@@ -243,7 +243,7 @@ class Builder:
         other = ast.Block([chain], span=chain.span)
         other.stmt_list.span = chain.span
         node = ast.If(cond, then, other, span=self.span_of(keyword, chain))
-        self.set_opt_span(node, 2, other.span)
+        self.set_opt_span(node, 2, chain.span)
         return node
 
     def p_while_stmt(self, s: Values) -> ast.While:  # WHILE expr block

@@ -381,8 +381,8 @@ _EXPRESSION_START: Final = frozenset(
     {"NAME", "NUMBER", "LPAR", "LSQB", "JV_OPEN", "MINUS", "SCALE", "TRANSLATE", "ROTATE",
      "MIRROR", "POSE", "STRING", "BOOLEAN", "BANG"})
 _STATEMENT_START_TOKENS: Final = frozenset(
-    {"TYPE", "JVECTOR", "NAME", "RETURN", "SYNC", "REPEAT", "TRANSFORM", "SCALE", "TRANSLATE", "ROTATE",
-     "MIRROR", "POSE", "IF", "WHILE", "TOGETHER", "ABSTRACT"})
+    {"TYPE", "JVECTOR", "NAME", "RETURN", "SYNC", "REPEAT", "TRANSFORM", "SCALE",
+     "TRANSLATE", "ROTATE", "MIRROR", "POSE", "IF", "WHILE", "TOGETHER", "ABSTRACT"})
 #: Order of mention: punctuation that closes something first, layout last.
 _ORDER: Final = ["RPAR", "RSQB", "JV_CLOSE", "COMMA", "LPAR", "EQUAL", "DOT", "IS"]
 

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import pytest
 
-from rdsl.syntax.parse import parse_program
 from tests.language_md import LANGUAGE_MD_EXAMPLE
 from tests.syntax.sexpr import parse_ok, stmts
 
