@@ -273,14 +273,15 @@ def _resume_at(tokens: Sequence[Token], depth_before: Sequence[int], i: int,
                depth: int) -> int:
     """Where to go on after an error at token `i` in a statement that started at block depth
     `depth`: the next statement at that depth, or the `_DEDENT` that ends its block, or the
-    end (`len(tokens)`)."""
+    end (`len(tokens)`). A line that starts with `else` continues the failed statement (an
+    `if`), so it is skipped with its block."""
     n = len(tokens)
     j = i
     while j < n:
         kind = tokens[j].type
         if kind == "_DEDENT" and depth_before[j] == depth:
             return j
-        if (j > i and depth_before[j] == depth and kind not in _LAYOUT
+        if (j > i and depth_before[j] == depth and kind not in _LAYOUT and kind != "ELSE"
                 and tokens[j - 1].type in ("_NL", "_DEDENT")):
             return j
         j += 1

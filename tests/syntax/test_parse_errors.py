@@ -339,3 +339,15 @@ def test_every_code_is_kebab_case() -> None:
                      "bad-character", "bad-number", "unclosed-bracket", "bad-escape",
                      "unterminated-string", "part-b-keyword", "chained-comparison"}
     assert all(re.fullmatch(r"[a-z]+(-[a-z]+)*", c) for c in codes)
+
+
+def test_an_error_in_an_if_header_skips_its_else_parts_too() -> None:
+    text = "if x <\n    f()\nelse if y\n    g()\nelse\n    k()\nh(\n"
+    assert diagnose(text) == [(1, 7, "syntax-error"), (7, 2, "unclosed-bracket")]
+
+
+def test_an_else_without_if_is_one_error_with_a_note() -> None:
+    result = parse_program("else\n    f()\ng()\n", "e.rdsl")
+    (d,) = result.diagnostics
+    assert (d.span.line, d.code) == (1, "syntax-error")
+    assert any("'else' continues an 'if'" in note for note in d.notes)

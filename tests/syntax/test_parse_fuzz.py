@@ -60,7 +60,11 @@ TOKENS = ["is", "sync", "repeat", "transform", "return", "void", "float", "int",
           "left_arm", "Arm", "x", "f", "moveTo", "deg", "mm", "m", "0", "42", "1.5", ".5",
           "1e-3", "1e", "<<", "<", ">", "(", ")", "[", "]", ",", ".", "=", "+", "-", "*",
           "/", "//", "/*", "*/", "==", "&&", "!", "@", "\n", "\n", "\n    ", "\n  ", "\t",
-          " ", " "]
+          " ", " ",
+          # Part B (docs/language.md B1)
+          "bool", "true", "false", "if", "else", "while", "abstract", "follows", "together",
+          "after", "Pose", "Object", "||", "!=", "<=", ">=", '"', '"s"', '"\\n"', '"\\q"',
+          "print", "p.x", ".yaw"]
 
 
 @FUZZ
@@ -70,7 +74,38 @@ def test_random_token_streams(tokens: list[str], sep: str) -> None:
     check(parse_program(text, "f.rdsl"), text)
 
 
-PROGRAMS = [LANGUAGE_MD_EXAMPLE, *VALID_EXAMPLES.values()]
+PART_B_PROGRAM = """\
+abstract Arm
+left_arm is Arm
+abstract float Arm.reachOf(CVector p)
+Arm other = right_arm
+JVector<left_arm> home = <0 -130 -135 30 0 40 0>
+CVector p = [0.4 0.2 -0.1 180 0 90]
+bool ok = p.z > 0 && !left_arm.contact()
+if p.x < 0.5 || ok
+    left_arm.moveTo(p)
+else if p.y >= 0
+    other.moveLinear(p)
+else
+    print("far: \\"", p.x, "\\"\\n")
+while p.z > 0.1
+    p = p - [0 0 0.01 0 0 0]
+sync
+sync [left_arm] after [right_arm]
+right_arm follows left_arm
+    left_arm.moveTo(p)
+together [left_arm right_arm]
+    left_arm.moveTo(p)
+    right_arm.moveTo(p)
+transform Pose p << RotateZ p.yaw
+    Arm.gripper().open()
+"""
+PROGRAMS = [LANGUAGE_MD_EXAMPLE, *VALID_EXAMPLES.values(), PART_B_PROGRAM]
+
+
+def test_the_part_b_program_parses() -> None:
+    result = parse_program(PART_B_PROGRAM, "f.rdsl")
+    assert result.diagnostics == [] and result.program is not None
 
 
 @st.composite
