@@ -4,8 +4,8 @@
 Adaptations (docs/language.md wins over the thesis): placeholders such as `[some position]` are
 real vectors; `Transform` is the keyword `transform`; Part B constructs (`bool`, `if`,
 comparisons, `A sync B`, `sync` without a list, components as fields) are left out of the
-examples that contain them, and the examples that consist of them are checked to be
-rejected with a syntax error rather than accepted.
+Part A examples that contain them; the examples that consist of them are parsed as Part B
+(docs/language.md B1) in `PART_B_EXAMPLES`.
 """
 
 from __future__ import annotations
