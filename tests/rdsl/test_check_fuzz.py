@@ -20,9 +20,11 @@ from rdsl.backends.errors import RunError
 from rdsl.backends.planning.planner import unit_planner_for
 from rdsl.backends.trace.runner import run_trace
 from tests.robot_models import model
+from tests.syntax.test_parse_fuzz import PART_B_PROGRAM
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.rdsl"))
 YUMI_PROGRAMS = [p.read_text() for p in EXAMPLES if "robot: panda" not in p.read_text()]
+YUMI_PROGRAMS.append(PART_B_PROGRAM)  # Part B: part-b-not-yet until it is analysed
 FUZZ = settings(max_examples=60, deadline=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
@@ -30,7 +32,11 @@ TOKENS = ["is", "sync", "repeat", "transform", "return", "void", "float", "int",
           "JVector", "Transformation", "MirrorX", "MirrorY", "RotateZ", "Scale", "Translate",
           "left_arm", "right_arm", "both_arms", "left_gripper", "Arm", "moveTo", "home",
           "open", "x", "f", "length", "(", ")", "[", "]", "<", ">", "<<", ",", ".", "=", "+",
-          "-", "*", "/", "1", "2.5", "90", "deg", "mm", "\n", "\n    ", "\n        ", "//c"]
+          "-", "*", "/", "1", "2.5", "90", "deg", "mm", "\n", "\n    ", "\n        ", "//c",
+          # Part B (docs/language.md B1)
+          "bool", "true", "false", "if", "else", "while", "abstract", "follows", "together",
+          "after", "Pose", "Object", "==", "!=", "<=", ">=", "&&", "||", "!", '"s"', "print",
+          ".x", "getPosition"]
 
 
 def assert_well_formed(diagnostics: list[Diagnostic], text: str) -> None:
