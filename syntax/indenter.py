@@ -255,13 +255,16 @@ def _matching(brackets: Sequence[Token], closer: str) -> int:
 
 def _starts_statement(raw: Sequence[Token], i: int) -> bool:
     """Whether token `i`, inside brackets, begins a line the way only a statement does: a
-    statement keyword, or a type followed by a name and `=`, `(`, `.` or the line's end (a
-    parameter `T name` is followed by `,` or `)`)."""
+    statement keyword, a type followed by a name and `=`, `(`, `.` or the line's end (a
+    parameter `T name` is followed by `,` or `)`), `Component name =`, or `S follows`."""
     if i > 0 and raw[i - 1].type != "NEWLINE":
         return False
     kind = raw[i].type
     if kind in STATEMENT_ONLY:
         return True
+    if kind == "NAME":  # `Arm other = ...` (B2) or `S follows M` (B4)
+        after = [t.type for t in raw[i + 1:i + 3]]
+        return after[:1] == ["FOLLOWS"] or after == ["NAME", "EQUAL"]
     if kind == "JVECTOR" and raw[i + 1:i + 2] and raw[i + 1].type == "LT":
         i += 3  # `JVector<C> name`: look at what follows `>` as after a type
         if i >= len(raw) or raw[i].type != "GT":

@@ -356,3 +356,12 @@ def test_strict_mode_does_reject_a_conflict() -> None:
     grammar = "%declare A\nstart: a | b\na: A\nb: A\n"
     with pytest.raises(GrammarError):
         Lark(grammar, parser="lalr", lexer=lark_tables._NoLexer, strict=True)
+
+
+@pytest.mark.parametrize("line", ["Arm other = left_arm", "JVector<left_arm> j = <1>",
+                                  "if c\n    g()", "while c\n    g()",
+                                  "together [a b]\n    g()", "abstract Arm",
+                                  "left_arm follows right_arm\n    g()", "sync"])
+def test_a_part_b_statement_line_ends_an_unclosed_bracket(line: str) -> None:
+    result = parse_program(f"x = f(1,\n{line}\n", "e.rdsl")
+    assert [(d.span.line, d.code) for d in result.diagnostics] == [(1, "unclosed-bracket")]

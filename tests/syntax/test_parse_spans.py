@@ -10,6 +10,7 @@ from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.source import Span
 from tests.syntax.sexpr import parse_ok
 from tests.syntax.test_parse_examples import LANGUAGE_MD_EXAMPLE, VALID_EXAMPLES
+from tests.syntax.test_parse_fuzz import PART_B_PROGRAM
 
 
 def text_at(text: str, span: Span) -> str:
@@ -31,7 +32,8 @@ def end(span: Span) -> tuple[int, int]:
     return (span.end_line, span.end_col)
 
 
-ALL_EXAMPLES = {"docs/language.md": LANGUAGE_MD_EXAMPLE, **VALID_EXAMPLES}
+ALL_EXAMPLES = {"docs/language.md": LANGUAGE_MD_EXAMPLE, **VALID_EXAMPLES,
+                "Part B": PART_B_PROGRAM}
 
 
 @pytest.mark.parametrize("name", sorted(ALL_EXAMPLES))
@@ -55,7 +57,10 @@ def test_name_nodes_cover_exactly_their_name(name: str) -> None:
     assert names
     for node in names:
         assert node.span is not None
-        assert text_at(text, node.span) == node.name
+        if isinstance(node, ast.JVectorTypeUse):  # `JVector<C>`; `of` covers C
+            assert text_at(text, node.span).replace(" ", "") == f"JVector<{node.of.name}>"
+        else:
+            assert text_at(text, node.span) == node.name
 
 
 @pytest.mark.parametrize("name", sorted(ALL_EXAMPLES))
@@ -64,7 +69,7 @@ def test_statements_cover_their_text_without_the_line_break(name: str) -> None:
     program = parse_ok(text, "ex.rdsl")
     for stmt in program.walk():
         if isinstance(stmt, (ast.VarDecl, ast.Assign, ast.CallStmt, ast.Sync, ast.IsStmt,
-                             ast.Return)):
+                             ast.Return, ast.SyncAll, ast.AbstractComp, ast.AbstractFunc)):
             assert stmt.span is not None
             covered = text_at(text, stmt.span)
             assert "\n" not in covered and covered == covered.strip()
