@@ -352,7 +352,10 @@ def _syntax_error(expected: set[str], tok: Token, before: Sequence[Token],
     if tok.type == "ELSE" and not before:
         notes.append("'else' continues an 'if': it stands at the indentation of its 'if', "
                      "right after the 'if' block")
-    words = [t.value for t in (*before, tok) if t.value in PART_B_KEYWORDS and t.type != "NAME"]
+    # Part B words that stand where a Part A name could (`Pose(1, 2)`, `x = true(1)`);
+    # keywords that open statements (`if`, `while`, ...) are most likely meant as such.
+    words = [t.value for t in (*before, tok)
+             if t.value in PART_B_KEYWORDS and t.type in ("BOOLEAN", "POSE", "TYPE")]
     if words:
         notes.append(f"'{words[0]}' is a keyword of the Part B language (docs/language.md "
                      f"B1): where it is meant as a name, rename it")

@@ -365,3 +365,37 @@ def test_strict_mode_does_reject_a_conflict() -> None:
 def test_a_part_b_statement_line_ends_an_unclosed_bracket(line: str) -> None:
     result = parse_program(f"x = f(1,\n{line}\n", "e.rdsl")
     assert [(d.span.line, d.code) for d in result.diagnostics] == [(1, "unclosed-bracket")]
+
+
+# ---------------------------------------------------------------------- language.md Part B
+
+#: The code that docs/language.md B2-B7 writes inline, as statements.
+LANGUAGE_MD_B_SNIPPETS = {
+    "Arm.moveLinear(p + 5 cm * down)":
+        "(CallStmt (Call moveLinear @Arm [(Add p (Mul 5cm down))]))",
+    "C.moveLinear(C.getPosition() + 5 cm * down)":
+        "(CallStmt (Call moveLinear @C [(Add (Call getPosition @C []) (Mul 5cm down))]))",
+    "C.moveTo(C.getPosition())": "(CallStmt (Call moveTo @C [(Call getPosition @C [])]))",
+    "left_gripper.moveTo(<12 mm>)": "(CallStmt (Call moveTo @left_gripper [(JVectorLit [12mm])]))",
+    "other.moveTo(p)": "(CallStmt (Call moveTo @other [p]))",
+    "Arm.gripper().open()": "(CallStmt (Call open _ [] (Call gripper @Arm [])))",
+    "abstract Arm": "(AbstractComp @Arm)",
+    "abstract float Arm.reachOf(CVector p)":
+        "(AbstractFunc reachOf :float @Arm [(Param p :CVector)])",
+    "Object lego = box([0.4 0 0.02 0 0 0], 0.03, 0.03, 0.03)":
+        "(VarDecl lego :Object (Call box _ [(CVectorLit [0.4 0 0.02 0 0 0]) 0.03 0.03 0.03]))",
+    "transform Pose locate(lego)\n    left_arm.moveTo(p)":
+        "(TransformBlock True (PoseLit (Call locate _ [lego])) (Block [(CallStmt "
+        "(Call moveTo @left_arm [p]))]))",
+    "sync [A B] after [C D]": "(SyncAfter [@A @B] [@C @D])",
+    "S follows M\n    M.moveTo(p)": "(Follows @S @M (Block [(CallStmt (Call moveTo @M [p]))]))",
+    "together [A B]\n    A.moveTo(p)":
+        "(Together [@A @B] (Block [(CallStmt (Call moveTo @A [p]))]))",
+    'print("x = ", p.x, true)': '(CallStmt (Call print _ ["x = " (Field x p) (BoolLit True)]))',
+    "float up_z = up.z": "(VarDecl up_z :float (Field z up))",
+}
+
+
+@pytest.mark.parametrize("source", sorted(LANGUAGE_MD_B_SNIPPETS))
+def test_the_code_of_language_md_part_b_parses(source: str) -> None:
+    assert stmts(source + "\n") == [LANGUAGE_MD_B_SNIPPETS[source]]
