@@ -15,17 +15,20 @@ Conventions
   suffix (`deg rad m cm mm`, "" when there is none); `-5` is `Neg(NumLit "5")`.
 - Vector literals keep all their elements; the element count (six for a CVector, the
   component's joint count for a JVector) is checked by analysis, not by the parser.
-- Part B (docs/language.md B1) adds node classes and appends optional children at the end
-  of existing ones, so that every Part A program parses to the same tree as before: a
-  Part A node never holds a Part B child, and its child indices are unchanged.
+- Part B (docs/language.md B1) adds node classes, and one optional child at the end of
+  `Call` (`ReceiverExpr`), so every Part A program parses to the same tree as before
+  (no Part B node in it; child indices unchanged).
 - Receivers. In `X.f(args)` with X a plain name, the receiver is a `CompUse` (Receiver),
   as in Part A. In Part B that name may also be a component-valued variable or parameter
   (`Arm other` ... `other.moveTo(p)`): analysis first looks the name up as a variable in
   scope (A8); if one is found, the receiver is that variable's value (its static type is
   the variable's component type, dispatch at run time, B2), else it is a component name
-  as in Part A. A receiver that is any other expression (a call `Arm.gripper().open()`,
-  a field, a parenthesised expression `(other).f()`) is `ReceiverExpr`; exactly one of
-  the two is present on a call `X.f()`, neither on a plain call `f()`.
+  as in Part A. The same holds for the members of `sync`, `sync ... after`, `follows` and
+  `together` (B1 `comp_expr`); the `CompUse` of `is`, of a function's receiver, of
+  `abstract` and of a type always names a component. A receiver that is any other
+  expression (a call `Arm.gripper().open()`, a field, a parenthesised expression
+  `(other).f()`) is `ReceiverExpr`; at most one of the two is present (neither on a
+  plain call `f()`).
 
 Generated from rdsl.ast by `python -m rdsl.ast_spec.codegen`; do not edit.
 Regenerate after changing the grammar (a test checks this file is up to date).
@@ -76,12 +79,11 @@ _GRAMMAR_SOURCE = (
     ' a CVector, the\n'
     "//   component's joint count for a JVector) is checked by analysis, not "
     'by the parser.\n'
-    '// - Part B (docs/language.md B1) adds node classes and appends optional'
-    ' children at the end\n'
-    '//   of existing ones, so that every Part A program parses to the same t'
-    'ree as before: a\n'
-    '//   Part A node never holds a Part B child, and its child indices are u'
-    'nchanged.\n'
+    '// - Part B (docs/language.md B1) adds node classes, and one optional ch'
+    'ild at the end of\n'
+    '//   `Call` (`ReceiverExpr`), so every Part A program parses to the same'
+    ' tree as before\n'
+    '//   (no Part B node in it; child indices unchanged).\n'
     '// - Receivers. In `X.f(args)` with X a plain name, the receiver is a `C'
     'ompUse` (Receiver),\n'
     '//   as in Part A. In Part B that name may also be a component-valued va'
@@ -92,12 +94,17 @@ _GRAMMAR_SOURCE = (
     '(its static type is\n'
     "//   the variable's component type, dispatch at run time, B2), else it i"
     's a component name\n'
-    '//   as in Part A. A receiver that is any other expression (a call `Arm.'
-    'gripper().open()`,\n'
-    '//   a field, a parenthesised expression `(other).f()`) is `ReceiverExpr'
-    '`; exactly one of\n'
-    '//   the two is present on a call `X.f()`, neither on a plain call `f()`'
-    '.\n'
+    '//   as in Part A. The same holds for the members of `sync`, `sync ... a'
+    'fter`, `follows` and\n'
+    "//   `together` (B1 `comp_expr`); the `CompUse` of `is`, of a function's"
+    ' receiver, of\n'
+    '//   `abstract` and of a type always names a component. A receiver that '
+    'is any other\n'
+    '//   expression (a call `Arm.gripper().open()`, a field, a parenthesised'
+    ' expression\n'
+    '//   `(other).f()`) is `ReceiverExpr`; at most one of the two is present'
+    ' (neither on a\n'
+    '//   plain call `f()`).\n'
     '\n'
     'Program ::= Stmt*;\n'
     '\n'
