@@ -35,7 +35,8 @@ from rdsl.ir.vectors import CVectorValue
 Vec3: TypeAlias = tuple[float, float, float]
 Mat3: TypeAlias = tuple[Vec3, Vec3, Vec3]
 TransformationKind: TypeAlias = Literal[
-    "Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX", "MirrorY", "MirrorZ"
+    "Translate", "Scale", "RotateX", "RotateY", "RotateZ", "MirrorX", "MirrorY", "MirrorZ",
+    "Pose",
 ]
 
 REL_TOL = 1e-9
@@ -275,11 +276,22 @@ def construct(kind: TransformationKind, argument: object) -> Transformation:
         if not isinstance(argument, CVectorValue):
             raise ValueError(f"Translate needs a CVector, got {argument!r}")
         return translate(argument)
+    if kind == "Pose":
+        if not isinstance(argument, CVectorValue):
+            raise ValueError(f"Pose needs a CVector, got {argument!r}")
+        return pose_frame(argument)
     if not isinstance(argument, int | float) or isinstance(argument, bool):
         raise ValueError(f"{kind} needs a number, got {argument!r}")
     if kind == "Scale":
         return scale(float(argument))
     return _rotation("XYZ".index(kind[-1]), float(argument))
+
+
+def pose_frame(frame: CVectorValue) -> Transformation:
+    """`Pose p` (docs/language.md B5): the rigid map of the base frame onto the frame at p, so
+    a pose q written in p's frame is p·q in the base frame (RAPID work objects)."""
+    m = cvector_to_matrix(frame.values)
+    return Transformation(1.0, m[:3, :3], m[:3, 3], np.eye(3))
 
 
 # --- application to poses ------------------------------------------------------------------

@@ -17,3 +17,17 @@ class JVectorValue:
     """One value per joint, degrees for revolute and metres for prismatic joints."""
 
     values: tuple[float, ...]
+
+
+@attrs.frozen
+class ComponentValue:
+    """A component as a value (docs/language.md B2): the name of a concrete component."""
+
+    name: str
+
+
+@attrs.frozen
+class ObjectValue:
+    """A world object as a value (B5): the object's name (its variable's name)."""
+
+    name: str

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Literal, Protocol, cast
 import attrs
 
 from rdsl.ir.poses import Pose6, cvector_to_matrix, matrix_to_si
+from rdsl.ir.program import MotionKind
 from rdsl.ir.vectors import CVectorValue, JVectorValue
 
 if TYPE_CHECKING:
@@ -56,7 +57,7 @@ class PlanRequest:
     a JVector (user units: degrees / metres per joint), or None for a named state."""
 
     component: str
-    kind: Literal["moveTo", "state"]
+    kind: MotionKind
     joints: tuple[str, ...]
     start_joints: tuple[float | None, ...]  # SI; None where unknown (after an unsolved move)
     target: CVectorValue | JVectorValue | None

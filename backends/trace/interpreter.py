@@ -25,7 +25,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Generator
-from typing import Literal, TypeAlias, cast
+from typing import TypeAlias, cast
 
 import attrs
 
@@ -33,7 +33,7 @@ from rdsl.ast_spec.source import Diagnostic, warning
 from rdsl.backends.errors import RunError, call_note, compress_call_notes, run_error, span_of
 from rdsl.ir import program as ir
 from rdsl.ir import transformation as tf
-from rdsl.ir.program import Loc, TypeName, VarId
+from rdsl.ir.program import Loc, MotionKind, TypeName, VarId
 from rdsl.ir.transformation import Transformation
 from rdsl.ir.values import (
     EvaluationError,
@@ -60,7 +60,7 @@ class MotionEvent:
     before the transformation."""
 
     component: str
-    kind: Literal["moveTo", "state"]
+    kind: MotionKind
     joints: tuple[str, ...]
     target: CVectorValue | JVectorValue | None
     written_target: CVectorValue | JVectorValue | None
