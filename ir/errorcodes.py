@@ -224,14 +224,28 @@ ROBOT_MISSING_LIMITS = _code(
     "robot-missing-limits", "a revolute or prismatic joint lacks a limit", "robot")
 ROBOT_SRDF = _code("robot-srdf", "the SRDF is structurally wrong", "robot")
 ROBOT_UNKNOWN_JOINT = _code(
-    "robot-unknown-joint", "the SRDF names a joint that the URDF does not have", "robot")
+    "robot-unknown-joint", "an SRDF element names a joint that the URDF does not have "
+    "(warning: the element is skipped, as MoveIt skips it)", "robot")
 ROBOT_UNKNOWN_LINK = _code(
-    "robot-unknown-link", "the SRDF names a link that the URDF does not have", "robot")
+    "robot-unknown-link", "an SRDF element names a link that the URDF does not have "
+    "(warning: the element is skipped)", "robot")
 ROBOT_UNKNOWN_GROUP = _code(
-    "robot-unknown-group", "the SRDF names a group that it does not declare", "robot")
-ROBOT_STATE_JOINT = _code(
-    "robot-state-joint", "a group state sets a joint outside its group, or misses one",
+    "robot-unknown-group", "an SRDF element names a group that the SRDF does not declare or "
+    "that is skipped (warning: the element is skipped)", "robot")
+ROBOT_NOT_A_CHAIN = _code(
+    "robot-not-a-chain", "an SRDF chain whose tip is not below its base in the URDF tree "
+    "(warning: the chain is skipped)", "robot")
+ROBOT_MISSING_ATTRIBUTE = _code(
+    "robot-missing-attribute", "an SRDF element lacks an attribute it needs (warning: the "
+    "element is skipped)", "robot")
+ROBOT_NO_GROUPS = _code(
+    "robot-no-groups", "the SRDF declares no group: the robot has no components (warning)",
     "robot")
+ROBOT_STATE_OTHER_JOINT = _code(
+    "robot-state-other-joint", "a group state sets a joint that is no actuated joint of its "
+    "group (warning: the value is skipped)", "robot")
+ROBOT_STATE_JOINT = _code(
+    "robot-state-joint", "a group state leaves a joint of its group unset", "robot")
 ROBOT_STATE_LIMITS = _code(
     "robot-state-limits", "a group state value lies outside the joint's limits", "robot")
 ROBOT_UNKNOWN_STATE = _code(

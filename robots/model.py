@@ -14,6 +14,8 @@ from collections.abc import Mapping
 
 import attrs
 
+from rdsl.ast_spec.source import Diagnostic
+
 ACTUATED_TYPES: frozenset[str] = frozenset({"revolute", "continuous", "prismatic"})
 """Joint types that a JVector sets: one value each (mimic and passive joints excluded)."""
 
@@ -115,6 +117,9 @@ class RobotModel:
     virtual_joints: tuple[VirtualJoint, ...]
     passive_joints: frozenset[str]
     default_start_state: str
+    warnings: tuple[Diagnostic, ...] = ()
+    """The SRDF elements skipped while loading (robots/resolve.py), as warnings with their
+    file and line; `rdsl check`, `run` and `build` print them before the program's own."""
 
     @property
     def actuated_joints(self) -> tuple[str, ...]:

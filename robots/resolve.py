@@ -18,7 +18,17 @@ As in MoveIt (srdfdom and moveit_core's RobotModel):
 - a group without `<chain>` and subgroups whose joints (those it lists and the parents of
   the links it lists) all lie on one path from the root, with at least one actuated joint,
   is a chain from the parent link of its first joint to the child link of its last one
-  (MoveIt's JointModelGroup computes `isChain()` so): it offers `moveTo(CVector)`.
+  (MoveIt's JointModelGroup computes `isChain()` so): it offers `moveTo(CVector)`;
+- an element that names something the URDF or the SRDF lacks is skipped with a warning, as
+  srdfdom skips it (`SKIPPED`): a group's `<joint>`, `<link>` or `<chain>` (the rest of the
+  group stays), a group containing an undeclared or skipped group (the whole group, as
+  srdfdom drops groups with "unsatisfied subgroups"), a group_state of such a group, a
+  state's value for a joint the URDF lacks or that is no actuated joint of the group
+  (moveit_core skips those), an end_effector, a disable_collisions pair, a passive or a
+  virtual joint. A chain whose tip is not below its base is skipped too (MoveIt would join
+  two branches through their common ancestor; an rdsl chain runs from a link down to a
+  link below it). The model keeps the warnings (`RobotModel.warnings`); a program that
+  names a skipped group gets the usual unknown-component error at its use.
 """
 
 from __future__ import annotations
@@ -29,13 +39,15 @@ from collections.abc import Iterable
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.robots.errors import RobotLoadError, robot_error
+from rdsl.robots.errors import RobotLoadError, robot_error, robot_warning
 from rdsl.robots.model import EndEffector, Group, Joint, RobotModel, VirtualJoint
 from rdsl.robots.srdf import SrdfDocument, SrdfGroup, SrdfName, SrdfStateValue, Where
 from rdsl.robots.urdf import UrdfDocument
 
 VIRTUAL_JOINT_TYPES = frozenset({"fixed", "floating", "planar"})
 """The virtual joint types srdfdom accepts."""
+SKIPPED = "; it is skipped, as MoveIt skips it"
+"""The tail of every warning about a skipped element."""
 PINOCCHIO_ROOT_JOINT = "root_joint"
 """The joint pinocchio adds for a free-flyer base; SRDFs written for pinocchio name it."""
 
@@ -57,15 +69,20 @@ class _Resolver:
         self.urdf = urdf
         self.srdf = srdf
         self.problems: list[Diagnostic] = []
+        self.warnings: list[Diagnostic] = list(srdf.warnings)
         self.parent_joint = {j.child_link: j.name for j in urdf.joints.values()}
         self.joint_rank = {name: i for i, name in enumerate(urdf.joints)}
         self.link_rank = {urdf.root_link: -1} | {
             j.child_link: i for i, j in enumerate(urdf.joints.values())
         }
-        self.passive = {p.name for p in srdf.passive_joints}
-        self.virtual = {v.name: v for v in srdf.virtual_joints}
+        self.virtual = {v.name: v for v in srdf.virtual_joints
+                        if self.link(SrdfName(v.child_link, v.where),
+                                     f"virtual_joint {v.name!r}")}
+        self.passive = {p.name for p in srdf.passive_joints
+                        if self.joint(p, "passive_joint", virtual=True)}
         self.declared = {g.name: g for g in srdf.groups}
-        self.done: dict[str, _Parts] = {}
+        self.done: dict[str, _Parts | None] = {}
+        """Resolved groups; None for a group that is skipped (an unsatisfied subgroup)."""
         self.active: list[str] = []
         self.broken: set[str] = set()
         """Groups with a problem of their own or in a subgroup; their states are not checked,
@@ -74,9 +91,15 @@ class _Resolver:
     def fail(self, where: Where, code: str, message: str) -> None:
         self.problems.append(robot_error(where.file, where.line, where.col, code, message))
 
+    def skip(self, where: Where, code: str, message: str) -> None:
+        """A warning that the element at `where` is skipped (`message` says why)."""
+        self.warnings.append(
+            robot_warning(where.file, where.line, where.col, code, message + SKIPPED))
+
     def link(self, ref: SrdfName, context: str) -> bool:
+        """Whether `ref` names a URDF link; else a warning that the element is skipped."""
         if ref.name and ref.name not in self.urdf.links:
-            self.fail(ref.where, "robot-unknown-link",
+            self.skip(ref.where, "robot-unknown-link",
                       f"{context} names link {ref.name!r}, which the URDF does not have"
                       + _suggest(ref.name, self.urdf.links))
             return False
@@ -84,7 +107,7 @@ class _Resolver:
 
     def joint(self, ref: SrdfName, context: str, virtual: bool = False) -> bool:
         """Whether `ref` names a URDF joint (or, with `virtual`, a virtual joint of the
-        SRDF); else a diagnostic."""
+        SRDF); else a warning that the element is skipped."""
         if virtual and ref.name in self.virtual and ref.name not in self.urdf.joints:
             return True
         if ref.name and ref.name not in self.urdf.joints:
@@ -93,7 +116,7 @@ class _Resolver:
                 hint = (f"; {PINOCCHIO_ROOT_JOINT!r} is the name pinocchio gives the free-flyer "
                         "joint it adds to a floating base: a MoveIt SRDF declares it as a "
                         "<virtual_joint>")
-            self.fail(ref.where, "robot-unknown-joint",
+            self.skip(ref.where, "robot-unknown-joint",
                       f"{context} names joint {ref.name!r}, which the URDF does not have"
                       + hint)
             return False
@@ -103,15 +126,17 @@ class _Resolver:
         return joint.is_actuated and joint.name not in self.passive
 
     def chain_joints(self, base: SrdfName, tip: SrdfName, group: str) -> list[str] | None:
-        """Joints from base to tip, or None (with a diagnostic) if tip is not below base."""
+        """Joints from base to tip, or None (with a warning: the chain is skipped) if tip
+        is not below base."""
         path: list[str] = []
         link = tip.name
         while link != base.name:
             joint = self.parent_joint.get(link)
             if joint is None:
-                self.fail(tip.where, "robot-srdf",
+                self.skip(tip.where, "robot-not-a-chain",
                           f"group {group!r}: chain tip {tip.name!r} is not below base "
-                          f"{base.name!r} in the URDF tree")
+                          f"{base.name!r} in the URDF tree (an rdsl chain runs from a link "
+                          "down to a link below it)")
                 return None
             path.append(joint)
             link = self.urdf.joints[joint].parent_link
@@ -127,12 +152,29 @@ class _Resolver:
         g = self.declared[name]
         self.active.append(name)
         before = len(self.problems)
-        parts = self._group_parts(g)
+        parts = self._group_parts(g) if self._subgroups_known(g) else None
         if len(self.problems) > before or any(s.name in self.broken for s in g.subgroups):
             self.broken.add(name)
         self.active.pop()
         self.done[name] = parts
         return parts
+
+    def _subgroups_known(self, g: SrdfGroup) -> bool:
+        """Whether every subgroup of `g` is declared and not skipped itself; else a warning
+        that `g` is skipped (srdfdom keeps only groups whose subgroups are all known)."""
+        for ref in g.subgroups:
+            if ref.name not in self.declared:
+                self.skip(ref.where, "robot-unknown-group",
+                          f"group {g.name!r} contains group {ref.name!r}, which the SRDF "
+                          "does not declare" + _suggest(ref.name, self.declared))
+                return False
+            if ref.name not in self.active and self.group(ref.name, ref.where) is None \
+                    and ref.name not in self.broken:
+                self.skip(ref.where, "robot-unknown-group",
+                          f"group {g.name!r} contains group {ref.name!r}, which is skipped "
+                          f"(line {self.declared[ref.name].where.line})")
+                return False
+        return True
 
     def _group_parts(self, g: SrdfGroup) -> _Parts:
         context = f"group {g.name!r}"
@@ -159,7 +201,7 @@ class _Resolver:
                 if path is not None:
                     all_joints.update(path)
                     own_chains.append((base.name, tip.name))
-        if not g.chains and not g.subgroups:
+        if not own_chains and not g.subgroups:  # none listed, or every one skipped
             serial = self.serial_chain(all_joints)
             if serial is not None:
                 own_chains.append(serial)
@@ -168,12 +210,7 @@ class _Resolver:
         links: list[str] = []
         subgroups: list[str] = []
         others: list[str] = []
-        for ref in g.subgroups:
-            if ref.name not in self.declared:
-                self.fail(ref.where, "robot-unknown-group",
-                          f"{context} contains group {ref.name!r}, which the SRDF does not "
-                          "declare" + _suggest(ref.name, self.declared))
-                continue
+        for ref in g.subgroups:  # all declared (`_subgroups_known`)
             sub = self.group(ref.name, ref.where)
             if sub is None:
                 continue
@@ -217,11 +254,17 @@ class _Resolver:
         result: dict[str, dict[str, dict[str, float]]] = {name: {} for name in parts}
         for state in self.srdf.group_states:
             if state.group not in self.declared:
-                self.fail(state.where, "robot-unknown-group",
+                self.skip(state.where, "robot-unknown-group",
                           f"group_state {state.name!r} is for group {state.group!r}, which the "
                           "SRDF does not declare" + _suggest(state.group, self.declared))
                 continue
-            if state.group not in parts or state.group in self.broken:
+            if state.group not in parts:
+                if state.group not in self.broken:
+                    self.skip(state.where, "robot-unknown-group",
+                              f"group_state {state.name!r} is for group {state.group!r}, "
+                              f"which is skipped (line {self.declared[state.group].where.line})")
+                continue
+            if state.group in self.broken:
                 continue
             wanted = parts[state.group].joints
             ignored = {j for j in parts[state.group].other_joints
@@ -234,10 +277,10 @@ class _Resolver:
                     continue
                 if v.joint in ignored:
                     continue  # a passive, virtual or mimic joint of the group: not set by rdsl
-                if v.joint not in wanted:
-                    self.fail(v.where, "robot-state-joint",
+                if v.joint not in wanted:  # moveit_core's RobotModel skips such a value
+                    self.skip(v.where, "robot-state-other-joint",
                               f"{label} sets joint {v.joint!r}, which is not an actuated joint "
-                              f"of that group (its joints: {', '.join(wanted)})")
+                              f"of that group (its joints: {', '.join(wanted) or 'none'})")
                     continue
                 j = self.urdf.joints[v.joint]
                 if not j.lower - 1e-9 <= v.value <= j.upper + 1e-9:
@@ -253,19 +296,25 @@ class _Resolver:
             result[state.group][state.name] = {j: values[j] for j in wanted if j in values}
         return result
 
-    def effectors(self) -> tuple[EndEffector, ...]:
+    def effectors(self, parts: dict[str, _Parts]) -> tuple[EndEffector, ...]:
+        """The end effectors whose parent link and groups exist; the others are skipped."""
         found: list[EndEffector] = []
         for e in self.srdf.end_effectors:
             context = f"end_effector {e.name!r}"
-            ok = self.link(SrdfName(e.parent_link, e.where), context)
-            for group in (e.group, e.parent_group):
-                if group is not None and group not in self.declared:
-                    ok = False
-                    self.fail(e.where, "robot-unknown-group",
-                              f"{context} names group {group!r}, which the SRDF does not "
-                              "declare" + _suggest(group, self.declared))
-            if ok:
+            if not self.link(SrdfName(e.parent_link, e.where), context):
+                continue
+            missing = next((g for g in (e.group, e.parent_group)
+                            if g is not None and g not in parts), None)
+            if missing is None:
                 found.append(EndEffector(e.name, e.parent_link, e.group, e.parent_group))
+            elif missing not in self.declared:
+                self.skip(e.where, "robot-unknown-group",
+                          f"{context} names group {missing!r}, which the SRDF does not "
+                          "declare" + _suggest(missing, self.declared))
+            elif missing not in self.broken:
+                self.skip(e.where, "robot-unknown-group",
+                          f"{context} names group {missing!r}, which is skipped "
+                          f"(line {self.declared[missing].where.line})")
         return tuple(found)
 
 
@@ -294,31 +343,32 @@ def resolve_model(
         if p is not None:
             parts[g.name] = p
     states = r.states(parts)
-    effectors = r.effectors()
+    effectors = r.effectors(parts)
     for v in srdf.virtual_joints:
-        r.link(SrdfName(v.child_link, v.where), f"virtual_joint {v.name!r}")
-        if v.type and v.type not in VIRTUAL_JOINT_TYPES:
+        if v.name not in r.virtual:
+            continue  # skipped: its child link is not in the URDF
+        if v.type not in VIRTUAL_JOINT_TYPES:
             r.fail(v.where, "robot-srdf",
                    f"virtual_joint {v.name!r} has type {v.type!r}; MoveIt knows "
                    + ", ".join(sorted(VIRTUAL_JOINT_TYPES)))
         if v.name in urdf.joints:
             r.fail(v.where, "robot-srdf",
                    f"virtual_joint {v.name!r} has the name of a joint of the URDF")
-    for passive in srdf.passive_joints:
-        r.joint(passive, "passive_joint", virtual=True)
     disabled: set[frozenset[str]] = set()
     for d in srdf.disabled_collisions:
         a = r.link(SrdfName(d.link1, d.where), "disable_collisions")
-        b = r.link(SrdfName(d.link2, d.where), "disable_collisions")
+        b = a and r.link(SrdfName(d.link2, d.where), "disable_collisions")
         if a and b:
             disabled.add(frozenset((d.link1, d.link2)))
-    start = _start_state(srdf, default_start_state)
-    if start and not any(s.name == start for s in srdf.group_states):
-        known = {s.name for s in srdf.group_states}
-        message = f"the start state {start!r} is not a group_state" + _suggest(start, known)
+    kept_states = [s.name for s in srdf.group_states
+                   if s.group in states and s.name in states[s.group]]
+    start = _start_state(kept_states, default_start_state)
+    if start and start not in kept_states:
+        message = (f"the start state {start!r} is not a group_state"
+                   + _suggest(start, set(kept_states)))
         r.problems.append(robot_error(srdf.file, 1, 1, "robot-unknown-state", message))
     if r.problems:
-        raise RobotLoadError(r.problems)
+        raise RobotLoadError([*r.problems, *r.warnings])
     groups: dict[str, Group] = {}
     for name, p in parts.items():
         tcp = next((e.parent_link for e in effectors if e.parent_group == name), None)
@@ -336,16 +386,17 @@ def resolve_model(
         end_effectors=effectors,
         disabled_collisions=frozenset(disabled),
         virtual_joints=tuple(VirtualJoint(v.name, v.type, v.parent_frame, v.child_link)
-                             for v in srdf.virtual_joints),
-        passive_joints=frozenset(p.name for p in srdf.passive_joints),
+                             for v in srdf.virtual_joints if v.name in r.virtual),
+        passive_joints=frozenset(r.passive),
         default_start_state=start,
+        warnings=tuple(sorted(r.warnings, key=lambda d: d.sort_key)),
     )
 
 
-def _start_state(srdf: SrdfDocument, wanted: str | None) -> str:
+def _start_state(states: list[str], wanted: str | None) -> str:
+    """The start state: `wanted`, else `home` if a group has it, else the first state."""
     if wanted is not None:
         return wanted
-    names = [s.name for s in srdf.group_states]
-    if "home" in names:
+    if "home" in states:
         return "home"
-    return names[0] if names else ""
+    return states[0] if states else ""

@@ -6,7 +6,8 @@ joints a group has, in which order) is `rdsl.robots.resolve`'s job.
 
 Elements: `group` (with `joint`, `link`, `chain`, `group` children), `group_state`,
 `end_effector`, `disable_collisions`, `virtual_joint`, `passive_joint`. Unknown elements are
-ignored, as MoveIt does. Diagnostic codes are listed in `rdsl.robots.errors`.
+ignored, as MoveIt does; an element without an attribute it needs is skipped with a
+warning, as srdfdom skips it. Diagnostic codes are listed in `rdsl.robots.errors`.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.robots.errors import RobotLoadError, robot_error
+from rdsl.robots.errors import RobotLoadError, robot_error, robot_warning
 from rdsl.robots.xmltree import XmlElement, parse_xml_file
 
 
@@ -101,14 +102,23 @@ class SrdfDocument:
     disabled_collisions: tuple[SrdfDisabledPair, ...]
     virtual_joints: tuple[SrdfVirtualJoint, ...]
     passive_joints: tuple[SrdfName, ...]
+    warnings: tuple[Diagnostic, ...] = ()
+    """Elements skipped while reading (a missing attribute; no group at all)."""
 
 
 class _Reader:
-    """Collects diagnostics while reading; one instance per file."""
+    """Collects diagnostics while reading; one instance per file.
+
+    An element without an attribute it needs (a `<group_state>` without `group`, a group's
+    `<joint>` without `name`) is skipped with a `robot-missing-attribute` warning, as
+    srdfdom skips it; what is structurally wrong beyond that (the root element, duplicates,
+    a value that is no number) is an error.
+    """
 
     def __init__(self, file: str) -> None:
         self.file = file
         self.diagnostics: list[Diagnostic] = []
+        self.warnings: list[Diagnostic] = []
 
     def where(self, element: XmlElement) -> Where:
         return Where(self.file, element.line, element.col)
@@ -116,20 +126,26 @@ class _Reader:
     def fail(self, element: XmlElement, message: str, code: str = "robot-srdf") -> None:
         self.diagnostics.append(robot_error(self.file, element.line, element.col, code, message))
 
-    def attr(self, element: XmlElement, key: str) -> str:
-        """A required attribute; a diagnostic and "" when it is missing or empty."""
-        value = element.attrib.get(key, "").strip()
-        if not value:
-            self.fail(element, f"<{element.tag}> needs a non-empty '{key}' attribute")
-        return value
+    def has(self, element: XmlElement, *keys: str, within: str = "") -> bool:
+        """Whether every attribute `keys` is there and non-empty; else a warning that the
+        element is skipped (`within`: what the element belongs to, for the message)."""
+        missing = [k for k in keys if not element.attrib.get(k, "").strip()]
+        if missing:
+            where = f" in {within}" if within else ""
+            self.warnings.append(robot_warning(
+                self.file, element.line, element.col, "robot-missing-attribute",
+                f"<{element.tag}>{where} has no {' or '.join(repr(k) for k in missing)} "
+                "attribute; it is skipped, as MoveIt skips it"))
+        return not missing
+
+    def text(self, element: XmlElement, key: str) -> str:
+        return element.attrib.get(key, "").strip()
 
     def number(self, element: XmlElement, key: str) -> float:
-        text = self.attr(element, key)
-        if not text:
-            return 0.0
+        text = self.text(element, key)
         try:
             value = float(text.split()[0])
-        except ValueError:
+        except (ValueError, IndexError):
             value = math.nan
         if not math.isfinite(value):
             self.fail(element, f"'{key}' of <{element.tag}> is not a finite number: {text!r}")
@@ -137,7 +153,7 @@ class _Reader:
         return value
 
     def name(self, element: XmlElement, key: str = "name") -> SrdfName:
-        return SrdfName(self.attr(element, key), self.where(element))
+        return SrdfName(self.text(element, key), self.where(element))
 
 
 def read_srdf(path: Path) -> SrdfDocument:
@@ -152,62 +168,69 @@ def srdf_from_tree(root: XmlElement, file: str) -> SrdfDocument:
     if root.tag != "robot":
         r.fail(root, f"the root element of an SRDF must be <robot>, not <{root.tag}>")
         raise RobotLoadError(r.diagnostics)
-    groups = tuple(_group(r, e) for e in root.iter("group"))
-    states = tuple(_state(r, e) for e in root.iter("group_state"))
+    groups = tuple(_group(r, e) for e in root.iter("group") if r.has(e, "name"))
+    states = tuple(_state(r, e) for e in root.iter("group_state") if r.has(e, "name", "group"))
     effectors = tuple(
         SrdfEndEffector(
-            r.attr(e, "name"),
-            r.attr(e, "parent_link"),
-            r.attr(e, "group"),
-            e.attrib.get("parent_group", "").strip() or None,
+            r.text(e, "name"),
+            r.text(e, "parent_link"),
+            r.text(e, "group"),
+            r.text(e, "parent_group") or None,
             r.where(e),
         )
-        for e in root.iter("end_effector")
+        for e in root.iter("end_effector") if r.has(e, "name", "parent_link", "group")
     )
     disabled = tuple(
         SrdfDisabledPair(
-            r.attr(e, "link1"), r.attr(e, "link2"), e.attrib.get("reason", ""), r.where(e)
+            r.text(e, "link1"), r.text(e, "link2"), e.attrib.get("reason", ""), r.where(e)
         )
-        for e in root.iter("disable_collisions")
+        for e in root.iter("disable_collisions") if r.has(e, "link1", "link2")
     )
     virtual = tuple(
         SrdfVirtualJoint(
-            r.attr(e, "name"),
-            r.attr(e, "type"),
-            r.attr(e, "parent_frame"),
-            r.attr(e, "child_link"),
+            r.text(e, "name"),
+            r.text(e, "type"),
+            r.text(e, "parent_frame"),
+            r.text(e, "child_link"),
             r.where(e),
         )
         for e in root.iter("virtual_joint")
+        if r.has(e, "name", "type", "parent_frame", "child_link")
     )
-    passive = tuple(r.name(e) for e in root.iter("passive_joint"))
-    if not groups:
-        r.fail(root, "the SRDF declares no <group>: the robot would have no components")
+    passive = tuple(r.name(e) for e in root.iter("passive_joint") if r.has(e, "name"))
+    if not groups:  # MoveIt loads such a robot (the UR SRDFs list only collision pairs)
+        r.warnings.append(robot_warning(
+            file, root.line, root.col, "robot-no-groups",
+            "the SRDF declares no <group>: the robot has no components a program can move"))
     _check_unique(r, [(g.name, g.where) for g in groups], "group")
     _check_unique(r, [(f"{s.group}.{s.name}", s.where) for s in states], "group_state")
     if r.diagnostics:
-        raise RobotLoadError(r.diagnostics)
+        raise RobotLoadError([*r.diagnostics, *r.warnings])
     return SrdfDocument(
-        root.attrib.get("name", ""), file, groups, states, effectors, disabled, virtual, passive
+        root.attrib.get("name", ""), file, groups, states, effectors, disabled, virtual, passive,
+        tuple(r.warnings),
     )
 
 
 def _group(r: _Reader, e: XmlElement) -> SrdfGroup:
-    chains = tuple((r.name(c, "base_link"), r.name(c, "tip_link")) for c in e.iter("chain"))
+    within = f"group {r.text(e, 'name')!r}"
+    chains = tuple((r.name(c, "base_link"), r.name(c, "tip_link")) for c in e.iter("chain")
+                   if r.has(c, "base_link", "tip_link", within=within))
     return SrdfGroup(
-        r.attr(e, "name"),
-        tuple(r.name(j) for j in e.iter("joint")),
-        tuple(r.name(k) for k in e.iter("link")),
+        r.text(e, "name"),
+        tuple(r.name(j) for j in e.iter("joint") if r.has(j, "name", within=within)),
+        tuple(r.name(k) for k in e.iter("link") if r.has(k, "name", within=within)),
         chains,
-        tuple(r.name(g) for g in e.iter("group")),
+        tuple(r.name(g) for g in e.iter("group") if r.has(g, "name", within=within)),
         r.where(e),
     )
 
 
 def _state(r: _Reader, e: XmlElement) -> SrdfGroupState:
-    values = tuple(SrdfStateValue(r.attr(j, "name"), r.number(j, "value"), r.where(j))
-                   for j in e.iter("joint"))
-    return SrdfGroupState(r.attr(e, "name"), r.attr(e, "group"), values, r.where(e))
+    within = f"group_state {r.text(e, 'name')!r}"
+    values = tuple(SrdfStateValue(r.text(j, "name"), r.number(j, "value"), r.where(j))
+                   for j in e.iter("joint") if r.has(j, "name", "value", within=within))
+    return SrdfGroupState(r.text(e, "name"), r.text(e, "group"), values, r.where(e))
 
 
 def _check_unique(r: _Reader, items: list[tuple[str, Where]], what: str) -> None:
