@@ -222,6 +222,12 @@ ROBOT_XML_FORBIDDEN = _code(
 ROBOT_URDF = _code("robot-urdf", "the URDF is structurally wrong", "robot")
 ROBOT_MISSING_LIMITS = _code(
     "robot-missing-limits", "a revolute or prismatic joint lacks a limit", "robot")
+ROBOT_UNKNOWN_MIMIC = _code(
+    "robot-unknown-mimic", "a URDF joint mimics a joint the URDF lacks (warning: it is read "
+    "as an ordinary joint, as MoveIt reads it)", "robot")
+ROBOT_DEFAULT_LIMITS = _code(
+    "robot-default-limits", "a revolute or prismatic joint's <limit> lacks lower or upper "
+    "(warning: taken as 0, as urdfdom takes it)", "robot")
 ROBOT_SRDF = _code("robot-srdf", "the SRDF is structurally wrong", "robot")
 ROBOT_UNKNOWN_JOINT = _code(
     "robot-unknown-joint", "an SRDF element names a joint that the URDF does not have "

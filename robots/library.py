@@ -106,7 +106,7 @@ def load_robot_files(
     except RobotLoadError as exc:
         problems.extend(exc.diagnostics)
     if urdf_doc is None or srdf_doc is None:
-        raise RobotLoadError(problems)
+        raise RobotLoadError([*problems, *(urdf_doc.warnings if urdf_doc else ())])
     if position_limits:
         urdf_doc = _with_limits(urdf_doc, position_limits)
     return resolve_model(urdf_doc, srdf_doc, default_start_state)

@@ -69,7 +69,7 @@ class _Resolver:
         self.urdf = urdf
         self.srdf = srdf
         self.problems: list[Diagnostic] = []
-        self.warnings: list[Diagnostic] = list(srdf.warnings)
+        self.warnings: list[Diagnostic] = [*urdf.warnings, *srdf.warnings]
         self.parent_joint = {j.child_link: j.name for j in urdf.joints.values()}
         self.joint_rank = {name: i for i, name in enumerate(urdf.joints)}
         self.link_rank = {urdf.root_link: -1} | {
@@ -91,10 +91,10 @@ class _Resolver:
     def fail(self, where: Where, code: str, message: str) -> None:
         self.problems.append(robot_error(where.file, where.line, where.col, code, message))
 
-    def skip(self, where: Where, code: str, message: str) -> None:
+    def skip(self, where: Where, code: str, message: str, tail: str = SKIPPED) -> None:
         """A warning that the element at `where` is skipped (`message` says why)."""
         self.warnings.append(
-            robot_warning(where.file, where.line, where.col, code, message + SKIPPED))
+            robot_warning(where.file, where.line, where.col, code, message + tail))
 
     def link(self, ref: SrdfName, context: str) -> bool:
         """Whether `ref` names a URDF link; else a warning that the element is skipped."""
@@ -135,8 +135,10 @@ class _Resolver:
             if joint is None:
                 self.skip(tip.where, "robot-not-a-chain",
                           f"group {group!r}: chain tip {tip.name!r} is not below base "
-                          f"{base.name!r} in the URDF tree (an rdsl chain runs from a link "
-                          "down to a link below it)")
+                          f"{base.name!r} in the URDF tree",
+                          "; it is skipped: an rdsl chain runs from a link down to a link "
+                          "below it (MoveIt would join the two branches through their common "
+                          "ancestor)")
                 return None
             path.append(joint)
             link = self.urdf.joints[joint].parent_link
@@ -196,7 +198,8 @@ class _Resolver:
                     all_joints.add(self.parent_joint[ref.name])
         own_chains: list[tuple[str, str]] = []
         for base, tip in g.chains:
-            if self.link(base, context) & self.link(tip, context):
+            chain = f"the chain of group {g.name!r}"
+            if self.link(base, chain) & self.link(tip, chain):
                 path = self.chain_joints(base, tip, g.name)
                 if path is not None:
                     all_joints.update(path)

@@ -18,8 +18,8 @@ from pathlib import Path
 import attrs
 import yourdfpy
 
-from rdsl.ast_spec.source import Diagnostic
-from rdsl.robots.errors import RobotLoadError, robot_error
+from rdsl.ast_spec.source import Diagnostic, has_errors
+from rdsl.robots.errors import RobotLoadError, robot_error, robot_warning
 from rdsl.robots.model import Joint
 from rdsl.robots.srdf import Where
 from rdsl.robots.xmltree import XmlElement, parse_xml_file
@@ -40,6 +40,9 @@ class UrdfDocument:
     links: tuple[str, ...]
     joint_where: dict[str, Where]
     link_where: dict[str, Where]
+    warnings: tuple[Diagnostic, ...] = ()
+    """What is read as urdfdom and MoveIt read it rather than refused: a mimic of a joint
+    the URDF lacks (the joint is an ordinary one), a `<limit>` without lower or upper (0)."""
 
 
 def read_urdf(path: Path) -> UrdfDocument:
@@ -48,13 +51,17 @@ def read_urdf(path: Path) -> UrdfDocument:
     file = str(path)
     problems: list[Diagnostic] = []
     links, joints = _check_tree(root, file, problems)
-    if problems:
+    if has_errors(problems):
         raise RobotLoadError(problems)
     root_link = _root_link(root, links, joints, file, problems)
-    if problems:
+    if has_errors(problems):
         raise RobotLoadError(problems)
     order = _tree_order(root_link, joints)
     values = _yourdfpy_joints(data, file, root)
+    for name, joint in values.items():  # MoveIt: "cannot mimic unknown joint": not a mimic
+        if joint.mimic is not None and joint.mimic not in values:
+            values[name] = attrs.evolve(joint, mimic=None, mimic_multiplier=1.0,
+                                        mimic_offset=0.0)
     where = lambda e: Where(file, e.line, e.col)  # noqa: E731
     return UrdfDocument(
         name=root.attrib.get("name", ""),
@@ -65,6 +72,7 @@ def read_urdf(path: Path) -> UrdfDocument:
         links=tuple(links),
         joint_where={n: where(e) for n, e in joints.items()},
         link_where={n: where(e) for n, e in links.items()},
+        warnings=tuple(problems),
     )
 
 
@@ -121,8 +129,10 @@ def _check_tree(
         mimic = e.first("mimic")
         if mimic is not None and mimic.attrib.get("joint", "").strip() not in joints:
             target = mimic.attrib.get("joint", "")
-            _err(problems, file, mimic, "robot-urdf",
-                 f"joint {name!r} mimics {target!r}, which is not a joint of this URDF")
+            problems.append(robot_warning(
+                file, mimic.line, mimic.col, "robot-unknown-mimic",
+                f"joint {name!r} mimics {target!r}, which is not a joint of this URDF; it is "
+                "read as an ordinary joint, as MoveIt reads it"))
     return links, joints
 
 
@@ -156,12 +166,19 @@ def _check_joint(
         missing = ["<limit>"] if limit is None else [
             k for k in ("lower", "upper", "velocity") if k not in limit.attrib
         ]
-        if missing or limit is None:
+        if limit is not None and missing and "velocity" not in missing:
+            # urdfdom reads a missing lower or upper as 0, and MoveIt takes it so
+            problems.append(robot_warning(
+                file, limit.line, limit.col, "robot-default-limits",
+                f"{kind} joint {name!r} lacks {' and '.join(missing)}; taken as 0, as urdfdom "
+                "and MoveIt take it"))
+        elif missing or limit is None:
             _err(problems, file, limit or e, "robot-missing-limits",
                  f"{kind} joint {name!r} lacks {', '.join(missing)}; rdsl needs lower, upper "
                  "and velocity limits for every revolute and prismatic joint")
         else:
-            lower, upper = _number(limit.attrib["lower"]), _number(limit.attrib["upper"])
+            lower = _number(limit.attrib.get("lower", "0"))
+            upper = _number(limit.attrib.get("upper", "0"))
             if lower is not None and upper is not None and lower > upper:
                 _err(problems, file, limit, "robot-urdf",
                      f"joint {name!r}: lower limit {lower:g} > upper limit {upper:g}")
@@ -259,7 +276,7 @@ def _yourdfpy_joints(data: bytes, file: str, root: XmlElement) -> dict[str, Join
         if j.type == "continuous":
             lower, upper = -math.inf, math.inf
         elif j.type in _LIMITED and limit is not None:
-            lower, upper = float(limit.lower), float(limit.upper)
+            lower, upper = _or(limit.lower, 0.0), _or(limit.upper, 0.0)
         else:
             lower, upper = 0.0, 0.0
         velocity = _or(limit.velocity if limit is not None else None, math.inf)

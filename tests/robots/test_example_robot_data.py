@@ -1,10 +1,11 @@
 """Robots described by others: every SRDF of the `example-robot-data` package (a test
 dependency) with its URDF, and a two-arm program on the PR2's MoveIt SRDF.
 
-- Every SRDF either loads, and then every chain of it has forward and inverse kinematics, or
-  is refused with diagnostics that name a file and line (never a traceback). `EXPECTED` is
-  the report: which load, and the diagnostic codes of those that do not (their SRDFs name
-  joints, links or groups their URDFs lack: most were written for pinocchio, not MoveIt).
+- Every SRDF with a URDF loads as MoveIt loads it (but one, whose state is outside the
+  limits), and then every chain of it has forward and inverse kinematics. What names
+  joints, links or groups the robot lacks (most of these SRDFs were written for pinocchio,
+  not MoveIt) is skipped with a warning that names a file and line. `EXPECTED` is the
+  report: the warning codes of each.
 - The PR2 (`pr2_manipulation.srdf`: groups and `passive_joint` name its virtual joint,
   the forearm and wrist rolls are continuous, `head` is a list of joints that forms a
   chain, `base` cannot move) runs a program in the trace back end, in PyBullet (its meshes
@@ -22,6 +23,7 @@ import pinocchio as pin
 import pytest
 
 from rdsl.api import check_source
+from rdsl.ast_spec.source import Severity
 from rdsl.backends.cpp import build_cpp
 from rdsl.backends.planning.model_planner import model_planner_for
 from rdsl.backends.pybullet.simulator import CollisionChecker
@@ -39,53 +41,60 @@ from rdsl.running import compile_program
 from tests.backends.cpp.harness import Compiler, assert_same_run, run_cpp, run_python
 from tests.robots.example_robot_data import pr2, pr2_files, robots_folder, srdf_files, urdf_of
 
-LOADS = "loads"
+NO_URDF = "no URDF"
+REFUSED_STATE_LIMITS = "refused: a state outside the joint limits"
 EXPECTED: dict[str, str | dict[str, int]] = {
-    "a1_description/srdf/a1.srdf": LOADS,
+    "a1_description/srdf/a1.srdf": {},
     "alex_description/srdf/alex_nub_hands.srdf": {"robot-unknown-link": 2},
-    "alex_description/srdf/alex_psyonic_hands.srdf": {"robot-urdf": 8},
+    "alex_description/srdf/alex_psyonic_hands.srdf": REFUSED_STATE_LIMITS,
     "alex_description/srdf/alex_sake_hands.srdf": {"robot-unknown-link": 2},
-    "alexander_description/srdf/alexander.srdf": {"robot-unknown-joint": 16,
+    "alexander_description/srdf/alexander.srdf": {"robot-unknown-joint": 33,
                                                   "robot-unknown-link": 5},
-    "anymal_b_simple_description/srdf/anymal-kinova.srdf": LOADS,
-    "anymal_b_simple_description/srdf/anymal.srdf": LOADS,
-    "anymal_c_simple_description/srdf/anymal.srdf": LOADS,
-    "b1_description/srdf/b1-z1.srdf": {"robot-state-joint": 12},
-    "b1_description/srdf/b1.srdf": LOADS,
-    "baxter_description/srdf/baxter_manipulation.srdf": {"robot-unknown-joint": 19},
+    "anymal_b_simple_description/srdf/anymal-kinova.srdf": {},
+    "anymal_b_simple_description/srdf/anymal.srdf": {},
+    "anymal_c_simple_description/srdf/anymal.srdf": {},
+    "b1_description/srdf/b1-z1.srdf": {"robot-state-other-joint": 12},
+    "b1_description/srdf/b1.srdf": {},
+    "baxter_description/srdf/baxter_manipulation.srdf": {"robot-unknown-joint": 38},
     "bolt_description/srdf/bolt.srdf": {"robot-unknown-joint": 1},
-    "borinot_description/srdf/borinot_flying_arm_2.srdf": {"robot-srdf": 1},
-    "cassie_description/srdf/cassie_v2.srdf": "no URDF",
-    "centauro_description/srdf/centauro.srdf": {"robot-missing-limits": 4},
-    "finger_edu_description/srdf/finger_edu.srdf": {"robot-state-joint": 1},
-    "go1_description/srdf/go1.srdf": LOADS,
-    "go2_description/srdf/go2.srdf": LOADS,
-    "hextilt_description/srdf/hextilt_flying_arm_5.srdf": {"robot-srdf": 1},
-    "hyq_description/srdf/hyq.srdf": {"robot-unknown-group": 16},
-    "icub_description/srdf/icub.srdf": {"robot-srdf": 2},
-    "kinova_description/srdf/kinova.srdf": {"robot-srdf": 1},
-    "panda_description/srdf/panda.srdf": LOADS,
-    "pr2_description/srdf/pr2.srdf": LOADS,
-    "pr2_description/srdf/pr2_manipulation.srdf": LOADS,
-    "romeo_description/srdf/romeo.srdf": {"robot-state-joint": 53, "robot-unknown-joint": 8},
-    "romeo_description/srdf/romeo_moveit.srdf": LOADS,
-    "romeo_description/srdf/romeo_small.srdf": {"robot-state-joint": 31,
+    "borinot_description/srdf/borinot_flying_arm_2.srdf": {"robot-unknown-link": 1,
+                                                           "robot-missing-attribute": 1},
+    "cassie_description/srdf/cassie_v2.srdf": NO_URDF,
+    "centauro_description/srdf/centauro.srdf": {"robot-default-limits": 4},
+    "finger_edu_description/srdf/finger_edu.srdf": {"robot-state-other-joint": 1},
+    "go1_description/srdf/go1.srdf": {},
+    "go2_description/srdf/go2.srdf": {},
+    "hextilt_description/srdf/hextilt_flying_arm_5.srdf": {"robot-unknown-link": 1,
+                                                           "robot-missing-attribute": 1},
+    "hyq_description/srdf/hyq.srdf": {"robot-unknown-group": 9},
+    "icub_description/srdf/icub.srdf": {"robot-not-a-chain": 2, "robot-unknown-joint": 1},
+    "kinova_description/srdf/kinova.srdf": {"robot-missing-attribute": 1},
+    "panda_description/srdf/panda.srdf": {},
+    "pr2_description/srdf/pr2.srdf": {},
+    "pr2_description/srdf/pr2_manipulation.srdf": {},
+    "romeo_description/srdf/romeo.srdf": {"robot-state-other-joint": 53,
+                                          "robot-unknown-joint": 8},
+    "romeo_description/srdf/romeo_moveit.srdf": {},
+    "romeo_description/srdf/romeo_small.srdf": {"robot-state-other-joint": 31,
                                                 "robot-unknown-joint": 6},
     "simple_humanoid_description/srdf/simple_humanoid.srdf": {"robot-unknown-link": 4,
                                                               "robot-unknown-group": 1},
     "simple_humanoid_description/srdf/simple_humanoid_classical.srdf": {
         "robot-unknown-link": 4, "robot-unknown-group": 1},
-    "solo_description/srdf/solo.srdf": {"robot-unknown-group": 16},
+    "solo_description/srdf/solo.srdf": {"robot-unknown-group": 9},
     "talos_data/srdf/talos.srdf": {"robot-unknown-joint": 1},
-    "ur_description/srdf/ur3_gripper.srdf": {"robot-srdf": 1},
-    "ur_description/srdf/ur5.srdf": {"robot-srdf": 1},
-    "ur_description/srdf/ur5_gripper.srdf": {"robot-srdf": 1},
-    "ur_description/srdf/ur5_joint_limited_robot.srdf": {"robot-srdf": 1},
-    "xarm_description/srdf/xarm7.srdf": LOADS,
-    "z1_description/srdf/z1.srdf": {"robot-srdf": 2},
+    "ur_description/srdf/ur3_gripper.srdf": {"robot-no-groups": 1},
+    "ur_description/srdf/ur5.srdf": {"robot-no-groups": 1},
+    "ur_description/srdf/ur5_gripper.srdf": {"robot-no-groups": 1},
+    "ur_description/srdf/ur5_joint_limited_robot.srdf": {"robot-no-groups": 1},
+    "xarm_description/srdf/xarm7.srdf": {},
+    "z1_description/srdf/z1.srdf": {"robot-unknown-link": 1, "robot-missing-attribute": 2},
 }
-"""What each SRDF of example-robot-data 6.0 gives: it loads, or the codes of its
-diagnostics with their counts (cassie has only SDF files, no URDF)."""
+"""What each SRDF of example-robot-data 6.0 gives: it loads, with the codes of the warnings
+(counted) about what was skipped, as MoveIt skips it; or why it does not load. Cassie has
+only SDF files, no URDF. alex_psyonic_hands loads as far as names go (its URDF's mimics of
+joints it lacks are warnings), but its `default` state puts both thumbs 0.001 rad above
+their upper limit of 0, which rdsl refuses as for any SRDF (`robot-state-limits`)."""
 
 SRDFS = srdf_files()
 
@@ -96,26 +105,30 @@ def key(srdf: Path) -> str:
 
 def test_the_package_ships_the_srdfs_of_the_report() -> None:
     assert sorted(key(s) for s in SRDFS) == sorted(EXPECTED)
-    assert sum(outcome == LOADS for outcome in EXPECTED.values()) == 12
+    assert sum(isinstance(outcome, dict) for outcome in EXPECTED.values()) == 36
 
 
 @pytest.mark.parametrize("srdf", SRDFS, ids=key)
-def test_every_srdf_loads_or_is_refused_with_positioned_diagnostics(srdf: Path) -> None:
+def test_every_srdf_with_a_urdf_loads_with_positioned_warnings(srdf: Path) -> None:
     expected = EXPECTED[key(srdf)]
     urdf = urdf_of(srdf)
     if urdf is None:
-        assert expected == "no URDF"
+        assert expected == NO_URDF
         return
-    try:
-        model = load_robot_files(urdf, srdf)
-    except RobotLoadError as err:
-        found = Counter(d.code for d in err.diagnostics)
-        assert found == expected
-        for d in err.diagnostics:
-            assert d.code in codes("robot")
-            assert d.span.file in (str(urdf), str(srdf)) and d.span.line >= 1
+    if expected == REFUSED_STATE_LIMITS:
+        with pytest.raises(RobotLoadError) as info:
+            load_robot_files(urdf, srdf)
+        errors = [d for d in info.value.diagnostics if d.severity is Severity.ERROR]
+        assert [(d.code, d.span.file, d.span.line) for d in errors] == [
+            ("robot-state-limits", str(srdf), 102), ("robot-state-limits", str(srdf), 113)]
         return
-    assert expected == LOADS
+    model = load_robot_files(urdf, srdf)
+    assert Counter(d.code for d in model.warnings) == expected
+    for d in model.warnings:
+        assert d.severity is Severity.WARNING and d.code in codes("robot")
+        assert d.span.file in (str(urdf), str(srdf)) and d.span.line >= 1
+        source_line = Path(d.span.file).read_text(encoding="utf-8").splitlines()[d.span.line - 1]
+        assert "<" in source_line  # the line of the skipped element
     check_kinematics(model)
 
 
