@@ -274,16 +274,15 @@ class _Resolver:
                        if j in self.passive or j in self.virtual
                        or (j in self.urdf.joints and self.urdf.joints[j].mimic is not None)}
             values: dict[str, float] = {}
+            label = f"group_state {state.name!r} of {state.group!r}"
+            others: list[SrdfStateValue] = []
             for v in state.values:
-                label = f"group_state {state.name!r} of {state.group!r}"
                 if not self.joint(SrdfName(v.joint, v.where), label, virtual=True):
                     continue
                 if v.joint in ignored:
                     continue  # a passive, virtual or mimic joint of the group: not set by rdsl
                 if v.joint not in wanted:  # moveit_core's RobotModel skips such a value
-                    self.skip(v.where, "robot-state-other-joint",
-                              f"{label} sets joint {v.joint!r}, which is not an actuated joint "
-                              f"of that group (its joints: {', '.join(wanted) or 'none'})")
+                    others.append(v)
                     continue
                 j = self.urdf.joints[v.joint]
                 if not j.lower - 1e-9 <= v.value <= j.upper + 1e-9:
@@ -291,6 +290,14 @@ class _Resolver:
                               f"{label}: {v.joint} = {v.value:g} is outside its limits "
                               f"[{j.lower:g}, {j.upper:g}]")
                 values[v.joint] = v.value
+            if others:  # one warning per state, not one per value
+                names = ", ".join(v.joint for v in others)
+                self.skip(others[0].where, "robot-state-other-joint",
+                          f"{label} sets {names}, which {'is' if len(others) == 1 else 'are'} "
+                          f"no actuated joint of that group (its joints: "
+                          f"{', '.join(wanted) or 'none'})",
+                          "; the value is skipped, as MoveIt skips it" if len(others) == 1
+                          else "; the values are skipped, as MoveIt skips them")
             missing = [j for j in wanted if j not in values and j not in _named(state.values)]
             if missing:
                 self.fail(state.where, "robot-state-joint",

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from rdsl.ast_spec.source import Diagnostic, Severity
 from rdsl.ir.errorcodes import codes
 from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.library import load_robot, load_robot_files, robot_files
@@ -25,6 +26,17 @@ def _load(tmp_path: Path, urdf: str | None = None, srdf: str | None = None) -> R
         load_robot_files(u, s)
     assert all(d.code in codes("robot") for d in info.value.diagnostics)
     return info.value
+
+
+def _warnings(tmp_path: Path, srdf: str) -> list[Diagnostic]:
+    """The warnings of a YuMi whose SRDF is `srdf`, which loads (what it names wrong is
+    skipped, as MoveIt skips it)."""
+    u, s = tmp_path / "robot.urdf", tmp_path / "robot.srdf"
+    u.write_text(YUMI_URDF.read_text())
+    s.write_text(srdf)
+    found = list(load_robot_files(u, s).warnings)
+    assert all(d.code in codes("robot") and d.severity is Severity.WARNING for d in found)
+    return found
 
 
 def _srdf_with(old: str, new: str) -> tuple[str, int]:
@@ -95,28 +107,36 @@ def test_hostile_xml_is_rejected_before_expansion(tmp_path: Path, hostile: str, 
 
 def test_unknown_joint_in_group_with_suggestion(tmp_path: Path) -> None:
     srdf, line = _srdf_with('<joint name="gripper_l_joint"/>', '<joint name="gripper_l_jiont"/>')
-    (d,) = _load(tmp_path, srdf=srdf).diagnostics
+    d, *states = _warnings(tmp_path, srdf)
     assert (d.code, d.span.line) == ("robot-unknown-joint", line)
     assert "gripper_l_jiont" in d.message and "did you mean 'gripper_l_joint'" in d.message
+    # the group has lost its joint: the values its states give it are skipped, one each
+    assert [s.code for s in states] == ["robot-state-other-joint"] * 2
+    assert "'open' of 'left_gripper' sets gripper_l_joint" in states[0].message
 
 
 def test_unknown_link_in_chain(tmp_path: Path) -> None:
     srdf, line = _srdf_with('tip_link="yumi_tcp_l"', 'tip_link="yumi_tcp_left"')
-    (d,) = _load(tmp_path, srdf=srdf).diagnostics
+    d, *states = _warnings(tmp_path, srdf)
     assert (d.code, d.span.line) == ("robot-unknown-link", line)
+    assert "the chain of group 'left_arm' names link 'yumi_tcp_left'" in d.message
+    assert {s.code for s in states} == {"robot-state-other-joint"}
 
 
 def test_chain_that_is_not_a_path(tmp_path: Path) -> None:
     srdf, line = _srdf_with('<chain base_link="yumi_body" tip_link="yumi_tcp_l"/>',
                             '<chain base_link="yumi_link_3_r" tip_link="yumi_tcp_l"/>')
-    (d,) = _load(tmp_path, srdf=srdf).diagnostics
-    assert (d.code, d.span.line) == ("robot-srdf", line) and "not below" in d.message
+    d, *_ = _warnings(tmp_path, srdf)
+    assert (d.code, d.span.line) == ("robot-not-a-chain", line) and "not below" in d.message
 
 
 def test_unknown_subgroup_and_subgroup_cycle(tmp_path: Path) -> None:
     srdf, line = _srdf_with('<group name="right_arm"/>', '<group name="rigth_arm"/>')
-    (d,) = _load(tmp_path, srdf=srdf).diagnostics
-    assert (d.code, d.span.line) == ("robot-unknown-group", line)
+    found = _warnings(tmp_path, srdf)  # both_arms is skipped, and so are its states
+    assert (found[0].code, found[0].span.line) == ("robot-unknown-group", line)
+    assert "did you mean 'right_arm'" in found[0].message
+    assert {d.code for d in found} == {"robot-unknown-group"}
+    assert all("'both_arms'" in d.message for d in found)
     srdf, line = _srdf_with('<group name="right_arm"/>', '<group name="both_arms"/>')
     (d,) = _load(tmp_path, srdf=srdf).diagnostics
     assert d.code == "robot-srdf" and "both_arms -> both_arms" in d.message
@@ -126,9 +146,11 @@ def test_state_with_a_wrong_joint(tmp_path: Path) -> None:
     srdf, line = _srdf_with('<joint name="yumi_joint_6_l" value="1.413717"/>',
                             '<joint name="yumi_joint_6_r" value="1.413717"/>')
     diagnostics = _load(tmp_path, srdf=srdf).diagnostics
-    codes = {(d.code, d.span.line) for d in diagnostics}
-    assert ("robot-state-joint", line) in codes  # a joint of another group
-    assert any("leaves yumi_joint_6_l unset" in d.message for d in diagnostics)
+    found = {(d.code, d.severity, d.span.line) for d in diagnostics}
+    # a joint of another group: skipped, as MoveIt skips it; then 6_l is unset: an error
+    assert ("robot-state-other-joint", Severity.WARNING, line) in found
+    (unset,) = [d for d in diagnostics if d.severity is Severity.ERROR]
+    assert unset.code == "robot-state-joint" and "leaves yumi_joint_6_l unset" in unset.message
 
 
 def test_state_outside_limits_and_unknown_group(tmp_path: Path) -> None:
@@ -138,7 +160,7 @@ def test_state_outside_limits_and_unknown_group(tmp_path: Path) -> None:
     assert (d.code, d.span.line) == ("robot-state-limits", line) and "0.5" in d.message
     srdf, line = _srdf_with('<group_state name="open" group="left_gripper">',
                             '<group_state name="open" group="left_griper">')
-    (d,) = _load(tmp_path, srdf=srdf).diagnostics
+    (d,) = _warnings(tmp_path, srdf)
     assert (d.code, d.span.line) == ("robot-unknown-group", line)
 
 

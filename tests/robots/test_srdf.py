@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from rdsl.ast_spec.source import Severity
 from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.srdf import read_srdf
 
@@ -76,28 +77,39 @@ def test_states_effectors_collisions_virtual_and_passive(srdf_file: Path) -> Non
 @pytest.mark.parametrize(
     ("broken", "line", "needle"),
     [
-        ('<group name="">', 4, "'name'"),
-        ('<joint name="j1" value="zero"/>', 16, "not a finite number"),
-        ('<chain base_link="base"/>', 5, "'tip_link'"),
-        ('<group_state name="up" group="">', 15, "'group'"),
+        ('<group name="">', 4, "<group> has no 'name' attribute"),
+        ('<chain base_link="base"/>', 5, "<chain> in group 'arm' has no 'tip_link' attribute"),
+        ('<group_state name="up" group="">', 15, "<group_state> has no 'group' attribute"),
     ],
 )
-def test_missing_or_bad_attributes_are_reported_with_their_line(
+def test_an_element_without_an_attribute_it_needs_is_skipped(
     tmp_path: Path, broken: str, line: int, needle: str
 ) -> None:
     original = {
         4: '<group name="arm">',
-        16: '<joint name="j1" value="0.5"/>',
         5: '<chain base_link="base" tip_link="tool"/>',
         15: '<group_state name="up" group="arm">',
     }[line]
     path = tmp_path / "bad.srdf"
     path.write_text(SRDF.replace(original, broken, 1))
+    doc = read_srdf(path)
+    (d,) = doc.warnings
+    assert (d.span.file, d.span.line, d.code) == (str(path), line, "robot-missing-attribute")
+    assert d.severity is Severity.WARNING and needle in d.message and "skipped" in d.message
+    kept = {4: [g.name for g in doc.groups], 5: [len(g.chains) for g in doc.groups],
+            15: [s.name for s in doc.group_states]}[line]
+    assert kept == {4: ["hand", "all"], 5: [0, 0, 0], 15: []}[line]
+
+
+def test_a_value_that_is_no_number_is_an_error(tmp_path: Path) -> None:
+    path = tmp_path / "bad.srdf"
+    path.write_text(SRDF.replace('<joint name="j1" value="0.5"/>',
+                                 '<joint name="j1" value="zero"/>', 1))
     with pytest.raises(RobotLoadError) as info:
         read_srdf(path)
     (d,) = info.value.diagnostics
-    assert (d.span.file, d.span.line, d.code) == (str(path), line, "robot-srdf")
-    assert needle in d.message
+    assert (d.span.file, d.span.line, d.code) == (str(path), 16, "robot-srdf")
+    assert "not a finite number" in d.message
 
 
 def test_duplicate_group_and_wrong_root(tmp_path: Path) -> None:

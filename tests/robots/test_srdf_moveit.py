@@ -152,22 +152,29 @@ def test_a_virtual_joint_of_an_unknown_type_or_with_a_urdf_name_is_an_error(
     assert "virtual_joint 'j1' has the name of a joint of the URDF" in messages[1]
 
 
-def test_a_state_value_for_a_fixed_joint_is_still_an_error(tmp_path: Path) -> None:
+def warnings(folder: Path, srdf: str) -> list[tuple[int, str, str]]:
+    """The warnings of a robot that loads (what it names wrong is skipped)."""
+    model = load_robot_files(*write(folder, srdf=srdf))
+    return [(d.span.line, d.code, d.message) for d in model.warnings]
+
+
+def test_a_state_value_for_a_fixed_joint_is_skipped(tmp_path: Path) -> None:
     srdf = SRDF.replace('<joint name="j3" value="7"/>',
                         '<joint name="j3" value="7"/><joint name="tool_joint" value="0"/>', 1)
-    ((line, code, message),) = diagnostics(tmp_path, srdf)
-    assert (line, code) == (15, "robot-state-joint") and "'tool_joint'" in message
+    ((line, code, message),) = warnings(tmp_path, srdf)
+    assert (line, code) == (15, "robot-state-other-joint") and "sets tool_joint," in message
 
 
 def test_root_joint_written_for_pinocchio_gets_a_hint(tmp_path: Path) -> None:
     srdf = SRDF.replace('<joint name="world_joint"/></group>',
                         '<joint name="root_joint"/></group>')
-    ((line, code, message),) = diagnostics(tmp_path, srdf)
+    (line, code, message), state = warnings(tmp_path, srdf)
+    assert state[:2] == (15, "robot-state-other-joint")  # world_joint: no longer in `base`
     assert (line, code) == (6, "robot-unknown-joint")
     assert message == (
         "group 'base' names joint 'root_joint', which the URDF does not have; 'root_joint' is "
         "the name pinocchio gives the free-flyer joint it adds to a floating base: a MoveIt "
-        "SRDF declares it as a <virtual_joint>")
+        "SRDF declares it as a <virtual_joint>; it is skipped, as MoveIt skips it")
 
 
 def test_the_library_robots_keep_their_components(yumi: RobotModel, panda: RobotModel) -> None:
