@@ -169,7 +169,7 @@ def test_root_joint_written_for_pinocchio_gets_a_hint(tmp_path: Path) -> None:
     srdf = SRDF.replace('<joint name="world_joint"/></group>',
                         '<joint name="root_joint"/></group>')
     (line, code, message), state = warnings(tmp_path, srdf)
-    assert state[:2] == (15, "robot-state-other-joint")  # world_joint: no longer in `base`
+    assert state[:2] == (18, "robot-state-other-joint")  # world_joint: no longer in `base`
     assert (line, code) == (6, "robot-unknown-joint")
     assert message == (
         "group 'base' names joint 'root_joint', which the URDF does not have; 'root_joint' is "
