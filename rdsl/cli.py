@@ -106,8 +106,13 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
                         help="pybullet pictures: width x height in pixels (default: 640x480)")
 
 
-def report(diagnostics: Sequence[Diagnostic], sources: dict[str, str], fmt: str) -> None:
-    """Diagnostics as text on stderr, or as a JSON list on stdout."""
+def report(diagnostics: Sequence[Diagnostic], sources: dict[str, str], fmt: str,
+           model: RobotModel | None = None) -> None:
+    """Diagnostics as text on stderr, or as a JSON list on stdout; first the warnings of
+    loading `model` (SRDF elements skipped, with the SRDF's file and line)."""
+    if model is not None and model.warnings:
+        diagnostics = [*model.warnings, *diagnostics]
+        sources = {**input_sources(model.warnings), **sources}
     if fmt == "json":
         print(render_json(diagnostics))
     elif diagnostics:
@@ -173,7 +178,7 @@ def run_check(args: argparse.Namespace) -> int:
     except InputError as exc:
         report(exc.diagnostics, input_sources(exc.diagnostics), args.format)
         return EXIT_USAGE
-    report(result.diagnostics, result.sources, args.format)
+    report(result.diagnostics, result.sources, args.format, model)
     return EXIT_OK if result.ok else EXIT_PROGRAM_ERRORS
 
 
@@ -209,7 +214,7 @@ def run_run(args: argparse.Namespace) -> int:
     except InputError as exc:
         report(exc.diagnostics, input_sources(exc.diagnostics), "text")
         return EXIT_USAGE
-    report(outcome.diagnostics, outcome.check.sources, "text")
+    report(outcome.diagnostics, outcome.check.sources, "text", model)
     if outcome.trace is not None:
         write_outputs(outcome.trace, tuple(model.groups), args.trace, args.timeline)
         from rich.console import Console
@@ -244,7 +249,7 @@ def run_build(args: argparse.Namespace) -> int:
     except BuildError as exc:
         print(f"rdsl: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    report(outcome.diagnostics, outcome.sources, "text")
+    report(outcome.diagnostics, outcome.sources, "text", model)
     if not outcome.failed:
         print(f"wrote {args.output}")
     return EXIT_PROGRAM_ERRORS if outcome.failed else EXIT_OK
