@@ -313,6 +313,11 @@ def _unknown_component(use: CompUse) -> Diagnostic:
     concrete = ", ".join(n for n, c in known.items() if c.is_concrete)
     notes: tuple[str, ...] = () if close else (f"the robot's components are: {concrete}",)
     model = robot_.robot_model(use)
+    skipped = model.skipped_groups.get(use.name)
+    if skipped is not None:  # an SRDF group skipped while loading, as MoveIt skips it
+        return error(use.span or _no_span(compilation_of(use)), "unknown-component",
+                     f"unknown component '{use.name}': its SRDF group was skipped while "
+                     f"loading the robot", f"{skipped}", *notes)
     other = None if close else library_robot_of_component(use.name, exclude=model.name)
     if other is not None:
         notes = (f"'{use.name}' is a component of the {other!r} robot: check the program "

@@ -111,8 +111,11 @@ def report(diagnostics: Sequence[Diagnostic], sources: dict[str, str], fmt: str,
     """Diagnostics as text on stderr, or as a JSON list on stdout; first the warnings of
     loading `model` (SRDF elements skipped, with the SRDF's file and line)."""
     if model is not None and model.warnings:
-        diagnostics = [*model.warnings, *diagnostics]
-        sources = {**input_sources(model.warnings), **sources}
+        if fmt == "json":
+            diagnostics = [*model.warnings, *diagnostics]
+        else:  # the robot's warnings first, then the program's diagnostics
+            print(render_all_text(model.warnings, input_sources(model.warnings)),
+                  file=sys.stderr)
     if fmt == "json":
         print(render_json(diagnostics))
     elif diagnostics:

@@ -120,6 +120,9 @@ class RobotModel:
     warnings: tuple[Diagnostic, ...] = ()
     """The SRDF elements skipped while loading (robots/resolve.py), as warnings with their
     file and line; `rdsl check`, `run` and `build` print them before the program's own."""
+    skipped_groups: dict[str, str] = attrs.field(factory=dict)
+    """Group name -> why it was skipped (`FILE:LINE: message`), for the note of an
+    unknown-component error on a program's use of it."""
 
     @property
     def actuated_joints(self) -> tuple[str, ...]:

@@ -83,6 +83,8 @@ class _Resolver:
         self.declared = {g.name: g for g in srdf.groups}
         self.done: dict[str, _Parts | None] = {}
         """Resolved groups; None for a group that is skipped (an unsatisfied subgroup)."""
+        self.skipped_groups: dict[str, str] = {}
+        """Skipped group -> `FILE:LINE: why`."""
         self.active: list[str] = []
         self.broken: set[str] = set()
         """Groups with a problem of their own or in a subgroup; their states are not checked,
@@ -166,16 +168,18 @@ class _Resolver:
         that `g` is skipped (srdfdom keeps only groups whose subgroups are all known)."""
         for ref in g.subgroups:
             if ref.name not in self.declared:
-                self.skip(ref.where, "robot-unknown-group",
-                          f"group {g.name!r} contains group {ref.name!r}, which the SRDF "
-                          "does not declare" + _suggest(ref.name, self.declared))
-                return False
-            if ref.name not in self.active and self.group(ref.name, ref.where) is None \
+                why = (f"contains group {ref.name!r}, which the SRDF does not declare"
+                       + _suggest(ref.name, self.declared))
+            elif ref.name not in self.active and self.group(ref.name, ref.where) is None \
                     and ref.name not in self.broken:
-                self.skip(ref.where, "robot-unknown-group",
-                          f"group {g.name!r} contains group {ref.name!r}, which is skipped "
-                          f"(line {self.declared[ref.name].where.line})")
-                return False
+                why = (f"contains group {ref.name!r}, which is skipped "
+                       f"(line {self.declared[ref.name].where.line})")
+            else:
+                continue
+            self.skip(ref.where, "robot-unknown-group", f"group {g.name!r} {why}")
+            self.skipped_groups[g.name] = (f"{ref.where.file}:{ref.where.line}: group "
+                                           f"{g.name!r} {why}")
+            return False
         return True
 
     def _group_parts(self, g: SrdfGroup) -> _Parts:
@@ -400,6 +404,7 @@ def resolve_model(
         passive_joints=frozenset(r.passive),
         default_start_state=start,
         warnings=tuple(sorted(r.warnings, key=lambda d: d.sort_key)),
+        skipped_groups=dict(r.skipped_groups),
     )
 
 

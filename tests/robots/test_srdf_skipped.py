@@ -221,6 +221,10 @@ def test_a_program_naming_a_skipped_group_gets_unknown_component(tmp_path: Path)
     assert "head" not in model.groups
     found = check_source("arm.home()\nhead.moveTo(<0>)\n", model, "p.rdsl").diagnostics
     assert [(d.span.line, d.code) for d in found] == [(2, "unknown-component")]
+    assert found[0].message == ("unknown component 'head': its SRDF group was skipped while "
+                                "loading the robot")
+    assert found[0].notes[0] == (f"{tmp_path / 'toy.srdf'}:4: group 'head' contains group "
+                                 "'neck', which the SRDF does not declare")
 
 
 def test_rdsl_check_prints_the_warnings_and_checks_the_program(
@@ -240,6 +244,7 @@ def test_rdsl_check_prints_the_warnings_and_checks_the_program(
     err = capsys.readouterr().err
     assert "warning: group 'head' contains group 'neck'" in err
     assert f"{source}:2:1: error:" in err and "[unknown-component]" in err
+    assert err.index("warning: group 'head'") < err.index("error: unknown component")
     assert main([*args, "--format", "json"]) == 1
     out = capsys.readouterr().out
     assert '"robot-unknown-group"' in out and '"unknown-component"' in out
