@@ -1,10 +1,9 @@
 """The robot library: `load_robot("yumi" | "panda")` and `load_robot_files(urdf, srdf)`.
 
 Both return a resolved `RobotModel` or raise `RobotLoadError` whose diagnostics name the file
-and line of every problem (codes: see `rdsl.robots.errors`: robot-file, robot-xml,
-robot-xml-forbidden, robot-urdf, robot-missing-limits, robot-srdf, robot-unknown-joint,
-robot-unknown-link, robot-unknown-group, robot-state-joint, robot-state-limits,
-robot-unknown-state, robot-unknown).
+and line of every problem (codes: see `rdsl.robots.errors` and docs/diagnostics.md, "Robot
+descriptions"). SRDF elements that name what the robot lacks are skipped, as MoveIt skips
+them; the model's `warnings` say which, with their file and line.
 
 - yumi: `robots/yumi/yumi.urdf` and `yumi.srdf`, written in this project; start state `home`.
 - panda: PyBullet's `pybullet_data/franka_panda/panda.urdf` (found at run time, meshes not
