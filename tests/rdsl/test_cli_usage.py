@@ -8,9 +8,12 @@ from __future__ import annotations
 
 import _thread
 import json
+import signal
 import subprocess
 import sys
 import threading
+import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -98,39 +101,122 @@ def test_empty_program_runs_and_says_so(tmp_path, capsys):
     assert "0 motions, 0 syncs, 0 events" in capsys.readouterr().out
 
 
-def _interrupt_after(seconds: float) -> threading.Timer:
-    timer = threading.Timer(seconds, _thread.interrupt_main)
-    timer.start()
-    return timer
+class CtrlC:
+    """Ctrl-C pressed on `main` while a run is under way, robust under load.
+
+    One `_thread.interrupt_main` on a timer is flaky: it can come before the run started
+    (in the check, where there is no trace to keep), be lost (raised in a `__del__` or a
+    callback, where Python prints and drops it), or land after the run or `main` returned
+    (while the outputs are written, or in the test itself). So a SIGINT handler raises
+    KeyboardInterrupt only while it is armed: a thread arms it and presses once the run has
+    made `after` calls of the hooked progress function (so there is something to keep), and
+    again every `every` s while the run has not raised one; if the run has not ended
+    `patience` s after one was raised, that one was lost and the thread presses again.
+    Arming (in the thread) and raising (in the handler) hold one lock, so a press cannot be
+    armed just after the handler raised, which would raise a second KeyboardInterrupt while
+    the run is saving its trace. When the hooked run function returns or raises, no press
+    counts any more; the handler is restored after the thread has stopped, so no press
+    reaches the test.
+    """
+
+    def __init__(self, monkeypatch: pytest.MonkeyPatch, progress: tuple[object, str],
+                 run: tuple[object, str], after: int, every: float = 0.2,
+                 patience: float = 10.0) -> None:
+        self.after, self.every, self.patience = after, every, patience
+        self.calls = 0
+        self.armed = False
+        self.lock = threading.Lock()  # arming (thread) and disarming (handler) exclude each other
+        self.raised_at: float | None = None
+        self.raised = 0
+        self.progressed = threading.Event()
+        self.over = threading.Event()  # the run returned or raised: presses are ignored
+        self.stop = threading.Event()
+        monkeypatch.setattr(*progress, self._counting(getattr(*progress)))
+        monkeypatch.setattr(*run, self._bounded(getattr(*run)))
+
+    def _counting(self, function: Callable[..., object]) -> Callable[..., object]:
+        def counted(*args: object, **kwargs: object) -> object:
+            self.calls += 1
+            if self.calls >= self.after:
+                self.progressed.set()
+            return function(*args, **kwargs)
+        return counted
+
+    def _bounded(self, function: Callable[..., object]) -> Callable[..., object]:
+        def bounded(*args: object, **kwargs: object) -> object:
+            try:
+                return function(*args, **kwargs)
+            finally:
+                self.over.set()
+        return bounded
+
+    def _handler(self, signum: int, frame: object) -> None:
+        """Runs in the main thread, between two bytecodes of whatever it is doing."""
+        with self.lock:
+            if not self.armed or self.over.is_set():
+                return  # too early, already raised, or the run is over: the press is ignored
+            self.armed = False
+            self.raised += 1
+            self.raised_at = time.monotonic()
+        raise KeyboardInterrupt
+
+    def _press(self) -> None:
+        while not self.progressed.wait(0.05):
+            if self.stop.is_set():
+                return
+        while not (self.over.is_set() or self.stop.is_set()):
+            with self.lock:  # else the handler could raise between the test and the arming
+                stale = self.raised_at is None or time.monotonic() - self.raised_at > self.patience
+                if stale and not self.over.is_set():
+                    self.armed = True
+                    _thread.interrupt_main()
+            self.over.wait(self.every)
+
+    def main(self, argv: list[str]) -> int:
+        """`rdsl.cli.main(argv)`, pressed as described above."""
+        previous = signal.signal(signal.SIGINT, self._handler)
+        presser = threading.Thread(target=self._press, daemon=True)
+        presser.start()
+        try:
+            return main(argv)
+        finally:
+            self.stop.set()
+            presser.join()
+            signal.signal(signal.SIGINT, previous)
 
 
-def test_ctrl_c_keeps_the_trace_and_timeline_so_far(tmp_path, capsys):
+def test_ctrl_c_keeps_the_trace_and_timeline_so_far(tmp_path, capsys, monkeypatch):
+    from rdsl.backends.trace import backend, runner
+
     trace, timeline = tmp_path / "t.json", tmp_path / "t.svg"
+    # A finite --max-time (some 10 s of work unloaded) ends the run if every press were lost.
     argv = ["run", program(tmp_path, FOREVER), "--backend", "trace", "--time-model", "unit",
-            "--max-time", "1e12", "--trace", str(trace), "--timeline", str(timeline)]
-    timer = _interrupt_after(1.5)
-    try:
-        code = main(argv)
-    finally:
-        timer.cancel()
-    assert code == 130
+            "--max-time", "200000", "--trace", str(trace), "--timeline", str(timeline)]
+    ctrl_c = CtrlC(monkeypatch, progress=(runner._Recorder, "motion"),
+                   run=(backend, "run_trace"), after=20)
+    code = ctrl_c.main(argv)
     err = capsys.readouterr().err
+    assert code == 130, err
+    assert ctrl_c.raised >= 1
     assert "rdsl: interrupted; what ran before it is in" in err and str(trace) in err
     ran = loads(trace.read_text())
-    assert len(ran.motions) > 10 and ran.time_model == "unit"
+    assert 10 < len(ran.motions) < 200000 and ran.time_model == "unit"
+    assert ran.makespan < 200000  # stopped by Ctrl-C, not by the time limit
     assert timeline.read_text().startswith("<svg")
 
 
-def test_ctrl_c_in_simulation_keeps_the_recording_so_far(tmp_path, capsys):
+def test_ctrl_c_in_simulation_keeps_the_recording_so_far(tmp_path, capsys, monkeypatch):
+    from rdsl.backends.pybullet import executor
+
     trace, gif = tmp_path / "t.json", tmp_path / "r.gif"
     # Small frames: the recording so far is held in memory until it is written.
     argv = ["run", program(tmp_path, FOREVER), "--max-time", "1200", "--trace", str(trace),
             "--record", str(gif), "--record-size", "80x60"]
-    timer = _interrupt_after(6.0)  # planning 1200 s of motions takes a second or two
-    try:
-        code = main(argv)
-    finally:
-        timer.cancel()
+    # Pressed once the simulation has finished two motions (planning comes first; Ctrl-C
+    # there keeps no simulation), so the simulated trace and the frames so far are written.
+    ctrl_c = CtrlC(monkeypatch, progress=(executor._Execution, "measured"),
+                   run=(executor, "simulate"), after=2)
+    code = ctrl_c.main(argv)
     assert code == 130, capsys.readouterr().err
     ran = json.loads(trace.read_text())
     assert ran["time_model"] == "physics" and ran["motions"]
