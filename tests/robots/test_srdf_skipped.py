@@ -248,3 +248,16 @@ def test_rdsl_check_prints_the_warnings_and_checks_the_program(
     assert main([*args, "--format", "json"]) == 1
     out = capsys.readouterr().out
     assert '"robot-unknown-group"' in out and '"unknown-component"' in out
+
+
+def test_rdsl_run_prints_the_warnings_and_runs(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    urdf, srdf_path = write(tmp_path, SRDF.replace(*SKIPPED_HEAD))
+    source = tmp_path / "p.rdsl"
+    source.write_text("arm.home()\narm.moveTo(<10, 20>)\n")
+    trace = tmp_path / "t.json"
+    assert main(["run", str(source), "--backend", "trace", "--urdf", str(urdf),
+                 "--srdf", str(srdf_path), "--trace", str(trace)]) == 0
+    err = capsys.readouterr().err
+    assert f"{srdf_path}:4:22: warning: group 'head' contains group 'neck'" in err
+    assert '"component": "arm"' in trace.read_text()
