@@ -254,6 +254,9 @@ ROBOT_STATE_JOINT = _code(
     "robot-state-joint", "a group state leaves a joint of its group unset", "robot")
 ROBOT_STATE_LIMITS = _code(
     "robot-state-limits", "a group state value lies outside the joint's limits", "robot")
+ROBOT_STATE_CLAMPED = _code(
+    "robot-state-clamped", "a group state value lies at most 0.05 outside the joint's limits "
+    "(warning: clamped to the limit)", "robot")
 ROBOT_UNKNOWN_STATE = _code(
     "robot-unknown-state", "the default start state is not a group state of the SRDF",
     "robot")

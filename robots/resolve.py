@@ -47,6 +47,9 @@ from rdsl.robots.urdf import UrdfDocument
 VIRTUAL_JOINT_TYPES = frozenset({"fixed", "floating", "planar"})
 """The virtual joint types srdfdom accepts."""
 SKIPPED = "; it is skipped, as MoveIt skips it"
+STATE_BOUNDS_TOLERANCE = 0.05
+"""Radians or metres: a group state this close outside a joint's limits is clamped with a
+warning (MoveIt's default `start_state_max_bounds_error`); farther is an error."""
 """The tail of every warning about a skipped element."""
 PINOCCHIO_ROOT_JOINT = "root_joint"
 """The joint pinocchio adds for a free-flyer base; SRDFs written for pinocchio name it."""
@@ -289,11 +292,21 @@ class _Resolver:
                     others.append(v)
                     continue
                 j = self.urdf.joints[v.joint]
-                if not j.lower - 1e-9 <= v.value <= j.upper + 1e-9:
-                    self.fail(v.where, "robot-state-limits",
-                              f"{label}: {v.joint} = {v.value:g} is outside its limits "
-                              f"[{j.lower:g}, {j.upper:g}]")
-                values[v.joint] = v.value
+                value = v.value
+                if not j.lower - 1e-9 <= value <= j.upper + 1e-9:
+                    limits = f"[{j.lower:g}, {j.upper:g}]"
+                    excess = max(j.lower - value, value - j.upper)
+                    if excess > STATE_BOUNDS_TOLERANCE:
+                        self.fail(v.where, "robot-state-limits",
+                                  f"{label}: {v.joint} = {value:g} is outside its limits "
+                                  f"{limits}")
+                    else:  # as MoveIt's start_state_max_bounds_error lets it
+                        value = min(max(value, j.lower), j.upper)
+                        self.skip(v.where, "robot-state-clamped",
+                                  f"{label}: {v.joint} = {v.value:g} lies {excess:g} outside "
+                                  f"its limits {limits}; it is clamped to {value:g}, as MoveIt "
+                                  f"clamps a start state within {STATE_BOUNDS_TOLERANCE:g}", "")
+                values[v.joint] = value
             if others:  # one warning per state, not one per value
                 names = ", ".join(v.joint for v in others)
                 self.skip(others[0].where, "robot-state-other-joint",

@@ -42,11 +42,12 @@ from tests.backends.cpp.harness import Compiler, assert_same_run, run_cpp, run_p
 from tests.robots.example_robot_data import pr2, pr2_files, robots_folder, srdf_files, urdf_of
 
 NO_URDF = "no URDF"
-REFUSED_STATE_LIMITS = "refused: a state outside the joint limits"
 EXPECTED: dict[str, str | dict[str, int]] = {
     "a1_description/srdf/a1.srdf": {},
     "alex_description/srdf/alex_nub_hands.srdf": {"robot-unknown-link": 2},
-    "alex_description/srdf/alex_psyonic_hands.srdf": REFUSED_STATE_LIMITS,
+    "alex_description/srdf/alex_psyonic_hands.srdf": {"robot-unknown-mimic": 8,
+                                                      "robot-state-clamped": 2,
+                                                      "robot-unknown-link": 2},
     "alex_description/srdf/alex_sake_hands.srdf": {"robot-unknown-link": 2},
     "alexander_description/srdf/alexander.srdf": {"robot-unknown-joint": 33,
                                                   "robot-unknown-link": 5},
@@ -92,9 +93,9 @@ EXPECTED: dict[str, str | dict[str, int]] = {
 }
 """What each SRDF of example-robot-data 6.0 gives: it loads, with the codes of the warnings
 (counted) about what was skipped, as MoveIt skips it; or why it does not load. Cassie has
-only SDF files, no URDF. alex_psyonic_hands loads as far as names go (its URDF's mimics of
-joints it lacks are warnings), but its `default` state puts both thumbs 0.001 rad above
-their upper limit of 0, which rdsl refuses as for any SRDF (`robot-state-limits`)."""
+only SDF files, no URDF. alex_psyonic_hands' `default` state puts both thumbs 0.001 rad above
+their upper limit of 0: clamped with a warning, as MoveIt clamps a start state within
+`start_state_max_bounds_error` (`robot-state-clamped`)."""
 
 SRDFS = srdf_files()
 
@@ -105,7 +106,7 @@ def key(srdf: Path) -> str:
 
 def test_the_package_ships_the_srdfs_of_the_report() -> None:
     assert sorted(key(s) for s in SRDFS) == sorted(EXPECTED)
-    assert sum(isinstance(outcome, dict) for outcome in EXPECTED.values()) == 36
+    assert sum(isinstance(outcome, dict) for outcome in EXPECTED.values()) == 37
 
 
 @pytest.mark.parametrize("srdf", SRDFS, ids=key)
@@ -114,13 +115,6 @@ def test_every_srdf_with_a_urdf_loads_with_positioned_warnings(srdf: Path) -> No
     urdf = urdf_of(srdf)
     if urdf is None:
         assert expected == NO_URDF
-        return
-    if expected == REFUSED_STATE_LIMITS:
-        with pytest.raises(RobotLoadError) as info:
-            load_robot_files(urdf, srdf)
-        errors = [d for d in info.value.diagnostics if d.severity is Severity.ERROR]
-        assert [(d.code, d.span.file, d.span.line) for d in errors] == [
-            ("robot-state-limits", str(srdf), 102), ("robot-state-limits", str(srdf), 113)]
         return
     model = load_robot_files(urdf, srdf)
     assert Counter(d.code for d in model.warnings) == expected
