@@ -256,7 +256,7 @@ def follower_poses(master_poses: Sequence[Matrix], offset: Matrix) -> tuple[Matr
     return tuple(np.asarray(m, dtype=float) @ x for m in master_poses)
 
 
-def joint_line(start: Sequence[float], end: Sequence[float],
+def joint_line(start: Sequence[float] | Matrix, end: Sequence[float] | Matrix,
                max_step: float = MAX_ANGLE_RAD) -> tuple[tuple[float, ...], ...]:
     """The joint-space straight line from start to end, sampled so that no joint moves more
     than `max_step` (rad or m) between samples; both ends included."""
