@@ -274,5 +274,17 @@ VOID_VALUE = _code(
 ARITY = _code(
     "arity", "a call with another number of arguments than parameters (a bug in lowering)",
     "run-time")
+PATH_INFEASIBLE = _code(
+    "path-infeasible", "inverse kinematics cannot follow a straight or arc path within 1 mm "
+    "and 1 degree everywhere, or a joint jumps on it", "run-time")
+ARC_COLLINEAR = _code(
+    "arc-collinear", "no circle passes through a moveArc's start, via and end: they are "
+    "collinear or two coincide", "run-time")
+FOLLOW_INFEASIBLE = _code(
+    "follow-infeasible", "a follower cannot keep its pose relative to its master along the "
+    "master's path", "run-time")
+OUTSIDE_WORKSPACE = _code(
+    "outside-workspace", "a moveRelative or contactMove path leaves the chain's workspace",
+    "run-time")
 INTERNAL = _code(
     "internal", "a lowered construct the back end does not know (a bug)", "run-time")

@@ -16,6 +16,15 @@ Limits, per joint (SI: rad/s, rad/s^2, rad/s^3; m/s, m/s^2, m/s^3 for prismatic 
     5 m/s^3 (25 mm open or close in about 0.5 s, as the real SmartGripper takes).
   - any other robot (`--urdf`/`--srdf`): the YuMi rule, acceleration = 2 x velocity and
     jerk = 10 x acceleration, for every joint.
+
+Cartesian limits of a chain's tool centre point (docs/language.md B3; m/s, scaled by the
+component's `setSpeed` factor), per robot (`cartesian_speed_limit`, `approach_speed`):
+- TCP speed: `yumi` 1.5 m/s (ABB's IRB 14000 product specification, maximum TCP velocity),
+  `panda` 1.7 m/s (Franka's "Robot and interface specifications", Cartesian translation
+  velocity limit), any other robot 1.0 m/s (chosen).
+- approach speed of a `contactMove` (the speed a guarded move travels at until it touches):
+  0.05 m/s for every robot (chosen: a careful search speed, as RAPID programs give SearchL;
+  neither vendor publishes one).
 """
 
 from __future__ import annotations
@@ -75,3 +84,21 @@ def joint_limits(model: RobotModel) -> dict[str, JointLimits]:
             jerk = JERK_PER_ACCELERATION * acceleration
         limits[name] = JointLimits(velocity, acceleration, jerk)
     return limits
+
+
+CARTESIAN_SPEED_LIMITS: dict[str, float] = {"yumi": 1.5, "panda": 1.7}
+"""Robot name -> the vendor's maximum TCP speed, m/s (module docstring)."""
+DEFAULT_CARTESIAN_SPEED_LIMIT = 1.0
+"""The TCP speed limit of a robot not in `CARTESIAN_SPEED_LIMITS`, m/s (chosen)."""
+APPROACH_SPEED = 0.05
+"""The TCP speed of a contactMove until it touches, m/s, every robot (module docstring)."""
+
+
+def cartesian_speed_limit(model: RobotModel) -> float:
+    """The TCP speed limit of the robot's chains, m/s, before setSpeed scales it."""
+    return CARTESIAN_SPEED_LIMITS.get(model.name, DEFAULT_CARTESIAN_SPEED_LIMIT)
+
+
+def approach_speed(model: RobotModel) -> float:
+    """The TCP speed of the robot's contactMoves, m/s, before setSpeed scales it."""
+    return APPROACH_SPEED

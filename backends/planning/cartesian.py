@@ -23,7 +23,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from rdsl.backends.planning.planner import PlanningError, PlanRequest
-from rdsl.ir.poses import cvector_to_matrix
+from rdsl.ir.poses import Matrix, cvector_to_matrix
 from rdsl.ir.vectors import CVectorValue
 from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.kinematics import ChainKinematics, KinematicsError
@@ -89,19 +89,30 @@ class CartesianSolver:
         return tuple(self.start.get(j, s) if j in on_path else s
                      for j, s in zip(joints, start, strict=True))
 
-    def solve(self, request: PlanRequest, target: CVectorValue,
-              start: tuple[float, ...]) -> tuple[float, ...]:
-        """The SI joint targets that put the TCP of `request.component` at `target`."""
+    def chain(self, request: PlanRequest) -> ChainKinematics:
+        """The kinematics of the request's chain, checked against the request's joints."""
         group = self.model.groups.get(request.component)
         if group is None or group.tcp_link is None:
-            raise PlanningError(f"{request.component} has no tool centre point to place at "
-                                f"{describe_pose(target.values)}", "unreachable-pose")
+            raise PlanningError(f"{request.component} has no tool centre point to move",
+                                "unreachable-pose")
         kin = self.kinematics(request.component)
         if kin.joint_names != request.joints:
             raise PlanningError(f"the joints of {request.component} are {kin.joint_names}, "
                                 f"the motion names {request.joints}")
+        return kin
+
+    def solve(self, request: PlanRequest, target: CVectorValue,
+              start: tuple[float, ...]) -> tuple[float, ...]:
+        """The SI joint targets that put the TCP of `request.component` (its `setTool`
+        offset included) at `target`."""
+        group = self.model.groups.get(request.component)
+        if group is None or group.tcp_link is None:
+            raise PlanningError(f"{request.component} has no tool centre point to place at "
+                                f"{describe_pose(target.values)}", "unreachable-pose")
+        kin = self.chain(request)
         rest = np.array(self.rest(request.component, request.joints, start))
-        result = kin.ik(cvector_to_matrix(target.values), seed=np.array(start), rest=rest)
+        link_target = cvector_to_matrix(target.values) @ tool_inverse(request.tool)
+        result = kin.ik(link_target, seed=np.array(start), rest=rest)
         if not result.ok:
             raise PlanningError(
                 f"the pose {describe_pose(target.values)} (metres, degrees) is not reachable "
@@ -110,3 +121,19 @@ class CartesianSolver:
                 f"{math.degrees(result.orientation_error_rad):.1f} degrees away",
                 "unreachable-pose")
         return tuple(float(v) for v in result.q)
+
+
+def tool_matrix(tool: CVectorValue | None) -> Matrix:
+    """The `setTool` offset t as a 4x4 matrix (metres): TCP = end-effector link frame · t."""
+    return np.eye(4) if tool is None else cvector_to_matrix(tool.values)
+
+
+def tool_inverse(tool: CVectorValue | None) -> Matrix:
+    """t⁻¹: the link frame of a TCP pose P is P · t⁻¹."""
+    if tool is None:
+        return np.eye(4)
+    t = cvector_to_matrix(tool.values)
+    inverse = np.eye(4)
+    inverse[:3, :3] = t[:3, :3].T
+    inverse[:3, 3] = -t[:3, :3].T @ t[:3, 3]
+    return inverse

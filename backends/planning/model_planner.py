@@ -9,7 +9,12 @@ and the PyBullet back end plans with before it simulates. For each motion, in pr
 - `moveTo(JVector)`: converted and checked against the joint limits (`jvector_to_si`).
 - a named state: the SRDF values; joints the state does not set keep their start value.
 The duration is that of the time-optimal ruckig trajectory from the start joints at rest to
-the target at rest (`trajectory.py`). Kinematics are built once per group and cached in
+the target at rest (`trajectory.py`), within velocity limits scaled by `setSpeed`.
+Part B's path motions (moveLinear, moveArc, moveRelative, contactMove, moveVia, follow) get
+their geometry from motions.py and the time-optimal duration of their sampled joint path
+within the joint velocity and acceleration limits and the robot's TCP speed limit
+(`rdsl.robots.limits`; a contactMove at the approach speed), `paths.path_duration`; a follow
+lasts at least as long as its master's motion. Kinematics are built once per group and cached in
 the planner's solver (no global state).
 """
 
@@ -17,7 +22,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import attrs
+
 from rdsl.backends.planning.cartesian import CartesianSolver, describe_pose, tcp_path_joints
+from rdsl.backends.planning.motions import PATH_KINDS, joint_motion, plan_path
+from rdsl.backends.planning.paths import path_duration
 from rdsl.backends.planning.planner import (
     JointSpec,
     PlannedMotion,
@@ -30,7 +39,12 @@ from rdsl.backends.planning.planner import (
 from rdsl.backends.planning.trajectory import TrajectoryError, rest_to_rest_duration
 from rdsl.ir.vectors import CVectorValue, JVectorValue
 from rdsl.robots.kinematics import ChainKinematics
-from rdsl.robots.limits import JointLimits, joint_limits
+from rdsl.robots.limits import (
+    JointLimits,
+    approach_speed,
+    cartesian_speed_limit,
+    joint_limits,
+)
 from rdsl.robots.model import RobotModel
 
 __all__ = ["ModelPlanner", "describe_pose", "model_planner_for", "tcp_path_joints"]
@@ -59,6 +73,8 @@ class ModelPlanner:
         return self.solver.kinematics(group)
 
     def plan(self, request: PlanRequest) -> PlannedMotion:
+        if request.kind in PATH_KINDS:
+            return self._plan_path(request)
         start = self.solver.start_of(request)
         target = request.target
         pose = None
@@ -69,11 +85,28 @@ class ModelPlanner:
             joints = jvector_to_si(target, request.joints, self.specs, request.component)
         else:
             joints = self._state(request, start)
+        limits = self.limits if request.speed == 1.0 else {
+            name: attrs.evolve(lim, velocity=lim.velocity * request.speed)
+            for name, lim in self.limits.items()}
         try:
-            duration = rest_to_rest_duration(self.limits, request.joints, start, joints)
+            duration = rest_to_rest_duration(limits, request.joints, start, joints)
         except TrajectoryError as err:
             raise PlanningError(str(err)) from None
-        return PlannedMotion(joints, pose, duration)
+        joint_path, tcp_path = joint_motion(self.solver, request, start, joints)
+        return PlannedMotion(joints, pose, duration, joint_path=joint_path, tcp_path=tcp_path)
+
+    def _plan_path(self, request: PlanRequest) -> PlannedMotion:
+        """A Cartesian, via or follow motion: its geometry (motions.py) and the time-optimal
+        duration of its sampled joint path (paths.path_duration) within the joint limits and
+        the TCP speed limit (a contactMove: the approach speed), scaled by setSpeed."""
+        plan = plan_path(self.solver, request)
+        specs = [self.limits[j] for j in request.joints]
+        limit = (approach_speed(self.model) if plan.approach
+                 else cartesian_speed_limit(self.model))
+        duration = path_duration(plan.joint_path, specs, plan.length, limit, request.speed)
+        if request.kind == "follow":
+            duration = max(duration, request.master_duration or 0.0)
+        return plan.planned(duration)
 
     def _state(self, request: PlanRequest, start: tuple[float, ...]) -> tuple[float, ...]:
         group = self.model.groups.get(request.component)

@@ -22,6 +22,10 @@ from rdsl.ir.vectors import CVectorValue, JVectorValue
 
 if TYPE_CHECKING:
     from rdsl.backends.planning.cartesian import CartesianSolver
+    from rdsl.backends.world.contact import ContactHit
+    from rdsl.backends.world.objects import WorldObject
+    from rdsl.ir.poses import Matrix
+    from rdsl.ir.transformation import Transformation
     from rdsl.robots.model import RobotModel
 
 JointKind = Literal["revolute", "continuous", "prismatic"]
@@ -51,26 +55,70 @@ class JointSpec:
     upper: float | None = None
 
 
+RequestKind = MotionKind | Literal["follow"]
+"""The kinds a planner plans: the motions of the program and the derived motion of a
+`follows` block's follower ("follow", B4), which the program does not write."""
+
+
 @attrs.frozen
 class PlanRequest:
     """One motion to plan. `target` is a CVector already mapped by the current Transformation,
-    a JVector (user units: degrees / metres per joint), or None for a named state."""
+    a JVector (user units: degrees / metres per joint), or None for a named state; for
+    "moveRelative" it is the tool-frame displacement d, not mapped (B3).
+
+    Part B (every field defaulted so that Part A callers are unchanged; user units are metres
+    and degrees, matrices 4x4 in metres):
+    - `vias`: the via points of "moveVia" (v1..vn) and "moveArc" (one), mapped by E;
+    - `tool`: the chain's `setTool` offset t (the TCP is the end-effector link's frame · t),
+      None for none;
+    - `speed`: the chain's `setSpeed` factor, 0 < f <= 1 (scales velocity limits);
+    - `transformation`: the current E, for "moveRelative" (end = E(E⁻¹(T)·d), T the TCP pose
+      at `start_joints`); None is the identity;
+    - `obstacles`, `held`: for "contactMove", the objects of the world (at their current
+      poses) and the objects the chain holds with their poses relative to its TCP;
+    - for "follow": `master_path`, the master's TCP poses at the samples of its motion,
+      `offset` X = pose(M)⁻¹·pose(S) fixed on entry, and `master_duration`, the master
+      motion's planned duration (s).
+    """
 
     component: str
-    kind: MotionKind
+    kind: RequestKind
     joints: tuple[str, ...]
     start_joints: tuple[float | None, ...]  # SI; None where unknown (after an unsolved move)
     target: CVectorValue | JVectorValue | None
     state: str | None = None
+    vias: tuple[CVectorValue, ...] = ()
+    tool: CVectorValue | None = None
+    speed: float = 1.0
+    transformation: Transformation | None = None
+    obstacles: tuple[WorldObject, ...] = attrs.field(default=(), eq=False)
+    held: tuple[tuple[WorldObject, Matrix], ...] = attrs.field(default=(), eq=False)
+    master_path: tuple[Matrix, ...] | None = attrs.field(default=None, eq=False)
+    offset: Matrix | None = attrs.field(default=None, eq=False)
+    master_duration: float | None = None
 
 
 @attrs.frozen
 class PlannedMotion:
-    """A planner's answer: SI joint targets (or None), the SI target pose (or None), seconds."""
+    """A planner's answer: SI joint targets (or None), the SI target pose (or None), seconds.
+
+    Part B: `joint_path`, the SI joint samples from the start to the end (None without
+    kinematics); `tcp_path`, the TCP poses (4x4, m) at those samples (what a follower
+    follows; None for a group without a TCP); `contact`, where a contactMove stopped (its
+    fraction is of the whole straight path; None: no contact); `via_poses`, the SI poses of
+    a moveVia's vias; `fraction`, the feasible part of the path (1.0: all of it; a planner
+    raises before returning less). For a "follow", `duration` is the longer of the master's
+    and the follower's own minimum duration: the runner slows the master to it.
+    """
 
     target_joints: tuple[float, ...] | None
     target_pose: Pose6 | None
     duration: float
+    joint_path: tuple[tuple[float, ...], ...] | None = None
+    tcp_path: tuple[Matrix, ...] | None = attrs.field(default=None, eq=False)
+    contact: ContactHit | None = attrs.field(default=None, eq=False)
+    via_poses: tuple[Pose6, ...] = ()
+    fraction: float = 1.0
 
 
 class MotionPlanner(Protocol):
@@ -162,17 +210,38 @@ class UnitPlanner:
         return "unit"
 
     def plan(self, request: PlanRequest) -> PlannedMotion:
+        from rdsl.backends.planning import motions  # pinocchio: on demand
+
         target = request.target
+        if request.kind in motions.PATH_KINDS:
+            if self.solver is not None:
+                return motions.plan_path(self.solver, request).planned(self.duration)
+            pose = (cvector_pose_si(target) if isinstance(target, CVectorValue)
+                    and request.kind != "moveRelative" else None)
+            return PlannedMotion(None, pose, self.duration)
         if isinstance(target, JVectorValue):
             values = jvector_to_si(target, request.joints, self.joints, request.component)
-            return PlannedMotion(values, None, self.duration)
+            return self._with_path(request, PlannedMotion(values, None, self.duration))
         if isinstance(target, CVectorValue):
             pose = cvector_pose_si(target)
             if self.solver is None:
                 return PlannedMotion(None, pose, self.duration)
             start = self.solver.start_of(request)
-            return PlannedMotion(self.solver.solve(request, target, start), pose, self.duration)
-        return PlannedMotion(self._state_joints(request), None, self.duration)
+            return self._with_path(request, PlannedMotion(
+                self.solver.solve(request, target, start), pose, self.duration))
+        return self._with_path(request, PlannedMotion(self._state_joints(request), None,
+                                                      self.duration))
+
+    def _with_path(self, request: PlanRequest, planned: PlannedMotion) -> PlannedMotion:
+        """A joint-space motion with its sampled joint and TCP paths (when a solver knows
+        the robot and the start and end joints are known)."""
+        if self.solver is None or planned.target_joints is None:
+            return planned
+        from rdsl.backends.planning.motions import joint_motion
+
+        start = self.solver.start_of(request)
+        joint_path, tcp_path = joint_motion(self.solver, request, start, planned.target_joints)
+        return attrs.evolve(planned, joint_path=joint_path, tcp_path=tcp_path)
 
     def _state_joints(self, request: PlanRequest) -> tuple[float, ...] | None:
         state = self.states.get(request.component, {}).get(request.state or "")

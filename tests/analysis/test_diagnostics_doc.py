@@ -49,6 +49,8 @@ PROGRAM, INPUT, GRAMMAR, ROBOT, RUN = PARTS
 RUN_TIME_WITHOUT_EXAMPLE = {
     "nesting-too-deep", "planning-failed", "unknown-joint", "collision", "simulator",
     "cannot-write", "missing-target", "void-value", "arity", "internal",
+    # Part B's path motions: examples once the interpreter runs them (issue 11).
+    "path-infeasible", "arc-collinear", "follow-infeasible", "outside-workspace",
 }
 
 
