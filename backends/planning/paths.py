@@ -46,11 +46,10 @@ JUMP_REVOLUTE_RAD = math.radians(10.0)
 """A revolute joint moving more than 10 degrees between two samples is a jump (B3)."""
 JUMP_PRISMATIC_M = 0.010
 """A prismatic joint moving more than 10 mm between two samples is a jump."""
-COLLINEAR_TOLERANCE = 1e-6
-"""Three points whose doubled triangle area is below this times the square of the longest side
-are collinear (the circle through them would be more than ~10^5 times wider than they are)."""
-COINCIDENT_M = 1e-9
-"""Two arc points closer than this (metres) coincide."""
+ARC_TOLERANCE_M = 1e-4
+"""Arc points within 0.1 mm (the IK's tolerance: a motion's start is known only that well)
+coincide, and three points are collinear when one lies within it of the line through the
+other two (the triangle's height on its longest side, metres)."""
 
 
 class PathError(ValueError):
@@ -151,8 +150,7 @@ def arc_path(start: Matrix, via_position: Sequence[float] | Matrix, end: Matrix)
     normal = np.cross(a, b)
     area = float(np.linalg.norm(normal))  # twice the triangle's area, m^2
     sides = [float(np.linalg.norm(a)), float(np.linalg.norm(b)), float(np.linalg.norm(p1 - pv))]
-    # Scale-free: the area against the square of the longest side (0 when collinear).
-    if min(sides) < COINCIDENT_M or area <= COLLINEAR_TOLERANCE * max(sides) ** 2:
+    if min(sides) < ARC_TOLERANCE_M or area / max(sides) < ARC_TOLERANCE_M:
         raise PathError(
             f"no circle arc passes through the start {_describe(p0)}, the via "
             f"{_describe(pv)} and the end {_describe(p1)} (metres): the points are "
