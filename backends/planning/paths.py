@@ -208,9 +208,9 @@ def _jump(kin: ChainKinematics, prismatic: Sequence[bool], a: np.ndarray,
     return ""
 
 
-def solve_path(kin: ChainKinematics, poses: Sequence[Matrix], seed: Sequence[float],
+def solve_path(kin: ChainKinematics, poses: Sequence[Matrix], seed: Sequence[float] | Matrix,
                fractions: Sequence[float] | None = None,
-               rest: Sequence[float] | None = None) -> PathSolution:
+               rest: Sequence[float] | Matrix | None = None) -> PathSolution:
     """Inverse kinematics of `kin` at every pose (4x4, of the chain's TCP link), in order,
     each solved from the previous solution (the first from `seed`).
 
@@ -266,7 +266,8 @@ def joint_line(start: Sequence[float] | Matrix, end: Sequence[float] | Matrix,
 
 
 def via_joint_path(kin: ChainKinematics, via_poses: Sequence[Matrix], end_pose: Matrix,
-                   seed: Sequence[float], rest: Sequence[float] | None = None) -> PathSolution:
+                   seed: Sequence[float] | Matrix,
+                   rest: Sequence[float] | Matrix | None = None) -> PathSolution:
     """`moveVia` (B3): the joint-space path from `seed` through the IK solution of each via
     (4x4 poses of the TCP link) to that of `end_pose`, each solved from the previous.
 
