@@ -71,24 +71,26 @@ def _box_at(body: _Body, tcp: Matrix) -> tuple[Matrix, Matrix]:
     return pose[:3, :3], pose[:3, 3]
 
 
-def _axes(a: Matrix, b: Matrix, point: bool) -> list[Matrix]:
-    """The separating axes of two boxes (columns of the rotations a, b): the faces of b only
-    for a point, else the 15 of the separating-axis theorem (parallel cross axes skipped)."""
-    axes = [b[:, i] for i in range(3)]
+def _axes(a: Matrix, b: Matrix, point: bool) -> Matrix:
+    """The separating axes of two boxes (columns of the rotations a, b), one per row: the
+    faces of b only for a point, else the 15 of the separating-axis theorem (the cross axes
+    of parallel edges skipped)."""
     if point:
-        return axes
-    axes += [a[:, i] for i in range(3)]
-    for i in range(3):
-        for j in range(3):
-            c = np.cross(a[:, i], b[:, j])
-            n = float(np.linalg.norm(c))
-            if n > _PARALLEL:
-                axes.append(c / n)
+        faces: Matrix = b.T
+        return faces
+    cross = np.cross(a.T[:, None, :], b.T[None, :, :]).reshape(9, 3)
+    norms = np.linalg.norm(cross, axis=1)
+    keep = norms > _PARALLEL
+    axes: Matrix = np.vstack((b.T, a.T, cross[keep] / norms[keep, None]))
     return axes
 
 
-def _radius(rotation: Matrix, half: Matrix, axis: Matrix) -> float:
-    return float(np.abs(axis @ rotation) @ half)
+def _reaches(body: _Body, a: Matrix, b: Matrix, hb: Matrix, axes: Matrix) -> Matrix:
+    """Per axis: the sum of the two boxes' half widths along it (m)."""
+    reach: Matrix = np.abs(axes @ b) @ hb
+    if body.relative is not None:
+        reach = reach + np.abs(axes @ a) @ body.half
+    return reach
 
 
 def _overlaps(body: _Body, tcp: Matrix, obstacle: WorldObject) -> bool:
@@ -96,12 +98,10 @@ def _overlaps(body: _Body, tcp: Matrix, obstacle: WorldObject) -> bool:
     a, ca = _box_at(body, tcp)
     b, cb = obstacle.pose[:3, :3], obstacle.pose[:3, 3]
     hb = half_extents(obstacle)
-    point = body.relative is None
-    for axis in _axes(a, b, point):
-        reach = _radius(b, hb, axis) + (0.0 if point else _radius(a, body.half, axis))
-        if abs(float(axis @ (ca - cb))) > reach:
-            return False
-    return True
+    if float(np.linalg.norm(ca - cb)) > float(np.linalg.norm(hb) + np.linalg.norm(body.half)):
+        return False  # the bounding spheres are apart: a quick answer for most samples
+    axes = _axes(a, b, body.relative is None)
+    return bool(np.all(np.abs(axes @ (ca - cb)) <= _reaches(body, a, b, hb, axes)))
 
 
 def _exact(body: _Body, path: CartesianPath, obstacle: WorldObject) -> tuple[float, float] | None:
@@ -109,20 +109,18 @@ def _exact(body: _Body, path: CartesianPath, obstacle: WorldObject) -> tuple[flo
     for a straight path with constant orientation (or the TCP point on any straight path)."""
     a, c0 = _box_at(body, path.pose_at(0.0))
     _, c1 = _box_at(body, path.pose_at(1.0))
-    velocity = c1 - c0  # per unit path fraction
     b, cb = obstacle.pose[:3, :3], obstacle.pose[:3, 3]
-    hb = half_extents(obstacle)
-    point = body.relative is None
+    axes = _axes(a, b, body.relative is None)
+    reach = _reaches(body, a, b, half_extents(obstacle), axes)
+    f0, fd = axes @ (c0 - cb), axes @ (c1 - c0)  # projected distance: f0 + s fd
     lo, hi = 0.0, 1.0
-    for axis in _axes(a, b, point):
-        reach = _radius(b, hb, axis) + (0.0 if point else _radius(a, body.half, axis))
-        f0, fd = float(axis @ (c0 - cb)), float(axis @ velocity)
-        if abs(fd) < 1e-15:
-            if abs(f0) > reach:
+    for r, f, d in zip(reach, f0, fd, strict=True):
+        if abs(d) < 1e-15:
+            if abs(f) > r:
                 return None
             continue
-        t1, t2 = sorted(((-reach - f0) / fd, (reach - f0) / fd))
-        lo, hi = max(lo, t1), min(hi, t2)
+        t1, t2 = sorted(((-r - f) / d, (r - f) / d))
+        lo, hi = max(lo, float(t1)), min(hi, float(t2))
         if lo > hi:
             return None
     return lo, hi
@@ -174,6 +172,16 @@ def _sampled(body: _Body, path: CartesianPath, obstacle: WorldObject,
                 lo = mid
         return hi
     return None
+
+
+def touches(obstacle: WorldObject, tcp: Matrix,
+            held: tuple[WorldObject, Matrix] | None = None) -> bool:
+    """Whether, with the TCP at pose `tcp` (4x4), the TCP point (`held` None) or the held
+    object's box (`held`: the object and its pose relative to the TCP) touches the
+    obstacle's box (touching surfaces included)."""
+    body = _Body("tcp", None, np.zeros(3)) if held is None else _Body(
+        held[0].name, np.asarray(held[1], dtype=float), half_extents(held[0]))
+    return _overlaps(body, np.asarray(tcp, dtype=float), obstacle)
 
 
 def first_contact(

@@ -15,6 +15,9 @@ import numpy as np
 from rdsl.ir.poses import Matrix, cvector_to_matrix
 from rdsl.ir.program import ObjectDecl
 
+TIE_M = 1e-9
+"""Centres whose distances from the TCP differ by less than this (m) are equally near."""
+
 
 @attrs.frozen(eq=False)
 class WorldObject:
@@ -68,14 +71,13 @@ def grasp_target(objects: Sequence[WorldObject],
     grasps, or None (B5: the TCP must lie inside the object's box).
 
     Tie rule (docs/decisions.md) where several boxes contain the point: the one whose centre
-    is nearest the TCP, then the first in `objects` (declaration order).
+    is nearest the TCP; of centres equally near (within `TIE_M`), the first in `objects`
+    (declaration order).
     """
     point = np.asarray(tcp_point, dtype=float).reshape(3)
-    best: tuple[float, int, str] | None = None
-    for index, obj in enumerate(objects):
-        if obj.fixed or not contains_point(obj, point):
-            continue
-        key = (float(np.linalg.norm(obj.pose[:3, 3] - point)), index, obj.name)
-        if best is None or key[:2] < best[:2]:
-            best = key
-    return None if best is None else best[2]
+    candidates = [(float(np.linalg.norm(obj.pose[:3, 3] - point)), obj.name)
+                  for obj in objects if not obj.fixed and contains_point(obj, point)]
+    if not candidates:
+        return None
+    nearest = min(distance for distance, _ in candidates)
+    return next(name for distance, name in candidates if distance <= nearest + TIE_M)
