@@ -221,11 +221,14 @@ def joint_motion(solver: CartesianSolver, request: PlanRequest, start: tuple[flo
     """(joint_path, tcp_path) of a joint-space motion ("moveTo", "state") from start to end:
     the joint-space straight line, sampled so that no joint moves more than 2 degrees and
     (for a chain) the TCP no more than 5 mm and 2 degrees between samples. A group without
-    a TCP (a gripper) has no `tcp_path`."""
+    a TCP (a gripper), or whose kinematics cannot be built, has no `tcp_path`."""
     group = solver.model.groups.get(request.component)
     if group is None or group.tcp_link is None:
         return joint_line(start, end), None
-    kin = solver.chain(request)
+    try:
+        kin = solver.chain(request)
+    except PlanningError:  # no kinematics for this chain: a joint motion needs none
+        return joint_line(start, end), None
     tool = tool_matrix(request.tool)
     step = MAX_ANGLE_RAD
     for _ in range(MAX_REFINEMENTS):
