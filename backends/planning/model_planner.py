@@ -20,6 +20,7 @@ the planner's solver (no global state).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import attrs
@@ -73,6 +74,9 @@ class ModelPlanner:
         return self.solver.kinematics(group)
 
     def plan(self, request: PlanRequest) -> PlannedMotion:
+        if not (math.isfinite(request.speed) and 0.0 < request.speed <= 1.0):
+            raise PlanningError(f"the speed factor of {request.component} is "
+                                f"{request.speed:g}, not in (0, 1]", "planning-failed")
         if request.kind in PATH_KINDS:
             return self._plan_path(request)
         start = self.solver.start_of(request)

@@ -311,3 +311,25 @@ def test_joint_motions_carry_their_sampled_paths(planner: ModelPlanner) -> None:
     gripper = planner.plan(PlanRequest("left_gripper", "state", ("gripper_l_joint",), (0.0,),
                                        None, "open"))
     assert gripper.tcp_path is None and gripper.joint_path is not None
+
+
+def test_without_kinematics_the_unit_planner_still_answers_path_motions() -> None:
+    from rdsl.backends.planning.planner import UnitPlanner
+
+    planner = UnitPlanner()
+    joints = ("j1", "j2")
+    target = CVectorValue((0.4, 0.2, 0.1, 180.0, 0.0, 90.0))
+    for kind in ("moveLinear", "moveArc", "contactMove", "moveVia"):
+        planned = planner.plan(PlanRequest("arm", kind, joints, (0.0, 0.0), target))  # type: ignore[arg-type]
+        assert planned.duration == 1.0 and planned.target_joints is None
+        assert planned.target_pose == pytest.approx((0.4, 0.2, 0.1, math.pi, 0.0, math.pi / 2))
+    relative = planner.plan(PlanRequest("arm", "moveRelative", joints, (0.0, 0.0), target))
+    assert relative.target_pose is None and relative.duration == 1.0
+
+
+def test_a_speed_factor_outside_its_range_is_refused(planner: ModelPlanner) -> None:
+    left = at(planner, "left_arm", PICK)
+    with pytest.raises(PlanningError) as caught:
+        planner.plan(make_request(planner, "left_arm", "moveLinear", left,
+                                  (0.45, 0.20, 0.10, 180.0, 0.0, 90.0), speed=0.0))
+    assert "speed factor of left_arm is 0" in caught.value.message

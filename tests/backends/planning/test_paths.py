@@ -118,9 +118,17 @@ def test_ik_follows_a_straight_path_within_1_mm_and_1_degree(
         assert np.abs(np.subtract(q, p)).max() <= math.radians(10)
 
 
-def test_ik_follows_an_arc_within_1_mm(left_arm: ChainKinematics) -> None:
-    a, b = cvector_to_matrix(PICK), cvector_to_matrix((0.40, 0.30, 0.10, 180.0, 0.0, 90.0))
-    arc = arc_path(a, (0.45, 0.25, 0.10), b)
+@pytest.mark.parametrize(("arm", "start", "via", "end"), [
+    ("left_arm", PICK, (0.45, 0.25, 0.10), (0.40, 0.30, 0.10, 180.0, 0.0, 90.0)),
+    ("panda_arm", (0.4, 0.0, 0.4, 180.0, 0.0, 0.0), (0.45, 0.05, 0.45),
+     (0.4, 0.1, 0.4, 180.0, 0.0, 45.0)),
+])
+def test_ik_follows_an_arc_within_1_mm(request: pytest.FixtureRequest, arm: str,
+                                       start: tuple[float, ...], via: tuple[float, ...],
+                                       end: tuple[float, ...]) -> None:
+    left_arm: ChainKinematics = request.getfixturevalue(arm)
+    a, b = cvector_to_matrix(start), cvector_to_matrix(end)
+    arc = arc_path(a, via, b)
     fractions = sample_fractions(arc)
     solution = solve_path(left_arm, [arc.pose_at(s) for s in fractions], _reach(left_arm, a),
                           fractions)
