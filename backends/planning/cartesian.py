@@ -89,6 +89,21 @@ class CartesianSolver:
         return tuple(self.start.get(j, s) if j in on_path else s
                      for j, s in zip(joints, start, strict=True))
 
+    def tcp_pose(self, component: str, joints: tuple[float, ...],
+                 tool: CVectorValue | None = None) -> Matrix | None:
+        """The TCP pose (4x4, metres) of a chain at its joints (SI, JVector order): the
+        end-effector link's frame · the `setTool` offset; None for a group without a TCP
+        or whose kinematics cannot be built."""
+        group = self.model.groups.get(component)
+        if group is None or group.tcp_link is None:
+            return None
+        try:
+            kin = self.kinematics(component)
+        except PlanningError:
+            return None
+        pose: Matrix = kin.fk(joints) @ tool_matrix(tool)
+        return pose
+
     def chain(self, request: PlanRequest) -> ChainKinematics:
         """The kinematics of the request's chain, checked against the request's joints."""
         group = self.model.groups.get(request.component)

@@ -38,6 +38,7 @@ from rdsl.backends.planning.planner import (
     jvector_to_si,
 )
 from rdsl.backends.planning.trajectory import TrajectoryError, rest_to_rest_duration
+from rdsl.ir.poses import Matrix
 from rdsl.ir.vectors import CVectorValue, JVectorValue
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.limits import (
@@ -72,6 +73,11 @@ class ModelPlanner:
     def kinematics(self, group: str) -> ChainKinematics:
         """The FK/IK of a group's TCP, built on first use and kept for the planner's life."""
         return self.solver.kinematics(group)
+
+    def tcp_pose(self, component: str, joints: tuple[float, ...],
+                 tool: CVectorValue | None = None) -> Matrix | None:
+        """The TCP pose of a chain at its joints (MotionPlanner; `CartesianSolver.tcp_pose`)."""
+        return self.solver.tcp_pose(component, joints, tool)
 
     def plan(self, request: PlanRequest) -> PlannedMotion:
         if not (math.isfinite(request.speed) and 0.0 < request.speed <= 1.0):

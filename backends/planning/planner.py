@@ -131,6 +131,13 @@ class MotionPlanner(Protocol):
         """Plan one motion, or raise PlanningError."""
         ...
 
+    def tcp_pose(self, component: str, joints: tuple[float, ...],
+                 tool: CVectorValue | None = None) -> Matrix | None:
+        """The TCP pose (4x4, metres; the `setTool` offset included) of a chain at its SI
+        joints, for getPosition, grasping, held objects and `follows`; None where the
+        planner has no kinematics for it."""
+        ...
+
 
 def _user_value(spec: JointSpec, si: float) -> float:
     """An SI joint value in the language's units: metres, or degrees for rotations."""
@@ -231,6 +238,11 @@ class UnitPlanner:
                 self.solver.solve(request, target, start), pose, self.duration))
         return self._with_path(request, PlannedMotion(self._state_joints(request), None,
                                                       self.duration))
+
+    def tcp_pose(self, component: str, joints: tuple[float, ...],
+                 tool: CVectorValue | None = None) -> Matrix | None:
+        """The TCP pose of a chain at its joints (MotionPlanner); None without a solver."""
+        return None if self.solver is None else self.solver.tcp_pose(component, joints, tool)
 
     def _with_path(self, request: PlanRequest, planned: PlannedMotion) -> PlannedMotion:
         """A joint-space motion with its sampled joint and TCP paths (when a solver knows

@@ -333,3 +333,18 @@ def test_a_speed_factor_outside_its_range_is_refused(planner: ModelPlanner) -> N
         planner.plan(make_request(planner, "left_arm", "moveLinear", left,
                                   (0.45, 0.20, 0.10, 180.0, 0.0, 90.0), speed=0.0))
     assert "speed factor of left_arm is 0" in caught.value.message
+
+
+def test_planners_give_the_tcp_pose_of_a_chain(planner: ModelPlanner, yumi: RobotModel) -> None:
+    from rdsl.backends.planning.planner import UnitPlanner
+
+    left = at(planner, "left_arm", PICK)
+    tool = CVectorValue((0.0, 0.0, 0.05, 0.0, 0.0, 0.0))
+    pose = planner.tcp_pose("left_arm", left, tool)
+    assert pose is not None
+    np.testing.assert_allclose(pose, fk(planner, "left_arm", left) @ cvector_to_matrix(
+        tool.values), atol=1e-12)
+    unit = unit_planner_for(yumi).tcp_pose("left_arm", left)
+    assert unit is not None and np.linalg.norm(unit[:3, 3] - np.array(PICK[:3])) < 1e-4
+    assert planner.tcp_pose("left_gripper", (0.0,)) is None
+    assert UnitPlanner().tcp_pose("left_arm", left) is None
