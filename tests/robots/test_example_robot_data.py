@@ -32,7 +32,6 @@ from rdsl.backends.trace_format import Trace, TraceMotion
 from rdsl.ir import program as ir
 from rdsl.ir.errorcodes import codes
 from rdsl.ir.poses import matrix_to_si, rpy_to_matrix
-from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.library import load_robot_files
 from rdsl.robots.meshes import mesh_references
