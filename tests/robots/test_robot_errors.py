@@ -153,6 +153,19 @@ def test_state_with_a_wrong_joint(tmp_path: Path) -> None:
     assert unset.code == "robot-state-joint" and "leaves yumi_joint_6_l unset" in unset.message
 
 
+def test_state_just_outside_limits_is_clamped_as_moveit_clamps_it(tmp_path: Path) -> None:
+    """Within 0.05 of a limit (MoveIt's start_state_max_bounds_error) a state value is clamped
+    with a warning; the loaded state holds the limit."""
+    srdf, line = _srdf_with('<joint name="gripper_l_joint" value="0.025"/>',
+                            '<joint name="gripper_l_joint" value="0.04"/>')
+    (d,) = _warnings(tmp_path, srdf)
+    assert (d.code, d.span.line) == ("robot-state-clamped", line)
+    assert "0.04" in d.message and "clamped to 0.025" in d.message
+    u, s = tmp_path / "robot.urdf", tmp_path / "robot.srdf"
+    states = load_robot_files(u, s).groups["left_gripper"].states
+    assert 0.025 in [v["gripper_l_joint"] for v in states.values()]
+
+
 def test_state_outside_limits_and_unknown_group(tmp_path: Path) -> None:
     srdf, line = _srdf_with('<joint name="gripper_l_joint" value="0.025"/>',
                             '<joint name="gripper_l_joint" value="0.5"/>')
