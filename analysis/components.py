@@ -7,6 +7,10 @@
 - `A is B` adds the edge A -> B to the `is` graph (a networkx DiGraph) unless B is concrete
   (`is-concrete-super`). Inheritance is the transitive closure of the graph; a cycle is
   `is-cycle`, shown as its path (`Arm is Limb is Arm`) at the statement that closes it.
+- Part B (B2): `abstract Arm` declares an abstract component explicitly, and so does the
+  receiver of `abstract float Arm.reachOf(...)`; a component named as a type (`Arm other`,
+  `JVector<left_arm>`) must exist (`unknown-component`, with "did you mean"), as must a
+  receiver or coordination member that names no variable (name_binding.comp_use_variable).
 - The order of the `is` statements is kept on the edges: `parents_in_order` lists a
   component's parents in program order, which is what dispatch walks (A7).
 - An abstract component that no concrete component inherits from is a warning
@@ -24,19 +28,24 @@ import attrs
 import networkx as nx
 
 from rdsl.analysis import diagnostics as diagnostics_
+from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import robot as robot_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.rdsl_nodes import (
+    AbstractComp,
+    AbstractFunc,
     Call,
     Compilation,
+    ComponentTypeUse,
     CompUse,
+    Follows,
     FuncDecl,
     IsStmt,
-    Repeat,
+    JVectorTypeUse,
     Stmt,
     Sync,
-    TransformBlock,
+    Together,
 )
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.robots.library import library_robot_of_component
@@ -78,9 +87,10 @@ class Declarations:
     """The `is` statements and function declarations of a program, in program order:
     everything components and function lookup are built from."""
 
-    in_order: tuple[IsStmt | FuncDecl, ...]
+    in_order: tuple[IsStmt | FuncDecl | AbstractComp | AbstractFunc, ...]
     is_stmts: tuple[IsStmt, ...]
     functions: tuple[FuncDecl, ...]
+    abstract_functions: tuple[AbstractFunc, ...] = ()
 
 
 @aspect.syn(Compilation)
@@ -88,16 +98,17 @@ def declarations(root: Compilation) -> Declarations:
     """One pass over the statements (not the expressions) of the program. Nested ones count
     too: misplaced declarations are placement errors, reported elsewhere, and must not
     cascade into unknown components or functions here."""
-    found: list[IsStmt | FuncDecl] = []
+    found: list[IsStmt | FuncDecl | AbstractComp | AbstractFunc] = []
     pending: list[Stmt] = list(reversed(root.program.stmt_list))
     while pending:
         stmt = pending.pop()
-        if isinstance(stmt, IsStmt | FuncDecl):
+        if isinstance(stmt, IsStmt | FuncDecl | AbstractComp | AbstractFunc):
             found.append(stmt)
-        if isinstance(stmt, FuncDecl | Repeat | TransformBlock):
-            pending.extend(reversed(stmt.body.stmt_list))
+        for block in reversed(name_binding_.nested_blocks(stmt)):
+            pending.extend(reversed(block.stmt_list))
     return Declarations(tuple(found), tuple(s for s in found if isinstance(s, IsStmt)),
-                        tuple(s for s in found if isinstance(s, FuncDecl)))
+                        tuple(s for s in found if isinstance(s, FuncDecl)),
+                        tuple(s for s in found if isinstance(s, AbstractFunc)))
 
 
 def _implying_uses(root: Compilation) -> Iterator[CompUse]:
@@ -107,6 +118,8 @@ def _implying_uses(root: Compilation) -> Iterator[CompUse]:
         if isinstance(stmt, IsStmt):
             yield stmt.sub
             yield stmt.super
+        elif isinstance(stmt, AbstractComp):
+            yield stmt.name
         elif stmt.receiver is not None:
             yield stmt.receiver
 
@@ -128,7 +141,10 @@ def components(root: Compilation) -> dict[str, Component]:
 
 @aspect.syn(CompUse)
 def component_of(use: CompUse) -> Component | None:
-    """The component a written name denotes, or None for an unknown name."""
+    """The component a written name denotes, or None for an unknown name and for a
+    receiver or coordination member that names a variable (B1 `comp_expr`)."""
+    if name_binding_.comp_use_variable(use) is not None:
+        return None
     return components(compilation_of(use)).get(use.name)
 
 
@@ -303,7 +319,9 @@ def _whole_program_problems(root: Compilation) -> list[Diagnostic]:
 
 
 def _is_unknown_use(use: CompUse) -> bool:
-    return isinstance(context_of(use), Call | Sync) and component_of(use) is None
+    return isinstance(context_of(use), Call | Sync | Follows | Together | ComponentTypeUse
+                      | JVectorTypeUse) \
+        and component_of(use) is None and name_binding_.comp_use_variable(use) is None
 
 
 @aspect.contribute("problems", on=CompUse, when=_is_unknown_use)

@@ -22,15 +22,7 @@ problems = aspect.coll("problems", on=Compilation, initial=list, add=list.append
 
 
 def diagnostics(root: Compilation) -> list[Diagnostic]:
-    """All diagnostics of the program, sorted by position, duplicates removed.
-
-    TEMPORARY (issue 11): a program with Part B constructs gets only their
-    `part-b-not-yet` errors (`part_b_pending`), until the Part B analyses exist."""
-    from rdsl.analysis.part_b_pending import pending
-
-    not_yet = pending(root.program)
-    if not_yet:
-        return sort_diagnostics(not_yet)
+    """All diagnostics of the program, sorted by position, duplicates removed."""
     return sort_diagnostics(problems(root))
 
 

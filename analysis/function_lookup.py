@@ -31,6 +31,15 @@ runs an implementation whose return type is not the one the call was typed with)
 abstract X without members nothing is reported: the function never runs, and
 `abstract-without-members` says so.
 
+Part B (B2). Parameter types may be component types and `JVector<C>`; an argument fits a
+parameter by `component_types.conversion`, and among the applicable declarations of one
+component the most specific wins (a component type over what it inherits from, `JVector<C>`
+over `JVector`), then the fewest widenings. The variadic predefined functions (`moveVia`: two
+or more CVectors; `print`: anything) fit by their own rule. A receiver that is a component
+value (receivers.py) of static type X needs the function available on X: looked up like a
+call on X inside a function on X, and dispatched per concrete member at run time. A chain-only
+function on a gripper is `needs-chain`, `holding` on a non-gripper `needs-gripper`.
+
 A call with no receiver sees only declarations with no receiver. A call that finds nothing is
 `unknown-function` (with "did you mean" or the list of what is available) or
 `no-matching-overload` (with the candidates).
@@ -42,9 +51,12 @@ from collections.abc import Iterable
 
 import attrs
 
+from rdsl.analysis import component_types as component_types_
 from rdsl.analysis import components as components_
 from rdsl.analysis import diagnostics as diagnostics_
+from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import predefined as predefined_
+from rdsl.analysis import receivers as receivers_
 from rdsl.analysis import types as types_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
@@ -66,7 +78,12 @@ ERROR_TYPE = "error"
 def signature(f: FuncDecl) -> Signature:
     """The signature of a declaration (A7)."""
     receiver = None if f.receiver is None else f.receiver.name
-    return (receiver, f.name, tuple(p.type.name for p in f.param_list))
+    return (receiver, f.name, tuple(name_binding_.written_type(p.type) for p in f.param_list))
+
+
+def return_type(f: FuncDecl) -> str:
+    """The type a declaration returns (`JVector<C>` for `getJoints`, B6)."""
+    return name_binding_.written_type(f.return_type)
 
 
 def signature_text(sig: Signature) -> str:
@@ -81,8 +98,30 @@ def first_declarations(root: Compilation) -> dict[Signature, FuncDecl]:
     """Signature -> the declaration that counts: the predefined one, else the first user one."""
     first: dict[Signature, FuncDecl] = {}
     for f in (*predefined_.predefined(root), *components_.declarations(root).functions):
-        first.setdefault(signature(f), f)
+        first.setdefault(_variadic_signature(root, f) or signature(f), f)
     return first
+
+
+def _variadic_signature(root: Compilation, f: FuncDecl) -> Signature | None:
+    """A user declaration that a variadic predefined function covers (`print(...)` of any
+    parameters, `C.moveVia` of two or more CVectors) counts as that predefined signature,
+    so it is `redeclared-predefined`."""
+    if isinstance(f, PredefinedFunc):
+        return None
+    receiver, name, params = signature(f)
+    for predefined in declared_on_predefined(root, receiver, name):
+        minimum = predefined_.variadic_minimum(predefined)
+        if minimum is None or len(params) < minimum:
+            continue
+        if name == "print" or all(p == "CVector" for p in params):
+            return signature(predefined)
+    return None
+
+
+def declared_on_predefined(root: Compilation, receiver: str | None,
+                           name: str) -> tuple[PredefinedFunc, ...]:
+    return tuple(f for f in predefined_.predefined(root)
+                 if f.name == name and (f.receiver.name if f.receiver else None) == receiver)
 
 
 @aspect.syn(Compilation)
@@ -91,6 +130,8 @@ def function_table(root: Compilation) -> dict[str | None, dict[str, tuple[FuncDe
     predefined first, then in program order)."""
     table: dict[str | None, dict[str, list[FuncDecl]]] = {}
     for (receiver, name, _), f in first_declarations(root).items():
+        if receiver != (f.receiver.name if f.receiver is not None else None):
+            continue  # paranoia: a user declaration on another receiver never lands here
         table.setdefault(receiver, {}).setdefault(name, []).append(f)
     return {r: {n: tuple(fs) for n, fs in by_name.items()} for r, by_name in table.items()}
 
@@ -102,7 +143,7 @@ def declared_on(root: Compilation, receiver: str | None, name: str) -> tuple[Fun
 
 def _duplicate_problem(f: FuncDecl) -> Diagnostic | None:
     root = components_.compilation_of(f)
-    first = first_declarations(root)[signature(f)]
+    first = first_declarations(root)[_variadic_signature(root, f) or signature(f)]
     if first is f:
         return None
     text = signature_text(signature(f))
@@ -117,6 +158,9 @@ def _duplicate_problem(f: FuncDecl) -> Diagnostic | None:
 
 
 def _predefined_note(f: PredefinedFunc) -> str:
+    if f.kind in predefined_.PART_B_KINDS:
+        return (f"'{f.name}' is a predefined function of the Part B language "
+                "(docs/language.md B3-B7): rename yours")
     if f.kind == predefined_.STATE and f.receiver is not None:
         return f"it moves {f.receiver.name} to its SRDF state '{f.name}'"
     return "it is provided for the robot by the language (docs/language.md A7)"
@@ -143,25 +187,49 @@ def head_span(f: FuncDecl) -> Span:
 # ---------------------------------------------------------------- overloads
 
 
-def widenings(params: tuple[str, ...], args: tuple[str, ...]) -> int | None:
+def widenings(root: Compilation, params: tuple[str, ...],
+              args: tuple[str, ...]) -> int | None:
     """How many int-to-float widenings make `args` fit `params`; None if they do not fit."""
     if len(params) != len(args):
         return None
     cost = 0
     for param, arg in zip(params, args, strict=True):
-        if arg == param or arg == ERROR_TYPE:
-            continue
-        if arg == "int" and param == "float":
-            cost += 1
-            continue
-        return None
+        step = component_types_.conversion(root, param, arg)
+        if step is None:
+            return None
+        cost += step
     return cost
 
 
-def best_overloads(decls: Iterable[FuncDecl], args: tuple[str, ...]) -> tuple[FuncDecl, ...]:
-    """The applicable declarations with the fewest widenings (several: a tie)."""
-    scored = [(cost, f) for f in decls
-              if (cost := widenings(signature(f)[2], args)) is not None]
+def fit(root: Compilation, f: FuncDecl, args: tuple[str, ...]) -> int | None:
+    """The widenings a call with `args` needs to call `f`, None if it does not fit; the
+    variadic predefined functions take their own rule (`print`: any values; `moveVia`: at
+    least two CVectors)."""
+    minimum = predefined_.variadic_minimum(f)
+    if minimum is None:
+        return widenings(root, signature(f)[2], args)
+    if len(args) < minimum:
+        return None
+    if f.name == "print":
+        return 0 if "void" not in args else None
+    return widenings(root, ("CVector",) * len(args), args)
+
+
+def best_overloads(decls: Iterable[FuncDecl], args: tuple[str, ...],
+                   root: Compilation | None = None) -> tuple[FuncDecl, ...]:
+    """The applicable declarations that are most specific (B2), and among those the ones
+    with the fewest widenings (several: a tie)."""
+    candidates = tuple(decls)
+    if not candidates:
+        return ()
+    if root is None:
+        root = components_.compilation_of(candidates[0])
+    scored = [(cost, f) for f in candidates if (cost := fit(root, f, args)) is not None]
+    if len(scored) > 1:
+        scored = [(cost, f) for cost, f in scored
+                  if not any(component_types_.more_specific(root, signature(g)[2],
+                                                            signature(f)[2])
+                             for _, g in scored if g is not f)]
     if not scored:
         return ()
     least = min(cost for cost, _ in scored)
@@ -204,7 +272,7 @@ def dispatch_on(root: Compilation, component: str, name: str,
     """A call `component.name(args)` on a concrete (or, for the walk part, any) component."""
     walk = components_.is_walk(root, component)
     hits = [(k, found) for k in walk if (found := best_overloads(declared_on(root, k, name),
-                                                                 args))]
+                                                                 args, root))]
     if hits:
         owner, found = hits[0]
         if len(found) > 1 and ERROR_TYPE not in args:
@@ -245,7 +313,7 @@ def lookup_abstract(root: Compilation, component: str, name: str,
     or a super of X, or available on every concrete member of X (A7)."""
     walk = components_.is_walk(root, component)
     for k in walk:
-        found = best_overloads(declared_on(root, k, name), args)
+        found = best_overloads(declared_on(root, k, name), args, root)
         if found:
             if len(found) > 1 and ERROR_TYPE not in args:
                 return Ambiguity(found, f"the overloads on {k} fit equally well")
@@ -262,7 +330,7 @@ def lookup_abstract(root: Compilation, component: str, name: str,
 @aspect.syn(Compilation)
 def lookup_plain(root: Compilation, name: str, args: tuple[str, ...]) -> Lookup:
     """A call `name(args)` without a receiver: declarations without one only."""
-    found = best_overloads(declared_on(root, None, name), args)
+    found = best_overloads(declared_on(root, None, name), args, root)
     if not found:
         return None
     if len(found) > 1 and ERROR_TYPE not in args:
@@ -299,14 +367,16 @@ def call_lookup(call: Call) -> Lookup:
     receiver is unknown or misused: reported by `call_problems` or `components`)."""
     root = components_.compilation_of(call)
     args = argument_types(call)
-    if call.receiver is None:
+    if not receivers_.has_receiver(call):
         return lookup_plain(root, call.name, args)
-    component = components_.component_of(call.receiver)
-    if component is None:
+    receiver = receivers_.call_receiver(call)
+    if receiver is None:
         return None
+    component = components_.components(root)[receiver.component]
     if component.is_concrete:
         return dispatch_on(root, component.name, call.name, args)
-    if not abstract_use_allowed(call.receiver):
+    if not receiver.is_value and (call.receiver is None
+                                  or not abstract_use_allowed(call.receiver)):
         return None
     return lookup_abstract(root, component.name, call.name, args)
 
@@ -327,7 +397,7 @@ def dispatch_target(call: Call, component: str | None) -> Target | None:
     implementation's body runs on (a subgroup for `panda_arm_hand.open()`)."""
     root = components_.compilation_of(call)
     args = argument_types(call)
-    if call.receiver is None or component is None:
+    if not receivers_.has_receiver(call) or component is None:
         found = lookup_plain(root, call.name, args)
     else:
         found = dispatch_on(root, component, call.name, args)
@@ -342,7 +412,7 @@ def dispatch(call: Call, component: str | None) -> FuncDecl | None:
 
 
 def _call_text(call: Call, args: tuple[str, ...]) -> str:
-    prefix = "" if call.receiver is None else f"{call.receiver.name}."
+    prefix = f"{receivers_.receiver_text(call)}." if receivers_.has_receiver(call) else ""
     return f"{prefix}{call.name}({', '.join(args)})"
 
 
@@ -352,9 +422,9 @@ def call_problems(call: Call) -> tuple[Diagnostic, ...]:
     tuple: memoised for every call, and most have none; `()` costs no object.)"""
     found = call_lookup(call)
     if isinstance(found, Target):  # the common case first: found, on a concrete receiver
-        if call.receiver is None:
+        if not receivers_.has_receiver(call):
             return ()
-        receiver = components_.component_of(call.receiver)
+        receiver = _static_component(call)
         if receiver is not None and receiver.is_concrete and not found.passed_over:
             return ()
     root = components_.compilation_of(call)
@@ -362,11 +432,13 @@ def call_problems(call: Call) -> tuple[Diagnostic, ...]:
     span = call.span
     assert span is not None
     component = None
-    if call.receiver is not None:
-        component = components_.component_of(call.receiver)
+    if receivers_.has_receiver(call):
+        component = _static_component(call)
         if component is None:
-            return ()  # unknown-component (components)
-        if not component.is_concrete and not abstract_use_allowed(call.receiver):
+            return ()  # unknown-component (components), receiver-not-component (receivers)
+        by_name = not receivers_.call_receiver_is_value(call)
+        if by_name and not component.is_concrete and call.receiver is not None \
+                and not abstract_use_allowed(call.receiver):
             return (_abstract_receiver(root, call.receiver, "as a receiver"),)
     if isinstance(found, Ambiguity):
         candidates = ", ".join(signature_text(signature(d)) for d in found.candidates)
@@ -374,8 +446,8 @@ def call_problems(call: Call) -> tuple[Diagnostic, ...]:
                       f"call '{_call_text(call, args)}' is ambiguous: {found.why}",
                       f"candidates: {candidates}", found.hint),)
     if found is None:
-        if ERROR_TYPE in args and _name_available(root, call):
-            return ()  # an argument is already wrong
+        if (ERROR_TYPE in args or "string" in args) and _name_available(root, call):
+            return ()  # an argument is already wrong (a string: string-outside-print)
         if component is not None and not component.is_concrete \
                 and not components_.concrete_members(root, component.name):
             return ()  # the function never runs: abstract-without-members says so
@@ -386,6 +458,14 @@ def call_problems(call: Call) -> tuple[Diagnostic, ...]:
 @aspect.contribute("problems", on=Call, each=True)
 def _call_problems(call: Call) -> tuple[Diagnostic, ...]:
     return call_problems(call)
+
+
+def _static_component(call: Call) -> components_.Component | None:
+    """The component a call's receiver has statically (its name, or its value's type)."""
+    receiver = receivers_.call_receiver(call)
+    if receiver is None:
+        return None
+    return components_.components(components_.compilation_of(call)).get(receiver.component)
 
 
 def _abstract_receiver(root: Compilation, use: CompUse, role: str) -> Diagnostic:
@@ -418,24 +498,22 @@ def _return_type_problems(root: Compilation, call: Call, args: tuple[str, ...],
                           found: Target) -> list[Diagnostic]:
     """A call on an abstract X is typed by `resolve`; every member must run an
     implementation with that return type, or the static type would be wrong at run time."""
-    if call.receiver is None:
-        return []
-    component = components_.component_of(call.receiver)
+    component = _static_component(call)
     if component is None or component.is_concrete:
         return []
     assert call.span is not None
-    expected = found.decl.return_type.name
+    expected = return_type(found.decl)
     problems = []
     for member in components_.concrete_members(root, component.name):
         target = dispatch_on(root, member, call.name, args)
-        if not isinstance(target, Target) or target.decl.return_type.name == expected:
+        if not isinstance(target, Target) or return_type(target.decl) == expected:
             continue
         problems.append(error(
             call.span, "return-type-differs",
             f"'{_call_text(call, args)}' returns {expected} "
             f"({signature_text(signature(found.decl))}), but on {member} it runs "
             f"{signature_text(signature(target.decl))}, which returns "
-            f"{target.decl.return_type.name}",
+            f"{return_type(target.decl)}",
             "implementations that can replace each other must return the same type"))
     return problems
 
@@ -445,10 +523,9 @@ def _return_type_problems(root: Compilation, call: Call, args: tuple[str, ...],
 
 def _is_order_warnings(root: Compilation, call: Call, args: tuple[str, ...]) -> list[Diagnostic]:
     assert call.span is not None
-    if call.receiver is None:
+    component = _static_component(call)
+    if component is None:
         return []
-    component = components_.component_of(call.receiver)
-    assert component is not None
     concrete = (component.name,) if component.is_concrete \
         else components_.concrete_members(root, component.name)
     problems = []
@@ -512,14 +589,19 @@ def _listing(decls: Iterable[FuncDecl]) -> str:
 
 
 def _name_available(root: Compilation, call: Call) -> bool:
-    receiver = None if call.receiver is None else call.receiver.name
+    found = receivers_.call_receiver(call)
+    receiver = None if found is None else found.component
     return call.name in available_names(root, receiver)
 
 
 def _not_found(root: Compilation, call: Call, args: tuple[str, ...]) -> Diagnostic:
     assert call.span is not None
-    receiver = None if call.receiver is None else call.receiver.name
+    found = receivers_.call_receiver(call)
+    receiver = None if found is None else found.component
     where = "without a receiver" if receiver is None else f"on {receiver}"
+    kind_problem = _component_kind_problem(root, call, receiver)
+    if kind_problem is not None:
+        return kind_problem
     if receiver is not None and not components_.components(root)[receiver].is_concrete:
         members = components_.concrete_members(root, receiver)
         missing = [m for m in members
@@ -548,3 +630,30 @@ def _not_found(root: Compilation, call: Call, args: tuple[str, ...]) -> Diagnost
     hint = f"; did you mean '{close}'?" if close else ""
     return error(call.span, "unknown-function",
                  f"no function '{call.name}' {where}{hint}", *notes)
+
+
+def _component_kind_problem(root: Compilation, call: Call,
+                            receiver: str | None) -> Diagnostic | None:
+    """A chain-only Part B function on a component without a TCP (`needs-chain`), or
+    `holding` on a component that is no gripper (`needs-gripper`)."""
+    if receiver is None:
+        return None
+    assert call.span is not None
+    members = components_.concrete_members(root, receiver)
+    model = root.model
+    if call.name in predefined_.CHAIN_ONLY:
+        lacking = [m for m in members if not model.groups[m].is_chain]
+        if lacking:
+            chains = [n for n, g in model.groups.items() if g.is_chain]
+            return error(call.span, "needs-chain",
+                         f"'{call.name}' needs a chain with a tool centre point, and "
+                         f"{', '.join(lacking)} is not one",
+                         f"the chains of {model.name} are: {', '.join(chains)}")
+    if call.name in predefined_.GRIPPER_ONLY:
+        grippers = {e.group for e in model.end_effectors}
+        lacking = [m for m in members if m not in grippers]
+        if lacking:
+            return error(call.span, "needs-gripper",
+                         f"'{call.name}' asks a gripper, and {', '.join(lacking)} is not one",
+                         f"the grippers of {model.name} are: {', '.join(sorted(grippers))}")
+    return None

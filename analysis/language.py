@@ -19,6 +19,7 @@ from rdsl.robots.model import RobotModel
 def language() -> Language:
     """The woven rdsl language (idempotent: the weave happens on the first call)."""
     from rdsl.analysis import (
+        abstract_functions,
         components,
         constants,
         definite_assignment,
@@ -29,7 +30,10 @@ def language() -> Language:
         placement,
         predefined,
         reach,
+        receivers,
         robot,
+        strings,
+        typed_jvectors,
         types,
         units,
     )
@@ -43,7 +47,11 @@ def language() -> Language:
         components,
         predefined,
         function_lookup,
+        receivers,
+        abstract_functions,
         types,
+        typed_jvectors,
+        strings,
         units,
         constants,
         joint_targets,

@@ -26,9 +26,16 @@ be called before a global it reads has been declared and run:
 That read is the dynamic case of A8: it is not decided here (nor in definite_assignment),
 but at run time, where reading a global before its declaration ran is an error naming it.
 
+Part B (B1, B2). A name in an expression that no variable declares may name a component
+(a component value: `Arm other = right_arm`) or a prelude direction (`up down forward backward
+left right`, analysis/prelude.py); a user declaration shadows both. A `CompUse` that is a call
+receiver or a member of `sync`, `sync ... after`, `follows` or `together` names the variable
+in scope of that name, if there is one (`comp_use_variable`), else a component.
+
 Attributes:
 - `lookup_var(node, name)` (inh): the declaration `name` denotes at `node`.
 - `decl(use)`: the declaration a `VarUse` refers to, or None.
+- `comp_use_variable(use)`: the variable a receiver or coordination member names, or None.
 - `declared_type(d)`: the type name a `VarDecl` or `Param` declares.
 - `assignments(d)` (on `VarDecl`): the `Assign` statements whose target is `d`.
 """
@@ -42,22 +49,31 @@ from typing import TypeAlias
 import attrs
 
 from rdsl.analysis import diagnostics as diagnostics_
-from rdsl.analysis import robot as robot_
+from rdsl.analysis import prelude as prelude_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.rdsl_nodes import (
     Assign,
     Block,
+    Call,
     Compilation,
+    CompUse,
+    Follows,
     FuncDecl,
+    If,
+    JVectorTypeUse,
     Param,
     Program,
     Repeat,
     Stmt,
+    Sync,
+    Together,
     TransformBlock,
+    TypeUse,
     VarDecl,
     VarUse,
+    While,
 )
 from rdsl.ast_spec.source import Diagnostic, error
 
@@ -166,8 +182,47 @@ def decl(use: VarUse) -> Declaration | None:
 
 
 def declared_type(declaration: Declaration) -> str:
-    """The type name written in a variable or parameter declaration."""
-    return declaration.type.name
+    """The type written in a variable or parameter declaration: its name, and for
+    `JVector<C>` the text `JVector<C>` (B2)."""
+    return written_type(declaration.type)
+
+
+def written_type(type_use: TypeUse) -> str:
+    """The type a `TypeUse` denotes, as analysis names types: the keyword (`float`,
+    `bool`, `Object`, ...), a component name (B2 component types), or `JVector<C>`."""
+    if isinstance(type_use, JVectorTypeUse):
+        return f"JVector<{type_use.of.name}>"
+    return type_use.name
+
+
+def _names_a_value(use: CompUse) -> bool:
+    """Whether a `CompUse` stands where B1's `comp_expr` may name a variable: a call
+    receiver, a member of `sync`/`after`/`together`, either side of `follows`."""
+    holder = use.parent
+    while isinstance(holder, List | Opt):
+        holder = holder.parent
+    if isinstance(holder, Call):
+        return holder.receiver is use
+    return isinstance(holder, Sync | Follows | Together)
+
+
+@aspect.syn(CompUse)
+def comp_use_variable(use: CompUse) -> Declaration | None:
+    """The variable in scope a receiver or coordination member names (B1 `comp_expr`:
+    a variable shadows a component of the same name), or None: then it names a component."""
+    if not _names_a_value(use):
+        return None
+    found: Declaration | None = lookup_var(use, use.name)
+    return found
+
+
+def nested_blocks(stmt: Stmt) -> tuple[Block, ...]:
+    """The blocks a statement holds directly (a body, both branches of an `if`)."""
+    if isinstance(stmt, If):
+        return (stmt.then,) if stmt.else_ is None else (stmt.then, stmt.else_)
+    if isinstance(stmt, FuncDecl | Repeat | TransformBlock | While | Follows | Together):
+        return (stmt.body,)
+    return ()
 
 
 # ---------------------------------------------------------------- assignments
@@ -184,8 +239,9 @@ def assignments_by_declaration(program: Program) -> dict[VarDecl, list[Assign]]:
             target = decl(stmt.target)
             if isinstance(target, VarDecl):
                 found.setdefault(target, []).append(stmt)
-        elif isinstance(stmt, FuncDecl | Repeat | TransformBlock):
-            pending.extend(reversed(stmt.body.stmt_list))
+        else:
+            for block in reversed(nested_blocks(stmt)):
+                pending.extend(reversed(block.stmt_list))
     return found
 
 
@@ -302,10 +358,34 @@ def _declared_later(use: VarUse) -> tuple[VarDecl, bool] | None:
     return None
 
 
-@aspect.contribute("problems", on=VarUse, when=lambda u: decl(u) is None, each=True)
+def names_component(use: VarUse) -> bool:
+    """Whether an expression name that no variable declares names a component (a
+    component value, B2): a concrete one, or an abstract one of the program."""
+    from rdsl.analysis import components as components_  # components builds on this module
+
+    return decl(use) is None and use.name in components_.components(
+        components_.compilation_of(use))
+
+
+def names_prelude(use: VarUse) -> bool:
+    """Whether an expression name is a prelude direction (B2): no variable declares it
+    and it names no component."""
+    return use.name in prelude_.DIRECTIONS and decl(use) is None and not names_component(use)
+
+
+def _is_unknown(use: VarUse) -> bool:
+    return decl(use) is None and use.name not in prelude_.DIRECTIONS \
+        and not names_component(use)
+
+
+@aspect.contribute("problems", on=VarUse, when=_is_unknown, each=True)
 def _unknown_variable(use: VarUse) -> list[Diagnostic]:
+    from rdsl.analysis import components as components_
+
     message = f"unknown variable '{use.name}'"
-    message += diagnostics_.suggestion(use.name, visible_names(use))
+    known = components_.components(components_.compilation_of(use))
+    message += diagnostics_.suggestion(use.name, {*visible_names(use), *prelude_.DIRECTIONS,
+                                                  *known})
     notes: list[str] = []
     later = _declared_later(use)
     if later is not None:
@@ -316,6 +396,4 @@ def _unknown_variable(use: VarUse) -> list[Diagnostic]:
         else:
             notes.append(f"'{use.name}' is declared at {_line(declaration)}: a variable can "
                          "be used only after its declaration")
-    if use.name in robot_.robot_model(use).groups:
-        notes.append(f"'{use.name}' is a component of the robot; components are not values")
     return [error(span_of(use), "unknown-variable", message, *notes)]

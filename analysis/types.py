@@ -26,6 +26,21 @@ a name there that is no component, a variable included, is components.py's
 (function_lookup: `no-matching-overload`), not here. A mismatch names both types
 (`type-mismatch`). A variable or parameter cannot be `void` (`void-variable`).
 
+Part B (B2):
+- `true`/`false` are `bool`; a comparison is a `bool` (`< <= > >=` of numbers, int widening;
+  `==`/`!=` of numbers, of bools, or of components); `&& || !` take bools; the condition of
+  `if`/`while` must be a bool (`non-bool-condition`): nothing converts to bool;
+- a component name in an expression is a component value of that component's type (an
+  abstract one only inside a function declared on it, where it means the running component);
+  a variable of a component type has it; contexts accept a subtype (component_types.py);
+- `JVector<C>`: a JVector literal or untyped JVector converts to it where its length fits C's
+  joints (`jvector-length`), a `JVector<A>` given to `C.moveTo` must be one C may take
+  (`jvector-component-mismatch`, naming both);
+- `p.x` ... `p.yaw` are floats of a CVector (`field-not-cvector` on anything else,
+  `unknown-field` for another name); `Pose p` takes a CVector and is a Transformation;
+- a string literal is a `string`, allowed only as an argument of `print`
+  (`string-outside-print`); the prelude directions are CVectors.
+
 Units (A4) are `units.py`'s concern. `Translate v` with non-zero angles in a statically
 known `v` is a warning (`translate-angles`).
 """
@@ -37,10 +52,14 @@ from types import MappingProxyType
 
 import attrs
 
+from rdsl.analysis import component_types as component_types_
+from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
+from rdsl.analysis import diagnostics as diagnostics_
 from rdsl.analysis import function_lookup as function_lookup_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
+from rdsl.analysis import predefined as predefined_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node
@@ -48,30 +67,41 @@ from rdsl.ast_spec.rdsl_nodes import (
     Add,
     Assign,
     Binary,
+    BoolLit,
     Call,
     CallStmt,
+    Compare,
     Compilation,
     Compose,
     CVectorLit,
     Div,
+    Eq,
     Expr,
+    Field,
+    If,
     JVectorLit,
+    Logic,
     MirrorLit,
     Mul,
+    Ne,
     Neg,
+    Not,
     NumLit,
     Param,
+    PoseLit,
     Program,
     Repeat,
     Return,
     RotateLit,
     ScaleLit,
+    StringLit,
     Sub,
     TransformBlock,
     TranslateLit,
     Unary,
     VarDecl,
     VarUse,
+    While,
 )
 from rdsl.ast_spec.source import Diagnostic, error, warning
 from rdsl.ir.transformation import translate_has_angles
@@ -89,8 +119,17 @@ CVECTOR_SLOTS = ("x", "y", "z", "roll", "pitch", "yaw")
 
 def accepts(expected: tuple[str, ...], actual: str) -> bool:
     """Whether a value of type `actual` fits a context expecting one of `expected`:
-    the same type, `int` where a `float` is expected, or an already reported `error`."""
+    the same type, `int` where a `float` is expected, or an already reported `error`
+    (the Part A rule; `accepts_at` adds the component and JVector<C> conversions)."""
     return actual == ERROR or actual in expected or (actual == "int" and "float" in expected)
+
+
+def accepts_at(node: Node, expected: tuple[str, ...], actual: str) -> bool:
+    """`accepts`, with the conversions of B2 (component_types.conversion)."""
+    if accepts(expected, actual):
+        return True
+    root = components_.compilation_of(node)
+    return any(component_types_.converts(root, t, actual) for t in expected)
 
 
 def _describe(expected: tuple[str, ...]) -> str:
@@ -113,7 +152,7 @@ class Typing:
 
 _PLAIN: Mapping[str, Typing] = MappingProxyType({
     t: Typing(t) for t in ("int", "float", "CVector", "JVector", "Transformation", "void",
-                           ERROR)})
+                           "bool", "Object", "string", ERROR)})
 """The problem-free `Typing` of each type, shared: most expressions have one, and a frozen
 value needs no copy per expression (fewer objects to build, and for the collector to scan)."""
 
@@ -146,15 +185,114 @@ def _number(e: NumLit) -> Typing:
 def _variable(e: VarUse) -> Typing:
     declaration = name_binding_.decl(e)
     if declaration is None:
+        if name_binding_.names_component(e):
+            return _component_value(e)
+        if name_binding_.names_prelude(e):
+            return plain("CVector")
         return plain(ERROR)  # unknown-variable, reported by name binding
     declared = name_binding_.declared_type(declaration)
-    return plain(ERROR if declared == "void" else declared)  # void-variable: reported
+    if declared == "void" or not component_types_.is_known(components_.compilation_of(e),
+                                                           declared):
+        return plain(ERROR)  # void-variable, unknown-component: reported
+    return plain(declared)
+
+
+def _component_value(e: VarUse) -> Typing:
+    """A component name as a value (B2); an abstract one means the running component, so
+    only inside a function declared on it."""
+    root = components_.compilation_of(e)
+    component = components_.components(root)[e.name]
+    if component.is_concrete:
+        return plain(e.name)
+    func = placement_.enclosing_function(e)
+    if func is not None and func.receiver is not None and func.receiver.name == e.name:
+        return plain(e.name)
+    members = components_.concrete_members(root, e.name)
+    example = f" (its members: {', '.join(members)})" if members else ""
+    return Typing(ERROR, error(span_of(e), "abstract-receiver",
+                               f"'{e.name}' is an abstract component; it can be used as a "
+                               f"value only inside a function declared on {e.name}",
+                               f"name a concrete component instead{example}"))
 
 
 @typing.equation(Call)
 def _call(e: Call) -> Typing:
     func = function_lookup_.resolve(e)
-    return plain(ERROR if func is None else func.return_type.name)
+    if func is None:
+        return plain(ERROR)
+    returned = function_lookup_.return_type(func)
+    if not component_types_.is_known(components_.compilation_of(e), returned):
+        return plain(ERROR)
+    return plain(returned)
+
+
+@typing.equation(BoolLit)
+def _bool(e: BoolLit) -> Typing:
+    return plain("bool")
+
+
+@typing.equation(StringLit)
+def _string(e: StringLit) -> Typing:
+    return plain("string")  # outside print: string-outside-print
+
+
+@typing.equation(Compare)
+def _compare(e: Compare) -> Typing:
+    left, right = type_of(e.left), type_of(e.right)
+    if ERROR in (left, right):
+        return plain(ERROR)
+    if left in NUMBERS and right in NUMBERS:
+        return plain("bool")
+    if isinstance(e, Eq | Ne) and (
+            left == right == "bool"
+            or (component_types_.is_component_type(left)
+                and component_types_.is_component_type(right))):
+        return plain("bool")
+    return _operator_mismatch(e, _COMPARE_SYMBOL[type(e).__name__], left, right)
+
+
+_COMPARE_SYMBOL: Mapping[str, str] = MappingProxyType({
+    "Eq": "==", "Ne": "!=", "Lt": "<", "Le": "<=", "Gt": ">", "Ge": ">="})
+
+
+@typing.equation(Logic)
+def _logic(e: Logic) -> Typing:
+    left, right = type_of(e.left), type_of(e.right)
+    if ERROR in (left, right):
+        return plain(ERROR)
+    if left == right == "bool":
+        return plain("bool")
+    return _operator_mismatch(e, "&&" if type(e).__name__ == "And" else "||", left, right)
+
+
+@typing.equation(Not)
+def _not(e: Not) -> Typing:
+    operand = type_of(e.operand)
+    if operand in (ERROR, "bool"):
+        return plain(operand)
+    return _operator_mismatch(e, "!", operand)
+
+
+@typing.equation(Field)
+def _field(e: Field) -> Typing:
+    target = type_of(e.target)
+    if target == ERROR:
+        return plain(ERROR)
+    if target != "CVector":
+        return Typing(ERROR, error(span_of(e), "field-not-cvector",
+                                   f"field '{e.name}' of a {target}: only a CVector has "
+                                   "fields", "the fields are x y z roll pitch yaw"))
+    if e.name not in CVECTOR_SLOTS:
+        return Typing(ERROR, error(span_of(e), "unknown-field",
+                                   f"a CVector has no field '{e.name}'"
+                                   f"{diagnostics_.suggestion(e.name, CVECTOR_SLOTS)}",
+                                   "the fields are x y z roll pitch yaw"))
+    return plain("float")
+
+
+@typing.equation(PoseLit)
+def _pose(e: PoseLit) -> Typing:
+    return plain("Transformation")  # the frame is a context
 
 
 @typing.equation(CVectorLit)
@@ -272,6 +410,9 @@ def _literal_length(e: JVectorLit) -> int | None:
 @jvector_length.equation(VarUse)
 def _variable_length(e: VarUse) -> int | None:
     declaration = name_binding_.decl(e)
+    typed = _typed_length(e, type_of(e))
+    if typed is not None:
+        return typed
     if (isinstance(declaration, VarDecl) and declaration.type.name == "JVector"
             and declaration.init is not None and not name_binding_.is_assigned(declaration)):
         return jvector_length(declaration.init)
@@ -308,9 +449,31 @@ def _neg_length(e: Neg) -> int | None:
     return jvector_length(e.operand)
 
 
+@jvector_length.equation(Call)
+def _call_length(e: Call) -> int | None:
+    return _typed_length(e, type_of(e))
+
+
+def _typed_length(node: Node, type_name: str) -> int | None:
+    """The length of a `JVector<C>`: C's joint count (for an abstract C, its members'
+    when they agree), or None."""
+    component = component_types_.jvector_component(type_name)
+    return None if component is None else joint_count(node, component)
+
+
+def joint_count(node: Node, component: str) -> int | None:
+    """How many joints a JVector for `component` has: a concrete one's, or the one count
+    every concrete member of an abstract one has (None when they differ or there are none)."""
+    root = components_.compilation_of(node)
+    counts = {len(root.model.groups[m].joints)
+              for m in components_.concrete_members(root, component)}
+    return counts.pop() if len(counts) == 1 else None
+
+
 def type_of(e: Expr) -> str:
     """The type of expression `e`: "int", "float", "CVector", "JVector",
-    "Transformation", "void", or "error" (a problem already reported)."""
+    "Transformation", "void", "bool", "Object", "string", a component type (a component's
+    name), "JVector<C>", or "error" (a problem already reported)."""
     return typing(e).type
 
 
@@ -326,6 +489,7 @@ class Expectation:
     types: tuple[str, ...]
     context: str
     checked: bool = True
+    code: str = "type-mismatch"
 
 
 # The expectations that do not depend on names, built once and shared (frozen values).
@@ -333,6 +497,9 @@ _REPEAT_COUNT = Expectation(("int",), "the count of repeat")
 _TRANSFORMED_BLOCK = Expectation(("Transformation",), "a transformed block")
 _SCALE_FACTOR = Expectation(NUMBERS, "Scale")
 _TRANSLATE_OFFSET = Expectation(("CVector",), "Translate")
+_POSE_FRAME = Expectation(("CVector",), "Pose")
+_IF_CONDITION = Expectation(("bool",), "the condition of if", code="non-bool-condition")
+_WHILE_CONDITION = Expectation(("bool",), "the condition of while", code="non-bool-condition")
 _ROTATE_ANGLES: Mapping[str, Expectation] = MappingProxyType({
     name: Expectation(NUMBERS, name) for name in ("RotateX", "RotateY", "RotateZ")})
 _SHARED_ELEMENTS = 16
@@ -389,9 +556,30 @@ def _call_statement(stmt: CallStmt, child: Node) -> Expectation | None:
 
 @expectation.equation(VarDecl)
 def _initialiser(d: VarDecl, child: Node) -> Expectation | None:
-    if d.type.name == "void":
+    declared = name_binding_.declared_type(d)
+    if declared == "void":
         return None  # void-variable, reported on the declaration
-    return Expectation((d.type.name,), f"the initialiser of {d.type.name} variable '{d.name}'")
+    return Expectation((declared,), f"the initialiser of {declared} variable '{d.name}'")
+
+
+@expectation.equation(If)
+def _if_condition(s: If, child: Node) -> Expectation | None:
+    return _IF_CONDITION
+
+
+@expectation.equation(While)
+def _while_condition(s: While, child: Node) -> Expectation | None:
+    return _WHILE_CONDITION
+
+
+@expectation.equation(PoseLit)
+def _pose_frame(t: PoseLit, child: Node) -> Expectation | None:
+    return _POSE_FRAME
+
+
+@expectation.equation(Field)
+def _field_target(e: Field, child: Node) -> Expectation | None:
+    return None  # the field's own typing names what is wrong
 
 
 @expectation.equation(Assign)
@@ -410,7 +598,7 @@ def _returned_value(r: Return, child: Node) -> Expectation | None:
     func = placement_.enclosing_function(r)
     if func is None or placement_.is_void(func):
         return None  # misplaced-return / return-in-void: placement's concern
-    returned = func.return_type.name
+    returned = function_lookup_.return_type(func)
     return Expectation((returned,), f"the return value of {returned} function '{func.name}'")
 
 
@@ -453,11 +641,18 @@ def _translate_offset(t: TranslateLit, child: Node) -> Expectation | None:
 
 @expectation.equation(Call)
 def _argument(call: Call, child: Node) -> Expectation | None:
+    if child is call.receiver_expr:
+        return None  # a receiver: receivers.py checks it is a component
     func = function_lookup_.resolve(call)
-    if func is None or child.child_index >= len(func.param_list):
+    if func is None:
+        return None
+    if predefined_.variadic_minimum(func) is not None:
+        return None if func.name == "print" else Expectation(
+            ("CVector",), f"argument {child.child_index + 1} of '{func.name}'", checked=False)
+    if child.child_index >= len(func.param_list):
         return None
     param = func.param_list[child.child_index]
-    return Expectation((param.type.name,),
+    return Expectation((name_binding_.declared_type(param),),
                        f"argument {child.child_index + 1} of '{func.name}'", checked=False)
 
 
@@ -466,13 +661,38 @@ def _context_mismatch(e: Expr) -> bool:
     if isinstance(holder, Binary | Unary | Call | CallStmt):
         return False  # no checked expectation there: skip the inherited walk (speed)
     found: Expectation | None = expectation(e)
-    return found is not None and found.checked and not accepts(found.types, type_of(e))
+    actual = type_of(e)
+    if actual == "string":
+        return False  # string-outside-print (strings.py)
+    return found is not None and found.checked and not accepts_at(e, found.types, actual)
 
 
 def _context_problem(e: Expr) -> Diagnostic:
     found: Expectation = expectation(e)
-    return error(span_of(e), "type-mismatch",
-                 f"{found.context} expects {_describe(found.types)}, found {type_of(e)}")
+    actual = type_of(e)
+    if found.code == "non-bool-condition":
+        return error(span_of(e), "non-bool-condition",
+                     f"{found.context} must be a bool, found {actual}",
+                     "nothing converts to bool: compare, e.g. `x > 0`")
+    notes = _why_not(e, found.types, actual)
+    return error(span_of(e), found.code,
+                 f"{found.context} expects {_describe(found.types)}, found {actual}", *notes)
+
+
+def _why_not(node: Node, expected: tuple[str, ...], actual: str) -> tuple[str, ...]:
+    """A note when a component value or `JVector<C>` does not fit a component type."""
+    if len(expected) != 1:
+        return ()
+    (wanted,) = expected
+    if component_types_.is_component_type(wanted) \
+            and component_types_.is_component_type(actual):
+        return (f"{actual} is not {wanted} and does not inherit from it",)
+    of_wanted = component_types_.jvector_component(wanted)
+    of_actual = component_types_.jvector_component(actual)
+    if of_wanted is not None and of_actual is not None:
+        return (f"a JVector for {of_actual} is one for {of_wanted} only when {of_wanted} "
+                f"is or inherits from {of_actual}",)
+    return ()
 
 
 @aspect.contribute("problems", on=Expr, each=True)

@@ -183,10 +183,32 @@ CHAINED_COMPARISON = _code(
     "chained-comparison", "comparisons chained without `&&` (`a < b < c`)", "static")
 PART_B_KEYWORD = _code(
     "part-b-keyword", "a Part B keyword used as a name in a Part A program", "static")
-# TEMPORARY (issue 11): removed when the Part B analyses exist (analysis/part_b_pending.py).
-PART_B_NOT_YET = _code(
-    "part-b-not-yet", "a Part B construct that analysis does not check yet (temporary)",
+# Part B types and calls (docs/language.md B2-B7; analysis/types.py, receivers.py, ...).
+NON_BOOL_CONDITION = _code(
+    "non-bool-condition", "the condition of `if` or `while` is not a bool", "static")
+RECEIVER_NOT_COMPONENT = _code(
+    "receiver-not-component", "a call receiver or coordination member is a value that is not "
+    "a component", "static")
+FIELD_NOT_CVECTOR = _code(
+    "field-not-cvector", "a field (`.x` ... `.yaw`) of something that is not a CVector",
     "static")
+UNKNOWN_FIELD = _code(
+    "unknown-field", "a CVector field other than x y z roll pitch yaw", "static")
+STRING_OUTSIDE_PRINT = _code(
+    "string-outside-print", "a string literal that is not an argument of `print`", "static")
+JVECTOR_COMPONENT_MISMATCH = _code(
+    "jvector-component-mismatch", "a `JVector<A>` given to the `moveTo` of a component that "
+    "is not A and does not inherit from it", "static")
+MISSING_IMPLEMENTATION = _code(
+    "missing-implementation", "a concrete member lacks an implementation of an abstract "
+    "function declaration", "static")
+ABSTRACT_CONCRETE = _code(
+    "abstract-concrete", "`abstract` of a concrete component (an SRDF group)", "static")
+NEEDS_CHAIN = _code(
+    "needs-chain", "a function that needs a tool centre point called on a component that is "
+    "not a chain", "static")
+NEEDS_GRIPPER = _code(
+    "needs-gripper", "`holding` called on a component that is not a gripper", "static")
 
 # --- static: the input and the command line -----------------------------------------------
 

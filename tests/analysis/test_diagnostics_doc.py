@@ -115,17 +115,11 @@ def test_wrong_example_reports_its_code(code: str) -> None:
     assert not mismatches(wrong, f"<{code} wrong>"), mismatches(wrong, f"<{code} wrong>")
 
 
-#: TEMPORARY (issue 11): codes whose corrected example is Part B, so that it reports
-#: `part-b-not-yet` (marked inline) until the Part B analyses exist; then remove this.
-PART_B_CORRECTED = {"bad-escape", "unterminated-string", "chained-comparison"}
-
-
 @pytest.mark.parametrize("code", of_part(PROGRAM))
 def test_corrected_example_checks_clean(code: str) -> None:
     corrected = SECTIONS[code].examples["Corrected"][1]
     assert not mismatches(corrected, f"<{code} corrected>")
-    allowed = {"part-b-not-yet"} if code in PART_B_CORRECTED else set()
-    assert not codes_reported(corrected) - allowed
+    assert not codes_reported(corrected)
 
 
 # --- run time --------------------------------------------------------------------------

@@ -140,7 +140,8 @@ def test_an_unknown_function_far_from_every_name_lists_what_is_available() -> No
     root = analysed("left_gripper.grab()\n")
     d = only(root, "unknown-function")
     assert d.message == "no function 'grab' on left_gripper"
-    assert d.notes == ("available on left_gripper: close(), moveTo(JVector), open()",)
+    assert d.notes == ("available on left_gripper: close(), getJoints(), holding(), "
+                       "moveTo(JVector), open(), setSpeed(float)",)
 
 
 def test_a_function_on_another_component_is_named_in_a_note() -> None:

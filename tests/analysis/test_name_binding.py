@@ -181,8 +181,24 @@ def test_binding_agrees_with_a_scope_stack_oracle(program: list[Op]) -> None:
     assert unknown == {line for line, target in expected.items() if target is None}
 
 
-def test_a_component_used_as_a_variable_gets_a_note() -> None:
+def test_a_component_name_in_an_expression_is_a_component_value() -> None:
     _, diagnostics = checked("left_arm.moveTo(right_arm)\n")
     (d,) = diagnostics
-    assert d.code == "unknown-variable"
-    assert d.notes == ("'right_arm' is a component of the robot; components are not values",)
+    assert d.code == "no-matching-overload"
+    assert d.message == "no 'moveTo' on left_arm takes (right_arm)"
+
+
+def test_prelude_directions_are_visible_and_shadowed_by_declarations() -> None:
+    root, diagnostics = checked("CVector a = [0.4, 0.2, 0.3, 180, 0, 90] + 5 cm * down\n"
+                                "float up = 1\nfloat b = up + 1\n")
+    assert diagnostics == []
+    uses = {u.span.line: u for u in root.walk() if isinstance(u, VarUse) and u.span}
+    assert name_binding.decl(uses[1]) is None and name_binding.names_prelude(uses[1])
+    assert name_binding.decl(uses[3]) is not None and not name_binding.names_prelude(uses[3])
+
+
+def test_unknown_names_suggest_directions_and_components() -> None:
+    _, diagnostics = checked("CVector a = dwn\nArm o = rigt_arm\nleft_arm is Arm\n")
+    assert [d.message for d in diagnostics if d.code == "unknown-variable"] == [
+        "unknown variable 'dwn'; did you mean 'down'?",
+        "unknown variable 'rigt_arm'; did you mean 'right_arm'?"]

@@ -13,8 +13,8 @@ def texts(root: Compilation) -> list[str]:
             f" {f.kind}" for f in predefined.predefined(root)]
 
 
-def test_the_yumi_predefined_functions() -> None:
-    assert texts(analysed("")) == [
+def test_the_yumi_predefined_functions_of_part_a() -> None:
+    assert [t for t in texts(analysed("")) if t.split()[-1] in predefined.KINDS[:4]] == [
         "float length(CVector) length",
         "void left_arm.moveTo(JVector) move-joints",
         "void left_arm.moveTo(CVector) move-pose",
@@ -34,6 +34,38 @@ def test_the_yumi_predefined_functions() -> None:
         "void both_arms.home() state",
         "void both_arms.ready() state",
     ]
+
+
+def test_the_part_b_predefined_functions() -> None:
+    found = texts(analysed(""))
+    assert found[1:7] == [
+        "Object box(CVector, float, float, float) object",
+        "Object cylinder(CVector, float, float) object",
+        "Object fixedBox(CVector, float, float, float) object",
+        "Object fixedCylinder(CVector, float, float) object",
+        "CVector locate(Object) locate", "void print() print"]
+    right_arm = [t for t in found if ".right_arm." in f".{t.split()[1]}"
+                 and t.split()[-1] in predefined.PART_B_KINDS]
+    assert right_arm == [
+        "JVector right_arm.getJoints() getter", "void right_arm.setSpeed(float) setter",
+        "void right_arm.moveLinear(CVector) motion",
+        "void right_arm.moveVia(CVector, CVector) motion",
+        "void right_arm.moveArc(CVector, CVector) motion",
+        "void right_arm.moveRelative(CVector) motion",
+        "void right_arm.contactMove(CVector) motion",
+        "void right_arm.contactMove(CVector, float) motion",
+        "CVector right_arm.getPosition() getter", "bool right_arm.contact() getter",
+        "void right_arm.setMaxForce(float) setter", "void right_arm.setTool(CVector) setter"]
+    gripper = [t for t in found if "left_gripper." in t and t.split()[-1] == "getter"]
+    assert gripper == ["JVector left_gripper.getJoints() getter",
+                       "bool left_gripper.holding() getter"]
+    assert not any("both_arms.moveLinear" in t or "both_arms.holding" in t for t in found)
+
+
+def test_get_joints_returns_a_jvector_typed_for_its_component() -> None:
+    root = analysed("")
+    get_joints = next(f for f in predefined.predefined(root) if f.name == "getJoints")
+    assert function_lookup.return_type(get_joints) == "JVector<left_arm>"
 
 
 def test_the_panda_arm_hand_contains_exactly_one_chain_so_it_has_moveto_cvector() -> None:
@@ -62,7 +94,8 @@ def test_the_nta_is_part_of_the_tree_but_not_of_the_parsed_children() -> None:
     assert predefined.predefined(root) is decls  # memoised
     assert decls.parent is root
     assert all(isinstance(f, PredefinedFunc) and f.root() is root for f in decls)
-    assert robot.robot_model(decls[1].receiver) is model("yumi")  # inherited attributes reach
+    with_receiver = next(f for f in decls if f.receiver is not None)
+    assert robot.robot_model(with_receiver.receiver) is model("yumi")  # inherited attributes reach
     assert not any(isinstance(n, PredefinedFunc) for n in root.walk())
 
 

@@ -1,0 +1,86 @@
+"""`JVector<C>` where it meets a component (docs/language.md B2).
+
+- A JVector of known length given where a `JVector<C>` is expected (an initialiser, an
+  assignment, a return value, an argument) must have one value per joint of C
+  (`jvector-length`, the Part A code for the same mistake at `C.moveTo`).
+- `C.moveTo` takes `JVector<C>`: a `JVector<A>` fits only when C is A or inherits from A;
+  any other is `jvector-component-mismatch`, naming both components.
+
+(Plain `JVector` is the supertype of every `JVector<C>`: its length is checked where it is
+used, by joint_targets.py at `C.moveTo`.)
+"""
+
+from __future__ import annotations
+
+from rdsl.analysis import component_types as component_types_
+from rdsl.analysis import components as components_
+from rdsl.analysis import function_lookup as function_lookup_
+from rdsl.analysis import predefined as predefined_
+from rdsl.analysis import receivers as receivers_
+from rdsl.analysis import types as types_
+from rdsl.analysis.diagnostics import span_of
+from rdsl.aspects import Aspect
+from rdsl.ast_spec.node import List
+from rdsl.ast_spec.rdsl_nodes import Assign, Call, Expr, Return, VarDecl
+from rdsl.ast_spec.source import Diagnostic, error
+
+aspect = Aspect(__name__)
+
+
+def _expected_component(e: Expr) -> str | None:
+    expected = types_.expected_types(e)
+    if expected is None or len(expected) != 1:
+        return None
+    return component_types_.jvector_component(expected[0])
+
+
+def _length_problem(e: Expr) -> Diagnostic | None:
+    holder = e.parent.parent if isinstance(e.parent, List) else e.parent
+    if isinstance(holder, Call) and function_lookup_.resolve(holder) is None:
+        return None
+    component = _expected_component(e)
+    if component is None or not component_types_.is_jvector(types_.type_of(e)):
+        return None
+    length, joints = types_.jvector_length(e), types_.joint_count(e, component)
+    if length is None or joints is None or length == joints:
+        return None
+    return error(span_of(e), "jvector-length",
+                 f"a JVector for {component} has {joints} values (one per joint), "
+                 f"found {length}")
+
+
+@aspect.contribute("problems", on=Expr, each=True)
+def _typed_length(e: Expr) -> tuple[Diagnostic, ...]:
+    holder = e.parent.parent if isinstance(e.parent, List) else e.parent
+    if not isinstance(holder, VarDecl | Assign | Return | Call):
+        return ()  # cheap filter: only these contexts can expect a JVector<C>
+    problem = _length_problem(e)
+    return () if problem is None else (problem,)
+
+
+def _moved_component(call: Call) -> str | None:
+    func = function_lookup_.resolve(call)
+    if func is None or predefined_.predefined_kind(func) != predefined_.MOVE_JOINTS:
+        return None
+    receiver = receivers_.call_receiver(call)
+    return None if receiver is None else receiver.component
+
+
+def _component_mismatch(call: Call) -> bool:
+    component = _moved_component(call)
+    if component is None or len(call.arg_list) != 1:
+        return False
+    of = component_types_.jvector_component(types_.type_of(call.arg_list[0]))
+    root = components_.compilation_of(call)
+    return of is not None and not components_.inherits(root, component, of)
+
+
+@aspect.contribute("problems", on=Call, when=_component_mismatch)
+def _component_mismatch_problem(call: Call) -> Diagnostic:
+    component = _moved_component(call)
+    argument = call.arg_list[0]
+    of = component_types_.jvector_component(types_.type_of(argument))
+    return error(span_of(argument), "jvector-component-mismatch",
+                 f"{component}.moveTo takes a JVector for {component}, found a JVector for "
+                 f"{of}",
+                 f"a JVector<{of}> fits only {of} and the components that inherit from it")
