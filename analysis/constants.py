@@ -12,6 +12,10 @@
   run time reports it; otherwise the value is the initialiser's);
 - calls: never (functions run at run time);
 - operators on known operands, with the typing rules of types.py (`int / int` is a float).
+- Part B (B2): `true`/`false`; comparisons, `&& || !` of known operands (`false && x` and
+  `true || x` are known whatever x is, as the run time short-circuits); a field of a known
+  CVector; `Pose p` of a known p; a prelude direction; a concrete component named in an
+  expression (a `ComponentValue`).
 An expression whose type is `error` has no value. A result that is not finite, or an int
 beyond 2**63 - 1, has none either (an overflow is left to the run time).
 
@@ -28,23 +32,38 @@ from typing import TypeAlias, TypeGuard
 
 import numpy as np
 
+from rdsl.analysis import components as components_
 from rdsl.analysis import name_binding as name_binding_
+from rdsl.analysis import prelude as prelude_
 from rdsl.analysis import types as types_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.rdsl_nodes import (
     Add,
+    And,
+    BoolLit,
+    Compare,
     Compose,
     CVectorLit,
     Div,
+    Eq,
     Expr,
+    Field,
+    Ge,
+    Gt,
     JVectorLit,
+    Le,
+    Logic,
+    Lt,
     MirrorLit,
     MirrorXLit,
     MirrorYLit,
     Mul,
+    Ne,
     Neg,
+    Not,
     NumLit,
+    PoseLit,
     Repeat,
     RotateLit,
     RotateXLit,
@@ -61,7 +80,7 @@ from rdsl.ir import values as values_
 from rdsl.ir.transformation import Transformation
 from rdsl.ir.units import factor_of
 from rdsl.ir.values import Value
-from rdsl.ir.vectors import CVectorValue, JVectorValue
+from rdsl.ir.vectors import ComponentValue, CVectorValue, JVectorValue
 
 aspect = Aspect(__name__)
 
@@ -100,8 +119,12 @@ def literal_value(text: str, is_int: bool, unit: str) -> Number | None:
     return value if math.isfinite(value) else None
 
 
+Known: TypeAlias = Value | ComponentValue
+"""A statically known value: a run-time value of rdsl.ir.values, or a component (B2)."""
+
+
 @aspect.syn(Expr)
-def const_value(e: Expr) -> Value | None:
+def const_value(e: Expr) -> Known | None:
     """The statically known value of `e`, or None (see the module docs)."""
     return None
 
@@ -116,12 +139,20 @@ def _number(e: NumLit) -> Value | None:
 
 
 @const_value.equation(VarUse)
-def _variable(e: VarUse) -> Value | None:
+def _variable(e: VarUse) -> Known | None:
     declaration = name_binding_.decl(e)
+    if declaration is None and _typed(e):
+        if name_binding_.names_component(e):
+            component = components_.components(components_.compilation_of(e))[e.name]
+            return ComponentValue(e.name) if component.is_concrete else None
+        return prelude_.DIRECTIONS.get(e.name)
     if (not isinstance(declaration, VarDecl) or declaration.init is None
             or name_binding_.is_assigned(declaration) or not _typed(e)
-            or not types_.accepts((declaration.type.name,), types_.type_of(declaration.init))):
+            or not types_.accepts_at(e, (name_binding_.declared_type(declaration),),
+                                     types_.type_of(declaration.init))):
         return None
+    if declaration.type.name == "Object":
+        return None  # an object's value is its identity; lowering reads Program.objects
     value = const_value(declaration.init)
     if declaration.type.name == "float" and isinstance(value, int):
         return float(value)  # int widens to float (A3)
@@ -156,7 +187,8 @@ def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
     if not _typed(e):
         return None
     left, right = const_value(e.left), const_value(e.right)
-    if left is None or right is None:
+    if left is None or right is None or isinstance(left, ComponentValue) \
+            or isinstance(right, ComponentValue):
         return None
     return left, right
 
@@ -206,7 +238,9 @@ def _div(e: Div) -> Value | None:
 @const_value.equation(Neg)
 def _neg(e: Neg) -> Value | None:
     value = const_value(e.operand) if _typed(e) else None
-    return None if value is None else _folded(lambda: values_.negate(value))
+    if value is None or isinstance(value, ComponentValue):
+        return None
+    return _folded(lambda: values_.negate(value))
 
 
 @const_value.equation(Compose)
@@ -303,3 +337,79 @@ def _negative_count_problem(r: Repeat) -> list[Diagnostic]:
     assert r.count is not None
     return [error(span_of(r.count), "negative-repeat-count",
                   f"repeat runs its block n >= 0 times, found n = {const_value(r.count)}")]
+
+
+# ---------------------------------------------------------------- Part B: bool, fields, Pose
+
+
+@const_value.equation(BoolLit)
+def _bool(e: BoolLit) -> Value | None:
+    return bool(e.value)
+
+
+_ORDER: dict[type, Callable[[float, float], bool]] = {
+    Lt: lambda a, b: a < b, Le: lambda a, b: a <= b,
+    Gt: lambda a, b: a > b, Ge: lambda a, b: a >= b,
+}
+
+
+def compare_values(e: Compare, left: object, right: object) -> bool | None:
+    """The value of a comparison of two known operands (numbers compare as floats; bools
+    and components by equality), None where it is not defined."""
+    if isinstance(e, Eq | Ne):
+        if is_number(left) and is_number(right):
+            same = float(left) == float(right)
+        elif type(left) is type(right):
+            same = left == right
+        else:
+            return None
+        return same if isinstance(e, Eq) else not same
+    if is_number(left) and is_number(right):
+        return _ORDER[type(e)](float(left), float(right))
+    return None
+
+
+@const_value.equation(Compare)
+def _compare(e: Compare) -> Value | None:
+    if not _typed(e):
+        return None
+    left, right = const_value(e.left), const_value(e.right)
+    if left is None or right is None:
+        return None
+    return compare_values(e, left, right)
+
+
+@const_value.equation(Logic)
+def _logic(e: Logic) -> Value | None:
+    if not _typed(e):
+        return None
+    left = const_value(e.left)
+    if not isinstance(left, bool):
+        return None
+    deciding = not isinstance(e, And)  # `true || x`, `false && x`: x is never evaluated
+    if left is deciding:
+        return left
+    right = const_value(e.right)
+    return right if isinstance(right, bool) else None
+
+
+@const_value.equation(Not)
+def _not(e: Not) -> Value | None:
+    operand = const_value(e.operand) if _typed(e) else None
+    return (not operand) if isinstance(operand, bool) else None
+
+
+@const_value.equation(Field)
+def _field(e: Field) -> Value | None:
+    target = const_value(e.target) if _typed(e) else None
+    if not isinstance(target, CVectorValue):
+        return None
+    return float(target.values[types_.CVECTOR_SLOTS.index(e.name)])
+
+
+@const_value.equation(PoseLit)
+def _pose(e: PoseLit) -> Value | None:
+    frame = const_value(e.frame)
+    if not isinstance(frame, CVectorValue):
+        return None
+    return _transformation(lambda: transformation_.pose_frame(frame))

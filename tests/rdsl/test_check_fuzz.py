@@ -24,7 +24,7 @@ from tests.syntax.test_parse_fuzz import PART_B_PROGRAM
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.rdsl"))
 YUMI_PROGRAMS = [p.read_text() for p in EXAMPLES if "robot: panda" not in p.read_text()]
-YUMI_PROGRAMS.append(PART_B_PROGRAM)  # Part B: part-b-not-yet until it is analysed
+YUMI_PROGRAMS.append(PART_B_PROGRAM)  # Part B
 FUZZ = settings(max_examples=60, deadline=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
