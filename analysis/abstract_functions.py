@@ -39,7 +39,10 @@ def members_without_implementation(f: AbstractFunc) -> tuple[tuple[str, str], ..
     for member in components_.concrete_members(root, component.name):
         found = function_lookup_.dispatch_on(root, member, name, params)
         if not isinstance(found, function_lookup_.Target):
-            missing.append((member, "has none"))
+            others = function_lookup_.available_names(root, member).get(name, [])
+            texts = ", ".join(function_lookup_.signature_text(function_lookup_.signature(d))
+                              for d in others)
+            missing.append((member, f"has only {texts}" if texts else "has none"))
         elif function_lookup_.signature(found.decl)[2] != params:
             missing.append((member, "has only "
                             + function_lookup_.signature_text(function_lookup_.signature(

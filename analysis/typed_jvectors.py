@@ -20,7 +20,6 @@ from rdsl.analysis import receivers as receivers_
 from rdsl.analysis import types as types_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
-from rdsl.ast_spec.node import List
 from rdsl.ast_spec.rdsl_nodes import Assign, Call, Expr, Return, VarDecl
 from rdsl.ast_spec.source import Diagnostic, error
 
@@ -35,7 +34,7 @@ def _expected_component(e: Expr) -> str | None:
 
 
 def _length_problem(e: Expr) -> Diagnostic | None:
-    holder = e.parent.parent if isinstance(e.parent, List) else e.parent
+    holder = components_.context_of(e)
     if isinstance(holder, Call) and function_lookup_.resolve(holder) is None:
         return None
     component = _expected_component(e)
@@ -51,7 +50,7 @@ def _length_problem(e: Expr) -> Diagnostic | None:
 
 @aspect.contribute("problems", on=Expr, each=True)
 def _typed_length(e: Expr) -> tuple[Diagnostic, ...]:
-    holder = e.parent.parent if isinstance(e.parent, List) else e.parent
+    holder = components_.context_of(e)
     if not isinstance(holder, VarDecl | Assign | Return | Call):
         return ()  # cheap filter: only these contexts can expect a JVector<C>
     problem = _length_problem(e)

@@ -656,11 +656,21 @@ def _argument(call: Call, child: Node) -> Expectation | None:
                        f"argument {child.child_index + 1} of '{func.name}'", checked=False)
 
 
+def _known_expectation(node: Node, expected: Expectation) -> Expectation | None:
+    """The expectation, or None when its type names an unknown component (reported where
+    the type is written)."""
+    root = components_.compilation_of(node)
+    return expected if all(component_types_.is_known(root, t) for t in expected.types) \
+        else None
+
+
 def _context_mismatch(e: Expr) -> bool:
     holder = e.parent.parent if isinstance(e.parent, List) else e.parent
     if isinstance(holder, Binary | Unary | Call | CallStmt):
         return False  # no checked expectation there: skip the inherited walk (speed)
     found: Expectation | None = expectation(e)
+    if found is not None and len(found.types) == 1 and found.types[0] not in _PLAIN:
+        found = _known_expectation(e, found)
     actual = type_of(e)
     if actual == "string":
         return False  # string-outside-print (strings.py)

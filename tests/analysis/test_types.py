@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rdsl.analysis import constants, types, units
+from rdsl.analysis import component_types, components, constants, types, units
 from rdsl.api import check_source
 from rdsl.ast_spec.rdsl_nodes import Expr, VarDecl
 from rdsl.ast_spec.source import Diagnostic
@@ -229,8 +229,11 @@ def test_every_expression_attribute_evaluates_on_random_programs(lines: list[str
         return  # a syntax error: nothing to analyse
     for node in result.compilation.walk():
         if isinstance(node, Expr):
-            assert types.type_of(node) in {*types.NUMBERS, *types.VECTORS, "Transformation",
-                                           "void", types.ERROR}
+            found = types.type_of(node)
+            assert found in {*types.NUMBERS, *types.VECTORS, "Transformation", "void",
+                             "bool", "Object", "string", types.ERROR} \
+                or component_types.is_jvector(found) \
+                or found in components.components(result.compilation)
             types.expected_types(node)
             units.unit_kind(node)
             types.jvector_length(node)
