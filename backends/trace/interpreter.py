@@ -25,15 +25,28 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Generator
-from typing import TypeAlias, cast
+from typing import TypeAlias, TypeVar, cast
 
 import attrs
 
-from rdsl.ast_spec.source import Diagnostic, warning
+from rdsl.ast_spec.source import warning
 from rdsl.backends.errors import RunError, call_note, compress_call_notes, run_error, span_of
+from rdsl.backends.trace.events import (
+    BlockEvent,
+    Event,
+    GetterRequest,
+    IterationEvent,
+    LocateRequest,
+    MotionEvent,
+    PrintEvent,
+    SetterEvent,
+    SyncEvent,
+    WarningEvent,
+)
+from rdsl.backends.trace.printing import print_line
 from rdsl.ir import program as ir
 from rdsl.ir import transformation as tf
-from rdsl.ir.program import Loc, MotionKind, TypeName, VarId
+from rdsl.ir.program import Loc, TypeName, VarId
 from rdsl.ir.transformation import Transformation
 from rdsl.ir.values import (
     EvaluationError,
@@ -46,69 +59,15 @@ from rdsl.ir.values import (
     type_of,
     widen,
 )
-from rdsl.ir.vectors import CVectorValue, JVectorValue
+from rdsl.ir.vectors import ComponentValue, CVectorValue, JVectorValue, ObjectValue
 from rdsl.ir.walk import bodies, statements
+
+_T = TypeVar("_T")
 
 MAX_CALL_DEPTH = 100
 """Calls nested deeper than this stop the run (unbounded recursion; Part A has no `if`)."""
 
 
-@attrs.frozen
-class MotionEvent:
-    """A motion queued on `component`. `target` is what the robot must reach: a CVector mapped
-    by `transformation`, a JVector, or None for a named `state`; `written_target` is the value
-    before the transformation."""
-
-    component: str
-    kind: MotionKind
-    joints: tuple[str, ...]
-    target: CVectorValue | JVectorValue | None
-    written_target: CVectorValue | JVectorValue | None
-    transformation: Transformation
-    state: str | None
-    loc: Loc
-    calls: tuple[int, ...] = ()  # lines of the calls it was issued in, innermost first
-
-    def describe(self) -> str:
-        """The motion as the program wrote it, for messages: `left_arm.moveTo([0.4 ...])`."""
-        if self.kind == "state":
-            return f"{self.component}.{self.state}()"
-        written = "?" if self.written_target is None else describe(self.written_target)
-        return f"{self.component}.moveTo({written})"
-
-
-@attrs.frozen
-class SyncEvent:
-    components: tuple[str, ...]
-    loc: Loc
-
-
-@attrs.frozen
-class IterationEvent:
-    """Iteration `index` (from 0) of the `repeat` at `loc` begins; `count` None: forever.
-
-    Everything issued between iteration k and k + 1 of one loop is that loop's k-th body."""
-
-    loc: Loc
-    count: int | None
-    index: int
-
-    @property
-    def forever(self) -> bool:
-        return self.count is None
-
-    @property
-    def remaining(self) -> float:
-        """Iterations still to come after this one (infinite for a `repeat` forever)."""
-        return math.inf if self.count is None else self.count - self.index - 1
-
-
-@attrs.frozen
-class WarningEvent:
-    diagnostic: Diagnostic
-
-
-Event: TypeAlias = MotionEvent | SyncEvent | IterationEvent | WarningEvent
 Events: TypeAlias = Generator[Event, object, None]
 
 
@@ -206,15 +165,38 @@ class Interpreter:
                 env.frame.declare(var, value)
             case ir.Assign(var=var, value=expr):
                 value = yield from self._eval(expr, env)
-                env.frame.write(var, widen(value, self.var_types.get(var, type_of(value))))
+                declared = self.var_types.get(var)
+                env.frame.write(var, value if declared is None else widen(value, declared))
             case ir.Call(function=fid, arguments=args, loc=loc):
                 yield from self._call(fid, args, env, loc)
             case ir.Motion():
                 yield (yield from self._motion(stmt, env))
-            case ir.Sync(components=components, loc=loc):
-                yield SyncEvent(components, loc)
+            case ir.Sync(components=components, loc=loc, after=after):
+                yield SyncEvent(components, loc, after)
             case ir.Repeat():
                 return (yield from self._repeat(stmt, env))
+            case ir.While():
+                return (yield from self._while(stmt, env))
+            case ir.If(branches=branches, orelse=orelse):
+                for condition, block in branches:
+                    if (yield from self._condition(condition, env, "if")):
+                        return (yield from self._block(block, env))
+                return (yield from self._block(orelse, env))
+            case ir.Follows(follower=follower, master=master, body=body, loc=loc):
+                return (yield from self._coordinated("follows", (follower, master), body,
+                                                     env, loc))
+            case ir.Together(components=components, body=body, loc=loc):
+                return (yield from self._coordinated("together", components, body, env, loc))
+            case ir.Setter():
+                yield (yield from self._setter(stmt, env))
+            case ir.Print(arguments=args, loc=loc):
+                values: list[object] = []
+                for arg in args:
+                    values.append((yield from self._eval(arg, env)))
+                yield PrintEvent(print_line(values), loc)
+            case ir.Dispatch(receiver=receiver, cases=cases, loc=loc):
+                chosen = yield from self._case(receiver, cases, env, loc)
+                return (yield from self._block(chosen, env))
             case ir.Transform(transformation=expr, body=body, loc=loc):
                 inner = yield from self._eval(expr, env)
                 if not isinstance(inner, Transformation):
@@ -230,31 +212,111 @@ class Interpreter:
                 return _Returned((yield from self._eval(expr, env)))
         return None
 
+    def _condition(self, e: ir.Expr, env: _Env, what: str) -> Generator[Event, object, bool]:
+        value = yield from self._eval(e, env)
+        if not isinstance(value, bool):
+            raise self._error(e.loc, "type-mismatch",
+                              f"the condition of {what} must be a bool, got {describe(value)}")
+        return value
+
+    def _case(self, receiver: ir.Expr, cases: tuple[tuple[str, _T], ...], env: _Env,
+              loc: Loc) -> Generator[Event, object, _T]:
+        """The case of a dispatch whose component the receiver's value names."""
+        value = yield from self._eval(receiver, env)
+        if not isinstance(value, ComponentValue):
+            raise self._error(receiver.loc, "type-mismatch",
+                              f"a call needs a component as receiver, got {describe(value)}")
+        for name, case in cases:
+            if name == value.name:
+                return case
+        raise self._error(loc, "internal",
+                          f"no case for component {value.name} (a bug in lowering)")
+
+    def _coordinated(self, kind: str, components: tuple[str, ...],
+                     body: tuple[ir.Stmt, ...], env: _Env, loc: Loc) -> _Stmts:
+        """A `follows` or `together` block between its entry and exit events (B4)."""
+        yield BlockEvent(kind, components, True, loc)
+        returned = yield from self._block(body, env)
+        yield BlockEvent(kind, components, False, loc)
+        return returned
+
+    def _setter(self, s: ir.Setter, env: _Env) -> Generator[Event, object, SetterEvent]:
+        value = yield from self._eval(s.value, env)
+        if s.kind == "setTool":
+            if not isinstance(value, CVectorValue):
+                raise self._error(s.value.loc, "type-mismatch",
+                                  f"setTool needs a CVector, got {describe(value)}")
+            return SetterEvent(s.component, s.kind, value, s.loc)
+        if not isinstance(value, int | float) or isinstance(value, bool):
+            raise self._error(s.value.loc, "type-mismatch",
+                              f"{s.kind} needs a number, got {describe(value)}")
+        number = float(value)
+        if s.kind == "setSpeed" and not 0.0 < number <= 1.0:
+            raise self._error(s.value.loc, "setter-range",
+                              f"{s.component}.setSpeed({number:g}): the speed factor must be "
+                              "in (0, 1]")
+        if s.kind == "setMaxForce" and not (number > 0.0 and math.isfinite(number)):
+            raise self._error(s.value.loc, "setter-range",
+                              f"{s.component}.setMaxForce({number:g}): the force must be a "
+                              "finite number of newtons > 0")
+        return SetterEvent(s.component, s.kind, number, s.loc)
+
+    def _cartesian(self, e: ir.Expr, m: ir.Motion,
+                   env: _Env) -> Generator[Event, object, CVectorValue]:
+        value = yield from self._eval(e, env)
+        if not isinstance(value, CVectorValue):
+            raise self._error(e.loc, "type-mismatch",
+                              f"{m.component}.{m.kind} needs a CVector, got {describe(value)}")
+        return value
+
+    def _map(self, value: CVectorValue, env: _Env) -> CVectorValue:
+        if env.transformation is tf.IDENTITY:
+            return value
+        return tf.apply_cvector(env.transformation, value)
+
     def _motion(self, m: ir.Motion, env: _Env) -> Generator[Event, object, MotionEvent]:
         written: CVectorValue | JVectorValue | None = None
         target: CVectorValue | JVectorValue | None = None
+        vias: list[CVectorValue] = []
+        force: float | None = None
+        if m.kind != "state" and m.target is None:
+            raise self._error(m.loc, "missing-target", f"{m.component}.{m.kind} has no target")
         if m.kind == "moveTo":
-            if m.target is None:
-                raise self._error(m.loc, "missing-target", f"{m.component}.moveTo has no target")
+            assert m.target is not None
             value = yield from self._eval(m.target, env)
             if isinstance(value, CVectorValue):
-                mapped = value if env.transformation is tf.IDENTITY else tf.apply_cvector(
-                    env.transformation, value)
-                written, target = value, mapped
+                written, target = value, self._map(value, env)
             elif isinstance(value, JVectorValue):
                 written = target = value  # joint targets are not transformed (A5)
             else:
                 raise self._error(m.loc, "type-mismatch",
                                   f"{m.component}.moveTo needs a CVector or a JVector, "
                                   f"got {describe(value)}")
+        elif m.kind != "state":
+            assert m.target is not None
+            for via in m.vias:  # the vias come first in the source
+                vias.append(self._map((yield from self._cartesian(via, m, env)), env))
+            written = yield from self._cartesian(m.target, m, env)
+            # moveRelative's displacement is in the untransformed tool frame (B3)
+            target = written if m.kind == "moveRelative" else self._map(written, env)
+            if m.force is not None:
+                value = yield from self._eval(m.force, env)
+                if not isinstance(value, int | float) or isinstance(value, bool):
+                    raise self._error(m.force.loc, "type-mismatch",
+                                      f"a contact force must be a number, got {describe(value)}")
+                force = float(value)
+                if not (force > 0 and math.isfinite(force)):
+                    raise self._error(m.force.loc, "setter-range",
+                                      f"the contact force {force:g} must be a finite number "
+                                      "of newtons > 0")
         return MotionEvent(m.component, m.kind, m.joints, target, written, env.transformation,
-                           m.state, m.loc, env.calls)
+                           m.state, m.loc, env.calls, tuple(vias), force)
 
     def _repeat(self, r: ir.Repeat, env: _Env) -> _Stmts:
         count_expr, count = r.count, None
         if count_expr is not None:
             value = yield from self._eval(count_expr, env)
-            if not isinstance(value, int):
+            if not isinstance(value, int) or isinstance(value, bool):
                 raise self._error(count_expr.loc, "type-mismatch",
                                   f"a repeat count must be an int, got {describe(value)}")
             if value < 0:
@@ -268,6 +330,19 @@ class Interpreter:
             if returned is not None:
                 return returned
         return None
+
+    def _while(self, w: ir.While, env: _Env) -> _Stmts:
+        """`while c` + block: an `IterationEvent` (count None) before each run of the body,
+        so the runner watches it as a `repeat` forever (idle loops, the time limit)."""
+        for index in itertools.count():
+            env.cursor.loc = w.loc
+            if not (yield from self._condition(w.condition, env, "while")):
+                return None
+            yield IterationEvent(w.loc, None, index, "while")
+            returned = yield from self._block(w.body, env)
+            if returned is not None:
+                return returned
+        return None  # pragma: no cover (itertools.count never ends)
 
     def _callee(self, fid: str, args: tuple[ir.Expr, ...], env: _Env, loc: Loc) -> ir.Function:
         """The function a call at `loc` runs, once it is known the call may run."""
@@ -332,7 +407,9 @@ class Interpreter:
         values: list[Value] = []
         while tasks:
             task = tasks.pop()
-            if not isinstance(task, _WORK):
+            if isinstance(task, _SPECIAL):
+                values.append((yield from self._special(task, env)))
+            elif not isinstance(task, _WORK):
                 self._visit(task, env, tasks, values)
             elif isinstance(task, _CheckNumber):
                 values.append(self._number(values.pop(), task.expr, task.what))
@@ -399,7 +476,66 @@ class Interpreter:
                 return JVectorValue(cast(tuple[float, ...], tuple(operands)))
             case ir.Length():
                 return length(operands[0])
+            case ir.Compare(op=op, loc=loc):
+                return self._compare(op, operands[0], operands[1], loc)
+            case ir.Not(loc=loc):
+                if not isinstance(operands[0], bool):
+                    raise self._error(loc, "type-mismatch",
+                                      f"'!' needs a bool, got {describe(operands[0])}")
+                return not operands[0]
+            case ir.Field(field=field, loc=loc):
+                if not isinstance(operands[0], CVectorValue):
+                    raise self._error(loc, "type-mismatch",
+                                      f".{field} needs a CVector, got {describe(operands[0])}")
+                return operands[0].values[_FIELDS.index(field)]
         raise self._error(e.loc, "internal", f"{type(e).__name__} combined without effects")
+
+    def _compare(self, op: str, a: Value, b: Value, loc: Loc) -> bool:
+        """A comparison (B2): numbers (int widens), `==`/`!=` of bools and components."""
+        numbers = all(isinstance(v, int | float) and not isinstance(v, bool) for v in (a, b))
+        if numbers:
+            x, y = cast(float, a), cast(float, b)
+            if isinstance(a, int) and isinstance(b, int):
+                x, y = a, b  # exact for 64-bit ints
+            else:
+                x, y = float(x), float(y)
+            return {"==": x == y, "!=": x != y, "<": x < y, "<=": x <= y, ">": x > y,
+                    ">=": x >= y}[op]
+        same = (isinstance(a, bool) and isinstance(b, bool)) or (
+            isinstance(a, ComponentValue | ObjectValue) and type(a) is type(b))
+        if op in ("==", "!=") and same:
+            return (a == b) == (op == "==")
+        raise self._error(loc, "type-mismatch",
+                          f"'{op}' does not compare {describe(a)} and {describe(b)}")
+
+    def _special(self, e: _Special, env: _Env) -> Generator[Event, object, Value]:
+        """The expressions that do not evaluate all their operands first (`&&`, `||`, a
+        dispatch) or that wait for the executor's answer (a getter, `locate`)."""
+        match e:
+            case ir.Logic(op=op, left=left, right=right):
+                first = yield from self._condition(left, env, f"'{op}'")
+                if first == (op == "||"):  # short-circuit: the right operand does not run
+                    return first
+                return (yield from self._condition(right, env, f"'{op}'"))
+            case ir.DispatchValue(receiver=receiver, cases=cases, loc=loc):
+                chosen = yield from self._case(receiver, cases, env, loc)
+                return (yield from self._eval(chosen, env))
+            case ir.Getter(component=component, kind=kind, loc=loc):
+                answer = yield GetterRequest(component, kind, env.transformation, loc)
+                return self._answer(answer, loc, f"{component}.{kind}()")
+            case ir.Locate(object=target, loc=loc):
+                value = yield from self._eval(target, env)
+                if not isinstance(value, ObjectValue):
+                    raise self._error(target.loc, "type-mismatch",
+                                      f"locate needs an Object, got {describe(value)}")
+                answer = yield LocateRequest(value.name, env.transformation, loc)
+                return self._answer(answer, loc, f"locate({value.name})")
+        raise self._error(e.loc, "internal", f"unknown lowered expression {type(e).__name__}")
+
+    def _answer(self, answer: object, loc: Loc, what: str) -> Value:
+        if answer is None:
+            raise self._error(loc, "internal", f"{what} got no answer from the executor")
+        return cast(Value, answer)
 
     def _combine_effects(self, e: ir.CallValue | ir.MakeTransformation, operands: list[Value],
                          env: _Env) -> Generator[Event, object, Value]:
@@ -426,11 +562,14 @@ class Interpreter:
 
 _Compound: TypeAlias = (
     ir.Unary | ir.Binary | ir.MakeCVector | ir.MakeJVector | ir.MakeTransformation
-    | ir.CallValue | ir.Length
+    | ir.CallValue | ir.Length | ir.Compare | ir.Not | ir.Field
 )
 """An expression with operands (possibly none: `MirrorX`, a call without arguments)."""
 _COMPOUND = (ir.Unary, ir.Binary, ir.MakeCVector, ir.MakeJVector, ir.MakeTransformation,
-             ir.CallValue, ir.Length)
+             ir.CallValue, ir.Length, ir.Compare, ir.Not, ir.Field)
+_Special: TypeAlias = ir.Logic | ir.DispatchValue | ir.Getter | ir.Locate
+_SPECIAL = (ir.Logic, ir.DispatchValue, ir.Getter, ir.Locate)
+_FIELDS = ("x", "y", "z", "roll", "pitch", "yaw")
 
 
 @attrs.frozen
@@ -462,9 +601,10 @@ _EFFECTS = (ir.CallValue, ir.MakeTransformation)
 def _operands(e: ir.Expr) -> tuple[ir.Expr, ...] | None:
     """The sub-expressions of `e` in evaluation order; None for a leaf or an unknown node."""
     match e:
-        case ir.Unary(operand=operand) | ir.Length(argument=operand):
+        case ir.Unary(operand=operand) | ir.Length(argument=operand) | ir.Not(operand=operand) \
+                | ir.Field(target=operand):
             return (operand,)
-        case ir.Binary(left=left, right=right):
+        case ir.Binary(left=left, right=right) | ir.Compare(left=left, right=right):
             return (left, right)
         case ir.MakeCVector(elements=elements) | ir.MakeJVector(elements=elements):
             return elements
