@@ -4,16 +4,23 @@
 { "robot", "time_model": "unit|model|physics", "makespan",
   "motions": [{ "id", "component", "kind", "line", "col", "joints", "target_joints",
                 "target_pose", "reached_pose", "start", "end", "after",
-                "planned_start", "planned_end", "calls"? }],
-  "syncs":   [{ "line", "components", "time" }],
-  "events":  [{ "time", "kind", "line", ...kind-specific fields such as "links" }],
+                "planned_start", "planned_end", "calls"?, "master"?, "step"?,
+                "via_poses"? }],
+  "syncs":   [{ "line", "components", "time", "after"? }],
+  "objects"?: [{ "name", "shape": "box|cylinder", "size", "fixed", "initial_pose",
+                 "final_pose" }],
+  "events":  [{ "time", "kind", "line", ...kind-specific fields: "links", "message",
+                "component", "object", "text" (print), "point" and "force" (contact) }],
   "failure"?: { "component", "line", "col", "calls", "time", "after", "code", "message" } }
 ```
 Poses are `[x, y, z, roll, pitch, yaw]` in metres and radians; joint values radians/metres.
 Keys marked `?` are optional (the C++ trace executor writes neither, and traces without
 them stay valid): a motion's `calls` are the source lines of the calls it was issued in,
 innermost first (absent: issued at the top level); `failure` is the motion a run-time error
-stopped the run at (absent: the run did not fail at a motion).
+stopped the run at (absent: the run did not fail at a motion). Part B (docs/language.md B7)
+adds, each only where it applies, so a Part A trace is unchanged: a follow motion's `master`,
+a `together` motion's `step` (from 1), a `moveVia`'s `via_poses`, a one-way sync's `after`,
+the world's `objects` (absent: the program declares none) and the event fields above.
 `parse_trace` checks every field and reports the first problem with its JSON path.
 """
 
@@ -51,6 +58,9 @@ class TraceMotion:
     planned_start: float
     planned_end: float
     calls: tuple[int, ...] = ()  # lines of the calls it was issued in, innermost first
+    master: int | None = None  # a `follows` derived motion (kind "follow"): its master's id
+    step: int | None = None  # a `together` motion: its step, from 1
+    via_poses: tuple[tuple[float, ...], ...] | None = None  # `moveVia`: the mapped vias, SI
 
 
 @attrs.frozen
@@ -58,6 +68,20 @@ class TraceSync:
     line: int
     components: tuple[str, ...]
     time: float
+    after: tuple[str, ...] | None = None  # a one-way sync: the components waited for
+
+
+@attrs.frozen
+class TraceObject:
+    """A world object (B5): `size` as declared (box: sx, sy, sz; cylinder: radius, height),
+    poses SI; `final_pose` where it is when the run ends."""
+
+    name: str
+    shape: str
+    size: tuple[float, ...]
+    fixed: bool
+    initial_pose: tuple[float, ...]
+    final_pose: tuple[float, ...]
 
 
 @attrs.frozen
@@ -70,6 +94,11 @@ class TraceEvent:
     line: int
     links: tuple[str, ...] | None = None
     message: str | None = None
+    component: str | None = None  # Part B events: the component, the object it concerns
+    object: str | None = None
+    text: str | None = None  # `print`: the line without the clock prefix
+    point: tuple[float, ...] | None = None  # `contact`: where (base frame, metres)
+    force: float | None = None  # `contact`: newtons where measured (null in the trace model)
 
 
 @attrs.frozen
@@ -100,6 +129,7 @@ class Trace:
     syncs: tuple[TraceSync, ...] = ()
     events: tuple[TraceEvent, ...] = ()
     failure: TraceFailure | None = None
+    objects: tuple[TraceObject, ...] = ()
 
 
 # --- writing -------------------------------------------------------------------------------
@@ -123,21 +153,39 @@ def trace_to_json(trace: Trace) -> dict[str, Any]:
                 "start": m.start, "end": m.end, "after": list(m.after),
                 "planned_start": m.planned_start, "planned_end": m.planned_end,
                 **({"calls": list(m.calls)} if m.calls else {}),
+                **({} if m.master is None else {"master": m.master}),
+                **({} if m.step is None else {"step": m.step}),
+                **({} if m.via_poses is None else {"via_poses": [list(p) for p in m.via_poses]}),
             }
             for m in trace.motions
         ],
         "syncs": [
-            {"line": s.line, "components": list(s.components), "time": s.time}
+            {"line": s.line, "components": list(s.components), "time": s.time,
+             **({} if s.after is None else {"after": list(s.after)})}
             for s in trace.syncs
         ],
-        "events": [
-            {"time": e.time, "kind": e.kind, "line": e.line,
-             **({} if e.links is None else {"links": list(e.links)}),
-             **({} if e.message is None else {"message": e.message})}
-            for e in trace.events
-        ],
+        **({"objects": [_object_to_json(o) for o in trace.objects]} if trace.objects else {}),
+        "events": [_event_to_json(e) for e in trace.events],
         **({} if trace.failure is None else {"failure": _failure_to_json(trace.failure)}),
     }
+
+
+def _object_to_json(o: TraceObject) -> dict[str, Any]:
+    return {"name": o.name, "shape": o.shape, "size": list(o.size), "fixed": o.fixed,
+            "initial_pose": list(o.initial_pose), "final_pose": list(o.final_pose)}
+
+
+def _event_to_json(e: TraceEvent) -> dict[str, Any]:
+    """An event: the fields every event has, then those of its kind (a contact always has
+    `force`, null where it is not measured)."""
+    out: dict[str, Any] = {"time": e.time, "kind": e.kind, "line": e.line}
+    for key in ("links", "message", "component", "object", "text", "point"):
+        value = getattr(e, key)
+        if value is not None:
+            out[key] = list(value) if isinstance(value, tuple) else value
+    if e.kind == "contact" or e.force is not None:
+        out["force"] = e.force
+    return out
 
 
 def _failure_to_json(f: TraceFailure) -> dict[str, Any]:
@@ -217,7 +265,7 @@ def _ints(data: object, path: str) -> tuple[int, ...]:
 
 
 def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
-    d = _obj(data, path, _MOTION_KEYS, ("calls",))
+    d = _obj(data, path, _MOTION_KEYS, ("calls", "master", "step", "via_poses"))
     joints = tuple(_str(j, f"{path}.joints[{i}]") for i, j in enumerate(_list(d["joints"],
                                                                               f"{path}.joints")))
     m = TraceMotion(
@@ -233,6 +281,11 @@ def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
         planned_start=_num(d["planned_start"], f"{path}.planned_start"),
         planned_end=_num(d["planned_end"], f"{path}.planned_end"),
         calls=_ints(d.get("calls", []), f"{path}.calls"),
+        master=None if d.get("master") is None else _int(d["master"], f"{path}.master"),
+        step=None if d.get("step") is None else _int(d["step"], f"{path}.step"),
+        via_poses=None if d.get("via_poses") is None else tuple(
+            _nums(v, f"{path}.via_poses[{i}]", 6) or ()
+            for i, v in enumerate(_list(d["via_poses"], f"{path}.via_poses"))),
     )
     if m.id in earlier:
         raise TraceFormatError(f"{path}.id: motion id {m.id} appears twice")
@@ -247,7 +300,7 @@ def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
 def parse_trace(data: object) -> Trace:
     """A trace from its JSON object, checked field by field (TraceFormatError otherwise)."""
     d = _obj(data, "trace", ("robot", "time_model", "makespan", "motions", "syncs", "events"),
-             ("failure",))
+             ("failure", "objects"))
     time_model = _str(d["time_model"], "trace.time_model")
     if time_model not in TIME_MODELS:
         raise _fail("trace.time_model", " or ".join(TIME_MODELS), time_model)
@@ -259,27 +312,54 @@ def parse_trace(data: object) -> Trace:
     syncs = []
     for i, raw in enumerate(_list(d["syncs"], "trace.syncs")):
         p = f"trace.syncs[{i}]"
-        s = _obj(raw, p, ("line", "components", "time"))
+        s = _obj(raw, p, ("line", "components", "time"), ("after",))
         syncs.append(TraceSync(
-            _int(s["line"], f"{p}.line"),
-            tuple(_str(c, f"{p}.components[{j}]")
-                  for j, c in enumerate(_list(s["components"], f"{p}.components"))),
-            _num(s["time"], f"{p}.time")))
+            _int(s["line"], f"{p}.line"), _strs(s["components"], f"{p}.components"),
+            _num(s["time"], f"{p}.time"),
+            None if "after" not in s else _strs(s["after"], f"{p}.after")))
     events = []
     for i, raw in enumerate(_list(d["events"], "trace.events")):
         p = f"trace.events[{i}]"
-        e = _obj(raw, p, ("time", "kind", "line"), ("links", "message"))
-        links = None if "links" not in e else tuple(
-            _str(x, f"{p}.links[{j}]") for j, x in enumerate(_list(e["links"], f"{p}.links")))
-        message = None if "message" not in e else _str(e["message"], f"{p}.message")
-        events.append(TraceEvent(_num(e["time"], f"{p}.time"), _str(e["kind"], f"{p}.kind"),
-                                 _int(e["line"], f"{p}.line"), links, message))
+        events.append(_event(raw, p))
     makespan = _num(d["makespan"], "trace.makespan")
     if makespan < 0:
         raise _fail("trace.makespan", "a number >= 0", makespan)
     failure = None if "failure" not in d else _failure(d["failure"], "trace.failure", earlier)
+    objects = tuple(_object(o, f"trace.objects[{i}]")
+                    for i, o in enumerate(_list(d.get("objects", []), "trace.objects")))
     return Trace(_str(d["robot"], "trace.robot"), time_model, makespan, tuple(motions),
-                 tuple(syncs), tuple(events), failure)
+                 tuple(syncs), tuple(events), failure, objects)
+
+
+def _strs(data: object, path: str) -> tuple[str, ...]:
+    return tuple(_str(x, f"{path}[{i}]") for i, x in enumerate(_list(data, path)))
+
+
+def _event(data: object, p: str) -> TraceEvent:
+    e = _obj(data, p, ("time", "kind", "line"),
+             ("links", "message", "component", "object", "text", "point", "force"))
+
+    def text(key: str) -> str | None:
+        return None if e.get(key) is None else _str(e[key], f"{p}.{key}")
+
+    return TraceEvent(
+        _num(e["time"], f"{p}.time"), _str(e["kind"], f"{p}.kind"), _int(e["line"], f"{p}.line"),
+        None if "links" not in e else _strs(e["links"], f"{p}.links"), text("message"),
+        text("component"), text("object"), text("text"),
+        _nums(e.get("point"), f"{p}.point", 3),
+        None if e.get("force") is None else _num(e["force"], f"{p}.force"))
+
+
+def _object(data: object, p: str) -> TraceObject:
+    o = _obj(data, p, ("name", "shape", "size", "fixed", "initial_pose", "final_pose"))
+    shape = _str(o["shape"], f"{p}.shape")
+    if shape not in ("box", "cylinder"):
+        raise _fail(f"{p}.shape", "box or cylinder", shape)
+    if not isinstance(o["fixed"], bool):
+        raise _fail(f"{p}.fixed", "true or false", o["fixed"])
+    return TraceObject(_str(o["name"], f"{p}.name"), shape, _nums(o["size"], f"{p}.size") or (),
+                       o["fixed"], _nums(o["initial_pose"], f"{p}.initial_pose", 6) or (),
+                       _nums(o["final_pose"], f"{p}.final_pose", 6) or ())
 
 
 _FAILURE_KEYS = ("component", "line", "col", "calls", "time", "after", "code", "message")

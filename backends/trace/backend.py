@@ -29,7 +29,7 @@ class TraceBackend:
     def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
         planner = planner_for(model, options.time_model, options.start_state)
         start = model.start_configuration(options.start_state)
-        return run_trace(program, planner, options.max_time, start_joints=start)
+        return run_trace(program, planner, options.max_time, start_joints=start, robot=model)
 
     def build(self, program: Program, model: RobotModel, out_dir: Path,
               options: BuildOptions) -> RunResult | None:

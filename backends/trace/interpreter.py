@@ -56,7 +56,6 @@ from rdsl.ir.values import (
     describe,
     length,
     negate,
-    type_of,
     widen,
 )
 from rdsl.ir.vectors import ComponentValue, CVectorValue, JVectorValue, ObjectValue

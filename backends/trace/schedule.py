@@ -6,8 +6,8 @@ A motion of component C on joints J may start when
 - every motion covered by a `sync` barrier that names C and was issued since C's previous
   motion has ended (a sync covers, for each component it names, that component's motions
   issued before it: their last one is the one that matters);
-- the program has issued it (`not_before`: always 0 in Part A, where issuing never waits; Part
-  B's getters will advance it).
+- the program has issued it (`not_before`: the program clock when it was issued, B6; always 0
+  in Part A, where nothing waits).
 Those motions are its `after` list (docs/design.md trace format); it starts at the latest of their
 ends and ends `duration` later. A sync releases when the motions it covers have ended.
 """
@@ -82,12 +82,38 @@ def place_motion(
     return placement, new_state
 
 
+def earliest_start(state: ScheduleState, component: str, joints: Iterable[str],
+                   not_before: float = 0.0) -> float:
+    """When a motion of `component` on `joints` issued now could start at the earliest."""
+    return _latest(waits_for(state, component, joints), not_before)
+
+
+def finished(state: ScheduleState, component: str, joints: Iterable[str]) -> float:
+    """When every motion queued so far on `component` or on its joints has ended (what a
+    getter waits for, B6; the motions a sync makes its next motion wait for do not count)."""
+    names = tuple(joints)
+    done = [state.last_on_joint[j] for j in names if j in state.last_on_joint]
+    if component in state.last_of_component:
+        done.append(state.last_of_component[component])
+    return _latest(done, 0.0)
+
+
+def all_finished(state: ScheduleState) -> float:
+    """When every motion queued so far has ended (what `locate` waits for, B5)."""
+    return _latest([*state.last_of_component.values(), *state.last_on_joint.values()], 0.0)
+
+
 def place_sync(
-    state: ScheduleState, components: Iterable[str], not_before: float = 0.0
+    state: ScheduleState, components: Iterable[str], not_before: float = 0.0,
+    after: Iterable[str] | None = None,
 ) -> tuple[float, ScheduleState]:
-    """A `sync` barrier over `components`: its release time and the new state."""
+    """A `sync` barrier over `components`: its release time and the new state.
+
+    `after` (B4, `sync [A B] after [C D]`) names the components whose earlier motions the
+    later motions of `components` wait for; None: `components` themselves (A9)."""
     names = tuple(components)
-    covered = {c: state.last_of_component[c] for c in names if c in state.last_of_component}
+    waited = names if after is None else tuple(after)
+    covered = {c: state.last_of_component[c] for c in waited if c in state.last_of_component}
     barrier = dict(state.barrier)
     for c in names:
         barrier[c] = {**barrier.get(c, {}), **covered}
