@@ -13,6 +13,7 @@ from rdsl.ir.program import Loc
 
 if TYPE_CHECKING:
     from rdsl.backends.trace_format import Trace
+    from rdsl.ir.program import Program
 
 
 def span_of(file: str, loc: Loc) -> Span:
@@ -79,3 +80,18 @@ def compress_call_notes(notes: Sequence[str]) -> tuple[str, ...]:
         runs = [*runs[:kept], (f"... {hidden} more calls ...", 1), runs[-1]]
     return tuple(note if count == 1 else f"{note} ({count} nested calls)"
                  for note, count in runs)
+
+
+def refuse_part_b(program: Program, backend: str, verb: str = "run") -> RunError | None:
+    """The error a back end that implements only Part A gives for a program that uses Part B
+    (the first such construct, docs/language.md Part B): `the pybullet back end does not run
+    Part B yet: `moveLinear` at line 12` [backend-unsupported]; None for a Part A program."""
+    from rdsl.ir.walk import first_part_b
+
+    found = first_part_b(program)
+    if found is None:
+        return None
+    what, loc = found
+    return run_error(program.file, loc, "backend-unsupported",
+                     f"the {backend} back end does not {verb} Part B yet: `{what}` at line "
+                     f"{loc.line}")

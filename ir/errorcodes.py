@@ -274,5 +274,23 @@ VOID_VALUE = _code(
 ARITY = _code(
     "arity", "a call with another number of arguments than parameters (a bug in lowering)",
     "run-time")
+TOGETHER_COUNT = _code(  # static where both counts are known (the statics' own code)
+    "together-count", "the components of a together block issued different numbers of "
+    "motions (found at run time)", "run-time")
+GETTER_IN_TOGETHER = _code(
+    "getter-in-together", "a getter or locate inside a together block (found at run time)",
+    "run-time")
+FOLLOWER_MOVED = _code(
+    "follower-moved", "a motion inside a follows block moves joints of the follower (found "
+    "at run time)", "run-time")
+FOLLOW_INFEASIBLE = _code(
+    "follow-infeasible", "the follower of a follows block cannot follow its master's motion",
+    "run-time")
+SETTER_RANGE = _code(
+    "setter-range", "setSpeed outside (0, 1], or a contact force / setMaxForce not > 0 "
+    "(found at run time)", "run-time")
+BACKEND_UNSUPPORTED = _code(
+    "backend-unsupported", "the back end does not run this construct yet (Part B on the "
+    "PyBullet and C++ back ends)", "run-time")
 INTERNAL = _code(
     "internal", "a lowered construct the back end does not know (a bug)", "run-time")

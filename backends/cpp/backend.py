@@ -18,8 +18,8 @@ from pathlib import Path
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.backends.cpp.build import build_cpp
 from rdsl.backends.cpp.package import EXECUTABLE, eigen_include_dir
-from rdsl.backends.errors import RunError
-from rdsl.backends.registry import BuildOptions, RunOptions
+from rdsl.backends.errors import RunError, refuse_part_b
+from rdsl.backends.registry import BuildOptions, BuildUnsupported, RunOptions
 from rdsl.backends.result import RunResult
 from rdsl.backends.trace_format import TraceFormatError, loads
 from rdsl.ir.program import Program
@@ -62,17 +62,30 @@ def compile_trace_program(package: Path) -> Path:
     return exe
 
 
+def _refuse_part_b(program: Program, verb: str) -> None:
+    """Part B is not generated yet (its own issue): refuse it cleanly, naming the first
+    construct, as the CLI's other unsupported builds (`BuildUnsupported`, exit code 2)."""
+    refused = refuse_part_b(program, "cpp", verb)
+    if refused is not None:
+        d = refused.diagnostic
+        raise BuildUnsupported(f"{d.span.file}:{d.span.line}:{d.span.col}: {d.message}")
+
+
 class CppBackend:
     name = "cpp"
 
     def build(self, program: Program, model: RobotModel, out_dir: Path,
               options: BuildOptions) -> RunResult | None:
         """Write the ROS 2 package (`options.executor`: "moveit" or "trace")."""
+        _refuse_part_b(program, "build")
         build_cpp(program, model, out_dir, executor=options.executor, force=options.force)
         return None
 
     def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
         """Generate, compile and run; RunError (with the trace so far) on a run-time error."""
+        refused = refuse_part_b(program, self.name)
+        if refused is not None:
+            raise refused
         with tempfile.TemporaryDirectory(prefix="rdsl-cpp-") as tmp:
             package = Path(tmp) / "package"
             build_cpp(program, model, package, executor="trace")

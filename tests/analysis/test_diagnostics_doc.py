@@ -49,6 +49,9 @@ PROGRAM, INPUT, GRAMMAR, ROBOT, RUN = PARTS
 RUN_TIME_WITHOUT_EXAMPLE = {
     "nesting-too-deep", "planning-failed", "unknown-joint", "collision", "simulator",
     "cannot-write", "missing-target", "void-value", "arity", "internal",
+    # Part B run-time codes: examples once the front end checks Part B programs
+    "together-count", "getter-in-together", "follower-moved", "setter-range",
+    "backend-unsupported", "follow-infeasible",
 }
 
 

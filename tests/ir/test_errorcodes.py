@@ -34,7 +34,7 @@ NOT_CODES = {
     "cmeel-eigen",  # a PyPI distribution
     "rdsl-cpp-codegen", "rdsl-deep-attribute",  # thread names
     "move-joints", "move-pose",  # kinds of predefined functions (analysis/predefined.py)
-    "time-limit", "idle-loop", "not-settled",  # kinds of trace events, not diagnostics
+    "time-limit", "idle-loop", "not-settled", "no-contact",  # kinds of trace events
     "run-time",  # a category of the registry
     "non-collection",  # a word of a message (aspects/weave.py)
 }

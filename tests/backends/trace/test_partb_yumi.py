@@ -65,7 +65,8 @@ def test_get_position_reads_where_the_arm_arrived(yumi: RobotModel) -> None:
     assert ran.result.trace.events[0].time == 1.0
 
 
-@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=8, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.sampled_from([tf.mirror_y(), tf.rotate_z(30.0), tf.translate((0.02, -0.01, 0.03)),
                         tf.rotate_x(180.0) << tf.mirror_z(), tf.scale(1.2)]))
 def test_move_to_get_position_never_moves(yumi: RobotModel, t: tf.Transformation) -> None:
