@@ -2,6 +2,7 @@
 
 Per component: motions, busy time (sum of durations), first start, last end and the share of
 the makespan it was moving — the figure that shows whether the arms really moved together.
+The caption counts motions, syncs and events, and the world objects that moved (B5).
 """
 
 from __future__ import annotations
@@ -31,10 +32,24 @@ def summary_table(trace: Trace) -> Table:
         share = busy / trace.makespan if trace.makespan > 0 else 0.0
         table.add_row(name, str(len(mine)), f"{busy:.3f}", f"{min(m.start for m in mine):.3f}",
                       f"{max(m.end for m in mine):.3f}", f"{share:.0%}")
+    objects = f", {objects_moved(trace)}" if trace.objects else ""
     table.caption = (f"{len(trace.motions)} motions, {len(trace.syncs)} syncs, "
-                     f"{len(trace.events)} events" + "".join(f"; {item}"
-                                                          for item in event_lines(trace)))
+                     f"{len(trace.events)} events{objects}"
+                     + "".join(f"; {item}" for item in event_lines(trace)))
     return table
+
+
+MOVED_TOLERANCE = 1e-9  # metres / radians: an object that moved less stayed where it was
+
+
+def objects_moved(trace: Trace) -> str:
+    """`2 of 3 objects moved (lego, cup)`: the world objects (B5) whose final pose differs
+    from their initial pose."""
+    moved = [o.name for o in trace.objects if any(
+        abs(a - b) > MOVED_TOLERANCE for a, b in zip(o.initial_pose, o.final_pose,
+                                                     strict=True))]
+    names = f" ({', '.join(moved)})" if moved else ""
+    return f"{len(moved)} of {len(trace.objects)} objects moved{names}"
 
 
 MAX_EVENT_LINES = 10
@@ -47,7 +62,7 @@ def event_lines(trace: Trace) -> list[str]:
     counts add up to the number of events."""
     counts: dict[tuple[str, tuple[str, ...], int, str], int] = {}
     for e in trace.events:
-        key = (e.kind, e.links or (), e.line, f"{e.time:.3f}")
+        key = (e.kind, e.links or ((e.object,) if e.object else ()), e.line, f"{e.time:.3f}")
         counts[key] = counts.get(key, 0) + 1
     lines = []
     for (kind, links, line, time), count in counts.items():

@@ -14,6 +14,11 @@ events and the motion the run failed at.
   of the components it names.
 - Collisions are red vertical lines (`class="event collision"`), other events purple dotted
   ones (`class="event"`), both with `data-kind`.
+- Part B (docs/language.md B4, B7): each `together` step is a bracket (`<g class="step">`,
+  labelled `step k`) around the bars of its motions; a follow motion's bar says `follows #id`
+  and a `<line class="follow-link">` joins it to its master's bar; grasp, release, contact,
+  no-contact, locate and print events are labelled diamonds (`<g class="event-mark">`) on
+  their component's row (print and locate above the rows).
 - The failure (`trace.failure`, a RunError's trace): a red `<rect class="failed">` at the
   time the motion failed on its component's row, labelled `✗ L18 ← L30: code`; a motion
   stopped while running (cut at that time, same line) is drawn red as well.
@@ -23,11 +28,11 @@ Times in seconds, printed with 3 decimals as in the terminal summary. Pure text 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from xml.sax.saxutils import escape, quoteattr
 
-from rdsl.backends.trace_format import Trace, TraceMotion
+from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion
 
 ROW_HEIGHT = 40
 BAR_HEIGHT = 32
@@ -151,6 +156,10 @@ def timeline_svg(trace: Trace, components: Sequence[str] | None = None,
         f'<text x="4" y="16" font-size="13">{escape(title)}</text>',
         *_legend(4),
     ]
+    if any(m.master is not None for m in trace.motions):
+        out.append('<defs><marker id="arrow" viewBox="0 0 6 6" refX="5" refY="3" '
+                   'markerWidth="6" markerHeight="6" orient="auto"><path d="M0,0 L6,3 L0,6 z" '
+                   'fill="#222"/></marker></defs>')
     for i, name in enumerate(rows):
         y = TOP + i * ROW_HEIGHT
         out.append(f'<text class="component" x="4" y="{y + ROW_HEIGHT / 2 + 4}">'
@@ -177,7 +186,13 @@ def timeline_svg(trace: Trace, components: Sequence[str] | None = None,
             f'<line class="sync" x1="{x(s.time):.2f}" y1="{y1}" x2="{x(s.time):.2f}" '
             f'y2="{y2}" stroke="#222" stroke-width="2" stroke-dasharray="4 3">'
             f"<title>{escape(tip)}</title></line>")
+    out.extend(_steps(trace, x, row_of))
+    out.extend(_follow_links(trace, x, row_y))
     for e in trace.events:
+        if e.kind in MARKED_EVENTS:
+            out.append(_event_mark(e, x(e.time), row_y(e.component) if e.component in row_of
+                                   else TOP - 12))
+            continue
         tip = f"{e.kind} at {e.time:.3f} s, line {e.line}" + (
             f": {e.message}" if e.message else "")
         style = (f'class="event collision" stroke="{COLLISION}" stroke-width="1.5"'
@@ -203,11 +218,86 @@ def timeline_svg(trace: Trace, components: Sequence[str] | None = None,
     return "\n".join(out) + "\n"
 
 
+MARKED_EVENTS = {"grasp": "#2ca02c", "release": "#8c564b", "contact": "#d62728",
+                 "no-contact": "#999999", "locate": "#17becf", "print": "#444444"}
+"""Part B events (B7), drawn as a labelled diamond on their component's row (or above the
+rows for `print` and `locate`), colour per kind."""
+MAX_EVENT_LABEL = 24  # characters of a print's text shown beside its mark
+
+
+def event_label(kind: str, obj: str | None, text: str | None) -> str:
+    """The short label of a marked event: `grasp lego`, `print "done"`, `no contact`."""
+    if kind == "print":
+        shown = text or ""
+        if len(shown) > MAX_EVENT_LABEL:
+            shown = shown[:MAX_EVENT_LABEL - 1] + "…"
+        return f'print "{shown}"'
+    name = kind.replace("-", " ")
+    return name if obj is None else f"{name} {obj}"
+
+
+def _event_mark(e: TraceEvent, left: float, top: float) -> str:
+    color = MARKED_EVENTS[e.kind]
+    label = event_label(e.kind, e.object, e.text)
+    tip = f"{e.kind} at {e.time:.3f} s, line {e.line}" + "".join(
+        f", {k} {v}" for k, v in (("component", e.component), ("object", e.object))
+        if v is not None) + (f": {e.text}" if e.text is not None else "") + (
+        f": {e.message}" if e.message else "")
+    y = top + 6
+    return (f'<g class="event-mark" data-kind={quoteattr(e.kind)}><title>{escape(tip)}</title>'
+            f'<path d="M{left:.2f},{y - 5:.1f} l5,5 l-5,5 l-5,-5 z" fill="{color}" '
+            f'stroke="#fff"/><text class="event-label" x="{left + 7:.2f}" y="{y + 4:.1f}" '
+            f'font-size="9" fill="{color}">{escape(label)}</text></g>')
+
+
+def _steps(trace: Trace, x: Callable[[float], float], row_of: dict[str, int]) -> list[str]:
+    """`together` steps (B4): a bracket around the bars of each step, labelled `step k`."""
+    groups: dict[tuple[int, float, float], list[TraceMotion]] = {}
+    for m in trace.motions:
+        if m.step is not None:
+            groups.setdefault((m.step, m.start, m.end), []).append(m)
+    out = []
+    for (step, start, end), members in groups.items():
+        rows = [row_of[m.component] for m in members]
+        y1, y2 = TOP + min(rows) * ROW_HEIGHT + 1, TOP + (max(rows) + 1) * ROW_HEIGHT - 1
+        ids = " ".join(str(m.id) for m in members)
+        tip = (f"together step {step}: motions {ids} from {start:.3f} to {end:.3f} s "
+               f"({', '.join(m.component for m in members)})")
+        out.append(
+            f'<g class="step" data-step="{step}" data-motions="{ids}"><title>{escape(tip)}'
+            f'</title><rect x="{x(start) - 2:.2f}" y="{y1}" width="{x(end) - x(start) + 4:.2f}" '
+            f'height="{y2 - y1}" fill="none" stroke="#222" stroke-width="1" rx="4"/>'
+            f'<text x="{x(start):.2f}" y="{y1 - 1}" font-size="9" fill="#222">step {step}'
+            f'</text></g>')
+    return out
+
+
+def _follow_links(trace: Trace, x: Callable[[float], float],
+                  row_y: Callable[[str], float]) -> list[str]:
+    """A follow motion (B4) linked to its master's bar: a line between the two bars."""
+    by_id = {m.id: m for m in trace.motions}
+    out = []
+    for m in trace.motions:
+        master = by_id.get(m.master) if m.master is not None else None
+        if master is None:
+            continue
+        mid = x((m.start + m.end) / 2)
+        y1, y2 = row_y(master.component) + BAR_HEIGHT / 2, row_y(m.component) + BAR_HEIGHT / 2
+        tip = f"#{m.id} {m.component} follows #{master.id} {master.component}"
+        out.append(f'<line class="follow-link" data-motion="{m.id}" data-master="{master.id}" '
+                   f'x1="{mid:.2f}" y1="{y1:.1f}" x2="{mid:.2f}" y2="{y2:.1f}" stroke="#222" '
+                   f'stroke-width="1.5" marker-end="url(#arrow)"><title>{escape(tip)}</title>'
+                   '</line>')
+    return out
+
+
 def _motion_bar(m: TraceMotion, left: float, top: float, width: float, color: str,
                 failed: bool) -> str:
     """One motion: its bar, and its label (call chain; duration) clipped to the bar."""
     duration = m.end - m.start
     chain = call_chain(m.line, m.calls)
+    if m.master is not None:
+        chain = f"{chain} follows #{m.master}"
     called = f" (called at lines {', '.join(map(str, m.calls))})" if m.calls else ""
     tip = (f"#{m.id} {m.component} {m.kind} line {m.line}{called}: {m.start:.3f}-"
            f"{m.end:.3f} s ({duration:.3f} s), after {list(m.after)}"
