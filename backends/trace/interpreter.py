@@ -1,23 +1,31 @@
-"""The reference interpreter of docs/language.md A9 over the lowered program form.
+"""The reference interpreter of docs/language.md A9 and Part B over the lowered program form.
 
 `program_events(program)` is a generator: it runs the program and yields, in program order,
-what an executor must act on — a `MotionEvent` per queued motion, a `SyncEvent` per barrier,
-an `IterationEvent` at the start of every `repeat` iteration (so a consumer can cut a
-`repeat` forever at its time limit simply by closing the generator) and a `WarningEvent` for
-run-time warnings. Issuing never waits, so the executor's reply (`send`) is ignored.
+what an executor must act on (events.py): a `MotionEvent` per queued motion, a `SyncEvent`
+per barrier, a `SetterEvent` per setter, a `BlockEvent` at the entry and exit of `follows`
+and `together`, a `PrintEvent` per `print`, an `IterationEvent` at the start of every
+`repeat` or `while` iteration (so a consumer can cut a loop at its time limit simply by
+closing the generator), a `WarningEvent` for run-time warnings — and a `GetterRequest` or
+`LocateRequest` for each getter and `locate`, whose value the executor sends back
+(`generator.send(value)`, README "The online protocol"). After an event the reply is
+ignored.
 
 Semantics implemented here: variables live in frames keyed by `VarId` (a fresh frame per
 call; globals readable and assignable from functions); `int` widens to `float` where the
-declared type is float; `repeat (n)` with n >= 0; the transformation context is dynamic: a
+declared type is float; `repeat (n)` with n >= 0; `if`/`while` conditions must be bools,
+`&&`/`||` short-circuit, comparisons widen ints; a dispatch evaluates its receiver once and
+runs the case of its concrete component; the transformation context is dynamic: a
 `transform` block runs its body under `current << block`, and a called function inherits the
-caller's current transformation. Cartesian targets are mapped by it; joint targets are not.
+caller's current transformation. Cartesian targets and vias are mapped by it; joint targets
+and moveRelative's tool-frame displacement are not.
 Each motion carries the lines of the calls it was issued in, innermost first (`calls`), so
 a timeline can label it `L18 ← L30`.
 Run-time errors raise `RunError` with a `FILE:LINE:COL` diagnostic; one inside a function
 gets a note per call it happened inside, innermost first (`in reach (on left_arm), called at
 line 15:1`), also when the consumer throws it back in at the event that caused it (the runner
-does so for planning errors). Expressions are evaluated with an explicit stack, so only calls
-(at most MAX_CALL_DEPTH deep) and nested blocks use Python's stack.
+does so for its own errors at an event). Expressions are evaluated with an explicit stack, so
+only calls (at most MAX_CALL_DEPTH deep), `&&`/`||`, dispatches and nested blocks use
+Python's stack.
 """
 
 from __future__ import annotations
@@ -60,6 +68,9 @@ from rdsl.ir.values import (
 )
 from rdsl.ir.vectors import ComponentValue, CVectorValue, JVectorValue, ObjectValue
 from rdsl.ir.walk import bodies, statements
+
+__all__ = ["Events", "Interpreter", "IterationEvent", "MotionEvent", "SyncEvent",
+           "program_events"]
 
 _T = TypeVar("_T")
 
