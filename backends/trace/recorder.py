@@ -257,7 +257,8 @@ class Recorder:
         """Place motions that start together and end together (a `together` step, a master
         with its follower; one motion alone): the latest of their earliest starts, the
         longest duration."""
-        members = [m for p in group for m in (p, *p.companions)]
+        # in issue order: grippers closing on one object at once grasp in program order (B5)
+        members = sorted((m for p in group for m in (p, *p.companions)), key=lambda m: m.id)
         start = max(earliest_start(self.schedule, m.event.component, m.event.joints,
                                    m.not_before) for m in members)
         duration = max(m.planned.duration for m in members)

@@ -26,6 +26,7 @@ from tests.backends.partb_builders import (
     print_,
     run,
     setter,
+    together,
 )
 from tests.backends.trace_builders import const_t, cv, declare, jv, num, sync, var
 
@@ -243,3 +244,19 @@ def test_a_gripper_closing_outside_every_object_grasps_nothing(yumi: RobotModel)
     trace = run(prog, yumi).result.trace
     assert [e.kind for e in trace.events] == []  # `table` holds the TCP but is fixed
     assert [o.final_pose for o in trace.objects] == [o.initial_pose for o in trace.objects]
+
+
+def test_grippers_closing_together_on_one_object_grasp_in_program_order(
+        yumi: RobotModel) -> None:
+    R = Robot(yumi)
+    lego = box("lego", (0.35, 0.0, 0.25, 0, 0, 0), (0.04, 0.04, 0.04), line=1)
+    prog = R.program(
+        R.move("left_arm", cv(0.35, 0.01, 0.25, 180, 0, 90), 2),
+        R.move("right_arm", cv(0.35, -0.01, 0.25, 180, 0, -90), 3),
+        sync("left_arm", "right_arm", "left_gripper", "right_gripper", line=4),
+        together(("right_gripper", "left_gripper"), R.state("left_gripper", "close", 6),
+                 R.state("right_gripper", "close", 7), line=5),
+        objects=(lego,))
+    trace = run(prog, yumi).result.trace
+    grasps = [(e.component, e.time) for e in trace.events if e.kind == "grasp"]
+    assert grasps == [("left_gripper", 2.0), ("right_gripper", 2.0)]
