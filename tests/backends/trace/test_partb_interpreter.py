@@ -36,6 +36,8 @@ from tests.backends.partb_builders import (
 from tests.backends.trace_builders import (
     assign,
     binary,
+    call,
+    function,
     cv,
     declare,
     jv,
@@ -245,3 +247,32 @@ def test_set_speed_does_not_change_unit_durations() -> None:
     result, _ = run(R.program(setter("left_arm", "setSpeed", num(0.5), line=1),
                               R.move("left_arm", ARM1, 2)))
     assert result.trace.motions[0].end == 1.0  # type: ignore[attr-defined]
+
+
+def test_a_while_forever_with_motions_is_cut_at_the_default_limit() -> None:
+    result, _ = run(R.program(while_(true(), R.move("left_arm", ARM1, 3),
+                                     R.move("left_arm", ARM0, 4), line=2),
+                              R.move("right_arm", ARM1, 6)))
+    trace = result.trace  # type: ignore[attr-defined]
+    assert len(trace.motions) == 60 and trace.motions[-1].end == 60.0
+    assert [e.kind for e in trace.events] == ["time-limit"]
+
+
+def test_a_while_waiting_on_a_getter_without_motions_is_idle() -> None:
+    prog = R.program(R.move("left_arm", ARM1, 1),
+                     while_(not_(getter("left_arm", "contact", 2)), line=2))
+    result, _ = run(prog)
+    trace = result.trace  # type: ignore[attr-defined]
+    # stopped as a `repeat` forever without motions is: at the (default) time limit
+    assert [(e.kind, e.time) for e in trace.events] == [("idle-loop", 60.0)]
+
+
+def test_a_run_time_error_in_a_function_names_the_call_also_for_runner_errors() -> None:
+    f = function("f", None, (), "void",
+                 together(("left_arm", "right_arm"), R.move("left_arm", ARM1, 3), line=2),
+                 line=1)
+    with pytest.raises(RunError) as info:
+        run(R.program(call("f", line=7), functions=(f,)))
+    d = info.value.diagnostic
+    assert (d.code, d.span.line) == ("together-count", 2)
+    assert d.notes == ("in f, called at line 7:1",)
