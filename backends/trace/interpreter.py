@@ -502,13 +502,10 @@ class Interpreter:
 
     def _compare(self, op: str, a: Value, b: Value, loc: Loc) -> bool:
         """A comparison (B2): numbers (int widens), `==`/`!=` of bools and components."""
-        numbers = all(isinstance(v, int | float) and not isinstance(v, bool) for v in (a, b))
-        if numbers:
-            x, y = cast(float, a), cast(float, b)
-            if isinstance(a, int) and isinstance(b, int):
-                x, y = a, b  # exact for 64-bit ints
-            else:
-                x, y = float(x), float(y)
+        if all(isinstance(v, int | float) and not isinstance(v, bool) for v in (a, b)):
+            # two ints compare exactly (64-bit); otherwise the int widens to float (B2)
+            x, y = (a, b) if isinstance(a, int) and isinstance(b, int) else (
+                float(cast(float, a)), float(cast(float, b)))
             return {"==": x == y, "!=": x != y, "<": x < y, "<=": x <= y, ">": x > y,
                     ">=": x >= y}[op]
         same = (isinstance(a, bool) and isinstance(b, bool)) or (

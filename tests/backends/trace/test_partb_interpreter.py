@@ -276,3 +276,16 @@ def test_a_run_time_error_in_a_function_names_the_call_also_for_runner_errors() 
     d = info.value.diagnostic
     assert (d.code, d.span.line) == ("together-count", 2)
     assert d.notes == ("in f, called at line 7:1",)
+
+
+OPS = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": lambda a, b: a < b,
+       "<=": lambda a, b: a <= b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
+NUMBERS = st.integers(-2**63, 2**63 - 1) | st.floats(-1e300, 1e300)
+
+
+@given(st.sampled_from(sorted(OPS)), NUMBERS, NUMBERS)
+def test_comparisons_of_numbers_agree_with_widening(op: str, a: float, b: float) -> None:
+    expected = OPS[op](a, b) if isinstance(a, int) and isinstance(b, int) else OPS[op](
+        float(a), float(b))
+    got = printed(compare(op, num(a), num(b)))  # type: ignore[arg-type]
+    assert got == f"[0.000 s] {'true' if expected else 'false'}\n"
