@@ -137,7 +137,8 @@ def timeline_svg(trace: Trace, components: Sequence[str] | None = None,
         f"✗ {call_chain(failure.line, failure.calls)}: {failure.code}"
     extra = 0.0 if failure is None else FAILED_WIDTH + 6 + CHAR_WIDTH * len(failure_label)
     width = int(max(LABEL_WIDTH + span * scale + max(RIGHT_MARGIN, extra + 10), LEGEND_WIDTH))
-    height = TOP + ROW_HEIGHT * max(len(rows), 1) + 30
+    part_b = _part_b_legend(trace, TOP + ROW_HEIGHT * max(len(rows), 1) + 44)
+    height = TOP + ROW_HEIGHT * max(len(rows), 1) + 30 + (20 if part_b else 0)
 
     def x(t: float) -> float:
         return LABEL_WIDTH + t * scale
@@ -155,6 +156,7 @@ def timeline_svg(trace: Trace, components: Sequence[str] | None = None,
         f"<title>{escape(title)}</title>",
         f'<text x="4" y="16" font-size="13">{escape(title)}</text>',
         *_legend(4),
+        *part_b,
     ]
     if any(m.master is not None for m in trace.motions):
         out.append('<defs><marker id="arrow" viewBox="0 0 6 6" refX="5" refY="3" '
@@ -248,6 +250,32 @@ def _event_mark(e: TraceEvent, left: float, top: float) -> str:
             f'<path d="M{left:.2f},{y - 5:.1f} l5,5 l-5,5 l-5,-5 z" fill="{color}" '
             f'stroke="#fff"/><text class="event-label" x="{left + 7:.2f}" y="{y + 4:.1f}" '
             f'font-size="9" fill="{color}">{escape(label)}</text></g>')
+
+
+def _part_b_legend(trace: Trace, y: float) -> list[str]:
+    """A second legend row, at the bottom, for the Part B marks the trace has (none for a
+    Part A trace, whose timeline stays as it was)."""
+    items = []
+    if any(m.step is not None for m in trace.motions):
+        items.append(('<rect x="0" y="-9" width="22" height="12" fill="none" stroke="#222" '
+                      'rx="3"/>', "together step"))
+    if any(m.master is not None for m in trace.motions):
+        items.append(('<line x1="11" y1="-10" x2="11" y2="4" stroke="#222" '
+                      'stroke-width="1.5"/>', "follow link to the master"))
+    kinds = [k for k in MARKED_EVENTS if any(e.kind == k for e in trace.events)]
+    for kind in kinds:
+        items.append((f'<path d="M11,-9 l5,5 l-5,5 l-5,-5 z" fill="{MARKED_EVENTS[kind]}"/>',
+                      kind))
+    if not items:
+        return []
+    out = ['<g class="legend part-b">']
+    x = 4.0
+    for mark, text in items:
+        out.append(f'<g class="legend-item" transform="translate({x:.0f},{y:.0f})">{mark}'
+                   f'<text x="28" y="0">{escape(text)}</text></g>')
+        x += 28 + CHAR_WIDTH * len(text) + 18
+    out.append("</g>")
+    return out
 
 
 def _steps(trace: Trace, x: Callable[[float], float], row_of: dict[str, int]) -> list[str]:

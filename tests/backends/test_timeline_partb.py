@@ -91,3 +91,12 @@ def test_objects_moved_counts_only_objects_that_moved() -> None:
     moved = TraceObject("cup", "cylinder", (0.03, 0.1), False, (0,) * 6, (0.1,) + (0,) * 5)
     trace = Trace("yumi", "unit", 0.0, objects=(still, moved))
     assert objects_moved(trace) == "1 of 2 objects moved (cup)"
+
+
+def test_the_part_b_legend_names_only_the_marks_present(yumi: RobotModel) -> None:
+    root = ET.fromstring(timeline_svg(run(pick_program(Robot(yumi)), yumi).result.trace))
+    legend = next(g for g in root.iter(f"{SVG}g") if g.get("class") == "legend part-b")
+    assert [t.text for t in legend.iter(f"{SVG}text")] == ["grasp", "release", "locate",
+                                                           "print"]
+    plain = ET.fromstring(timeline_svg(Trace("yumi", "unit", 0.0)))
+    assert not [g for g in plain.iter(f"{SVG}g") if g.get("class") == "legend part-b"]
