@@ -27,8 +27,13 @@ class RobotState:
         self.model = model
         self._solver = getattr(planner, "solver", None)
         self._kinematics: dict[str, ChainKinematics] = {}
-        self.grippers: dict[str, str] = {} if model is None else {
-            e.group: e.parent_group for e in model.end_effectors if e.parent_group is not None}
+        # gripper -> the chain carrying it: the first end effector naming the gripper (the
+        # Panda's hand is on `panda_arm` and on `panda_arm_hand`: the arm itself carries it)
+        self.grippers: dict[str, str] = {}
+        self.end_effectors = () if model is None else model.end_effectors
+        for e in self.end_effectors:
+            if e.parent_group is not None:
+                self.grippers.setdefault(e.group, e.parent_group)
 
     def _model(self, what: str) -> RobotModel:
         if self.model is None:

@@ -260,3 +260,21 @@ def test_grippers_closing_together_on_one_object_grasp_in_program_order(
     trace = run(prog, yumi).result.trace
     grasps = [(e.component, e.time) for e in trace.events if e.kind == "grasp"]
     assert grasps == [("left_gripper", 2.0), ("right_gripper", 2.0)]
+
+
+def test_the_panda_hand_grasps_and_the_arm_hand_group_carries(panda: RobotModel) -> None:
+    R = Robot(panda)
+    above = (0.45, 0.0, 0.30, 180, 0, 0)
+    cube = box("cube", (*above[:3], 0, 0, 0), (0.03, 0.03, 0.03), line=1)
+    prog = R.program(
+        R.state("panda_hand", "open", 2), R.move("panda_arm", cv(*above), 3),
+        sync("panda_arm", "panda_hand", line=4), R.state("panda_hand", "close", 5),
+        R.move("panda_arm_hand", cv(0.45, 0.1, 0.35, 180, 0, 0), 6),
+        print_(getter("panda_hand", "holding", 7), line=7),
+        objects=(cube,))
+    ran = run(prog, panda)
+    trace = ran.result.trace
+    assert [(e.kind, e.component, e.object) for e in trace.events][:1] == [
+        ("grasp", "panda_hand", "cube")]
+    assert np.allclose(trace.objects[0].final_pose[:3], (0.45, 0.1, 0.35), atol=1e-3)
+    assert ran.printed.endswith("] true\n")
