@@ -289,3 +289,13 @@ def test_comparisons_of_numbers_agree_with_widening(op: str, a: float, b: float)
         float(a), float(b))
     got = printed(compare(op, num(a), num(b)))  # type: ignore[arg-type]
     assert got == f"[0.000 s] {'true' if expected else 'false'}\n"
+
+
+def test_a_dispatch_value_evaluates_the_receiver_once_and_picks_its_case() -> None:
+    arm = var("arm", "Component", 1)
+    value = ir.DispatchValue(arm, (("left_arm", num(1)), ("right_arm", num(2))), "int",
+                             ir.Loc(2, 1))
+    prog = R.program(declare("arm", "Component", comp("right_arm"), 1),
+                     print_(value, text(" "), compare("==", arm, comp("right_arm")), line=2))
+    _, out = run(prog)
+    assert out == "[0.000 s] 2 true\n"

@@ -278,3 +278,13 @@ def test_the_panda_hand_grasps_and_the_arm_hand_group_carries(panda: RobotModel)
         ("grasp", "panda_hand", "cube")]
     assert np.allclose(trace.objects[0].final_pose[:3], (0.45, 0.1, 0.35), atol=1e-3)
     assert ran.printed.endswith("] true\n")
+
+
+def test_get_joints_is_in_degrees_and_metres(yumi: RobotModel) -> None:
+    R = Robot(yumi)
+    prog = R.program(R.move("left_gripper", jv(0.012), 1),
+                     R.move("left_arm", jv(10, -20, 30, 0, 0, 0, 0), 2),
+                     print_(getter("left_gripper", "getJoints", 3), line=3),
+                     print_(getter("left_arm", "getJoints", 4), line=4))
+    assert run(prog, yumi).printed == ("[1.000 s] <0.012>\n"
+                                       "[1.000 s] <10, -20, 30, 0, 0, 0, 0>\n")
