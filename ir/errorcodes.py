@@ -175,6 +175,18 @@ BAD_CHARACTER = _code(
 BAD_NUMBER = _code(
     "bad-number", "digits followed by something that makes no number", "static")
 BAD_ENCODING = _code("bad-encoding", "the source is not valid UTF-8", "static")
+BAD_ESCAPE = _code(
+    "bad-escape", "a backslash in a string literal that starts no escape", "static")
+UNTERMINATED_STRING = _code(
+    "unterminated-string", "a string literal not closed on its line", "static")
+CHAINED_COMPARISON = _code(
+    "chained-comparison", "comparisons chained without `&&` (`a < b < c`)", "static")
+PART_B_KEYWORD = _code(
+    "part-b-keyword", "a Part B keyword used as a name in a Part A program", "static")
+# TEMPORARY (issue 11): removed when the Part B analyses exist (analysis/part_b_pending.py).
+PART_B_NOT_YET = _code(
+    "part-b-not-yet", "a Part B construct that analysis does not check yet (temporary)",
+    "static")
 
 # --- static: the input and the command line -----------------------------------------------
 
@@ -254,6 +266,9 @@ ROBOT_STATE_JOINT = _code(
     "robot-state-joint", "a group state leaves a joint of its group unset", "robot")
 ROBOT_STATE_LIMITS = _code(
     "robot-state-limits", "a group state value lies outside the joint's limits", "robot")
+ROBOT_STATE_CLAMPED = _code(
+    "robot-state-clamped", "a group state value lies at most 0.05 outside the joint's limits "
+    "(warning: clamped to the limit)", "robot")
 ROBOT_UNKNOWN_STATE = _code(
     "robot-unknown-state", "the default start state is not a group state of the SRDF",
     "robot")
@@ -303,14 +318,23 @@ GETTER_IN_TOGETHER = _code(
 FOLLOWER_MOVED = _code(
     "follower-moved", "a motion inside a follows block moves joints of the follower (found "
     "at run time)", "run-time")
-FOLLOW_INFEASIBLE = _code(
-    "follow-infeasible", "the follower of a follows block cannot follow its master's motion",
-    "run-time")
 SETTER_RANGE = _code(
     "setter-range", "setSpeed outside (0, 1], or a contact force / setMaxForce not > 0 "
     "(found at run time)", "run-time")
 BACKEND_UNSUPPORTED = _code(
     "backend-unsupported", "the back end does not run this construct yet (Part B on the "
     "PyBullet and C++ back ends)", "run-time")
+PATH_INFEASIBLE = _code(
+    "path-infeasible", "inverse kinematics cannot follow a straight or arc path within 1 mm "
+    "and 1 degree everywhere, or a joint jumps on it", "run-time")
+ARC_COLLINEAR = _code(
+    "arc-collinear", "no circle passes through a moveArc's start, via and end: they are "
+    "collinear or two coincide", "run-time")
+FOLLOW_INFEASIBLE = _code(
+    "follow-infeasible", "a follower cannot keep its pose relative to its master along the "
+    "master's path", "run-time")
+OUTSIDE_WORKSPACE = _code(
+    "outside-workspace", "a moveRelative or contactMove path leaves the chain's workspace",
+    "run-time")
 INTERNAL = _code(
     "internal", "a lowered construct the back end does not know (a bug)", "run-time")
