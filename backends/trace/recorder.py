@@ -27,7 +27,7 @@ from rdsl.backends.planning.planner import (
     PlannedMotion,
     PlanningError,
     PlanRequest,
-    cvector_pose_si,
+    RequestKind,
 )
 from rdsl.backends.trace.events import (
     BlockEvent,
@@ -49,6 +49,7 @@ from rdsl.backends.trace.schedule import (
     place_sync,
 )
 from rdsl.backends.trace_format import Trace, TraceEvent, TraceFailure, TraceMotion, TraceSync
+from rdsl.backends.world.objects import WorldObject
 from rdsl.ir import transformation as tf
 from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
 from rdsl.ir.program import Loc, MotionKind, Program
@@ -115,6 +116,7 @@ class Recorder:
     speed: dict[str, float] = attrs.field(factory=dict)
     max_force: dict[str, float] = attrs.field(factory=dict)
     tools: dict[str, Matrix] = attrs.field(factory=dict)
+    tool_values: dict[str, CVectorValue] = attrs.field(factory=dict)
     contact: dict[str, bool] = attrs.field(factory=dict)
     follows: list[_Follows] = attrs.field(factory=list)
     together: list[_Together] = attrs.field(factory=list)
@@ -149,31 +151,30 @@ class Recorder:
         return self.robot.tcp(component, self.joints_now if joints is None else joints,
                               self.tool(component))
 
-    def _ik_target(self, component: str, pose: CVectorValue) -> CVectorValue:
-        """The pose the planner must put the end-effector link at for the TCP (tool offset
-        included, B6) to be at `pose`."""
-        tool = self.tool(component)
-        if tool is None:
-            return pose
-        return _six(matrix_to_cvector(cvector_to_matrix(pose.values) @ np.linalg.inv(tool)))
-
-    def _relative_end(self, event: MotionEvent) -> CVectorValue:
-        """`moveRelative(d)` ends at E(E⁻¹(T)·d), T the TCP where the previous motion of the
-        component ended (B3)."""
-        assert isinstance(event.target, CVectorValue)
-        e = event.transformation
-        here = self._tcp(event.component)
-        written = tf.apply_pose(e.inverse(), here) @ cvector_to_matrix(event.target.values)
-        return _six(matrix_to_cvector(tf.apply_pose(e, written)))
-
-    def _request(self, event: MotionEvent, kind: str,
-                 target: CVectorValue | JVectorValue | None) -> PlanRequest:
-        """The one place a planner request is made, for every motion kind."""
-        if isinstance(target, CVectorValue):
-            target = self._ik_target(event.component, target)
-        return PlanRequest(event.component, cast(MotionKind, kind), event.joints,
-                           tuple(self.joints_now.get(j) for j in event.joints),
-                           target, event.state)
+    def _request(self, event: MotionEvent, kind: RequestKind,
+                 target: CVectorValue | JVectorValue | None, *,
+                 follow: tuple[Pending, Matrix] | None = None) -> PlanRequest:
+        """The one place a planner request is made, for every motion kind: the component's
+        settings (tool, speed), the transformation of a moveRelative, the world of a
+        contactMove, the master's path of a follow."""
+        c = event.component
+        obstacles: tuple[WorldObject, ...] = ()
+        held: tuple[tuple[WorldObject, Matrix], ...] = ()
+        if kind == "contactMove":
+            gripper = self.robot.gripper_of(c)
+            tcp = self._tcp(c) if gripper is not None and self.scene.held_by(gripper) else None
+            obstacles, held = self.scene.obstacles_and_held(gripper, tcp)
+        master_path = offset = master_duration = None
+        if follow is not None:
+            master, offset = follow
+            master_path, master_duration = master.planned.tcp_path, master.planned.duration
+        return PlanRequest(
+            c, kind, event.joints, tuple(self.joints_now.get(j) for j in event.joints), target,
+            event.state, vias=event.vias, tool=self.tool_values.get(self.robot.tool_key(c)),
+            speed=self.speed.get(c, 1.0),
+            transformation=event.transformation if kind == "moveRelative" else None,
+            obstacles=obstacles, held=held, master_path=master_path, offset=offset,
+            master_duration=master_duration)
 
     def _plan(self, event: MotionEvent, request: PlanRequest) -> PlannedMotion:
         try:
@@ -183,9 +184,6 @@ class Recorder:
         if not (math.isfinite(planned.duration) and planned.duration >= 0):
             raise self._failed(event, "planning-failed", f"{event.describe()}: the planner "
                                f"gave the duration {planned.duration}")
-        speed = self.speed.get(event.component, 1.0)
-        if speed != 1.0 and self.planner.time_model == "model":
-            planned = attrs.evolve(planned, duration=planned.duration / speed)
         return planned
 
     def _failed(self, event: MotionEvent, code: str, message: str) -> RunError:
@@ -219,10 +217,7 @@ class Recorder:
                                   f"{event.describe()} moves {f.follower}, which follows "
                                   f"{f.master} in the block at line {f.loc.line}")
         try:
-            target = event.target
-            if event.kind == "moveRelative":
-                target = self._relative_end(event)
-            request = self._request(event, event.kind, target)
+            request = self._request(event, event.kind, event.target)
         except PlanningError as err:
             raise self._failed(event, err.code, f"{event.describe()}: {err.message}") from None
         pending = self._pending(event, event.kind, request, self._plan(event, request))
@@ -242,8 +237,7 @@ class Recorder:
         derived = MotionEvent(f.follower, cast(MotionKind, "follow"), joints, None, None,
                               tf.IDENTITY, None, event.loc, event.calls)
         try:
-            end = self._tcp(f.master, master.joints_after) @ f.offset
-            request = self._request(derived, "follow", _six(matrix_to_cvector(end)))
+            request = self._request(derived, "follow", None, follow=(master, f.offset))
             planned = self.planner.plan(request)
         except PlanningError as err:
             raise self._failed(event, "follow-infeasible",
@@ -271,7 +265,7 @@ class Recorder:
                               f"{m.event.describe()} and later motions start after the time "
                               f"limit and were not run")
                 continue
-            vias = m.event.vias if m.kind == "moveVia" else ()
+            vias = m.planned.via_poses if m.kind == "moveVia" else ()
             self.motions.append(TraceMotion(
                 id=m.id, component=m.event.component, kind=m.kind, line=m.event.loc.line,
                 col=m.event.loc.col, joints=m.event.joints,
@@ -279,7 +273,7 @@ class Recorder:
                 reached_pose=None, start=placement.start, end=placement.end,
                 after=placement.after, planned_start=placement.start,
                 planned_end=placement.end, calls=m.event.calls, master=m.master, step=step,
-                via_poses=tuple(cvector_pose_si(v) for v in vias) if vias else None))
+                via_poses=vias or None))
             self._world(m, placement.start, placement.end)
 
     def _world(self, m: Pending, start: float, end: float) -> None:
@@ -299,9 +293,17 @@ class Recorder:
                     self.program.component_joints.get(holder_chain, ())):
                 self.scene.carry(gripper, self._tcp(holder_chain, m.joints_after))
         if m.kind == "contactMove":
-            self.contact[component] = False
-            self.events.append(TraceEvent(end, "no-contact", loc.line, component=component,
-                                          message=f"{m.event.describe()} touched nothing"))
+            hit = m.planned.contact
+            self.contact[component] = hit is not None
+            if hit is None:
+                self.events.append(TraceEvent(end, "no-contact", loc.line, component=component,
+                                              message=f"{m.event.describe()} touched nothing"))
+            else:
+                by = "" if hit.by == "tcp" else f" (with the held {hit.by})"
+                self.events.append(TraceEvent(
+                    end, "contact", loc.line, component=component, object=hit.object,
+                    point=tuple(float(v) for v in np.asarray(hit.point).reshape(3)),
+                    message=f"{m.event.describe()} touched {hit.object}{by}"))
 
     def _grasp(self, gripper: str, chain: str, time: float, loc: Loc,
                joints: dict[str, float | None]) -> None:
@@ -343,8 +345,9 @@ class Recorder:
             self.max_force[event.component] = float(cast(float, event.value))
         else:
             assert isinstance(event.value, CVectorValue)
-            self.tools[self.robot.tool_key(event.component)] = cvector_to_matrix(
-                event.value.values)
+            key = self.robot.tool_key(event.component)
+            self.tools[key] = cvector_to_matrix(event.value.values)
+            self.tool_values[key] = event.value
 
     def block(self, event: BlockEvent) -> None:
         """Entry and exit of `follows` and `together` (B4): a sync of the members each time;

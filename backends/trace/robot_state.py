@@ -35,6 +35,13 @@ class RobotState:
             if e.parent_group is not None:
                 self.grippers.setdefault(e.group, e.parent_group)
 
+    def gripper_of(self, chain: str) -> str | None:
+        """The gripper an end effector puts on `chain` (B5), if any."""
+        for gripper, parent in self.grippers.items():
+            if parent == chain:
+                return gripper
+        return None
+
     def _model(self, what: str) -> RobotModel:
         if self.model is None:
             raise PlanningError(f"{what} needs the robot's kinematics (no robot model given)",

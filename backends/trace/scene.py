@@ -1,8 +1,9 @@
 """The trace model's world during a run (docs/language.md B5): object poses and who holds what.
 
 One `Scene` per run, mutated only by the runner, in the order the runner places motions.
-- Every object is treated as its bounding box (B5): a box by its extents, a cylinder by
-  (2r, 2r, h) along its axes. A point on the boundary counts as inside.
+- Every object is treated as its bounding box (B5, `rdsl.backends.world`); a grasp takes the
+  object `world.grasp_target` picks (its tie rule: the nearest centre, then declaration
+  order) among those the gripper does not hold yet.
 - A grasp attaches an object to the gripper that closed on it; a second gripper closing on
   a held object also holds it (a hand-over), but the object stays attached to the first.
   When a holder lets go, the object is attached to the remaining holder, if any, with its
@@ -20,26 +21,9 @@ import attrs
 import numpy as np
 
 from rdsl.backends.trace_format import TraceObject
+from rdsl.backends.world.objects import WorldObject, grasp_target, object_from_decl
 from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_si
 from rdsl.ir.program import ObjectDecl
-
-INSIDE_TOLERANCE = 1e-9  # metres: a point this close to the box counts as inside
-
-
-def half_extents(decl: ObjectDecl) -> tuple[float, float, float]:
-    """Half the bounding box of an object along its own axes, metres."""
-    if decl.shape == "box":
-        sx, sy, sz = decl.size[:3]
-        return sx / 2, sy / 2, sz / 2
-    radius, height = decl.size[:2]
-    return radius, radius, height / 2
-
-
-def contains(decl: ObjectDecl, pose: Matrix, point: Matrix) -> bool:
-    """Whether `point` (3, base frame) lies in the object's bounding box at `pose`."""
-    local = pose[:3, :3].T @ (np.asarray(point, dtype=float) - pose[:3, 3])
-    return all(abs(v) <= h + INSIDE_TOLERANCE for v, h in zip(local, half_extents(decl),
-                                                              strict=True))
 
 
 @attrs.define
@@ -67,14 +51,30 @@ class Scene:
         found = self.objects.get(name)
         return None if found is None else found.pose
 
+    def world_object(self, name: str) -> WorldObject:
+        """The object as the world module sees it, at its current pose."""
+        o = self.objects[name]
+        return object_from_decl(o.decl).moved_to(o.pose)
+
     def grasp_target(self, point: Matrix, gripper: str) -> str | None:
-        """The first movable object, in declaration order, whose box holds `point` and
-        that `gripper` does not hold yet."""
-        for name, o in self.objects.items():
-            if not o.decl.fixed and gripper not in o.holders and contains(o.decl, o.pose,
-                                                                          point):
-                return name
-        return None
+        """The movable object a closing `gripper` with its TCP at `point` grasps (B5), among
+        those it does not hold yet; None if there is none."""
+        candidates = [self.world_object(n) for n, o in self.objects.items()
+                      if gripper not in o.holders]
+        return grasp_target(candidates, point)
+
+    def obstacles_and_held(self, gripper: str | None, tcp: Matrix | None
+                           ) -> tuple[tuple[WorldObject, ...],
+                                      tuple[tuple[WorldObject, Matrix], ...]]:
+        """For a contactMove of the chain carrying `gripper` with its TCP at `tcp`: every
+        object it does not hold (obstacles), and those it holds with their poses relative
+        to the TCP (B5)."""
+        held_names = [] if gripper is None or tcp is None else self.held_by(gripper)
+        obstacles = tuple(self.world_object(n) for n in self.objects if n not in held_names)
+        assert tcp is not None or not held_names
+        held = tuple((self.world_object(n), np.linalg.inv(tcp) @ self.objects[n].pose)
+                     for n in held_names) if tcp is not None else ()
+        return obstacles, held
 
     def held_by(self, gripper: str) -> list[str]:
         return [n for n, o in self.objects.items() if gripper in o.holders]
@@ -109,9 +109,6 @@ class Scene:
             o.pose = tcp @ o.offset
             moved.append(name)
         return moved
-
-    def held_boxes(self, gripper: str) -> list[str]:
-        return self.held_by(gripper)
 
     def trace_objects(self) -> tuple[TraceObject, ...]:
         return tuple(

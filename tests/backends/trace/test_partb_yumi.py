@@ -157,7 +157,8 @@ def test_set_speed_scales_model_durations(yumi: RobotModel) -> None:
     slow = run(R.program(setter("left_arm", "setSpeed", num(0.5), line=1),
                          R.move("left_arm", target, 2)), yumi,
                model_planner_for(yumi)).result.trace.motions[0]
-    assert slow.end - slow.start == pytest.approx(2 * (plain.end - plain.start))
+    # half the velocity limits (not the acceleration and jerk limits): slower, at most twice
+    assert plain.end - plain.start < slow.end - slow.start <= 2 * (plain.end - plain.start)
 
 
 GRIP = (0.35, 0.2, 0.25)
