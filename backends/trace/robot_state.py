@@ -37,9 +37,9 @@ class RobotState:
 
     def gripper_of(self, chain: str) -> str | None:
         """The gripper an end effector puts on `chain` (B5), if any."""
-        for gripper, parent in self.grippers.items():
-            if parent == chain:
-                return gripper
+        for e in self.end_effectors:
+            if e.parent_group == chain:
+                return e.group
         return None
 
     def _model(self, what: str) -> RobotModel:
