@@ -46,6 +46,8 @@ class MotionEvent:
         """The motion as the program wrote it, for messages: `left_arm.moveTo([0.4 ...])`."""
         if self.kind == "state":
             return f"{self.component}.{self.state}()"
+        if self.kind == "follow":
+            return f"the follow motion of {self.component}"
         written = "?" if self.written_target is None else describe(self.written_target)
         return f"{self.component}.{self.kind}({written})"
 

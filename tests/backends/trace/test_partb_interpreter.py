@@ -299,3 +299,25 @@ def test_a_dispatch_value_evaluates_the_receiver_once_and_picks_its_case() -> No
                      print_(value, text(" "), compare("==", arm, comp("right_arm")), line=2))
     _, out = run(prog)
     assert out == "[0.000 s] 2 true\n"
+
+
+@given(st.lists(st.integers(0, 3), min_size=3, max_size=3), st.integers(0, 4))
+def test_together_steps_are_simultaneous_and_in_order(delays: list[int], steps: int) -> None:
+    """Whatever each component did before, step k of a together block starts and ends at
+    one time for all, after step k - 1 (B4)."""
+    names = ("left_arm", "right_arm", "left_gripper")
+    target = {"left_arm": ARM1, "right_arm": ARM1, "left_gripper": jv(0.01)}
+    before = [R.move(c, target[c], 1) for c, n in zip(names, delays, strict=True)
+              for _ in range(n)]
+    inside = [R.move(c, target[c], 10 + k) for k in range(steps) for c in reversed(names)]
+    result, _ = run(R.program(*before, together(names, *inside, line=5)))
+    motions = [m for m in result.trace.motions if m.step is not None]  # type: ignore
+    assert len(motions) == 3 * steps
+    ends = []
+    for k in range(1, steps + 1):
+        members = [m for m in motions if m.step == k]
+        assert sorted(m.component for m in members) == sorted(names)
+        assert len({(m.start, m.end) for m in members}) == 1
+        ends.append(members[0].end)
+        assert members[0].start >= (max(delays) if k == 1 else ends[-2])
+    assert ends == sorted(ends)
