@@ -5,8 +5,9 @@
   whose listed components' motions wait for the block's end to be placed step by step (B4).
 - The program clock (B6) starts at 0; a getter or `locate` sets it to when what it waits for
   has finished; a motion issued at clock c starts no earlier than c; `print` stamps it.
-- Settings (B6) per component: `setSpeed` (scales `model` durations), `setMaxForce`,
-  `setTool` (per chain: the TCP link, so groups containing the chain share it).
+- Settings (B6) per component: `setSpeed` (passed to the planner, which scales the `model`
+  durations), `setMaxForce` (kept; the trace model does not model forces, B5), `setTool`
+  (per chain: the TCP link, so groups containing the chain share it).
 - The world (B5, `scene.Scene`): a gripper's closing motion grasps at its end, an opening
   one releases at its start; objects attached to a gripper follow its chain's TCP at the end
   of every motion of that chain; `contactMove` records `contact` or `no-contact`.
@@ -54,9 +55,6 @@ from rdsl.ir import transformation as tf
 from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
 from rdsl.ir.program import Loc, MotionKind, Program
 from rdsl.ir.vectors import CVectorValue, JVectorValue
-
-DEFAULT_MAX_FORCE = 5.0  # newtons (B3: the initial `setMaxForce` value)
-
 
 @attrs.define
 class Pending:
