@@ -56,6 +56,7 @@ from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
 from rdsl.ir.program import Loc, MotionKind, Program
 from rdsl.ir.vectors import CVectorValue, JVectorValue
 
+
 @attrs.define
 class Pending:
     """A planned motion waiting to be placed: `id` is its issue number, `kind` its trace
