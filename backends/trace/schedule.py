@@ -45,7 +45,7 @@ class ScheduleState:
 
 
 def _latest(done: Iterable[Done], default: float) -> float:
-    return max((end for _, end in done), default=default)
+    return max([default, *(end for _, end in done)])  # `default` is a lower bound (not_before)
 
 
 def waits_for(state: ScheduleState, component: str, joints: Iterable[str]) -> frozenset[Done]:
