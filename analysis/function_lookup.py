@@ -614,9 +614,16 @@ def _not_found(root: Compilation, call: Call, args: tuple[str, ...]) -> Diagnost
                          f"declare {call.name} on {receiver}, or on each of its members")
     names = available_names(root, receiver)
     if call.name in names:
+        if receiver is None and call.name == "locate" and len(args) == 1 \
+                and all(isinstance(f, PredefinedFunc) for f in names[call.name]):
+            return error(call.span, "locate-not-object",
+                         f"locate takes an Object, found {args[0]}",
+                         "an Object is a variable initialised by box, cylinder, fixedBox or "
+                         "fixedCylinder (B5)")
         return error(call.span, "no-matching-overload",
                      f"no '{call.name}' {where} takes ({', '.join(args)})",
-                     f"candidates: {_listing(names[call.name])}")
+                     f"candidates: {_listing(names[call.name])}",
+                     *_argument_notes(root, names[call.name], args))
     notes = []
     close = diagnostics_.did_you_mean(call.name, names)
     elsewhere = sorted({r for r, by_name in function_table(root).items()
@@ -657,3 +664,27 @@ def _component_kind_problem(root: Compilation, call: Call,
                          f"'{call.name}' asks a gripper, and {', '.join(lacking)} is not one",
                          f"the grippers of {model.name} are: {', '.join(sorted(grippers))}")
     return None
+
+
+def _argument_notes(root: Compilation, candidates: Iterable[FuncDecl],
+                    args: tuple[str, ...]) -> tuple[str, ...]:
+    """With one candidate of the call's arity, why the first unfitting argument does not
+    fit it, naming both types when they are components or typed JVectors (B2)."""
+    same_arity = [f for f in candidates if len(signature(f)[2]) == len(args)
+                  and predefined_.variadic_minimum(f) is None]
+    if len(same_arity) != 1:
+        return ()
+    params = signature(same_arity[0])[2]
+    for index, (param, arg) in enumerate(zip(params, args, strict=True)):
+        if component_types_.converts(root, param, arg):
+            continue
+        if component_types_.is_component_type(param) \
+                and component_types_.is_component_type(arg):
+            return (f"argument {index + 1} is {arg}, which is not {param} and does not "
+                    f"inherit from it",)
+        of_param = component_types_.jvector_component(param)
+        of_arg = component_types_.jvector_component(arg)
+        if of_param is not None and of_arg is not None:
+            return (f"argument {index + 1} is a JVector for {of_arg}, not one for {of_param}",)
+        return ()
+    return ()

@@ -4,7 +4,9 @@
   assignment, a return value, an argument) must have one value per joint of C
   (`jvector-length`, the Part A code for the same mistake at `C.moveTo`).
 - `C.moveTo` takes `JVector<C>`: a `JVector<A>` fits only when C is A or inherits from A;
-  any other is `jvector-component-mismatch`, naming both components.
+  any other is `jvector-component-mismatch`, naming both components. On a component value
+  of static type X (`other.moveTo(<...>)`), a JVector of known length must fit X's joints
+  (`jvector-length`; a concrete receiver is joint_targets.py's).
 
 (Plain `JVector` is the supertype of every `JVector<C>`: its length is checked where it is
 used, by joint_targets.py at `C.moveTo`.)
@@ -83,3 +85,23 @@ def _component_mismatch_problem(call: Call) -> Diagnostic:
                  f"{component}.moveTo takes a JVector for {component}, found a JVector for "
                  f"{of}",
                  f"a JVector<{of}> fits only {of} and the components that inherit from it")
+
+
+def _value_receiver_length(call: Call) -> bool:
+    receiver = receivers_.call_receiver(call)
+    if receiver is None or not receiver.is_value or _moved_component(call) is None \
+            or len(call.arg_list) != 1:
+        return False
+    length = types_.jvector_length(call.arg_list[0])
+    joints = types_.joint_count(call, receiver.component)
+    return length is not None and joints is not None and length != joints
+
+
+@aspect.contribute("problems", on=Call, when=_value_receiver_length)
+def _value_receiver_length_problem(call: Call) -> Diagnostic:
+    receiver = receivers_.call_receiver(call)
+    assert receiver is not None
+    return error(span_of(call.arg_list[0]), "jvector-length",
+                 f"a JVector for {receiver.component} has "
+                 f"{types_.joint_count(call, receiver.component)} values (one per joint), "
+                 f"found {types_.jvector_length(call.arg_list[0])}")

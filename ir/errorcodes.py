@@ -207,6 +207,8 @@ ABSTRACT_CONCRETE = _code(
 NEEDS_CHAIN = _code(
     "needs-chain", "a function that needs a tool centre point called on a component that is "
     "not a chain", "static")
+LOCATE_NOT_OBJECT = _code(
+    "locate-not-object", "`locate` of something that is not an Object", "static")
 NEEDS_GRIPPER = _code(
     "needs-gripper", "`holding` called on a component that is not a gripper", "static")
 
