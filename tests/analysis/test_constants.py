@@ -196,3 +196,42 @@ def test_huge_numbers_are_left_to_the_run_time_without_raising(source: str) -> N
 def test_ints_up_to_the_limit_fold() -> None:
     assert value_of(f"int probe = {constants.INT_LIMIT}\n") == constants.INT_LIMIT
     assert value_of(f"int probe = -{constants.INT_LIMIT} - 1\n") is None
+
+
+# --- Part B (B2): bools, comparisons, logic, fields, Pose, directions, components ---------
+
+
+@pytest.mark.parametrize(("expr", "expected"), [
+    ("true", True), ("!true", False), ("1 < 2", True), ("2 <= 2.0", True), ("3 > 4", False),
+    ("1 == 1.0", True), ("true != false", True), ("true && false", False),
+    ("false || !false", True), ("left_arm == left_arm", True),
+    ("left_arm != right_arm", True)])
+def test_bools_fold(expr: str, expected: bool) -> None:
+    assert value_of(f"bool probe = {expr}\n") is expected
+
+
+def test_logic_folds_where_the_left_operand_decides_as_the_run_time_short_circuits() -> None:
+    assert value_of("bool probe = false && left_arm.contact()\n") is False
+    assert value_of("bool probe = true || left_arm.contact()\n") is True
+    assert value_of("bool probe = true && left_arm.contact()\n") is None
+
+
+def test_fields_pose_and_directions_fold() -> None:
+    assert value_of("float probe = [0.1, 0.2, 0.3, 10, 20, 30].pitch\n") == 20.0
+    assert value_of("CVector probe = 5 cm * down + left\n") == CVectorValue(
+        (0.0, 1.0, -0.05, 0.0, 0.0, 0.0))
+    assert value_of("CVector up = [1, 1, 1, 0, 0, 0]\nCVector probe = up\n") == CVectorValue(
+        (1.0, 1.0, 1.0, 0.0, 0.0, 0.0))
+    pose = value_of("Transformation probe = Pose [0.1, 0, 0, 0, 0, 90]\n")
+    assert isinstance(pose, tf.Transformation)
+    moved = tf.apply_cvector(pose, CVectorValue((0.1, 0.0, 0.0, 0.0, 0.0, 0.0)))
+    assert moved.values == pytest.approx((0.1, 0.1, 0.0, 0.0, 0.0, 90.0), abs=1e-12)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.integers(-5, 5), st.floats(-5, 5, allow_nan=False).map(lambda x: round(x, 3)),
+       st.sampled_from(["<", "<=", ">", ">=", "==", "!="]))
+def test_comparisons_fold_like_python(a: int, b: float, op: str) -> None:
+    expected = {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b, "==": a == b,
+                "!=": a != b}[op]
+    assert value_of(f"bool probe = {a} {op} {b!r}\n") is expected
