@@ -60,7 +60,16 @@ from rdsl.analysis import receivers as receivers_
 from rdsl.analysis import types as types_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
-from rdsl.ast_spec.rdsl_nodes import Call, Compilation, CompUse, FuncDecl, PredefinedFunc, Sync
+from rdsl.ast_spec.rdsl_nodes import (
+    Call,
+    Compilation,
+    CompUse,
+    Follows,
+    FuncDecl,
+    PredefinedFunc,
+    Sync,
+    Together,
+)
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 
 aspect = Aspect(__name__)
@@ -479,7 +488,7 @@ def _abstract_receiver(root: Compilation, use: CompUse, role: str) -> Diagnostic
 
 
 def _is_abstract_sync_member(use: CompUse) -> bool:
-    if not isinstance(components_.context_of(use), Sync):
+    if not isinstance(components_.context_of(use), Sync | Follows | Together):
         return False
     component = components_.component_of(use)
     return component is not None and not component.is_concrete \
@@ -488,7 +497,10 @@ def _is_abstract_sync_member(use: CompUse) -> bool:
 
 @aspect.contribute("problems", on=CompUse, when=_is_abstract_sync_member)
 def _abstract_sync_member(use: CompUse) -> Diagnostic:
-    return _abstract_receiver(components_.compilation_of(use), use, "in a sync")
+    context = components_.context_of(use)
+    role = "in a follows" if isinstance(context, Follows) else \
+        "in a together" if isinstance(context, Together) else "in a sync"
+    return _abstract_receiver(components_.compilation_of(use), use, role)
 
 
 # ---------------------------------------------------------------- per-member checks
