@@ -60,7 +60,16 @@ from rdsl.analysis import receivers as receivers_
 from rdsl.analysis import types as types_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
-from rdsl.ast_spec.rdsl_nodes import Call, Compilation, CompUse, FuncDecl, PredefinedFunc, Sync
+from rdsl.ast_spec.rdsl_nodes import (
+    Call,
+    Compilation,
+    CompUse,
+    Follows,
+    FuncDecl,
+    PredefinedFunc,
+    Sync,
+    Together,
+)
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 
 aspect = Aspect(__name__)
@@ -479,7 +488,7 @@ def _abstract_receiver(root: Compilation, use: CompUse, role: str) -> Diagnostic
 
 
 def _is_abstract_sync_member(use: CompUse) -> bool:
-    if not isinstance(components_.context_of(use), Sync):
+    if not isinstance(components_.context_of(use), Sync | Follows | Together):
         return False
     component = components_.component_of(use)
     return component is not None and not component.is_concrete \
@@ -488,7 +497,10 @@ def _is_abstract_sync_member(use: CompUse) -> bool:
 
 @aspect.contribute("problems", on=CompUse, when=_is_abstract_sync_member)
 def _abstract_sync_member(use: CompUse) -> Diagnostic:
-    return _abstract_receiver(components_.compilation_of(use), use, "in a sync")
+    context = components_.context_of(use)
+    role = "in a follows" if isinstance(context, Follows) else \
+        "in a together" if isinstance(context, Together) else "in a sync"
+    return _abstract_receiver(components_.compilation_of(use), use, role)
 
 
 # ---------------------------------------------------------------- per-member checks
@@ -614,9 +626,16 @@ def _not_found(root: Compilation, call: Call, args: tuple[str, ...]) -> Diagnost
                          f"declare {call.name} on {receiver}, or on each of its members")
     names = available_names(root, receiver)
     if call.name in names:
+        if receiver is None and call.name == "locate" and len(args) == 1 \
+                and all(isinstance(f, PredefinedFunc) for f in names[call.name]):
+            return error(call.span, "locate-not-object",
+                         f"locate takes an Object, found {args[0]}",
+                         "an Object is a variable initialised by box, cylinder, fixedBox or "
+                         "fixedCylinder (B5)")
         return error(call.span, "no-matching-overload",
                      f"no '{call.name}' {where} takes ({', '.join(args)})",
-                     f"candidates: {_listing(names[call.name])}")
+                     f"candidates: {_listing(names[call.name])}",
+                     *_argument_notes(root, names[call.name], args))
     notes = []
     close = diagnostics_.did_you_mean(call.name, names)
     elsewhere = sorted({r for r, by_name in function_table(root).items()
@@ -657,3 +676,27 @@ def _component_kind_problem(root: Compilation, call: Call,
                          f"'{call.name}' asks a gripper, and {', '.join(lacking)} is not one",
                          f"the grippers of {model.name} are: {', '.join(sorted(grippers))}")
     return None
+
+
+def _argument_notes(root: Compilation, candidates: Iterable[FuncDecl],
+                    args: tuple[str, ...]) -> tuple[str, ...]:
+    """With one candidate of the call's arity, why the first unfitting argument does not
+    fit it, naming both types when they are components or typed JVectors (B2)."""
+    same_arity = [f for f in candidates if len(signature(f)[2]) == len(args)
+                  and predefined_.variadic_minimum(f) is None]
+    if len(same_arity) != 1:
+        return ()
+    params = signature(same_arity[0])[2]
+    for index, (param, arg) in enumerate(zip(params, args, strict=True)):
+        if component_types_.converts(root, param, arg):
+            continue
+        if component_types_.is_component_type(param) \
+                and component_types_.is_component_type(arg):
+            return (f"argument {index + 1} is {arg}, which is not {param} and does not "
+                    f"inherit from it",)
+        of_param = component_types_.jvector_component(param)
+        of_arg = component_types_.jvector_component(arg)
+        if of_param is not None and of_arg is not None:
+            return (f"argument {index + 1} is a JVector for {of_arg}, not one for {of_param}",)
+        return ()
+    return ()
