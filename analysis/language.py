@@ -20,16 +20,20 @@ def language() -> Language:
     """The woven rdsl language (idempotent: the weave happens on the first call)."""
     from rdsl.analysis import (
         components,
+        coordination,
         constants,
         definite_assignment,
         diagnostics,
         function_lookup,
         joint_targets,
+        motions,
         name_binding,
+        objects,
         placement,
         predefined,
         reach,
         robot,
+        settings,
         types,
         units,
     )
@@ -49,6 +53,11 @@ def language() -> Language:
         joint_targets,
         reach,
         definite_assignment,
+        # Part B checks that are not types (issue 11)
+        motions,
+        coordination,
+        objects,
+        settings,
     )
 
 

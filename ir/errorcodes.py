@@ -162,6 +162,42 @@ JVECTOR_LENGTH_MISMATCH = _code(
 NEGATIVE_REPEAT_COUNT = _code(
     "negative-repeat-count", "`repeat (n)` with n < 0", "static")
 
+# coordinated motion, world objects and settings (Part B, issue 11)
+FOLLOWER_MOVED = _code(
+    "follower-moved", "a motion of the follower (or of a component sharing its joints) "
+    "inside its `follows` block", "static")
+FOLLOWS_ITSELF = _code("follows-itself", "`S follows S`: a component follows itself", "static")
+FOLLOWS_NOT_CHAIN = _code(
+    "follows-not-chain", "a member of `follows` is not a chain (it has no TCP)", "static")
+FOLLOWS_SHARED_JOINTS = _code(
+    "follows-shared-joints", "the follower and the master of `follows` share joints", "static")
+TOGETHER_MOTION_COUNT = _code(
+    "together-motion-count", "the listed components of `together` issue statically different "
+    "numbers of motions in the block", "static")
+GETTER_IN_TOGETHER = _code(
+    "getter-in-together", "a getter or `locate` inside a `together` block", "static")
+DUPLICATE_MEMBER = _code(
+    "duplicate-member", "a component listed twice in `together` (error) or `sync` (warning)",
+    "static")
+OBJECT_NOT_TOP_LEVEL = _code(
+    "object-not-top-level", "an Object variable declared inside a block", "static")
+OBJECT_NOT_CONSTRUCTED = _code(
+    "object-not-constructed", "an Object variable without an object constructor as its "
+    "initialiser", "static")
+OBJECT_ARGUMENT_NOT_CONSTANT = _code(
+    "object-argument-not-constant", "an object constructor argument that is not a constant",
+    "static")
+OBJECT_SIZE_NOT_POSITIVE = _code(
+    "object-size-not-positive", "an object size (extent, radius, height) <= 0", "static")
+OBJECT_ASSIGNED = _code("object-assigned", "an assignment to an Object variable", "static")
+OBJECT_CONSTRUCTOR_MISPLACED = _code(
+    "object-constructor-misplaced", "an object constructor that is not the initialiser of an "
+    "Object variable", "static")
+SPEED_OUT_OF_RANGE = _code(
+    "speed-out-of-range", "`setSpeed(f)` with a constant f outside 0 < f <= 1", "static")
+FORCE_NOT_POSITIVE = _code(
+    "force-not-positive", "`setMaxForce` or a `contactMove` force <= 0 (constant)", "static")
+
 # syntax
 SYNTAX_ERROR = _code("syntax-error", "the text does not follow the grammar", "static")
 TAB_INDENT = _code("tab-indent", "a tab in the indentation of a line", "static")
