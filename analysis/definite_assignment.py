@@ -24,29 +24,44 @@ in that unit, in program order; `read_before_value(use)` for one use;
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
+from typing import Literal
 
 import attrs
+import networkx as nx
 
+from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
+from rdsl.analysis import function_lookup as function_lookup_
+from rdsl.analysis import motions as motions_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
 from rdsl.analysis.diagnostics import span_of
+from rdsl.analysis.placement import is_top_level
 from rdsl.aspects import Aspect
-from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.rdsl_nodes import (
     Assign,
+    Block,
+    BoolLit,
+    Call,
     CallStmt,
+    Compilation,
+    Expr,
+    Follows,
     FuncDecl,
+    If,
     Param,
+    PredefinedFunc,
     Program,
     Repeat,
     Return,
     Stmt,
-    Sync,
+    Together,
     TransformBlock,
     VarDecl,
     VarUse,
+    While,
 )
 from rdsl.ast_spec.source import Diagnostic, error
 
@@ -72,26 +87,77 @@ def body_surely_runs(repeat: Repeat) -> bool:
 @attrs.define
 class _Frame:
     """A statement list being walked: its statements, the next index, how many entries the
-    trail of assignments had when the list was entered, and whether the list surely runs
-    (`merge`: its assignments count after it; otherwise they are undone on leaving it)."""
+    trail of assignments had when the list was entered, what leaving it does with the
+    assignments made in it (`merge`: they count after it, the list surely ran; `discard`:
+    undone, it may not have run; `branch`: handed to `owner`, the `if` it is a branch of,
+    then undone), and whether it runs exactly once whenever the unit's statement around it
+    does (`sure`: not inside a condition or a loop)."""
 
     statements: list[Stmt]
     index: int
     mark: int
-    merge: bool
+    mode: Literal["merge", "discard", "branch"]
+    sure: bool
+    owner: _IfFrame | None = None
 
 
-def _walk_unit(statements: Iterable[Stmt]) -> list[VarUse]:
+@attrs.define
+class _IfFrame:
+    """An `if` being walked: its branch blocks, the next one, what each walked branch
+    assigned, and whether the branches cover every case (there is an `else`)."""
+
+    branches: list[Block]
+    index: int
+    results: list[set[VarDecl]]
+    complete: bool
+
+
+def _branches(stmt: If) -> tuple[list[Block], bool]:
+    """The blocks of an `if` (then, else) and whether it has an else part. An `else if`
+    is an else block holding the rest of the chain, walked as a nested `if`."""
+    blocks = [stmt.then]
+    if stmt.else_ is not None:
+        blocks.append(stmt.else_)
+    return blocks, stmt.else_ is not None
+
+
+def _body_surely_runs(stmt: Repeat | While) -> bool:
+    if isinstance(stmt, Repeat):
+        return body_surely_runs(stmt)
+    if isinstance(stmt.cond, BoolLit):
+        return stmt.cond.value  # `while true`: nothing after it runs
+    return constants_.const_value(stmt.cond) is True
+
+
+def _own_expressions(stmt: Stmt) -> list[Node]:
+    """The expressions of a statement itself, not of the blocks it holds (nor the target of
+    an assignment: it is written, not read)."""
+    if isinstance(stmt, Assign):
+        return [stmt.expr]
+    found: list[Node] = []
+    for child in stmt.children():
+        nodes = child.children() if isinstance(child, List | Opt) else (child,)
+        found.extend(n for n in nodes if isinstance(n, Expr))
+    return found
+
+
+def _walk_unit(statements: Iterable[Stmt],
+               early: list[EarlyGlobalRead] | None = None) -> list[VarUse]:
     """The reads before a value in one flow unit, in one pass: the variables assigned so
     far are one set plus a trail of the additions, so leaving a block that may not run
     undoes its additions in time proportional to them (linear overall; iterative, so deep
-    nesting is fine)."""
+    nesting is fine). With `early` (the top level), also the calls that surely read a
+    global before it has a value (`global_reads`), appended to it."""
     found: list[VarUse] = []
     tracked: set[VarDecl] = set()
     """The variables of this unit declared without initialiser."""
     assigned: set[VarDecl] = set()
     trail: list[VarDecl] = []
-    stack = [_Frame(list(statements), 0, 0, True)]
+    declared: set[VarDecl] = set()
+    """(Top level) the globals whose declaration has run."""
+    maybe_assigned: set[VarDecl] = set()
+    """(Top level) the variables some statement walked so far may have assigned."""
+    stack: list[_Frame | _IfFrame] = [_Frame(list(statements), 0, 0, "merge", True)]
 
     def check(expr: Node | None) -> None:
         if not tracked:
@@ -102,49 +168,288 @@ def _walk_unit(statements: Iterable[Stmt]) -> list[VarUse]:
                     and declaration not in assigned):
                 found.append(use)
 
-    def enter(body: list[Stmt], surely_runs: bool) -> None:
-        stack.append(_Frame(body, 0, len(trail), surely_runs))
+    def assign(target: VarDecl) -> None:
+        if target not in assigned:
+            assigned.add(target)
+            trail.append(target)
+
+    def check_calls(stmt: Stmt, sure: bool) -> None:
+        if early is None:
+            return
+        calls = [c for e in _own_expressions(stmt) for c in e.walk() if isinstance(c, Call)]
+        effects = [global_effects_of_call(c) for c in calls]
+        if sure:
+            for index, (call, (reads, _)) in enumerate(zip(calls, effects, strict=True)):
+                others = set().union(*(may for i, (_, may) in enumerate(effects)
+                                       if i != index))
+                for decl, use in reads.items():
+                    if decl not in declared:
+                        early.append(EarlyGlobalRead(call, decl, use, "declaration"))
+                    elif decl.init is None and decl not in maybe_assigned | others:
+                        early.append(EarlyGlobalRead(call, decl, use, "value"))
+        for _, may in effects:
+            maybe_assigned.update(may)
 
     while stack:
         frame = stack[-1]
+        if isinstance(frame, _IfFrame):
+            if frame.index < len(frame.branches):
+                block = frame.branches[frame.index]
+                frame.index += 1
+                stack.append(_Frame(list(block.stmt_list), 0, len(trail), "branch", False,
+                                    frame))
+                continue
+            stack.pop()
+            if frame.complete and frame.results:
+                for target in set.intersection(*frame.results):
+                    assign(target)
+            continue
         if frame.index >= len(frame.statements):
             stack.pop()
-            if not frame.merge:
+            if frame.mode == "branch" and frame.owner is not None:
+                frame.owner.results.append(set(trail[frame.mark:]))
+            if frame.mode != "merge":
                 while len(trail) > frame.mark:
                     assigned.discard(trail.pop())
             continue
         stmt = frame.statements[frame.index]
         frame.index += 1
+        sure = frame.sure
         if isinstance(stmt, VarDecl):
             check(stmt.init)
+            check_calls(stmt, sure)
             if stmt.init is None:
                 tracked.add(stmt)
+            if early is not None and is_top_level(stmt):
+                declared.add(stmt)
         elif isinstance(stmt, Assign):
             check(stmt.expr)
-            target = name_binding_.decl(stmt.target)
-            if isinstance(target, VarDecl) and target not in assigned:
-                assigned.add(target)
-                trail.append(target)
-        elif isinstance(stmt, CallStmt):
-            check(stmt.call)
-        elif isinstance(stmt, Return):
-            check(stmt.expr)
-        elif isinstance(stmt, Repeat):
-            check(stmt.count)
-            enter(list(stmt.body.stmt_list), body_surely_runs(stmt))
+            check_calls(stmt, sure)
+            written = name_binding_.decl(stmt.target)
+            if isinstance(written, VarDecl):
+                assign(written)
+                maybe_assigned.add(written)
+        elif isinstance(stmt, CallStmt | Return):
+            check(stmt.call if isinstance(stmt, CallStmt) else stmt.expr)
+            check_calls(stmt, sure)
+        elif isinstance(stmt, Repeat | While):
+            check(stmt.count if isinstance(stmt, Repeat) else stmt.cond)
+            check_calls(stmt, sure)
+            surely = _body_surely_runs(stmt)
+            stack.append(_Frame(list(stmt.body.stmt_list), 0, len(trail),
+                                "merge" if surely else "discard", False))
+        elif isinstance(stmt, If):
+            check(stmt.cond)
+            check_calls(stmt, sure)
+            blocks, complete = _branches(stmt)
+            stack.append(_IfFrame(blocks, 0, [], complete))
         elif isinstance(stmt, TransformBlock):
             check(stmt.transform)
-            enter(list(stmt.body.stmt_list), True)
-        elif isinstance(stmt, Sync):
-            pass  # components only
-        # FuncDecl: a unit of its own; IsStmt: no variables.
+            check_calls(stmt, sure)
+            stack.append(_Frame(list(stmt.body.stmt_list), 0, len(trail), "merge", sure))
+        elif isinstance(stmt, Follows | Together):
+            stack.append(_Frame(list(stmt.body.stmt_list), 0, len(trail), "merge", sure))
+        # Sync, SyncAfter, SyncAll, Follows/Together members: components only.
+        # FuncDecl: a unit of its own; IsStmt, AbstractComp, AbstractFunc: no variables.
     return found
+
+
+# ---------------------------------------------------------------- globals read by calls
+
+
+@attrs.frozen
+class EarlyGlobalRead:
+    """A top-level call, outside any condition or loop, that surely reads the global `decl`
+    before it has a value (`use` is the read, in the function the call runs or in one it
+    calls): `why` is "declaration" (the declaration has not run yet) or "value" (declared
+    without initialiser and not assigned by anything before the call)."""
+
+    call: Call
+    decl: VarDecl
+    use: VarUse
+    why: Literal["declaration", "value"]
+
+
+@attrs.frozen
+class GlobalEffects:
+    """What running a function does to the globals: `reads`, the globals it surely reads
+    before it (or a function it calls) assigns them, each with its first such read; `may`,
+    every global it or a function it may call may assign."""
+
+    reads: dict[VarDecl, VarUse]
+    may: frozenset[VarDecl]
+
+
+_NONE = GlobalEffects({}, frozenset())
+
+
+def _is_global(declaration: object) -> bool:
+    return isinstance(declaration, VarDecl) and is_top_level(declaration)
+
+
+def _followed(call: Call) -> FuncDecl | None:
+    """The user function a call statically runs, where it is known: a call without receiver,
+    or one whose receiver names a concrete component (motions.static_component)."""
+    if call.receiver_expr is not None:
+        return None
+    if call.receiver is None:
+        decl = function_lookup_.resolve(call)
+    else:
+        component = motions_.static_component(call.receiver)
+        decl = None if component is None else function_lookup_.dispatch(call, component)
+    return None if decl is None or isinstance(decl, PredefinedFunc) else decl
+
+
+@aspect.syn(Compilation)
+def may_assign(root: Compilation) -> dict[FuncDecl, frozenset[VarDecl]]:
+    """Per user function, every global it may assign, itself or through any function its
+    calls may run (every declaration of the called name: an over-approximation)."""
+    functions = components_.declarations(root).functions
+    by_name: dict[str, list[FuncDecl]] = {}
+    for f in functions:
+        by_name.setdefault(f.name, []).append(f)
+    graph: nx.DiGraph[FuncDecl] = nx.DiGraph()
+    direct: dict[FuncDecl, set[VarDecl]] = {}
+    for f in functions:
+        graph.add_node(f)
+        direct[f] = set()
+        for node in f.body.walk():
+            if isinstance(node, Assign):
+                target = name_binding_.decl(node.target)
+                if _is_global(target):
+                    assert isinstance(target, VarDecl)
+                    direct[f].add(target)
+            elif isinstance(node, Call):
+                for callee in by_name.get(node.name, ()):
+                    graph.add_edge(f, callee)
+    condensed = nx.condensation(graph)
+    members = condensed.graph["mapping"]
+    result_of_part: dict[int, frozenset[VarDecl]] = {}
+    for part in reversed(list(nx.topological_sort(condensed))):
+        found: set[VarDecl] = set()
+        for f in condensed.nodes[part]["members"]:
+            found |= direct[f]
+        for successor in condensed.successors(part):
+            found |= result_of_part[successor]
+        result_of_part[part] = frozenset(found)
+    return {f: result_of_part[members[f]] for f in functions}
+
+
+def _may_of_call(root: Compilation, call: Call) -> frozenset[VarDecl]:
+    table = may_assign(root)
+    found: set[VarDecl] = set()
+    for f in components_.declarations(root).functions:
+        if f.name == call.name:
+            found |= table.get(f, frozenset())
+    return frozenset(found)
+
+
+def _may_in(root: Compilation, node: Node) -> set[VarDecl]:
+    """Every global a block may assign, directly or through its calls."""
+    found: set[VarDecl] = set()
+    for n in node.walk():
+        if isinstance(n, Assign):
+            target = name_binding_.decl(n.target)
+            if _is_global(target):
+                assert isinstance(target, VarDecl)
+                found.add(target)
+        elif isinstance(n, Call):
+            found |= _may_of_call(root, n)
+    return found
+
+
+def _sure_reads(root: Compilation, func: FuncDecl,
+                known: dict[FuncDecl, GlobalEffects]) -> dict[VarDecl, VarUse]:
+    """The globals `func` surely reads before assigning them (see `GlobalEffects`); a call
+    of a function not in `known` (one of the same recursion) contributes no reads."""
+    reads: dict[VarDecl, VarUse] = {}
+    assigned_here: set[VarDecl] = set()
+    stack: list[Iterator[Stmt]] = [iter(func.body.stmt_list)]
+    while stack:
+        stmt = next(stack[-1], None)
+        if stmt is None:
+            stack.pop()
+            continue
+        expressions = _own_expressions(stmt)
+        calls = [c for e in expressions for c in e.walk() if isinstance(c, Call)]
+        for call in calls:
+            target = _followed(call)
+            if target is not None and target in known:
+                for decl, use in known[target].reads.items():
+                    if decl not in assigned_here:
+                        reads.setdefault(decl, use)
+        for call in calls:
+            assigned_here |= _may_of_call(root, call)
+        for e in expressions:
+            for use in _reads(e):
+                declaration = name_binding_.decl(use)
+                if _is_global(declaration) and declaration not in assigned_here:
+                    assert isinstance(declaration, VarDecl)
+                    reads.setdefault(declaration, use)
+        if isinstance(stmt, Assign):
+            written = name_binding_.decl(stmt.target)
+            if _is_global(written):
+                assert isinstance(written, VarDecl)
+                assigned_here.add(written)
+        elif isinstance(stmt, TransformBlock | Follows | Together) or (
+                isinstance(stmt, Repeat) and body_surely_runs(stmt)):
+            stack.append(iter(stmt.body.stmt_list))
+        elif isinstance(stmt, Repeat | While | If):
+            assigned_here |= _may_in(root, stmt)  # may or may not run
+    return reads
+
+
+@aspect.syn(Compilation)
+def global_effects(root: Compilation) -> dict[FuncDecl, GlobalEffects]:
+    """`GlobalEffects` of every user function, callees before callers (the graph of the
+    calls `_followed` knows)."""
+    functions = components_.declarations(root).functions
+    graph: nx.DiGraph[FuncDecl] = nx.DiGraph()
+    graph.add_nodes_from(functions)
+    for f in functions:
+        for node in f.body.walk():
+            if isinstance(node, Call):
+                callee = _followed(node)
+                if callee is not None:
+                    graph.add_edge(f, callee)
+    condensed = nx.condensation(graph)
+    table = may_assign(root)
+    known: dict[FuncDecl, GlobalEffects] = {}
+    for part in reversed(list(nx.topological_sort(condensed))):
+        for f in condensed.nodes[part]["members"]:
+            known[f] = GlobalEffects(_sure_reads(root, f, known), table.get(f, frozenset()))
+    return known
+
+
+def global_effects_of_call(call: Call) -> tuple[dict[VarDecl, VarUse], frozenset[VarDecl]]:
+    """What a call does to the globals: the globals it surely reads before a value (empty
+    where its function is not known statically) and those it may assign."""
+    root = components_.compilation_of(call)
+    target = _followed(call)
+    if target is not None:
+        effects = global_effects(root).get(target, _NONE)
+        return effects.reads, effects.may
+    return {}, _may_of_call(root, call)
+
+
+@aspect.syn(Program)
+def top_level_walk(program: Program) -> tuple[tuple[VarUse, ...], tuple[EarlyGlobalRead, ...]]:
+    """One walk of the top level: its reads before a value, and its early global reads."""
+    early: list[EarlyGlobalRead] = []
+    reads = _walk_unit(program.stmt_list, early)
+    return tuple(reads), tuple(early)
+
+
+def early_global_reads(program: Program) -> tuple[EarlyGlobalRead, ...]:
+    """The top-level calls, outside any condition or loop, that surely read a global before
+    it has a value (A8: "statically where it can be decided")."""
+    return top_level_walk(program)[1]
 
 
 @aspect.syn(Program)
 def top_level_unassigned_reads(program: Program) -> tuple[VarUse, ...]:
     """The reads before a value among the top-level statements and their blocks."""
-    return tuple(_walk_unit(program.stmt_list))
+    return top_level_walk(program)[0]
 
 
 @aspect.syn(FuncDecl)
@@ -192,6 +497,33 @@ def _problem(use: VarUse) -> Diagnostic:
 @aspect.contribute("problems", on=Program, each=True)
 def _top_level_problems(program: Program) -> list[Diagnostic]:
     return [_problem(u) for u in top_level_unassigned_reads(program)]
+
+
+def _call_text(call: Call) -> str:
+    receiver = f"{call.receiver.name}." if call.receiver is not None else ""
+    return f"{receiver}{call.name}(...)"
+
+
+def _early_problem(early: EarlyGlobalRead) -> Diagnostic:
+    decl, use = early.decl, early.use
+    function = placement_.enclosing_function(use)
+    reader = f"'{function.name}' reads it" if function is not None else "it is read"
+    at = f" at line {use.span.line}" if use.span is not None else ""
+    line = f"line {decl.span.line}" if decl.span is not None else "its declaration"
+    if early.why == "declaration":
+        why = f"'{decl.name}' is declared at {line}, after this call"
+    else:
+        why = (f"'{decl.name}' is declared without an initialiser at {line} and nothing "
+               "before this call assigns it")
+    return error(span_of(early.call), "read-before-assignment",
+                 f"call '{_call_text(early.call)}' reads global variable '{decl.name}' "
+                 "before it has a value",
+                 f"{why}; {reader}{at}")
+
+
+@aspect.contribute("problems", on=Program, each=True)
+def _early_global_problems(program: Program) -> list[Diagnostic]:
+    return [_early_problem(e) for e in early_global_reads(program)]
 
 
 @aspect.contribute("problems", on=FuncDecl, each=True)

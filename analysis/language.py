@@ -20,8 +20,8 @@ def language() -> Language:
     """The woven rdsl language (idempotent: the weave happens on the first call)."""
     from rdsl.analysis import (
         components,
-        coordination,
         constants,
+        coordination,
         definite_assignment,
         diagnostics,
         function_lookup,

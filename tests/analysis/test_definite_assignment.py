@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 from rdsl.analysis import definite_assignment
 from rdsl.ast_spec.rdsl_nodes import Repeat, VarUse
-from tests.analysis.helpers import checked
+from tests.analysis.helpers import analysed, checked
 
 
 def unassigned_lines(source: str) -> list[int]:
@@ -72,12 +72,61 @@ def test_function_bodies_are_analysed_on_their_own() -> None:
     assert unassigned_lines(source) == [3]
 
 
-def test_a_global_read_in_a_function_is_left_to_the_run_time() -> None:
-    root, diagnostics = checked("float g\nvoid f()\n    float r = g\nf()\ng = 1\n")
+def test_a_global_read_in_a_function_called_in_a_loop_is_left_to_the_run_time() -> None:
+    root, diagnostics = checked("float g\nvoid f()\n    float r = g\nrepeat (1)\n    f()\n"
+                                "g = 1\n")
     assert diagnostics == []
     (use,) = [u for u in root.walk() if isinstance(u, VarUse) and u.name == "g"
               and u.span is not None and u.span.line == 3]
     assert not definite_assignment.read_before_value(use)
+    assert definite_assignment.checked_at_run_time(use)
+
+
+def early_reads(source: str) -> list[tuple[int, str]]:
+    """(line, message) of the static `read-before-assignment` errors at calls."""
+    _, diagnostics = checked(source)
+    assert all(d.code == "read-before-assignment" for d in diagnostics), diagnostics
+    return [(d.span.line, d.message) for d in diagnostics if d.message.startswith("call ")]
+
+
+def test_a_top_level_call_that_reads_an_unassigned_global_is_a_static_error() -> None:
+    source = ("float g\nvoid f()\n    float r = g\nf()\ng = 1\n")
+    _, diagnostics = checked(source)
+    (d,) = diagnostics
+    assert (d.code, d.span.line, d.span.col) == ("read-before-assignment", 4, 1)
+    assert d.message == "call 'f(...)' reads global variable 'g' before it has a value"
+    assert d.notes == ("'g' is declared without an initialiser at line 1 and nothing before "
+                       "this call assigns it; 'f' reads it at line 3",)
+
+
+def test_a_call_before_the_declaration_of_a_global_it_reads_is_a_static_error() -> None:
+    source = ("go()\nCVector home = [0.4, 0.2, 0.25, 180, 0, 90]\nvoid go()\n"
+              "    left_arm.moveTo(home)\n")
+    _, diagnostics = checked(source)
+    (d,) = diagnostics
+    assert d.span.line == 1 and "declared at line 2, after this call" in d.notes[0]
+
+
+def test_reads_through_calls_count_and_the_callees_assignments_too() -> None:
+    reader = "void show()\n    float r = g\nvoid via()\n    show()\n"
+    assert early_reads("float g\n" + reader + "via()\n") == [
+        (6, "call 'via(...)' reads global variable 'g' before it has a value")]
+    setter = "void set()\n    g = 2\nvoid both()\n    set()\n    show()\n"
+    assert early_reads("float g\n" + reader + setter + "both()\n") == []
+    assert early_reads("float g\n" + reader + setter + "set()\nvia()\n") == []
+
+
+def test_only_reads_that_surely_happen_count() -> None:
+    guarded = "float g\nint n = 1\nn = 2\nvoid f()\n    repeat (n)\n        float r = g\nf()\n"
+    assert early_reads(guarded) == []
+    looped = "float g\nvoid f()\n    repeat (2)\n        float r = g\nf()\n"
+    assert [line for line, _ in early_reads(looped)] == [5]
+
+
+def test_calls_on_concrete_receivers_are_followed_and_recursion_ends() -> None:
+    source = ("CVector p\nvoid left_arm.go()\n    left_arm.moveTo(p)\n    left_arm.go()\n"
+              "left_arm.go()\n")
+    assert [line for line, _ in early_reads(source)] == [5]
 
 
 def test_read_before_value_marks_exactly_the_reported_uses() -> None:
@@ -194,3 +243,129 @@ def test_checked_at_run_time_marks_globals_read_in_functions_only() -> None:
     marked = {(u.name, u.span.line) for u in root.walk() if isinstance(u, VarUse)
               and u.span is not None and definite_assignment.checked_at_run_time(u)}
     assert marked == {("g", 3)}
+
+
+# ---------------------------------------------------------------- Part B: if and while
+# Until the Part B analyses are complete (analysis/part_b_pending.py), `rdsl check` reports
+# only `part-b-not-yet` for these programs: the attribute is tested on the analysed tree.
+
+
+def unassigned_in_part_b(source: str) -> list[int]:
+    root = analysed(source)
+    return [u.span.line for u in definite_assignment.unassigned_reads(root.program)
+            if u.span is not None]
+
+
+CONDITION = "bool b = true\nb = false\n"
+
+
+def test_after_an_if_a_variable_is_assigned_only_when_every_branch_and_an_else_assign() -> None:
+    assert unassigned_in_part_b(CONDITION + "float x\nif b\n    x = 1\nfloat y = x\n") == [6]
+    assert unassigned_in_part_b(
+        CONDITION + "float x\nif b\n    x = 1\nelse\n    x = 2\nfloat y = x\n") == []
+    assert unassigned_in_part_b(
+        CONDITION + "float x\nif b\n    x = 1\nelse if b\n    x = 2\nfloat y = x\n") == [8]
+    assert unassigned_in_part_b(
+        CONDITION + "float x\nif b\n    x = 1\nelse if b\n    x = 2\nelse\n    x = 3\n"
+        "float y = x\n") == []
+    assert unassigned_in_part_b(
+        CONDITION + "float x\nif b\n    x = 1\nelse\n    float z = x\n") == [7]
+
+
+def test_a_while_body_may_not_run() -> None:
+    assert unassigned_in_part_b(CONDITION + "float x\nwhile b\n    x = 1\nfloat y = x\n") == [6]
+    assert unassigned_in_part_b(CONDITION + "float x\nwhile x > 1\n    x = 1\n") == [4]
+    assert unassigned_in_part_b("float x\nwhile true\n    x = 1\nfloat y = x\n") == []
+
+
+def test_follows_and_together_blocks_run_once() -> None:
+    assert unassigned_in_part_b("float x\nleft_arm follows right_arm\n    x = 1\n"
+                                "float y = x\n") == []
+    assert unassigned_in_part_b("float x\ntogether [left_arm right_arm]\n    x = 1\n"
+                                "float y = x\n") == []
+
+
+@attrs.frozen
+class Branching:
+    kind: str                   # "assign" | "read" | "if" | "while"
+    name: str = ""
+    then: tuple[Branching, ...] = ()
+    otherwise: tuple[Branching, ...] | None = None  # an else part (if only)
+    line: int = 0
+
+
+def branching_program(shape: list[object]) -> tuple[str, list[Branching]]:
+    """Program text and tree for a nested list shape: ("a", name), ("r", name),
+    ("if", then, else_or_None), ("while", body)."""
+    lines = CONDITION.splitlines() + ["float x", "float y"]
+
+    def emit(items: list[object], depth: int) -> list[Branching]:
+        out: list[Branching] = []
+        indent = "    " * depth
+        for item in items:
+            assert isinstance(item, tuple)
+            if item[0] == "a":
+                lines.append(f"{indent}{item[1]} = 1")
+                out.append(Branching("assign", item[1], line=len(lines)))
+            elif item[0] == "r":
+                lines.append(f"{indent}float v{len(lines)} = {item[1]}")
+                out.append(Branching("read", item[1], line=len(lines)))
+            elif item[0] == "while":
+                lines.append(f"{indent}while b")
+                lines.append(f"{indent}    sync [left_arm]")
+                out.append(Branching("while", then=tuple(emit(item[1], depth + 1))))
+            else:
+                lines.append(f"{indent}if b")
+                lines.append(f"{indent}    sync [left_arm]")
+                then = tuple(emit(item[1], depth + 1))
+                otherwise = None
+                if item[2] is not None:
+                    lines.append(f"{indent}else")
+                    lines.append(f"{indent}    sync [left_arm]")
+                    otherwise = tuple(emit(item[2], depth + 1))
+                out.append(Branching("if", then=then, otherwise=otherwise))
+        return out
+
+    tree = emit(shape, 0)
+    return "\n".join(lines) + "\n", tree
+
+
+def reads_on_some_path(steps: tuple[Branching, ...] | list[Branching],
+                       assigned: frozenset[str]) -> tuple[set[frozenset[str]], set[int]]:
+    """Every set of assigned names a path can end with, and the lines of reads some path
+    reaches unassigned (a while runs zero times or once: more assigns nothing new)."""
+    ends, found = {assigned}, set()
+    for s in steps:
+        after: set[frozenset[str]] = set()
+        for state in ends:
+            if s.kind == "assign":
+                after.add(state | {s.name})
+            elif s.kind == "read":
+                if s.name not in state:
+                    found.add(s.line)
+                after.add(state)
+            else:
+                branches = [s.then] + ([s.otherwise] if s.otherwise is not None else [()])
+                for branch in branches:
+                    sub_ends, sub_found = reads_on_some_path(branch, state)
+                    after |= sub_ends
+                    found |= sub_found
+        ends = after
+    return ends, found
+
+
+names = st.sampled_from(["x", "y"])
+shapes = st.recursive(
+    st.one_of(st.tuples(st.just("a"), names), st.tuples(st.just("r"), names)),
+    lambda inner: st.one_of(
+        st.tuples(st.just("if"), st.lists(inner, max_size=3),
+                  st.one_of(st.none(), st.lists(inner, max_size=3))),
+        st.tuples(st.just("while"), st.lists(inner, max_size=3))),
+    max_leaves=10)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(shapes, max_size=5))
+def test_if_and_while_agree_with_enumerating_every_path(shape: list[object]) -> None:
+    source, tree = branching_program(shape)
+    assert set(unassigned_in_part_b(source)) == reads_on_some_path(tree, frozenset())[1]
