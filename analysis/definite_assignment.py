@@ -3,24 +3,31 @@
 A variable declared without an initialiser has no value until it is assigned. A read of it
 where it is not assigned on every path from its declaration is an error
 (`read-before-assignment`). The paths are those of structured statements:
-- statements run in order; a transformed block runs its body once;
+- statements run in order; a transformed, `follows` or `together` block runs its body once;
 - `repeat (n)` may run its body zero times, so what the body assigns counts after the
   repeat only when `n` is a known int >= 1 (constants.py) or the repeat runs forever (then
-  nothing after it runs at all);
+  nothing after it runs at all); a `while` body may not run either (except `while true`);
+- after an `if`, a variable is assigned when every branch assigns it and there is an
+  `else` (an `else if` chain is a nested `if` in the else block);
 - a function body is analysed on its own, each time from its parameters (which have
   values) and the locals it declares.
 
-Decided statically: reads of a variable declared in the same flow unit, the top level or
-one function body (the top level includes the blocks of its repeats and transformed blocks,
-not the bodies of functions). Left to the run time (the dynamic case of A8): a function
-that reads a *global*. Whether that global has a value depends on when the function is
-called: a call that runs before the global's declaration, or before the assignment to a
-global declared without initialiser, is a run-time error naming the variable.
+Globals read by functions (A8, "statically where it can be decided"): a top-level call,
+outside any condition or loop, of a function that surely reads a global before it has a
+value is an error at the call: the global's declaration has not run yet, or it has no
+initialiser and nothing before the call may have assigned it (an assignment anywhere
+before, or a call of a function that may assign it). "Surely reads": the function, or a
+function it surely calls (a call without receiver or on a concrete component), reads the
+global outside its conditions and loops before it may assign it. Every other such read is
+left to the run time: a call that runs before the global has a value is then a run-time
+error naming the variable (`checked_at_run_time`).
 
 Attributes: `unassigned_reads(unit)` on `Program` and `FuncDecl`, the reads before a value
 in that unit, in program order; `read_before_value(use)` for one use;
+`early_global_reads(program)` for the calls; `global_effects(root)` per function;
 `checked_at_run_time(use)` for the reads the run time must check.
 """
+
 
 from __future__ import annotations
 
