@@ -92,17 +92,20 @@ def follows_problems(stmt: Follows) -> list[Diagnostic]:
                               "a follower moves with its master, so the two must be "
                               "chains without common joints"))
     if follower is not None:
-        problems.extend(_follower_moved(stmt, follower))
+        problems.extend(_follower_moved(stmt, follower, master))
     return problems
 
 
-def _follower_moved(stmt: Follows, follower: str) -> list[Diagnostic]:
+def _follower_moved(stmt: Follows, follower: str, master: str | None) -> list[Diagnostic]:
+    """The motions of the block that move the follower's joints (not the master's own: if
+    the two share joints, `follows-shared-joints` says so)."""
     model = robot_.robot_model(stmt)
     problems = []
     reported: set[Call] = set()
     for effect in motions_.effects(stmt.body):
         moved = effect.component
-        if effect.kind != "motion" or moved is None or effect.issued_by in reported \
+        if effect.kind != "motion" or moved is None or moved == master \
+                or effect.issued_by in reported \
                 or not model.joints_overlap(moved, follower):
             continue
         reported.add(effect.issued_by)  # one problem per call in the block
