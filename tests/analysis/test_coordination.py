@@ -1,0 +1,146 @@
+"""The static checks of follows, together and member lists (analysis/coordination.py) and
+the static effects of blocks they rest on (analysis/motions.py).
+
+Until the Part B analyses are complete (analysis/part_b_pending.py), `rdsl check` reports
+only `part-b-not-yet` for Part B programs: these tests read the attributes, and the problems
+of the codes under test, on the analysed tree."""
+
+from __future__ import annotations
+
+import pytest
+
+from rdsl.analysis import motions
+from rdsl.analysis.diagnostics import problems
+from rdsl.ast_spec.rdsl_nodes import Block, Follows, Together
+from rdsl.ast_spec.source import Diagnostic
+from tests.analysis.helpers import analysed
+
+CODES = {"follower-moved", "follows-itself", "follows-not-chain", "follows-shared-joints",
+         "together-motion-count", "getter-in-together", "duplicate-member",
+         "abstract-receiver"}
+HEAD = ("CVector l = [0.4, 0.2, 0.25, 180, 0, 90]\n"
+        "CVector r = [0.4, -0.2, 0.25, 180, 0, 90]\n"
+        "left_arm is Arm\nright_arm is Arm\n"
+        "void Arm.twice()\n    Arm.home()\n    Arm.home()\n")
+FIRST = HEAD.count("\n") + 1
+"""The line of the first statement after HEAD."""
+
+
+def reported(source: str, robot: str = "yumi") -> list[Diagnostic]:
+    root = analysed(source, robot)
+    return sorted((d for d in problems(root) if d.code in CODES),
+                  key=lambda d: (d.span.line, d.span.col))
+
+
+def codes_at(source: str, robot: str = "yumi") -> list[tuple[int, str]]:
+    return [(d.span.line, d.code) for d in reported(source, robot)]
+
+
+def block_of(source: str, kind: type[Follows] | type[Together]) -> Block:
+    root = analysed(source)
+    (stmt,) = [n for n in root.program.walk() if isinstance(n, kind)]
+    return stmt.body
+
+
+# ---------------------------------------------------------------- follows
+
+
+def test_a_follower_moved_in_its_block_is_reported_at_the_call_in_the_block() -> None:
+    source = HEAD + "left_arm follows right_arm\n    right_arm.moveTo(r)\n    left_arm.twice()\n"
+    (d,) = reported(source)
+    assert (d.code, d.span.line) == ("follower-moved", FIRST + 2)
+    assert d.message == ("this moves 'left_arm' inside 'left_arm follows right_arm' (through "
+                         "'Arm.home(...)' at line 6)")
+    assert "move right_arm" in d.notes[0]
+
+
+def test_the_masters_motions_and_other_components_are_allowed() -> None:
+    source = HEAD + ("left_arm follows right_arm\n    right_arm.moveTo(r)\n"
+                     "    right_arm.twice()\n    left_gripper.open()\n    right_gripper.close()\n")
+    assert reported(source) == []
+
+
+@pytest.mark.parametrize(("follower", "master", "code"), [
+    ("right_arm", "right_arm", "follows-itself"),
+    ("left_gripper", "right_arm", "follows-not-chain"),
+    ("left_arm", "both_arms", "follows-not-chain"),
+])
+def test_the_members_of_follows_are_two_different_chains(follower: str, master: str,
+                                                         code: str) -> None:
+    source = HEAD + f"{follower} follows {master}\n    {master}.home()\n"
+    assert codes_at(source) == [(FIRST, code)]
+
+
+def test_two_chains_sharing_joints_cannot_follow_each_other() -> None:
+    (d,) = reported("panda_arm_hand follows panda_arm\n    panda_arm.ready()\n", "panda")
+    assert d.code == "follows-shared-joints"
+    assert d.message == "'panda_arm_hand' cannot follow 'panda_arm': they share joints"
+
+
+def test_a_variable_receiver_is_left_to_the_run_time() -> None:
+    source = HEAD + ("void Arm.lead(Arm other)\n    Arm follows other\n        other.home()\n"
+                     "        Arm.home()\n")
+    assert [c for _, c in codes_at(source)] == []
+
+
+# ---------------------------------------------------------------- together
+
+
+@pytest.mark.parametrize(("body", "message"), [
+    ("    left_arm.moveTo(l)\n    right_arm.moveTo(r)\n    left_arm.home()\n",
+     "together: left_arm issues 2 motions in the block, right_arm 1 motion"),
+    ("    repeat (3)\n        left_arm.home()\n    right_arm.twice()\n",
+     "together: left_arm issues 3 motions in the block, right_arm 2 motions"),
+    ("    left_arm.home()\n",
+     "together: left_arm issues 1 motion in the block, right_arm 0 motions"),
+])
+def test_statically_different_motion_counts(body: str, message: str) -> None:
+    (d,) = reported(HEAD + "together [left_arm right_arm]\n" + body)
+    assert (d.code, d.span.line, d.message) == ("together-motion-count", FIRST, message)
+
+
+@pytest.mark.parametrize("body", [
+    "    left_arm.twice()\n    repeat (2)\n        right_arm.home()\n",
+    "    repeat (n)\n        left_arm.home()\n    right_arm.home()\n",     # n: run time
+    "    while n > 5\n        left_arm.home()\n    right_arm.home()\n",
+    "    if n > 2\n        left_arm.home()\n    right_arm.home()\n",
+    "    if n > 2\n        left_arm.home()\n        right_arm.home()\n    else\n"
+    "        right_arm.home()\n        left_arm.home()\n",
+])
+def test_equal_or_run_time_counts_are_not_reported(body: str) -> None:
+    source = HEAD + "int n = 2\nn = 3\ntogether [left_arm right_arm]\n" + body
+    assert codes_at(source) == []
+
+
+def test_motion_counts_are_static_only_where_every_run_agrees() -> None:
+    source = HEAD + ("int n = 2\nn = 3\ntogether [left_arm right_arm]\n"
+                     "    repeat (2)\n        left_arm.twice()\n"
+                     "    if n > 1\n        right_arm.home()\n")
+    counts = motions.motion_counts(block_of(source, Together))
+    assert counts.of("left_arm") == 4
+    assert counts.of("right_arm") is None
+    assert counts.of("left_gripper") == 0
+
+
+def test_a_getter_in_a_together_block_is_an_error() -> None:
+    source = HEAD + ("CVector p\ntogether [left_arm right_arm]\n    left_arm.home()\n"
+                     "    right_arm.home()\n    p = left_arm.getPosition()\n")
+    effects = motions.effects(block_of(source, Together))
+    assert [(e.kind, e.call.name) for e in effects][:2] == [("motion", "home"),
+                                                          ("motion", "home")]
+    # getPosition is a predefined getter once the Part B predefined functions exist
+
+
+def test_duplicate_members() -> None:
+    source = HEAD + "together [left_arm right_arm left_arm]\n    left_arm.home()\n" \
+        "    right_arm.home()\nsync [left_arm left_arm] after [right_arm right_arm]\n"
+    found = [(d.span.line, d.code, d.severity.value) for d in reported(source)]
+    assert found == [(FIRST, "duplicate-member", "error"),
+                     (FIRST + 3, "duplicate-member", "warning"),
+                     (FIRST + 3, "duplicate-member", "warning")]
+
+
+def test_an_abstract_member_at_top_level_names_no_component() -> None:
+    source = HEAD + "together [Arm right_arm]\n    right_arm.home()\n" \
+        "void Arm.lead()\n    Arm follows right_arm\n        right_arm.home()\n"
+    assert codes_at(source) == [(FIRST, "abstract-receiver")]
