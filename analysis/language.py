@@ -19,6 +19,7 @@ from rdsl.robots.model import RobotModel
 def language() -> Language:
     """The woven rdsl language (idempotent: the weave happens on the first call)."""
     from rdsl.analysis import (
+        abstract_functions,
         components,
         constants,
         coordination,
@@ -32,8 +33,11 @@ def language() -> Language:
         placement,
         predefined,
         reach,
+        receivers,
         robot,
         settings,
+        strings,
+        typed_jvectors,
         types,
         units,
     )
@@ -47,7 +51,11 @@ def language() -> Language:
         components,
         predefined,
         function_lookup,
+        receivers,
+        abstract_functions,
         types,
+        typed_jvectors,
+        strings,
         units,
         constants,
         joint_targets,
