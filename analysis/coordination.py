@@ -216,7 +216,7 @@ def _duplicate_together_members(stmt: Together) -> list[Diagnostic]:
 def _is_abstract_block_member(use: CompUse) -> bool:
     if not isinstance(components_.context_of(use), Follows | Together):
         return False
-    if name_binding_.lookup_var(use, use.name) is not None:
+    if name_binding_.comp_use_variable(use) is not None:
         return False  # a component-valued variable
     component = components_.component_of(use)
     return component is not None and not component.is_concrete \

@@ -67,7 +67,7 @@ then not static): deeper programs are left to the run time, and no recursion ove
 
 def static_component(use: CompUse, binding: SelfBinding = None) -> str | None:
     """The concrete component a receiver or member statically names, or None."""
-    if name_binding_.lookup_var(use, use.name) is not None:
+    if name_binding_.comp_use_variable(use) is not None:
         return None  # a component-valued variable: its value is known at run time (B2)
     if binding is not None and use.name == binding[0]:
         return binding[1]

@@ -122,13 +122,31 @@ def test_motion_counts_are_static_only_where_every_run_agrees() -> None:
     assert counts.of("left_gripper") == 0
 
 
-def test_a_getter_in_a_together_block_is_an_error() -> None:
-    source = HEAD + ("CVector p\ntogether [left_arm right_arm]\n    left_arm.home()\n"
-                     "    right_arm.home()\n    p = left_arm.getPosition()\n")
+def test_a_getter_in_a_together_block_is_an_error_also_through_a_call() -> None:
+    source = HEAD + ("CVector p\nbool c\nvoid look()\n    c = left_arm.contact()\n"
+                     "together [left_arm right_arm]\n    left_arm.home()\n"
+                     "    right_arm.home()\n    p = left_arm.getPosition()\n    look()\n")
     effects = motions.effects(block_of(source, Together))
-    assert [(e.kind, e.call.name) for e in effects][:2] == [("motion", "home"),
-                                                          ("motion", "home")]
-    # getPosition is a predefined getter once the Part B predefined functions exist
+    assert [(e.kind, e.call.name) for e in effects] == [
+        ("motion", "home"), ("motion", "home"), ("getter", "getPosition"),
+        ("getter", "contact")]
+    found = [(d.span.line - FIRST, d.message) for d in reported(source)]
+    assert found == [
+        (7, "'getPosition' inside a together block would wait for a step of together "
+            "[left_arm right_arm] that is not complete"),
+        (8, "'contact' inside a together block (through 'left_arm.contact(...)' at line "
+            f"{FIRST + 3}) would wait for a step of together [left_arm right_arm] that is not "
+            "complete")]
+
+
+def test_a_motion_on_a_component_value_makes_the_counts_a_run_time_matter() -> None:
+    source = HEAD + ("void Arm.pair(Arm other)\n    together [Arm other]\n        Arm.home()\n"
+                     "        other.home()\n        other.home()\n"
+                     "together [left_arm right_arm]\n    left_arm.home()\n"
+                     "    right_arm.pair(left_arm)\n")
+    assert codes_at(source) == []
+    (_, top) = [n for n in analysed(source).program.walk() if isinstance(n, Together)]
+    assert motions.motion_counts(top.body).of("left_arm") is None
 
 
 def test_duplicate_members() -> None:
