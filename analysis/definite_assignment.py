@@ -187,12 +187,15 @@ def _walk_unit(statements: Iterable[Stmt],
         effects = [global_effects_of_call(c) for c in calls]
         if sure:
             for index, (call, (reads, _)) in enumerate(zip(calls, effects, strict=True)):
+                if not reads:
+                    continue
                 others = set().union(*(may for i, (_, may) in enumerate(effects)
                                        if i != index))
                 for decl, use in reads.items():
                     if decl not in declared:
                         early.append(EarlyGlobalRead(call, decl, use, "declaration"))
-                    elif decl.init is None and decl not in maybe_assigned | others:
+                    elif decl.init is None and decl not in maybe_assigned \
+                            and decl not in others:
                         early.append(EarlyGlobalRead(call, decl, use, "value"))
         for _, may in effects:
             maybe_assigned.update(may)
@@ -342,13 +345,17 @@ def may_assign(root: Compilation) -> dict[FuncDecl, frozenset[VarDecl]]:
     return {f: result_of_part[members[f]] for f in functions}
 
 
+@aspect.syn(Compilation)
+def may_assign_by_name(root: Compilation) -> dict[str, frozenset[VarDecl]]:
+    """Function name -> every global some function of that name may assign."""
+    found: dict[str, set[VarDecl]] = {}
+    for f, assigned in may_assign(root).items():
+        found.setdefault(f.name, set()).update(assigned)
+    return {name: frozenset(assigned) for name, assigned in found.items()}
+
+
 def _may_of_call(root: Compilation, call: Call) -> frozenset[VarDecl]:
-    table = may_assign(root)
-    found: set[VarDecl] = set()
-    for f in components_.declarations(root).functions:
-        if f.name == call.name:
-            found |= table.get(f, frozenset())
-    return frozenset(found)
+    return may_assign_by_name(root).get(call.name, frozenset())
 
 
 def _may_in(root: Compilation, node: Node) -> set[VarDecl]:
