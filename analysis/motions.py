@@ -10,9 +10,11 @@ decided at run time (B2).
 
 A call is followed into the function it runs when that function is known: a call without
 receiver, or one on a known receiver (dispatched as at run time, `function_lookup.
-dispatch_target`, so `panda_arm_hand.open()` runs on `panda_hand`). A call on an unknown
-receiver is followed into its static declaration (`function_lookup.resolve`) for getters only
-(they are errors whatever component they read), with its receivers unknown inside.
+dispatch_target`, so `panda_arm_hand.open()` runs on `panda_hand`). A call on a receiver
+known only at run time is followed into its static declaration (`function_lookup.resolve`),
+with the function's own receiver unknown inside: its getters, and its motions on component
+names, are the same whatever it runs on. (Other implementations it may dispatch to at run
+time are not visited.)
 
 - `effects(block)`: every motion and getter the block issues on some path, each with the
   call *in the block* that issues it (where a problem is reported) and the innermost call.
@@ -219,7 +221,7 @@ def _in_expr(expr: Node | None, binding: SelfBinding, depth: int,
                 return UNKNOWN  # a motion on a receiver known only at run time
             total = total.then(Counts({step.component: 1}))
             continue
-        if call.receiver is not None and step.component is None or decl in active:
+        if (call.receiver is not None and step.component is None) or decl in active:
             return UNKNOWN  # dispatched at run time, or recursive
         total = total.then(_in_statements(decl.body.stmt_list, step.binding, depth + 1,
                                           active | {decl}))
