@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from rdsl.analysis import constants as constants_
 from rdsl.analysis import function_lookup as function_lookup_
+from rdsl.analysis import receivers as receivers_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.rdsl_nodes import Call, Expr, PredefinedFunc
@@ -37,7 +38,7 @@ def setting_problems(call: Call) -> list[Diagnostic]:
     """The out-of-range constant argument of a setter or contact move, if any."""
     if not isinstance(function_lookup_.resolve(call), PredefinedFunc):
         return []
-    receiver = call.receiver.name if call.receiver is not None else "the component"
+    receiver = receivers_.receiver_text(call)
     if call.name == "setSpeed":
         found = _argument(call, 0)
         if found is not None and not 0 < found[1] <= 1:
