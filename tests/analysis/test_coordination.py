@@ -162,3 +162,14 @@ def test_an_abstract_member_at_top_level_names_no_component() -> None:
     source = HEAD + "together [Arm right_arm]\n    right_arm.home()\n" \
         "void Arm.lead()\n    Arm follows right_arm\n        right_arm.home()\n"
     assert codes_at(source) == [(FIRST, "abstract-receiver")]
+
+
+def test_deep_nesting_in_blocks_is_checked_without_overflow() -> None:
+    depth = 300
+    nested = "".join("    " * (i + 1) + "repeat (1)\n" for i in range(depth))
+    inner = "    " * (depth + 1) + "left_arm.home()\n"
+    source = ("together [left_arm right_arm]\n" + nested + inner + "    right_arm.home()\n"
+              "left_arm follows right_arm\n" + nested + inner)
+    assert codes_at(source) == [(2 * depth + 5, "follower-moved")]
+    (together,) = [n for n in analysed(source).program.walk() if isinstance(n, Together)]
+    assert motions.motion_counts(together.body).of("left_arm") is None  # beyond MAX_DEPTH
