@@ -22,16 +22,20 @@ def language() -> Language:
         abstract_functions,
         components,
         constants,
+        coordination,
         definite_assignment,
         diagnostics,
         function_lookup,
         joint_targets,
+        motions,
         name_binding,
+        objects,
         placement,
         predefined,
         reach,
         receivers,
         robot,
+        settings,
         strings,
         typed_jvectors,
         types,
@@ -57,6 +61,11 @@ def language() -> Language:
         joint_targets,
         reach,
         definite_assignment,
+        # Part B checks that are not types (issue 11)
+        motions,
+        coordination,
+        objects,
+        settings,
     )
 
 
