@@ -372,12 +372,8 @@ ARITY = _code(
 TOGETHER_COUNT = _code(  # static where both counts are known (the statics' own code)
     "together-count", "the components of a together block issued different numbers of "
     "motions (found at run time)", "run-time")
-GETTER_IN_TOGETHER = _code(
-    "getter-in-together", "a getter or locate inside a together block (found at run time)",
-    "run-time")
-FOLLOWER_MOVED = _code(
-    "follower-moved", "a motion inside a follows block moves joints of the follower (found "
-    "at run time)", "run-time")
+# `getter-in-together` and `follower-moved` are also found at run time (the trace back end):
+# registered once, above, as static codes (merge of wt-checks with wt-interp).
 SETTER_RANGE = _code(
     "setter-range", "setSpeed outside (0, 1], or a contact force / setMaxForce not > 0 "
     "(found at run time)", "run-time")
