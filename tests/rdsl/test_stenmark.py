@@ -11,12 +11,16 @@ within 1 degree, as rotation matrices (the traces' roll-pitch-yaw is not unique 
 from __future__ import annotations
 
 import math
+import os
 import re
+import tempfile
 from functools import cache
 from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion, TraceObject
@@ -383,3 +387,51 @@ def test_sidefold3_presses_the_folded_flap_flat() -> None:
     assert pressed.point is not None and abs(pressed.point[2] - top) < 1e-4
     assert [e.text for e in events(trace, "print")] == ["pressed the flap flat: true"]
     assert pressed.time >= last_end(trace, "right_gripper")
+
+
+# --- relative to what the camera sees ----------------------------------------------------
+
+SCENE = settings(max_examples=int(os.environ.get("RDSL_STENMARK_SCENES", "10")), deadline=None,
+                 suppress_health_check=[HealthCheck.too_slow])
+
+
+def run_text(source: str, tmp: Path) -> Trace:
+    path = tmp / "moved.rdsl"
+    path.write_text(source, encoding="utf-8")
+    outcome = run_file(path, model("yumi"), "trace", RunOptions(time_model="unit"))
+    assert not outcome.failed, [d.message for d in outcome.diagnostics]
+    assert outcome.trace is not None
+    return outcome.trace
+
+
+def moved(source: str, names: tuple[str, ...], dx: float, dy: float, dyaw: float) -> str:
+    """`source` with the objects `names` declared `dx`, `dy` metres further and turned by
+    `dyaw` degrees (each about its own centre)."""
+    def shift(match: re.Match[str]) -> str:
+        x, y, z, roll, pitch, yaw = (float(v) for v in match.group(2).split(","))
+        return (f"{match.group(1)}[{x + dx!r}, {y + dy!r}, {z!r}, {roll!r}, {pitch!r}, "
+                f"{yaw + dyaw!r}]")
+    for name in names:
+        source, count = re.subn(rf"(Object {name} = \w+\()\[([^\]]*)\]", shift, source)
+        assert count == 1
+    return source
+
+
+@SCENE
+@given(dx=st.floats(-0.03, 0.03), dy=st.floats(-0.03, 0.03))
+def test_sidefold2_folds_the_flap_wherever_the_parcel_stands(dx: float, dy: float) -> None:
+    source = (FOLDER / "sidefold2.rdsl").read_text(encoding="utf-8")
+    with tempfile.TemporaryDirectory() as tmp:
+        trace = run_text(moved(source, ("parcel", "corner"), dx, dy, 0.0), Path(tmp))
+    assert_ends_at(trace, "corner", turned_about_hinge(trace, "corner", 90))
+    assert events(trace, "contact", component="left_arm", object="parcel")
+
+
+@SCENE
+@given(dx=st.floats(-0.03, 0.03), dy=st.floats(-0.03, 0.03), dyaw=st.floats(-30, 30))
+def test_flavius_stacks_wherever_the_bricks_lie(dx: float, dy: float, dyaw: float) -> None:
+    source = (FOLDER / "flavius.rdsl").read_text(encoding="utf-8")
+    with tempfile.TemporaryDirectory() as tmp:
+        trace = run_text(moved(source, ("largeLego", "small2"), dx, dy, dyaw), Path(tmp))
+    assert_ends_at(trace, "small2", initial(trace, "largeLego") @ translate(
+        y=0.016, z=half_height(trace, "largeLego") + half_height(trace, "small2")))
