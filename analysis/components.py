@@ -327,7 +327,10 @@ def _is_unknown_use(use: CompUse) -> bool:
 @aspect.contribute("problems", on=CompUse, when=_is_unknown_use)
 def _unknown_component(use: CompUse) -> Diagnostic:
     known = components(compilation_of(use))
-    close = diagnostics_.did_you_mean(use.name, known)
+    candidates = set(known)
+    if isinstance(context_of(use), Call | Sync | Follows | Together):
+        candidates |= name_binding_.visible_names(use)  # B1: a variable may stand here
+    close = diagnostics_.did_you_mean(use.name, candidates)
     concrete = ", ".join(n for n, c in known.items() if c.is_concrete)
     notes: tuple[str, ...] = () if close else (f"the robot's components are: {concrete}",)
     model = robot_.robot_model(use)

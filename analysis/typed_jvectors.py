@@ -8,6 +8,9 @@
   of static type X (`other.moveTo(<...>)`), a JVector of known length must fit X's joints
   (`jvector-length`; a concrete receiver is joint_targets.py's).
 
+- `JVector<C>` with C abstract needs every concrete member of C to have the same number
+  and kinds of joints (`jvector-mixed-joints`).
+
 (Plain `JVector` is the supertype of every `JVector<C>`: its length is checked where it is
 used, by joint_targets.py at `C.moveTo`.)
 """
@@ -22,7 +25,7 @@ from rdsl.analysis import receivers as receivers_
 from rdsl.analysis import types as types_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
-from rdsl.ast_spec.rdsl_nodes import Assign, Call, Expr, Return, VarDecl
+from rdsl.ast_spec.rdsl_nodes import Assign, Call, Expr, JVectorTypeUse, Return, VarDecl
 from rdsl.ast_spec.source import Diagnostic, error
 
 aspect = Aspect(__name__)
@@ -105,3 +108,29 @@ def _value_receiver_length_problem(call: Call) -> Diagnostic:
                  f"a JVector for {receiver.component} has "
                  f"{types_.joint_count(call, receiver.component)} values (one per joint), "
                  f"found {types_.jvector_length(call.arg_list[0])}")
+
+
+def member_joint_kinds(t: JVectorTypeUse) -> dict[str, tuple[str, ...]]:
+    """The URDF joint types of each concrete member of the component a `JVector<C>` names."""
+    root = components_.compilation_of(t)
+    return {m: root.model.group_joint_types(m)
+            for m in components_.concrete_members(root, t.of.name)}
+
+
+def _mixed_joints(t: JVectorTypeUse) -> bool:
+    return len(set(member_joint_kinds(t).values())) > 1
+
+
+def _joints_text(kinds: tuple[str, ...]) -> str:
+    counts = {k: kinds.count(k) for k in dict.fromkeys(kinds)}
+    return ", ".join(f"{n} {k}" for k, n in counts.items()) or "no joints"
+
+
+@aspect.contribute("problems", on=JVectorTypeUse, when=_mixed_joints)
+def _mixed_joints_problem(t: JVectorTypeUse) -> Diagnostic:
+    kinds = member_joint_kinds(t)
+    shown = "; ".join(f"{m}: {_joints_text(k)}" for m, k in kinds.items())
+    return error(span_of(t), "jvector-mixed-joints",
+                 f"JVector<{t.of.name}> needs members with the same joints, and the members "
+                 f"of {t.of.name} differ ({shown})",
+                 "type the JVector for one concrete component, or use plain JVector")

@@ -199,6 +199,9 @@ STRING_OUTSIDE_PRINT = _code(
 JVECTOR_COMPONENT_MISMATCH = _code(
     "jvector-component-mismatch", "a `JVector<A>` given to the `moveTo` of a component that "
     "is not A and does not inherit from it", "static")
+JVECTOR_MIXED_JOINTS = _code(
+    "jvector-mixed-joints", "`JVector<C>` of an abstract C whose concrete members have "
+    "different joints", "static")
 MISSING_IMPLEMENTATION = _code(
     "missing-implementation", "a concrete member lacks an implementation of an abstract "
     "function declaration", "static")
