@@ -18,19 +18,15 @@ B4), where the components involved are known statically (motions.py says when).
 - no component listed twice (`duplicate-member`; a warning in `sync` lists, where a repeated
   member changes nothing).
 
-Members: an abstract component (not a variable) as a member of `follows` or `together`
-outside a function declared on it names no concrete component (`abstract-receiver`, as for
-`sync` members and call receivers in function_lookup.py).
+(An abstract component as a member of `follows` or `together` outside a function declared
+on it is function_lookup.py's `abstract-receiver`, as for `sync` members.)
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
-from rdsl.analysis import components as components_
-from rdsl.analysis import function_lookup as function_lookup_
 from rdsl.analysis import motions as motions_
-from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import robot as robot_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
@@ -211,26 +207,3 @@ def _duplicate_sync_members(stmt: Sync) -> list[Diagnostic]:
 @aspect.contribute("problems", on=Together, each=True)
 def _duplicate_together_members(stmt: Together) -> list[Diagnostic]:
     return duplicate_members(stmt)
-
-
-def _is_abstract_block_member(use: CompUse) -> bool:
-    if not isinstance(components_.context_of(use), Follows | Together):
-        return False
-    if name_binding_.comp_use_variable(use) is not None:
-        return False  # a component-valued variable
-    component = components_.component_of(use)
-    return component is not None and not component.is_concrete \
-        and not function_lookup_.abstract_use_allowed(use)
-
-
-@aspect.contribute("problems", on=CompUse, when=_is_abstract_block_member)
-def _abstract_block_member(use: CompUse) -> Diagnostic:
-    stmt = components_.context_of(use)
-    role = "in a follows statement" if isinstance(stmt, Follows) else "in a together list"
-    root = components_.compilation_of(use)
-    members = components_.concrete_members(root, use.name)
-    example = f" (its members: {', '.join(members)})" if members else ""
-    return error(span_of(use), "abstract-receiver",
-                 f"'{use.name}' is an abstract component; it can be used {role} only inside "
-                 f"a function declared on {use.name}",
-                 f"name a concrete component instead{example}")
