@@ -369,3 +369,78 @@ shapes = st.recursive(
 def test_if_and_while_agree_with_enumerating_every_path(shape: list[object]) -> None:
     source, tree = branching_program(shape)
     assert set(unassigned_in_part_b(source)) == reads_on_some_path(tree, frozenset())[1]
+
+
+# ---------------------------------------------------------------- property: calls are sound
+
+GLOBALS = ("g0", "g1", "g2")
+body_ops = st.lists(st.one_of(
+    st.tuples(st.just("read"), st.sampled_from(GLOBALS)),
+    st.tuples(st.just("assign"), st.sampled_from(GLOBALS)),
+    st.tuples(st.just("call"), st.integers(0, 3)),
+    st.tuples(st.just("repeat"), st.sampled_from(["0", "1"]),
+              st.tuples(st.sampled_from(["read", "assign"]), st.sampled_from(GLOBALS))),
+), max_size=4)
+top_ops = st.lists(st.one_of(
+    st.tuples(st.just("declare"), st.sampled_from(GLOBALS), st.booleans()),
+    st.tuples(st.just("assign"), st.sampled_from(GLOBALS)),
+    st.tuples(st.just("call"), st.integers(0, 3)),
+    st.tuples(st.just("repeat"), st.sampled_from(["0", "1"]), st.integers(0, 3)),
+), max_size=8)
+
+
+def calls_program(top: list[tuple[object, ...]], bodies: list[list[tuple[object, ...]]]) -> str:
+    """Globals declared (once each, with or without a value) among top-level calls and
+    assignments; functions f0..f3 after them, each calling only later ones (no recursion)."""
+    lines: list[str] = []
+    declared: set[object] = set()
+    for op in top:
+        if op[0] == "declare" and op[1] not in declared:
+            declared.add(op[1])
+            lines.append(f"float {op[1]} = 1" if op[2] else f"float {op[1]}")
+        elif op[0] == "assign" and op[1] in declared:
+            lines.append(f"{op[1]} = 2")
+        elif op[0] == "call":
+            lines.append(f"f{op[1]}()")
+        elif op[0] == "repeat":
+            lines.append(f"repeat ({op[1]})\n    f{op[2]}()")
+    lines.extend(f"float {g} = 1" for g in GLOBALS if g not in declared)
+    for index, body in enumerate(bodies):
+        lines.append(f"void f{index}()")
+        lines.append("    left_gripper.open()")
+        for op in body:
+            if op[0] == "read":
+                lines.append(f"    float r{len(lines)} = {op[1]}")
+            elif op[0] == "assign":
+                lines.append(f"    {op[1]} = 3")
+            elif op[0] == "call" and isinstance(op[1], int) and op[1] > index:
+                lines.append(f"    f{op[1]}()")
+            elif op[0] == "repeat" and isinstance(op[2], tuple):
+                inner = (f"float r{len(lines)} = {op[2][1]}" if op[2][0] == "read"
+                         else f"{op[2][1]} = 3")
+                lines.append(f"    repeat ({op[1]})\n        {inner}")
+    return "\n".join(lines) + "\n"
+
+
+@settings(max_examples=60, deadline=None)
+@given(top_ops, st.lists(body_ops, min_size=4, max_size=4))
+def test_a_static_error_at_a_call_is_never_a_program_that_runs(
+        top: list[tuple[object, ...]], bodies: list[list[tuple[object, ...]]]) -> None:
+    """Whenever a call is reported statically, running the program anyway (the trace back
+    end, lowering despite the error) fails reading a global before it has a value."""
+    from rdsl.analysis.lowering import lower
+    from rdsl.backends.errors import RunError
+    from rdsl.backends.registry import RunOptions, get_backend
+    from tests.robot_models import model
+
+    source = calls_program(top, bodies)
+    root, diagnostics = checked(source)
+    assert {d.code for d in diagnostics} <= {"read-before-assignment"}, source
+    if not any(d.message.startswith("call ") for d in diagnostics):
+        return
+    try:
+        get_backend("trace").run(lower(root), model("yumi"), RunOptions())
+    except RunError as err:
+        assert err.diagnostic.code == "read-before-assignment", source
+    else:
+        raise AssertionError(f"reported statically, but runs:\n{source}")
