@@ -23,6 +23,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from rdsl.backends.registry import RunOptions
+from rdsl.backends.timeline import timeline_svg
 from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion, TraceObject
 from rdsl.ir.poses import Matrix, angular_distance, cvector_to_matrix, rpy_to_matrix
 from rdsl.running import run_file
@@ -156,6 +157,9 @@ def test_the_program_runs_and_its_motions_do_not_collide_in_time(name: str) -> N
     for component in {m.component for m in trace.motions}:
         mine = motions(trace, component)
         assert all(a.end <= b.start + 1e-9 for a, b in zip(mine, mine[1:], strict=False))
+    svg = timeline_svg(trace)  # the --timeline picture marks what happened in the world
+    for kind in {e.kind for e in trace.events} & {"grasp", "release", "contact"}:
+        assert kind in svg
 
 
 # --- the Lego programs -------------------------------------------------------------------
