@@ -24,6 +24,26 @@ def hierarchy(edges: list[tuple[str, str]]) -> str:
     return declared + "".join(f"{a} is {b}\n" for a, b in edges)
 
 
+def test_numbers_widen_and_nothing_converts_to_bool() -> None:
+    root = analysed("left_arm is Arm\n")
+    assert ct.conversion(root, "Arm", "left_arm") == 0  # evaluates attributes (see the end)
+    assert ct.conversion(root, "float", "int") == 1
+    assert ct.conversion(root, "int", "float") is None
+    assert all(ct.conversion(root, "bool", t) is None
+               for t in ("int", "float", "CVector", "JVector", "left_arm"))
+    assert ct.conversion(root, "float", "error") == 0
+
+
+def test_type_names() -> None:
+    assert ct.jvector_component("JVector<left_arm>") == "left_arm"
+    assert ct.jvector_component("JVector") is None
+    assert ct.is_component_type("Arm") and not ct.is_component_type("Object")
+    assert not ct.is_component_type("JVector<Arm>") and ct.is_jvector("JVector<Arm>")
+
+
+# Last in the file: the first attribute evaluation of a process must not run under
+# hypothesis, which raises the recursion limit while a test runs (rdsl.aspects.state reads
+# the limit once, when the evaluation state is made).
 @settings(max_examples=40, deadline=None)
 @given(EDGES)
 def test_component_conversion_is_inheritance_and_jvector_conversion_runs_backwards(
@@ -44,19 +64,3 @@ def test_component_conversion_is_inheritance_and_jvector_conversion_runs_backwar
         assert ct.converts(root, f"JVector<{a}>", "JVector")
         assert ct.more_specific(root, (f"JVector<{a}>",), ("JVector",))
         assert not ct.converts(root, "CVector", a) and not ct.converts(root, a, "bool")
-
-
-def test_numbers_widen_and_nothing_converts_to_bool() -> None:
-    root = analysed("")
-    assert ct.conversion(root, "float", "int") == 1
-    assert ct.conversion(root, "int", "float") is None
-    assert all(ct.conversion(root, "bool", t) is None
-               for t in ("int", "float", "CVector", "JVector", "left_arm"))
-    assert ct.conversion(root, "float", "error") == 0
-
-
-def test_type_names() -> None:
-    assert ct.jvector_component("JVector<left_arm>") == "left_arm"
-    assert ct.jvector_component("JVector") is None
-    assert ct.is_component_type("Arm") and not ct.is_component_type("Object")
-    assert not ct.is_component_type("JVector<Arm>") and ct.is_jvector("JVector<Arm>")
