@@ -21,6 +21,7 @@ def language() -> Language:
     from rdsl.analysis import (
         abstract_functions,
         components,
+        conditions,
         constants,
         definite_assignment,
         diagnostics,
@@ -50,6 +51,7 @@ def language() -> Language:
         receivers,
         abstract_functions,
         types,
+        conditions,
         typed_jvectors,
         strings,
         units,

@@ -27,9 +27,8 @@ a name there that is no component, a variable included, is components.py's
 (`type-mismatch`). A variable or parameter cannot be `void` (`void-variable`).
 
 Part B (B2):
-- `true`/`false` are `bool`; a comparison is a `bool` (`< <= > >=` of numbers, int widening;
-  `==`/`!=` of numbers, of bools, or of components); `&& || !` take bools; the condition of
-  `if`/`while` must be a bool (`non-bool-condition`): nothing converts to bool;
+- bools, comparisons, `&& || !` and the conditions of `if`/`while` are conditions.py's
+  equations of these attributes; a condition that is no bool is `non-bool-condition`;
 - a component name in an expression is a component value of that component's type (an
   abstract one only inside a function declared on it, where it means the running component);
   a variable of a component type has it; contexts accept a subtype (component_types.py);
@@ -67,25 +66,18 @@ from rdsl.ast_spec.rdsl_nodes import (
     Add,
     Assign,
     Binary,
-    BoolLit,
     Call,
     CallStmt,
-    Compare,
     Compilation,
     Compose,
     CVectorLit,
     Div,
-    Eq,
     Expr,
     Field,
-    If,
     JVectorLit,
-    Logic,
     MirrorLit,
     Mul,
-    Ne,
     Neg,
-    Not,
     NumLit,
     Param,
     PoseLit,
@@ -101,7 +93,6 @@ from rdsl.ast_spec.rdsl_nodes import (
     Unary,
     VarDecl,
     VarUse,
-    While,
 )
 from rdsl.ast_spec.source import Diagnostic, error, warning
 from rdsl.ir.transformation import translate_has_angles
@@ -163,7 +154,7 @@ def plain(type_name: str) -> Typing:
     return found if found is not None else Typing(type_name)
 
 
-def _operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
+def operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
     shown = " and ".join(operands)
     return Typing(ERROR, error(span_of(e), "type-mismatch",
                                f"operator '{symbol}' cannot be applied to {shown}"))
@@ -226,51 +217,9 @@ def _call(e: Call) -> Typing:
     return plain(returned)
 
 
-@typing.equation(BoolLit)
-def _bool(e: BoolLit) -> Typing:
-    return plain("bool")
-
-
 @typing.equation(StringLit)
 def _string(e: StringLit) -> Typing:
     return plain("string")  # outside print: string-outside-print
-
-
-@typing.equation(Compare)
-def _compare(e: Compare) -> Typing:
-    left, right = type_of(e.left), type_of(e.right)
-    if ERROR in (left, right):
-        return plain(ERROR)
-    if left in NUMBERS and right in NUMBERS:
-        return plain("bool")
-    if isinstance(e, Eq | Ne) and (
-            left == right == "bool"
-            or (component_types_.is_component_type(left)
-                and component_types_.is_component_type(right))):
-        return plain("bool")
-    return _operator_mismatch(e, _COMPARE_SYMBOL[type(e).__name__], left, right)
-
-
-_COMPARE_SYMBOL: Mapping[str, str] = MappingProxyType({
-    "Eq": "==", "Ne": "!=", "Lt": "<", "Le": "<=", "Gt": ">", "Ge": ">="})
-
-
-@typing.equation(Logic)
-def _logic(e: Logic) -> Typing:
-    left, right = type_of(e.left), type_of(e.right)
-    if ERROR in (left, right):
-        return plain(ERROR)
-    if left == right == "bool":
-        return plain("bool")
-    return _operator_mismatch(e, "&&" if type(e).__name__ == "And" else "||", left, right)
-
-
-@typing.equation(Not)
-def _not(e: Not) -> Typing:
-    operand = type_of(e.operand)
-    if operand in (ERROR, "bool"):
-        return plain(operand)
-    return _operator_mismatch(e, "!", operand)
 
 
 @typing.equation(Field)
@@ -318,7 +267,7 @@ def _additive(e: Add | Sub, symbol: str) -> Typing:
                                        f"operator '{symbol}' needs JVectors of one length, "
                                        f"found {sizes[0]} and {sizes[1]} elements"))
         return plain(left)
-    return _operator_mismatch(e, symbol, left, right)
+    return operator_mismatch(e, symbol, left, right)
 
 
 @typing.equation(Add)
@@ -342,7 +291,7 @@ def _mul(e: Mul) -> Typing:
         return plain(right)
     if left in VECTORS and right in NUMBERS:
         return plain(left)
-    return _operator_mismatch(e, "*", left, right)
+    return operator_mismatch(e, "*", left, right)
 
 
 @typing.equation(Div)
@@ -354,7 +303,7 @@ def _div(e: Div) -> Typing:
         return plain("float")  # A3: int / int is a float
     if left in VECTORS and right in NUMBERS:
         return plain(left)
-    return _operator_mismatch(e, "/", left, right)
+    return operator_mismatch(e, "/", left, right)
 
 
 @typing.equation(Compose)
@@ -364,7 +313,7 @@ def _compose(e: Compose) -> Typing:
         return plain(ERROR)
     if left == right == "Transformation":
         return plain("Transformation")
-    return _operator_mismatch(e, "<<", left, right)
+    return operator_mismatch(e, "<<", left, right)
 
 
 @typing.equation(Neg)
@@ -372,7 +321,7 @@ def _neg(e: Neg) -> Typing:
     operand = type_of(e.operand)
     if operand == ERROR or operand in NUMBERS or operand in VECTORS:
         return plain(operand)
-    return _operator_mismatch(e, "-", operand)
+    return operator_mismatch(e, "-", operand)
 
 
 @typing.equation(ScaleLit)
@@ -498,8 +447,6 @@ _TRANSFORMED_BLOCK = Expectation(("Transformation",), "a transformed block")
 _SCALE_FACTOR = Expectation(NUMBERS, "Scale")
 _TRANSLATE_OFFSET = Expectation(("CVector",), "Translate")
 _POSE_FRAME = Expectation(("CVector",), "Pose")
-_IF_CONDITION = Expectation(("bool",), "the condition of if", code="non-bool-condition")
-_WHILE_CONDITION = Expectation(("bool",), "the condition of while", code="non-bool-condition")
 _ROTATE_ANGLES: Mapping[str, Expectation] = MappingProxyType({
     name: Expectation(NUMBERS, name) for name in ("RotateX", "RotateY", "RotateZ")})
 _SHARED_ELEMENTS = 16
@@ -560,16 +507,6 @@ def _initialiser(d: VarDecl, child: Node) -> Expectation | None:
     if declared == "void":
         return None  # void-variable, reported on the declaration
     return Expectation((declared,), f"the initialiser of {declared} variable '{d.name}'")
-
-
-@expectation.equation(If)
-def _if_condition(s: If, child: Node) -> Expectation | None:
-    return _IF_CONDITION
-
-
-@expectation.equation(While)
-def _while_condition(s: While, child: Node) -> Expectation | None:
-    return _WHILE_CONDITION
 
 
 @expectation.equation(PoseLit)
