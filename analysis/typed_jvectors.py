@@ -20,6 +20,7 @@ from __future__ import annotations
 from rdsl.analysis import component_types as component_types_
 from rdsl.analysis import components as components_
 from rdsl.analysis import function_lookup as function_lookup_
+from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import predefined as predefined_
 from rdsl.analysis import receivers as receivers_
 from rdsl.analysis import types as types_
@@ -32,6 +33,14 @@ aspect = Aspect(__name__)
 
 
 def _expected_component(e: Expr) -> str | None:
+    """C where the context of `e` expects a `JVector<C>`, else None."""
+    holder = components_.context_of(e)
+    if isinstance(holder, Call):  # an argument: the resolved parameter (no inherited walk)
+        func = function_lookup_.resolve(holder)
+        if func is None or e is holder.receiver_expr or e.child_index >= len(func.param_list):
+            return None
+        written = name_binding_.declared_type(func.param_list[e.child_index])
+        return component_types_.jvector_component(written)
     expected = types_.expected_types(e)
     if expected is None or len(expected) != 1:
         return None
@@ -39,11 +48,10 @@ def _expected_component(e: Expr) -> str | None:
 
 
 def _length_problem(e: Expr) -> Diagnostic | None:
-    holder = components_.context_of(e)
-    if isinstance(holder, Call) and function_lookup_.resolve(holder) is None:
+    if not component_types_.is_jvector(types_.type_of(e)):
         return None
     component = _expected_component(e)
-    if component is None or not component_types_.is_jvector(types_.type_of(e)):
+    if component is None:
         return None
     length, joints = types_.jvector_length(e), types_.joint_count(e, component)
     if length is None or joints is None or length == joints:
