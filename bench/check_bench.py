@@ -23,7 +23,15 @@ It also prints whether the parser's collector tuning worked: the tree of a large
 objects, not the tree's ~110,000 nodes (`tenure_line`). The figure is informational: the
 exit status is that of the goals.
 
-Run: `python bench/check_bench.py [--sizes 1000 10000 100000] [--repeat 5] [--seed 1]`.
+Then the process-level figures (`check_process.py`, inputs from `check_inputs.py`): `rdsl
+check` in a fresh process, as a user runs it, timed from outside with the child's peak memory:
+start-up on a one-line program (goal < 0.3 s), a 10,000-line program with a 20-deep diamond of
+abstract components (goal < 1.0 s, start-up included), and two large inputs, a 4 MB long sum
+and 110,000 moves (goals < 10 s and < 500 MB peak each).
+
+Run: `python bench/check_bench.py [--sizes 1000 10000 100000] [--repeat 5] [--seed 1]
+[--startup-runs 7] [--diamond-runs 3] [--no-large] [--no-process]` (`--sizes` with no
+number skips the in-process sizes).
 """
 
 from __future__ import annotations
@@ -37,6 +45,7 @@ import time
 from collections.abc import Iterator, Sequence
 
 import attrs
+from check_process import process_lines
 
 from rdsl.analysis.language import language
 from rdsl.api import check_source
@@ -315,10 +324,18 @@ def tenure_line(lines: int = TENURE_LINES, seed: int = 1) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the benchmark and print its report; exit status 1 if a goal is not met."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--sizes", type=int, nargs="+", default=list(SIZES))
+    parser.add_argument("--sizes", type=int, nargs="*", default=list(SIZES))
     parser.add_argument("--repeat", type=int, default=5,
                         help="runs per size up to 10,000 lines (median); larger sizes run once")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--startup-runs", type=int, default=7,
+                        help="processes of the one-line start-up figure (best and median)")
+    parser.add_argument("--diamond-runs", type=int, default=3,
+                        help="processes of the 10,000-line diamond program (median)")
+    parser.add_argument("--large", action=argparse.BooleanOptionalAction, default=True,
+                        help="the large inputs (4 MB long sum, 110,000 moves)")
+    parser.add_argument("--process", action=argparse.BooleanOptionalAction, default=True,
+                        help="the process-level figures (start-up, diamond, large inputs)")
     args = parser.parse_args(argv)
     model = load_robot("yumi")
     language()  # weave once, outside the timings
@@ -329,10 +346,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         result = bench_size(lines, model, runs, args.seed)
         results.append(result)
         print(report_line(result), flush=True)
-    print(tenure_line(TENURE_LINES, args.seed), flush=True)
+    if results:
+        print(tenure_line(TENURE_LINES, args.seed), flush=True)
     verdicts = goal_lines(results)
     for line in verdicts:
         print(line)
+    if args.process:
+        verdicts += process_lines(args.startup_runs, args.diamond_runs, args.large)
     return 1 if any("NOT met" in line for line in verdicts) else 0
 
 
