@@ -1,22 +1,23 @@
-"""URDF reading: positions and structure checked here, joint data read by yourdfpy.
+"""URDF reading: positions, structure and joint data, from the XML alone.
 
 The file is parsed once safely (`rdsl.robots.xmltree`, defusedxml, positions kept); the tree
 is checked so that every problem gets a diagnostic with a line (links, joints, parents and
-children, numbers, limits, a single root, no cycles); only then is the same, checked text
-given to yourdfpy for the joint values. The result lists joints in tree order (depth first
-from the root link, children in document order), which is the order pinocchio uses too.
+children, numbers, limits, a single root, no cycles); only then are the joint values read
+from the same checked elements, as yourdfpy reads them (`_joint_values`; a test compares the
+two on every robot the tests know). yourdfpy is not imported: it pulls in trimesh and scipy
+(0.6 s), and a check needs only joint names, kinds, limits and mimics. The result lists
+joints in tree order (depth first from the root link, children in document order), which is
+the order pinocchio uses too.
 
 Diagnostic codes are listed in `rdsl.robots.errors`.
 """
 
 from __future__ import annotations
 
-import io
 import math
 from pathlib import Path
 
 import attrs
-import yourdfpy
 
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.robots.errors import RobotLoadError, robot_error
@@ -54,14 +55,13 @@ def read_urdf(path: Path) -> UrdfDocument:
     if problems:
         raise RobotLoadError(problems)
     order = _tree_order(root_link, joints)
-    values = _yourdfpy_joints(data, file, root)
     where = lambda e: Where(file, e.line, e.col)  # noqa: E731
     return UrdfDocument(
         name=root.attrib.get("name", ""),
         file=file,
         text=data.decode("utf-8", errors="replace"),
         root_link=root_link,
-        joints={name: values[name] for name in order},
+        joints={name: _joint_values(name, joints[name]) for name in order},
         links=tuple(links),
         joint_where={n: where(e) for n, e in joints.items()},
         link_where={n: where(e) for n, e in links.items()},
@@ -238,48 +238,37 @@ def _tree_order(root_link: str, elements: dict[str, XmlElement]) -> list[str]:
     return order
 
 
-def _yourdfpy_joints(data: bytes, file: str, root: XmlElement) -> dict[str, Joint]:
-    """The joint values as yourdfpy reads them from the already checked text."""
-    try:
-        urdf = yourdfpy.URDF.load(
-            io.BytesIO(data),
-            build_scene_graph=False,
-            build_collision_scene_graph=False,
-            load_meshes=False,
-            load_collision_meshes=False,
-        )
-    except Exception as exc:  # yourdfpy raises many types; the file is at fault either way
-        message = f"yourdfpy cannot read it: {exc}"
-        raise RobotLoadError(
-            [robot_error(file, root.line, root.col, "robot-urdf", message)]
-        ) from None
-    joints: dict[str, Joint] = {}
-    for j in urdf.robot.joints:
-        limit = j.limit
-        if j.type == "continuous":
-            lower, upper = -math.inf, math.inf
-        elif j.type in _LIMITED and limit is not None:
-            lower, upper = float(limit.lower), float(limit.upper)
-        else:
-            lower, upper = 0.0, 0.0
-        velocity = _or(limit.velocity if limit is not None else None, math.inf)
-        effort = _or(limit.effort if limit is not None else None, math.inf)
-        mimic = j.mimic
-        joints[j.name] = Joint(
-            name=j.name,
-            type=j.type,
-            parent_link=j.parent,
-            child_link=j.child,
-            lower=lower,
-            upper=upper,
-            velocity=velocity,
-            effort=effort,
-            mimic=mimic.joint if mimic is not None else None,
-            mimic_multiplier=_or(mimic.multiplier if mimic is not None else None, 1.0),
-            mimic_offset=_or(mimic.offset if mimic is not None else None, 0.0),
-        )
-    return joints
+def _joint_values(name: str, e: XmlElement) -> Joint:
+    """The values of a checked `<joint>` element, read as yourdfpy reads them: limits of a
+    revolute or prismatic joint from `<limit>`; a continuous joint is unbounded; any other
+    kind has bounds 0; velocity and effort are unbounded where not given; a mimic's
+    multiplier and offset default to 1 and 0."""
+    kind = e.attrib["type"]
+    limit = e.first("limit")
+    limits = limit.attrib if limit is not None else {}
+    if kind == "continuous":
+        lower, upper = -math.inf, math.inf
+    elif kind in _LIMITED and limit is not None:
+        lower, upper = float(limits["lower"]), float(limits["upper"])
+    else:
+        lower, upper = 0.0, 0.0
+    mimic = e.first("mimic")
+    mimics = mimic.attrib if mimic is not None else {}
+    return Joint(
+        name=name,
+        type=kind,
+        parent_link=_ref(e, "parent"),
+        child_link=_ref(e, "child"),
+        lower=lower,
+        upper=upper,
+        velocity=_float_or(limits.get("velocity"), math.inf),
+        effort=_float_or(limits.get("effort"), math.inf),
+        mimic=mimics.get("joint", "").strip() if mimic is not None else None,
+        mimic_multiplier=_float_or(mimics.get("multiplier"), 1.0),
+        mimic_offset=_float_or(mimics.get("offset"), 0.0),
+    )
 
 
-def _or(value: float | None, default: float) -> float:
-    return default if value is None else float(value)
+def _float_or(text: str | None, default: float) -> float:
+    """A checked one-number attribute's value, or `default` where it is absent."""
+    return default if text is None else float(text)
