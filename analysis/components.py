@@ -13,15 +13,18 @@
   (`abstract-without-members`): its functions can never run.
 
 Everything is an attribute of the `Compilation` root, computed once from the tree and the
-robot model (`robot.robot_model`); `component_of(use)` binds one written name.
+robot model (`robot.robot_model`); `component_of(use)` binds one written name. networkx is
+imported only by a program that has `is` statements: without one, no component has a
+parent, and the answers below need no graph (importing networkx is a fifth of a second of
+`rdsl check`'s start-up).
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import TYPE_CHECKING
 
 import attrs
-import networkx as nx
 
 from rdsl.analysis import diagnostics as diagnostics_
 from rdsl.analysis import robot as robot_
@@ -41,6 +44,9 @@ from rdsl.ast_spec.rdsl_nodes import (
 from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.robots.library import library_robot_of_component
 from rdsl.robots.model import Group
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 aspect = Aspect(__name__)
 
@@ -140,6 +146,8 @@ def is_graph(root: Compilation) -> nx.DiGraph[str]:
     """Nodes: every component. Edge `sub -> super` for each valid `is` statement (the super is
     abstract), with `order` (its position among the `is` statements) and `stmt`; a repeated
     statement keeps its first position."""
+    import networkx as nx
+
     known = components(root)
     graph: nx.DiGraph[str] = nx.DiGraph()
     graph.add_nodes_from(known)
@@ -156,6 +164,8 @@ def is_graph(root: Compilation) -> nx.DiGraph[str]:
 @aspect.syn(Compilation)
 def parents_in_order(root: Compilation, name: str) -> tuple[str, ...]:
     """The direct supers of a component, in the order of their `is` statements (A7)."""
+    if not declarations(root).is_stmts:
+        return ()
     graph = is_graph(root)
     if name not in graph:
         return ()
@@ -165,6 +175,10 @@ def parents_in_order(root: Compilation, name: str) -> tuple[str, ...]:
 @aspect.syn(Compilation)
 def supers(root: Compilation, name: str) -> frozenset[str]:
     """Every component `name` inherits from, transitively (itself only through a cycle)."""
+    if not declarations(root).is_stmts:
+        return frozenset()
+    import networkx as nx
+
     graph = is_graph(root)
     if name not in graph:
         return frozenset()
@@ -183,6 +197,11 @@ def inherits(root: Compilation, sub: str, sup: str) -> bool:
 def concrete_members(root: Compilation, name: str) -> tuple[str, ...]:
     """The concrete components that are `name` or inherit from it, in SRDF order."""
     known = components(root)
+    if not declarations(root).is_stmts:
+        component = known.get(name)
+        return (name,) if component is not None and component.is_concrete else ()
+    import networkx as nx
+
     graph = is_graph(root)
     if name not in graph:
         return ()
@@ -234,6 +253,10 @@ def cycles(root: Compilation) -> tuple[tuple[IsStmt, tuple[str, ...]], ...]:
     """One cycle per strongly connected part of the `is` graph that has one: the statement
     that closes it (the last in program order) and the path, starting where the first of its
     statements starts (`("Arm", "Limb", "Arm")`)."""
+    if not declarations(root).is_stmts:
+        return ()
+    import networkx as nx
+
     graph = is_graph(root)
     found: list[tuple[IsStmt, tuple[str, ...]]] = []
     for part in nx.strongly_connected_components(graph):

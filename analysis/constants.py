@@ -24,9 +24,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from contextlib import AbstractContextManager, nullcontext
 from typing import TypeAlias, TypeGuard
-
-import numpy as np
 
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import types as types_
@@ -161,12 +160,22 @@ def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
     return left, right
 
 
-def _folded(compute: Callable[[], Value]) -> Value | None:
+def _quiet_numpy() -> AbstractContextManager[object]:
+    """numpy's overflow and invalid-value warnings off: such results are refused (None),
+    not warned about. Only Transformations compute with numpy (imported here, on use)."""
+    import numpy as np
+
+    return np.errstate(over="ignore", invalid="ignore")
+
+
+def _folded(compute: Callable[[], Value], *operands: Value) -> Value | None:
     """The value the run time computes (the one implementation of A3/A5 arithmetic,
     `rdsl.ir.values`), or None where the run time would report an error (overflow, a
-    mistyped operand) or the result is not finite: such cases are left to the run time."""
+    mistyped operand) or the result is not finite: such cases are left to the run time.
+    Numbers and vectors fold in plain floats; only Transformation operands need numpy."""
+    numpy_used = any(isinstance(v, Transformation) for v in operands)
     try:
-        with np.errstate(over="ignore", invalid="ignore"):  # refused below, not warned
+        with _quiet_numpy() if numpy_used else nullcontext():
             return _finite(compute())
     except (values_.EvaluationError, ValueError, OverflowError):
         return None
@@ -174,7 +183,7 @@ def _folded(compute: Callable[[], Value]) -> Value | None:
 
 def _binary(e: Add | Sub | Mul | Div | Compose, op: str) -> Value | None:
     both = _operands(e)
-    return None if both is None else _folded(lambda: values_.binary(op, *both))
+    return None if both is None else _folded(lambda: values_.binary(op, *both), *both)
 
 
 @const_value.equation(Add)
@@ -206,7 +215,7 @@ def _div(e: Div) -> Value | None:
 @const_value.equation(Neg)
 def _neg(e: Neg) -> Value | None:
     value = const_value(e.operand) if _typed(e) else None
-    return None if value is None else _folded(lambda: values_.negate(value))
+    return None if value is None else _folded(lambda: values_.negate(value), value)
 
 
 @const_value.equation(Compose)
@@ -221,7 +230,7 @@ def _transformation(build: Callable[[], Transformation]) -> Transformation | Non
     """A folded Transformation, or None when its numbers leave the float range (the
     algebra refuses a non-finite value with ValueError; the run time reports it)."""
     try:
-        with np.errstate(over="ignore", invalid="ignore"):  # refused below, not warned
+        with _quiet_numpy():
             return build()
     except (ValueError, OverflowError):
         return None

@@ -17,20 +17,22 @@ constructor has `det Q = det F`, and composition keeps it, so every mapped orien
 
 The value is immutable (plain tuples of floats); equality is within a tolerance, and the
 hash is therefore only the orientation class (`det Q`), the one discrete feature that equal
-values always share.
+values always share. numpy is imported by the functions that compute, not by the module:
+`rdsl check` of a program without transformations or Cartesian targets never loads it.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Literal, TypeAlias
+from typing import TYPE_CHECKING, Literal, TypeAlias
 
 import attrs
-import numpy as np
 
-from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
 from rdsl.ir.vectors import CVectorValue
+
+if TYPE_CHECKING:
+    from rdsl.ir.poses import Matrix
 
 Vec3: TypeAlias = tuple[float, float, float]
 Mat3: TypeAlias = tuple[Vec3, Vec3, Vec3]
@@ -44,12 +46,27 @@ ORTHOGONALITY_TOL = 1e-6
 TRANSLATE_ANGLES_WARNING = "the angles of a Translate vector are ignored (they should be 0)"
 
 
+def _is_row(value: object) -> bool:
+    """A tuple or list of three Python numbers (the common case: no numpy needed)."""
+    return (isinstance(value, tuple | list) and len(value) == 3
+            and all(isinstance(v, int | float) for v in value))
+
+
 def _vec3(value: Sequence[float] | Matrix) -> Vec3:
+    if _is_row(value):
+        x, y, z = (float(v) for v in value)
+        return (x, y, z)
+    import numpy as np
+
     x, y, z = (float(v) for v in np.asarray(value, dtype=float).reshape(3))
     return (x, y, z)
 
 
 def _mat3(value: Sequence[Sequence[float]] | Matrix) -> Mat3:
+    if isinstance(value, tuple | list) and len(value) == 3 and all(map(_is_row, value)):
+        return (_vec3(value[0]), _vec3(value[1]), _vec3(value[2]))
+    import numpy as np
+
     rows = np.asarray(value, dtype=float).reshape(3, 3)
     return (_vec3(rows[0]), _vec3(rows[1]), _vec3(rows[2]))
 
@@ -58,11 +75,23 @@ _IDENTITY3: Mat3 = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
 
 
 def _check_orthogonal(name: str, m: Mat3) -> float:
-    """Raise ValueError unless `m` is orthogonal; return its determinant (+1 or -1)."""
-    a = np.array(m)
-    if not np.all(np.isfinite(a)) or not np.allclose(a @ a.T, np.eye(3), atol=ORTHOGONALITY_TOL):
-        raise ValueError(f"the {name} matrix of a Transformation must be orthogonal, got {m}")
-    return 1.0 if float(np.linalg.det(a)) > 0 else -1.0
+    """Raise ValueError unless `m` is orthogonal (`m·mᵀ = I` within numpy's `allclose` with
+    `atol=ORTHOGONALITY_TOL`); return its determinant (+1 or -1). In plain floats: for a
+    3x3 matrix that is faster than through numpy, and needs no numpy import."""
+    finite = all(math.isfinite(v) for row in m for v in row)
+    for i in range(3):
+        for j in range(3):
+            dot = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2]
+            want = 1.0 if i == j else 0.0
+            if not (finite and abs(dot - want) <= ORTHOGONALITY_TOL + 1e-05 * want):
+                raise ValueError(
+                    f"the {name} matrix of a Transformation must be orthogonal, got {m}")
+    return 1.0 if _det3(m) > 0 else -1.0
+
+
+def _det3(m: Mat3) -> float:
+    (a, b, c), (d, e, f), (g, h, k) = m
+    return a * (e * k - f * h) - b * (d * k - f * g) + c * (d * h - e * g)
 
 
 def _close(a: float, b: float) -> bool:
@@ -107,6 +136,8 @@ class Transformation:
 
     def inverse(self) -> Transformation:
         """The transformation that undoes this one: `T << T.inverse()` is the identity."""
+        import numpy as np
+
         q_t = np.array(self.orthogonal).T
         return Transformation(
             1.0 / self.scale, q_t, -(q_t @ np.array(self.translation)) / self.scale,
@@ -116,7 +147,7 @@ class Transformation:
     @property
     def reverses_orientation(self) -> bool:
         """True for an odd number of mirrors: det Q = det F = -1."""
-        return float(np.linalg.det(np.array(self.orthogonal))) < 0
+        return _det3(self.orthogonal) < 0
 
     def is_identity(self) -> bool:
         return self == IDENTITY
@@ -125,11 +156,15 @@ class Transformation:
 
     def apply_position(self, p: Sequence[float] | Matrix) -> Vec3:
         """`s·Q·p + t`, metres."""
+        import numpy as np
+
         q = np.array(self.orthogonal)
         return _vec3(self.scale * (q @ np.asarray(p, dtype=float)) + np.array(self.translation))
 
     def apply_rotation(self, rotation: Matrix) -> Matrix:
         """`Q·R·F`: a proper rotation whenever R is one."""
+        import numpy as np
+
         return np.array(self.orthogonal) @ np.asarray(rotation, dtype=float) @ np.array(self.right)
 
     # --- value semantics -----------------------------------------------------------------
@@ -170,6 +205,8 @@ IDENTITY = Transformation(1.0, _IDENTITY3, (0.0, 0.0, 0.0), _IDENTITY3)
 
 def compose(outer: Transformation, inner: Transformation) -> Transformation:
     """`outer << inner`: `inner` applied first, then `outer` (A5; associative)."""
+    import numpy as np
+
     qa, qb = np.array(outer.orthogonal), np.array(inner.orthogonal)
     return Transformation(
         outer.scale * inner.scale,
@@ -221,6 +258,8 @@ def _cos_sin_degrees(angle: float) -> tuple[float, float]:
 
 
 def _rotation(axis: int, degrees: float) -> Transformation:
+    import numpy as np
+
     c, s = _cos_sin_degrees(degrees)
     i, j = [k for k in range(3) if k != axis]
     if axis == 1:  # about Y the cyclic order is (z, x): keep a right-handed rotation
@@ -243,6 +282,8 @@ def rotate_z(degrees: float) -> Transformation:
 
 
 def _mirror(axis: int) -> Transformation:
+    import numpy as np
+
     m = np.eye(3)
     m[axis, axis] = -1.0
     return Transformation(1.0, m, (0.0, 0.0, 0.0), m)
@@ -287,6 +328,8 @@ def construct(kind: TransformationKind, argument: object) -> Transformation:
 
 def apply_pose(t: Transformation, pose: Matrix) -> Matrix:
     """Map a 4x4 homogeneous pose (metres): position `s·Q·p + t`, orientation `Q·R·F`."""
+    import numpy as np
+
     m = np.asarray(pose, dtype=float)
     out = np.eye(4)
     out[:3, :3] = t.apply_rotation(m[:3, :3])
@@ -296,4 +339,6 @@ def apply_pose(t: Transformation, pose: Matrix) -> Matrix:
 
 def apply_cvector(t: Transformation, v: CVectorValue) -> CVectorValue:
     """Map a CVector (metres, degrees); the angles of the result are canonical URDF rpy."""
+    from rdsl.ir.poses import cvector_to_matrix, matrix_to_cvector
+
     return CVectorValue(matrix_to_cvector(apply_pose(t, cvector_to_matrix(v.values))))

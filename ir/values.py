@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import TypeAlias, cast
+from typing import TYPE_CHECKING, TypeAlias, cast
 
-from rdsl.ir.program import TypeName
 from rdsl.ir.transformation import Transformation
 from rdsl.ir.vectors import CVectorValue, JVectorValue
+
+if TYPE_CHECKING:  # annotations only: the program IR (40 classes) is not needed to fold
+    from rdsl.ir.program import TypeName
 
 Value: TypeAlias = int | float | CVectorValue | JVectorValue | Transformation
 Vector: TypeAlias = CVectorValue | JVectorValue

@@ -10,20 +10,29 @@ The public Python API (`check`, `check_source`, `check_file`, `resolve_robot`) l
 
 from __future__ import annotations
 
-from importlib.metadata import PackageNotFoundError, version
+import functools
 from typing import Any
-
-try:
-    __version__ = version("rdsl")
-except PackageNotFoundError:  # running from a source tree that was never installed
-    __version__ = "0.0.0+unknown"
 
 _API = ("check", "check_source", "check_file", "resolve_robot", "CheckResult", "InputError")
 
 __all__ = ["__version__", *_API]
 
 
+@functools.cache
+def _version() -> str:
+    """The installed version, looked up on first use (`importlib.metadata` is a tenth of a
+    second of start-up otherwise spent by every `rdsl check`)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("rdsl")
+    except PackageNotFoundError:  # running from a source tree that was never installed
+        return "0.0.0+unknown"
+
+
 def __getattr__(name: str) -> Any:
+    if name == "__version__":
+        return _version()
     if name in _API:
         from rdsl import api
 

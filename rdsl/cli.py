@@ -12,21 +12,39 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from rdsl import __version__
 from rdsl.api import InputError, check_file, resolve_robot
 from rdsl.ast_spec.source import Diagnostic, Span, error, render_all_text, render_json
-from rdsl.backends.pybullet.camera import VIEWS
-from rdsl.backends.registry import RunOptions
+from rdsl.backends.pybullet.views import VIEWS
 from rdsl.ir import errorcodes
 from rdsl.robots.library import ROBOT_NAMES
 from rdsl.robots.model import RobotModel
 from rdsl.usage import Given, option_problems, output_problems, parse_size
 
+if TYPE_CHECKING:  # `check` imports no back end: start-up stays short (docs/design.md)
+    from rdsl.backends.registry import RunOptions
+
 EXIT_OK = 0
 EXIT_PROGRAM_ERRORS = 1
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130  # Ctrl-C: 128 + SIGINT, as shells report it
+
+
+class VersionAction(argparse.Action):
+    """`--version`: print `rdsl VERSION` and exit, as argparse's own action does, but look
+    the version up only when asked (`importlib.metadata` would cost every start-up)."""
+
+    def __init__(self, option_strings: Sequence[str], dest: str, **kwargs: object) -> None:
+        super().__init__(option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS,
+                         nargs=0, help="show program's version number and exit")
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: object, option_string: str | None = None) -> None:
+        import rdsl
+
+        print(f"rdsl {rdsl.__version__}")
+        parser.exit()
 
 
 def add_robot_arguments(parser: argparse.ArgumentParser) -> None:
@@ -42,7 +60,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="rdsl",
         description="Check, run and build rdsl robot programs.",
     )
-    parser.add_argument("--version", action="version", version=f"rdsl {__version__}")
+    parser.add_argument("--version", action=VersionAction)
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     check = commands.add_parser("check", help="analyse a program and report its diagnostics",
@@ -179,6 +197,8 @@ def run_check(args: argparse.Namespace) -> int:
 
 def run_options(args: argparse.Namespace) -> RunOptions:
     """The RunOptions of parsed arguments that `check_usage` accepted."""
+    from rdsl.backends.registry import RunOptions
+
     size = RunOptions().record_size if args.record_size is None else parse_size(args.record_size)
     assert size is not None, "check_usage refuses a bad --record-size"
     return RunOptions(time_model=args.time_model or "model", start_state=args.start_state,

@@ -22,17 +22,10 @@ import attrs
 import numpy as np
 import numpy.typing as npt
 
+from rdsl.backends.pybullet.views import VIEWS
+
 FloatArray = npt.NDArray[np.float64]
 
-VIEWS: dict[str, tuple[tuple[float, float, float], tuple[float, float, float]]] = {
-    # name: (direction from the scene to the eye, the world direction that is up in the image)
-    "iso": ((1.0, 0.6, 0.5), (0.0, 0.0, 1.0)),  # from the front, left and above
-    "front": ((1.0, 0.0, 0.35), (0.0, 0.0, 1.0)),  # from the front (+x), 19 degrees above
-    "top": ((0.0, 0.0, 1.0), (1.0, 0.0, 0.0)),  # from above, the robot's front (+x) up
-}
-"""The views of `--view`. `front` and `top` look along the robot's xz plane, so a program
-mirrored in y (MirrorY) gives a picture mirrored left to right about its middle."""
-DEFAULT_VIEW = "iso"
 FIELD_OF_VIEW = 45.0  # degrees, vertical
 MARGIN = 0.06  # share of the image width and height left free on each side
 

@@ -36,7 +36,8 @@ import attrs
 import numpy as np
 import numpy.typing as npt
 
-from rdsl.backends.pybullet.camera import DEFAULT_VIEW, Camera, frame_camera
+from rdsl.backends.pybullet.camera import Camera, frame_camera
+from rdsl.backends.pybullet.views import DEFAULT_VIEW
 from rdsl.robots.collision_matrix import CONTACT_DEPTH
 from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.meshes import urdf_with_resolved_meshes

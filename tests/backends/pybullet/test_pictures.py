@@ -16,7 +16,7 @@ from PIL import Image
 
 from rdsl.backends.errors import RunError
 from rdsl.backends.planning.model_planner import model_planner_for
-from rdsl.backends.pybullet.camera import VIEWS, Camera, frame_camera
+from rdsl.backends.pybullet.camera import Camera, frame_camera
 from rdsl.backends.pybullet.executor import execute, simulate
 from rdsl.backends.pybullet.recording import (
     FLOOR,
@@ -27,6 +27,7 @@ from rdsl.backends.pybullet.recording import (
     Picture,
 )
 from rdsl.backends.pybullet.simulator import Simulation
+from rdsl.backends.pybullet.views import VIEWS
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.timeline import timeline_svg
 from rdsl.backends.trace import run_trace
