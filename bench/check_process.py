@@ -33,9 +33,12 @@ MOVES = 110_000
 
 @attrs.frozen
 class ProcessRun:
-    """One `rdsl check` process: wall seconds, peak RSS (MB), exit status, diagnostic lines."""
+    """One `rdsl check` process: wall seconds, CPU seconds (user + system: what an idle
+    machine's wall time would be, the machine being shared), peak RSS (MB), exit status and
+    diagnostic lines."""
 
     wall: float
+    cpu: float
     peak_mb: float
     status: int
     diagnostics: int
@@ -55,7 +58,8 @@ def check_process(path: Path) -> ProcessRun:
         err.seek(0)
         text = err.read().decode("utf-8", errors="replace")
     found = sum(1 for line in text.splitlines() if ": error: " in line or ": warning: " in line)
-    return ProcessRun(wall, usage.ru_maxrss / 1024, child.returncode, found)
+    return ProcessRun(wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024,
+                      child.returncode, found)
 
 
 def _program_file(folder: Path, name: str, text: str) -> Path:
@@ -74,8 +78,9 @@ def startup_lines(folder: Path, runs: int) -> list[str]:
     results = [check_process(path) for _ in range(runs)]
     best, median = min(r.wall for r in results), statistics.median(r.wall for r in results)
     verdict = "met" if median < GOAL_STARTUP_SECONDS else "NOT met"
+    cpu = statistics.median(r.cpu for r in results)
     return [f"start-up (one-line program, {runs} processes): best {best:.3f} s, median "
-            f"{median:.3f} s, peak {max(r.peak_mb for r in results):.0f} MB, "
+            f"{median:.3f} s (cpu {cpu:.3f} s), peak {max(r.peak_mb for r in results):.0f} MB, "
             f"{_status(results[0])}",
             f"goal start-up < {GOAL_STARTUP_SECONDS} s (median): {verdict}"]
 
@@ -86,8 +91,10 @@ def diamond_lines(folder: Path, runs: int) -> list[str]:
     results = [check_process(path) for _ in range(runs)]
     best, median = min(r.wall for r in results), statistics.median(r.wall for r in results)
     verdict = "met" if median < GOAL_DIAMOND_SECONDS else "NOT met"
-    return [f"diamond ({DIAMOND_LINES:,} lines, {2 * 20}+ abstract components, 20 deep; "
-            f"{runs} processes): best {best:.3f} s, median {median:.3f} s, peak "
+    cpu = statistics.median(r.cpu for r in results)
+    return [f"diamond ({DIAMOND_LINES:,} lines, {3 * 20 + 2} abstract components, 20 deep; "
+            f"{runs} processes): best {best:.3f} s, median {median:.3f} s (cpu {cpu:.3f} s), "
+            f"peak "
             f"{max(r.peak_mb for r in results):.0f} MB, {_status(results[0])}",
             f"goal diamond {DIAMOND_LINES:,} lines < {GOAL_DIAMOND_SECONDS} s (median, "
             f"start-up included): {verdict}"]
@@ -102,7 +109,8 @@ def large_lines(folder: Path) -> list[str]:
         run = check_process(path)
         met = run.wall < GOAL_LARGE_SECONDS and run.peak_mb < GOAL_LARGE_MB
         out.append(f"large {name} ({len(text.encode()) / 1e6:.1f} MB, "
-                   f"{text.count(chr(10)):,} lines): {run.wall:.2f} s, peak {run.peak_mb:.0f} "
+                   f"{text.count(chr(10)):,} lines): {run.wall:.2f} s (cpu {run.cpu:.2f} s), "
+                   f"peak {run.peak_mb:.0f} "
                    f"MB, {_status(run)}; goal < {GOAL_LARGE_SECONDS:.0f} s and < "
                    f"{GOAL_LARGE_MB:.0f} MB: {'met' if met else 'NOT met'}")
     return out
