@@ -142,13 +142,25 @@ def function_contexts(root: Compilation) -> dict[FuncDecl, Contexts]:
         for call in calls.get(caller, ()):
             for target, new in _reached(call, contexts[caller]):
                 old = contexts.get(target, frozenset())
-                merged = None if old is None or new is None else old | new
-                if merged is not None and len(merged) > MAX_CONTEXTS:
-                    merged = None
-                if target not in contexts or merged != old:
+                merged = _merged(old, new)
+                if target not in contexts or merged is not old:
                     contexts[target] = merged
                     pending.append(target)
     return {f: c for f, c in contexts.items() if f is not None}
+
+
+def _merged(old: Contexts, new: Contexts) -> Contexts:
+    """`old | new` (None: unknown, also beyond `MAX_CONTEXTS`), and `old` itself when `new`
+    adds nothing. Contexts hash only by component and orientation class (a Transformation's
+    equality has a tolerance), so a set comparison costs a quadratic number of equality
+    tests: membership of the few new ones is what is tested."""
+    if old is None or new is None:
+        return None
+    added = [c for c in new if c not in old]
+    if not added:
+        return old
+    merged = old.union(added)
+    return None if len(merged) > MAX_CONTEXTS else merged
 
 
 def _reached(call: Call, caller: Contexts) -> Iterable[tuple[FuncDecl, Contexts]]:

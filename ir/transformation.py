@@ -46,16 +46,20 @@ ORTHOGONALITY_TOL = 1e-6
 TRANSLATE_ANGLES_WARNING = "the angles of a Translate vector are ignored (they should be 0)"
 
 
-def _is_row(value: object) -> bool:
-    """A tuple or list of three Python numbers (the common case: no numpy needed)."""
-    return (isinstance(value, tuple | list) and len(value) == 3
-            and all(isinstance(v, int | float) for v in value))
+def _floats3(value: object) -> Vec3 | None:
+    """Three Python numbers as floats, or None when `value` is not such a tuple or list
+    (the common case, converted without numpy)."""
+    if isinstance(value, tuple | list) and len(value) == 3:
+        x, y, z = value
+        if isinstance(x, int | float) and isinstance(y, int | float) and isinstance(z, int | float):
+            return (float(x), float(y), float(z))
+    return None
 
 
 def _vec3(value: Sequence[float] | Matrix) -> Vec3:
-    if _is_row(value):
-        x, y, z = (float(v) for v in value)
-        return (x, y, z)
+    fast = _floats3(value)
+    if fast is not None:
+        return fast
     import numpy as np
 
     x, y, z = (float(v) for v in np.asarray(value, dtype=float).reshape(3))
@@ -63,12 +67,14 @@ def _vec3(value: Sequence[float] | Matrix) -> Vec3:
 
 
 def _mat3(value: Sequence[Sequence[float]] | Matrix) -> Mat3:
-    if isinstance(value, tuple | list) and len(value) == 3 and all(map(_is_row, value)):
-        return (_vec3(value[0]), _vec3(value[1]), _vec3(value[2]))
+    if isinstance(value, tuple | list) and len(value) == 3:
+        rows = (_floats3(value[0]), _floats3(value[1]), _floats3(value[2]))
+        if rows[0] is not None and rows[1] is not None and rows[2] is not None:
+            return rows  # type: ignore[return-value]
     import numpy as np
 
-    rows = np.asarray(value, dtype=float).reshape(3, 3)
-    return (_vec3(rows[0]), _vec3(rows[1]), _vec3(rows[2]))
+    array = np.asarray(value, dtype=float).reshape(3, 3)
+    return (_vec3(array[0]), _vec3(array[1]), _vec3(array[2]))
 
 
 _IDENTITY3: Mat3 = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
@@ -156,10 +162,9 @@ class Transformation:
 
     def apply_position(self, p: Sequence[float] | Matrix) -> Vec3:
         """`s·Q·p + t`, metres."""
-        import numpy as np
-
-        q = np.array(self.orthogonal)
-        return _vec3(self.scale * (q @ np.asarray(p, dtype=float)) + np.array(self.translation))
+        x, y, z = _matvec(self.orthogonal, _vec3(p))
+        s, t = self.scale, self.translation
+        return (s * x + t[0], s * y + t[1], s * z + t[2])
 
     def apply_rotation(self, rotation: Matrix) -> Matrix:
         """`Q·R·F`: a proper rotation whenever R is one."""
@@ -173,20 +178,21 @@ class Transformation:
         self, other: Transformation, rel_tol: float = REL_TOL, abs_tol: float = ABS_TOL
     ) -> bool:
         """Every number of the two values agrees within the tolerances."""
+        isclose = math.isclose
+        for a, b in zip(self.flat(), other.flat(), strict=True):
+            if a != b and not isclose(a, b, rel_tol=rel_tol, abs_tol=abs_tol):
+                return False
+        return True
 
-        def flat(t: Transformation) -> list[float]:
-            return [t.scale, *(v for r in t.orthogonal for v in r), *t.translation,
-                    *(v for r in t.right for v in r)]
-
-        return all(
-            math.isclose(a, b, rel_tol=rel_tol, abs_tol=abs_tol)
-            for a, b in zip(flat(self), flat(other), strict=True)
-        )
+    def flat(self) -> tuple[float, ...]:
+        """The 22 numbers of the value: scale, Q by rows, translation, F by rows."""
+        (q0, q1, q2), (f0, f1, f2) = self.orthogonal, self.right
+        return (self.scale, *q0, *q1, *q2, *self.translation, *f0, *f1, *f2)
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Transformation):
             return NotImplemented
-        return self.is_close(other)
+        return self is other or self.is_close(other)
 
     def __hash__(self) -> int:
         # Tolerant equality is not transitive: only a discrete invariant hashes consistently.
@@ -203,16 +209,37 @@ class Transformation:
 IDENTITY = Transformation(1.0, _IDENTITY3, (0.0, 0.0, 0.0), _IDENTITY3)
 
 
-def compose(outer: Transformation, inner: Transformation) -> Transformation:
-    """`outer << inner`: `inner` applied first, then `outer` (A5; associative)."""
-    import numpy as np
+def _matmul(a: Mat3, b: Mat3) -> Mat3:
+    (b0, b1, b2) = b
+    rows = tuple((r[0] * b0[0] + r[1] * b1[0] + r[2] * b2[0],
+                  r[0] * b0[1] + r[1] * b1[1] + r[2] * b2[1],
+                  r[0] * b0[2] + r[1] * b1[2] + r[2] * b2[2]) for r in a)
+    return rows  # type: ignore[return-value]
 
-    qa, qb = np.array(outer.orthogonal), np.array(inner.orthogonal)
+
+def _matvec(a: Mat3, v: Sequence[float]) -> Vec3:
+    x, y, z = v
+    r0, r1, r2 = a
+    return (r0[0] * x + r0[1] * y + r0[2] * z, r1[0] * x + r1[1] * y + r1[2] * z,
+            r2[0] * x + r2[1] * y + r2[2] * z)
+
+
+def compose(outer: Transformation, inner: Transformation) -> Transformation:
+    """`outer << inner`: `inner` applied first, then `outer` (A5; associative). In plain
+    floats: 3x3 products are several times faster than through numpy arrays. The identity
+    on either side gives the other operand itself."""
+    if inner is IDENTITY:
+        return outer
+    if outer is IDENTITY:
+        return inner
+    s = outer.scale
+    moved = _matvec(outer.orthogonal, inner.translation)
+    t = outer.translation
     return Transformation(
-        outer.scale * inner.scale,
-        qa @ qb,
-        outer.scale * (qa @ np.array(inner.translation)) + np.array(outer.translation),
-        np.array(inner.right) @ np.array(outer.right),
+        s * inner.scale,
+        _matmul(outer.orthogonal, inner.orthogonal),
+        (s * moved[0] + t[0], s * moved[1] + t[1], s * moved[2] + t[2]),
+        _matmul(inner.right, outer.right),
     )
 
 
