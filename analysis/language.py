@@ -59,7 +59,10 @@ def analyse(program: Program, model: RobotModel, file: str) -> Compilation:
 
 
 def diagnostics(root: Compilation) -> list[Diagnostic]:
-    """Every diagnostic of the analysed program, sorted by position."""
+    """Every diagnostic of the analysed program, sorted by position. Long operator chains
+    are evaluated bottom-up first (`chains`: the same values, without deep recursion)."""
+    from rdsl.analysis import chains
     from rdsl.analysis import diagnostics as diagnostics_
 
+    chains.evaluate_long_chains(root)
     return diagnostics_.diagnostics(root)
