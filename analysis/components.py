@@ -13,10 +13,10 @@
   (`abstract-without-members`): its functions can never run.
 
 Everything is an attribute of the `Compilation` root, computed once from the tree and the
-robot model (`robot.robot_model`); `component_of(use)` binds one written name. networkx is
-imported only by a program that has `is` statements: without one, no component has a
-parent, and the answers below need no graph (importing networkx is a fifth of a second of
-`rdsl check`'s start-up).
+robot model (`robot.robot_model`); `component_of(use)` binds one written name. The graph
+is plain data (`inheritance`); networkx (`is_graph`) is imported only to report a cycle, as
+it finds it: importing it costs a tenth of a second or more, a third of `rdsl check`'s
+start-up. Tests hold the plain-data answers against networkx's algorithms.
 """
 
 from __future__ import annotations
@@ -141,51 +141,76 @@ def component_of(use: CompUse) -> Component | None:
 # ---------------------------------------------------------------- the `is` graph
 
 
-@aspect.syn(Compilation)
-def is_graph(root: Compilation) -> nx.DiGraph[str]:
-    """Nodes: every component. Edge `sub -> super` for each valid `is` statement (the super is
-    abstract), with `order` (its position among the `is` statements) and `stmt`; a repeated
-    statement keeps its first position."""
-    import networkx as nx
+@attrs.frozen
+class Inheritance:
+    """The `is` graph as plain data: the edges `sub -> super` of the valid `is` statements
+    (the super is abstract), each once, in the order of their first statement."""
 
+    parents: dict[str, tuple[str, ...]]
+    """The direct supers of each component that has one, in `is` order."""
+    children: dict[str, tuple[str, ...]]
+    """The direct subs of each component that has one."""
+    edges: tuple[tuple[str, str, IsStmt], ...]
+    """(sub, super, its first statement), in program order."""
+
+
+@aspect.syn(Compilation)
+def inheritance(root: Compilation) -> Inheritance:
+    """The `is` graph of the program (see `Inheritance`)."""
     known = components(root)
-    graph: nx.DiGraph[str] = nx.DiGraph()
-    graph.add_nodes_from(known)
-    order = 0
+    edges: dict[tuple[str, str], IsStmt] = {}
     for node in declarations(root).is_stmts:
         sub, sup = node.sub.name, node.super.name
-        if known[sup].is_concrete or graph.has_edge(sub, sup):
-            continue
-        graph.add_edge(sub, sup, order=order, stmt=node)
-        order += 1
+        if not known[sup].is_concrete and (sub, sup) not in edges:
+            edges[sub, sup] = node
+    parents: dict[str, list[str]] = {}
+    children: dict[str, list[str]] = {}
+    for sub, sup in edges:
+        parents.setdefault(sub, []).append(sup)
+        children.setdefault(sup, []).append(sub)
+    return Inheritance({k: tuple(v) for k, v in parents.items()},
+                       {k: tuple(v) for k, v in children.items()},
+                       tuple((sub, sup, stmt) for (sub, sup), stmt in edges.items()))
+
+
+@aspect.syn(Compilation)
+def is_graph(root: Compilation) -> nx.DiGraph[str]:
+    """The `is` graph as a networkx DiGraph. Nodes: every component; an edge `sub -> super`
+    per edge of `inheritance`, with `order` (its position among them) and `stmt`. Only a
+    program with an `is` cycle needs it (`cycles`), and tests that hold `inheritance` against
+    networkx's algorithms."""
+    import networkx as nx
+
+    graph: nx.DiGraph[str] = nx.DiGraph()
+    graph.add_nodes_from(components(root))
+    for order, (sub, sup, stmt) in enumerate(inheritance(root).edges):
+        graph.add_edge(sub, sup, order=order, stmt=stmt)
     return graph
 
 
 @aspect.syn(Compilation)
 def parents_in_order(root: Compilation, name: str) -> tuple[str, ...]:
     """The direct supers of a component, in the order of their `is` statements (A7)."""
-    if not declarations(root).is_stmts:
-        return ()
-    graph = is_graph(root)
-    if name not in graph:
-        return ()
-    return tuple(sorted(graph.successors(name), key=lambda s: graph.edges[name, s]["order"]))
+    return inheritance(root).parents.get(name, ())
+
+
+def _reachable(start: str, step: dict[str, tuple[str, ...]]) -> set[str]:
+    """Every name reachable from `start` by one or more steps (`start` only through a
+    cycle)."""
+    found: set[str] = set()
+    pending = list(step.get(start, ()))
+    while pending:
+        name = pending.pop()
+        if name not in found:
+            found.add(name)
+            pending.extend(step.get(name, ()))
+    return found
 
 
 @aspect.syn(Compilation)
 def supers(root: Compilation, name: str) -> frozenset[str]:
     """Every component `name` inherits from, transitively (itself only through a cycle)."""
-    if not declarations(root).is_stmts:
-        return frozenset()
-    import networkx as nx
-
-    graph = is_graph(root)
-    if name not in graph:
-        return frozenset()
-    found = set(nx.descendants(graph, name))
-    if any(graph.has_edge(p, name) for p in found) or graph.has_edge(name, name):
-        found.add(name)
-    return frozenset(found)
+    return frozenset(_reachable(name, inheritance(root).parents))
 
 
 def inherits(root: Compilation, sub: str, sup: str) -> bool:
@@ -197,15 +222,9 @@ def inherits(root: Compilation, sub: str, sup: str) -> bool:
 def concrete_members(root: Compilation, name: str) -> tuple[str, ...]:
     """The concrete components that are `name` or inherit from it, in SRDF order."""
     known = components(root)
-    if not declarations(root).is_stmts:
-        component = known.get(name)
-        return (name,) if component is not None and component.is_concrete else ()
-    import networkx as nx
-
-    graph = is_graph(root)
-    if name not in graph:
+    if name not in known:
         return ()
-    below = nx.ancestors(graph, name) | {name}
+    below = _reachable(name, inheritance(root).children) | {name}
     return tuple(n for n, c in known.items() if c.is_concrete and n in below)
 
 
@@ -253,7 +272,7 @@ def cycles(root: Compilation) -> tuple[tuple[IsStmt, tuple[str, ...]], ...]:
     """One cycle per strongly connected part of the `is` graph that has one: the statement
     that closes it (the last in program order) and the path, starting where the first of its
     statements starts (`("Arm", "Limb", "Arm")`)."""
-    if not declarations(root).is_stmts:
+    if not _has_cycle(inheritance(root)):
         return ()
     import networkx as nx
 
@@ -273,6 +292,21 @@ def cycles(root: Compilation) -> tuple[tuple[IsStmt, tuple[str, ...]], ...]:
         found.append((graph.edges[last[0], last[1]]["stmt"], tuple(path)))
     found.sort(key=lambda f: graph.edges[f[0].sub.name, f[0].super.name]["order"])
     return tuple(found)
+
+
+def _has_cycle(graph: Inheritance) -> bool:
+    """Whether the `is` graph has a cycle (Kahn's algorithm: some node is never freed)."""
+    waiting = {name: len(subs) for name, subs in graph.children.items()}
+    free = [name for name in graph.parents if name not in waiting]
+    removed = 0
+    while free:
+        name = free.pop()
+        removed += 1
+        for parent in graph.parents.get(name, ()):
+            waiting[parent] -= 1
+            if waiting[parent] == 0:
+                free.append(parent)
+    return removed < len(set(graph.parents) | set(graph.children))
 
 
 @aspect.syn(Compilation)

@@ -160,3 +160,24 @@ def test_the_is_graph_agrees_with_networkx_on_any_program(
             path = components.is_path(root, name, other)
             assert path[0] == name and path[-1] == other
             assert all(expected.has_edge(u, v) for u, v in zip(path, path[1:], strict=False))
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(NAMES), st.sampled_from(NAMES[2:])), max_size=10))
+def test_inheritance_answers_agree_with_networkx(edges: list[tuple[str, str]]) -> None:
+    """`supers`, `concrete_members` and the cycle test work on plain data
+    (`components.inheritance`); networkx's algorithms on the same graph are the oracle."""
+    root = analysed("".join(f"{a} is {b}\n" for a, b in edges))
+    graph = components.is_graph(root)
+    assert set(graph.edges) == {(a, b) for a, b in edges if b in NAMES[2:]}
+    for name in graph.nodes:
+        on_cycle = any(graph.has_edge(p, name) for p in nx.descendants(graph, name)) \
+            or graph.has_edge(name, name)
+        expected = set(nx.descendants(graph, name)) | ({name} if on_cycle else set())
+        assert components.supers(root, name) == expected
+        below = nx.ancestors(graph, name) | {name}
+        known = components.components(root)
+        assert set(components.concrete_members(root, name)) == {
+            n for n in below if known[n].is_concrete}
+    assert components._has_cycle(components.inheritance(root)) == (
+        not nx.is_directed_acyclic_graph(graph))
