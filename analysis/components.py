@@ -232,6 +232,7 @@ def concrete_members(root: Compilation, name: str) -> tuple[str, ...]:
 def is_walk(root: Compilation, name: str) -> tuple[str, ...]:
     """The component and its supers in dispatch order (A7): depth first from `name`, the
     parents of each component in the order of their `is` statements; each visited once."""
+    parents = inheritance(root).parents
     seen: dict[str, None] = {}
     stack = [name]
     while stack:
@@ -239,13 +240,14 @@ def is_walk(root: Compilation, name: str) -> tuple[str, ...]:
         if current in seen:
             continue
         seen[current] = None
-        stack.extend(reversed(parents_in_order(root, current)))
+        stack.extend(reversed(parents.get(current, ())))
     return tuple(seen)
 
 
 def is_path(root: Compilation, sub: str, sup: str) -> tuple[str, ...]:
     """The chain of components the dispatch walk goes through from `sub` to `sup`
     (`sub ... sup`), following parents in `is` order; () if `sup` is not reached."""
+    parents_of = inheritance(root).parents
     parents: dict[str, str] = {}
     seen = {sub}
     stack = [sub]
@@ -256,7 +258,7 @@ def is_path(root: Compilation, sub: str, sup: str) -> tuple[str, ...]:
             while path[-1] != sub:
                 path.append(parents[path[-1]])
             return tuple(reversed(path))
-        for parent in reversed(parents_in_order(root, current)):
+        for parent in reversed(parents_of.get(current, ())):
             if parent not in seen:
                 seen.add(parent)
                 parents[parent] = current

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from contextlib import AbstractContextManager, nullcontext
 from typing import TypeAlias, TypeGuard
 
 from rdsl.analysis import name_binding as name_binding_
@@ -160,30 +159,20 @@ def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
     return left, right
 
 
-def _quiet_numpy() -> AbstractContextManager[object]:
-    """numpy's overflow and invalid-value warnings off: such results are refused (None),
-    not warned about. Only Transformations compute with numpy (imported here, on use)."""
-    import numpy as np
-
-    return np.errstate(over="ignore", invalid="ignore")
-
-
-def _folded(compute: Callable[[], Value], *operands: Value) -> Value | None:
+def _folded(compute: Callable[[], Value]) -> Value | None:
     """The value the run time computes (the one implementation of A3/A5 arithmetic,
     `rdsl.ir.values`), or None where the run time would report an error (overflow, a
     mistyped operand) or the result is not finite: such cases are left to the run time.
-    Numbers and vectors fold in plain floats; only Transformation operands need numpy."""
-    numpy_used = any(isinstance(v, Transformation) for v in operands)
+    (Everything folds in plain Python floats: an overflow gives inf, refused here.)"""
     try:
-        with _quiet_numpy() if numpy_used else nullcontext():
-            return _finite(compute())
+        return _finite(compute())
     except (values_.EvaluationError, ValueError, OverflowError):
         return None
 
 
 def _binary(e: Add | Sub | Mul | Div | Compose, op: str) -> Value | None:
     both = _operands(e)
-    return None if both is None else _folded(lambda: values_.binary(op, *both), *both)
+    return None if both is None else _folded(lambda: values_.binary(op, *both))
 
 
 @const_value.equation(Add)
@@ -215,7 +204,7 @@ def _div(e: Div) -> Value | None:
 @const_value.equation(Neg)
 def _neg(e: Neg) -> Value | None:
     value = const_value(e.operand) if _typed(e) else None
-    return None if value is None else _folded(lambda: values_.negate(value), value)
+    return None if value is None else _folded(lambda: values_.negate(value))
 
 
 @const_value.equation(Compose)
@@ -230,8 +219,7 @@ def _transformation(build: Callable[[], Transformation]) -> Transformation | Non
     """A folded Transformation, or None when its numbers leave the float range (the
     algebra refuses a non-finite value with ValueError; the run time reports it)."""
     try:
-        with _quiet_numpy():
-            return build()
+        return build()
     except (ValueError, OverflowError):
         return None
 

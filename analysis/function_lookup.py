@@ -203,8 +203,9 @@ def dispatch_on(root: Compilation, component: str, name: str,
                 args: tuple[str, ...]) -> Lookup:
     """A call `component.name(args)` on a concrete (or, for the walk part, any) component."""
     walk = components_.is_walk(root, component)
-    hits = [(k, found) for k in walk if (found := best_overloads(declared_on(root, k, name),
-                                                                 args))]
+    table = function_table(root)
+    hits = [(k, found) for k in walk
+            if (decls := table.get(k, {}).get(name)) and (found := best_overloads(decls, args))]
     if hits:
         owner, found = hits[0]
         if len(found) > 1 and ERROR_TYPE not in args:
@@ -244,8 +245,9 @@ def lookup_abstract(root: Compilation, component: str, name: str,
     """A call `X.name(args)` with X abstract, inside a function declared on X: declared on X
     or a super of X, or available on every concrete member of X (A7)."""
     walk = components_.is_walk(root, component)
+    table = function_table(root)
     for k in walk:
-        found = best_overloads(declared_on(root, k, name), args)
+        found = best_overloads(table.get(k, {}).get(name, ()), args)
         if found:
             if len(found) > 1 and ERROR_TYPE not in args:
                 return Ambiguity(found, f"the overloads on {k} fit equally well")

@@ -142,13 +142,10 @@ class Transformation:
 
     def inverse(self) -> Transformation:
         """The transformation that undoes this one: `T << T.inverse()` is the identity."""
-        import numpy as np
-
-        q_t = np.array(self.orthogonal).T
-        return Transformation(
-            1.0 / self.scale, q_t, -(q_t @ np.array(self.translation)) / self.scale,
-            np.array(self.right).T,
-        )
+        q_t = _transpose(self.orthogonal)
+        x, y, z = _matvec(q_t, self.translation)
+        s = self.scale
+        return Transformation(1.0 / s, q_t, (-x / s, -y / s, -z / s), _transpose(self.right))
 
     @property
     def reverses_orientation(self) -> bool:
@@ -207,6 +204,11 @@ class Transformation:
 
 
 IDENTITY = Transformation(1.0, _IDENTITY3, (0.0, 0.0, 0.0), _IDENTITY3)
+
+
+def _transpose(a: Mat3) -> Mat3:
+    (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = a
+    return ((a0, b0, c0), (a1, b1, c1), (a2, b2, c2))
 
 
 def _matmul(a: Mat3, b: Mat3) -> Mat3:
@@ -285,14 +287,12 @@ def _cos_sin_degrees(angle: float) -> tuple[float, float]:
 
 
 def _rotation(axis: int, degrees: float) -> Transformation:
-    import numpy as np
-
     c, s = _cos_sin_degrees(degrees)
     i, j = [k for k in range(3) if k != axis]
     if axis == 1:  # about Y the cyclic order is (z, x): keep a right-handed rotation
         i, j = j, i
-    m = np.eye(3)
-    m[i, i], m[i, j], m[j, i], m[j, j] = c, -s, s, c
+    m = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    m[i][i], m[i][j], m[j][i], m[j][j] = c, -s, s, c
     return Transformation(1.0, m, (0.0, 0.0, 0.0), _IDENTITY3)
 
 
@@ -309,10 +309,8 @@ def rotate_z(degrees: float) -> Transformation:
 
 
 def _mirror(axis: int) -> Transformation:
-    import numpy as np
-
-    m = np.eye(3)
-    m[axis, axis] = -1.0
+    m = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    m[axis][axis] = -1.0
     return Transformation(1.0, m, (0.0, 0.0, 0.0), m)
 
 

@@ -20,8 +20,12 @@ a passive or mimic joint): the centre is then fixed in the base frame whatever t
 components do. A joint with unbounded travel on the path (an unlimited prismatic joint, a
 planar or floating joint) makes the reach infinite: nothing is ruled out.
 
-Computed with pinocchio, once per robot model (every chain group at once) and memoised on
-the model; tests/robots/test_reach.py holds the bound against random forward kinematics.
+Computed from the URDF's joint origins (read from the XML: the fixed transforms composed
+in plain floats, as pinocchio merges fixed joints into the placements), once per robot model
+(every chain group at once) and memoised on the model. No kinematics library is loaded:
+`rdsl check` of a program with Cartesian targets stays light (pinocchio and numpy are
+a quarter of a second of imports). tests/robots/test_reach.py holds the figures equal to
+those pinocchio's model gives, and the bound against random forward kinematics.
 """
 
 from __future__ import annotations
@@ -32,14 +36,14 @@ from pathlib import Path
 
 import attrs
 
-from rdsl.robots.errors import RobotLoadError, robot_error
 from rdsl.robots.model import RobotModel
-from rdsl.robots.xmltree import parse_xml_file
+from rdsl.robots.xmltree import XmlElement, parse_xml_file
 
-_REVOLUTE = ("JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned",
-             "JointModelRUBX", "JointModelRUBY", "JointModelRUBZ",
-             "JointModelRevoluteUnboundedUnaligned")
-_PRISMATIC = ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned")
+Vec3 = tuple[float, float, float]
+Rot3 = tuple[Vec3, Vec3, Vec3]
+_IDENTITY: tuple[Rot3, Vec3] = (((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
+                                (0.0, 0.0, 0.0))
+_ROTATING = frozenset({"revolute", "continuous"})
 
 
 @attrs.frozen
@@ -68,8 +72,8 @@ _CACHE: weakref.WeakKeyDictionary[RobotModel, dict[str, Reach]] = weakref.WeakKe
 def chain_reach(model: RobotModel, group: str) -> Reach | None:
     """The reach of `group`'s TCP, or None for a group without one (or an unknown group).
 
-    The first call for a model computes every group's (pinocchio, a few tens of ms); later
-    calls look it up. Raises `RobotLoadError` if pinocchio rejects the URDF.
+    The first call for a model computes every group's (a millisecond); later calls look it
+    up. Raises `RobotLoadError` if the URDF cannot be read again.
     """
     found = _CACHE.get(model)
     if found is None:
@@ -77,54 +81,104 @@ def chain_reach(model: RobotModel, group: str) -> Reach | None:
     return found.get(group)
 
 
-def compute_reaches(model: RobotModel) -> dict[str, Reach]:
-    """The reach of every group with a tool centre point (pure; see the module docs)."""
-    import pinocchio as pin  # only when a target is checked: `rdsl check` stays light
+@attrs.frozen
+class _UrdfJoint:
+    """What the bound needs of a URDF joint: its kind, parent link, origin (rotation and
+    translation in the parent link's frame) and, for a prismatic joint, its travel."""
 
-    data, root = parse_xml_file(Path(model.urdf_path))  # safe parse before pinocchio
-    try:
-        full = pin.buildModelFromXML(data.decode("utf-8", errors="replace"))
-    except (RuntimeError, ValueError) as exc:
-        message = f"pinocchio cannot build a model from it: {exc}"
-        raise RobotLoadError(
-            [robot_error(model.urdf_path, root.line, root.col, "robot-urdf", message)]
-        ) from None
+    name: str
+    kind: str
+    parent: str
+    child: str
+    origin: tuple[Rot3, Vec3]
+    travel: float
+
+
+def compute_reaches(model: RobotModel) -> dict[str, Reach]:
+    """The reach of every group with a tool centre point (pure; see the module docs).
+    Raises `RobotLoadError` if the URDF cannot be read again."""
+    _, root = parse_xml_file(Path(model.urdf_path))
+    into = {joint.child: joint for joint in _joints(root)}  # child link -> its joint
     reaches: dict[str, Reach] = {}
     for name, group in model.groups.items():
-        if group.tcp_link is None or not full.existFrame(group.tcp_link):
+        if group.tcp_link is None:
             continue
-        frame = full.frames[full.getFrameId(group.tcp_link)]
-        path = []  # joint ids from the TCP's joint up to (not including) the universe
-        joint = frame.parentJoint
-        while joint != 0:
-            path.append(joint)
-            joint = full.parents[joint]
-        if not path:  # the TCP is fixed to the root: it stays where it is
-            where = frame.placement.translation
-            reaches[name] = Reach(name, model.base_link, _vec(where), 0.0)
+        path: list[_UrdfJoint] = []  # the joints from the root link down to the TCP
+        link = group.tcp_link
+        while link in into:
+            path.append(into[link])
+            link = into[link].parent
+        path.reverse()
+        # Placements as pinocchio forms them: each movable joint's origin relative to the
+        # previous movable joint's frame (fixed joints merged), and the TCP's relative to
+        # the last one.
+        placements: list[tuple[_UrdfJoint, Vec3]] = []
+        since = _IDENTITY
+        for joint in path:
+            since = _compose(since, joint.origin)
+            if joint.kind != "fixed":
+                placements.append((joint, since[1]))
+                since = _IDENTITY
+        tcp = since[1]
+        if not placements:  # the TCP is fixed to the root: it stays where it is
+            reaches[name] = Reach(name, model.base_link, tcp, 0.0)
             continue
-        first = path[-1]
-        radius = float(_norm(frame.placement.translation))
-        for j in path:
-            kind = full.joints[j].shortname()
-            if j != first:
-                radius += _norm(full.jointPlacements[j].translation)
-            if kind in _PRISMATIC:
-                q = full.joints[j].idx_q
-                travel = max(abs(full.lowerPositionLimit[q]), abs(full.upperPositionLimit[q]))
-                radius += float(travel) if math.isfinite(travel) else math.inf
-            elif kind not in _REVOLUTE:
-                radius = math.inf  # planar, floating, spherical, ...: not bounded here
-        # Every joint above `first` is the universe: its placement is its origin.
-        centre = _vec(full.jointPlacements[first].translation)
-        reaches[name] = Reach(name, full.names[first], centre, radius)
+        radius = math.hypot(*tcp)
+        for k, (joint, offset) in enumerate(placements):
+            if k:
+                radius += math.hypot(*offset)
+            if joint.kind == "prismatic":
+                radius += joint.travel
+            elif joint.kind not in _ROTATING:
+                radius = math.inf  # planar, floating: not bounded here
+        first, centre = placements[0]
+        reaches[name] = Reach(name, first.name, centre, radius)
     return reaches
 
 
-def _vec(v: object) -> tuple[float, float, float]:
-    x, y, z = (float(c) for c in v)  # type: ignore[attr-defined]
+def _joints(root: XmlElement) -> list[_UrdfJoint]:
+    """The joints of a checked URDF (`rdsl.robots.urdf` refused bad numbers already)."""
+    found = []
+    for e in root.iter("joint"):
+        parent, child = e.first("parent"), e.first("child")
+        if parent is None or child is None:
+            continue
+        origin = e.first("origin")
+        xyz = _numbers(origin.attrib.get("xyz") if origin is not None else None)
+        rpy = _numbers(origin.attrib.get("rpy") if origin is not None else None)
+        limit = e.first("limit")
+        travel = math.inf  # a prismatic joint without limits: unbounded
+        if limit is not None:
+            travel = max(abs(float(limit.attrib.get(k, "0"))) for k in ("lower", "upper"))
+        found.append(_UrdfJoint(e.attrib.get("name", "").strip(), e.attrib.get("type", ""),
+                                parent.attrib.get("link", "").strip(),
+                                child.attrib.get("link", "").strip(), (_rpy(rpy), xyz),
+                                travel if math.isfinite(travel) else math.inf))
+    return found
+
+
+def _numbers(text: str | None) -> Vec3:
+    if not text:
+        return (0.0, 0.0, 0.0)
+    x, y, z = (float(v) for v in text.split())
     return (x, y, z)
 
 
-def _norm(v: object) -> float:
-    return math.hypot(*_vec(v))
+def _rpy(angles: Vec3) -> Rot3:
+    """R = Rz(yaw)·Ry(pitch)·Rx(roll), the URDF convention (radians)."""
+    roll, pitch, yaw = angles
+    cr, sr = math.cos(roll), math.sin(roll)
+    cp, sp = math.cos(pitch), math.sin(pitch)
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    return ((cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr),
+            (sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
+            (-sp, cp * sr, cp * cr))
+
+
+def _compose(a: tuple[Rot3, Vec3], b: tuple[Rot3, Vec3]) -> tuple[Rot3, Vec3]:
+    """The rigid transform `a·b` (b in a's frame): rotation Ra·Rb, translation Ra·tb + ta."""
+    (ra, ta), (rb, tb) = a, b
+    rot = tuple(tuple(sum(ra[i][k] * rb[k][j] for k in range(3)) for j in range(3))
+                for i in range(3))
+    moved = tuple(sum(ra[i][k] * tb[k] for k in range(3)) + ta[i] for i in range(3))
+    return rot, moved  # type: ignore[return-value]

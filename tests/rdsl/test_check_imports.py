@@ -3,9 +3,9 @@
 Each test runs the CLI's `main(["check", FILE])` in a fresh interpreter and prints the
 modules loaded at the end. Never, for any program: yourdfpy, trimesh, scipy (joint data comes
 from the URDF's XML), pybullet or any back end (the CLI imports none for `check`), nor lark
-once its tables are cached. A one-line program with a joint target also loads no numpy,
-networkx or pinocchio: those come with Transformations and Cartesian targets (the reach
-check's kinematics) and `is` statements.
+once its tables are cached; nor numpy or pinocchio (Transformations fold in plain floats,
+the reach sphere comes from the URDF's joint origins) or networkx (only an `is` cycle is
+reported through it).
 """
 
 from __future__ import annotations
@@ -19,8 +19,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 NEVER = ("yourdfpy", "trimesh", "scipy", "pybullet", "rdsl.backends.registry",
          "rdsl.backends.pybullet.camera", "rdsl.backends.trace")
-#: Not needed by a program without Transformations, Cartesian targets or `is` statements
-#: (importlib.metadata: pinocchio loads it; rdsl's version is looked up only for --version).
+#: Not needed by a check either (importlib.metadata: rdsl's version is looked up only for
+#: --version).
 LIGHT = ("lark", "numpy", "networkx", "pinocchio", "importlib.metadata")
 PROBE = ("import json, sys\n"
          "from rdsl.cli import main\n"
@@ -53,7 +53,7 @@ def test_a_one_line_program_loads_no_heavy_package(tmp_path: Path) -> None:
     assert _loaded(modules, NEVER + LIGHT) == set()
 
 
-def test_a_cartesian_program_with_inheritance_loads_no_mesh_or_back_end(
+def test_a_cartesian_program_with_inheritance_and_transforms_loads_none_either(
         tmp_path: Path) -> None:
     program = ("left_arm is Arm\n"
                "void Arm.reach(CVector p)\n"
@@ -63,8 +63,15 @@ def test_a_cartesian_program_with_inheritance_loads_no_mesh_or_back_end(
                "left_arm.moveTo([0.40, 0.20, 0.25, 180, 0, 90])\n")
     code, modules = _check_modules(program, tmp_path)
     assert code == 0
-    assert {"numpy", "networkx", "pinocchio"} <= modules  # what this program does need
-    assert _loaded(modules, NEVER + ("lark",)) == set()
+    assert {"rdsl.robots.reach", "rdsl.ir.transformation"} <= modules  # they ran
+    assert _loaded(modules, NEVER + LIGHT) == set()
+
+
+def test_an_is_cycle_is_reported_through_networkx(tmp_path: Path) -> None:
+    code, modules = _check_modules("A is B\nB is A\n", tmp_path)
+    assert code == 1
+    assert "networkx" in modules
+    assert _loaded(modules, NEVER + ("lark", "numpy", "pinocchio")) == set()
 
 
 def test_a_program_with_an_error_is_reported_without_heavy_packages(tmp_path: Path) -> None:

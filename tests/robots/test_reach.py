@@ -11,6 +11,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from rdsl.robots.errors import RobotLoadError
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.library import load_robot_files
 from rdsl.robots.model import RobotModel
@@ -134,3 +135,72 @@ def test_an_unbounded_joint_makes_the_reach_infinite(slider: RobotModel) -> None
     assert lift.first_joint == "far_joint" and lift.centre == pytest.approx((1.0, 0.0, 0.0))
     assert lift.radius == math.inf
     assert not lift.rules_out((1e9, 0.0, 0.0))
+
+
+def pinocchio_reaches(m: RobotModel) -> dict[str, tuple[str, tuple[float, ...], float]]:
+    """The reach figures from pinocchio's model of the URDF (the oracle of the XML
+    computation): per group with a TCP, the first movable joint on the path to it, that
+    joint's placement in the base frame, and the sum of the placements' lengths along the
+    path (fixed joints merged, as pinocchio does) plus the prismatic joints' travel."""
+    revolute = ("JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned",
+                "JointModelRUBX", "JointModelRUBY", "JointModelRUBZ",
+                "JointModelRevoluteUnboundedUnaligned")
+    prismatic = ("JointModelPX", "JointModelPY", "JointModelPZ",
+                 "JointModelPrismaticUnaligned")
+    full = pin.buildModelFromXML(Path(m.urdf_path).read_text(encoding="utf-8"))
+    found = {}
+    for name, group in m.groups.items():
+        if group.tcp_link is None or not full.existFrame(group.tcp_link):
+            continue
+        frame = full.frames[full.getFrameId(group.tcp_link)]
+        path, joint = [], frame.parentJoint
+        while joint != 0:
+            path.append(joint)
+            joint = full.parents[joint]
+        if not path:
+            found[name] = (m.base_link, tuple(frame.placement.translation), 0.0)
+            continue
+        first = path[-1]
+        radius = float(np.linalg.norm(frame.placement.translation))
+        for j in path:
+            kind = full.joints[j].shortname()
+            if j != first:
+                radius += float(np.linalg.norm(full.jointPlacements[j].translation))
+            if kind in prismatic:
+                q = full.joints[j].idx_q
+                radius += max(abs(full.lowerPositionLimit[q]), abs(full.upperPositionLimit[q]))
+            elif kind not in revolute:
+                radius = math.inf
+        found[name] = (full.names[first], tuple(full.jointPlacements[first].translation),
+                       radius)
+    return found
+
+
+def _robots_for_the_oracle() -> list[RobotModel]:
+    from tests.robots.example_robot_data import srdf_files, urdf_of
+
+    robots = [model("yumi"), model("panda")]
+    for srdf in srdf_files():
+        urdf = urdf_of(srdf)
+        if urdf is None:
+            continue
+        try:
+            robots.append(load_robot_files(urdf, srdf))
+        except RobotLoadError:
+            continue
+    return robots
+
+
+def test_the_xml_figures_equal_pinocchios_on_every_robot(slider: RobotModel) -> None:
+    compared = 0
+    for m in [slider, *_robots_for_the_oracle()]:
+        expected = pinocchio_reaches(m)
+        reaches = compute_reaches(m)
+        assert set(reaches) == set(expected), m.name
+        for group, (first, centre, radius) in expected.items():
+            reach = reaches[group]
+            assert reach.first_joint == first, (m.name, group)
+            assert reach.centre == pytest.approx(centre, abs=1e-9), (m.name, group)
+            assert reach.radius == pytest.approx(radius, rel=1e-9), (m.name, group)
+            compared += 1
+    assert compared >= 20, compared
