@@ -465,6 +465,10 @@ def _context_mismatch(e: Expr) -> bool:
     holder = e.parent.parent if isinstance(e.parent, List) else e.parent
     if isinstance(holder, Binary | Unary | Call | CallStmt):
         return False  # no checked expectation there: skip the inherited walk (speed)
+    if isinstance(holder, CVectorLit | JVectorLit):
+        # An element expects a number (`_element_expectation`): decided without demanding
+        # the inherited attribute, a third of the demands of a file of motions.
+        return not accepts(NUMBERS, type_of(e))
     found: Expectation | None = expectation(e)
     return found is not None and found.checked and not accepts(found.types, type_of(e))
 
