@@ -23,7 +23,7 @@ is lark's `InteractiveParser.accepts()` on the state stack there.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from typing import Any, Final
 
 import attrs
@@ -78,11 +78,14 @@ def _parse(text: str, filename: str) -> ParseResult:
         text = text[1:]
     raw, lexical = tokenize(text, filename)
     lay = layout(raw, text, filename)
+    del raw  # the same tokens are in `lay.tokens`: let the build free them (`_draining`)
     lalr = tables()
     diagnostics = lexical + lay.diagnostics
     program: ast.Program | None = None
     if not has_errors(diagnostics):
-        program = _build(lalr, lay.tokens, Builder(filename, text))
+        program = _build(lalr, _draining(lay.tokens), Builder(filename, text))
+        if program is None:  # the build used the tokens up: again for the error recovery
+            lay = layout(tokenize(text, filename)[0], text, filename)
     if program is None:
         lexical_lines = frozenset(d.span.line for d in lexical) | lay.tab_lines
         syntax, skipped = _recover(lalr, lay, filename, lexical_lines)
@@ -101,7 +104,18 @@ def _parse(text: str, filename: str) -> ParseResult:
 # ---------------------------------------------------------------------- building parse
 
 
-def _build(tables: Tables, tokens: Sequence[Token], builder: Builder) -> ast.Program | None:
+def _draining(tokens: list[Token]) -> Iterator[Token]:
+    """The tokens in order, each removed from the list as it is handed out: the tokens of
+    a large file take as much memory as its tree (180 bytes each, 2.3 million for 110,000
+    motions), and so are freed while the tree is built instead of after. The list is empty
+    afterwards."""
+    tokens.reverse()
+    pop = tokens.pop
+    while tokens:
+        yield pop()
+
+
+def _build(tables: Tables, tokens: Iterable[Token], builder: Builder) -> ast.Program | None:
     """Parse `tokens`, building the AST at each reduction; None at the first syntax error
     (the caller then runs `_recover` for the diagnostics)."""
     callbacks = [None if name is None else builder.callback(name)
