@@ -1,3 +1,3 @@
-from rdsl.cli import main
+from rdsl.cli import console_main
 
-raise SystemExit(main())
+console_main()

@@ -303,3 +303,22 @@ def main(argv: Sequence[str] | None = None) -> int:
             except (OSError, ValueError):
                 pass
         return EXIT_OK
+
+
+def console_main() -> None:
+    """The `rdsl` command and `python -m rdsl`: `main` on the process's arguments, then exit.
+    After `check`, the process ends without the interpreter's teardown (`os._exit`, as mypy
+    does): freeing a large analysed tree object by object costs a tenth of a second for
+    10,000 lines and nothing of a check needs a tidy shutdown (no atexit handler, no
+    temporary file). Other commands exit normally."""
+    argv = sys.argv[1:]
+    code = main(argv)
+    if argv[:1] != ["check"]:
+        sys.exit(code)
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe: main already went quiet
+            pass
+    os._exit(code)
+
