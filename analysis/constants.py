@@ -113,6 +113,16 @@ def _number(e: NumLit) -> Value | None:
     return literal_value(e.text, e.is_int, e.unit)
 
 
+def value_of(e: Expr) -> Value | None:
+    """`const_value(e)`, with a number literal's read off its tokens (its equation) without
+    a memo entry: literals are most of the nodes of a file of motions, and a memo dict on
+    each is most of the memory its check takes (`analysis/types.py` does the same for
+    types, `units.py` for units)."""
+    if isinstance(e, NumLit):
+        return literal_value(e.text, e.is_int, e.unit)
+    return const_value(e)
+
+
 @const_value.equation(VarUse)
 def _variable(e: VarUse) -> Value | None:
     declaration = name_binding_.decl(e)
@@ -127,7 +137,7 @@ def _variable(e: VarUse) -> Value | None:
 
 
 def _elements(e: CVectorLit | JVectorLit) -> list[float] | None:
-    values = [const_value(x) for x in e.element_list]
+    values = [value_of(x) for x in e.element_list]
     numbers = [float(v) for v in values if is_number(v)]
     return numbers if len(numbers) == len(values) else None
 
@@ -153,7 +163,7 @@ def _jvector(e: JVectorLit) -> Value | None:
 def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
     if not _typed(e):
         return None
-    left, right = const_value(e.left), const_value(e.right)
+    left, right = value_of(e.left), value_of(e.right)
     if left is None or right is None:
         return None
     return left, right
@@ -192,7 +202,7 @@ def _mul(e: Mul) -> Value | None:
 
 def divides_by_zero(e: Div) -> bool:
     """The divisor is known to be zero (and the division is well typed)."""
-    divisor = const_value(e.right) if _typed(e) else None
+    divisor = value_of(e.right) if _typed(e) else None
     return is_number(divisor) and divisor == 0
 
 
@@ -203,7 +213,7 @@ def _div(e: Div) -> Value | None:
 
 @const_value.equation(Neg)
 def _neg(e: Neg) -> Value | None:
-    value = const_value(e.operand) if _typed(e) else None
+    value = value_of(e.operand) if _typed(e) else None
     return None if value is None else _folded(lambda: values_.negate(value))
 
 

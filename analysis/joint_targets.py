@@ -55,7 +55,7 @@ def known_target(arg: Expr) -> JointTarget | None:
     """The statically known part of a JVector argument, or None when nothing is known."""
     if isinstance(arg, JVectorLit):
         elements = tuple(arg.element_list)
-        values = tuple(_number(constants_.const_value(x)) for x in elements)
+        values = tuple(_number(constants_.value_of(x)) for x in elements)
         return JointTarget(len(elements), values, elements)
     value = constants_.const_value(arg)
     if isinstance(value, JVectorValue):

@@ -137,9 +137,13 @@ def typing(e: Expr) -> Typing:
     return plain(ERROR)
 
 
+def _number_type(e: NumLit) -> str:
+    return "int" if e.is_int and e.unit == "" else "float"
+
+
 @typing.equation(NumLit)
 def _number(e: NumLit) -> Typing:
-    return plain("int" if e.is_int and e.unit == "" else "float")
+    return plain(_number_type(e))
 
 
 @typing.equation(VarUse)
@@ -310,7 +314,10 @@ def _neg_length(e: Neg) -> int | None:
 
 def type_of(e: Expr) -> str:
     """The type of expression `e`: "int", "float", "CVector", "JVector",
-    "Transformation", "void", or "error" (a problem already reported)."""
+    "Transformation", "void", or "error" (a problem already reported). A number literal's
+    is read off its tokens, as its equation does, without a memo entry (see `literal`)."""
+    if isinstance(e, NumLit):
+        return _number_type(e)
     return typing(e).type
 
 
@@ -483,8 +490,9 @@ def _context_problem(e: Expr) -> Diagnostic:
 def _expression_problems(e: Expr) -> tuple[Diagnostic, ...]:
     """The expression's own type problem (an operator applied to the wrong types), else a
     mismatch with what its context expects (an ill-typed expression has the type `error`,
-    which every context accepts). One contribution for both: it runs on every expression."""
-    problem = typing(e).problem
+    which every context accepts). One contribution for both: it runs on every expression.
+    A number literal has no type problem of its own, and no memo entry is made for it."""
+    problem = None if isinstance(e, NumLit) else typing(e).problem
     if problem is not None:
         return (problem,)
     return (_context_problem(e),) if _context_mismatch(e) else ()

@@ -61,13 +61,21 @@ def _literal_kind(e: NumLit) -> UnitKind | None:
     return kind_of(e.unit)
 
 
+def kind_of_expr(e: Expr) -> UnitKind | None:
+    """`unit_kind(e)`, with a number literal's read off its unit without a memo entry (as
+    `constants.value_of` does for values)."""
+    if isinstance(e, NumLit):
+        return kind_of(e.unit)
+    return unit_kind(e)
+
+
 @unit_kind.equation(Neg)
 def _negated_kind(e: Neg) -> UnitKind | None:
-    return unit_kind(e.operand)
+    return kind_of_expr(e.operand)
 
 
 def _sum_kind(e: Add | Sub) -> UnitKind | None:
-    left, right = unit_kind(e.left), unit_kind(e.right)
+    left, right = kind_of_expr(e.left), kind_of_expr(e.right)
     return left if right is None else right if left is None or left == right else None
 
 
@@ -83,13 +91,13 @@ def _sub_kind(e: Sub) -> UnitKind | None:
 
 @unit_kind.equation(Mul)
 def _mul_kind(e: Mul) -> UnitKind | None:
-    left, right = unit_kind(e.left), unit_kind(e.right)
+    left, right = kind_of_expr(e.left), kind_of_expr(e.right)
     return left if right is None else right if left is None else None
 
 
 @unit_kind.equation(Div)
 def _div_kind(e: Div) -> UnitKind | None:
-    return unit_kind(e.left) if unit_kind(e.right) is None else None
+    return kind_of_expr(e.left) if kind_of_expr(e.right) is None else None
 
 
 @unit_kind.equation(VarUse)
@@ -104,14 +112,14 @@ def _variable_kind(e: VarUse) -> UnitKind | None:
 def _mixed_units(e: Expr) -> bool:
     if not isinstance(e, Add | Sub) or types_.type_of(e) not in types_.NUMBERS:
         return False
-    left, right = unit_kind(e.left), unit_kind(e.right)
+    left, right = kind_of_expr(e.left), kind_of_expr(e.right)
     return left is not None and right is not None and left != right
 
 
 @aspect.contribute("problems", on=Binary, when=_mixed_units, each=True)
 def _mixed_units_problem(e: Binary) -> list[Diagnostic]:
     symbol = "+" if isinstance(e, Add) else "-"
-    left, right = unit_kind(e.left), unit_kind(e.right)
+    left, right = kind_of_expr(e.left), kind_of_expr(e.right)
     assert left is not None and right is not None
     return [error(span_of(e), "unit-mismatch",
                   f"operator '{symbol}' mixes {_a(left)} and {_a(right)}")]
@@ -170,7 +178,7 @@ def unit_problems(container: Expr) -> list[Diagnostic]:
     Rotate/Scale literal (other aspects may skip value checks where there are some)."""
     found: list[Diagnostic] = []
     for element, slot, name in _slots(container):
-        kind = unit_kind(element)
+        kind = kind_of_expr(element)
         if kind is None or kind == slot or types_.type_of(element) not in types_.NUMBERS:
             continue
         wanted = "a plain factor" if slot is None else _a(slot)
