@@ -26,8 +26,6 @@ import math
 from collections.abc import Callable
 from typing import TypeAlias, TypeGuard
 
-import numpy as np
-
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import types as types_
 from rdsl.analysis.diagnostics import span_of
@@ -115,6 +113,16 @@ def _number(e: NumLit) -> Value | None:
     return literal_value(e.text, e.is_int, e.unit)
 
 
+def value_of(e: Expr) -> Value | None:
+    """`const_value(e)`, with a number literal's read off its tokens (its equation) without
+    a memo entry: literals are most of the nodes of a file of motions, and a memo dict on
+    each is most of the memory its check takes (`analysis/types.py` does the same for
+    types, `units.py` for units)."""
+    if isinstance(e, NumLit):
+        return literal_value(e.text, e.is_int, e.unit)
+    return const_value(e)
+
+
 @const_value.equation(VarUse)
 def _variable(e: VarUse) -> Value | None:
     declaration = name_binding_.decl(e)
@@ -129,7 +137,7 @@ def _variable(e: VarUse) -> Value | None:
 
 
 def _elements(e: CVectorLit | JVectorLit) -> list[float] | None:
-    values = [const_value(x) for x in e.element_list]
+    values = [value_of(x) for x in e.element_list]
     numbers = [float(v) for v in values if is_number(v)]
     return numbers if len(numbers) == len(values) else None
 
@@ -155,7 +163,7 @@ def _jvector(e: JVectorLit) -> Value | None:
 def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
     if not _typed(e):
         return None
-    left, right = const_value(e.left), const_value(e.right)
+    left, right = value_of(e.left), value_of(e.right)
     if left is None or right is None:
         return None
     return left, right
@@ -164,10 +172,10 @@ def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
 def _folded(compute: Callable[[], Value]) -> Value | None:
     """The value the run time computes (the one implementation of A3/A5 arithmetic,
     `rdsl.ir.values`), or None where the run time would report an error (overflow, a
-    mistyped operand) or the result is not finite: such cases are left to the run time."""
+    mistyped operand) or the result is not finite: such cases are left to the run time.
+    (Everything folds in plain Python floats: an overflow gives inf, refused here.)"""
     try:
-        with np.errstate(over="ignore", invalid="ignore"):  # refused below, not warned
-            return _finite(compute())
+        return _finite(compute())
     except (values_.EvaluationError, ValueError, OverflowError):
         return None
 
@@ -194,7 +202,7 @@ def _mul(e: Mul) -> Value | None:
 
 def divides_by_zero(e: Div) -> bool:
     """The divisor is known to be zero (and the division is well typed)."""
-    divisor = const_value(e.right) if _typed(e) else None
+    divisor = value_of(e.right) if _typed(e) else None
     return is_number(divisor) and divisor == 0
 
 
@@ -205,7 +213,7 @@ def _div(e: Div) -> Value | None:
 
 @const_value.equation(Neg)
 def _neg(e: Neg) -> Value | None:
-    value = const_value(e.operand) if _typed(e) else None
+    value = value_of(e.operand) if _typed(e) else None
     return None if value is None else _folded(lambda: values_.negate(value))
 
 
@@ -221,8 +229,7 @@ def _transformation(build: Callable[[], Transformation]) -> Transformation | Non
     """A folded Transformation, or None when its numbers leave the float range (the
     algebra refuses a non-finite value with ValueError; the run time reports it)."""
     try:
-        with np.errstate(over="ignore", invalid="ignore"):  # refused below, not warned
-            return build()
+        return build()
     except (ValueError, OverflowError):
         return None
 
