@@ -69,7 +69,7 @@ def read_urdf(path: Path) -> UrdfDocument:
         file=file,
         text=data.decode("utf-8", errors="replace"),
         root_link=root_link,
-        joints={name: _joint_values(name, joints[name]) for name in order},
+        joints=values,
         links=tuple(links),
         joint_where={n: where(e) for n, e in joints.items()},
         link_where={n: where(e) for n, e in links.items()},

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import attrs
 import pytest
 import yourdfpy
 
@@ -34,7 +35,7 @@ def _yourdfpy_joint(j: object) -> Joint:
     if kind == "continuous":
         lower, upper = -math.inf, math.inf
     elif kind in ("revolute", "prismatic") and limit is not None:
-        lower, upper = float(limit.lower), float(limit.upper)
+        lower, upper = value(limit.lower, 0.0), value(limit.upper, 0.0)  # urdfdom: 0
     else:
         lower, upper = 0.0, 0.0
     return Joint(
@@ -75,5 +76,9 @@ def test_joint_values_equal_yourdfpys(path: Path) -> None:
                                    build_collision_scene_graph=False, load_meshes=False,
                                    load_collision_meshes=False)
     expected = {j.name: _yourdfpy_joint(j) for j in reference.robot.joints}
+    for name, joint in expected.items():  # MoveIt: a mimic of an unknown joint is no mimic
+        if joint.mimic is not None and joint.mimic not in expected:
+            expected[name] = attrs.evolve(joint, mimic=None, mimic_multiplier=1.0,
+                                          mimic_offset=0.0)
     assert document.joints == {name: expected[name] for name in document.joints}
     assert set(document.joints) == set(expected)

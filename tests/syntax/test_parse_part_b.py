@@ -5,8 +5,9 @@ grammar."""
 
 from __future__ import annotations
 
+from importlib import resources
+
 import pytest
-from lark import Lark
 from lark.exceptions import GrammarError
 
 from rdsl.ast_spec import rdsl_nodes as ast
@@ -343,11 +344,11 @@ def test_transformation_literal_arguments_of_part_a_still_parse() -> None:
 
 
 def test_the_grammar_is_lalr1_without_conflicts_in_strict_mode() -> None:
-    """`lark_tables.tables()` builds with `strict=True`: building it again here proves the
-    grammar has no shift/reduce or reduce/reduce conflict (lark would raise)."""
-    lark_tables.tables.cache_clear()
-    tables = lark_tables.tables()
-    assert tables.lark.options.strict and tables.lark.options.parser == "lalr"
+    """`lark_tables.generate` builds the tables with `strict=True`: building them here from
+    the grammar file proves it has no shift/reduce or reduce/reduce conflict (lark raises)."""
+    grammar = resources.files("rdsl.syntax").joinpath("rdsl.lark").read_text("utf-8")
+    tables, lark = lark_tables.generate(grammar)
+    assert lark.options.strict and lark.options.parser == "lalr"
     assert len(tables.states) > 100
 
 
@@ -355,7 +356,7 @@ def test_strict_mode_does_reject_a_conflict() -> None:
     """The check above could fail: the same settings reject an ambiguous grammar."""
     grammar = "%declare A\nstart: a | b\na: A\nb: A\n"
     with pytest.raises(GrammarError):
-        Lark(grammar, parser="lalr", lexer=lark_tables._NoLexer, strict=True)
+        lark_tables.generate(grammar)
 
 
 @pytest.mark.parametrize("line", ["Arm other = left_arm", "JVector<left_arm> j = <1>",
