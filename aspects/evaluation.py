@@ -207,14 +207,19 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
     def accessor(node: Any, *args: Any) -> Any:
         cache = node._cache
         if cache is not None:
+            if len(args) == 1:  # memo_key, inlined for the common case
+                arg = args[0]
+                key: Any = (name, arg, arg.__class__)
+            else:
+                key = memo_key(name, args)
             try:
-                value = cache.get(memo_key(name, args), miss)
+                value = cache.get(key, miss)
             except TypeError:
                 return unhashable(node, args)
             if value is not miss:
                 profiler = profile()
                 if profiler is not None:
-                    profiler.hit(attribute, node, memo_key(name, args))
+                    profiler.hit(attribute, node, key)
                 return value
         language = language_of()
         if language is not None:
