@@ -79,7 +79,7 @@ class Attribute:
 
     __slots__ = ("name", "kind", "on", "module", "file", "line", "arity", "circular", "bottom",
                  "initial", "add", "equations", "contributions", "accessor", "install",
-                 "qualified_name", "make_bottom", "max_iterations")
+                 "qualified_name", "make_bottom", "max_iterations", "through_ntas")
 
     def __init__(self, name: str, kind: str, on: type, module: str, where: tuple[str, int],
                  arity: int | None, *, circular: bool = False, bottom: Any = None,
@@ -101,6 +101,9 @@ class Attribute:
         self.add = add
         self.equations: list[Equation] = []
         self.contributions: list[Contribution] = []
+        self.through_ntas: list[tuple[type, Callable[[Any], Any], str, int]] = []
+        """Collections: (host class, NTA accessor, file, line) of each NTA the survey
+        enters (`through_nta`)."""
         self.qualified_name = f"{module}.{name}"
         self.accessor, self.install = make_accessor(self, arity)
 
@@ -170,6 +173,8 @@ class Coll(Protocol[V_co]):
     def contribution(self, on: type, *, when: Callable[[Any], object] | None = None,
                      to: Callable[[Any], Any] | None = None,
                      each: bool = False) -> Callable[[F], F]: ...
+
+    def through_nta(self, on: type, nta: Callable[[Any], Any]) -> None: ...
 
 
 class Aspect:
@@ -241,12 +246,19 @@ class Aspect:
         return cast(Inh, accessor)
 
     def coll(self, name: str, on: type, *, initial: Callable[[], A],
-             add: Callable[[A, Any], Any]) -> Coll[A]:
+             add: Callable[[A, Any], Any], circular: bool = False,
+             max_iterations: int | None = None) -> Coll[A]:
         """Declare a collection attribute `name` on `on`: its value on a target starts as
         `initial()` and gets `add(value, contribution)` for every contribution to it (if
-        `add` returns something other than None, that becomes the value)."""
+        `add` returns something other than None, that becomes the value). A `circular`
+        collection (JastAdd's `coll ... circular`) may have contributions that read
+        circular attributes or the collection itself: it is the least fixpoint from
+        `initial()` (see collection.py). `coll.through_nta(Host, nta)` makes the survey
+        enter the NTA `nta` of every `Host` node."""
         attribute = Attribute(name, "coll", on, self.module, _caller(), 0,
-                              initial=initial, add=add)
+                              initial=initial, add=add, circular=circular,
+                              bottom=initial if circular else None,
+                              max_iterations=max_iterations)
         self.attributes.append(attribute)
         accessor: Any = attribute.accessor
 
@@ -259,7 +271,11 @@ class Aspect:
                 return fn
             return add_contribution
 
-        _dress(accessor, attribute, name, contribution=contribution)
+        def through_nta(nta_on: type, nta: Callable[[Any], Any]) -> None:
+            file, line = _caller()
+            attribute.through_ntas.append((nta_on, nta, file, line))
+
+        _dress(accessor, attribute, name, contribution=contribution, through_nta=through_nta)
         return cast(Coll[A], accessor)
 
     # ------------------------------------------------------------ by name

@@ -4,24 +4,42 @@ The first demand of a collection on any target of a tree *surveys* the whole tre
 it once (preorder, parsed children; JastAdd's default collection root): every node with
 contributions for the collection evaluates their `when` condition and, if it holds, their
 target (`to`, default the root) and value, and adds the value to that target's collection
-(`add(value, contribution)`, starting from `initial()`). The result for every target is kept
-on the root's memo table, so demanding the collection on any other target of the same tree
-costs one lookup; `flush(root)` forgets it. Surveying the whole tree rather than only the
-subtree under the target is a superset of that rule: a contribution whose `to` names a
-target outside its own ancestors is still counted.
+(`add(value, contribution)`, starting from `initial()`). Surveying the whole tree rather than
+only the subtree under the target is a superset of JastAdd's rule: a contribution whose `to`
+names a target outside its own ancestors is still counted.
+
+The survey is itself an attribute of the root (`#survey NAME`, memoised on the root's memo
+table, flushed with it): so it takes part in cycle detection, circles and dependency
+recording like any other value, and demanding the collection on another target of the same
+tree costs one lookup.
+
+NTAs are not part of the survey (they are not parsed children) unless the collection says
+so: `coll.through_nta(Host, nta_accessor)` makes the survey evaluate that NTA on every `Host`
+node and survey its subtree too (JastAdd's `Host contributes nta nta() to Target.coll()`).
+
+A *circular* collection (`aspect.coll(..., circular=True)`, JastAdd's `coll ... circular`)
+may have contributions that depend on circular attributes or on the collection itself (on
+any target): its survey and its values are circular attributes, bottom `initial()`, so they
+iterate with everything they read to the least fixpoint. `add` must then be monotonic (set
+union, max, ...) and the values must compare with `==` meaningfully.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING, Any
 
+from rdsl.aspects.circular import run_circular
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, run, where
-from rdsl.aspects.state import current_state
+from rdsl.aspects.profiling import active_profile
+from rdsl.aspects.state import MISS
 
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute, Contribution
+
+Survey = dict[int, tuple[Any, Any]]
+"""id(target) -> (target, collected value), for every target with a contribution."""
 
 
 class Contributors(dict[type, tuple["Contribution", ...]]):
@@ -41,12 +59,87 @@ class Contributors(dict[type, tuple["Contribution", ...]]):
         return entry
 
 
-def coll_evaluator(attribute: Attribute, contributors: Contributors) -> Evaluator:
-    """The miss path of a collection attribute."""
-    name = attribute.name
-    survey_key = f"#survey {name}"  # not an identifier: cannot clash with an attribute
+class ThroughNtas(dict[type, tuple[Callable[[Any], Any], ...]]):
+    """Node class -> the NTA accessors whose values the survey enters on its nodes."""
 
+    def __init__(self, declared: Iterable[tuple[type, Callable[[Any], Any]]]) -> None:
+        super().__init__()
+        self.declared = tuple(declared)
+
+    def __missing__(self, cls: type) -> tuple[Callable[[Any], Any], ...]:
+        entry = self[cls] = tuple(nta for on, nta in self.declared if issubclass(cls, on))
+        return entry
+
+
+def survey_attribute(attribute: Attribute) -> Attribute:
+    """The record of the survey of collection `attribute` (an attribute of the root)."""
+    from rdsl.aspects.aspect import Attribute  # noqa: PLC0415 - aspect imports evaluation
+
+    return Attribute(f"#survey {attribute.name}", "survey", object, attribute.module,
+                     (attribute.file, attribute.line), 0, circular=attribute.circular,
+                     bottom=dict)
+
+
+def coll_evaluator(attribute: Attribute, contributors: Contributors,
+                   through: ThroughNtas | None = None) -> Evaluator:
+    """The miss path of a collection attribute (circular or not)."""
+    name = attribute.name
+    survey_attr = survey_attribute(attribute)
+    survey_key = survey_attr.name  # not an identifier: cannot clash with an attribute
     target_type: Any = attribute.on
+    initial = attribute.initial
+    add = attribute.add
+    circular = attribute.circular
+    entering = through if through is not None and through.declared else None
+    assert initial is not None and add is not None
+
+    def survey(root: Any) -> Survey:
+        collected: Survey = {}
+        stack = [root]
+        while stack:
+            node = stack.pop()
+            if entering is not None:
+                for nta in entering[node.__class__]:
+                    value = nta(node)
+                    if value is not None:
+                        stack.append(value)
+            kids = node._kids
+            if kids:
+                stack.extend(reversed(kids))
+            for contribution in contributors[node.__class__]:
+                when = contribution.when
+                if when is not None and not when(node):
+                    continue
+                target = root if contribution.to is None else contribution.to(node)
+                if not isinstance(target, target_type):
+                    raise _bad_target(attribute, contribution, node, target)
+                value = contribution.fn(node)
+                slot = collected.get(id(target))
+                accumulated = initial() if slot is None else slot[1]
+                for item in (value if contribution.each else (value,)):
+                    result = add(accumulated, item)
+                    if result is not None:
+                        accumulated = result
+                collected[id(target)] = (target, accumulated)
+        return collected
+
+    def survey_of(root: Any) -> Survey:
+        cache = root._cache
+        if cache is None:
+            cache = root._cache = {}
+        found = cache.get(survey_key, MISS)
+        if found is not MISS:
+            profiler = active_profile()
+            if profiler is not None:
+                profiler.hit(survey_attr, root, survey_key)
+            return found
+        if circular:
+            return run_circular(survey_attr, cache, survey_key, root, (), survey, (root,))
+        return run(survey_attr, cache, survey_key, root, (), survey, (root,))
+
+    def collect(node: Any) -> Any:
+        found = survey_of(node.root()).get(id(node))
+        return initial() if found is None else found[1]
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         if not isinstance(node, target_type):
@@ -57,59 +150,20 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors) -> Evaluato
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
-        return run(attribute, cache, name, node, args, _collect,
-                   (attribute, contributors, survey_key, node))
+        if circular:
+            return run_circular(attribute, cache, name, node, args, collect, (node,))
+        return run(attribute, cache, name, node, args, collect, (node,))
 
     return evaluate
 
 
-def _collect(attribute: Attribute, contributors: Contributors, survey_key: str,
-             node: Any) -> Any:
-    root = node.root()
-    root_cache = root._cache
-    if root_cache is None:
-        root_cache = root._cache = {}
-    survey = root_cache.get(survey_key)
-    if survey is None:
-        survey = root_cache[survey_key] = _survey(attribute, contributors, root)
-        circle = current_state().circle
-        if circle is not None:  # it may have read approximations: as tentative as they are
-            circle.tentative.append((root_cache, survey_key))
-    found = survey.get(id(node))
-    if found is None:
-        assert attribute.initial is not None
-        return attribute.initial()
-    return found[1]
-
-
-def _survey(attribute: Attribute, contributors: Contributors,
-            root: Any) -> dict[int, tuple[Any, Any]]:
-    """id(target) -> (target, collected value) for every target with a contribution."""
-    initial = attribute.initial
-    add = attribute.add
-    assert initial is not None and add is not None
-    collected: dict[int, tuple[Any, Any]] = {}
-    for node in root.walk():
-        for contribution in contributors[node.__class__]:
-            when = contribution.when
-            if when is not None and not when(node):
-                continue
-            target = root if contribution.to is None else contribution.to(node)
-            if not isinstance(target, attribute.on):
-                raise AttributeEvaluationError(
-                    f"contribution to collection {attribute.qualified_name} from {where(node)} "
-                    f"(declared at {contribution.file}:{contribution.line}, aspect "
-                    f"{contribution.module}): its `to` gave {_describe(target)}, not a "
-                    f"{attribute.on.__name__} (the collection's targets)")
-            value = contribution.fn(node)
-            slot = collected.get(id(target))
-            accumulated = initial() if slot is None else slot[1]
-            for item in (value if contribution.each else (value,)):
-                result = add(accumulated, item)
-                if result is not None:
-                    accumulated = result
-            collected[id(target)] = (target, accumulated)
-    return collected
+def _bad_target(attribute: Attribute, contribution: Contribution, node: Any,
+                target: Any) -> AttributeEvaluationError:
+    return AttributeEvaluationError(
+        f"contribution to collection {attribute.qualified_name} from {where(node)} "
+        f"(declared at {contribution.file}:{contribution.line}, aspect "
+        f"{contribution.module}): its `to` gave {_describe(target)}, not a "
+        f"{attribute.on.__name__} (the collection's targets)")
 
 
 def _describe(value: Any) -> str:

@@ -2,78 +2,88 @@
 
     with recording() as deps:
         errors(program)                 # evaluations record what they read
-        let.name = "y"                  # edit the tree (a token, a child, a list)
-        deps.invalidate(let)            # flush what depended on the edit, transitively
+        let.name = "y"                  # edit a token ...
+        deps.invalidate(let, token="name")  # ... flush exactly what read it, transitively
+        let.expr = Num(3)               # edit a child (or a list) ...
+        deps.invalidate(let)            # ... flush what depended on the node's subtree
         errors(program)                 # recomputes only that
 
 What is recorded, per memo entry computed inside the block (an entry is a node and its
-memo key): the entries its equation read (memoised or computed), and its *host*, the node
-the equation ran on (the node itself for synthesized attributes, NTAs and collections; the
-ancestor whose equation answered for inherited ones). The rule the engine relies on: an
-equation reads the tree *below its host* directly (children, tokens, further down) and
-anything else through attributes (an inherited attribute to look up, a reference attribute
-to jump). Under that rule `invalidate(changed)` is sound: it flushes every entry hosted on
-`changed` or one of its ancestors (they may have read the edited part), every collection
-value and survey of the tree (a contribution may come from anywhere), every entry of a node
-no longer in the tree (a removed subtree, an NTA's old value), and then, transitively,
-every entry that read a flushed one. Entries hosted elsewhere that read nothing flushed
-stay memoised. Values memoised before the block began have no record: start from a fresh
-or flushed tree.
+memo key): the entries its equation read (memoised or computed), the tokens it read (node
+and token name), and its *host*, the node the equation ran on (the node itself for
+synthesized attributes, NTAs and collection values; the root for a collection's survey; the
+ancestor whose equation answered for inherited ones).
+
+Token edits are exact: `invalidate(node, token="name")` flushes the entries that read that
+token of that node, and then, transitively, every entry that read a flushed one; nothing
+else. `invalidate()` with no arguments does the same for every token assigned (through the
+node's attribute) since the last `invalidate`.
+
+Child edits rely on a rule: an equation reads the tree *below its host* directly (children,
+further down) and anything else through attributes (an inherited attribute to look up, a
+reference attribute to jump). Under that rule `invalidate(changed)` is sound: it flushes
+every entry hosted on `changed` or one of its ancestors (they may have read the edited
+part; a collection's survey is hosted on the root, so every child edit redoes the surveys
+and the collection values that read them), every entry that read a token of `changed`,
+every entry of a node no longer in the tree (a removed subtree, an NTA's old value), and
+then, transitively, every entry that read a flushed one. Entries hosted elsewhere that read
+nothing flushed stay memoised. Values memoised before the block began have no record: start
+from a fresh or flushed tree.
 
 Recording rides on the profiling hook (one context variable read per demand, as profiling
-does): it costs nothing when off. Inside a `profiling()` block it counts for it too.
-`graph()` is the dependency graph; `to_json()` and `to_dot()` export it.
+does): it costs nothing when off. Inside a `profiling()` block it counts for it too. Token
+reads are seen by a descriptor that replaces each token slot of the node classes while any
+`recording()` block is open (and is removed when the last one closes), so outside recording
+a token read is a plain slot read. `graph()` is the dependency graph; `to_json()` and
+`to_dot()` export it.
 """
 
 from __future__ import annotations
 
 import json
+import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+from rdsl.aspects.aspect import Attribute
 from rdsl.aspects.evaluation import memo_key, path_of
 from rdsl.aspects.profiling import _ACTIVE, Profile
-from rdsl.aspects.state import STATE, current_state
-
-if TYPE_CHECKING:
-    from rdsl.aspects.aspect import Attribute
+from rdsl.aspects.state import STATE
+from rdsl.ast_spec.node import Node
 
 Entry = tuple[Any, Any]
 """(node, memo key) of one memoised value."""
 
-
 class Recorder:
     """The dependencies recorded by one `recording()` block (see the module docs).
 
-    While evaluating, the recorder only appends to two flat lists (cheap); the indexes
-    `invalidate` and `graph` need are built from them on first use after evaluation."""
+    While evaluating, the recorder only appends existing objects to one flat log (cheap: no
+    new container per demand, so the cyclic collector has nothing new to scan); the indexes
+    `invalidate` and `graph` need are built from it on first use after evaluation. The log:
+    an equation run is its attribute, node, arguments and host (the attribute and node
+    alone for a parameterless attribute that is not inherited), then, when the equation
+    returns, None (items, not the stack's tuple: a kept tuple of nodes is one more object
+    for the cyclic collector to scan, which costs more than the appends); a reuse of a
+    memoised value is its node and memo key; a token read is its `TokenSlot` and the node.
+    Whatever is read belongs to the innermost run open at that point of the log."""
 
     def __init__(self, inner: Profile | None) -> None:
         self.inner = inner
-        # While evaluating, only flat lists of existing objects and ints grow: no new
-        # container per demand, so the cyclic collector has nothing new to scan.
-        self._nodes: list[Any] = []
-        self._keys: list[Any] = []
-        self._hosts: list[Any] = []
-        self._kinds: list[str] = []
-        self._parents: list[int] = []
-        """Per equation run i: its entry (_nodes[i], _keys[i]), host, kind, and the index
-        of the run that demanded it (-1: none)."""
-        self._hit_nodes: list[Any] = []
-        self._hit_keys: list[Any] = []
-        self._hit_readers: list[int] = []
-        """Per reuse of a memoised value: its entry and the index of the run that read it."""
-        self._running: list[int] = []
-        """The indices of the runs whose equations are running, innermost last."""
+        self._log: list[Any] = []
+        self._put = self._log.append
+        self._open: list[Entry] = []
+        """The entries of the runs open at the end of the log indexed so far."""
+        self.written: list[tuple[Any, str]] = []
+        """(node, token name) of every token assigned since the last `invalidate`."""
         self.readers: dict[Entry, set[Entry]] = {}
         """entry -> the entries whose equations read it."""
+        self.token_readers: dict[tuple[Any, str], set[Entry]] = {}
+        """(node, token name) -> the entries whose equations read that token."""
         self.hosted: dict[Any, set[Entry]] = {}
         """node -> the entries whose equations ran on it."""
         self.keys: dict[Any, set[Any]] = {}
         """node -> the memo keys recorded on it."""
-        self.kinds: dict[Entry, str] = {}
-        """entry -> its attribute's kind (collections are flushed by any edit)."""
         self.flushed = 0
         """How many entries the last `invalidate` flushed."""
 
@@ -81,35 +91,31 @@ class Recorder:
 
     def hit(self, attribute: Attribute, node: Any = None, key: Any = None) -> None:
         """A memoised value was read: an edge from the running evaluation to it."""
-        running = self._running
-        if running:
-            self._hit_nodes.append(node)
-            self._hit_keys.append(key)
-            self._hit_readers.append(running[-1])
+        put = self._put
+        put(node)
+        put(key)
         if self.inner is not None:
             self.inner.hit(attribute, node, key)
 
     def timed(self, attribute: Attribute, equation: Callable[..., Any],
               call_args: tuple[Any, ...]) -> Any:
-        """Run one equation, recording its entry, host and reader."""
-        state = STATE.get() or current_state()
-        node, _, args = state.stack[-1]
-        kind = attribute.kind
-        index = len(self._nodes)
-        self._nodes.append(node)
-        self._keys.append(attribute.name if attribute.arity == 0 else
-                          memo_key(attribute.name, args))
-        self._hosts.append(node if kind == "coll" else call_args[0])
-        self._kinds.append(kind)
-        running = self._running
-        self._parents.append(running[-1] if running else -1)
-        running.append(index)
+        """Run one equation, recording its entry and host (the engine pushed the entry on
+        the evaluation stack just before)."""
+        put = self._put
+        put(attribute)
+        if attribute.arity == 0 and attribute.kind != "inh":
+            put(call_args[0])  # the node, which is also the host
+        else:
+            node, _, args = STATE.get().stack[-1]  # type: ignore[union-attr]
+            put(node)
+            put(args)
+            put(call_args[0])
         try:
             if self.inner is not None:
                 return self.inner.timed(attribute, equation, call_args)
             return equation(*call_args)
         finally:
-            running.pop()
+            put(None)
 
     def fixpoint(self, attribute: Attribute, iterations: int) -> None:
         """A circle finished (passed on to an enclosing profile)."""
@@ -117,61 +123,83 @@ class Recorder:
             self.inner.fixpoint(attribute, iterations)
 
     def _index(self) -> None:
-        """Fold what was recorded since the last call into the indexes (the run lists are
-        kept while an evaluation is running, for the indices they hold)."""
-        readers, hosted, keys, kinds = self.readers, self.hosted, self.keys, self.kinds
-        entries = list(zip(self._nodes, self._keys, strict=True))
-
-        def add(read: Entry, reader: Entry) -> None:
-            found = readers.get(read)
-            if found is None:
-                readers[read] = {reader}
-            else:
-                found.add(reader)
-
-        for i, entry in enumerate(entries):
-            hosted.setdefault(self._hosts[i], set()).add(entry)
-            keys.setdefault(entry[0], set()).add(entry[1])
-            kinds[entry] = self._kinds[i]
-            parent = self._parents[i]
-            if parent >= 0:
-                add(entry, entries[parent])
-        for node, key, reader in zip(self._hit_nodes, self._hit_keys, self._hit_readers,
-                                     strict=True):
-            add((node, key), entries[reader])
-        self._hit_nodes.clear()
-        self._hit_keys.clear()
-        self._hit_readers.clear()
-        if not self._running:
-            for run_list in (self._nodes, self._keys, self._hosts, self._kinds, self._parents):
-                run_list.clear()
+        """Fold the log into the indexes and empty it."""
+        readers, token_readers = self.readers, self.token_readers
+        hosted, keys, open_runs = self.hosted, self.keys, self._open
+        log = self._log
+        i, end = 0, len(log)
+        while i < end:
+            item = log[i]
+            if item is None:
+                open_runs.pop()
+                i += 1
+                continue
+            if item.__class__ is TokenSlot:  # a token read: the slot, the node
+                if open_runs:
+                    _add(token_readers, (log[i + 1], item.name), open_runs[-1])
+                i += 2
+                continue
+            if item.__class__ is Attribute:  # a run: attribute, node[, args, host]
+                node = log[i + 1]
+                if item.arity == 0 and item.kind != "inh":
+                    key: Any = item.name
+                    host = node
+                    i += 2
+                else:
+                    key = item.name if item.arity == 0 else memo_key(item.name, log[i + 2])
+                    host = log[i + 3]
+                    i += 4
+                entry = (node, key)
+                _add(hosted, host, entry)
+                _add(keys, node, key)
+                if open_runs:
+                    _add(readers, entry, open_runs[-1])
+                open_runs.append(entry)
+                continue
+            if open_runs:  # a reuse: node, key
+                _add(readers, (item, log[i + 1]), open_runs[-1])
+            i += 2
+        log.clear()
 
     # ------------------------------------------------------------ invalidation
 
-    def invalidate(self, *changed: Any) -> int:
-        """After editing the children or tokens of the `changed` nodes (for a list edit, the
-        `List` or its owner), flush exactly what may have depended on the edit (see the
-        module docs); returns how many memoised values were flushed."""
-        if not changed:
-            return 0
+    def invalidate(self, *changed: Any, token: str | None = None) -> int:
+        """Flush exactly what may depend on an edit (see the module docs) and return how
+        many memoised values were flushed: with `token`, after assigning that token of the
+        `changed` nodes; with no arguments, after the token assignments made since the last
+        call; else after editing the children of the `changed` nodes (for a list edit, the
+        `List` or its owner)."""
         self._index()
         work: list[Entry] = []
+        if token is not None or not changed:
+            written = [(node, token) for node in changed] if token is not None \
+                else list(dict.fromkeys(self.written))
+            self.written.clear()
+            for read in written:
+                work.extend(self.token_readers.pop(read, ()))
+            return self._flush(work)
         for node in changed:
             current = node
             while current is not None:
                 work.extend(self.hosted.get(current, ()))
                 current = current.parent
-        work.extend(e for e, kind in self.kinds.items() if kind == "coll")
+        changed_ids = {id(node) for node in changed}
+        for read in [r for r in self.token_readers if id(r[0]) in changed_ids]:
+            work.extend(self.token_readers.pop(read))
         roots = {id(node.root()): node.root() for node in changed}
         live = {id(n) for root in roots.values() for n in root.walk()}
-        for node, keys in self.keys.items():
+        for node, node_keys in self.keys.items():
             if id(node) not in live:
-                work.extend((node, k) for k in keys)
-        for root in roots.values():  # the surveys of every collection
+                work.extend((node, k) for k in node_keys)
+        for root in roots.values():  # surveys memoised before recording began, too
             cache = root._cache
             if cache is not None:
                 for key in [k for k in cache if isinstance(k, str) and k.startswith("#survey ")]:
                     del cache[key]
+        return self._flush(work)
+
+    def _flush(self, work: list[Entry]) -> int:
+        """Flush the entries of `work` and, transitively, their readers."""
         done: set[Entry] = set()
         flushed = 0
         while work:
@@ -184,12 +212,12 @@ class Recorder:
             if cache is not None and cache.pop(key, _ABSENT) is not _ABSENT:
                 flushed += 1
             work.extend(self.readers.pop(entry, ()))
-            self.kinds.pop(entry, None)
             recorded = self.keys.get(node)
             if recorded is not None:
                 recorded.discard(key)
-        for entries in self.hosted.values():
-            entries -= done
+        if done:
+            for entries in self.hosted.values():
+                entries -= done
         self.flushed = flushed
         return flushed
 
@@ -232,10 +260,12 @@ class Recorder:
 _ABSENT: Any = object()
 
 
-def _entry(step: tuple[Any, Attribute, tuple[Any, ...]]) -> Entry:
-    node, attribute, args = step
-    key = attribute.name if attribute.arity == 0 else memo_key(attribute.name, args)
-    return (node, key)
+def _add(index: dict[Any, set[Entry]], key: Any, entry: Entry) -> None:
+    found = index.get(key)
+    if found is None:
+        index[key] = {entry}
+    else:
+        found.add(entry)
 
 
 def _key(key: Any) -> str:
@@ -250,8 +280,86 @@ def recording() -> Iterator[Recorder]:
     """Record the dependencies of every evaluation inside the block (an active
     `profiling()` block keeps counting)."""
     recorder = Recorder(_ACTIVE.get())
+    _install_token_readers()
     token = _ACTIVE.set(recorder)  # type: ignore[arg-type]
     try:
         yield recorder
     finally:
         _ACTIVE.reset(token)
+        _uninstall_token_readers()
+
+
+# ---------------------------------------------------------------- token reads
+
+
+class TokenSlot:
+    """The descriptor of a token while recording: reads and writes go to the class's own
+    slot; a read inside a recording context is logged, and so is a write."""
+
+    __slots__ = ("slot", "name", "read")
+
+    def __init__(self, slot: Any, name: str) -> None:
+        self.slot = slot
+        self.name = name
+        self.read = slot.__get__
+
+    def __get__(self, node: Any, owner: Any = None, _active: Any = _ACTIVE.get,
+                _recorder: Any = Recorder) -> Any:
+        if node is None:
+            return self
+        recorder = _active()
+        if recorder.__class__ is _recorder:
+            put = recorder._put
+            put(self)
+            put(node)
+        return self.read(node, owner)
+
+    def __set__(self, node: Any, value: Any) -> None:
+        self.slot.__set__(node, value)
+        recorder = _ACTIVE.get()
+        if recorder.__class__ is Recorder:
+            recorder.written.append((node, self.name))
+
+    def __delete__(self, node: Any) -> None:
+        self.slot.__delete__(node)
+
+
+_INSTALL_LOCK = threading.Lock()
+_open_recordings = [0]
+"""How many `recording()` blocks are open in the process (the descriptors stay while any
+is): the one piece of process state recording keeps, restored when the last block ends."""
+
+
+def _token_classes() -> Iterator[type]:
+    """Every node class (all generated modules), each once."""
+    seen: set[type] = set()
+    stack: list[type] = [Node]
+    while stack:
+        cls = stack.pop()
+        sub: type
+        for sub in cls.__subclasses__():
+            if sub not in seen:
+                seen.add(sub)
+                stack.append(sub)
+                yield sub
+
+
+def _install_token_readers() -> None:
+    with _INSTALL_LOCK:
+        _open_recordings[0] += 1
+        for cls in _token_classes():  # classes made since the last block, too
+            for name in getattr(cls, "_token_attrs", ()):
+                slot = cls.__dict__.get(name)
+                if slot is not None and type(slot).__name__ == "member_descriptor":
+                    setattr(cls, name, TokenSlot(slot, name))
+
+
+def _uninstall_token_readers() -> None:
+    with _INSTALL_LOCK:
+        _open_recordings[0] -= 1
+        if _open_recordings[0] > 0:
+            return
+        for cls in _token_classes():
+            for name, value in list(cls.__dict__.items()):
+                if isinstance(value, TokenSlot):
+                    setattr(cls, name, value.slot)

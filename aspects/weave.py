@@ -30,7 +30,7 @@ from types import ModuleType
 from typing import Any
 
 from rdsl.aspects.aspect import Aspect, Attribute, Contribution, Equation
-from rdsl.aspects.collection import Contributors, coll_evaluator
+from rdsl.aspects.collection import Contributors, ThroughNtas, coll_evaluator
 from rdsl.aspects.errors import AttributeEvaluationError, WeaveError, WeaveProblem
 from rdsl.aspects.evaluation import Evaluator, positional_arity, where
 from rdsl.aspects.inherited import ALL_CHILDREN, TRANSPARENT, InhTable, inh_evaluator
@@ -408,6 +408,20 @@ class _Weaver:
             if not (isinstance(c.on, type) and issubclass(c.on, Node)):
                 self.eq_problem(c, f"contribution to `{a.name}` from {_name(c.on)}, which is "
                                    "not a node class")
+        for on, nta, file, line in a.through_ntas:
+            record = getattr(nta, "attribute", None)
+            if not isinstance(record, Attribute) or record.kind != "nta":
+                self.problem(a.module, file, line, f"`{a.name}.through_nta({_name(on)}, "
+                             f"{getattr(nta, '__name__', nta)!r})`: not an NTA attribute "
+                             "(declare it with aspect.nta)")
+            elif not (isinstance(on, type) and issubclass(on, record.on)):
+                self.problem(a.module, file, line, f"`{a.name}.through_nta({_name(on)}, "
+                             f"{record.name})`: the NTA is declared on {record.on.__name__}, "
+                             f"not on {_name(on)}")
+            elif record.arity not in (0, None):
+                self.problem(a.module, file, line, f"`{a.name}.through_nta({_name(on)}, "
+                             f"{record.name})`: the NTA takes parameters; the survey can "
+                             "only enter a parameterless one")
 
     def check_grammar_ntas(self) -> None:
         file = getattr(self.nodes_module, "__file__", None) or self.nodes_module.__name__
@@ -516,7 +530,9 @@ class _Weaver:
             if a.kind == "inh":
                 out[a] = inh_evaluator(a, self.inh_table(a))
             elif a.kind == "coll":
-                out[a] = coll_evaluator(a, Contributors(self.contributions[a.name], everything))
+                out[a] = coll_evaluator(a, Contributors(self.contributions[a.name], everything),
+                                        ThroughNtas((on, nta) for on, nta, _, _ in
+                                                    a.through_ntas))
             else:
                 by_class: dict[type, Callable[..., Any]] = {}
                 for e in self.equations[a.name]:

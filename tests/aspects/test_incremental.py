@@ -120,34 +120,36 @@ def observe(lang: SimpleNamespace, prog: Any) -> list[Any]:
     return seen
 
 
-def edit(lang: SimpleNamespace, prog: Any, choice: int, kind: str, spec: Any) -> Any:
-    """Apply one edit; return the node whose children or tokens changed."""
+def edit(lang: SimpleNamespace, prog: Any, choice: int, kind: str,
+         spec: Any) -> tuple[Any, str | None]:
+    """Apply one edit; return the node whose children or token changed, and the token's
+    name (None for a child edit)."""
     n = lang.n
     nodes = list(prog.walk())
     if kind == "token":
         candidates = [x for x in nodes if isinstance(x, n.Num | n.Var | n.Let)]
         if not candidates:
-            return prog
+            return prog, None
         target = candidates[choice % len(candidates)]
         if isinstance(target, n.Num):
             target.val = (target.val + 1 + choice) % 10
-        else:
-            target.name = NAMES[(NAMES.index(target.name) + 1) % len(NAMES)]
-        return target
+            return target, "val"
+        target.name = NAMES[(NAMES.index(target.name) + 1) % len(NAMES)]
+        return target, "name"
     if kind == "replace":
         candidates = [x for x in nodes if isinstance(x, n.Expr)]
         if not candidates:
-            return prog
+            return prog, None
         old = candidates[choice % len(candidates)]
         parent = old.parent
         parent.replace_child(old, build_expr(n, spec[2] if spec[0] == "let" else spec[1]))
-        return parent
+        return parent, None
     stmt_list = prog.stmt_list
     if kind == "insert" or len(stmt_list) == 0:
         stmt_list.insert(choice % (len(stmt_list) + 1), build_stmt(n, spec))
     else:
         stmt_list.remove(stmt_list[choice % len(stmt_list)])
-    return stmt_list
+    return stmt_list, None
 
 
 @settings(max_examples=120, deadline=None)
@@ -163,8 +165,13 @@ def test_incremental_results_equal_a_fresh_evaluation(lang: SimpleNamespace,
     with lang.language, recording() as deps:
         observe(lang, prog)
         for choice, kind, spec in edits:
-            changed = edit(lang, prog, choice, kind, spec)
-            deps.invalidate(changed)
+            changed, token = edit(lang, prog, choice, kind, spec)
+            if token is None:
+                deps.invalidate(changed)
+            elif choice % 2:  # the token, named
+                deps.invalidate(changed, token=token)
+            else:  # the tokens assigned since the last invalidate
+                deps.invalidate()
             incremental = observe(lang, prog)
             fresh = observe(lang, prog.copy())
             assert incremental == fresh
@@ -193,3 +200,57 @@ def test_values_that_read_nothing_edited_stay_memoised(lang: SimpleNamespace) ->
         assert dot.startswith("digraph dependencies {") and dot.endswith("}")
         assert '"Var@Prog.stmt_list[1].expr.decl" -> "Var@Prog.stmt_list[1].expr.value";' \
             in dot
+
+
+def test_a_token_edit_flushes_exactly_what_read_that_token(lang: SimpleNamespace) -> None:
+    """`invalidate(node, token=...)` flushes the readers of that token only (per-token
+    recording): the name lookups and the collection (which read no `val`) stay, where a
+    child edit of the same node flushes everything hosted above it."""
+    n = lang.n
+    edited = n.Num(1)
+    var = n.Var("a")
+    prog = n.Prog([n.Let("a", n.Add(edited, n.Num(2))), n.Print(var), n.Print(n.Var("q"))])
+    with lang.language, recording() as deps:
+        assert lang.output(prog) == [3, 0] and lang.unknown(prog) == ["q"]
+        edited.val = 5
+        flushed = deps.invalidate(edited, token="val")
+        # value of the Num, the Add, the Var, and output: nothing else
+        assert flushed == 4
+        # the name lookup and decl read no `val`; value did
+        assert memoised(var) == {"decl": prog.stmt_list[0], ("lookup", "a"): prog.stmt_list[0]}
+        assert {"unknown", "#survey unknown"} <= set(memoised(prog))
+        assert "output" not in memoised(prog)
+        assert lang.output(prog) == [7, 0]
+        # the same edit reported as a child edit: the host rule flushes more
+        edited.val = 6
+        assert deps.invalidate(edited) > 4
+        assert "#survey unknown" not in memoised(prog)
+        assert lang.output(prog) == [8, 0] and lang.unknown(prog) == ["q"]
+
+
+def test_assigned_tokens_are_remembered_until_invalidate(lang: SimpleNamespace) -> None:
+    """`invalidate()` with no arguments flushes the readers of every token assigned since
+    the last call: a token read by a collection's contribution redoes the survey."""
+    n = lang.n
+    unknown_var = n.Var("q")
+    prog = n.Prog([n.Let("a", n.Num(1)), n.Print(unknown_var)])
+    with lang.language, recording() as deps:
+        assert lang.unknown(prog) == ["q"]
+        unknown_var.name = "r"
+        assert deps.written == [(unknown_var, "name")]
+        assert deps.invalidate() > 0 and deps.written == []
+        assert lang.unknown(prog) == ["r"]
+        unknown_var.name = "a"
+        deps.invalidate()
+        assert lang.unknown(prog) == [] and lang.output(prog) == [1]
+
+
+def test_token_reads_are_plain_slot_reads_outside_recording(lang: SimpleNamespace) -> None:
+    """The recording descriptors are removed when the last block closes."""
+    n = lang.n
+    with recording(), recording():
+        assert type(n.Num.__dict__["val"]).__name__ == "TokenSlot"
+    assert type(n.Num.__dict__["val"]).__name__ == "member_descriptor"
+    num = n.Num(3)
+    num.val = 4
+    assert num.val == 4
