@@ -38,13 +38,29 @@ _STACK_SIZE_LOCK = threading.Lock()
 
 
 def frame_depth() -> int:
-    """The number of Python frames of the current thread."""
-    frame = sys._getframe()
-    depth = 0
-    while frame is not None:
-        depth += 1
-        frame = frame.f_back  # type: ignore[assignment]
-    return depth
+    """The number of Python frames of the current thread (this function's included).
+
+    Found by probing `sys._getframe(k)` (exponential, then binary search) rather than by
+    following `f_back`: Python builds a frame *object* only for the frame `_getframe`
+    returns, while `f_back` builds one for every frame of the chain, and those live as long
+    as their frames do. On a deep chain that was 250 bytes per frame, most of the memory
+    the evaluation of a long sum took (bench/engine_memory.py)."""
+    getframe = sys._getframe
+    present, absent = 0, 64  # getframe(present) exists; getframe(absent) may not
+    while True:
+        try:
+            getframe(absent)
+        except ValueError:
+            break
+        present, absent = absent, absent * 2
+    while absent - present > 1:
+        middle = (present + absent) // 2
+        try:
+            getframe(middle)
+            present = middle
+        except ValueError:
+            absent = middle
+    return present + 1
 
 
 def continue_deep(state: EvalState, run: Callable[..., Any], args: tuple[Any, ...]) -> Any:

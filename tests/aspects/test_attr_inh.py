@@ -193,3 +193,41 @@ def test_chains_100000_deep_evaluate_without_touching_the_recursion_limit(
         middle = middle.parent
     assert chains.depth(middle) == DEEP // 2 and chains.height(middle) == DEEP // 2
     assert tree.body.item_list[0] is item
+
+
+def test_a_deep_chain_costs_no_frame_objects(nodes: ModuleType) -> None:
+    """Measuring the frames left (deep.py) must not build a frame object per frame: it did
+    (following `f_back`), and on a deep chain those were most of the memory (250 bytes per
+    frame, several frames per level). Peak traced memory per level stays under 600 bytes
+    (it was 1,100: the memo table, the stack entry and the frame objects)."""
+    import tracemalloc  # noqa: PLC0415 - only this test traces
+
+    from rdsl.aspects.deep import frame_depth  # noqa: PLC0415
+
+    def count_back() -> int:
+        frame: Any = sys._getframe()
+        depth = 0
+        while frame is not None:
+            depth += 1
+            frame = frame.f_back
+        return depth
+
+    def nested(k: int) -> tuple[int, int]:
+        return (frame_depth() + 1, count_back() + 1) if k == 0 else nested(k - 1)
+
+    for k in (0, 1, 63, 64, 65, 300):
+        probed, walked = nested(k)
+        assert probed == walked
+    chains = chain_language(nodes)
+    levels = 20_000
+    item: Any = nodes.Leaf("bottom")
+    for _ in range(levels):
+        item = nodes.Wrap(item)
+    nodes.Program(nodes.Block([item], None))
+    tracemalloc.start()
+    try:
+        assert chains.height(item) == levels
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak / levels < 600, f"{peak / levels:.0f} bytes per level"
