@@ -79,7 +79,8 @@ class Attribute:
 
     __slots__ = ("name", "kind", "on", "module", "file", "line", "arity", "circular", "bottom",
                  "initial", "add", "equations", "contributions", "accessor", "install",
-                 "qualified_name", "make_bottom", "max_iterations", "through_ntas")
+                 "qualified_name", "make_bottom", "max_iterations", "through_ntas",
+                 "logs_args")
 
     def __init__(self, name: str, kind: str, on: type, module: str, where: tuple[str, int],
                  arity: int | None, *, circular: bool = False, bottom: Any = None,
@@ -105,6 +106,10 @@ class Attribute:
         """Collections: (host class, NTA accessor, file, line) of each NTA the survey
         enters (`through_nta`)."""
         self.qualified_name = f"{module}.{name}"
+        self.logs_args = arity != 0 or kind == "inh"
+        """Whether a dependency recorder logs this attribute's arguments and host (a
+        parameterless non-inherited attribute's entry is its node and name, its host the
+        node: the recorder logs less for it)."""
         self.accessor, self.install = make_accessor(self, arity)
 
     def __repr__(self) -> str:

@@ -98,14 +98,21 @@ def _step(state: EvalState, circle: Circle, attribute: Attribute, memo: dict[Any
     stack.append((node, attribute, args))
     active = circle.active
     active.append([memo, key, MISS])
+    profiler = active_profile()
     try:
-        profiler = active_profile()
-        if profiler is None:
-            return equation(*call_args)
-        return profiler.timed(attribute, equation, call_args)
+        if profiler is not None:
+            profiler.enter(attribute, node, args, call_args[0])
+        value = equation(*call_args)
+    except BaseException:
+        if profiler is not None:
+            profiler.leave(False)
+        raise
     finally:
         active.pop()
         stack.pop()
+    if profiler is not None:
+        profiler.leave(True)
+    return value
 
 
 def _drive(state: EvalState, attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,

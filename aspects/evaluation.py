@@ -272,13 +272,14 @@ def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
     stack.append((node, attribute, args))
     circle = state.circle
     hidden = circle.mask() if circle is not None and circle.active else None
+    profiler = active_profile()
     try:
-        profiler = active_profile()
-        if profiler is None:
-            value = equation(*call_args)
-        else:
-            value = profiler.timed(attribute, equation, call_args)
+        if profiler is not None:
+            profiler.enter(attribute, node, args, call_args[0])
+        value = equation(*call_args)
     except BaseException:
+        if profiler is not None:
+            profiler.leave(False)
         if memo.get(key) is MISS:
             del memo[key]
         raise
@@ -286,6 +287,8 @@ def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
         stack.pop()
         if hidden is not None:
             circle.unmask(hidden)  # type: ignore[union-attr]
+    if profiler is not None:
+        profiler.leave(True)
     memo[key] = value
     if circle is not None:
         circle.tentative.append((memo, key))

@@ -44,12 +44,12 @@ import json
 import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from contextvars import ContextVar
 from typing import Any
 
 from rdsl.aspects.aspect import Attribute
 from rdsl.aspects.evaluation import memo_key, path_of
 from rdsl.aspects.profiling import _ACTIVE, Profile
-from rdsl.aspects.state import STATE
 from rdsl.ast_spec.node import Node
 
 Entry = tuple[Any, Any]
@@ -63,15 +63,18 @@ class Recorder:
     `invalidate` and `graph` need are built from it on first use after evaluation. The log:
     an equation run is its attribute, node, arguments and host (the attribute and node
     alone for a parameterless attribute that is not inherited), then, when the equation
-    returns, None (items, not the stack's tuple: a kept tuple of nodes is one more object
-    for the cyclic collector to scan, which costs more than the appends); a reuse of a
-    memoised value is its node and memo key; a token read is its `TokenSlot` and the node.
+    ends, True or False (whether it returned; items, not the stack's tuple: a kept tuple
+    of nodes is one more object for the cyclic collector to scan, which costs more than
+    the appends); a reuse of a memoised value is its node and memo key; a token read is
+    its `TokenRead` and the node.
     Whatever is read belongs to the innermost run open at that point of the log."""
 
     def __init__(self, inner: Profile | None) -> None:
         self.inner = inner
         self._log: list[Any] = []
         self._put = self._log.append
+        if inner is None:
+            self.leave = self._put  # type: ignore[method-assign,assignment]
         self._open: list[Entry] = []
         """The entries of the runs open at the end of the log indexed so far."""
         self.written: list[tuple[Any, str]] = []
@@ -97,25 +100,25 @@ class Recorder:
         if self.inner is not None:
             self.inner.hit(attribute, node, key)
 
-    def timed(self, attribute: Attribute, equation: Callable[..., Any],
-              call_args: tuple[Any, ...]) -> Any:
-        """Run one equation, recording its entry and host (the engine pushed the entry on
-        the evaluation stack just before)."""
+    def enter(self, attribute: Attribute, node: Any, args: tuple[Any, ...],
+              host: Any) -> None:
+        """An equation run starts: log its entry and host."""
         put = self._put
         put(attribute)
-        if attribute.arity == 0 and attribute.kind != "inh":
-            put(call_args[0])  # the node, which is also the host
-        else:
-            node, _, args = STATE.get().stack[-1]  # type: ignore[union-attr]
-            put(node)
+        put(node)
+        if attribute.logs_args:
             put(args)
-            put(call_args[0])
-        try:
-            if self.inner is not None:
-                return self.inner.timed(attribute, equation, call_args)
-            return equation(*call_args)
-        finally:
-            put(None)
+            put(host)
+        if self.inner is not None:
+            self.inner.enter(attribute, node, args, host)
+
+    def leave(self, ok: bool) -> None:
+        """The equation run `enter` logged last ended: its end marker is `ok` itself. (With
+        no inner profile, `__init__` replaces this method by the log's own `append`, so
+        the engine's call costs no Python frame.)"""
+        self._put(ok)
+        if self.inner is not None:
+            self.inner.leave(ok)
 
     def fixpoint(self, attribute: Attribute, iterations: int) -> None:
         """A circle finished (passed on to an enclosing profile)."""
@@ -130,18 +133,18 @@ class Recorder:
         i, end = 0, len(log)
         while i < end:
             item = log[i]
-            if item is None:
+            if item is True or item is False:  # the end of a run
                 open_runs.pop()
                 i += 1
                 continue
-            if item.__class__ is TokenSlot:  # a token read: the slot, the node
+            if item.__class__ is TokenRead:  # a token read: its marker, the node
                 if open_runs:
                     _add(token_readers, (log[i + 1], item.name), open_runs[-1])
                 i += 2
                 continue
             if item.__class__ is Attribute:  # a run: attribute, node[, args, host]
                 node = log[i + 1]
-                if item.arity == 0 and item.kind != "inh":
+                if not item.logs_args:
                     key: Any = item.name
                     host = node
                     i += 2
@@ -282,9 +285,11 @@ def recording() -> Iterator[Recorder]:
     recorder = Recorder(_ACTIVE.get())
     _install_token_readers()
     token = _ACTIVE.set(recorder)  # type: ignore[arg-type]
+    log_token = _TOKEN_LOG.set(recorder._put)
     try:
         yield recorder
     finally:
+        _TOKEN_LOG.reset(log_token)
         _ACTIVE.reset(token)
         _uninstall_token_readers()
 
@@ -292,36 +297,53 @@ def recording() -> Iterator[Recorder]:
 # ---------------------------------------------------------------- token reads
 
 
-class TokenSlot:
-    """The descriptor of a token while recording: reads and writes go to the class's own
-    slot; a read inside a recording context is logged, and so is a write."""
+_TOKEN_LOG: ContextVar[Callable[[Any], None] | None] = ContextVar("rdsl_aspects_token_log",
+                                                                default=None)
+"""The log append of the recorder of this context (token reads go straight to it)."""
 
-    __slots__ = ("slot", "name", "read")
 
-    def __init__(self, slot: Any, name: str) -> None:
-        self.slot = slot
+class TokenRead:
+    """What a recorder's log holds for a read of token `name` (then the node): one per token
+    of a node class, made when recording installs its property."""
+
+    __slots__ = ("name",)
+
+    def __init__(self, name: str) -> None:
         self.name = name
-        self.read = slot.__get__
 
-    def __get__(self, node: Any, owner: Any = None, _active: Any = _ACTIVE.get,
-                _recorder: Any = Recorder) -> Any:
-        if node is None:
-            return self
-        recorder = _active()
-        if recorder.__class__ is _recorder:
-            put = recorder._put
-            put(self)
-            put(node)
-        return self.read(node, owner)
+    def __repr__(self) -> str:
+        return f"<read of token {self.name}>"
 
-    def __set__(self, node: Any, value: Any) -> None:
-        self.slot.__set__(node, value)
-        recorder = _ACTIVE.get()
-        if recorder.__class__ is Recorder:
-            recorder.written.append((node, self.name))
 
-    def __delete__(self, node: Any) -> None:
-        self.slot.__delete__(node)
+class TokenSlot(property):
+    """The property that stands for a token slot while recording: reads and writes go to
+    the class's own slot (`slot`); inside a recording context a read is logged, and so is
+    a write. A `property` whose getter is a closure costs less per read than a descriptor
+    class with a Python `__get__` (the read is on every token access while recording)."""
+
+    slot: Any
+
+    @classmethod
+    def over(cls, slot: Any, name: str) -> TokenSlot:
+        read, write = slot.__get__, slot.__set__
+        marker = TokenRead(name)
+
+        def get(node: Any, _log: Any = _TOKEN_LOG.get) -> Any:
+            put = _log()
+            if put is not None:
+                put(marker)
+                put(node)
+            return read(node)
+
+        def set_(node: Any, value: Any) -> None:
+            write(node, value)
+            recorder = _ACTIVE.get()
+            if recorder.__class__ is Recorder:
+                recorder.written.append((node, name))
+
+        made = cls(get, set_, slot.__delete__, f"The token {name} (recorded).")
+        made.slot = slot
+        return made
 
 
 _INSTALL_LOCK = threading.Lock()
@@ -351,7 +373,7 @@ def _install_token_readers() -> None:
             for name in getattr(cls, "_token_attrs", ()):
                 slot = cls.__dict__.get(name)
                 if slot is not None and type(slot).__name__ == "member_descriptor":
-                    setattr(cls, name, TokenSlot(slot, name))
+                    setattr(cls, name, TokenSlot.over(slot, name))
 
 
 def _uninstall_token_readers() -> None:

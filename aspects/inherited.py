@@ -132,13 +132,14 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         stack.append((node, attribute, args))
         circle = state.circle
         hidden = circle.mask() if circle is not None and circle.active else None
+        profiler = profile()
         try:
-            profiler = profile()
             if profiler is not None:
-                value = profiler.timed(attribute, equation, (parent, child, *args))
-            else:
-                value = equation(parent, child, *args)
+                profiler.enter(attribute, node, args, parent)
+            value = equation(parent, child, *args)
         except BaseException:
+            if profiler is not None:
+                profiler.leave(False)
             if cache.get(key) is MISS:
                 del cache[key]
             raise
@@ -146,6 +147,8 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
             stack.pop()
             if hidden is not None:
                 circle.unmask(hidden)  # type: ignore[union-attr]
+        if profiler is not None:
+            profiler.leave(True)
         cache[key] = value
         if circle is not None:
             circle.tentative.append((cache, key))

@@ -40,13 +40,15 @@ class Profile:
     iteration counts with `fixpoints()`, and (with `profiling(events=True)`) the events with
     `events`."""
 
-    __slots__ = ("_counts", "_child_seconds", "_fixpoints", "events")
+    __slots__ = ("_counts", "_child_seconds", "_starts", "_fixpoints", "events")
 
     def __init__(self, events: bool = False) -> None:
         self._counts: dict[Attribute, list[float]] = {}
         """attribute -> [evaluations, hits, self seconds]"""
         self._child_seconds: list[float] = []
         """Per running equation, the seconds its demanded equations took (to subtract)."""
+        self._starts: list[tuple[float, str, Attribute]] = []
+        """Per running equation: when it started, the type name of its host, its attribute."""
         self._fixpoints: dict[Attribute, list[int]] = {}
         """circular attribute that drove a circle -> the iteration count of each circle."""
         self.events: list[Event] | None = [] if events else None
@@ -76,32 +78,32 @@ class Profile:
         """Per circular attribute that drove circles, the iteration count of each."""
         return {a.qualified_name: list(c) for a, c in self._fixpoints.items()}
 
-    def timed(self, attribute: Attribute, equation: Callable[..., Any],
-              call_args: tuple[Any, ...]) -> Any:
-        """Run one equation of `attribute`, counting it and its self time."""
-        row = self._row(attribute)
-        row[0] += 1
-        children = self._child_seconds
-        children.append(0.0)
-        events = self.events
-        node_type = type(call_args[-1] if attribute.kind == "coll" else call_args[0]).__name__
+    def enter(self, attribute: Attribute, node: Any, args: tuple[Any, ...],
+              host: Any) -> None:
+        """An equation of `attribute` starts running for `node` (on `host`: the node
+        itself, or the ancestor whose inherited equation answers). The engine calls this
+        and `leave` around every equation run while a profile (or recorder) is active."""
+        self._row(attribute)[0] += 1
+        self._child_seconds.append(0.0)
+        node_type = type(host).__name__
         start = perf_counter()
-        if events is not None:
-            events.append(("start", attribute.qualified_name, node_type, start))
-        ok = False
-        try:
-            value = equation(*call_args)
-            ok = True
-            return value
-        finally:
-            end = perf_counter()
-            elapsed = end - start
-            row[2] += elapsed - children.pop()
-            if children:
-                children[-1] += elapsed
-            if events is not None:
-                events.append(("end" if ok else "error", attribute.qualified_name, node_type,
-                               end))
+        self._starts.append((start, node_type, attribute))
+        if self.events is not None:
+            self.events.append(("start", attribute.qualified_name, node_type, start))
+
+    def leave(self, ok: bool) -> None:
+        """The equation `enter` announced last returned (`ok`) or raised: count its self
+        time."""
+        end = perf_counter()
+        start, node_type, attribute = self._starts.pop()
+        elapsed = end - start
+        children = self._child_seconds
+        self._row(attribute)[2] += elapsed - children.pop()
+        if children:
+            children[-1] += elapsed
+        if self.events is not None:
+            self.events.append(("end" if ok else "error", attribute.qualified_name, node_type,
+                                end))
 
     def table(self) -> list[ProfileRow]:
         """One row per attribute demanded in the block, the most expensive first."""

@@ -105,15 +105,17 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         stack.append((node, attribute, args))
         circle = state.circle
         hidden = circle.mask() if circle is not None and circle.active else None
+        profiler = profile()
         try:
-            profiler = profile()
             if profiler is not None:
-                value = profiler.timed(attribute, equation, (node, *args))
-            elif flat:
+                profiler.enter(attribute, node, args, node)
+            if flat:
                 value = equation(node)
             else:
                 value = equation(node, *args)
         except BaseException:
+            if profiler is not None:
+                profiler.leave(False)
             if cache.get(key) is MISS:
                 del cache[key]
             raise
@@ -121,6 +123,8 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
             stack.pop()
             if hidden is not None:
                 circle.unmask(hidden)  # type: ignore[union-attr]
+        if profiler is not None:
+            profiler.leave(True)
         cache[key] = value
         if circle is not None:
             circle.tentative.append((cache, key))
