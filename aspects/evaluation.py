@@ -174,7 +174,12 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                 if value is not miss:
                     profiler = profile()
                     if profiler is not None:
-                        profiler.hit(attribute, node, name)
+                        put = profiler.log
+                        if put is None:
+                            profiler.hit(attribute, node, name)
+                        else:  # a recorder's log: Recorder.hit, inlined
+                            put(node)
+                            put(name)
                     return value
             language = language_of()
             if language is not None:
@@ -195,7 +200,13 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                 if value is not miss:
                     profiler = profile()
                     if profiler is not None:
-                        profiler.hit(attribute, node, (name, arg, arg.__class__))
+                        key = (name, arg, arg.__class__)
+                        put = profiler.log
+                        if put is None:
+                            profiler.hit(attribute, node, key)
+                        else:  # a recorder's log: Recorder.hit, inlined
+                            put(node)
+                            put(key)
                     return value
             language = language_of()
             if language is not None:
@@ -219,7 +230,12 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if value is not miss:
                 profiler = profile()
                 if profiler is not None:
-                    profiler.hit(attribute, node, key)
+                    put = profiler.log
+                    if put is None:
+                        profiler.hit(attribute, node, key)
+                    else:  # a recorder's log: Recorder.hit, inlined
+                        put(node)
+                        put(key)
                 return value
         language = language_of()
         if language is not None:

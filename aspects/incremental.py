@@ -73,8 +73,12 @@ class Recorder:
         self.inner = inner
         self._log: list[Any] = []
         self._put = self._log.append
+        self.log: Callable[[Any], None] | None = None
+        """The log's append when no profile is inside: the engine then writes the events
+        of `enter` and `hit` to it directly, saving a Python call per event."""
         if inner is None:
             self.leave = self._put  # type: ignore[method-assign,assignment]
+            self.log = self._put
         self._open: list[Entry] = []
         """The entries of the runs open at the end of the log indexed so far."""
         self.written: list[tuple[Any, str]] = []

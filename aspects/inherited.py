@@ -135,7 +135,14 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         profiler = profile()
         try:
             if profiler is not None:
-                profiler.enter(attribute, node, args, parent)
+                put = profiler.log
+                if put is None:
+                    profiler.enter(attribute, node, args, parent)
+                else:  # a recorder's log, written here: Recorder.enter, inlined
+                    put(attribute)
+                    put(node)
+                    put(args)
+                    put(parent)
             value = equation(parent, child, *args)
         except BaseException:
             if profiler is not None:

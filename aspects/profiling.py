@@ -40,7 +40,7 @@ class Profile:
     iteration counts with `fixpoints()`, and (with `profiling(events=True)`) the events with
     `events`."""
 
-    __slots__ = ("_counts", "_child_seconds", "_starts", "_fixpoints", "events")
+    __slots__ = ("_counts", "_child_seconds", "_starts", "_fixpoints", "events", "log")
 
     def __init__(self, events: bool = False) -> None:
         self._counts: dict[Attribute, list[float]] = {}
@@ -51,6 +51,10 @@ class Profile:
         """Per running equation: when it started, the type name of its host, its attribute."""
         self._fixpoints: dict[Attribute, list[int]] = {}
         """circular attribute that drove a circle -> the iteration count of each circle."""
+        self.log: Callable[[Any], None] | None = None
+        """A dependency recorder's log append, which the engine writes run and hit events
+        to directly (see incremental.Recorder); None for a profile: it is told through
+        `enter`, `leave` and `hit`."""
         self.events: list[Event] | None = [] if events else None
         """The events in order (None unless asked for: they cost memory per demand)."""
 

@@ -108,7 +108,15 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         profiler = profile()
         try:
             if profiler is not None:
-                profiler.enter(attribute, node, args, node)
+                put = profiler.log
+                if put is None:
+                    profiler.enter(attribute, node, args, node)
+                else:  # a recorder's log, written here: Recorder.enter, inlined
+                    put(attribute)
+                    put(node)
+                    if attribute.logs_args:
+                        put(args)
+                        put(node)
             if flat:
                 value = equation(node)
             else:

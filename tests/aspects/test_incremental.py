@@ -254,3 +254,22 @@ def test_token_reads_are_plain_slot_reads_outside_recording(lang: SimpleNamespac
     num = n.Num(3)
     num.val = 4
     assert num.val == 4
+
+
+def test_recording_inside_profiling_counts_for_both(lang: SimpleNamespace) -> None:
+    """With a profile inside, the recorder is told through its methods (not its log
+    directly) and passes everything on: the profile counts, the invalidation still works."""
+    from rdsl.aspects import profiling  # noqa: PLC0415
+
+    n = lang.n
+    edited = n.Num(1)
+    prog = n.Prog([n.Let("a", edited), n.Print(n.Var("a"))])
+    with lang.language, profiling() as profile, recording() as deps:
+        assert lang.output(prog) == [1]
+        assert lang.output(prog) == [1]
+        edited.val = 4
+        assert deps.invalidate(edited, token="val") == 3   # value of Num, of Var, output
+        assert lang.output(prog) == [4]
+    rows = {name: (evaluations, hits) for name, evaluations, hits, _ in profile.table()}
+    assert rows["tests.incremental.output"] == (2, 1)
+    assert rows["tests.incremental.value"][0] == 4
