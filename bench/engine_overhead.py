@@ -13,6 +13,9 @@ every diagnostic) runs on fresh copies of the tree:
   the engine's functions are small and many, so the share is an upper bound of the share
   without the tracer; it is the figure to compare before and after a change.
 Goal (issue 10): the engine's share at most 20% of analysis time.
+
+For comparison it also prints the share on a workload that is almost all engine: the
+PicoJava name analysis of `framework_bench.py` (`--no-picojava` skips it).
 """
 
 from __future__ import annotations
@@ -29,11 +32,13 @@ from pathlib import Path
 
 from check_bench import FILENAME, generate
 
+import rdsl.aspects
 from rdsl.analysis.language import analyse, diagnostics, language
 from rdsl.robots.library import load_robot
 from rdsl.syntax.parse import parse_program
 
-ENGINE_DIR = (Path(__file__).resolve().parent.parent / "aspects").resolve()
+ENGINE_DIR = Path(rdsl.aspects.__file__).resolve().parent
+"""Where the engine that runs lives (aspects/, through rdsl/aspects)."""
 GOAL_SHARE = 0.20
 
 
@@ -64,6 +69,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--lines", type=int, default=10_000)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--no-picojava", action="store_true")
     args = parser.parse_args(argv)
     model = load_robot("yumi")
     language()  # weave once, outside the timings
@@ -97,9 +103,32 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"  {seconds:7.3f}  {where}")
     print(f"engine share of analysis (cProfile self time in aspects/): {share:.1%} "
           f"(goal at most {GOAL_SHARE:.0%})")
+    if not args.no_picojava:
+        print(f"engine share of PicoJava name analysis (framework_bench's workload): "
+              f"{picojava_share():.1%}")
     return 0 if share <= GOAL_SHARE else 1
 
 
+def picojava_share() -> float:
+    """The engine's share of evaluating framework_bench's PicoJava tree."""
+    from framework_bench import REPO_DIR  # noqa: PLC0415 - only for this figure
+    from picojava_tree import generate as generate_picojava  # noqa: PLC0415
+
+    if str(REPO_DIR) not in sys.path:
+        sys.path.insert(0, str(REPO_DIR))
+    from examples.picojava import build_tree, decl, errors, id_uses  # noqa: PLC0415
+
+    program = build_tree(generate_picojava(min_uses=50_000, seed=2026))
+    uses = id_uses(program)
+    profiler = cProfile.Profile()
+    profiler.enable()
+    for use in uses:
+        decl(use)
+    errors(program)
+    profiler.disable()
+    engine, total, _ = engine_share(pstats.Stats(profiler))
+    return engine / total
+
+
 if __name__ == "__main__":
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
     raise SystemExit(main())
