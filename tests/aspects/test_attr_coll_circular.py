@@ -270,3 +270,52 @@ def test_through_nta_must_name_an_nta(n: ModuleType) -> None:
     terms.through_nta(n.Cfg, not_an_nta)
     with pytest.raises(WeaveError, match=r"terms.through_nta\(Cfg, 'not_an_nta'\)`: not an NTA"):
         Language(n, aspect)
+
+
+def rules_of(cfg: Any) -> Rules:
+    """The Rules dict a (possibly edited) Cfg stands for; a later rule of the same name is
+    invisible to `rule_named` (the first wins), so it is dropped here too."""
+    rules: Rules = {}
+    for rule in cfg.rule_list:
+        if rule.name not in rules:
+            rules[rule.name] = [[s.name for s in alt.sym_list] for alt in rule.alt_list]
+    return rules
+
+
+@settings(max_examples=120, deadline=None)
+@given(rules=grammars,
+       edits=st.lists(st.tuples(st.integers(0, 99), st.sampled_from(["rename", "replace"]),
+                                symbols), min_size=1, max_size=4))
+def test_incremental_fixpoints_equal_the_naive_ones_after_edits(
+        n: ModuleType, ga: SimpleNamespace, rules: Rules, edits: list[Any]) -> None:
+    """Random grammars, random edits (a symbol's name set, a symbol replaced by a new
+    one): after `invalidate`, nullable, FIRST and FOLLOW (circular attributes and a circular
+    collection) equal the naive fixpoints of the edited grammar."""
+    cfg = build(n, rules)
+    with ga.language, recording() as deps:
+        def check() -> None:
+            nullable, first, follow = naive(rules_of(cfg))
+            seen: set[str] = set()
+            for rule in cfg.rule_list:
+                if rule.name in seen:
+                    continue
+                seen.add(rule.name)
+                assert ga.nullable(rule) == nullable[rule.name]
+                assert ga.first(rule) == first[rule.name]
+                assert ga.follow(rule) == follow[rule.name]
+
+        check()
+        for choice, kind, symbol in edits:
+            syms = [s for s in cfg.walk() if isinstance(s, n.Sym)]
+            if not syms:
+                break
+            target = syms[choice % len(syms)]
+            if kind == "rename" and target.name.isupper() == symbol.isupper():
+                target.name = symbol              # same kind of symbol: a token edit
+                deps.invalidate(target, token="name")
+            else:
+                alt = target.parent.parent
+                fresh = n.NonTerm(symbol) if symbol.isupper() else n.Term(symbol)
+                target.parent.replace_child(target, fresh)
+                deps.invalidate(alt)
+            check()
