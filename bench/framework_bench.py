@@ -259,7 +259,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     spec = generate(min_uses=args.uses, seed=args.seed)
     expected = resolve(spec)
     try:
-        summaries = [summarize("rdsl", repeated(args.repeat, lambda: rdsl_run(spec)))]
+        # recording off and on alternate, so that both see the same load of the machine
+        plain_runs: list[Run] = []
+        recorded_runs: list[Run] = []
+        for _ in range(args.repeat):
+            plain_runs.append(rdsl_run(spec))
+            recorded_runs.append(rdsl_run(spec, record=True))
+        summaries = [summarize("rdsl", plain_runs)]
+        recorded = summarize("rdsl, recording", recorded_runs)
         if not args.no_pastadd:
             python = ensure_pastadd()
             name = f"pASTadd {pastadd_version(python)}"
@@ -277,12 +284,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         for disagreement in disagreements:
             print(f"  {disagreement}", file=sys.stderr)
         return 1
-    try:
-        recorded = summarize("rdsl, recording",
-                             repeated(args.repeat, lambda: rdsl_run(spec, record=True)))
-    except BenchError as problem:
-        print(f"framework_bench: {problem}", file=sys.stderr)
-        return 2
     for disagreement in agreement_problems(expected, [recorded]):
         print(f"framework_bench: recording changed the analysis: {disagreement}",
               file=sys.stderr)
