@@ -15,7 +15,10 @@ runs.
 
 Before any time is printed both sides must agree with each other and with a framework-free
 oracle (`picojava_tree.resolve`) on the number of uses, resolved uses and errors, so the two
-measure the same work. The last line printed is exactly `speedup over pASTadd: X.Yx`
+measure the same work. rdsl also runs with dependency recording on
+(`rdsl.aspects.recording()`, per-token reads included), alternating with the runs without,
+and the report says what recording costs (goal: at most +30%). The last line printed is
+exactly `speedup over pASTadd: X.Yx`
 (pASTadd's evaluation time over rdsl's). Exit status: 0 ok, 1 the sides disagree, 2 the
 environment is unusable (no Python 3.13, pastadd not installable).
 """
