@@ -232,7 +232,7 @@ class Recorder:
 
     def graph(self) -> tuple[list[str], list[tuple[str, str]]]:
         """(entries, edges read -> reader) of the recorded graph, entries as
-        `Type@path.attribute(args)` labels, sorted."""
+        `Type@path.attribute(args)` labels and tokens as `Type@path.<token>`, sorted."""
         self._index()
         labels: dict[Entry, str] = {}
 
@@ -244,7 +244,10 @@ class Recorder:
             return found
 
         edges = sorted({(label(read), label(reader))
-                        for read, readers in self.readers.items() for reader in readers})
+                        for read, readers in self.readers.items() for reader in readers}
+                       | {(f"{type(node).__name__}@{path_of(node)}.<{token}>", label(reader))
+                          for (node, token), readers in self.token_readers.items()
+                          for reader in readers})
         nodes = sorted({label((n, k)) for n, keys in self.keys.items() for k in keys}
                        | {x for edge in edges for x in edge})
         return nodes, edges
