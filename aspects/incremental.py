@@ -31,10 +31,11 @@ nothing flushed stay memoised. Values memoised before the block began have no re
 from a fresh or flushed tree.
 
 Recording rides on the profiling hook (one context variable read per demand, as profiling
-does): it costs nothing when off. Inside a `profiling()` block it counts for it too. Token
-reads are seen by a descriptor that replaces each token slot of the node classes while any
-`recording()` block is open (and is removed when the last one closes), so outside recording
-a token read is a plain slot read. `graph()` is the dependency graph; `to_json()` and
+does): it costs nothing when off. Inside a `profiling()` block it counts for it too (a
+`profiling()` block opened *inside* a recording hides it: values computed there are not
+recorded). Token reads are seen by a property (`TokenSlot`) that replaces each token slot
+of the node classes while any `recording()` block is open (and is removed when the last one
+closes), so outside recording a token read is a plain slot read. `graph()` is the dependency graph; `to_json()` and
 `to_dot()` export it.
 """
 
@@ -55,6 +56,7 @@ from rdsl.ast_spec.node import Node
 Entry = tuple[Any, Any]
 """(node, memo key) of one memoised value."""
 
+
 class Recorder:
     """The dependencies recorded by one `recording()` block (see the module docs).
 
@@ -66,8 +68,8 @@ class Recorder:
     ends, True or False (whether it returned; items, not the stack's tuple: a kept tuple
     of nodes is one more object for the cyclic collector to scan, which costs more than
     the appends); a reuse of a memoised value is its node and memo key; a token read is
-    its `TokenRead` and the node.
-    Whatever is read belongs to the innermost run open at that point of the log."""
+    its `TokenRead` and the node. Whatever is read belongs to the innermost run open at
+    that point of the log."""
 
     def __init__(self, inner: Profile | None) -> None:
         self.inner = inner
