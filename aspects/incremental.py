@@ -35,8 +35,8 @@ does): it costs nothing when off. Inside a `profiling()` block it counts for it 
 `profiling()` block opened *inside* a recording hides it: values computed there are not
 recorded). Token reads are seen by a property (`TokenSlot`) that replaces each token slot
 of the node classes while any `recording()` block is open (and is removed when the last one
-closes), so outside recording a token read is a plain slot read. `graph()` is the dependency graph; `to_json()` and
-`to_dot()` export it.
+closes), so outside recording a token read is a plain slot read. `graph()` is the
+dependency graph; `to_json()` and `to_dot()` export it.
 """
 
 from __future__ import annotations
