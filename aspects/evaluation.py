@@ -174,7 +174,12 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                 if value is not miss:
                     profiler = profile()
                     if profiler is not None:
-                        profiler.hit(attribute, node, name)
+                        put = profiler.log
+                        if put is None:
+                            profiler.hit(attribute, node, name)
+                        else:  # a recorder's log: Recorder.hit, inlined
+                            put(node)
+                            put(name)
                     return value
             language = language_of()
             if language is not None:
@@ -195,7 +200,13 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                 if value is not miss:
                     profiler = profile()
                     if profiler is not None:
-                        profiler.hit(attribute, node, (name, arg, arg.__class__))
+                        key = (name, arg, arg.__class__)
+                        put = profiler.log
+                        if put is None:
+                            profiler.hit(attribute, node, key)
+                        else:  # a recorder's log: Recorder.hit, inlined
+                            put(node)
+                            put(key)
                     return value
             language = language_of()
             if language is not None:
@@ -207,14 +218,24 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
     def accessor(node: Any, *args: Any) -> Any:
         cache = node._cache
         if cache is not None:
+            if len(args) == 1:  # memo_key, inlined for the common case
+                arg = args[0]
+                key: Any = (name, arg, arg.__class__)
+            else:
+                key = memo_key(name, args)
             try:
-                value = cache.get(memo_key(name, args), miss)
+                value = cache.get(key, miss)
             except TypeError:
                 return unhashable(node, args)
             if value is not miss:
                 profiler = profile()
                 if profiler is not None:
-                    profiler.hit(attribute, node, memo_key(name, args))
+                    put = profiler.log
+                    if put is None:
+                        profiler.hit(attribute, node, key)
+                    else:  # a recorder's log: Recorder.hit, inlined
+                        put(node)
+                        put(key)
                 return value
         language = language_of()
         if language is not None:
@@ -267,13 +288,14 @@ def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
     stack.append((node, attribute, args))
     circle = state.circle
     hidden = circle.mask() if circle is not None and circle.active else None
+    profiler = active_profile()
     try:
-        profiler = active_profile()
-        if profiler is None:
-            value = equation(*call_args)
-        else:
-            value = profiler.timed(attribute, equation, call_args)
+        if profiler is not None:
+            profiler.enter(attribute, node, args, call_args[0])
+        value = equation(*call_args)
     except BaseException:
+        if profiler is not None:
+            profiler.leave(False)
         if memo.get(key) is MISS:
             del memo[key]
         raise
@@ -281,6 +303,8 @@ def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
         stack.pop()
         if hidden is not None:
             circle.unmask(hidden)  # type: ignore[union-attr]
+    if profiler is not None:
+        profiler.leave(True)
     memo[key] = value
     if circle is not None:
         circle.tentative.append((memo, key))
