@@ -167,9 +167,13 @@ def typing(e: Expr) -> Typing:
     return plain(ERROR)
 
 
+def _number_type(e: NumLit) -> str:
+    return "int" if e.is_int and e.unit == "" else "float"
+
+
 @typing.equation(NumLit)
 def _number(e: NumLit) -> Typing:
-    return plain("int" if e.is_int and e.unit == "" else "float")
+    return plain(_number_type(e))
 
 
 @typing.equation(VarUse)
@@ -422,7 +426,10 @@ def joint_count(node: Node, component: str) -> int | None:
 def type_of(e: Expr) -> str:
     """The type of expression `e`: "int", "float", "CVector", "JVector",
     "Transformation", "void", "bool", "Object", "string", a component type (a component's
-    name), "JVector<C>", or "error" (a problem already reported)."""
+    name), "JVector<C>", or "error" (a problem already reported). A number literal's is
+    read off its tokens, as its equation does, without a memo entry (see `literal`)."""
+    if isinstance(e, NumLit):
+        return _number_type(e)
     return typing(e).type
 
 
@@ -605,6 +612,11 @@ def _context_mismatch(e: Expr) -> bool:
     holder = e.parent.parent if isinstance(e.parent, List) else e.parent
     if isinstance(holder, Binary | Unary | Call | CallStmt):
         return False  # no checked expectation there: skip the inherited walk (speed)
+    if isinstance(holder, CVectorLit | JVectorLit):
+        # An element expects a number (`_element_expectation`): decided without demanding
+        # the inherited attribute, a third of the demands of a file of motions.
+        element = type_of(e)
+        return element != "string" and not accepts(NUMBERS, element)
     found: Expectation | None = expectation(e)
     if found is not None and len(found.types) == 1 and found.types[0] not in _PLAIN:
         found = _known_expectation(e, found)
@@ -646,8 +658,9 @@ def _why_not(node: Node, expected: tuple[str, ...], actual: str) -> tuple[str, .
 def _expression_problems(e: Expr) -> tuple[Diagnostic, ...]:
     """The expression's own type problem (an operator applied to the wrong types), else a
     mismatch with what its context expects (an ill-typed expression has the type `error`,
-    which every context accepts). One contribution for both: it runs on every expression."""
-    problem = typing(e).problem
+    which every context accepts). One contribution for both: it runs on every expression.
+    A number literal has no type problem of its own, and no memo entry is made for it."""
+    problem = None if isinstance(e, NumLit) else typing(e).problem
     if problem is not None:
         return (problem,)
     return (_context_problem(e),) if _context_mismatch(e) else ()
