@@ -95,6 +95,22 @@ def return_type(f: FuncDecl) -> str:
     return name_binding_.written_type(f.return_type)
 
 
+def _joints_of_receiver(f: FuncDecl) -> bool:
+    """`C.getJoints()`: its type is the JVector of whatever component the call is on."""
+    return isinstance(f, PredefinedFunc) and f.name == "getJoints"
+
+
+def call_return_type(call: Call, f: FuncDecl) -> str:
+    """The type of a call of `f`: its return type, except that `getJoints` on a receiver of
+    static type X (an abstract X inside a function on it, a component value) gives
+    `JVector<X>`, whatever member it runs on (B6)."""
+    if _joints_of_receiver(f):
+        receiver = receivers_.call_receiver(call)
+        if receiver is not None:
+            return f"JVector<{receiver.component}>"
+    return return_type(f)
+
+
 def signature_text(sig: Signature) -> str:
     """`Arm.reach(CVector)`, `length(CVector)`."""
     receiver, name, params = sig
@@ -521,7 +537,8 @@ def _return_type_problems(root: Compilation, call: Call, args: tuple[str, ...],
     problems = []
     for member in components_.concrete_members(root, component.name):
         target = dispatch_on(root, member, call.name, args)
-        if not isinstance(target, Target) or return_type(target.decl) == expected:
+        if not isinstance(target, Target) or return_type(target.decl) == expected \
+                or (_joints_of_receiver(found.decl) and _joints_of_receiver(target.decl)):
             continue
         problems.append(error(
             call.span, "return-type-differs",

@@ -215,7 +215,7 @@ def _call(e: Call) -> Typing:
     func = function_lookup_.resolve(e)
     if func is None:
         return plain(ERROR)
-    returned = function_lookup_.return_type(func)
+    returned = function_lookup_.call_return_type(e, func)
     if not component_types_.is_known(components_.compilation_of(e), returned):
         return plain(ERROR)
     return plain(returned)

@@ -214,3 +214,12 @@ def test_overload_specificity_picks_the_typed_jvector_and_the_sub_component() ->
     assert isinstance(left, ir.Call) and left.function == "greet(left_arm)"
     assert isinstance(right, ir.Call) and right.function == "greet(Arm)"
     assert program.functions["greet(Arm)"].params[0].type == "Component"
+
+
+def test_get_joints_on_an_abstract_receiver_is_a_getter_of_the_running_component() -> None:
+    program = lowered(ARMS + "void Arm.back()\n    JVector<Arm> start = Arm.getJoints()\n"
+                      "    Arm.moveTo(start)\nright_arm.back()\n")
+    declare, move = program.functions["back@right_arm()"].body
+    assert isinstance(declare, ir.Declare) and declare.type == "JVector"
+    assert declare.init == ir.Getter("right_arm", "getJoints", declare.init.loc, "JVector")
+    assert isinstance(move, ir.Motion) and move.component == "right_arm"
