@@ -223,3 +223,13 @@ def test_get_joints_on_an_abstract_receiver_is_a_getter_of_the_running_component
     assert isinstance(declare, ir.Declare) and declare.type == "JVector"
     assert declare.init == ir.Getter("right_arm", "getJoints", declare.init.loc, "JVector")
     assert isinstance(move, ir.Motion) and move.component == "right_arm"
+
+
+def test_a_variable_shadows_the_component_of_its_name_as_a_receiver_and_member() -> None:
+    program = lowered(ARMS + "Arm left_arm = right_arm\nleft_arm.home()\nsync [left_arm]\n")
+    declare, call, sync = program.body
+    assert isinstance(declare, ir.Declare) and declare.type == "Component"
+    assert isinstance(call, ir.Dispatch) and isinstance(call.receiver, ir.VarRef)
+    assert call.receiver.var == declare.var
+    assert isinstance(sync, ir.Dispatch) and [n for n, _ in sync.cases] == ["left_arm",
+                                                                            "right_arm"]
