@@ -30,8 +30,6 @@ import math
 from collections.abc import Callable
 from typing import TypeAlias, TypeGuard
 
-import numpy as np
-
 from rdsl.analysis import components as components_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import prelude as prelude_
@@ -138,6 +136,16 @@ def _number(e: NumLit) -> Value | None:
     return literal_value(e.text, e.is_int, e.unit)
 
 
+def value_of(e: Expr) -> Known | None:
+    """`const_value(e)`, with a number literal's read off its tokens (its equation) without
+    a memo entry: literals are most of the nodes of a file of motions, and a memo dict on
+    each is most of the memory its check takes (`analysis/types.py` does the same for
+    types, `units.py` for units)."""
+    if isinstance(e, NumLit):
+        return literal_value(e.text, e.is_int, e.unit)
+    return const_value(e)
+
+
 @const_value.equation(VarUse)
 def _variable(e: VarUse) -> Known | None:
     declaration = name_binding_.decl(e)
@@ -160,7 +168,7 @@ def _variable(e: VarUse) -> Known | None:
 
 
 def _elements(e: CVectorLit | JVectorLit) -> list[float] | None:
-    values = [const_value(x) for x in e.element_list]
+    values = [value_of(x) for x in e.element_list]
     numbers = [float(v) for v in values if is_number(v)]
     return numbers if len(numbers) == len(values) else None
 
@@ -186,7 +194,7 @@ def _jvector(e: JVectorLit) -> Value | None:
 def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
     if not _typed(e):
         return None
-    left, right = const_value(e.left), const_value(e.right)
+    left, right = value_of(e.left), value_of(e.right)
     if left is None or right is None or isinstance(left, ComponentValue) \
             or isinstance(right, ComponentValue):
         return None
@@ -196,10 +204,10 @@ def _operands(e: Add | Sub | Mul | Div | Compose) -> tuple[Value, Value] | None:
 def _folded(compute: Callable[[], Value]) -> Value | None:
     """The value the run time computes (the one implementation of A3/A5 arithmetic,
     `rdsl.ir.values`), or None where the run time would report an error (overflow, a
-    mistyped operand) or the result is not finite: such cases are left to the run time."""
+    mistyped operand) or the result is not finite: such cases are left to the run time.
+    (Everything folds in plain Python floats: an overflow gives inf, refused here.)"""
     try:
-        with np.errstate(over="ignore", invalid="ignore"):  # refused below, not warned
-            return _finite(compute())
+        return _finite(compute())
     except (values_.EvaluationError, ValueError, OverflowError):
         return None
 
@@ -226,7 +234,7 @@ def _mul(e: Mul) -> Value | None:
 
 def divides_by_zero(e: Div) -> bool:
     """The divisor is known to be zero (and the division is well typed)."""
-    divisor = const_value(e.right) if _typed(e) else None
+    divisor = value_of(e.right) if _typed(e) else None
     return is_number(divisor) and divisor == 0
 
 
@@ -237,7 +245,7 @@ def _div(e: Div) -> Value | None:
 
 @const_value.equation(Neg)
 def _neg(e: Neg) -> Value | None:
-    value = const_value(e.operand) if _typed(e) else None
+    value = value_of(e.operand) if _typed(e) else None
     if value is None or isinstance(value, ComponentValue):
         return None
     return _folded(lambda: values_.negate(value))
@@ -255,8 +263,7 @@ def _transformation(build: Callable[[], Transformation]) -> Transformation | Non
     """A folded Transformation, or None when its numbers leave the float range (the
     algebra refuses a non-finite value with ValueError; the run time reports it)."""
     try:
-        with np.errstate(over="ignore", invalid="ignore"):  # refused below, not warned
-            return build()
+        return build()
     except (ValueError, OverflowError):
         return None
 
@@ -373,7 +380,7 @@ def compare_values(e: Compare, left: object, right: object) -> bool | None:
 def _compare(e: Compare) -> Value | None:
     if not _typed(e):
         return None
-    left, right = const_value(e.left), const_value(e.right)
+    left, right = value_of(e.left), value_of(e.right)
     if left is None or right is None:
         return None
     return compare_values(e, left, right)
@@ -383,25 +390,25 @@ def _compare(e: Compare) -> Value | None:
 def _logic(e: Logic) -> Value | None:
     if not _typed(e):
         return None
-    left = const_value(e.left)
+    left = value_of(e.left)
     if not isinstance(left, bool):
         return None
     deciding = not isinstance(e, And)  # `true || x`, `false && x`: x is never evaluated
     if left is deciding:
         return left
-    right = const_value(e.right)
+    right = value_of(e.right)
     return right if isinstance(right, bool) else None
 
 
 @const_value.equation(Not)
 def _not(e: Not) -> Value | None:
-    operand = const_value(e.operand) if _typed(e) else None
+    operand = value_of(e.operand) if _typed(e) else None
     return (not operand) if isinstance(operand, bool) else None
 
 
 @const_value.equation(Field)
 def _field(e: Field) -> Value | None:
-    target = const_value(e.target) if _typed(e) else None
+    target = value_of(e.target) if _typed(e) else None
     if not isinstance(target, CVectorValue):
         return None
     return float(target.values[types_.CVECTOR_SLOTS.index(e.name)])
@@ -409,7 +416,7 @@ def _field(e: Field) -> Value | None:
 
 @const_value.equation(PoseLit)
 def _pose(e: PoseLit) -> Value | None:
-    frame = const_value(e.frame)
+    frame = value_of(e.frame)
     if not isinstance(frame, CVectorValue):
         return None
     return _transformation(lambda: transformation_.pose_frame(frame))
