@@ -16,7 +16,8 @@ B4), where the components involved are known statically (motions.py says when).
 - no getter and no `locate` in the block or in the functions it calls
   (`getter-in-together`): the getter would wait for a step that cannot complete;
 - no component listed twice (`duplicate-member`; a warning in `sync` lists, where a repeated
-  member changes nothing).
+  member changes nothing), and no two that share joints (`together-shared-joints`: their
+  motions of a step cannot start together, A9).
 
 (An abstract component as a member of `follows` or `together` outside a function declared
 on it is function_lookup.py's `abstract-receiver`, as for `sync` members.)
@@ -156,6 +157,32 @@ def together_problems(stmt: Together) -> list[Diagnostic]:
             f"together [{' '.join(u.name for u in stmt.component_list)}] that is not complete",
             "read the value before the together block, or after it"))
     return problems
+
+
+def shared_joints(stmt: Together) -> list[Diagnostic]:
+    """Two listed components that share joints: their motions of one step would have to
+    start together, but components sharing joints never move at the same time (A9)."""
+    model = robot_.robot_model(stmt)
+    problems = []
+    seen: list[tuple[str, CompUse]] = []
+    for use in stmt.component_list:
+        name = motions_.static_component(use)
+        if name is None or any(name == n for n, _ in seen):
+            continue
+        other = next((n for n, _ in seen if model.joints_overlap(n, name)), None)
+        seen.append((name, use))
+        if other is not None:
+            problems.append(error(span_of(use), "together-shared-joints",
+                                  f"'{name}' and '{other}' share joints: they cannot move "
+                                  "together",
+                                  "components that share joints never move at the same time "
+                                  "(A9); list components with their own joints"))
+    return problems
+
+
+@aspect.contribute("problems", on=Together, each=True)
+def _shared_joints(stmt: Together) -> list[Diagnostic]:
+    return shared_joints(stmt)
 
 
 def _motions(n: int) -> str:

@@ -174,6 +174,8 @@ FOLLOWS_SHARED_JOINTS = _code(
 TOGETHER_MOTION_COUNT = _code(
     "together-motion-count", "the listed components of `together` issue statically different "
     "numbers of motions in the block", "static")
+TOGETHER_SHARED_JOINTS = _code(
+    "together-shared-joints", "two components listed in `together` share joints", "static")
 GETTER_IN_TOGETHER = _code(
     "getter-in-together", "a getter or `locate` inside a `together` block", "static")
 DUPLICATE_MEMBER = _code(

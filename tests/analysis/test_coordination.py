@@ -17,6 +17,7 @@ from tests.analysis.helpers import analysed
 
 CODES = {"follower-moved", "follows-itself", "follows-not-chain", "follows-shared-joints",
          "together-motion-count", "getter-in-together", "duplicate-member",
+         "together-shared-joints",
          "abstract-receiver"}
 HEAD = ("CVector l = [0.4, 0.2, 0.25, 180, 0, 90]\n"
         "CVector r = [0.4, -0.2, 0.25, 180, 0, 90]\n"
@@ -173,3 +174,10 @@ def test_deep_nesting_in_blocks_is_checked_without_overflow() -> None:
     assert codes_at(source) == [(2 * depth + 5, "follower-moved")]
     (together,) = [n for n in analysed(source).program.walk() if isinstance(n, Together)]
     assert motions.motion_counts(together.body).of("left_arm") is None  # beyond MAX_DEPTH
+
+
+def test_components_sharing_joints_cannot_be_listed_in_one_together() -> None:
+    source = "together [left_arm both_arms]\n    left_arm.home()\n    both_arms.home()\n"
+    (d,) = reported(source)
+    assert (d.code, d.span.col) == ("together-shared-joints", 20)
+    assert d.message == "'both_arms' and 'left_arm' share joints: they cannot move together"
