@@ -1,6 +1,8 @@
 """Definite assignment (docs/language.md A8): reads before a value, decided statically over
-structured statements (`repeat (n)` may run zero times); globals read in functions are left
-to the run time; a brute-force path oracle."""
+structured statements (`repeat (n)` and `while` may run zero times, an `if` assigns what all
+its branches do); a global read by a function is decided at a top-level call outside
+conditions and loops, else left to the run time; brute-force path oracles, and a run of the
+trace back end for the calls."""
 
 from __future__ import annotations
 
