@@ -17,11 +17,12 @@ from __future__ import annotations
 
 from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
+from rdsl.analysis import function_lookup as function_lookup_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
-from rdsl.ast_spec.rdsl_nodes import Assign, Call, VarDecl
+from rdsl.ast_spec.rdsl_nodes import Assign, Call, PredefinedFunc, VarDecl
 from rdsl.ast_spec.source import Diagnostic, error
 
 aspect = Aspect(__name__)
@@ -70,12 +71,12 @@ def declaration_problems(decl: VarDecl) -> list[Diagnostic]:
                               "initialise it with box(...), cylinder(...), fixedBox(...) or "
                               "fixedCylinder(...)"))
         return problems
+    if not isinstance(function_lookup_.resolve(constructor), PredefinedFunc):
+        return problems  # wrong arguments: no-matching-overload says so (function_lookup)
     sizes = SIZES[constructor.name]
     for index, arg in enumerate(constructor.arg_list):
         value = constants_.const_value(arg)
-        role = "pose" if index == 0 else sizes[index - 1] if index - 1 < len(sizes) else None
-        if role is None:
-            continue  # too many arguments: no-matching-overload (function_lookup)
+        role = "pose" if index == 0 else sizes[index - 1]
         if value is None:
             problems.append(error(span_of(arg), "object-argument-not-constant",
                                   f"the {role} of {constructor.name} for '{decl.name}' is not "
