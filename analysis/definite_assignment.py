@@ -24,42 +24,36 @@ error naming the variable (`checked_at_run_time`).
 
 Attributes: `unassigned_reads(unit)` on `Program` and `FuncDecl`, the reads before a value
 in that unit, in program order; `read_before_value(use)` for one use;
-`early_global_reads(program)` for the calls; `global_effects(root)` per function;
+`early_global_reads(program)` for the calls (with global_effects.py);
 `checked_at_run_time(use)` for the reads the run time must check.
 """
 
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable
 from typing import Literal
 
 import attrs
-import networkx as nx
 
-from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
-from rdsl.analysis import function_lookup as function_lookup_
-from rdsl.analysis import motions as motions_
+from rdsl.analysis import global_effects as global_effects_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.analysis.placement import is_top_level
 from rdsl.aspects import Aspect
-from rdsl.ast_spec.node import List, Node, Opt
+from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import (
     Assign,
     Block,
     BoolLit,
     Call,
     CallStmt,
-    Compilation,
-    Expr,
     Follows,
     FuncDecl,
     If,
     Param,
-    PredefinedFunc,
     Program,
     Repeat,
     Return,
@@ -73,22 +67,6 @@ from rdsl.ast_spec.rdsl_nodes import (
 from rdsl.ast_spec.source import Diagnostic, error
 
 aspect = Aspect(__name__)
-
-
-def _reads(node: Node | None) -> list[VarUse]:
-    """The variable reads in an expression, in source order (an iterative walk)."""
-    if node is None:
-        return []
-    return [n for n in node.walk() if isinstance(n, VarUse)]
-
-
-def body_surely_runs(repeat: Repeat) -> bool:
-    """Whether a repeat's body runs at least once before what follows it runs: forever, or
-    a count known to be an int >= 1."""
-    if repeat.count is None:
-        return True
-    count = constants_.const_value(repeat.count)
-    return isinstance(count, int) and not isinstance(count, bool) and count >= 1
 
 
 @attrs.define
@@ -130,22 +108,10 @@ def _branches(stmt: If) -> tuple[list[Block], bool]:
 
 def _body_surely_runs(stmt: Repeat | While) -> bool:
     if isinstance(stmt, Repeat):
-        return body_surely_runs(stmt)
+        return global_effects_.repeat_surely_runs(stmt)
     if isinstance(stmt.cond, BoolLit):
         return stmt.cond.value  # `while true`: nothing after it runs
     return constants_.const_value(stmt.cond) is True
-
-
-def _own_expressions(stmt: Stmt) -> list[Node]:
-    """The expressions of a statement itself, not of the blocks it holds (nor the target of
-    an assignment: it is written, not read)."""
-    if isinstance(stmt, Assign):
-        return [stmt.expr]
-    found: list[Node] = []
-    for child in stmt.children():
-        nodes = child.children() if isinstance(child, List | Opt) else (child,)
-        found.extend(n for n in nodes if isinstance(n, Expr))
-    return found
 
 
 def _walk_unit(statements: Iterable[Stmt],
@@ -154,7 +120,7 @@ def _walk_unit(statements: Iterable[Stmt],
     far are one set plus a trail of the additions, so leaving a block that may not run
     undoes its additions in time proportional to them (linear overall; iterative, so deep
     nesting is fine). With `early` (the top level), also the calls that surely read a
-    global before it has a value (`global_reads`), appended to it."""
+    global before it has a value (global_effects.py), appended to it."""
     found: list[VarUse] = []
     tracked: set[VarDecl] = set()
     """The variables of this unit declared without initialiser."""
@@ -169,7 +135,7 @@ def _walk_unit(statements: Iterable[Stmt],
     def check(expr: Node | None) -> None:
         if not tracked:
             return  # no variable of this unit lacks an initialiser (so far): nothing to find
-        for use in _reads(expr):
+        for use in global_effects_.variable_reads(expr):
             declaration = name_binding_.decl(use)
             if (isinstance(declaration, VarDecl) and declaration in tracked
                     and declaration not in assigned):
@@ -183,8 +149,9 @@ def _walk_unit(statements: Iterable[Stmt],
     def check_calls(stmt: Stmt, sure: bool) -> None:
         if early is None:
             return
-        calls = [c for e in _own_expressions(stmt) for c in e.walk() if isinstance(c, Call)]
-        effects = [global_effects_of_call(c) for c in calls]
+        calls = [c for e in global_effects_.statement_expressions(stmt) for c in e.walk()
+                 if isinstance(c, Call)]
+        effects = [global_effects_.of_call(c) for c in calls]
         if sure:
             for index, (call, (reads, _)) in enumerate(zip(calls, effects, strict=True)):
                 if not reads:
@@ -264,6 +231,10 @@ def _walk_unit(statements: Iterable[Stmt],
     return found
 
 
+body_surely_runs = global_effects_.repeat_surely_runs
+"""Whether a repeat's body runs at least once before what follows it runs."""
+
+
 # ---------------------------------------------------------------- globals read by calls
 
 
@@ -278,172 +249,6 @@ class EarlyGlobalRead:
     decl: VarDecl
     use: VarUse
     why: Literal["declaration", "value"]
-
-
-@attrs.frozen
-class GlobalEffects:
-    """What running a function does to the globals: `reads`, the globals it surely reads
-    before it (or a function it calls) assigns them, each with its first such read; `may`,
-    every global it or a function it may call may assign."""
-
-    reads: dict[VarDecl, VarUse]
-    may: frozenset[VarDecl]
-
-
-_NONE = GlobalEffects({}, frozenset())
-
-
-def _is_global(declaration: object) -> bool:
-    return isinstance(declaration, VarDecl) and is_top_level(declaration)
-
-
-def _followed(call: Call) -> FuncDecl | None:
-    """The user function a call statically runs, where it is known: a call without receiver,
-    or one whose receiver names a concrete component (motions.static_component)."""
-    if call.receiver_expr is not None:
-        return None
-    if call.receiver is None:
-        decl = function_lookup_.resolve(call)
-    else:
-        component = motions_.static_component(call.receiver)
-        decl = None if component is None else function_lookup_.dispatch(call, component)
-    return None if decl is None or isinstance(decl, PredefinedFunc) else decl
-
-
-@aspect.syn(Compilation)
-def may_assign(root: Compilation) -> dict[FuncDecl, frozenset[VarDecl]]:
-    """Per user function, every global it may assign, itself or through any function its
-    calls may run (every declaration of the called name: an over-approximation)."""
-    functions = components_.declarations(root).functions
-    by_name: dict[str, list[FuncDecl]] = {}
-    for f in functions:
-        by_name.setdefault(f.name, []).append(f)
-    graph: nx.DiGraph[FuncDecl] = nx.DiGraph()
-    direct: dict[FuncDecl, set[VarDecl]] = {}
-    for f in functions:
-        graph.add_node(f)
-        direct[f] = set()
-        for node in f.body.walk():
-            if isinstance(node, Assign):
-                target = name_binding_.decl(node.target)
-                if _is_global(target):
-                    assert isinstance(target, VarDecl)
-                    direct[f].add(target)
-            elif isinstance(node, Call):
-                for callee in by_name.get(node.name, ()):
-                    graph.add_edge(f, callee)
-    condensed = nx.condensation(graph)
-    members = condensed.graph["mapping"]
-    result_of_part: dict[int, frozenset[VarDecl]] = {}
-    for part in reversed(list(nx.topological_sort(condensed))):
-        found: set[VarDecl] = set()
-        for f in condensed.nodes[part]["members"]:
-            found |= direct[f]
-        for successor in condensed.successors(part):
-            found |= result_of_part[successor]
-        result_of_part[part] = frozenset(found)
-    return {f: result_of_part[members[f]] for f in functions}
-
-
-@aspect.syn(Compilation)
-def may_assign_by_name(root: Compilation) -> dict[str, frozenset[VarDecl]]:
-    """Function name -> every global some function of that name may assign."""
-    found: dict[str, set[VarDecl]] = {}
-    for f, assigned in may_assign(root).items():
-        found.setdefault(f.name, set()).update(assigned)
-    return {name: frozenset(assigned) for name, assigned in found.items()}
-
-
-def _may_of_call(root: Compilation, call: Call) -> frozenset[VarDecl]:
-    return may_assign_by_name(root).get(call.name, frozenset())
-
-
-def _may_in(root: Compilation, node: Node) -> set[VarDecl]:
-    """Every global a block may assign, directly or through its calls."""
-    found: set[VarDecl] = set()
-    for n in node.walk():
-        if isinstance(n, Assign):
-            target = name_binding_.decl(n.target)
-            if _is_global(target):
-                assert isinstance(target, VarDecl)
-                found.add(target)
-        elif isinstance(n, Call):
-            found |= _may_of_call(root, n)
-    return found
-
-
-def _sure_reads(root: Compilation, func: FuncDecl,
-                known: dict[FuncDecl, GlobalEffects]) -> dict[VarDecl, VarUse]:
-    """The globals `func` surely reads before assigning them (see `GlobalEffects`); a call
-    of a function not in `known` (one of the same recursion) contributes no reads."""
-    reads: dict[VarDecl, VarUse] = {}
-    assigned_here: set[VarDecl] = set()
-    stack: list[Iterator[Stmt]] = [iter(func.body.stmt_list)]
-    while stack:
-        stmt = next(stack[-1], None)
-        if stmt is None:
-            stack.pop()
-            continue
-        expressions = _own_expressions(stmt)
-        calls = [c for e in expressions for c in e.walk() if isinstance(c, Call)]
-        for call in calls:
-            target = _followed(call)
-            if target is not None and target in known:
-                for decl, use in known[target].reads.items():
-                    if decl not in assigned_here:
-                        reads.setdefault(decl, use)
-        for call in calls:
-            assigned_here |= _may_of_call(root, call)
-        for e in expressions:
-            for use in _reads(e):
-                declaration = name_binding_.decl(use)
-                if _is_global(declaration) and declaration not in assigned_here:
-                    assert isinstance(declaration, VarDecl)
-                    reads.setdefault(declaration, use)
-        if isinstance(stmt, Assign):
-            written = name_binding_.decl(stmt.target)
-            if _is_global(written):
-                assert isinstance(written, VarDecl)
-                assigned_here.add(written)
-        elif isinstance(stmt, TransformBlock | Follows | Together) or (
-                isinstance(stmt, Repeat) and body_surely_runs(stmt)):
-            stack.append(iter(stmt.body.stmt_list))
-        elif isinstance(stmt, Repeat | While | If):
-            assigned_here |= _may_in(root, stmt)  # may or may not run
-    return reads
-
-
-@aspect.syn(Compilation)
-def global_effects(root: Compilation) -> dict[FuncDecl, GlobalEffects]:
-    """`GlobalEffects` of every user function, callees before callers (the graph of the
-    calls `_followed` knows)."""
-    functions = components_.declarations(root).functions
-    graph: nx.DiGraph[FuncDecl] = nx.DiGraph()
-    graph.add_nodes_from(functions)
-    for f in functions:
-        for node in f.body.walk():
-            if isinstance(node, Call):
-                callee = _followed(node)
-                if callee is not None:
-                    graph.add_edge(f, callee)
-    condensed = nx.condensation(graph)
-    table = may_assign(root)
-    known: dict[FuncDecl, GlobalEffects] = {}
-    for part in reversed(list(nx.topological_sort(condensed))):
-        for f in condensed.nodes[part]["members"]:
-            known[f] = GlobalEffects(_sure_reads(root, f, known), table.get(f, frozenset()))
-    return known
-
-
-def global_effects_of_call(call: Call) -> tuple[dict[VarDecl, VarUse], frozenset[VarDecl]]:
-    """What a call does to the globals: the globals it surely reads before a value (empty
-    where its function is not known statically) and those it may assign."""
-    root = components_.compilation_of(call)
-    target = _followed(call)
-    if target is not None:
-        effects = global_effects(root).get(target, _NONE)
-        return effects.reads, effects.may
-    return {}, _may_of_call(root, call)
 
 
 @aspect.syn(Program)

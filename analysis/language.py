@@ -26,6 +26,7 @@ def language() -> Language:
         definite_assignment,
         diagnostics,
         function_lookup,
+        global_effects,
         joint_targets,
         motions,
         name_binding,
@@ -63,6 +64,7 @@ def language() -> Language:
         definite_assignment,
         # Part B checks that are not types (issue 11)
         motions,
+        global_effects,
         coordination,
         objects,
         settings,

@@ -1,0 +1,245 @@
+"""What running a function does to the global variables (docs/language.md A8): the globals
+it surely reads before it assigns them, and those it may assign. definite_assignment.py uses
+them to decide, at a top-level call, that a global is read before it has a value.
+
+- `may_assign(root)`: per user function, every global it may assign: its own assignments
+  anywhere in its body, and those of every function of a name it calls (all declarations of
+  that name: an over-approximation, so that no call is missed), transitively (a condensation
+  of the call graph, so recursion is fine).
+- `global_effects(root)`: per user function, also the globals it *surely* reads before it
+  may assign them: reads outside its conditions and loops (a `repeat (n)` with a known
+  n >= 1, a transformed, `follows` or `together` block count as straight-line), and the
+  sure reads of the functions it surely calls (a call without receiver, or on a concrete
+  component name: `function_lookup`), before anything before them may assign the global. A
+  call within one recursion contributes no reads (an under-approximation: a sure read stays
+  sure).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import attrs
+import networkx as nx
+
+from rdsl.analysis import components as components_
+from rdsl.analysis import constants as constants_
+from rdsl.analysis import function_lookup as function_lookup_
+from rdsl.analysis import motions as motions_
+from rdsl.analysis import name_binding as name_binding_
+from rdsl.analysis.placement import is_top_level
+from rdsl.aspects import Aspect
+from rdsl.ast_spec.node import List, Node, Opt
+from rdsl.ast_spec.rdsl_nodes import (
+    Assign,
+    Call,
+    Compilation,
+    Expr,
+    Follows,
+    FuncDecl,
+    If,
+    PredefinedFunc,
+    Repeat,
+    Stmt,
+    Together,
+    TransformBlock,
+    VarDecl,
+    VarUse,
+    While,
+)
+
+aspect = Aspect(__name__)
+
+
+def variable_reads(node: Node | None) -> list[VarUse]:
+    """The variable reads in an expression, in source order (an iterative walk)."""
+    if node is None:
+        return []
+    return [n for n in node.walk() if isinstance(n, VarUse)]
+
+
+def repeat_surely_runs(repeat: Repeat) -> bool:
+    """Whether a repeat's body runs at least once before what follows it runs: forever, or
+    a count known to be an int >= 1."""
+    if repeat.count is None:
+        return True
+    count = constants_.const_value(repeat.count)
+    return isinstance(count, int) and not isinstance(count, bool) and count >= 1
+
+
+def statement_expressions(stmt: Stmt) -> list[Node]:
+    """The expressions of a statement itself, not of the blocks it holds (nor the target of
+    an assignment: it is written, not read)."""
+    if isinstance(stmt, Assign):
+        return [stmt.expr]
+    found: list[Node] = []
+    for child in stmt.children():
+        nodes = child.children() if isinstance(child, List | Opt) else (child,)
+        found.extend(n for n in nodes if isinstance(n, Expr))
+    return found
+
+
+@attrs.frozen
+class GlobalEffects:
+    """What running a function does to the globals: `reads`, the globals it surely reads
+    before it (or a function it calls) assigns them, each with its first such read; `may`,
+    every global it or a function it may call may assign."""
+
+    reads: dict[VarDecl, VarUse]
+    may: frozenset[VarDecl]
+
+
+_NONE = GlobalEffects({}, frozenset())
+
+
+def _is_global(declaration: object) -> bool:
+    return isinstance(declaration, VarDecl) and is_top_level(declaration)
+
+
+def _followed(call: Call) -> FuncDecl | None:
+    """The user function a call statically runs, where it is known: a call without receiver,
+    or one whose receiver names a concrete component (motions.static_component)."""
+    if call.receiver_expr is not None:
+        return None
+    if call.receiver is None:
+        decl = function_lookup_.resolve(call)
+    else:
+        component = motions_.static_component(call.receiver)
+        decl = None if component is None else function_lookup_.dispatch(call, component)
+    return None if decl is None or isinstance(decl, PredefinedFunc) else decl
+
+
+@aspect.syn(Compilation)
+def may_assign(root: Compilation) -> dict[FuncDecl, frozenset[VarDecl]]:
+    """Per user function, every global it may assign, itself or through any function its
+    calls may run (every declaration of the called name: an over-approximation)."""
+    functions = components_.declarations(root).functions
+    by_name: dict[str, list[FuncDecl]] = {}
+    for f in functions:
+        by_name.setdefault(f.name, []).append(f)
+    graph: nx.DiGraph[FuncDecl] = nx.DiGraph()
+    direct: dict[FuncDecl, set[VarDecl]] = {}
+    for f in functions:
+        graph.add_node(f)
+        direct[f] = set()
+        for node in f.body.walk():
+            if isinstance(node, Assign):
+                target = name_binding_.decl(node.target)
+                if _is_global(target):
+                    assert isinstance(target, VarDecl)
+                    direct[f].add(target)
+            elif isinstance(node, Call):
+                for callee in by_name.get(node.name, ()):
+                    graph.add_edge(f, callee)
+    condensed = nx.condensation(graph)
+    members = condensed.graph["mapping"]
+    result_of_part: dict[int, frozenset[VarDecl]] = {}
+    for part in reversed(list(nx.topological_sort(condensed))):
+        found: set[VarDecl] = set()
+        for f in condensed.nodes[part]["members"]:
+            found |= direct[f]
+        for successor in condensed.successors(part):
+            found |= result_of_part[successor]
+        result_of_part[part] = frozenset(found)
+    return {f: result_of_part[members[f]] for f in functions}
+
+
+@aspect.syn(Compilation)
+def may_assign_by_name(root: Compilation) -> dict[str, frozenset[VarDecl]]:
+    """Function name -> every global some function of that name may assign."""
+    found: dict[str, set[VarDecl]] = {}
+    for f, assigned in may_assign(root).items():
+        found.setdefault(f.name, set()).update(assigned)
+    return {name: frozenset(assigned) for name, assigned in found.items()}
+
+
+def _may_of_call(root: Compilation, call: Call) -> frozenset[VarDecl]:
+    return may_assign_by_name(root).get(call.name, frozenset())
+
+
+def _may_in(root: Compilation, node: Node) -> set[VarDecl]:
+    """Every global a block may assign, directly or through its calls."""
+    found: set[VarDecl] = set()
+    for n in node.walk():
+        if isinstance(n, Assign):
+            target = name_binding_.decl(n.target)
+            if _is_global(target):
+                assert isinstance(target, VarDecl)
+                found.add(target)
+        elif isinstance(n, Call):
+            found |= _may_of_call(root, n)
+    return found
+
+
+def _sure_reads(root: Compilation, func: FuncDecl,
+                known: dict[FuncDecl, GlobalEffects]) -> dict[VarDecl, VarUse]:
+    """The globals `func` surely reads before assigning them (see `GlobalEffects`); a call
+    of a function not in `known` (one of the same recursion) contributes no reads."""
+    reads: dict[VarDecl, VarUse] = {}
+    assigned_here: set[VarDecl] = set()
+    stack: list[Iterator[Stmt]] = [iter(func.body.stmt_list)]
+    while stack:
+        stmt = next(stack[-1], None)
+        if stmt is None:
+            stack.pop()
+            continue
+        expressions = statement_expressions(stmt)
+        calls = [c for e in expressions for c in e.walk() if isinstance(c, Call)]
+        for call in calls:
+            target = _followed(call)
+            if target is not None and target in known:
+                for decl, use in known[target].reads.items():
+                    if decl not in assigned_here:
+                        reads.setdefault(decl, use)
+        for call in calls:
+            assigned_here |= _may_of_call(root, call)
+        for e in expressions:
+            for use in variable_reads(e):
+                declaration = name_binding_.decl(use)
+                if _is_global(declaration) and declaration not in assigned_here:
+                    assert isinstance(declaration, VarDecl)
+                    reads.setdefault(declaration, use)
+        if isinstance(stmt, Assign):
+            written = name_binding_.decl(stmt.target)
+            if _is_global(written):
+                assert isinstance(written, VarDecl)
+                assigned_here.add(written)
+        elif isinstance(stmt, TransformBlock | Follows | Together) or (
+                isinstance(stmt, Repeat) and repeat_surely_runs(stmt)):
+            stack.append(iter(stmt.body.stmt_list))
+        elif isinstance(stmt, Repeat | While | If):
+            assigned_here |= _may_in(root, stmt)  # may or may not run
+    return reads
+
+
+@aspect.syn(Compilation)
+def global_effects(root: Compilation) -> dict[FuncDecl, GlobalEffects]:
+    """`GlobalEffects` of every user function, callees before callers (the graph of the
+    calls `_followed` knows)."""
+    functions = components_.declarations(root).functions
+    graph: nx.DiGraph[FuncDecl] = nx.DiGraph()
+    graph.add_nodes_from(functions)
+    for f in functions:
+        for node in f.body.walk():
+            if isinstance(node, Call):
+                callee = _followed(node)
+                if callee is not None:
+                    graph.add_edge(f, callee)
+    condensed = nx.condensation(graph)
+    table = may_assign(root)
+    known: dict[FuncDecl, GlobalEffects] = {}
+    for part in reversed(list(nx.topological_sort(condensed))):
+        for f in condensed.nodes[part]["members"]:
+            known[f] = GlobalEffects(_sure_reads(root, f, known), table.get(f, frozenset()))
+    return known
+
+
+def of_call(call: Call) -> tuple[dict[VarDecl, VarUse], frozenset[VarDecl]]:
+    """What a call does to the globals: the globals it surely reads before a value (empty
+    where its function is not known statically) and those it may assign."""
+    root = components_.compilation_of(call)
+    target = _followed(call)
+    if target is not None:
+        effects = global_effects(root).get(target, _NONE)
+        return effects.reads, effects.may
+    return {}, _may_of_call(root, call)
