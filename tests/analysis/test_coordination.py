@@ -7,7 +7,11 @@ of the codes under test, on the analysed tree."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from rdsl.analysis import motions
 from rdsl.analysis.diagnostics import problems
@@ -181,3 +185,89 @@ def test_components_sharing_joints_cannot_be_listed_in_one_together() -> None:
     (d,) = reported(source)
     assert (d.code, d.span.col) == ("together-shared-joints", 20)
     assert d.message == "'both_arms' and 'left_arm' share joints: they cannot move together"
+
+
+# ---------------------------------------------------------------- property: counts are sound
+
+ARMS = ("left_arm", "right_arm")
+leaf = st.one_of(st.tuples(st.just("m"), st.sampled_from(ARMS)),
+                 st.tuples(st.just("call"), st.integers(0, 1)))
+ops = st.recursive(leaf, lambda inner: st.one_of(
+    st.tuples(st.just("repeat"), st.integers(0, 2), st.lists(inner, max_size=3)),
+    st.tuples(st.just("if"), st.lists(inner, max_size=3),
+              st.one_of(st.none(), st.lists(inner, max_size=3))),
+    st.tuples(st.just("while"), st.lists(inner, max_size=2))), max_leaves=8)
+
+
+def emit(items: list[Any], depth: int, lines: list[str]) -> None:
+    pad = "    " * depth
+    lines.append(f"{pad}sync [left_arm]")  # a block is never empty
+    for item in items:
+        if item[0] == "m":
+            lines.append(f"{pad}{item[1]}.home()")
+        elif item[0] == "call":
+            lines.append(f"{pad}f{item[1]}()")
+        elif item[0] == "repeat":
+            lines.append(f"{pad}repeat ({item[1]})")
+            emit(item[2], depth + 1, lines)
+        elif item[0] == "while":
+            lines.append(f"{pad}while b")
+            emit(item[1], depth + 1, lines)
+        else:
+            lines.append(f"{pad}if b")
+            emit(item[1], depth + 1, lines)
+            if item[2] is not None:
+                lines.append(f"{pad}else")
+                emit(item[2], depth + 1, lines)
+
+
+Run = tuple[int, int]
+"""Motions of (left_arm, right_arm) in one execution."""
+
+
+def runs(items: list[Any], bodies: list[list[Any]]) -> set[Run]:
+    """Every pair of counts some execution gives (a while runs 0, 1 or 2 times)."""
+    ends: set[Run] = {(0, 0)}
+    for item in items:
+        if item[0] == "m":
+            step = {(1, 0) if item[1] == "left_arm" else (0, 1)}
+        elif item[0] == "call":
+            step = runs(bodies[item[1]], bodies[:0])
+        elif item[0] == "repeat":
+            step = {(0, 0)}
+            for _ in range(item[1]):
+                step = {(a + c, b + d) for a, b in step for c, d in runs(item[2], bodies)}
+        elif item[0] == "while":
+            once = runs(item[1], bodies)
+            step = {(0, 0)} | once | {(a + c, b + d) for a, b in once for c, d in once}
+        else:
+            step = runs(item[1], bodies) | (
+                runs(item[2], bodies) if item[2] is not None else {(0, 0)})
+        ends = {(a + c, b + d) for a, b in ends for c, d in step}
+    return ends
+
+
+function_bodies = st.lists(st.tuples(st.just("m"), st.sampled_from(ARMS)), max_size=3)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(ops, max_size=4), st.lists(function_bodies, min_size=2, max_size=2))
+def test_a_static_motion_count_is_the_count_of_every_execution(
+        items: list[Any], bodies: list[list[Any]]) -> None:
+    lines = ["bool b = true", "b = false"]
+    for index, body in enumerate(bodies):
+        lines.append(f"void f{index}()")
+        emit(body, 1, lines)
+    lines.append("together [left_arm right_arm]")
+    emit(items, 1, lines)
+    source = "\n".join(lines) + "\n"
+    (together,) = [n for n in analysed(source).program.walk() if isinstance(n, Together)]
+    counts = motions.motion_counts(together.body)
+    executions = runs(items, bodies)
+    for index, arm in enumerate(ARMS):
+        static = counts.of(arm)
+        if static is not None:
+            assert {run[index] for run in executions} == {static}, source
+    reported_mismatch = any(d.code == "together-motion-count" for d in reported(source))
+    left, right = counts.of("left_arm"), counts.of("right_arm")
+    assert reported_mismatch == (left is not None and right is not None and left != right)
