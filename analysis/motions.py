@@ -3,7 +3,8 @@
 (coordination.py) are built on it.
 
 A receiver is *statically known* where it names a concrete component directly (a component
-name that no variable in scope shadows), or, inside a function body reached from a call whose
+name that no variable in scope shadows, or a variable whose type is a concrete component:
+nothing inherits from one), or, inside a function body reached from a call whose
 receiver is known, where it is the function's own receiver (it means the component the call
 runs on, A7). A receiver that is a variable or an expression is not known here: its value is
 decided at run time (B2).
@@ -35,6 +36,7 @@ from rdsl.analysis import constants as constants_
 from rdsl.analysis import function_lookup as function_lookup_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import predefined as predefined_
+from rdsl.analysis import receivers as receivers_
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node, Opt
 from rdsl.ast_spec.rdsl_nodes import (
@@ -70,7 +72,15 @@ then not static): deeper programs are left to the run time, and no recursion ove
 def static_component(use: CompUse, binding: SelfBinding = None) -> str | None:
     """The concrete component a receiver or member statically names, or None."""
     if name_binding_.comp_use_variable(use) is not None:
-        return None  # a component-valued variable: its value is known at run time (B2)
+        # A component-valued variable (B2): its value is known at run time, unless its type
+        # is a concrete component, which nothing inherits from.
+        receiver = receivers_.member_receiver(use)
+        if receiver is None:
+            return None
+        component = components_.components(components_.compilation_of(use)).get(
+            receiver.component)
+        return receiver.component if component is not None and component.is_concrete \
+            else None
     if binding is not None and use.name == binding[0]:
         return binding[1]
     component = components_.component_of(use)
