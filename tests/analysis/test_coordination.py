@@ -88,6 +88,12 @@ def test_a_variable_receiver_is_left_to_the_run_time() -> None:
     assert [c for _, c in codes_at(source)] == []
 
 
+def test_a_variable_of_a_concrete_component_type_is_known() -> None:
+    source = HEAD + ("left_arm mine = left_arm\nArm any = left_arm\nmine follows right_arm\n"
+                     "    mine.home()\n    any.home()\n")
+    assert codes_at(source) == [(FIRST + 3, "follower-moved")]
+
+
 # ---------------------------------------------------------------- together
 
 
