@@ -4,8 +4,8 @@ them to decide, at a top-level call, that a global is read before it has a value
 
 - `may_assign(root)`: per user function, every global it may assign: its own assignments
   anywhere in its body, and those of every function of a name it calls (all declarations of
-  that name: an over-approximation, so that no call is missed), transitively (a condensation
-  of the call graph, so recursion is fine).
+  that name: an over-approximation, so that no call is missed), transitively (propagated
+  to the callers until nothing grows, so recursion is fine).
 - `global_effects(root)`: per user function, also the globals it *surely* reads before it
   may assign them: reads outside its conditions and loops (a `repeat (n)` with a known
   n >= 1, a transformed, `follows` or `together` block count as straight-line), and the
@@ -20,7 +20,6 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import attrs
-import networkx as nx
 
 from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
@@ -117,10 +116,10 @@ def may_assign(root: Compilation) -> dict[FuncDecl, frozenset[VarDecl]]:
     by_name: dict[str, list[FuncDecl]] = {}
     for f in functions:
         by_name.setdefault(f.name, []).append(f)
-    graph: nx.DiGraph[FuncDecl] = nx.DiGraph()
+    callees: dict[FuncDecl, set[FuncDecl]] = {}
     direct: dict[FuncDecl, set[VarDecl]] = {}
     for f in functions:
-        graph.add_node(f)
+        callees[f] = set()
         direct[f] = set()
         for node in f.body.walk():
             if isinstance(node, Assign):
@@ -129,19 +128,21 @@ def may_assign(root: Compilation) -> dict[FuncDecl, frozenset[VarDecl]]:
                     assert isinstance(target, VarDecl)
                     direct[f].add(target)
             elif isinstance(node, Call):
-                for callee in by_name.get(node.name, ()):
-                    graph.add_edge(f, callee)
-    condensed = nx.condensation(graph)
-    members = condensed.graph["mapping"]
-    result_of_part: dict[int, frozenset[VarDecl]] = {}
-    for part in reversed(list(nx.topological_sort(condensed))):
-        found: set[VarDecl] = set()
-        for f in condensed.nodes[part]["members"]:
-            found |= direct[f]
-        for successor in condensed.successors(part):
-            found |= result_of_part[successor]
-        result_of_part[part] = frozenset(found)
-    return {f: result_of_part[members[f]] for f in functions}
+                callees[f].update(by_name.get(node.name, ()))
+    # Propagate to callers until nothing grows (the sets only grow, so this ends).
+    callers: dict[FuncDecl, set[FuncDecl]] = {f: set() for f in functions}
+    for f, called in callees.items():
+        for g in called:
+            callers[g].add(f)
+    found = {f: set(direct[f]) for f in functions}
+    pending = [f for f in functions if found[f]]
+    while pending:
+        g = pending.pop()
+        for f in callers[g]:
+            if not found[g] <= found[f]:
+                found[f] |= found[g]
+                pending.append(f)
+    return {f: frozenset(found[f]) for f in functions}
 
 
 @aspect.syn(Compilation)
@@ -217,20 +218,30 @@ def global_effects(root: Compilation) -> dict[FuncDecl, GlobalEffects]:
     """`GlobalEffects` of every user function, callees before callers (the graph of the
     calls `_followed` knows)."""
     functions = components_.declarations(root).functions
-    graph: nx.DiGraph[FuncDecl] = nx.DiGraph()
-    graph.add_nodes_from(functions)
-    for f in functions:
-        for node in f.body.walk():
-            if isinstance(node, Call):
-                callee = _followed(node)
-                if callee is not None:
-                    graph.add_edge(f, callee)
-    condensed = nx.condensation(graph)
+    followed: dict[FuncDecl, list[FuncDecl]] = {
+        f: [callee for node in f.body.walk() if isinstance(node, Call)
+            and (callee := _followed(node)) is not None]
+        for f in functions}
     table = may_assign(root)
     known: dict[FuncDecl, GlobalEffects] = {}
-    for part in reversed(list(nx.topological_sort(condensed))):
-        for f in condensed.nodes[part]["members"]:
-            known[f] = GlobalEffects(_sure_reads(root, f, known), table.get(f, frozenset()))
+    # Depth first over the calls, each function after the functions it calls (postorder,
+    # iterative): a call back into a function still on the walk (recursion) finds it
+    # unknown and contributes no reads.
+    started: set[FuncDecl] = set()
+    for start in functions:
+        if start in started:
+            continue
+        started.add(start)
+        stack: list[tuple[FuncDecl, Iterator[FuncDecl]]] = [(start, iter(followed[start]))]
+        while stack:
+            f, remaining = stack[-1]
+            callee = next(remaining, None)
+            if callee is None:
+                stack.pop()
+                known[f] = GlobalEffects(_sure_reads(root, f, known), table.get(f, frozenset()))
+            elif callee not in started and callee in followed:
+                started.add(callee)
+                stack.append((callee, iter(followed[callee])))
     return known
 
 
