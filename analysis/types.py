@@ -155,6 +155,8 @@ def plain(type_name: str) -> Typing:
 
 
 def operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
+    if "string" in operands:
+        return plain(ERROR)  # string-outside-print says what is wrong (strings.py)
     shown = " and ".join(operands)
     return Typing(ERROR, error(span_of(e), "type-mismatch",
                                f"operator '{symbol}' cannot be applied to {shown}"))
