@@ -145,6 +145,7 @@ def _variadic_signature(root: Compilation, f: FuncDecl) -> Signature | None:
 
 def declared_on_predefined(root: Compilation, receiver: str | None,
                            name: str) -> tuple[PredefinedFunc, ...]:
+    """The predefined declarations of `name` on exactly that receiver."""
     return tuple(f for f in predefined_.predefined(root)
                  if f.name == name and (f.receiver.name if f.receiver else None) == receiver)
 

@@ -41,8 +41,9 @@ class Receiver:
     expr: Expr | None = None
 
 
-def _of_type(type_name: str, root_node: CompUse | Call) -> str | None:
-    root = components_.compilation_of(root_node)
+def _of_type(type_name: str, node: CompUse | Call) -> str | None:
+    """The component a type names, if it is a known component type (else None)."""
+    root = components_.compilation_of(node)
     if not component_types_.is_component_type(type_name) \
             or type_name not in components_.components(root):
         return None
