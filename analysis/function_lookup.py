@@ -687,14 +687,15 @@ def _component_kind_problem(root: Compilation, call: Call,
             chains = [n for n, g in model.groups.items() if g.is_chain]
             return error(call.span, "needs-chain",
                          f"'{call.name}' needs a chain with a tool centre point, and "
-                         f"{', '.join(lacking)} is not one",
+                         f"{_is_not(lacking, 'one', 'chains')}",
                          f"the chains of {model.name} are: {', '.join(chains)}")
     if call.name in predefined_.GRIPPER_ONLY:
         grippers = {e.group for e in model.end_effectors}
         lacking = [m for m in members if m not in grippers]
         if lacking:
             return error(call.span, "needs-gripper",
-                         f"'{call.name}' asks a gripper, and {', '.join(lacking)} is not one",
+                         f"'{call.name}' asks a gripper, and "
+                         f"{_is_not(lacking, 'one', 'grippers')}",
                          f"the grippers of {model.name} are: {', '.join(sorted(grippers))}")
     return None
 
@@ -721,3 +722,10 @@ def _argument_notes(root: Compilation, candidates: Iterable[FuncDecl],
             return (f"argument {index + 1} is a JVector for {of_arg}, not one for {of_param}",)
         return ()
     return ()
+
+
+def _is_not(names: list[str], one: str, many: str) -> str:
+    """`left_gripper is not one`, `left_gripper and right_gripper are not chains`."""
+    if len(names) == 1:
+        return f"{names[0]} is not {one}"
+    return f"{', '.join(names[:-1])} and {names[-1]} are not {many}"
