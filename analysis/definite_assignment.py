@@ -151,20 +151,20 @@ def _walk_unit(statements: Iterable[Stmt],
             return
         calls = [c for e in global_effects_.statement_expressions(stmt) for c in e.walk()
                  if isinstance(c, Call)]
-        effects = [global_effects_.of_call(c) for c in calls]
+        effects = [global_effects_.may_of_call(c) for c in calls]
         if sure:
-            for index, (call, (reads, _)) in enumerate(zip(calls, effects, strict=True)):
+            for index, call in enumerate(calls):
+                reads = global_effects_.sure_reads_of_call(call)
                 if not reads:
                     continue
-                others = set().union(*(may for i, (_, may) in enumerate(effects)
-                                       if i != index))
+                others = set().union(*(may for i, may in enumerate(effects) if i != index))
                 for decl, use in reads.items():
                     if decl not in declared:
                         early.append(EarlyGlobalRead(call, decl, use, "declaration"))
                     elif decl.init is None and decl not in maybe_assigned \
                             and decl not in others:
                         early.append(EarlyGlobalRead(call, decl, use, "value"))
-        for _, may in effects:
+        for may in effects:
             maybe_assigned.update(may)
 
     while stack:

@@ -38,6 +38,7 @@ from rdsl.ast_spec.rdsl_nodes import (
     FuncDecl,
     If,
     PredefinedFunc,
+    Program,
     Repeat,
     Stmt,
     Together,
@@ -213,44 +214,61 @@ def _sure_reads(root: Compilation, func: FuncDecl,
     return reads
 
 
+def sure_top_level_calls(program: Program) -> Iterator[Call]:
+    """The calls of the top level outside every condition and loop: in the top-level
+    statements' own expressions and in their transformed, `follows` and `together` blocks."""
+    pending: list[Stmt] = list(reversed(program.stmt_list))
+    while pending:
+        stmt = pending.pop()
+        for e in statement_expressions(stmt):
+            yield from (c for c in e.walk() if isinstance(c, Call))
+        if isinstance(stmt, TransformBlock | Follows | Together):
+            pending.extend(reversed(stmt.body.stmt_list))
+
+
+def _followed_calls(f: FuncDecl) -> list[FuncDecl]:
+    return [callee for node in f.body.walk() if isinstance(node, Call)
+            and (callee := _followed(node)) is not None]
+
+
 @aspect.syn(Compilation)
 def global_effects(root: Compilation) -> dict[FuncDecl, GlobalEffects]:
-    """`GlobalEffects` of every user function, callees before callers (the graph of the
-    calls `_followed` knows)."""
-    functions = components_.declarations(root).functions
-    followed: dict[FuncDecl, list[FuncDecl]] = {
-        f: [callee for node in f.body.walk() if isinstance(node, Call)
-            and (callee := _followed(node)) is not None]
-        for f in functions}
+    """`GlobalEffects` of the user functions that the sure top-level calls
+    (`sure_top_level_calls`) run, and of those they surely call: callees before callers."""
     table = may_assign(root)
     known: dict[FuncDecl, GlobalEffects] = {}
     # Depth first over the calls, each function after the functions it calls (postorder,
     # iterative): a call back into a function still on the walk (recursion) finds it
     # unknown and contributes no reads.
     started: set[FuncDecl] = set()
-    for start in functions:
-        if start in started:
+    for call in sure_top_level_calls(root.program):
+        start = _followed(call)
+        if start is None or start in started:
             continue
         started.add(start)
-        stack: list[tuple[FuncDecl, Iterator[FuncDecl]]] = [(start, iter(followed[start]))]
+        stack: list[tuple[FuncDecl, Iterator[FuncDecl]]] = [
+            (start, iter(_followed_calls(start)))]
         while stack:
             f, remaining = stack[-1]
             callee = next(remaining, None)
             if callee is None:
                 stack.pop()
                 known[f] = GlobalEffects(_sure_reads(root, f, known), table.get(f, frozenset()))
-            elif callee not in started and callee in followed:
+            elif callee not in started:
                 started.add(callee)
-                stack.append((callee, iter(followed[callee])))
+                stack.append((callee, iter(_followed_calls(callee))))
     return known
 
 
-def of_call(call: Call) -> tuple[dict[VarDecl, VarUse], frozenset[VarDecl]]:
-    """What a call does to the globals: the globals it surely reads before a value (empty
-    where its function is not known statically) and those it may assign."""
-    root = components_.compilation_of(call)
+def may_of_call(call: Call) -> frozenset[VarDecl]:
+    """Every global a call may assign (through any function of its name)."""
+    return _may_of_call(components_.compilation_of(call), call)
+
+
+def sure_reads_of_call(call: Call) -> dict[VarDecl, VarUse]:
+    """The globals a sure top-level call (`sure_top_level_calls`) surely reads before it
+    assigns them; empty where its function is not known statically."""
     target = _followed(call)
-    if target is not None:
-        effects = global_effects(root).get(target, _NONE)
-        return effects.reads, effects.may
-    return {}, _may_of_call(root, call)
+    if target is None:
+        return {}
+    return global_effects(components_.compilation_of(call)).get(target, _NONE).reads
