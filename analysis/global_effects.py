@@ -6,13 +6,14 @@ them to decide, at a top-level call, that a global is read before it has a value
   anywhere in its body, and those of every function of a name it calls (all declarations of
   that name: an over-approximation, so that no call is missed), transitively (propagated
   to the callers until nothing grows, so recursion is fine).
-- `global_effects(root)`: per user function, also the globals it *surely* reads before it
-  may assign them: reads outside its conditions and loops (a `repeat (n)` with a known
-  n >= 1, a transformed, `follows` or `together` block count as straight-line), and the
-  sure reads of the functions it surely calls (a call without receiver, or on a concrete
-  component name: `function_lookup`), before anything before them may assign the global. A
-  call within one recursion contributes no reads (an under-approximation: a sure read stays
-  sure).
+- `global_effects(root)`: for the functions the top-level calls outside conditions and
+  loops run (`sure_top_level_calls`), and those they surely call, also the globals each
+  *surely* reads before it may assign them: reads outside its conditions and loops (a
+  `repeat (n)` with a known n >= 1, a transformed, `follows` or `together` block count as
+  straight-line), and the sure reads of the functions it surely calls (a call without
+  receiver, or on a concrete component name: `function_lookup`), before anything before
+  them may assign the global. A call within one recursion contributes no reads (an
+  under-approximation: a sure read stays sure).
 """
 
 from __future__ import annotations
