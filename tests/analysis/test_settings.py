@@ -17,10 +17,15 @@ def codes_at(source: str) -> list[tuple[int, str]]:
     return sorted((d.span.line, d.code) for d in problems(root) if d.code in CODES)
 
 
+FACTORS = {"-1": -1.0, "0": 0.0, "0.001": 0.001, "0.5": 0.5, "1": 1.0, "1.0": 1.0,
+           "1.0001": 1.0001, "2": 2.0, "50 / 100": 0.5, "-(0.25)": -0.25}
+"""Factors as written, and their values."""
+
+
 @settings(max_examples=40, deadline=None)
-@given(st.sampled_from(["-1", "0", "0.001", "0.5", "1", "1.0", "1.0001", "2", "50 / 100"]))
+@given(st.sampled_from(sorted(FACTORS)))
 def test_set_speed_needs_a_factor_in_the_half_open_unit_interval(factor: str) -> None:
-    value = eval(factor)  # noqa: S307 - the literal forms above, as Python reads them
+    value = FACTORS[factor]
     expected = [] if 0 < value <= 1 else [(1, "speed-out-of-range")]
     assert codes_at(f"left_arm.setSpeed({factor})\n") == expected
 
