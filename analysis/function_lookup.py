@@ -95,6 +95,22 @@ def return_type(f: FuncDecl) -> str:
     return name_binding_.written_type(f.return_type)
 
 
+def _joints_of_receiver(f: FuncDecl) -> bool:
+    """`C.getJoints()`: its type is the JVector of whatever component the call is on."""
+    return isinstance(f, PredefinedFunc) and f.name == "getJoints"
+
+
+def call_return_type(call: Call, f: FuncDecl) -> str:
+    """The type of a call of `f`: its return type, except that `getJoints` on a receiver of
+    static type X (an abstract X inside a function on it, a component value) gives
+    `JVector<X>`, whatever member it runs on (B6)."""
+    if _joints_of_receiver(f):
+        receiver = receivers_.call_receiver(call)
+        if receiver is not None:
+            return f"JVector<{receiver.component}>"
+    return return_type(f)
+
+
 def signature_text(sig: Signature) -> str:
     """`Arm.reach(CVector)`, `length(CVector)`."""
     receiver, name, params = sig
@@ -129,6 +145,7 @@ def _variadic_signature(root: Compilation, f: FuncDecl) -> Signature | None:
 
 def declared_on_predefined(root: Compilation, receiver: str | None,
                            name: str) -> tuple[PredefinedFunc, ...]:
+    """The predefined declarations of `name` on exactly that receiver."""
     return tuple(f for f in predefined_.predefined(root)
                  if f.name == name and (f.receiver.name if f.receiver else None) == receiver)
 
@@ -521,7 +538,8 @@ def _return_type_problems(root: Compilation, call: Call, args: tuple[str, ...],
     problems = []
     for member in components_.concrete_members(root, component.name):
         target = dispatch_on(root, member, call.name, args)
-        if not isinstance(target, Target) or return_type(target.decl) == expected:
+        if not isinstance(target, Target) or return_type(target.decl) == expected \
+                or (_joints_of_receiver(found.decl) and _joints_of_receiver(target.decl)):
             continue
         problems.append(error(
             call.span, "return-type-differs",
@@ -669,14 +687,15 @@ def _component_kind_problem(root: Compilation, call: Call,
             chains = [n for n, g in model.groups.items() if g.is_chain]
             return error(call.span, "needs-chain",
                          f"'{call.name}' needs a chain with a tool centre point, and "
-                         f"{', '.join(lacking)} is not one",
+                         f"{_is_not(lacking, 'one', 'chains')}",
                          f"the chains of {model.name} are: {', '.join(chains)}")
     if call.name in predefined_.GRIPPER_ONLY:
         grippers = {e.group for e in model.end_effectors}
         lacking = [m for m in members if m not in grippers]
         if lacking:
             return error(call.span, "needs-gripper",
-                         f"'{call.name}' asks a gripper, and {', '.join(lacking)} is not one",
+                         f"'{call.name}' asks a gripper, and "
+                         f"{_is_not(lacking, 'one', 'grippers')}",
                          f"the grippers of {model.name} are: {', '.join(sorted(grippers))}")
     return None
 
@@ -703,3 +722,10 @@ def _argument_notes(root: Compilation, candidates: Iterable[FuncDecl],
             return (f"argument {index + 1} is a JVector for {of_arg}, not one for {of_param}",)
         return ()
     return ()
+
+
+def _is_not(names: list[str], one: str, many: str) -> str:
+    """`left_gripper is not one`, `left_gripper and right_gripper are not chains`."""
+    if len(names) == 1:
+        return f"{names[0]} is not {one}"
+    return f"{', '.join(names[:-1])} and {names[-1]} are not {many}"

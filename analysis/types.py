@@ -155,6 +155,8 @@ def plain(type_name: str) -> Typing:
 
 
 def operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
+    if "string" in operands:
+        return plain(ERROR)  # string-outside-print says what is wrong (strings.py)
     shown = " and ".join(operands)
     return Typing(ERROR, error(span_of(e), "type-mismatch",
                                f"operator '{symbol}' cannot be applied to {shown}"))
@@ -215,7 +217,7 @@ def _call(e: Call) -> Typing:
     func = function_lookup_.resolve(e)
     if func is None:
         return plain(ERROR)
-    returned = function_lookup_.return_type(func)
+    returned = function_lookup_.call_return_type(e, func)
     if not component_types_.is_known(components_.compilation_of(e), returned):
         return plain(ERROR)
     return plain(returned)
