@@ -25,7 +25,7 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
-from rdsl.aspects.state import FIRST_CHECK, EvalState
+from rdsl.aspects.state import FIRST_CHECK, LIMIT_MARGIN, EvalState
 
 SEGMENT_FRAMES = 2000
 """At most this many Python frames per thread segment (keeps each C stack small)."""
@@ -69,7 +69,9 @@ def continue_deep(state: EvalState, run: Callable[..., Any], args: tuple[Any, ..
     depth = frame_depth()
     levels = max(1, len(state.stack) - state.seg_len)
     per_level = max(1.0, (depth - state.seg_frames) / levels)
-    room = state.frame_limit - depth
+    # The recursion limit may have been lowered since the state was made (hypothesis raises
+    # it while a test runs and restores it after): the current one bounds the room too.
+    room = min(state.frame_limit, sys.getrecursionlimit() - LIMIT_MARGIN) - depth
     if room > 4 * per_level:
         # Enough frames here: check again halfway through them. The check point holds for
         # this demand only (a later one may start deeper or use more frames per level).

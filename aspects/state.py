@@ -67,6 +67,10 @@ class Circle:
             entry[2] = MISS
 
 
+LIMIT_MARGIN = 150
+"""Frames kept free below the recursion limit for the engine's own calls and messages."""
+
+
 class EvalState:
     """The evaluation stack and the deep-chain segment of the current thread."""
 
@@ -82,7 +86,7 @@ class EvalState:
         """Stack length where the current thread's segment of the evaluation began."""
         self.seg_frames = 0
         """Python frames in use when the segment began (0: unknown, the main segment)."""
-        self.frame_limit = min(sys.getrecursionlimit(), 2000) - 150
+        self.frame_limit = min(sys.getrecursionlimit(), 2000) - LIMIT_MARGIN
 
 
 STATE: ContextVar[EvalState | None] = ContextVar("rdsl_aspects_state", default=None)

@@ -231,3 +231,25 @@ def test_a_deep_chain_costs_no_frame_objects(nodes: ModuleType) -> None:
     finally:
         tracemalloc.stop()
     assert peak / levels < 600, f"{peak / levels:.0f} bytes per level"
+
+
+def test_a_deep_chain_after_the_recursion_limit_was_lowered(nodes: ModuleType) -> None:
+    """The evaluation state of a thread is made once; if the recursion limit was higher then
+    (hypothesis raises it while a test runs), a later deep chain must still measure its room
+    against the current limit, not overflow it."""
+    from rdsl.aspects.state import STATE, EvalState  # noqa: PLC0415
+
+    chains = chain_language(nodes)
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(limit * 4)
+    token = STATE.set(EvalState())  # the state made while the limit was high
+    try:
+        sys.setrecursionlimit(limit)
+        item: Any = nodes.Leaf("bottom")
+        for _ in range(20_000):
+            item = nodes.Wrap(item)
+        nodes.Program(nodes.Block([item], None))
+        assert chains.height(item) == 20_000
+    finally:
+        STATE.reset(token)
+        sys.setrecursionlimit(limit)
