@@ -19,7 +19,9 @@ from rdsl.robots.model import RobotModel
 def language() -> Language:
     """The woven rdsl language (idempotent: the weave happens on the first call)."""
     from rdsl.analysis import (
+        abstract_functions,
         components,
+        conditions,
         constants,
         definite_assignment,
         diagnostics,
@@ -29,7 +31,10 @@ def language() -> Language:
         placement,
         predefined,
         reach,
+        receivers,
         robot,
+        strings,
+        typed_jvectors,
         types,
         units,
     )
@@ -43,7 +48,12 @@ def language() -> Language:
         components,
         predefined,
         function_lookup,
+        receivers,
+        abstract_functions,
         types,
+        conditions,
+        typed_jvectors,
+        strings,
         units,
         constants,
         joint_targets,
