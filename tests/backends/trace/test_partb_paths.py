@@ -97,9 +97,10 @@ def test_a_contact_move_that_touches_nothing_records_no_contact(yumi: RobotModel
 
 @settings(max_examples=12, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(st.floats(0.06, 0.12), st.floats(-0.04, 0.04), st.floats(-0.04, 0.04))
+@given(st.floats(0.06, 0.12), st.floats(-0.03, 0.03), st.floats(-0.03, 0.03))
 def test_contact_points_never_lie_inside_an_object(yumi: RobotModel, top: float, dx: float,
                                                    dy: float) -> None:
+    # |dx|, |dy| <= 3 cm: the TCP's straight path down crosses the turned 10 cm block's top
     R = Robot(yumi)
     block = box("block", (0.35 + dx, 0.2 + dy, top - 0.05, 0, 0, 20), (0.1, 0.1, 0.1),
                 fixed=True, line=1)
