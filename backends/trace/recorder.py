@@ -8,7 +8,9 @@
 - Settings (B6) per component: `setSpeed` (passed to the planner, which scales the `model`
   durations), `setMaxForce` (kept; the trace model does not model forces, B5), `setTool`
   (per chain: the TCP link, so groups containing the chain share it).
-- The world (B5, `scene.Scene`): a gripper's closing motion grasps at its end, an opening
+- The world (B5, `scene.Scene`): a gripper's closing motion grasps at its end (the chain's
+  TCP where it is at that instant: a chain still moving is interpolated along its joint
+  path, evenly in time, so a close without a `sync` before it grasps nothing), an opening
   one releases at its start; objects attached to a gripper follow its chain's TCP at the end
   of every motion of that chain; `contactMove` records `contact` or `no-contact`.
 """
@@ -75,6 +77,28 @@ class Pending:
     companions: list[Pending] = attrs.field(factory=list)
 
 
+@attrs.frozen
+class _Placed:
+    """Where a placed motion's joints are between its start and end (for `joints_at`)."""
+
+    joints: tuple[str, ...]
+    start: float
+    end: float
+    start_joints: tuple[float | None, ...]
+    path: tuple[tuple[float, ...], ...]  # SI samples from start to end, evenly in time
+
+    def at(self, t: float) -> tuple[float, ...] | None:
+        """The joints at time t (start <= t <= end), interpolated along the path."""
+        if not self.path:
+            return None
+        if self.end <= self.start or len(self.path) == 1:
+            return self.path[-1]
+        x = min(max((t - self.start) / (self.end - self.start), 0.0), 1.0) * (len(self.path) - 1)
+        i = min(int(x), len(self.path) - 2)
+        a, b, f = self.path[i], self.path[i + 1], x - i
+        return tuple(u + (v - u) * f for u, v in zip(a, b, strict=True))
+
+
 @attrs.define
 class _Follows:
     follower: str
@@ -119,6 +143,7 @@ class Recorder:
     contact: dict[str, bool] = attrs.field(factory=dict)
     follows: list[_Follows] = attrs.field(factory=list)
     together: list[_Together] = attrs.field(factory=list)
+    placed: list[_Placed] = attrs.field(factory=list)
     scene: Scene = attrs.field(init=False)
 
     def __attrs_post_init__(self) -> None:
@@ -273,6 +298,8 @@ class Recorder:
                 after=placement.after, planned_start=placement.start,
                 planned_end=placement.end, calls=m.event.calls, master=m.master, step=step,
                 via_poses=vias or None))
+            self.placed.append(_Placed(m.event.joints, placement.start, placement.end,
+                                       m.start_joints, _path_of(m)))
             self._world(m, placement.start, placement.end)
 
     def _world(self, m: Pending, start: float, end: float) -> None:
@@ -285,7 +312,7 @@ class Recorder:
             if closes is False:
                 self._release(component, chain, start, loc, m.joints_after)
             elif closes:
-                self._grasp(component, chain, end, loc, m.joints_after)
+                self._grasp(component, chain, end, loc, self.joints_at(end, m.joints_after))
         moved = set(m.event.joints)
         for gripper, holder_chain in self.robot.grippers.items():
             if self.scene.attached_to(gripper) and moved & set(
@@ -303,6 +330,23 @@ class Recorder:
                     end, "contact", loc.line, component=component, object=hit.object,
                     point=tuple(float(v) for v in np.asarray(hit.point).reshape(3)),
                     message=f"{m.event.describe()} touched {hit.object}{by}"))
+
+    def joints_at(self, t: float, issued: dict[str, float | None]) -> dict[str, float | None]:
+        """Every joint's value at time t: along the placed motion of that joint that runs at
+        t (a chain still moving when a gripper closes is not yet where it is going, B5), the
+        start of one that starts later, else `issued` (where the motions issued so far leave
+        it)."""
+        values = dict(issued)
+        # a motion that starts at or after t has not moved its joints yet (the earliest wins)
+        for p in sorted((p for p in self.placed if p.start >= t), key=lambda p: -p.start):
+            values.update((j, v) for j, v in zip(p.joints, p.start_joints, strict=True)
+                          if v is not None)
+        for p in self.placed:
+            if p.start < t < p.end:
+                now = p.at(t)
+                if now is not None:
+                    values.update(zip(p.joints, now, strict=True))
+        return values
 
     def _grasp(self, gripper: str, chain: str, time: float, loc: Loc,
                joints: dict[str, float | None]) -> None:
@@ -429,3 +473,14 @@ class Recorder:
             (m.end for m in self.motions), default=0.0)
         self.events.append(TraceEvent(time, kind, loc.line, message=message))
 
+
+
+def _path_of(m: Pending) -> tuple[tuple[float, ...], ...]:
+    """The SI joint samples of a planned motion, start to end (start and target where the
+    planner gave no path; empty where either is unknown)."""
+    if m.planned.joint_path:
+        return m.planned.joint_path
+    target = m.planned.target_joints
+    if target is None or any(v is None for v in m.start_joints):
+        return ()
+    return (cast(tuple[float, ...], m.start_joints), target)
