@@ -209,8 +209,8 @@ def _follow(kin: ChainKinematics, request: PlanRequest, start: tuple[float, ...]
     solution = solve_path(kin, [p @ inverse for p in tcp], start)
     if not solution.ok:
         raise PlanningError(
-            f"{request.component} cannot follow its master: inverse kinematics follows only "
-            f"{_percent(solution.fraction)} of the master's path ({solution.reason})",
+            f"inverse kinematics follows only {_percent(solution.fraction)} of the master's "
+            f"path ({solution.reason})",
             "follow-infeasible")
     return PathPlan(solution.joints[-1], tcp[-1], solution.joints, tcp, travel(tcp))
 

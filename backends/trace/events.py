@@ -41,6 +41,7 @@ class MotionEvent:
     calls: tuple[int, ...] = ()  # lines of the calls it was issued in, innermost first
     vias: tuple[CVectorValue, ...] = ()
     force: float | None = None
+    written_vias: tuple[CVectorValue, ...] = ()  # the vias before the transformation
 
     def describe(self) -> str:
         """The motion as the program wrote it, for messages: `left_arm.moveTo([0.4 ...])`."""
@@ -49,7 +50,10 @@ class MotionEvent:
         if self.kind == "follow":
             return f"the follow motion of {self.component}"
         written = "?" if self.written_target is None else describe(self.written_target)
-        return f"{self.component}.{self.kind}({written})"
+        arguments = [describe(v) for v in self.written_vias] + [written]
+        if self.force is not None:
+            arguments.append(f"{self.force:g}")
+        return f"{self.component}.{self.kind}({', '.join(arguments)})"
 
 
 @attrs.frozen

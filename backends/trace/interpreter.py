@@ -288,6 +288,7 @@ class Interpreter:
         written: CVectorValue | JVectorValue | None = None
         target: CVectorValue | JVectorValue | None = None
         vias: list[CVectorValue] = []
+        written_vias: list[CVectorValue] = []
         force: float | None = None
         if m.kind != "state" and m.target is None:
             raise self._error(m.loc, "missing-target", f"{m.component}.{m.kind} has no target")
@@ -305,7 +306,8 @@ class Interpreter:
         elif m.kind != "state":
             assert m.target is not None
             for via in m.vias:  # the vias come first in the source
-                vias.append(self._map((yield from self._cartesian(via, m, env)), env))
+                written_vias.append((yield from self._cartesian(via, m, env)))
+                vias.append(self._map(written_vias[-1], env))
             written = yield from self._cartesian(m.target, m, env)
             # moveRelative's displacement is in the untransformed tool frame (B3)
             target = written if m.kind == "moveRelative" else self._map(written, env)
@@ -320,7 +322,8 @@ class Interpreter:
                                       f"the contact force {force:g} must be a finite number "
                                       "of newtons > 0")
         return MotionEvent(m.component, m.kind, m.joints, target, written, env.transformation,
-                           m.state, m.loc, env.calls, tuple(vias), force)
+                           m.state, m.loc, env.calls, tuple(vias), force,
+                           tuple(written_vias))
 
     def _repeat(self, r: ir.Repeat, env: _Env) -> _Stmts:
         count_expr, count = r.count, None

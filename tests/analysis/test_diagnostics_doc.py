@@ -50,10 +50,7 @@ RUN_TIME_WITHOUT_EXAMPLE = {
     "nesting-too-deep", "planning-failed", "unknown-joint", "collision", "simulator",
     "cannot-write", "missing-target", "void-value", "arity", "internal",
     # Part B run-time codes: examples once the front end checks Part B programs
-    "together-count", "getter-in-together", "follower-moved", "setter-range",
-    "backend-unsupported",
-    # Part B's path motions: examples once the interpreter runs them (issue 11).
-    "path-infeasible", "arc-collinear", "follow-infeasible", "outside-workspace",
+    "getter-in-together", "follower-moved", "backend-unsupported",
 }
 
 
