@@ -82,6 +82,10 @@ def build_parser() -> argparse.ArgumentParser:
                        help="overwrite generated files you edited, and write into DIR even "
                        "if rdsl did not create it (no other file is touched)")
     add_run_arguments(build)
+
+    commands.add_parser("lsp", help="the language server, on stdin/stdout",
+                        description="Serve the Language Server Protocol on stdin/stdout "
+                        "(diagnostics, hover, definitions, completion, ...; docs/editors.md).")
     return parser
 
 
@@ -258,7 +262,13 @@ def run_build(args: argparse.Namespace) -> int:
     return EXIT_PROGRAM_ERRORS if outcome.failed else EXIT_OK
 
 
-COMMANDS = {"check": run_check, "run": run_run, "build": run_build}
+def run_lsp(args: argparse.Namespace) -> int:
+    from rdsl.lsp.server import main as serve
+
+    return serve()
+
+
+COMMANDS = {"check": run_check, "run": run_run, "build": run_build, "lsp": run_lsp}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -272,7 +282,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     try:
         code = COMMANDS[args.command](args)
-        sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
+        if not sys.stdout.closed:  # (the language server closes it when the client exits)
+            sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
         return code
     except UsageError as exc:
         for line in str(exc).splitlines():

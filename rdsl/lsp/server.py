@@ -1,0 +1,98 @@
+"""The server wiring: protocol messages to the feature modules, and the per-document state.
+
+Every open document is re-checked on open and on every change, and its diagnostics are
+published. Requests answer from the document's latest `Analysis`. Each handler is guarded:
+an unexpected exception in a feature is logged to the client (window/logMessage) and the
+request gets an empty answer, so a bug in one feature never stops the server; malformed
+messages are pygls's concern (it answers them with JSON-RPC errors).
+"""
+
+from __future__ import annotations
+
+import functools
+import traceback
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+from lsprotocol import types
+from pygls.lsp.server import LanguageServer
+from pygls.workspace import TextDocument
+
+from rdsl import __version__
+from rdsl.lsp import settings as settings_
+from rdsl.lsp.diagnostics import publishable
+from rdsl.lsp.documents import Analysis, analyse_document
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+class RdslServer(LanguageServer):
+    """The rdsl language server: pygls's server plus the settings and the analyses."""
+
+    def __init__(self) -> None:
+        super().__init__("rdsl", __version__)
+        self.settings = settings_.Settings()
+        self.analyses: dict[str, Analysis] = {}
+
+    def log(self, message: str, kind: types.MessageType = types.MessageType.Log) -> None:
+        self.window_log_message(types.LogMessageParams(type=kind, message=message))
+
+    def analysis(self, uri: str) -> Analysis | None:
+        """The analysis of the document's current text (re-checked if it is stale)."""
+        document = self.workspace.text_documents.get(uri)
+        found = self.analyses.get(uri)
+        if document is None:
+            return found
+        if found is None or found.text != document.source:
+            found = self.refresh(document)
+        return found
+
+    def refresh(self, document: TextDocument) -> Analysis:
+        """Check the document's text now and remember the result."""
+        previous = self.analyses.get(document.uri)
+        found = analyse_document(document.uri, document.source, document.version,
+                                 self.settings, previous)
+        self.analyses[document.uri] = found
+        if found.robot_problem is not None:
+            self.log(f"rdsl: {document.uri}: " + "; ".join(
+                d.message for d in found.robot_problem.diagnostics), types.MessageType.Error)
+        return found
+
+    def publish(self, document: TextDocument) -> None:
+        found = self.refresh(document)
+        self.text_document_publish_diagnostics(types.PublishDiagnosticsParams(
+            uri=document.uri, version=document.version,
+            diagnostics=publishable(found.diagnostics, document.uri, found.lines,
+                                    document.position_codec)))
+
+
+def guarded(server: RdslServer, default: Any = None) -> Callable[[F], F]:
+    """A handler that logs its exceptions and answers `default` instead of failing."""
+
+    def wrap(handler: F) -> F:
+        @functools.wraps(handler)
+        def run(*args: Any) -> Any:
+            try:
+                return handler(*args)
+            except Exception as exc:  # a feature's bug must not stop the server
+                server.log(f"rdsl: internal error in {handler.__name__}: {exc!r}\n"
+                           + traceback.format_exc(), types.MessageType.Error)
+                return default
+        return run  # type: ignore[return-value]
+
+    return wrap
+
+
+def build_server() -> RdslServer:
+    """A server with every feature registered."""
+    from rdsl.lsp import features
+
+    server = RdslServer()
+    features.register(server, guarded)
+    return server
+
+
+def main() -> int:
+    """`rdsl lsp`: serve on stdin/stdout until the client exits."""
+    build_server().start_io()
+    return 0
