@@ -12,7 +12,10 @@ from typing import TYPE_CHECKING, Any
 
 from lsprotocol import types
 
+from rdsl.lsp import hover as hover_
 from rdsl.lsp import settings as settings_
+from rdsl.lsp.documents import Analysis
+from rdsl.lsp.positions import Cursor, to_cursor, to_range
 
 if TYPE_CHECKING:
     from rdsl.lsp.server import RdslServer
@@ -23,6 +26,7 @@ Guard = Callable[..., Callable[[Any], Any]]
 def register(server: RdslServer, guarded: Guard) -> None:
     """Register the lifecycle, document and feature handlers on `server`."""
     _register_lifecycle(server, guarded)
+    _register_reading(server, guarded)
 
 
 def _republish_all(server: RdslServer) -> None:
@@ -79,3 +83,30 @@ def _register_lifecycle(server: RdslServer, guarded: Guard) -> None:
         server.analyses.pop(params.text_document.uri, None)
         server.text_document_publish_diagnostics(types.PublishDiagnosticsParams(
             uri=params.text_document.uri, diagnostics=[]))
+
+
+def at(server: RdslServer, uri: str,
+       position: types.Position) -> tuple[Analysis, Cursor, Any] | None:
+    """The analysis of a document, the cursor and the document's position codec."""
+    analysis = server.analysis(uri)
+    if analysis is None:
+        return None
+    codec = server.workspace.get_text_document(uri).position_codec
+    return analysis, to_cursor(analysis.lines, position, codec), codec
+
+
+def _register_reading(server: RdslServer, guarded: Guard) -> None:
+    @server.feature(types.TEXT_DOCUMENT_HOVER)
+    @guarded(server)
+    def hover(params: types.HoverParams) -> types.Hover | None:
+        found = at(server, params.text_document.uri, params.position)
+        if found is None:
+            return None
+        analysis, cursor, codec = found
+        shown = hover_.hover(analysis, cursor)
+        if shown is None:
+            return None
+        text, span = shown
+        return types.Hover(
+            contents=types.MarkupContent(kind=types.MarkupKind.Markdown, value=text),
+            range=to_range(span, analysis.lines, codec))

@@ -68,7 +68,7 @@ def contains(span: Span, cursor: Cursor) -> bool:
 
 def _useful(node: Node) -> bool:
     """Empty lists and absent options have spans of zero width, which hold no node."""
-    return not isinstance(node, List | Opt) or bool(node.children)
+    return not isinstance(node, List | Opt) or bool(node.children())
 
 
 def path_at(top: Node, cursor: Cursor) -> list[Node]:
@@ -78,7 +78,7 @@ def path_at(top: Node, cursor: Cursor) -> list[Node]:
     path = [top]
     node = top
     while True:
-        holding = [k for k in node.children
+        holding = [k for k in node.children()
                    if k.span is not None and _useful(k) and contains(k.span, cursor)]
         if not holding:
             return path
