@@ -12,7 +12,10 @@ from typing import TYPE_CHECKING, Any
 
 from lsprotocol import types
 
+from pygls.exceptions import JsonRpcInvalidParams
+
 from rdsl.lsp import hover as hover_
+from rdsl.lsp import navigation, symbols
 from rdsl.lsp import settings as settings_
 from rdsl.lsp.documents import Analysis
 from rdsl.lsp.positions import Cursor, to_cursor, to_range
@@ -27,6 +30,7 @@ def register(server: RdslServer, guarded: Guard) -> None:
     """Register the lifecycle, document and feature handlers on `server`."""
     _register_lifecycle(server, guarded)
     _register_reading(server, guarded)
+    _register_navigation(server, guarded)
 
 
 def _republish_all(server: RdslServer) -> None:
@@ -110,3 +114,97 @@ def _register_reading(server: RdslServer, guarded: Guard) -> None:
         return types.Hover(
             contents=types.MarkupContent(kind=types.MarkupKind.Markdown, value=text),
             range=to_range(span, analysis.lines, codec))
+
+
+_SYMBOL_KINDS = {
+    "function": types.SymbolKind.Function,
+    "variable": types.SymbolKind.Variable,
+    "component": types.SymbolKind.Class,
+    "inheritance": types.SymbolKind.Interface,
+}
+
+
+def _location(found: navigation.Location, uri: str, analysis: Analysis,
+              codec: Any) -> types.Location:
+    if found.uri is not None:  # another file (the SRDF): its line, column 0
+        line = types.Position(line=found.span.line - 1, character=0)
+        return types.Location(uri=found.uri, range=types.Range(start=line, end=line))
+    return types.Location(uri=uri, range=to_range(found.span, analysis.lines, codec))
+
+
+def _document_symbol(o: symbols.Outline, analysis: Analysis, codec: Any) -> types.DocumentSymbol:
+    return types.DocumentSymbol(
+        name=o.name, kind=_SYMBOL_KINDS[o.kind], detail=o.detail or None,
+        range=to_range(o.span, analysis.lines, codec),
+        selection_range=to_range(o.name_span, analysis.lines, codec),
+        children=[_document_symbol(c, analysis, codec) for c in o.children] or None)
+
+
+def _register_navigation(server: RdslServer, guarded: Guard) -> None:
+    @server.feature(types.TEXT_DOCUMENT_DEFINITION)
+    @guarded(server, [])
+    def definition(params: types.DefinitionParams) -> list[types.Location]:
+        found = at(server, params.text_document.uri, params.position)
+        if found is None:
+            return []
+        analysis, cursor, codec = found
+        return [_location(place, params.text_document.uri, analysis, codec)
+                for place in navigation.definition(analysis, cursor)]
+
+    @server.feature(types.TEXT_DOCUMENT_REFERENCES)
+    @guarded(server, [])
+    def references(params: types.ReferenceParams) -> list[types.Location]:
+        found = at(server, params.text_document.uri, params.position)
+        if found is None:
+            return []
+        analysis, cursor, codec = found
+        uri = params.text_document.uri
+        return [types.Location(uri=uri, range=to_range(span, analysis.lines, codec))
+                for span in navigation.references(analysis, cursor,
+                                                  params.context.include_declaration)]
+
+    @server.feature(types.TEXT_DOCUMENT_DOCUMENT_HIGHLIGHT)
+    @guarded(server, [])
+    def highlight(params: types.DocumentHighlightParams) -> list[types.DocumentHighlight]:
+        found = at(server, params.text_document.uri, params.position)
+        if found is None:
+            return []
+        analysis, cursor, codec = found
+        return [types.DocumentHighlight(range=to_range(span, analysis.lines, codec))
+                for span in navigation.references(analysis, cursor, True)]
+
+    @server.feature(types.TEXT_DOCUMENT_DOCUMENT_SYMBOL)
+    @guarded(server, [])
+    def document_symbols(params: types.DocumentSymbolParams) -> list[types.DocumentSymbol]:
+        analysis = server.analysis(params.text_document.uri)
+        if analysis is None:
+            return []
+        codec = server.workspace.get_text_document(params.text_document.uri).position_codec
+        return [_document_symbol(o, analysis, codec) for o in symbols.outline(analysis)]
+
+    @server.feature(types.TEXT_DOCUMENT_PREPARE_RENAME)
+    @guarded(server)
+    def prepare_rename(params: types.PrepareRenameParams) -> types.Range | None:
+        found = at(server, params.text_document.uri, params.position)
+        if found is None:
+            return None
+        analysis, cursor, codec = found
+        try:
+            return to_range(symbols.prepare(analysis, cursor), analysis.lines, codec)
+        except symbols.RenameRefused as exc:
+            raise JsonRpcInvalidParams(str(exc)) from None
+
+    @server.feature(types.TEXT_DOCUMENT_RENAME)
+    @guarded(server)
+    def rename(params: types.RenameParams) -> types.WorkspaceEdit | None:
+        found = at(server, params.text_document.uri, params.position)
+        if found is None:
+            return None
+        analysis, cursor, codec = found
+        try:
+            spans = symbols.rename(analysis, cursor, params.new_name)
+        except symbols.RenameRefused as exc:
+            raise JsonRpcInvalidParams(str(exc)) from None
+        edits = [types.TextEdit(range=to_range(span, analysis.lines, codec),
+                                new_text=params.new_name) for span in spans]
+        return types.WorkspaceEdit(changes={params.text_document.uri: edits})

@@ -15,6 +15,7 @@ from collections.abc import Callable
 from typing import Any, TypeVar
 
 from lsprotocol import types
+from pygls.exceptions import JsonRpcException
 from pygls.lsp.server import LanguageServer
 from pygls.workspace import TextDocument
 
@@ -74,6 +75,8 @@ def guarded(server: RdslServer, default: Any = None) -> Callable[[F], F]:
         def run(*args: Any) -> Any:
             try:
                 return handler(*args)
+            except JsonRpcException:
+                raise  # an answer for the client (an invalid rename), not a failure
             except Exception as exc:  # a feature's bug must not stop the server
                 server.log(f"rdsl: internal error in {handler.__name__}: {exc!r}\n"
                            + traceback.format_exc(), types.MessageType.Error)
