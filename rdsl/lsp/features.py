@@ -14,6 +14,7 @@ from lsprotocol import types
 
 from pygls.exceptions import JsonRpcInvalidParams
 
+from rdsl.lsp import completion as completion_
 from rdsl.lsp import hover as hover_
 from rdsl.lsp import navigation, symbols
 from rdsl.lsp import settings as settings_
@@ -31,6 +32,7 @@ def register(server: RdslServer, guarded: Guard) -> None:
     _register_lifecycle(server, guarded)
     _register_reading(server, guarded)
     _register_navigation(server, guarded)
+    _register_completion(server, guarded)
 
 
 def _republish_all(server: RdslServer) -> None:
@@ -208,3 +210,37 @@ def _register_navigation(server: RdslServer, guarded: Guard) -> None:
         edits = [types.TextEdit(range=to_range(span, analysis.lines, codec),
                                 new_text=params.new_name) for span in spans]
         return types.WorkspaceEdit(changes={params.text_document.uri: edits})
+
+
+_ITEM_KINDS = {
+    "function": types.CompletionItemKind.Function,
+    "variable": types.CompletionItemKind.Variable,
+    "component": types.CompletionItemKind.Class,
+    "keyword": types.CompletionItemKind.Keyword,
+    "snippet": types.CompletionItemKind.Snippet,
+    "field": types.CompletionItemKind.Field,
+}
+
+
+def _completion_item(item: completion_.Item) -> types.CompletionItem:
+    return types.CompletionItem(
+        label=item.label, kind=_ITEM_KINDS[item.kind], detail=item.detail or None,
+        insert_text=item.text or None,
+        insert_text_format=(types.InsertTextFormat.Snippet if item.snippet
+                            else types.InsertTextFormat.PlainText),
+        documentation=(types.MarkupContent(kind=types.MarkupKind.Markdown,
+                                           value=item.documentation)
+                       if item.documentation else None))
+
+
+def _register_completion(server: RdslServer, guarded: Guard) -> None:
+    @server.feature(types.TEXT_DOCUMENT_COMPLETION,
+                    types.CompletionOptions(trigger_characters=["."]))
+    @guarded(server)
+    def completion(params: types.CompletionParams) -> types.CompletionList | None:
+        found = at(server, params.text_document.uri, params.position)
+        if found is None:
+            return None
+        analysis, cursor, _ = found
+        return types.CompletionList(is_incomplete=False, items=[
+            _completion_item(item) for item in completion_.complete(analysis, cursor)])
