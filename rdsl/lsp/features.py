@@ -14,12 +14,14 @@ from lsprotocol import types
 
 from pygls.exceptions import JsonRpcInvalidParams
 
+from rdsl.lsp import actions, formatting, tokens
 from rdsl.lsp import completion as completion_
 from rdsl.lsp import hover as hover_
 from rdsl.lsp import navigation, symbols
 from rdsl.lsp import settings as settings_
 from rdsl.lsp.documents import Analysis
-from rdsl.lsp.positions import Cursor, to_cursor, to_range
+from rdsl.lsp.diagnostics import to_lsp
+from rdsl.lsp.positions import Cursor, to_cursor, to_position, to_range
 
 if TYPE_CHECKING:
     from rdsl.lsp.server import RdslServer
@@ -33,6 +35,7 @@ def register(server: RdslServer, guarded: Guard) -> None:
     _register_reading(server, guarded)
     _register_navigation(server, guarded)
     _register_completion(server, guarded)
+    _register_editing(server, guarded)
 
 
 def _republish_all(server: RdslServer) -> None:
@@ -244,3 +247,73 @@ def _register_completion(server: RdslServer, guarded: Guard) -> None:
         analysis, cursor, _ = found
         return types.CompletionList(is_incomplete=False, items=[
             _completion_item(item) for item in completion_.complete(analysis, cursor)])
+
+
+LEGEND = types.SemanticTokensLegend(token_types=list(tokens.TOKEN_TYPES),
+                                    token_modifiers=list(tokens.TOKEN_MODIFIERS))
+
+
+def encode_tokens(found: list[tokens.Token], lines: list[str], codec: Any) -> list[int]:
+    """The protocol's relative encoding: per token, line delta, start delta (from the
+    previous token on the same line), length, type index, modifier bits."""
+    data: list[int] = []
+    last_line = last_start = 0
+    for span, kind, modifiers in found:
+        start = to_position(lines, span.line, span.col, codec)
+        end = to_position(lines, span.end_line, span.end_col, codec)
+        line_delta = start.line - last_line
+        start_delta = start.character - (last_start if line_delta == 0 else 0)
+        bits = sum(1 << tokens.TOKEN_MODIFIERS.index(m) for m in modifiers)
+        data += [line_delta, start_delta, end.character - start.character,
+                 tokens.TOKEN_TYPES.index(kind), bits]
+        last_line, last_start = start.line, start.character
+    return data
+
+
+def _register_editing(server: RdslServer, guarded: Guard) -> None:
+    @server.feature(types.TEXT_DOCUMENT_SEMANTIC_TOKENS_FULL, LEGEND)
+    @guarded(server)
+    def semantic_tokens(params: types.SemanticTokensParams) -> types.SemanticTokens | None:
+        analysis = server.analysis(params.text_document.uri)
+        if analysis is None:
+            return None
+        codec = server.workspace.get_text_document(params.text_document.uri).position_codec
+        return types.SemanticTokens(
+            data=encode_tokens(tokens.semantic_tokens(analysis), analysis.lines, codec))
+
+    @server.feature(types.TEXT_DOCUMENT_FORMATTING)
+    @guarded(server, [])
+    def format_document(params: types.DocumentFormattingParams) -> list[types.TextEdit]:
+        analysis = server.analysis(params.text_document.uri)
+        if analysis is None:
+            return []
+        new = formatting.formatted(analysis.text, analysis.root, analysis.filename)
+        if new is None:
+            return []
+        lines = analysis.lines
+        codec = server.workspace.get_text_document(params.text_document.uri).position_codec
+        whole = types.Range(start=types.Position(line=0, character=0),
+                            end=to_position(lines, len(lines), len(lines[-1]) + 1, codec))
+        return [types.TextEdit(range=whole, new_text=new)]
+
+    @server.feature(types.TEXT_DOCUMENT_CODE_ACTION, types.CodeActionOptions(
+        code_action_kinds=[types.CodeActionKind.QuickFix]))
+    @guarded(server, [])
+    def code_actions(params: types.CodeActionParams) -> list[types.CodeAction]:
+        uri = params.text_document.uri
+        analysis = server.analysis(uri)
+        if analysis is None:
+            return []
+        codec = server.workspace.get_text_document(uri).position_codec
+        lines = analysis.lines
+        start = to_cursor(lines, params.range.start, codec)
+        end = to_cursor(lines, params.range.end, codec)
+        found = []
+        for fix in actions.quick_fixes(analysis.diagnostics, lines, (start.line, start.col),
+                                       (end.line, end.col)):
+            edit = types.TextEdit(range=to_range(fix.span, lines, codec), new_text=fix.text)
+            found.append(types.CodeAction(
+                title=fix.title, kind=types.CodeActionKind.QuickFix, is_preferred=True,
+                diagnostics=[to_lsp(fix.diagnostic, uri, lines, codec)],
+                edit=types.WorkspaceEdit(changes={uri: [edit]})))
+        return found
