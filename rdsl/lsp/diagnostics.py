@@ -56,6 +56,16 @@ def to_lsp(diagnostic: Diagnostic, uri: str, lines: Sequence[str],
 
 
 def publishable(diagnostics: Sequence[Diagnostic], uri: str, lines: Sequence[str],
-                codec: PositionCodec) -> list[types.Diagnostic]:
-    """All diagnostics of a document, in the order `rdsl check` reports them."""
-    return [to_lsp(d, uri, lines, codec) for d in diagnostics]
+                codec: PositionCodec, limit: int | None = None) -> list[types.Diagnostic]:
+    """The diagnostics of a document, in the order `rdsl check` reports them: the first
+    `limit` of them, and then one more saying how many were left out."""
+    shown = diagnostics if limit is None else diagnostics[:limit]
+    found = [to_lsp(d, uri, lines, codec) for d in shown]
+    left_out = len(diagnostics) - len(shown)
+    if left_out:
+        last = found[-1]
+        found.append(types.Diagnostic(
+            range=last.range, severity=types.DiagnosticSeverity.Information, source=SOURCE,
+            message=f"{left_out:,} more diagnostics are not shown (`rdsl check` lists "
+                    "them all)"))
+    return found

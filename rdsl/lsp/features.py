@@ -101,7 +101,8 @@ def at(server: RdslServer, uri: str,
     if analysis is None:
         return None
     codec = server.workspace.get_text_document(uri).position_codec
-    return analysis, to_cursor(analysis.lines, position, codec), codec
+    cursor = to_cursor(analysis.lines, position, codec)
+    return None if cursor is None else (analysis, cursor, codec)
 
 
 def _register_reading(server: RdslServer, guarded: Guard) -> None:
@@ -308,6 +309,8 @@ def _register_editing(server: RdslServer, guarded: Guard) -> None:
         lines = analysis.lines
         start = to_cursor(lines, params.range.start, codec)
         end = to_cursor(lines, params.range.end, codec)
+        if start is None or end is None:
+            return []
         found = []
         for fix in actions.quick_fixes(analysis.diagnostics, lines, (start.line, start.col),
                                        (end.line, end.col)):

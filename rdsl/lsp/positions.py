@@ -34,13 +34,15 @@ class Cursor:
     col: int
 
 
-def to_cursor(lines: Sequence[str], position: types.Position, codec: PositionCodec) -> Cursor:
-    """The cursor of a client position; a position past the end is clamped into the text."""
-    if not lines:
-        return Cursor(1, 1)
-    line = min(max(position.line, 0), len(lines) - 1)
-    clamped = types.Position(line=line, character=max(position.character, 0))
-    server = codec.position_from_client_units(lines, clamped)
+def to_cursor(lines: Sequence[str], position: types.Position,
+              codec: PositionCodec) -> Cursor | None:
+    """The cursor of a client position, or None for a position outside the text (past the
+    last line, or past the end of its line)."""
+    if not 0 <= position.line < len(lines) or position.character < 0:
+        return None
+    if position.character > codec.client_num_units(lines[position.line]):
+        return None
+    server = codec.position_from_client_units(lines, position)
     return Cursor(server.line + 1, server.character + 1)
 
 

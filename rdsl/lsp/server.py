@@ -26,6 +26,10 @@ from rdsl.lsp.documents import Analysis, analyse_document
 
 F = TypeVar("F", bound=Callable[..., Any])
 
+MAX_PUBLISHED = 1000
+"""At most this many diagnostics are published per document (a binary file opened by
+mistake has hundreds of thousands); the last one published says how many more there are."""
+
 
 class RdslServer(LanguageServer):
     """The rdsl language server: pygls's server plus the settings and the analyses."""
@@ -64,7 +68,7 @@ class RdslServer(LanguageServer):
         self.text_document_publish_diagnostics(types.PublishDiagnosticsParams(
             uri=document.uri, version=document.version,
             diagnostics=publishable(found.diagnostics, document.uri, found.lines,
-                                    document.position_codec)))
+                                    document.position_codec, MAX_PUBLISHED)))
 
 
 def guarded(server: RdslServer, default: Any = None) -> Callable[[F], F]:
