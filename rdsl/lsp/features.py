@@ -11,16 +11,14 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from lsprotocol import types
-
 from pygls.exceptions import JsonRpcInvalidParams
 
-from rdsl.lsp import actions, formatting, tokens
+from rdsl.lsp import actions, formatting, navigation, symbols, tokens
 from rdsl.lsp import completion as completion_
 from rdsl.lsp import hover as hover_
-from rdsl.lsp import navigation, symbols
 from rdsl.lsp import settings as settings_
-from rdsl.lsp.documents import Analysis
 from rdsl.lsp.diagnostics import to_lsp
+from rdsl.lsp.documents import Analysis
 from rdsl.lsp.positions import Cursor, to_cursor, to_position, to_range
 
 if TYPE_CHECKING:

@@ -86,4 +86,5 @@ async def test_variables_in_scope_components_keywords_snippets(
 async def test_no_completion_in_a_comment_or_out_of_range(client: LanguageClient) -> None:
     items = await complete(client, find(ARMS, "point"))
     assert items == {}
-    assert await complete(client, pos(9999, 3)) is not None
+    assert await client.text_document_completion_async(
+        types.CompletionParams(text_document=doc(URI), position=pos(9999, 3))) is None
