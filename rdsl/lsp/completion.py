@@ -79,8 +79,10 @@ def _on_component(root: Compilation, name: str, lines: Sequence[str]) -> list[It
 
 
 def _region_end(stmts: Sequence[Stmt], index: int, last_line: int) -> int:
-    return stmts[index + 1].span.line - 1 \
-        if index + 1 < len(stmts) and stmts[index + 1].span is not None else last_line
+    """The last line of statement `index`'s region: before the next statement, or the
+    region's end."""
+    following = stmts[index + 1].span if index + 1 < len(stmts) else None
+    return following.line - 1 if following is not None else last_line
 
 
 def _scan(stmts: Sequence[Stmt], cursor: Cursor, indent: int, end_line: int,

@@ -99,9 +99,11 @@ class RenameRefused(ValueError):
 
 def _renamable(analysis: Analysis, cursor: Cursor) -> tuple[Variable | Function, Span]:
     found = symbol_at(analysis, cursor)
-    if found is None or not isinstance(found[0], Variable | Function):
+    if found is None:
         raise RenameRefused("only variables and functions can be renamed")
     symbol, span = found
+    if not isinstance(symbol, Variable | Function):
+        raise RenameRefused("only variables and functions can be renamed")
     if isinstance(symbol, Function):
         if not symbol.declarations:
             raise RenameRefused(f"'{symbol.name}' does not resolve to a declaration")

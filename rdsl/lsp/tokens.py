@@ -58,9 +58,9 @@ def _tokens_of(node: object, analysis: Analysis) -> Iterator[Token]:
     elif isinstance(node, Call):
         span = name_span(node, lines)
         if span is not None:
-            found = lookup_.resolve(node)
+            called = lookup_.resolve(node)
             yield span, "function", (("defaultLibrary",)
-                                     if isinstance(found, PredefinedFunc) else ())
+                                     if isinstance(called, PredefinedFunc) else ())
     elif isinstance(node, FuncDecl):
         span = name_span(node, lines)
         if span is not None:

@@ -59,7 +59,7 @@ void Arm.reach(CVector at)
   // the approach
   CVector above = at + [0, 0, 0.10,
                         0, 0, 0]
-  Arm.moveTo(above)   
+  Arm.moveTo(above)\t
   repeat (2)
         Arm.moveTo(at)
 left_arm.reach([0.4, 0.2, 0.1, 180, 0, 90])
