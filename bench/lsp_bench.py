@@ -1,0 +1,131 @@
+"""Editor-server benchmark: time to publish diagnostics after a one-line edit (issue 14).
+
+It generates a clean program of `--lines` lines (default 5,000) with `check_bench.generate`,
+starts `rdsl lsp` as a real client would (a subprocess on stdio, pygls's client), opens the
+program, then `--repeat` times changes one number on one line in the middle (an incremental
+`didChange`) and times from sending the change to receiving its `publishDiagnostics`. In the
+same run it times a full `rdsl.api.check_source` of the same text in this process. It prints
+both medians and their ratio; the goal is a ratio of at most 0.25 (exit status 1 otherwise).
+
+The server re-checks the whole document on every change today (incremental re-analysis is
+not yet built), so the ratio is about 1 plus the protocol's overhead: the figure is the
+baseline for that work.
+
+Run: `python bench/lsp_bench.py [--lines 5000] [--repeat 5] [--seed 1]`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import re
+import statistics
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+from lsprotocol import types
+from pygls.lsp.client import LanguageClient
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from check_bench import generate  # noqa: E402
+
+from rdsl.api import check_source, resolve_robot  # noqa: E402
+
+GOAL = 0.25
+URI = "file:///bench/generated.rdsl"
+NUMBER = re.compile(r"\b\d+\.\d+\b")
+
+
+def edit_line(lines: list[str]) -> int:
+    """The index of a line near the middle with a decimal number to change."""
+    middle = len(lines) // 2
+    for index in list(range(middle, len(lines))) + list(range(middle)):
+        if NUMBER.search(lines[index]) and not lines[index].lstrip().startswith("//"):
+            return index
+    raise ValueError("the generated program has no decimal number")
+
+
+async def time_edits(text: str, repeat: int) -> tuple[float, list[float]]:
+    """(seconds to the first diagnostics after opening, seconds per one-line edit)."""
+    client = LanguageClient("lsp-bench", "1")
+    published: asyncio.Queue[types.PublishDiagnosticsParams] = asyncio.Queue()
+
+    @client.feature(types.TEXT_DOCUMENT_PUBLISH_DIAGNOSTICS)
+    def _diagnostics(params: types.PublishDiagnosticsParams) -> None:
+        published.put_nowait(params)
+
+    @client.feature(types.WINDOW_LOG_MESSAGE)
+    def _log(params: types.LogMessageParams) -> None:
+        return None
+
+    await client.start_io(sys.executable, "-m", "rdsl", "lsp")
+    await client.initialize_async(types.InitializeParams(capabilities=types.ClientCapabilities()))
+    client.initialized(types.InitializedParams())
+    start = time.perf_counter()
+    client.text_document_did_open(types.DidOpenTextDocumentParams(
+        text_document=types.TextDocumentItem(uri=URI, language_id="rdsl", version=1, text=text)))
+    first = await published.get()
+    opened = time.perf_counter() - start
+    if first.diagnostics:
+        raise SystemExit(f"the generated program has diagnostics: {first.diagnostics[:3]}")
+    lines = text.split("\n")
+    index = edit_line(lines)
+    timings = []
+    for version in range(2, repeat + 2):
+        match = NUMBER.search(lines[index])
+        assert match is not None
+        new = f"{float(match.group()) + 0.001:.3f}"
+        change = types.TextDocumentContentChangePartial(
+            range=types.Range(start=types.Position(line=index, character=match.start()),
+                              end=types.Position(line=index, character=match.end())),
+            text=new)
+        lines[index] = lines[index][:match.start()] + new + lines[index][match.end():]
+        start = time.perf_counter()
+        client.text_document_did_change(types.DidChangeTextDocumentParams(
+            text_document=types.VersionedTextDocumentIdentifier(uri=URI, version=version),
+            content_changes=[change]))
+        while (await published.get()).version != version:
+            pass
+        timings.append(time.perf_counter() - start)
+    await client.shutdown_async(None)
+    client.exit(None)
+    await client.stop()
+    return opened, timings
+
+
+def time_check(text: str, repeat: int) -> list[float]:
+    model = resolve_robot("yumi")
+    timings = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        result = check_source(text, model, "generated.rdsl")
+        timings.append(time.perf_counter() - start)
+        assert not result.diagnostics
+    return timings
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--lines", type=int, default=5000)
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--seed", type=int, default=1)
+    args = parser.parse_args(argv)
+    text = generate(args.lines, args.seed)
+    opened, edits = asyncio.run(time_edits(text, args.repeat))
+    full = statistics.median(time_check(text, args.repeat))
+    edit = statistics.median(edits)
+    ratio = edit / full
+    print(f"program: {args.lines} lines, {len(text):,} characters")
+    print(f"open to first diagnostics: {opened:.3f} s")
+    print(f"one-line edit to diagnostics (median of {args.repeat}): {edit:.3f} s")
+    print(f"full rdsl check of the same text (median of {args.repeat}): {full:.3f} s")
+    met = ratio <= GOAL
+    print(f"ratio edit/check: {ratio:.2f} (goal: at most {GOAL}): "
+          f"{'met' if met else 'not met'}")
+    return 0 if met else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
