@@ -96,7 +96,7 @@ def _scan(stmts: Sequence[Stmt], cursor: Cursor, indent: int, end_line: int,
                                                                             cursor.col):
             found[stmt.name] = stmt
         region_end = _region_end(stmts, index, end_line)
-        if not (span.line <= cursor.line <= region_end) or indent < span.col:
+        if not (span.line <= cursor.line <= region_end) or indent <= span.col:
             continue
         for kid in stmt.children():
             if isinstance(kid, Block) and kid.span is not None \
@@ -110,7 +110,9 @@ def variables_in_scope(root: Compilation, lines: Sequence[str],
                        cursor: Cursor) -> dict[str, VarDecl | Param]:
     """The variables visible at the cursor, innermost last (a local shadows a global)."""
     line = lines[cursor.line - 1] if 1 <= cursor.line <= len(lines) else ""
-    indent = len(line) - len(line.lstrip(" \t")) + 1  # the column the line's text starts at
+    prefix = line[: max(cursor.col - 1, 0)]
+    # the column the statement being written starts at: the cursor's on a line of blanks
+    indent = cursor.col if not prefix.strip() else len(line) - len(line.lstrip(" \t")) + 1
     found: dict[str, VarDecl | Param] = {}
     _scan(list(root.program.stmt_list), cursor, indent, len(lines), found)
     return found

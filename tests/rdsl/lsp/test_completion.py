@@ -88,3 +88,16 @@ async def test_no_completion_in_a_comment_or_out_of_range(client: LanguageClient
     assert items == {}
     assert await client.text_document_completion_async(
         types.CompletionParams(text_document=doc(URI), position=pos(9999, 3))) is None
+
+
+@pytest.mark.asyncio(loop_scope="module")
+async def test_variables_on_an_empty_indented_line_at_the_end_of_a_body(
+        client: LanguageClient) -> None:
+    text = ARMS.replace("    Arm.moveTo(at)\n", "    Arm.moveTo(at)\n    \n")
+    uri = "file:///tmp/complete-empty.rdsl"
+    await open_text(client, uri, text)
+    line = text.split("\n").index("    ")
+    items = await complete(client, pos(line, 4), uri)
+    assert labels(items, types.CompletionItemKind.Variable) == {"at", "above", "table"}
+    items = await complete(client, pos(line, 0), uri)  # not indented: the top level
+    assert labels(items, types.CompletionItemKind.Variable) == {"table"}

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import asyncio
+
 import pytest
 import pytest_lsp
 from lsprotocol import types
@@ -59,3 +61,17 @@ async def test_bad_settings_are_diagnostics_and_the_server_goes_on(
     assert list(await change_text(fresh, "file:///tmp/s3.rdsl", PANDA_TEXT)) == []
 
 
+
+
+@pytest.mark.asyncio
+async def test_settings_pulled_with_workspace_configuration(fresh: LanguageClient) -> None:
+    fresh.set_configuration({"robot": "panda"}, section="rdsl")
+    await fresh.initialize_session(params())
+    uri = "file:///tmp/s4.rdsl"
+    found = await open_text(fresh, uri, PANDA_TEXT)
+    for _ in range(200):  # the answer may come after the first check, which then repeats
+        if not found:
+            break
+        await asyncio.sleep(0.05)
+        found = fresh.diagnostics.get(uri, found)
+    assert list(found) == []
