@@ -42,6 +42,15 @@ def _republish_all(server: RdslServer) -> None:
 
 
 def _register_lifecycle(server: RdslServer, guarded: Guard) -> None:
+    from rdsl.lsp.server import UNREADABLE
+
+    @server.feature(UNREADABLE)
+    def unreadable(params: Any) -> None:
+        method = (params.get("method") if isinstance(params, dict)
+                  else getattr(params, "method", None)) or "the request"
+        raise JsonRpcInvalidParams(f"the parameters of {method} do not have the types of the "
+                                   "protocol")
+
     @server.feature(types.INITIALIZE)
     @guarded(server)
     def initialize(params: types.InitializeParams) -> None:

@@ -15,8 +15,10 @@ from collections.abc import Callable
 from typing import Any, TypeVar
 
 from lsprotocol import types
-from pygls.exceptions import JsonRpcException
+from pygls.exceptions import JsonRpcException, JsonRpcInternalError, JsonRpcInvalidParams
 from pygls.lsp.server import LanguageServer
+from pygls.protocol import LanguageServerProtocol
+from pygls.protocol.json_rpc import JsonRPCRequestMessage
 from pygls.workspace import TextDocument
 
 from rdsl import __version__
@@ -31,11 +33,32 @@ MAX_PUBLISHED = 1000
 mistake has hundreds of thousands); the last one published says how many more there are."""
 
 
+UNREADABLE = "rdsl/unreadableRequest"
+"""The method a request is given when its parameters cannot be read (see `RdslProtocol`)."""
+
+
+class RdslProtocol(LanguageServerProtocol):
+    """pygls's protocol, except that a request whose parameters do not have the protocol's
+    types still gets an answer: pygls would drop it (it fails while reading the message, so
+    it has no id to answer) and leave the client waiting forever. Such a request becomes one
+    of the method `UNREADABLE`, whose handler answers with an "invalid params" error."""
+
+    def structure_message(self, data: dict[str, Any]) -> Any:
+        try:
+            return super().structure_message(data)
+        except (JsonRpcInvalidParams, JsonRpcInternalError):
+            if isinstance(data, dict) and isinstance(data.get("id"), int | str) \
+                    and isinstance(data.get("method"), str):
+                return JsonRPCRequestMessage(id=data["id"], method=UNREADABLE, jsonrpc="2.0",
+                                             params={"method": data["method"]})
+            raise
+
+
 class RdslServer(LanguageServer):
     """The rdsl language server: pygls's server plus the settings and the analyses."""
 
     def __init__(self) -> None:
-        super().__init__("rdsl", __version__)
+        super().__init__("rdsl", __version__, protocol_cls=RdslProtocol)
         self.settings = settings_.Settings()
         self.analyses: dict[str, Analysis] = {}
 

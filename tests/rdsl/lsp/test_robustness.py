@@ -64,6 +64,16 @@ async def test_documents_never_opened(client: LanguageClient) -> None:
 
 
 @pytest.mark.asyncio(loop_scope="module")
+async def test_wrongly_typed_parameters_do_not_stop_the_server(client: LanguageClient) -> None:
+    # pygls's client refuses to send such a request, so it goes out as raw JSON (its error
+    # answer is checked on the wire, below)
+    client.protocol._send_data({"jsonrpc": "2.0", "id": "bad-hover",
+                                "method": "textDocument/hover",
+                                "params": {"textDocument": {"uri": 42}, "position": "here"}})
+    await still_alive(client)
+
+
+@pytest.mark.asyncio(loop_scope="module")
 async def test_an_unknown_method_gets_an_error_answer(client: LanguageClient) -> None:
     with pytest.raises(JsonRpcException, match="rdsl/noSuchMethod"):
         await client.protocol.send_request_async("rdsl/noSuchMethod", {"x": 1})
@@ -95,8 +105,7 @@ def _message(body: bytes) -> bytes:
 def test_garbage_on_the_wire_does_not_stop_the_server() -> None:
     initialize = json.dumps({"jsonrpc": "2.0", "id": 1, "method": "initialize",
                              "params": {"capabilities": {}, "processId": None}}).encode()
-    # wrongly typed parameters: pygls cannot read the request (so it has no id to answer;
-    # it shows an error message instead), and goes on with the next message
+    # wrongly typed parameters: an "invalid params" error answer, then the next message
     bad_hover = json.dumps({"jsonrpc": "2.0", "id": 3, "method": "textDocument/hover",
                             "params": {"textDocument": {"uri": 42}, "position": "here"}})
     hover = json.dumps({"jsonrpc": "2.0", "id": 4, "method": "textDocument/hover",
@@ -123,6 +132,8 @@ def test_garbage_on_the_wire_does_not_stop_the_server() -> None:
               for part in answers.split("Content-Length: ")[1:]]
     by_id = {b["id"]: b for b in bodies if "id" in b}
     assert "hoverProvider" in by_id[1]["result"]["capabilities"]
+    assert by_id[3]["error"]["code"] == -32602
+    assert "textDocument/hover" in by_id[3]["error"]["message"]
     assert by_id[4]["result"] is None  # a document never opened, a position out of range
     assert by_id[2]["result"] is None  # shutdown
     assert done.returncode == 0
