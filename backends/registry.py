@@ -43,6 +43,12 @@ class BuildOptions:
     executor: str = "moveit"  # "moveit" | "trace" (cpp back end)
     force: bool = False  # write into a directory that rdsl did not create
     run: RunOptions = RunOptions()  # for a back end that runs the program to build (pybullet)
+    moveit_config: Path | None = None  # cpp, executor moveit: the MoveIt config package to fit
+
+
+class BuildRefused(Exception):
+    """The build's input does not fit (a MoveIt configuration without the program's
+    groups): the message names both sides of every mismatch; a usage error (exit 2)."""
 
 
 class BuildUnsupported(Exception):

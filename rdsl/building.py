@@ -13,7 +13,13 @@ import attrs
 
 from rdsl.ast_spec.source import Diagnostic
 from rdsl.backends.errors import RunError
-from rdsl.backends.registry import BuildOptions, BuildUnsupported, RunOptions, get_backend
+from rdsl.backends.registry import (
+    BuildOptions,
+    BuildRefused,
+    BuildUnsupported,
+    RunOptions,
+    get_backend,
+)
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 
@@ -32,7 +38,7 @@ class BuildOutcome:
 
 def build_file(path: Path, model: RobotModel, backend: str, out_dir: Path,
                options: RunOptions, *, executor: str = "moveit",
-               force: bool = False) -> BuildOutcome:
+               force: bool = False, moveit_config: Path | None = None) -> BuildOutcome:
     """Check, lower and build `path` into `out_dir` with `backend` ("cpp" or "pybullet")."""
     result, program = compile_program(path, model)
     if program is None:
@@ -44,10 +50,11 @@ def build_file(path: Path, model: RobotModel, backend: str, out_dir: Path,
         raise BuildError(f"unknown back end {backend!r}") from None
     try:
         ran = chosen.build(program, model, out_dir,
-                           BuildOptions(executor=executor, force=force, run=options))
+                           BuildOptions(executor=executor, force=force, run=options,
+                                        moveit_config=moveit_config))
         if ran is not None:
             diagnostics.extend(ran.warnings)
-    except BuildUnsupported as err:
+    except (BuildUnsupported, BuildRefused) as err:
         raise BuildError(str(err)) from None
     except RunError as err:
         diagnostics.append(err.diagnostic)

@@ -96,6 +96,10 @@ def build_parser() -> argparse.ArgumentParser:
                        "generated (a directory rdsl did not create is refused unless --force)")
     build.add_argument("--executor", choices=("moveit", "trace"),
                        help="cpp: execute with MoveIt (default) or print a trace, no ROS")
+    build.add_argument("--moveit-config", type=Path, metavar="DIR",
+                       help="cpp, executor moveit: the MoveIt configuration package to run on "
+                       "(its SRDF groups, links and controllers; the build fails where the "
+                       "program does not fit it)")
     build.add_argument("--force", action="store_true",
                        help="overwrite generated files you edited, and write into DIR even "
                        "if rdsl did not create it (no other file is touched)")
@@ -169,6 +173,7 @@ def given_options(args: argparse.Namespace) -> Given:
                  on_collision=args.on_collision, start_state=args.start_state,
                  executor=getattr(args, "executor", None), trace=getattr(args, "trace", None),
                  timeline=getattr(args, "timeline", None), output=getattr(args, "output", None),
+                 moveit_config=getattr(args, "moveit_config", None),
                  view=args.view, record_size=args.record_size)
 
 
@@ -265,7 +270,8 @@ def run_build(args: argparse.Namespace) -> int:
         if problem is not None:
             raise InputError([problem])
         outcome = build_file(args.file, model, args.backend, args.output, run_options(args),
-                             executor=args.executor or "moveit", force=args.force)
+                             executor=args.executor or "moveit", force=args.force,
+                             moveit_config=args.moveit_config)
     except InputError as exc:
         report(exc.diagnostics, input_sources(exc.diagnostics), "text")
         return EXIT_USAGE

@@ -37,6 +37,7 @@ class Given:
     output: Path | None = None
     view: str | None = None
     record_size: str | None = None  # as written: WIDTHxHEIGHT
+    moveit_config: Path | None = None
 
 
 def option_problems(given: Given) -> list[str]:
@@ -83,6 +84,11 @@ def _ignored(given: Given) -> Iterator[str]:
                    f"pictures (rdsl build --backend pybullet uses it for final.png)")
     if given.executor is not None and given.backend != "cpp":
         yield f"--executor has no effect with {where}: it chooses the C++ package's executor"
+    if given.moveit_config is not None and (given.backend != "cpp"
+                                            or given.executor == "trace"):
+        yield (f"--moveit-config has no effect with {where}"
+               f"{' --executor trace' if given.executor == 'trace' else ''}: only the "
+               f"MoveIt executor of the C++ back end runs on a MoveIt configuration")
 
 
 SIZE_RANGE = (16, 4096)

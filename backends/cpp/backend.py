@@ -68,7 +68,8 @@ class CppBackend:
     def build(self, program: Program, model: RobotModel, out_dir: Path,
               options: BuildOptions) -> RunResult | None:
         """Write the ROS 2 package (`options.executor`: "moveit" or "trace")."""
-        build_cpp(program, model, out_dir, executor=options.executor, force=options.force)
+        build_cpp(program, model, out_dir, executor=options.executor, force=options.force,
+                  moveit_config=options.moveit_config)
         return None
 
     def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:

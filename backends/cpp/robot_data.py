@@ -24,6 +24,7 @@ import math
 import attrs
 
 from rdsl.backends.cpp.literals import cpp_double, cpp_string
+from rdsl.backends.cpp.moveit_config import FOLLOW_JOINT_TRAJECTORY, MoveItTarget
 from rdsl.backends.planning.cartesian import tcp_path_joints
 from rdsl.backends.planning.planner import joint_specs
 from rdsl.ir import program as ir
@@ -34,11 +35,13 @@ from rdsl.robots.model import RobotModel
 
 @attrs.frozen
 class Controller:
-    """A joint trajectory controller: its name, its action and the joints it drives."""
+    """A controller: its name, its action, the joints it drives and the action's kind
+    (`follow_joint_trajectory`, or `gripper_command` for a GripperActionController)."""
 
     name: str
     action: str
     joints: tuple[str, ...]
+    kind: str = FOLLOW_JOINT_TRAJECTORY
 
 
 def component_joints(program: ir.Program) -> dict[str, tuple[str, ...]]:
@@ -76,6 +79,14 @@ def controllers_for(model: RobotModel, joints: dict[str, tuple[str, ...]]) -> li
                                      f"{component}_controller/follow_joint_trajectory", rest))
             covered.update(rest)
     return result
+
+
+def program_controllers(model: RobotModel, program: ir.Program,
+                        target: MoveItTarget | None) -> list[Controller]:
+    """The controllers of the MoveIt configuration, else the default ones."""
+    if target is None:
+        return controllers_for(model, component_joints(program))
+    return [Controller(c.name, c.action, c.joints, c.kind) for c in target.controllers]
 
 
 def _strings(values: tuple[str, ...] | list[str]) -> str:
@@ -126,8 +137,8 @@ def chain_source(model: RobotModel, chain: KinematicChain) -> list[str]:
     return out
 
 
-def description_source(program: ir.Program, model: RobotModel,
-                       has_forever_repeat: bool) -> list[str]:
+def description_source(program: ir.Program, model: RobotModel, has_forever_repeat: bool,
+                       target: MoveItTarget | None = None) -> list[str]:
     """A C++ function `robot_description()` returning the program's RobotDescription."""
     joints = component_joints(program)
     out = ["/// The robot this program was generated for (from its URDF and SRDF).",
@@ -142,6 +153,19 @@ def description_source(program: ir.Program, model: RobotModel,
     for name, group in model.groups.items():
         if group.tcp_link:
             out.append(f"  robot.tcp_links[{cpp_string(name)}] = {cpp_string(group.tcp_link)};")
+    if target is not None:
+        out.append(f"  // MoveIt configuration {target.package}: groups, TCP links, controllers")
+        for component, t in target.components.items():
+            out.append(f"  robot.planning_groups[{cpp_string(component)}] = "
+                       f"{cpp_string(t.group)};")
+            for state in t.joint_value_states:
+                out.append(f"  robot.joint_value_states[{cpp_string(component)}].insert("
+                           f"{cpp_string(state)});")
+            if t.tcp_link is not None:
+                out.append(f"  robot.moveit_tcp_links[{cpp_string(component)}] = "
+                           f"{cpp_string(t.tcp_link)};")
+                out.append(f"  robot.tcp_offsets[{cpp_string(component)}] = "
+                           f"{_doubles(t.tcp_offset)};")
     moved = moved_components(program)
     for name in model.chain_groups():
         if name in moved:
@@ -159,9 +183,9 @@ def description_source(program: ir.Program, model: RobotModel,
         pairs = ", ".join(f"{{{cpp_string(j)}, {cpp_double(v)}}}"
                           for j, v in model.start_configuration(state).items())
         out.append(f"  robot.start_states[{cpp_string(state)}] = {{{pairs}}};")
-    for c in controllers_for(model, joints):
+    for c in program_controllers(model, program, target):
         out.append(f"  robot.controllers.push_back(rdsl_rt::ControllerSpec{{{cpp_string(c.name)}, "
-                   f"{cpp_string(c.action)}, {_strings(c.joints)}}});")
+                   f"{cpp_string(c.action)}, {_strings(c.joints)}, {cpp_string(c.kind)}}});")
     out.append(f"  robot.has_forever_repeat = {'true' if has_forever_repeat else 'false'};")
     out += ["  return robot;", "}", ""]
     return out
@@ -174,12 +198,17 @@ def _yaml(text: str) -> str:
     return json.dumps(text)
 
 
-def controllers_yaml(model: RobotModel, program: ir.Program, node: str) -> str:
+def controllers_yaml(model: RobotModel, program: ir.Program, node: str,
+                     target: MoveItTarget | None = None) -> str:
     """`config/controllers.yaml`: ROS parameters of the program's node, one block per
-    controller (its FollowJointTrajectory action and joints). Edit names to match your setup."""
-    controllers = controllers_for(model, component_joints(program))
+    controller (its action, the action's kind and joints). Edit names to match your setup."""
+    controllers = program_controllers(model, program, target)
+    source = f"the MoveIt configuration {target.package}" if target else "the default names"
     lines = [
-        "# The FollowJointTrajectory controllers the rdsl program executes its motions on.",
+        f"# The controllers the rdsl program executes its motions on (from {source}).",
+        "# kind follow_joint_trajectory: control_msgs/action/FollowJointTrajectory;",
+        "# kind gripper_command: control_msgs/action/GripperCommand (a GripperActionController,",
+        "# sent the trajectory's last position).",
         "# Each component's trajectory is sent to the controllers that drive its joints, so",
         "# components move at the same time (one move_group executes one trajectory at a time:",
         "# moveit#3637, moveit2#3037). Edit the action names and joints to match your",
@@ -191,5 +220,6 @@ def controllers_yaml(model: RobotModel, program: ir.Program, node: str) -> str:
     for c in controllers:
         lines += [f"    {_yaml(c.name)}:",
                   f"      action: {_yaml(c.action)}",
+                  f"      kind: {_yaml(c.kind)}",
                   "      joints: [" + ", ".join(_yaml(j) for j in c.joints) + "]"]
     return "\n".join(lines) + "\n"

@@ -5,9 +5,11 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 from rdsl.backends.cpp import build_cpp
+from rdsl.backends.cpp.package import eigen_cmake_dir
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
 from tests.backends.cpp.harness import assert_same_run, run_cpp, run_python
@@ -21,7 +23,14 @@ def test_plain_cmake_build_runs_and_prints_the_trace(yumi: RobotModel, tmp_path:
     assert program is not None
     out = tmp_path / "tour"
     build_cpp(program, yumi, out, executor="trace")
-    for command in (["cmake", "-S", str(out), "-B", str(out / "build")],
+    cmake_lists = (out / "CMakeLists.txt").read_text()
+    assert "HINTS" not in cmake_lists and str(tmp_path) not in cmake_lists
+    # as documented: -DEigen3_DIR="$(python -m rdsl.backends.cpp.eigen)"
+    eigen_dir = eigen_cmake_dir()
+    printed = subprocess.run([sys.executable, "-m", "rdsl.backends.cpp.eigen"], capture_output=True,
+                             text=True, timeout=60).stdout.strip()
+    assert eigen_dir is not None and printed == str(eigen_dir)
+    for command in (["cmake", "-S", str(out), "-B", str(out / "build"), f"-DEigen3_DIR={printed}"],
                     ["cmake", "--build", str(out / "build")]):
         result = subprocess.run(command, capture_output=True, text=True, timeout=600)
         assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]

@@ -1,9 +1,11 @@
-"""The MoveIt package of every example: its files, and a real g++ `-fsyntax-only` check of
-its C++ against the declaration-only ROS 2 Jazzy / MoveIt 2 headers in
+"""The MoveIt package of every example (YuMi and Panda; the Panda also mapped onto the upstream
+demo configuration with --moveit-config): its files, and a real g++ `-Wall -Wextra -Werror
+-fsyntax-only` check of its C++ against the declaration-only ROS 2 Jazzy / MoveIt 2 headers in
 tests/backends/cpp/fixtures/ros2_api."""
 
 from __future__ import annotations
 
+import re
 import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -17,7 +19,12 @@ from tests.backends.cpp.harness import CXXFLAGS, eigen
 from tests.backends.cpp.test_cpp_examples import EXAMPLES, robot_of
 from tests.robot_models import model
 
-ROS_API = Path(__file__).resolve().parent / "fixtures" / "ros2_api"
+FIXTURES = Path(__file__).resolve().parent / "fixtures"
+ROS_API = FIXTURES / "ros2_api"
+PANDA_CONFIG = FIXTURES / "moveit_resources_panda_moveit_config"
+CASES = [(p, None) for p in EXAMPLES] + [(p, PANDA_CONFIG) for p in EXAMPLES
+                                         if robot_of(p) == "panda"]
+ABSOLUTE = re.compile(r"(?<![\w.])/(?:root|home|tmp|usr|work|opt)/")
 
 
 def syntax_check(package: Path, source: Path) -> subprocess.CompletedProcess[str]:
@@ -32,14 +39,17 @@ def checked_mains() -> set[str]:
     return set()
 
 
-@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
-def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path,
+@pytest.mark.parametrize(("path", "config"), CASES,
+                         ids=lambda c: c.stem if isinstance(c, Path) and c.suffix else
+                         ("upstream-config" if c else "own-config"))
+def test_moveit_package_compiles_against_the_ros2_api(path: Path, config: Path | None,
+                                                     tmp_path: Path,
                                                      checked_mains: set[str]) -> None:
     robot = model(robot_of(path))
     _, program = compile_program(path, robot)
     assert program is not None
     package = tmp_path / "pkg"
-    build_cpp(program, robot, package)  # executor "moveit" is the default
+    build_cpp(program, robot, package, moveit_config=config)  # executor "moveit": the default
     sources = sorted((package / "src").glob("*.cpp"))
     assert [p.name for p in sources] == sorted([f"{path.stem}.cpp", "main.cpp"])
     main = package / "src" / "main.cpp"
@@ -57,7 +67,16 @@ def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path
     assert manifest.findtext("export/build_type") == "ament_cmake"
     assert set(ROS_DEPENDENCIES) <= {d.text for d in manifest.findall("depend")}
     cmake = (package / "CMakeLists.txt").read_text()
-    assert "ament_package()" in cmake and "find_package(Eigen3 3.3 REQUIRED NO_MODULE" in cmake
+    assert "ament_package()" in cmake and "find_package(Eigen3 3.3 REQUIRED NO_MODULE)" in cmake
+    assert "install(DIRECTORY config launch DESTINATION share/${PROJECT_NAME})" in cmake
+    launch = (package / "launch" / "rdsl.launch.py").read_text()
+    compile(launch, "rdsl.launch.py", "exec")
+    for needed in ("moveit.robot_description,", "moveit.robot_description_semantic",
+                   "moveit.robot_description_kinematics", "moveit.joint_limits", "controllers"):
+        assert needed in launch
+    for generated in package.rglob("*"):  # can be moved (the C++ names the rdsl source)
+        if generated.is_file() and generated.suffix in (".txt", ".py", ".yaml", ".xml"):
+            assert not ABSOLUTE.search(generated.read_text()), generated
     assert '#include "rdsl_runtime/moveit_executor.hpp"' in main.read_text()
     config = (package / "config" / "controllers.yaml").read_text()
     for component, joints in program.component_joints.items():
@@ -68,7 +87,7 @@ def test_moveit_package_compiles_against_the_ros2_api(path: Path, tmp_path: Path
 def test_the_fixture_rejects_a_wrong_signature(tmp_path: Path) -> None:
     """The fixture headers are strict enough to catch a wrong call (a sanity check)."""
     wrong = tmp_path / "wrong.cpp"
-    wrong.write_text("#include <moveit/move_group_interface/move_group_interface.h>\n"
+    wrong.write_text("#include <moveit/move_group_interface/move_group_interface.hpp>\n"
                      "void f(moveit::planning_interface::MoveGroupInterface& g) {\n"
                      "  g.setNamedTarget(42);\n}\n")
     result = subprocess.run(["g++", "-std=c++17", "-fsyntax-only", "-I", str(ROS_API),

@@ -11,11 +11,25 @@
 // move at the same time: one move_group executes only one trajectory at a time (moveit#3637,
 // moveit2#3037), so nothing is executed through move_group. A sync is the set of motions
 // later motions wait for: it waits for the results of the motions it covers. The first
-// failure (planning, a rejected or failed goal) stops the program with a diagnostic.
+// failure (planning, a rejected or failed goal, a timeout, an exception of MoveIt or rclcpp)
+// stops the program with a diagnostic and cancels every goal still active; so do Ctrl-C and
+// the end of the program.
+//
+// Two arms: MoveIt's move_group serves planning requests on detached threads that share state
+// without a lock, so plan() is called under one mutex. A motion is planned from the current
+// state with the joints of motions that are planned and not yet finished set to their
+// planned end (is_diff start state), so motions that start together are planned against each
+// other's end states. Motions that start together (the front motions of their components,
+// with the same `after` list: after a sync, or at the start) are sent with one common future
+// header.stamp, once all of them are planned.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <csignal>
+#include <exception>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -33,7 +47,9 @@
 
 #include <control_msgs/action/follow_joint_trajectory.hpp>
 #include <geometry_msgs/msg/pose.hpp>
-#include <moveit/move_group_interface/move_group_interface.h>
+#include <control_msgs/action/gripper_command.hpp>
+#include <moveit/move_group_interface/move_group_interface.hpp>
+#include <moveit_msgs/msg/robot_state.hpp>
 #include <rclcpp/rclcpp.hpp>
 #include <rclcpp_action/rclcpp_action.hpp>
 #include <trajectory_msgs/msg/joint_trajectory.hpp>
@@ -46,6 +62,8 @@ namespace rdsl_rt {
 
 using FollowJointTrajectory = control_msgs::action::FollowJointTrajectory;
 using TrajectoryClient = rclcpp_action::Client<FollowJointTrajectory>;
+using GripperCommand = control_msgs::action::GripperCommand;
+using GripperClient = rclcpp_action::Client<GripperCommand>;
 using moveit::planning_interface::MoveGroupInterface;
 
 /// At most this many motions are queued and not finished; issuing more waits (a `repeat`
@@ -76,11 +94,12 @@ inline std::vector<ControllerSpec> controllers_from_parameters(rclcpp::Node& nod
   for (const auto& c : robot.controllers) defaults.push_back(c.name);
   std::vector<ControllerSpec> result;
   for (const auto& name : strings_parameter(node, "controller_names", defaults)) {
-    ControllerSpec spec{name, name + "/follow_joint_trajectory", {}};
+    ControllerSpec spec{name, name + "/follow_joint_trajectory", {}, "follow_joint_trajectory"};
     for (const auto& c : robot.controllers) {
       if (c.name == name) spec = c;
     }
     spec.action = string_parameter(node, name + ".action", spec.action);
+    spec.kind = string_parameter(node, name + ".kind", spec.kind);
     spec.joints = strings_parameter(node, name + ".joints", spec.joints);
     result.push_back(spec);
   }
@@ -116,9 +135,34 @@ inline trajectory_msgs::msg::JointTrajectory part_of(
   return part;
 }
 
-/// A CVector target (metres, degrees; already transformed) as a geometry_msgs Pose.
-inline geometry_msgs::msg::Pose to_pose(const CVector& target) {
-  const Pose p = cvector_to_pose(target);
+/// Set by SIGINT / SIGTERM (the executor installs no rclcpp signal handler, so the ROS
+/// context stays valid long enough to cancel the active goals).
+inline std::atomic<bool>& interrupted() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+extern "C" inline void rdsl_on_signal(int) { interrupted().store(true); }
+
+/// The program must stop: Ctrl-C, or the ROS context shut down.
+inline bool stopping() { return interrupted().load() || !rclcpp::ok(); }
+
+/// A CVector target (metres, degrees; already transformed) as a geometry_msgs Pose of the link
+/// the MoveIt configuration sets pose targets on: `offset` (x y z roll pitch yaw, rdsl's TCP in
+/// that link's frame; empty: the link is the TCP) is taken off, link = tcp * offset^-1.
+inline geometry_msgs::msg::Pose to_pose(const CVector& target,
+                                        const std::vector<double>& offset = {}) {
+  Pose p = cvector_to_pose(target);
+  if (offset.size() == 6) {
+    const Eigen::Matrix3d r = (Eigen::AngleAxisd(offset[5], Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(offset[4], Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(offset[3], Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    const Eigen::Vector3d t(offset[0], offset[1], offset[2]);
+    const Eigen::Matrix3d rotation = p.rotation * r.transpose();
+    p.position = p.position - rotation * t;
+    p.rotation = rotation;
+  }
   const Eigen::Quaterniond q(p.rotation);
   geometry_msgs::msg::Pose pose;
   pose.position.x = p.position(0);
@@ -136,8 +180,15 @@ class MoveItExecutor : public Executor {
   MoveItExecutor(rclcpp::Node::SharedPtr node, const RobotDescription& robot)
       : node_(std::move(node)), robot_(robot), controllers_(controllers_from_parameters(*node_, robot)) {
     for (const auto& c : controllers_) {
-      clients_[c.name] = rclcpp_action::create_client<FollowJointTrajectory>(node_, c.action);
+      if (c.kind == "gripper_command") {
+        grippers_[c.name] = rclcpp_action::create_client<GripperCommand>(node_, c.action);
+      } else {
+        clients_[c.name] = rclcpp_action::create_client<FollowJointTrajectory>(node_, c.action);
+      }
     }
+    server_timeout_ = double_parameter(*node_, "server_timeout", 10.0);
+    result_margin_ = double_parameter(*node_, "result_timeout_margin", 10.0);
+    start_lead_ = double_parameter(*node_, "start_lead", 0.3);
   }
 
   ~MoveItExecutor() override { close(); }
@@ -150,14 +201,15 @@ class MoveItExecutor : public Executor {
     if (m.cartesian && !all_finite(*m.cartesian)) {
       motion_error(m, "unreachable-pose", "the pose " + pose_list(*m.cartesian) + " is not finite");
     }
+    refuse_uncovered(m);
     const long id = issued_++;
     const Placement placement = schedule_.place_motion(id, m.component, m.joints, 0.0);
     std::unique_lock<std::mutex> lock(mutex_);
     wait(lock, [this] {
-      return failure_ || !rclcpp::ok() || issued_ - 1 - static_cast<long>(done_.size()) < kMaxQueued;
+      return failure_ || stopping() || issued_ - 1 - static_cast<long>(done_.size()) < kMaxQueued;
     });
     if (failure_) throw *failure_;
-    if (!rclcpp::ok()) throw StopRun{};
+    if (stopping()) throw StopRun{};
     queues_[m.component].push_back(Job{id, m, placement.after});
     if (!workers_.count(m.component)) {
       workers_[m.component] = std::thread([this, component = m.component] { work(component); });
@@ -170,7 +222,7 @@ class MoveItExecutor : public Executor {
   }
 
   void iteration(Loc, Int, Int) override {
-    if (!rclcpp::ok()) throw StopRun{};
+    if (stopping()) throw StopRun{};
   }
 
   /// Wait until every queued motion has finished; rethrow the first failure.
@@ -178,22 +230,41 @@ class MoveItExecutor : public Executor {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wait(lock, [this] {
-        return failure_ || !rclcpp::ok() || static_cast<long>(done_.size()) == issued_;
+        return failure_ || stopping() || static_cast<long>(done_.size()) == issued_;
       });
     }
     close();
     if (failure_) throw *failure_;
   }
 
-  /// Start no further motion, let running ones end, and join the workers.
+  /// Start no further motion, cancel the goals still active, and join the workers.
   void close() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       closing_ = true;
     }
     changed_.notify_all();
+    if (failure_ || stopping()) cancel_active();
     for (auto& entry : workers_) {
       if (entry.second.joinable()) entry.second.join();
+    }
+    workers_.clear();
+  }
+
+  /// Cancel every goal that is sent and not finished (a failure, Ctrl-C, the end).
+  void cancel_active() {
+    std::vector<std::function<void()>> cancels;
+    {
+      std::lock_guard<std::mutex> lock(active_mutex_);
+      for (auto& entry : active_) cancels.push_back(entry.second);
+      active_.clear();
+    }
+    for (auto& cancel : cancels) {
+      try {
+        cancel();
+      } catch (const std::exception& err) {
+        std::cerr << "rdsl: cancelling a goal failed: " << err.what() << "\n";
+      }
     }
   }
 
@@ -204,8 +275,40 @@ class MoveItExecutor : public Executor {
     std::vector<long> after;
   };
 
-  /// Wait until `done()` holds, waking at least every 100 ms: Ctrl-C (rclcpp::ok() turning
-  /// false) notifies no condition variable.
+  /// Motions that start together: how many are expected, how many are planned, and the
+  /// common stamp the last one to be planned sets.
+  struct Start {
+    std::set<std::string> expected;
+    std::set<std::string> planned;
+    std::optional<rclcpp::Time> stamp;
+  };
+
+  static double double_parameter(rclcpp::Node& node, const std::string& name, double fallback) {
+    if (!node.has_parameter(name)) node.declare_parameter(name, rclcpp::ParameterValue(fallback));
+    double value = fallback;
+    node.get_parameter(name, value);
+    return value;
+  }
+
+  /// A motion whose joints no controller drives would be planned and never executed.
+  void refuse_uncovered(const MotionEvent& m) const {
+    std::vector<std::string> missing;
+    for (const auto& joint : m.joints) {
+      bool found = false;
+      for (const auto& c : controllers_) {
+        for (const auto& j : c.joints) found = found || j == joint;
+      }
+      if (!found) missing.push_back(joint);
+    }
+    if (missing.empty()) return;
+    std::string names;
+    for (const auto& j : missing) names += (names.empty() ? "" : ", ") + j;
+    motion_error(m, "planning-failed",
+                 "no controller drives " + names + " (config/controllers.yaml: controller_names)");
+  }
+
+  /// Wait until `done()` holds, waking at least every 100 ms: Ctrl-C notifies no condition
+  /// variable.
   template <typename Predicate>
   void wait(std::unique_lock<std::mutex>& lock, Predicate done) {
     while (!done()) changed_.wait_for(lock, std::chrono::milliseconds(100));
@@ -218,129 +321,354 @@ class MoveItExecutor : public Executor {
     return true;
   }
 
+  static std::string start_key(const Job& job) {
+    std::vector<long> after = job.after;
+    std::sort(after.begin(), after.end());
+    std::string key;
+    for (long id : after) key += std::to_string(id) + ",";
+    return key;
+  }
+
+  void fail_with(const RunError& err) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!failure_) failure_ = err;
+    }
+    changed_.notify_all();
+    cancel_active();
+  }
+
   void work(const std::string& component) {
     for (;;) {
       Job job{};
+      std::string key;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wait(lock, [&] {
           auto& queue = queues_[component];
-          return failure_ || !rclcpp::ok() || (closing_ && queue.empty()) ||
+          return failure_ || stopping() || (closing_ && queue.empty()) ||
                  (!queue.empty() && ready(queue.front()));
         });
         auto& queue = queues_[component];
-        if (failure_ || !rclcpp::ok() || queue.empty()) return;
+        if (failure_ || stopping() || queue.empty()) return;
         job = queue.front();
         queue.pop_front();
+        key = start_key(job);
+        auto found = starts_.find(key);
+        if (found == starts_.end() || found->second.expected.count(component) == 0) {
+          Start start;  // this motion and the ready front motions with the same `after` list
+          start.expected.insert(component);
+          for (const auto& [other, q] : queues_) {
+            if (other != component && !q.empty() && ready(q.front()) && start_key(q.front()) == key) {
+              start.expected.insert(other);
+            }
+          }
+          starts_[key] = start;
+        }
       }
       try {
-        execute(job.motion);
+        execute(job, key);
+      } catch (const StopRun&) {  // Ctrl-C or another worker's failure: nothing more to start
       } catch (const RunError& err) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (!failure_) failure_ = err;
+        fail_with(err);
+      } catch (const std::exception& err) {  // MoveIt or rclcpp threw (a group it lacks, ...)
+        fail_with(RunError(job.motion.loc, "planning-failed",
+                           job.motion.describe() + ": " + err.what()));
       }
       {
         std::lock_guard<std::mutex> lock(mutex_);
         done_.insert(job.id);
+        for (const auto& joint : job.motion.joints) planned_end_.erase(joint);
       }
       changed_.notify_all();
     }
   }
 
-  MoveGroupInterface& group(const std::string& component) {
+  MoveGroupInterface& group(const MotionEvent& m) {
     std::lock_guard<std::mutex> lock(groups_mutex_);
-    auto found = groups_.find(component);
+    auto found = groups_.find(m.component);
     if (found == groups_.end()) {
-      found = groups_.emplace(component, std::make_unique<MoveGroupInterface>(node_, component)).first;
+      // throws std::runtime_error for a group the SRDF lacks (caught by the worker)
+      auto made = std::make_unique<MoveGroupInterface>(
+          node_, robot_.planning_group(m.component), std::shared_ptr<tf2_ros::Buffer>(),
+          rclcpp::Duration::from_seconds(server_timeout_));
+      found = groups_.emplace(m.component, std::move(made)).first;
     }
     return *found->second;
   }
 
-  /// Plan one motion from the current state and execute it on its controllers.
-  void execute(const MotionEvent& m) {
-    MoveGroupInterface& planner = group(m.component);
-    planner.setStartStateToCurrentState();
-    bool accepted = false;
-    if (m.joint_target) {
-      const std::vector<double> si = jvector_to_si(robot_, m, *m.joint_target);
-      std::map<std::string, double> target;
-      for (std::size_t i = 0; i < m.joints.size(); ++i) target[m.joints[i]] = si[i];
-      accepted = planner.setJointValueTarget(target);
-    } else if (m.cartesian) {
-      auto tcp = robot_.tcp_links.find(m.component);
-      if (tcp == robot_.tcp_links.end()) {
-        motion_error(m, "planning-failed", m.component + " has no tool centre point");
-      }
-      planner.setPoseReferenceFrame(robot_.base_link);
-      accepted = planner.setPoseTarget(to_pose(*m.cartesian), tcp->second);
-    } else {
-      accepted = planner.setNamedTarget(m.state);
+  /// The start state: the current one, with the joints of planned, unfinished motions of other
+  /// components at their planned end (is_diff: every other joint from the current state).
+  moveit_msgs::msg::RobotState start_state(const MotionEvent& m) {
+    moveit_msgs::msg::RobotState state;
+    state.is_diff = true;
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [joint, value] : planned_end_) {
+      if (std::find(m.joints.begin(), m.joints.end(), joint) != m.joints.end()) continue;
+      state.joint_state.name.push_back(joint);
+      state.joint_state.position.push_back(value);
     }
-    if (!accepted) motion_error(m, "planning-failed", "MoveIt refused the target");
-    MoveGroupInterface::Plan plan;
-    const moveit::core::MoveItErrorCode code = planner.plan(plan);
-    if (!code) {
-      motion_error(m, "planning-failed",
-                   "MoveIt found no plan (error code " + std::to_string(code.val) + ")");
-    }
-    run_trajectory(m, plan.trajectory.joint_trajectory);
+    return state;
   }
 
-  /// Send each controller its part of the trajectory at once; wait for all their results.
-  void run_trajectory(const MotionEvent& m, const trajectory_msgs::msg::JointTrajectory& whole) {
-    std::vector<std::pair<std::string, std::shared_future<TrajectoryClient::GoalHandle::SharedPtr>>> sent;
+  /// Plan one motion (under the planning mutex) and execute it on its controllers.
+  void execute(const Job& job, const std::string& key) {
+    const MotionEvent& m = job.motion;
+    MoveGroupInterface& planner = group(m);
+    MoveGroupInterface::Plan plan;
+    {
+      std::lock_guard<std::mutex> planning(plan_mutex_);  // move_group is not thread-safe
+      if (stopping()) throw StopRun{};
+      const moveit_msgs::msg::RobotState start = start_state(m);
+      if (start.joint_state.name.empty()) {
+        planner.setStartStateToCurrentState();
+      } else {
+        planner.setStartState(start);
+      }
+      bool accepted = false;
+      if (m.joint_target) {
+        const std::vector<double> si = jvector_to_si(robot_, m, *m.joint_target);
+        std::map<std::string, double> target;
+        for (std::size_t i = 0; i < m.joints.size(); ++i) target[m.joints[i]] = si[i];
+        accepted = planner.setJointValueTarget(target);
+      } else if (m.cartesian) {
+        auto tcp = robot_.tcp_links.find(m.component);
+        auto mapped = robot_.moveit_tcp_links.find(m.component);
+        if (tcp == robot_.tcp_links.end() && mapped == robot_.moveit_tcp_links.end()) {
+          motion_error(m, "planning-failed", m.component + " has no tool centre point");
+        }
+        const std::string link = mapped != robot_.moveit_tcp_links.end() ? mapped->second : tcp->second;
+        auto offset = robot_.tcp_offsets.find(m.component);
+        planner.setPoseReferenceFrame(robot_.base_link);
+        accepted = planner.setPoseTarget(
+            to_pose(*m.cartesian, offset == robot_.tcp_offsets.end() ? std::vector<double>{} : offset->second),
+            link);
+      } else if (robot_.joint_value_states.count(m.component) &&
+                 robot_.joint_value_states.at(m.component).count(m.state)) {
+        // the configuration's group lacks this state: rdsl's SRDF values as a joint target
+        accepted = planner.setJointValueTarget(robot_.states.at(m.component).at(m.state));
+      } else {
+        accepted = planner.setNamedTarget(m.state);
+      }
+      if (!accepted) motion_error(m, "planning-failed", "MoveIt refused the target");
+      const moveit::core::MoveItErrorCode code = planner.plan(plan);
+      if (!code) {
+        motion_error(m, "planning-failed",
+                     "MoveIt found no plan (error code " + std::to_string(code.val) + ")");
+      }
+      const auto& trajectory = plan.trajectory.joint_trajectory;
+      if (!trajectory.points.empty()) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const auto& last = trajectory.points.back();
+        for (std::size_t i = 0; i < trajectory.joint_names.size() && i < last.positions.size(); ++i) {
+          planned_end_[trajectory.joint_names[i]] = last.positions[i];
+        }
+      }
+    }
+    const rclcpp::Time stamp = common_start(m.component, key);
+    run_trajectory(m, plan.trajectory.joint_trajectory, stamp);
+  }
+
+  /// The stamp shared by the motions that start together: set when the last of them is
+  /// planned (now + start_lead); each waits for it (or for a failure, or Ctrl-C).
+  rclcpp::Time common_start(const std::string& component, const std::string& key) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    Start& start = starts_[key];
+    start.planned.insert(component);
+    if (!start.stamp && start.planned.size() >= start.expected.size()) {
+      start.stamp = node_->now() + rclcpp::Duration::from_seconds(start_lead_);
+      changed_.notify_all();
+    }
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration<double>(result_margin_);
+    wait(lock, [&] {
+      return failure_ || stopping() || starts_[key].stamp.has_value() ||
+             std::chrono::steady_clock::now() > deadline;
+    });
+    if (failure_) throw *failure_;
+    if (stopping()) throw StopRun{};
+    Start& now = starts_[key];
+    if (!now.stamp) now.stamp = node_->now() + rclcpp::Duration::from_seconds(start_lead_);
+    return *now.stamp;
+  }
+
+  /// Wait for `future` in 100 ms slices until `seconds`, Ctrl-C or another worker's failure.
+  template <typename Future>
+  bool wait_for(const Future& future, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (future.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
+      if (stopping() || has_failed() || std::chrono::steady_clock::now() > deadline) return false;
+    }
+    return true;
+  }
+
+  bool has_failed() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return failure_.has_value();
+  }
+
+  [[noreturn]] void stop_or_fail(const MotionEvent& m, const std::string& why) {
+    if (stopping()) throw StopRun{};
+    if (has_failed()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      throw *failure_;
+    }
+    motion_error(m, "planning-failed", why);
+  }
+
+  template <typename ActionT>
+  void remember(long goal, std::shared_ptr<rclcpp_action::Client<ActionT>> client,
+                typename rclcpp_action::ClientGoalHandle<ActionT>::SharedPtr handle) {
+    std::lock_guard<std::mutex> lock(active_mutex_);
+    active_[goal] = [client, handle] { client->async_cancel_goal(handle); };
+  }
+
+  void forget(long goal) {
+    std::lock_guard<std::mutex> lock(active_mutex_);
+    active_.erase(goal);
+  }
+
+  /// Send each controller its part of the trajectory, starting at `stamp`; wait for all their
+  /// results (at most the trajectory's duration + result_timeout_margin).
+  void run_trajectory(const MotionEvent& m, const trajectory_msgs::msg::JointTrajectory& whole,
+                      const rclcpp::Time& stamp) {
+    double duration = 0.0;
+    if (!whole.points.empty()) {
+      const auto& t = whole.points.back().time_from_start;
+      duration = static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec);
+    }
+    std::vector<std::string> uncovered = whole.joint_names;
+    struct Sent {
+      std::string name;
+      long goal;
+      std::function<bool(double)> wait_result;  // true: the controller completed the motion
+    };
+    std::vector<Sent> sent;
     for (const auto& c : controllers_) {
-      const auto part = part_of(whole, c.joints);
+      auto part = part_of(whole, c.joints);
       if (part.joint_names.empty() || part.points.empty()) continue;
-      auto client = clients_.at(c.name);
-      if (!client->wait_for_action_server(std::chrono::seconds(10))) {
-        motion_error(m, "planning-failed", "the controller action '" + c.action + "' is not available");
+      for (const auto& j : part.joint_names) {
+        uncovered.erase(std::remove(uncovered.begin(), uncovered.end(), j), uncovered.end());
       }
-      FollowJointTrajectory::Goal goal;
-      goal.trajectory = part;
-      sent.emplace_back(c.name, client->async_send_goal(goal));
-    }
-    std::vector<std::pair<std::string, std::shared_future<TrajectoryClient::WrappedResult>>> results;
-    for (auto& [name, future] : sent) {
-      if (future.wait_for(std::chrono::seconds(10)) != std::future_status::ready || !future.get()) {
-        motion_error(m, "planning-failed", "the controller '" + name + "' rejected the trajectory");
-      }
-      results.emplace_back(name, clients_.at(name)->async_get_result(future.get()));
-    }
-    for (auto& [name, future] : results) {
-      future.wait();
-      const TrajectoryClient::WrappedResult result = future.get();
-      if (result.code != rclcpp_action::ResultCode::SUCCEEDED || !result.result ||
-          result.result->error_code != FollowJointTrajectory::Result::SUCCESSFUL) {
-        const std::string why = result.result ? result.result->error_string : std::string("no result");
-        motion_error(m, "planning-failed", "the controller '" + name + "' did not complete the motion: " + why);
+      part.header.stamp = stamp;
+      const long goal = next_goal_++;
+      if (c.kind == "gripper_command") {
+        sent.push_back(Sent{c.name, goal, send_gripper(m, c, part, stamp, goal)});
+      } else {
+        sent.push_back(Sent{c.name, goal, send_trajectory(m, c, part, goal)});
       }
     }
+    if (!uncovered.empty()) {
+      std::string names;
+      for (const auto& j : uncovered) names += (names.empty() ? "" : ", ") + j;
+      motion_error(m, "planning-failed", "no controller drives " + names);
+    }
+    const double until = duration + start_lead_ + result_margin_;
+    for (auto& s : sent) {
+      const bool ok = s.wait_result(until);
+      forget(s.goal);
+      if (!ok) stop_or_fail(m, "the controller '" + s.name + "' did not complete the motion");
+    }
+  }
+
+  std::function<bool(double)> send_trajectory(const MotionEvent& m, const ControllerSpec& c,
+                                              const trajectory_msgs::msg::JointTrajectory& part,
+                                              long goal_id) {
+    auto client = clients_.at(c.name);
+    if (!client->wait_for_action_server(std::chrono::duration<double>(server_timeout_))) {
+      stop_or_fail(m, "the controller action '" + c.action + "' is not available");
+    }
+    FollowJointTrajectory::Goal goal;
+    goal.trajectory = part;
+    auto accepted = client->async_send_goal(goal);
+    if (!wait_for(accepted, server_timeout_) || !accepted.get()) {
+      stop_or_fail(m, "the controller '" + c.name + "' rejected the trajectory");
+    }
+    auto handle = accepted.get();
+    remember<FollowJointTrajectory>(goal_id, client, handle);
+    auto result = client->async_get_result(handle);
+    return [this, result, c](double seconds) {
+      if (!wait_for(result, seconds)) return false;
+      const TrajectoryClient::WrappedResult r = result.get();
+      if (r.code != rclcpp_action::ResultCode::SUCCEEDED || !r.result ||
+          r.result->error_code != FollowJointTrajectory::Result::SUCCESSFUL) {
+        std::cerr << "rdsl: " << c.name << ": "
+                  << (r.result ? r.result->error_string : std::string("no result")) << "\n";
+        return false;
+      }
+      return true;
+    };
+  }
+
+  /// A GripperActionController takes one position: the trajectory's last, sent at `stamp`.
+  std::function<bool(double)> send_gripper(const MotionEvent& m, const ControllerSpec& c,
+                                           const trajectory_msgs::msg::JointTrajectory& part,
+                                           const rclcpp::Time& stamp, long goal_id) {
+    auto client = grippers_.at(c.name);
+    if (!client->wait_for_action_server(std::chrono::duration<double>(server_timeout_))) {
+      stop_or_fail(m, "the gripper action '" + c.action + "' is not available");
+    }
+    while (node_->now() < stamp) {
+      if (stopping() || has_failed()) stop_or_fail(m, "stopped");
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    GripperCommand::Goal goal;
+    goal.command.position = part.points.back().positions.empty() ? 0.0 : part.points.back().positions[0];
+    goal.command.max_effort = double_parameter(*node_, c.name + ".max_effort", 0.0);
+    auto accepted = client->async_send_goal(goal);
+    if (!wait_for(accepted, server_timeout_) || !accepted.get()) {
+      stop_or_fail(m, "the gripper controller '" + c.name + "' rejected the goal");
+    }
+    auto handle = accepted.get();
+    remember<GripperCommand>(goal_id, client, handle);
+    auto result = client->async_get_result(handle);
+    return [this, result](double seconds) {
+      if (!wait_for(result, seconds)) return false;
+      const GripperClient::WrappedResult r = result.get();
+      // a gripper that closes on an object stalls short of its goal: that is a success
+      return r.code == rclcpp_action::ResultCode::SUCCEEDED && r.result &&
+             (r.result->reached_goal || r.result->stalled);
+    };
   }
 
   rclcpp::Node::SharedPtr node_;
   const RobotDescription& robot_;
   std::vector<ControllerSpec> controllers_;
   std::map<std::string, TrajectoryClient::SharedPtr> clients_;
+  std::map<std::string, GripperClient::SharedPtr> grippers_;
+  double server_timeout_ = 10.0;
+  double result_margin_ = 10.0;
+  double start_lead_ = 0.3;
   std::mutex groups_mutex_;
   std::map<std::string, std::unique_ptr<MoveGroupInterface>> groups_;
+  std::mutex plan_mutex_;  // one plan() at a time
 
   ScheduleState schedule_;  // the program thread only
   long issued_ = 0;
+
+  std::mutex active_mutex_;  // guards active_ and next_goal_
+  std::map<long, std::function<void()>> active_;
+  std::atomic<long> next_goal_{0};
 
   std::mutex mutex_;  // guards everything below
   std::condition_variable changed_;
   std::map<std::string, std::deque<Job>> queues_;
   std::set<long> done_;
+  std::map<std::string, double> planned_end_;  // joints of planned, unfinished motions
+  std::map<std::string, Start> starts_;
   std::optional<RunError> failure_;
   bool closing_ = false;
   std::map<std::string, std::thread> workers_;
 };
 
-/// The `main` of a MoveIt-executor program: `ros2 run PKG rdsl_program --ros-args ...`.
+/// The `main` of a MoveIt-executor program: `ros2 launch PKG rdsl.launch.py`.
 inline int moveit_main(int argc, char** argv, const RobotDescription& robot,
                        const std::function<void(Runtime&)>& program) {
-  rclcpp::init(argc, argv);
+  // rclcpp's own handler would shut the context down at once, and the goals could no longer be
+  // cancelled: Ctrl-C sets a flag, the executor cancels, then rclcpp is shut down.
+  rclcpp::init(argc, argv, rclcpp::InitOptions(), rclcpp::SignalHandlerOptions::None);
+  std::signal(SIGINT, rdsl_on_signal);
+  std::signal(SIGTERM, rdsl_on_signal);
   rclcpp::NodeOptions options;
   options.automatically_declare_parameters_from_overrides(true);
   auto node = std::make_shared<rclcpp::Node>("rdsl_program", options);
@@ -362,6 +690,15 @@ inline int moveit_main(int argc, char** argv, const RobotDescription& robot,
                 << ": error: " << err.what() << " [" << err.code() << "]\n";
       status = 1;
       executor.close();
+    } catch (const std::exception& err) {  // rclcpp or MoveIt threw on the program thread
+      std::cerr << robot.file << ":1:1: error: " << err.what() << " [planning-failed]\n";
+      status = 1;
+      executor.close();
+    }
+    if (interrupted().load()) {
+      executor.cancel_active();
+      std::cerr << "rdsl: interrupted; the active goals were cancelled\n";
+      if (status == 0) status = 130;
     }
     for (const Warning& w : runtime.warnings()) {
       std::cerr << robot.file << ":" << w.loc.line << ":" << w.loc.col << ": warning: " << w.message

@@ -31,11 +31,14 @@ struct JointSpec {
   double upper;
 };
 
-/// A FollowJointTrajectory controller (MoveIt executor; overridable by ROS parameters).
+/// A controller (MoveIt executor; overridable by ROS parameters). `kind` is the action it
+/// takes: "follow_joint_trajectory" (a JointTrajectoryController) or "gripper_command" (a
+/// GripperActionController, control_msgs/action/GripperCommand).
 struct ControllerSpec {
   std::string name;
   std::string action;
   std::vector<std::string> joints;
+  std::string kind = "follow_joint_trajectory";
 };
 
 /// The robot model the program was generated for (from its URDF and SRDF).
@@ -52,7 +55,19 @@ struct RobotDescription {
   std::map<std::string, double> start_joints;  // the default start state, SI
   std::map<std::string, std::map<std::string, double>> start_states;  // --start-state NAME
   std::vector<ControllerSpec> controllers;
+  // --moveit-config: the configuration's planning group of each component, the link its pose
+  // targets are set on and rdsl's TCP in that link's frame (x y z roll pitch yaw).
+  std::map<std::string, std::string> planning_groups;
+  std::map<std::string, std::string> moveit_tcp_links;
+  std::map<std::string, std::vector<double>> tcp_offsets;
+  std::map<std::string, std::set<std::string>> joint_value_states;  // states the config lacks
   bool has_forever_repeat = false;
+
+  /// The MoveIt planning group of `component` (its own name unless mapped).
+  const std::string& planning_group(const std::string& component) const {
+    auto found = planning_groups.find(component);
+    return found == planning_groups.end() ? component : found->second;
+  }
 
   const std::vector<std::string>& joints_of(const std::string& component) const {
     static const std::vector<std::string> none;
