@@ -565,9 +565,11 @@ class MoveItExecutor : public Executor {
     }
     const double until = duration + start_lead_ + result_margin_;
     for (auto& s : sent) {
-      const bool ok = s.wait_result(until);
+      if (!s.wait_result(until)) {
+        cancel_active();  // this motion's goals and every other component's
+        stop_or_fail(m, "the controller '" + s.name + "' did not complete the motion");
+      }
       forget(s.goal);
-      if (!ok) stop_or_fail(m, "the controller '" + s.name + "' did not complete the motion");
     }
   }
 

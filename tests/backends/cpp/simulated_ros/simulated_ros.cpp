@@ -1,0 +1,295 @@
+// A test double of ROS 2 and MoveIt for running the generated MoveIt executor here, where
+// neither can be installed: definitions of the declaration-only fixture API
+// (tests/backends/cpp/fixtures/ros2_api) that behave as upstream does in the cases the tests
+// need, steered by environment variables:
+//   RDSL_SIM_LOG            file the double appends events to ("plan-begin G", "goal C STAMP",
+//                           "cancel C", "max-concurrent-plans N")
+//   RDSL_SIM_MISSING_GROUP  MoveGroupInterface throws std::runtime_error for this group, as
+//                           upstream's constructor does for a group the SRDF lacks
+//   RDSL_SIM_HANG           this controller accepts goals and never returns a result
+//   RDSL_SIM_<parameter>    a double or comma-separated string-array ROS parameter of the node
+//                           (RDSL_SIM_result_timeout_margin=0.5, RDSL_SIM_controller_names=a,b)
+// Nothing of it is shipped: it only lets the tests run the executor's own logic (threads,
+// waits, timeouts, cancelling, the planning mutex, the common start stamp).
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "control_msgs/action/follow_joint_trajectory.hpp"
+#include "control_msgs/action/gripper_command.hpp"
+#include "moveit/move_group_interface/move_group_interface.hpp"
+#include "rclcpp/rclcpp.hpp"
+#include "rclcpp_action/rclcpp_action.hpp"
+
+namespace {
+std::mutex log_mutex;
+void log(const std::string& line) {
+  const char* path = std::getenv("RDSL_SIM_LOG");
+  if (!path) return;
+  std::lock_guard<std::mutex> lock(log_mutex);
+  std::ofstream(path, std::ios::app) << line << "\n";
+}
+std::string env(const std::string& name) {
+  const char* v = std::getenv(name.c_str());
+  return v ? v : "";
+}
+std::atomic<bool> context_ok{false};
+std::atomic<int> planning{0};
+std::atomic<int> max_planning{0};
+int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+rcl_action_client_options_t rcl_action_client_get_default_options(void) { return {0}; }
+
+namespace rclcpp {
+InitOptions::InitOptions() {}
+void init(int, char const* const*, const InitOptions&, SignalHandlerOptions) { context_ok = true; }
+bool ok(Context::SharedPtr) { return context_ok.load(); }
+bool shutdown(Context::SharedPtr, const std::string&) {
+  context_ok = false;
+  log("max-concurrent-plans " + std::to_string(max_planning.load()));
+  return true;
+}
+Duration::Duration(int32_t seconds, uint32_t nanoseconds) : ns_(int64_t(seconds) * 1000000000 + nanoseconds) {}
+Duration Duration::from_seconds(double seconds) {
+  Duration d(0, 0);
+  d.ns_ = static_cast<int64_t>(seconds * 1e9);
+  return d;
+}
+double Duration::seconds() const { return ns_ * 1e-9; }
+Time::Time(int32_t seconds, uint32_t nanoseconds) : ns_(int64_t(seconds) * 1000000000 + nanoseconds) {}
+Time::Time(const builtin_interfaces::msg::Time& t) : ns_(int64_t(t.sec) * 1000000000 + t.nanosec) {}
+Time::operator builtin_interfaces::msg::Time() const {
+  builtin_interfaces::msg::Time t;
+  t.sec = static_cast<int32_t>(ns_ / 1000000000);
+  t.nanosec = static_cast<uint32_t>(ns_ % 1000000000);
+  return t;
+}
+Time Time::operator+(const Duration& d) const {
+  Time t(0, 0);
+  t.ns_ = ns_ + static_cast<int64_t>(d.seconds() * 1e9);
+  return t;
+}
+bool Time::operator<(const Time& o) const { return ns_ < o.ns_; }
+double Time::seconds() const { return ns_ * 1e-9; }
+Time Clock::now() const {
+  Time t(0, 0);
+  return t + Duration::from_seconds(now_ns() * 1e-9);
+}
+ParameterValue::ParameterValue() {}
+ParameterValue::ParameterValue(const std::string&) {}
+ParameterValue::ParameterValue(const std::vector<std::string>&) {}
+ParameterValue::ParameterValue(double) {}
+ParameterValue::ParameterValue(bool) {}
+NodeOptions::NodeOptions() {}
+NodeOptions& NodeOptions::automatically_declare_parameters_from_overrides(bool) { return *this; }
+Node::Node(const std::string&, const NodeOptions&) {}
+Node::~Node() {}
+const ParameterValue& Node::declare_parameter(const std::string&, const ParameterValue& v,
+                                              const rcl_interfaces::msg::ParameterDescriptor&, bool) {
+  return v;
+}
+bool Node::has_parameter(const std::string&) const { return false; }
+Time Node::now() const { return Clock().now(); }
+Clock::SharedPtr Node::get_clock() { return std::make_shared<Clock>(); }
+template <>
+bool Node::get_parameter<std::string>(const std::string&, std::string&) const { return false; }
+template <>
+bool Node::get_parameter<std::vector<std::string>>(const std::string& name,
+                                                   std::vector<std::string>& value) const {
+  const std::string v = env("RDSL_SIM_" + name);  // comma-separated
+  if (v.empty()) return false;
+  value.clear();
+  std::size_t from = 0;
+  for (std::size_t comma; (comma = v.find(',', from)) != std::string::npos; from = comma + 1) {
+    value.push_back(v.substr(from, comma - from));
+  }
+  value.push_back(v.substr(from));
+  return true;
+}
+template <>
+bool Node::get_parameter<double>(const std::string& name, double& value) const {
+  const std::string v = env("RDSL_SIM_" + name);
+  if (v.empty()) return false;
+  value = std::stod(v);
+  return true;
+}
+ExecutorOptions::ExecutorOptions() {}
+namespace {
+std::mutex spin_mutex;
+std::condition_variable spin_cv;
+bool cancelled = false;
+}  // namespace
+Executor::Executor(const ExecutorOptions&) {}
+Executor::~Executor() {}
+void Executor::add_node(std::shared_ptr<rclcpp::Node>, bool) {}
+void Executor::cancel() {
+  std::lock_guard<std::mutex> lock(spin_mutex);
+  cancelled = true;
+  spin_cv.notify_all();
+}
+namespace executors {
+MultiThreadedExecutor::MultiThreadedExecutor(const rclcpp::ExecutorOptions& o, size_t, bool,
+                                             std::chrono::nanoseconds)
+    : Executor(o) {}
+void MultiThreadedExecutor::spin() {
+  std::unique_lock<std::mutex> lock(spin_mutex);
+  spin_cv.wait(lock, [] { return cancelled; });
+}
+}  // namespace executors
+}  // namespace rclcpp
+
+namespace rclcpp_action {
+template <typename ActionT>
+ClientGoalHandle<ActionT>::~ClientGoalHandle() {}
+ClientBase::~ClientBase() {}
+template <>
+bool ClientBase::wait_for_action_server<double, std::ratio<1>>(std::chrono::duration<double>) {
+  return true;
+}
+
+template <typename ActionT>
+Client<ActionT>::SendGoalOptions::SendGoalOptions() {}
+
+// The controller a client talks to: its name (the action's first part).
+template <typename ActionT>
+struct Simulated : Client<ActionT> {
+  std::string controller;
+  std::vector<std::shared_ptr<std::promise<typename Client<ActionT>::WrappedResult>>> hanging;
+};
+
+template <typename ActionT>
+std::shared_future<typename ClientGoalHandle<ActionT>::SharedPtr> Client<ActionT>::async_send_goal(
+    const Goal& goal, const SendGoalOptions&) {
+  auto self = static_cast<Simulated<ActionT>*>(this);
+  std::string stamp;
+  if constexpr (std::is_same_v<ActionT, control_msgs::action::FollowJointTrajectory>) {
+    stamp = std::to_string(goal.trajectory.header.stamp.sec) + "." +
+            std::to_string(goal.trajectory.header.stamp.nanosec);
+  } else {
+    stamp = "gripper " + std::to_string(goal.command.position);
+  }
+  log("goal " + self->controller + " " + stamp);
+  std::promise<typename GoalHandle::SharedPtr> p;
+  p.set_value(std::make_shared<GoalHandle>());
+  return p.get_future().share();
+}
+
+template <typename ActionT>
+std::shared_future<typename ClientGoalHandle<ActionT>::WrappedResult> Client<ActionT>::async_get_result(
+    typename GoalHandle::SharedPtr, ResultCallback) {
+  auto self = static_cast<Simulated<ActionT>*>(this);
+  auto promise = std::make_shared<std::promise<WrappedResult>>();
+  if (self->controller == env("RDSL_SIM_HANG")) {
+    self->hanging.push_back(promise);  // never set: the controller does not answer
+    return promise->get_future().share();
+  }
+  WrappedResult r;
+  r.code = ResultCode::SUCCEEDED;
+  r.result = std::make_shared<typename ActionT::Result>();
+  if constexpr (std::is_same_v<ActionT, control_msgs::action::GripperCommand>) r.result->reached_goal = true;
+  promise->set_value(r);
+  return promise->get_future().share();
+}
+
+template <typename ActionT>
+std::shared_future<typename Client<ActionT>::CancelResponse::SharedPtr> Client<ActionT>::async_cancel_goal(
+    typename GoalHandle::SharedPtr, CancelCallback) {
+  log("cancel " + static_cast<Simulated<ActionT>*>(this)->controller);
+  std::promise<typename CancelResponse::SharedPtr> p;
+  p.set_value(std::make_shared<CancelResponse>());
+  return p.get_future().share();
+}
+
+template <>
+typename Client<control_msgs::action::FollowJointTrajectory>::SharedPtr
+create_client<control_msgs::action::FollowJointTrajectory, std::shared_ptr<rclcpp::Node>>(
+    std::shared_ptr<rclcpp::Node>, const std::string& name, rclcpp::CallbackGroup::SharedPtr,
+    const rcl_action_client_options_t&) {
+  auto c = std::make_shared<Simulated<control_msgs::action::FollowJointTrajectory>>();
+  c->controller = name.substr(0, name.find('/'));
+  return c;
+}
+template <>
+typename Client<control_msgs::action::GripperCommand>::SharedPtr
+create_client<control_msgs::action::GripperCommand, std::shared_ptr<rclcpp::Node>>(
+    std::shared_ptr<rclcpp::Node>, const std::string& name, rclcpp::CallbackGroup::SharedPtr,
+    const rcl_action_client_options_t&) {
+  auto c = std::make_shared<Simulated<control_msgs::action::GripperCommand>>();
+  c->controller = name.substr(0, name.find('/'));
+  return c;
+}
+template class Client<control_msgs::action::FollowJointTrajectory>;
+template class Client<control_msgs::action::GripperCommand>;
+template class ClientGoalHandle<control_msgs::action::FollowJointTrajectory>;
+template class ClientGoalHandle<control_msgs::action::GripperCommand>;
+}  // namespace rclcpp_action
+
+namespace moveit::core {
+MoveItErrorCode::MoveItErrorCode(const int code, const std::string& m, const std::string& s)
+    : message(m), source(s) {
+  val = code;
+}
+MoveItErrorCode::operator bool() const { return val == moveit_msgs::msg::MoveItErrorCodes::SUCCESS; }
+}  // namespace moveit::core
+
+namespace moveit::planning_interface {
+namespace {
+std::mutex targets_mutex;
+std::map<const MoveGroupInterface*, std::map<std::string, double>> targets;
+std::map<const MoveGroupInterface*, std::string> names;
+}  // namespace
+MoveGroupInterface::MoveGroupInterface(const rclcpp::Node::SharedPtr&, const std::string& group,
+                                       const std::shared_ptr<tf2_ros::Buffer>&, const rclcpp::Duration&) {
+  if (group == env("RDSL_SIM_MISSING_GROUP")) {
+    throw std::runtime_error("Group '" + group + "' was not found.");  // as upstream
+  }
+  std::lock_guard<std::mutex> lock(targets_mutex);
+  names[this] = group;
+}
+MoveGroupInterface::~MoveGroupInterface() {}
+void MoveGroupInterface::setStartState(const moveit_msgs::msg::RobotState& s) {
+  std::string joints;
+  for (const auto& n : s.joint_state.name) joints += " " + n;
+  log("start-state " + names[this] + joints);
+}
+void MoveGroupInterface::setStartStateToCurrentState() {}
+void MoveGroupInterface::setPoseReferenceFrame(const std::string&) {}
+bool MoveGroupInterface::setJointValueTarget(const std::map<std::string, double>& values) {
+  std::lock_guard<std::mutex> lock(targets_mutex);
+  targets[this] = values;
+  return true;
+}
+bool MoveGroupInterface::setNamedTarget(const std::string&) { return true; }
+bool MoveGroupInterface::setPoseTarget(const geometry_msgs::msg::Pose&, const std::string&) { return true; }
+moveit::core::MoveItErrorCode MoveGroupInterface::plan(Plan& plan) {
+  const int inside = ++planning;
+  int seen = max_planning.load();
+  while (inside > seen && !max_planning.compare_exchange_weak(seen, inside)) {
+  }
+  log("plan-begin " + names[this]);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  std::map<std::string, double> target;
+  {
+    std::lock_guard<std::mutex> lock(targets_mutex);
+    target = targets[this];
+  }
+  auto& t = plan.trajectory.joint_trajectory;
+  for (const auto& [joint, value] : target) t.joint_names.push_back(joint);
+  trajectory_msgs::msg::JointTrajectoryPoint point;
+  for (const auto& [joint, value] : target) point.positions.push_back(value);
+  point.time_from_start.sec = 0;
+  point.time_from_start.nanosec = 50000000;
+  t.points.push_back(point);
+  --planning;
+  return moveit::core::MoveItErrorCode(moveit_msgs::msg::MoveItErrorCodes::SUCCESS);
+}
+}  // namespace moveit::planning_interface
