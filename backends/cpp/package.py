@@ -25,7 +25,13 @@ EXECUTORS = ("moveit", "trace")
 EXECUTABLE = "rdsl_program"
 """The executable and ROS node name: `DIR/build/rdsl_program`, `ros2 run PKG rdsl_program`."""
 ROS_DEPENDENCIES = ("rclcpp", "rclcpp_action", "control_msgs", "trajectory_msgs",
-                    "geometry_msgs", "moveit_ros_planning_interface")
+                    "geometry_msgs", "moveit_msgs", "moveit_ros_planning_interface")
+LAUNCH_DEPENDENCIES = ("launch", "launch_ros", "ament_index_python", "moveit_configs_utils",
+                       "moveit_ros_move_group", "moveit_kinematics", "moveit_planners_ompl",
+                       "moveit_simple_controller_manager", "robot_state_publisher",
+                       "controller_manager", "ros2_control", "joint_state_broadcaster",
+                       "joint_trajectory_controller", "gripper_controllers", "xacro")
+"""What `launch/rdsl.launch.py` runs (exec_depend: rosdep installs them)."""
 
 
 def program_stem(program: ir.Program) -> str:
@@ -127,6 +133,8 @@ def package_xml(package: str, program: ir.Program, executor: str) -> str:
         f"  <buildtool_depend>{build_type}</buildtool_depend>",
         *(f"  <depend>{d}</depend>" for d in depends),
         "  <depend>eigen</depend>",
+        *(f"  <exec_depend>{d}</exec_depend>" for d in
+          (LAUNCH_DEPENDENCIES if executor == "moveit" else ())),
         "",
         "  <export>",
         f"    <build_type>{build_type}</build_type>",
