@@ -3,7 +3,8 @@
 behave as upstream does in the cases below). What is tested is the executor's own logic:
 an exception of MoveIt in a worker is a run-time error, not a terminate; a controller that
 never answers times out and the active goals are cancelled; one plan() at a time; motions
-that start together share one header.stamp and are planned against each other's end states."""
+that start together share one header.stamp and are planned against each other's end states;
+a component's next motion is planned while its previous one executes."""
 
 from __future__ import annotations
 
@@ -57,9 +58,9 @@ def test_two_arms_plan_one_at_a_time_and_start_together(executable: Path, tmp_pa
     assert "max-concurrent-plans 1" in log
     goals = [line.split() for line in log if line.startswith("goal ")]
     arms = [g for g in goals if g[1] in ("left_arm_controller", "right_arm_controller")]
-    assert [g[1] for g in arms].count("left_arm_controller") == 2
+    assert [g[1] for g in arms].count("left_arm_controller") == 3
     first = {g[1]: g[2] for g in arms[:2]}
-    second = {g[1]: g[2] for g in arms[2:]}
+    second = {g[1]: g[2] for g in arms[2:4]}
     # the motions that start together have one stamp, and the second pair a later one
     assert len(first) == 2 and len(set(first.values())) == 1
     assert len(second) == 2 and len(set(second.values())) == 1
@@ -73,7 +74,7 @@ def test_an_exception_of_moveit_is_a_run_time_error(executable: Path, tmp_path: 
     status, stderr, log = run(executable, tmp_path, MISSING_GROUP="right_arm")
     assert status == 1
     assert "terminate" not in stderr
-    assert (f"{PROGRAM}:5:1: error: right_arm.moveTo(<0 -130 30 0 40 0 0>): "
+    assert (f"{PROGRAM}:6:1: error: right_arm.moveTo(<0 -130 30 0 40 0 0>): "
             f"Group 'right_arm' was not found. [planning-failed]") in stderr, stderr
 
 
@@ -92,7 +93,7 @@ def test_a_motion_no_controller_drives_is_refused(executable: Path, tmp_path: Pa
     status, stderr, _ = run(executable, tmp_path,
                             controller_names="left_arm_controller,left_gripper_controller")
     assert status == 1
-    assert (f"{PROGRAM}:5:1: error: right_arm.moveTo(<0 -130 30 0 40 0 0>): no controller "
+    assert (f"{PROGRAM}:6:1: error: right_arm.moveTo(<0 -130 30 0 40 0 0>): no controller "
             f"drives yumi_joint_1_r, yumi_joint_2_r") in stderr, stderr
 
 
@@ -110,3 +111,20 @@ def test_ctrl_c_cancels_the_active_goals(executable: Path, tmp_path: Path) -> No
     assert process.returncode == 130, stderr
     assert "cancel right_arm_controller" in log.read_text().splitlines()
     assert "interrupted; the active goals were cancelled" in stderr
+
+
+def test_the_next_motion_is_planned_while_the_previous_one_runs(executable: Path,
+                                                                tmp_path: Path) -> None:
+    status, stderr, log = run(executable, tmp_path, RESULT_DELAY="0.3")
+    assert status == 0, stderr
+    assert "velocity-scaling left_arm 1.000000" in log  # explicit, not MoveIt's 0.1
+    left = [i for i, line in enumerate(log) if line in ("plan-begin left_arm",
+                                                         "goal left_arm_controller",
+                                                         "result left_arm_controller")
+            or line.startswith("goal left_arm_controller ")]
+    events = [log[i].split()[0] for i in left]
+    # the third motion of the left arm is planned after the second was sent and before its
+    # result came back; it starts from the second's planned end (its own joints included)
+    assert events[-5:] == ["goal", "plan-begin", "result", "goal", "result"], events
+    last_start = [line for line in log if line.startswith("start-state left_arm")][-1]
+    assert "yumi_joint_1_l" in last_start

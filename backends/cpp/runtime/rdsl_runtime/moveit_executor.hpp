@@ -19,9 +19,10 @@
 // without a lock, so plan() is called under one mutex. A motion is planned from the current
 // state with the joints of motions that are planned and not yet finished set to their
 // planned end (is_diff start state), so motions that start together are planned against each
-// other's end states. Motions that start together (the front motions of their components,
-// with the same `after` list: after a sync, or at the start) are sent with one common future
-// header.stamp, once all of them are planned.
+// other's end states. Motions that start together (consecutive issued motions of different
+// components with the same `after` list: after a sync, or at the start) are sent with one
+// common future header.stamp, once all of them are planned. A component's next motion that
+// waits only for its previous one is planned from that one's planned end while it executes.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -189,6 +190,8 @@ class MoveItExecutor : public Executor {
     server_timeout_ = double_parameter(*node_, "server_timeout", 10.0);
     result_margin_ = double_parameter(*node_, "result_timeout_margin", 10.0);
     start_lead_ = double_parameter(*node_, "start_lead", 0.3);
+    velocity_scaling_ = double_parameter(*node_, "velocity_scaling", 1.0);
+    acceleration_scaling_ = double_parameter(*node_, "acceleration_scaling", 1.0);
   }
 
   ~MoveItExecutor() override { close(); }
@@ -204,13 +207,22 @@ class MoveItExecutor : public Executor {
     refuse_uncovered(m);
     const long id = issued_++;
     const Placement placement = schedule_.place_motion(id, m.component, m.joints, 0.0);
+    const std::string key = start_key(placement.after);
     std::unique_lock<std::mutex> lock(mutex_);
+    if (open_group_ < 0 || key != open_key_) {
+      close_open_group();
+      open_group_ = next_group_++;
+      open_key_ = key;
+    }
+    const long group = open_group_;
+    starts_[group].expected.insert(m.component);
+    if (issued_ - 1 - static_cast<long>(done_.size()) >= kMaxQueued) close_open_group();
     wait(lock, [this] {
       return failure_ || stopping() || issued_ - 1 - static_cast<long>(done_.size()) < kMaxQueued;
     });
     if (failure_) throw *failure_;
     if (stopping()) throw StopRun{};
-    queues_[m.component].push_back(Job{id, m, placement.after});
+    queues_[m.component].push_back(Job{id, m, placement.after, group});
     if (!workers_.count(m.component)) {
       workers_[m.component] = std::thread([this, component = m.component] { work(component); });
     }
@@ -229,6 +241,7 @@ class MoveItExecutor : public Executor {
   void finish() {
     {
       std::unique_lock<std::mutex> lock(mutex_);
+      close_open_group();
       wait(lock, [this] {
         return failure_ || stopping() || static_cast<long>(done_.size()) == issued_;
       });
@@ -273,13 +286,18 @@ class MoveItExecutor : public Executor {
     long id;
     MotionEvent motion;
     std::vector<long> after;
+    long start_group;  // the motions that start together with this one (starts_)
   };
 
-  /// Motions that start together: how many are expected, how many are planned, and the
-  /// common stamp the last one to be planned sets.
+  /// Motions that start together: consecutive issued motions of different components with the
+  /// same `after` list (at the start, after a sync). The group is closed when the program
+  /// issues a motion with another list (or finishes, or waits for queue space); the common
+  /// stamp is set when it is closed and all its motions are planned.
   struct Start {
     std::set<std::string> expected;
     std::set<std::string> planned;
+    std::size_t taken = 0;
+    bool closed = false;
     std::optional<rclcpp::Time> stamp;
   };
 
@@ -321,12 +339,26 @@ class MoveItExecutor : public Executor {
     return true;
   }
 
-  static std::string start_key(const Job& job) {
-    std::vector<long> after = job.after;
+  static std::string start_key(std::vector<long> after) {
     std::sort(after.begin(), after.end());
     std::string key;
     for (long id : after) key += std::to_string(id) + ",";
     return key;
+  }
+
+  /// Under mutex_: no more motions join the open group of motions that start together.
+  void close_open_group() {
+    if (open_group_ < 0) return;
+    starts_[open_group_].closed = true;
+    set_stamp_if_complete(starts_[open_group_]);
+    open_group_ = -1;
+    changed_.notify_all();
+  }
+
+  void set_stamp_if_complete(Start& start) {
+    if (!start.stamp && start.closed && start.planned.size() >= start.expected.size()) {
+      start.stamp = node_->now() + rclcpp::Duration::from_seconds(start_lead_);
+    }
   }
 
   void fail_with(const RunError& err) {
@@ -338,36 +370,54 @@ class MoveItExecutor : public Executor {
     cancel_active();
   }
 
+  /// The next motion of `component` if it waits only for `id` (and finished motions): it can
+  /// be planned from `id`'s planned end while `id` executes (pipelining). Under mutex_.
+  std::optional<Job> take_follower(const std::string& component, long id) {
+    auto& queue = queues_[component];
+    if (queue.empty()) return std::nullopt;
+    for (long other : queue.front().after) {
+      if (other != id && !done_.count(other)) return std::nullopt;
+    }
+    Job next = queue.front();
+    queue.pop_front();
+    return next;
+  }
+
   void work(const std::string& component) {
+    std::optional<std::pair<Job, MoveGroupInterface::Plan>> pipelined;
     for (;;) {
       Job job{};
-      std::string key;
+      std::optional<MoveGroupInterface::Plan> plan;
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        wait(lock, [&] {
+        if (pipelined) {
+          job = pipelined->first;
+          plan = pipelined->second;
+          pipelined.reset();
+          if (failure_ || stopping()) return;
+        } else {
+          wait(lock, [&] {
+            auto& queue = queues_[component];
+            return failure_ || stopping() || (closing_ && queue.empty()) ||
+                   (!queue.empty() && ready(queue.front()));
+          });
           auto& queue = queues_[component];
-          return failure_ || stopping() || (closing_ && queue.empty()) ||
-                 (!queue.empty() && ready(queue.front()));
-        });
-        auto& queue = queues_[component];
-        if (failure_ || stopping() || queue.empty()) return;
-        job = queue.front();
-        queue.pop_front();
-        key = start_key(job);
-        auto found = starts_.find(key);
-        if (found == starts_.end() || found->second.expected.count(component) == 0) {
-          Start start;  // this motion and the ready front motions with the same `after` list
-          start.expected.insert(component);
-          for (const auto& [other, q] : queues_) {
-            if (other != component && !q.empty() && ready(q.front()) && start_key(q.front()) == key) {
-              start.expected.insert(other);
-            }
-          }
-          starts_[key] = start;
+          if (failure_ || stopping() || queue.empty()) return;
+          job = queue.front();
+          queue.pop_front();
         }
       }
       try {
-        execute(job, key);
+        if (!plan) plan = plan_motion(job, false);
+        const rclcpp::Time stamp = common_start(component, job.start_group);
+        std::vector<Sent> sent = send_trajectory(job.motion, plan->trajectory.joint_trajectory, stamp);
+        std::optional<Job> follower;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          follower = take_follower(component, job.id);
+        }
+        if (follower) pipelined.emplace(*follower, plan_motion(*follower, true));
+        wait_results(job.motion, sent, duration_of(plan->trajectory.joint_trajectory));
       } catch (const StopRun&) {  // Ctrl-C or another worker's failure: nothing more to start
       } catch (const RunError& err) {
         fail_with(err);
@@ -378,7 +428,10 @@ class MoveItExecutor : public Executor {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         done_.insert(job.id);
-        for (const auto& joint : job.motion.joints) planned_end_.erase(joint);
+        for (const auto& joint : job.motion.joints) {
+          auto found = planned_end_.find(joint);
+          if (found != planned_end_.end() && found->second.second == job.id) planned_end_.erase(found);
+        }
       }
       changed_.notify_all();
     }
@@ -392,104 +445,105 @@ class MoveItExecutor : public Executor {
       auto made = std::make_unique<MoveGroupInterface>(
           node_, robot_.planning_group(m.component), std::shared_ptr<tf2_ros::Buffer>(),
           rclcpp::Duration::from_seconds(server_timeout_));
+      // explicit scaling: MoveIt's default (0.1, without planning limits) is not rdsl's speed
+      made->setMaxVelocityScalingFactor(velocity_scaling_);
+      made->setMaxAccelerationScalingFactor(acceleration_scaling_);
       found = groups_.emplace(m.component, std::move(made)).first;
     }
     return *found->second;
   }
 
-  /// The start state: the current one, with the joints of planned, unfinished motions of other
-  /// components at their planned end (is_diff: every other joint from the current state).
-  moveit_msgs::msg::RobotState start_state(const MotionEvent& m) {
+  /// The start state: the current one, with the joints of planned, unfinished motions at their
+  /// planned end (is_diff: every other joint from the current state). The motion's own joints
+  /// only when `pipelined` (planned from its predecessor's end while that one executes).
+  moveit_msgs::msg::RobotState start_state(const MotionEvent& m, bool pipelined) {
     moveit_msgs::msg::RobotState state;
     state.is_diff = true;
     std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& [joint, value] : planned_end_) {
-      if (std::find(m.joints.begin(), m.joints.end(), joint) != m.joints.end()) continue;
+    for (const auto& [joint, end] : planned_end_) {
+      const bool own = std::find(m.joints.begin(), m.joints.end(), joint) != m.joints.end();
+      if (own && !pipelined) continue;
       state.joint_state.name.push_back(joint);
-      state.joint_state.position.push_back(value);
+      state.joint_state.position.push_back(end.first);
     }
     return state;
   }
 
-  /// Plan one motion (under the planning mutex) and execute it on its controllers.
-  void execute(const Job& job, const std::string& key) {
+  /// Plan one motion under the planning mutex; its end state is recorded for later plans.
+  MoveGroupInterface::Plan plan_motion(const Job& job, bool pipelined) {
     const MotionEvent& m = job.motion;
     MoveGroupInterface& planner = group(m);
     MoveGroupInterface::Plan plan;
-    {
-      std::lock_guard<std::mutex> planning(plan_mutex_);  // move_group is not thread-safe
-      if (stopping()) throw StopRun{};
-      const moveit_msgs::msg::RobotState start = start_state(m);
-      if (start.joint_state.name.empty()) {
-        planner.setStartStateToCurrentState();
-      } else {
-        planner.setStartState(start);
+    std::lock_guard<std::mutex> planning(plan_mutex_);  // move_group is not thread-safe
+    if (stopping()) throw StopRun{};
+    const moveit_msgs::msg::RobotState start = start_state(m, pipelined);
+    if (start.joint_state.name.empty()) {
+      planner.setStartStateToCurrentState();
+    } else {
+      planner.setStartState(start);
+    }
+    bool accepted = false;
+    if (m.joint_target) {
+      const std::vector<double> si = jvector_to_si(robot_, m, *m.joint_target);
+      std::map<std::string, double> target;
+      for (std::size_t i = 0; i < m.joints.size(); ++i) target[m.joints[i]] = si[i];
+      accepted = planner.setJointValueTarget(target);
+    } else if (m.cartesian) {
+      auto tcp = robot_.tcp_links.find(m.component);
+      auto mapped = robot_.moveit_tcp_links.find(m.component);
+      if (tcp == robot_.tcp_links.end() && mapped == robot_.moveit_tcp_links.end()) {
+        motion_error(m, "planning-failed", m.component + " has no tool centre point");
       }
-      bool accepted = false;
-      if (m.joint_target) {
-        const std::vector<double> si = jvector_to_si(robot_, m, *m.joint_target);
-        std::map<std::string, double> target;
-        for (std::size_t i = 0; i < m.joints.size(); ++i) target[m.joints[i]] = si[i];
-        accepted = planner.setJointValueTarget(target);
-      } else if (m.cartesian) {
-        auto tcp = robot_.tcp_links.find(m.component);
-        auto mapped = robot_.moveit_tcp_links.find(m.component);
-        if (tcp == robot_.tcp_links.end() && mapped == robot_.moveit_tcp_links.end()) {
-          motion_error(m, "planning-failed", m.component + " has no tool centre point");
-        }
-        const std::string link = mapped != robot_.moveit_tcp_links.end() ? mapped->second : tcp->second;
-        auto offset = robot_.tcp_offsets.find(m.component);
-        planner.setPoseReferenceFrame(robot_.base_link);
-        accepted = planner.setPoseTarget(
-            to_pose(*m.cartesian, offset == robot_.tcp_offsets.end() ? std::vector<double>{} : offset->second),
-            link);
-      } else if (robot_.joint_value_states.count(m.component) &&
-                 robot_.joint_value_states.at(m.component).count(m.state)) {
-        // the configuration's group lacks this state: rdsl's SRDF values as a joint target
-        accepted = planner.setJointValueTarget(robot_.states.at(m.component).at(m.state));
-      } else {
-        accepted = planner.setNamedTarget(m.state);
-      }
-      if (!accepted) motion_error(m, "planning-failed", "MoveIt refused the target");
-      const moveit::core::MoveItErrorCode code = planner.plan(plan);
-      if (!code) {
-        motion_error(m, "planning-failed",
-                     "MoveIt found no plan (error code " + std::to_string(code.val) + ")");
-      }
-      const auto& trajectory = plan.trajectory.joint_trajectory;
-      if (!trajectory.points.empty()) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        const auto& last = trajectory.points.back();
-        for (std::size_t i = 0; i < trajectory.joint_names.size() && i < last.positions.size(); ++i) {
-          planned_end_[trajectory.joint_names[i]] = last.positions[i];
-        }
+      const std::string link = mapped != robot_.moveit_tcp_links.end() ? mapped->second : tcp->second;
+      auto offset = robot_.tcp_offsets.find(m.component);
+      planner.setPoseReferenceFrame(robot_.base_link);
+      accepted = planner.setPoseTarget(
+          to_pose(*m.cartesian, offset == robot_.tcp_offsets.end() ? std::vector<double>{} : offset->second),
+          link);
+    } else if (robot_.joint_value_states.count(m.component) &&
+               robot_.joint_value_states.at(m.component).count(m.state)) {
+      // the configuration's group lacks this state: rdsl's SRDF values as a joint target
+      accepted = planner.setJointValueTarget(robot_.states.at(m.component).at(m.state));
+    } else {
+      accepted = planner.setNamedTarget(m.state);
+    }
+    if (!accepted) motion_error(m, "planning-failed", "MoveIt refused the target");
+    const moveit::core::MoveItErrorCode code = planner.plan(plan);
+    if (!code) {
+      motion_error(m, "planning-failed",
+                   "MoveIt found no plan (error code " + std::to_string(code.val) + ")");
+    }
+    const auto& trajectory = plan.trajectory.joint_trajectory;
+    if (!trajectory.points.empty()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto& last = trajectory.points.back();
+      for (std::size_t i = 0; i < trajectory.joint_names.size() && i < last.positions.size(); ++i) {
+        planned_end_[trajectory.joint_names[i]] = {last.positions[i], job.id};
       }
     }
-    const rclcpp::Time stamp = common_start(m.component, key);
-    run_trajectory(m, plan.trajectory.joint_trajectory, stamp);
+    return plan;
   }
 
   /// The stamp shared by the motions that start together: set when the last of them is
   /// planned (now + start_lead); each waits for it (or for a failure, or Ctrl-C).
-  rclcpp::Time common_start(const std::string& component, const std::string& key) {
+  rclcpp::Time common_start(const std::string& component, long group) {
     std::unique_lock<std::mutex> lock(mutex_);
-    Start& start = starts_[key];
-    start.planned.insert(component);
-    if (!start.stamp && start.planned.size() >= start.expected.size()) {
-      start.stamp = node_->now() + rclcpp::Duration::from_seconds(start_lead_);
-      changed_.notify_all();
-    }
+    starts_[group].planned.insert(component);
+    set_stamp_if_complete(starts_[group]);
+    changed_.notify_all();
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration<double>(result_margin_);
     wait(lock, [&] {
-      return failure_ || stopping() || starts_[key].stamp.has_value() ||
+      return failure_ || stopping() || starts_[group].stamp.has_value() ||
              std::chrono::steady_clock::now() > deadline;
     });
     if (failure_) throw *failure_;
     if (stopping()) throw StopRun{};
-    Start& now = starts_[key];
-    if (!now.stamp) now.stamp = node_->now() + rclcpp::Duration::from_seconds(start_lead_);
-    return *now.stamp;
+    Start& start = starts_[group];
+    if (!start.stamp) start.stamp = node_->now() + rclcpp::Duration::from_seconds(start_lead_);
+    const rclcpp::Time stamp = *start.stamp;
+    if (++start.taken >= start.expected.size()) starts_.erase(group);
+    return stamp;
   }
 
   /// Wait for `future` in 100 ms slices until `seconds`, Ctrl-C or another worker's failure.
@@ -528,21 +582,23 @@ class MoveItExecutor : public Executor {
     active_.erase(goal);
   }
 
-  /// Send each controller its part of the trajectory, starting at `stamp`; wait for all their
-  /// results (at most the trajectory's duration + result_timeout_margin).
-  void run_trajectory(const MotionEvent& m, const trajectory_msgs::msg::JointTrajectory& whole,
-                      const rclcpp::Time& stamp) {
-    double duration = 0.0;
-    if (!whole.points.empty()) {
-      const auto& t = whole.points.back().time_from_start;
-      duration = static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec);
-    }
+  struct Sent {
+    std::string name;
+    long goal;
+    std::function<bool(double)> wait_result;  // true: the controller completed the motion
+  };
+
+  static double duration_of(const trajectory_msgs::msg::JointTrajectory& whole) {
+    if (whole.points.empty()) return 0.0;
+    const auto& t = whole.points.back().time_from_start;
+    return static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec);
+  }
+
+  /// Send each controller its part of the trajectory, starting at `stamp`.
+  std::vector<Sent> send_trajectory(const MotionEvent& m,
+                                    const trajectory_msgs::msg::JointTrajectory& whole,
+                                    const rclcpp::Time& stamp) {
     std::vector<std::string> uncovered = whole.joint_names;
-    struct Sent {
-      std::string name;
-      long goal;
-      std::function<bool(double)> wait_result;  // true: the controller completed the motion
-    };
     std::vector<Sent> sent;
     for (const auto& c : controllers_) {
       auto part = part_of(whole, c.joints);
@@ -555,16 +611,23 @@ class MoveItExecutor : public Executor {
       if (c.kind == "gripper_command") {
         sent.push_back(Sent{c.name, goal, send_gripper(m, c, part, stamp, goal)});
       } else {
-        sent.push_back(Sent{c.name, goal, send_trajectory(m, c, part, goal)});
+        sent.push_back(Sent{c.name, goal, send_joint_trajectory(m, c, part, goal)});
       }
     }
     if (!uncovered.empty()) {
       std::string names;
       for (const auto& j : uncovered) names += (names.empty() ? "" : ", ") + j;
+      cancel_active();
       motion_error(m, "planning-failed", "no controller drives " + names);
     }
+    return sent;
+  }
+
+  /// Wait for every controller's result: at most the trajectory's duration + start_lead +
+  /// result_timeout_margin; on a failure or a timeout every active goal is cancelled.
+  void wait_results(const MotionEvent& m, const std::vector<Sent>& sent, double duration) {
     const double until = duration + start_lead_ + result_margin_;
-    for (auto& s : sent) {
+    for (const auto& s : sent) {
       if (!s.wait_result(until)) {
         cancel_active();  // this motion's goals and every other component's
         stop_or_fail(m, "the controller '" + s.name + "' did not complete the motion");
@@ -573,9 +636,9 @@ class MoveItExecutor : public Executor {
     }
   }
 
-  std::function<bool(double)> send_trajectory(const MotionEvent& m, const ControllerSpec& c,
-                                              const trajectory_msgs::msg::JointTrajectory& part,
-                                              long goal_id) {
+  std::function<bool(double)> send_joint_trajectory(const MotionEvent& m, const ControllerSpec& c,
+                                                    const trajectory_msgs::msg::JointTrajectory& part,
+                                                    long goal_id) {
     auto client = clients_.at(c.name);
     if (!client->wait_for_action_server(std::chrono::duration<double>(server_timeout_))) {
       stop_or_fail(m, "the controller action '" + c.action + "' is not available");
@@ -641,6 +704,8 @@ class MoveItExecutor : public Executor {
   double server_timeout_ = 10.0;
   double result_margin_ = 10.0;
   double start_lead_ = 0.3;
+  double velocity_scaling_ = 1.0;
+  double acceleration_scaling_ = 1.0;
   std::mutex groups_mutex_;
   std::map<std::string, std::unique_ptr<MoveGroupInterface>> groups_;
   std::mutex plan_mutex_;  // one plan() at a time
@@ -656,8 +721,12 @@ class MoveItExecutor : public Executor {
   std::condition_variable changed_;
   std::map<std::string, std::deque<Job>> queues_;
   std::set<long> done_;
-  std::map<std::string, double> planned_end_;  // joints of planned, unfinished motions
-  std::map<std::string, Start> starts_;
+  // joint -> (planned end position, the motion that planned it): planned, unfinished motions
+  std::map<std::string, std::pair<double, long>> planned_end_;
+  std::map<long, Start> starts_;
+  long open_group_ = -1;  // the group issued motions join (the program thread sets it)
+  std::string open_key_;
+  long next_group_ = 0;
   std::optional<RunError> failure_;
   bool closing_ = false;
   std::map<std::string, std::thread> workers_;

@@ -7,6 +7,7 @@
 //   RDSL_SIM_MISSING_GROUP  MoveGroupInterface throws std::runtime_error for this group, as
 //                           upstream's constructor does for a group the SRDF lacks
 //   RDSL_SIM_HANG           this controller accepts goals and never returns a result
+//   RDSL_SIM_RESULT_DELAY   seconds a controller takes to return its result ("result C")
 //   RDSL_SIM_<parameter>    a double or comma-separated string-array ROS parameter of the node
 //                           (RDSL_SIM_result_timeout_margin=0.5, RDSL_SIM_controller_names=a,b)
 // Nothing of it is shipped: it only lets the tests run the executor's own logic (threads,
@@ -172,8 +173,9 @@ std::shared_future<typename ClientGoalHandle<ActionT>::SharedPtr> Client<ActionT
   auto self = static_cast<Simulated<ActionT>*>(this);
   std::string stamp;
   if constexpr (std::is_same_v<ActionT, control_msgs::action::FollowJointTrajectory>) {
+    const std::string ns = std::to_string(goal.trajectory.header.stamp.nanosec);
     stamp = std::to_string(goal.trajectory.header.stamp.sec) + "." +
-            std::to_string(goal.trajectory.header.stamp.nanosec);
+            std::string(9 - ns.size(), '0') + ns;
   } else {
     stamp = "gripper " + std::to_string(goal.command.position);
   }
@@ -196,7 +198,13 @@ std::shared_future<typename ClientGoalHandle<ActionT>::WrappedResult> Client<Act
   r.code = ResultCode::SUCCEEDED;
   r.result = std::make_shared<typename ActionT::Result>();
   if constexpr (std::is_same_v<ActionT, control_msgs::action::GripperCommand>) r.result->reached_goal = true;
-  promise->set_value(r);
+  const std::string delay = env("RDSL_SIM_RESULT_DELAY");  // seconds until the result arrives
+  const std::string controller = self->controller;
+  std::thread([promise, r, delay, controller] {
+    if (!delay.empty()) std::this_thread::sleep_for(std::chrono::duration<double>(std::stod(delay)));
+    log("result " + controller);
+    promise->set_value(r);
+  }).detach();
   return promise->get_future().share();
 }
 
@@ -262,6 +270,12 @@ void MoveGroupInterface::setStartState(const moveit_msgs::msg::RobotState& s) {
   log("start-state " + names[this] + joints);
 }
 void MoveGroupInterface::setStartStateToCurrentState() {}
+void MoveGroupInterface::setMaxVelocityScalingFactor(double f) {
+  log("velocity-scaling " + names[this] + " " + std::to_string(f));
+}
+void MoveGroupInterface::setMaxAccelerationScalingFactor(double f) {
+  log("acceleration-scaling " + names[this] + " " + std::to_string(f));
+}
 void MoveGroupInterface::setPoseReferenceFrame(const std::string&) {}
 bool MoveGroupInterface::setJointValueTarget(const std::map<std::string, double>& values) {
   std::lock_guard<std::mutex> lock(targets_mutex);
