@@ -93,3 +93,39 @@ def test_the_fixture_rejects_a_wrong_signature(tmp_path: Path) -> None:
     result = subprocess.run(["g++", "-std=c++17", "-fsyntax-only", "-I", str(ROS_API),
                              str(wrong)], capture_output=True, text=True, timeout=60)
     assert result.returncode != 0 and "setNamedTarget" in result.stderr
+
+
+def test_the_other_upstream_declarations_compile(tmp_path: Path) -> None:
+    """PlanningSceneInterface, tf2_ros::Buffer, WrenchStamped, GripperCommand and the
+    non-deprecated computeCartesianPath, used as upstream documents them."""
+    use = tmp_path / "use.cpp"
+    use.write_text("""
+#include <control_msgs/action/gripper_command.hpp>
+#include <geometry_msgs/msg/wrench_stamped.hpp>
+#include <moveit/move_group_interface/move_group_interface.hpp>
+#include <moveit/planning_scene_interface/planning_scene_interface.hpp>
+#include <tf2_ros/buffer.h>
+double f(moveit::planning_interface::MoveGroupInterface& g, tf2_ros::Buffer& tf,
+         const geometry_msgs::msg::WrenchStamped& w) {
+  moveit::planning_interface::PlanningSceneInterface scene;
+  moveit_msgs::msg::CollisionObject box;
+  box.id = "part";
+  box.operation = moveit_msgs::msg::CollisionObject::ADD;
+  scene.applyCollisionObjects({box});
+  const auto t = tf.lookupTransform("world", "part", tf2::TimePoint(), tf2::Duration(1000000));
+  std::vector<geometry_msgs::msg::Pose> waypoints(1);
+  moveit_msgs::msg::RobotTrajectory trajectory;
+  control_msgs::action::GripperCommand::Goal goal;
+  goal.command.max_effort = w.wrench.force.z;
+  return g.computeCartesianPath(waypoints, 0.01, trajectory, true) + t.transform.translation.x +
+         goal.command.max_effort;
+}
+""")
+    result = subprocess.run(["g++", *CXXFLAGS, "-fsyntax-only", "-I", str(ROS_API), str(use)],
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    deprecated = use.with_name("deprecated.cpp")
+    deprecated.write_text(use.read_text().replace("0.01, trajectory", "0.01, 0.0, trajectory"))
+    result = subprocess.run(["g++", *CXXFLAGS, "-fsyntax-only", "-I", str(ROS_API),
+                             str(deprecated)], capture_output=True, text=True, timeout=60)
+    assert result.returncode != 0 and "Drop jump_threshold" in result.stderr  # -Werror
