@@ -10,10 +10,11 @@ placements as exact doubles, the restart seeds, the tuning) plus which joints th
 toward the start state (`rdsl.backends.planning.cartesian`): the C++ port (kinematics.hpp)
 then repeats the Python iteration on the same numbers.
 
-Controllers (MoveIt executor): one FollowJointTrajectory controller per SRDF group without
-subgroups, named `<group>_controller`; a group made of subgroups (the YuMi's `both_arms`) is
-executed by splitting its trajectory over its subgroups' controllers. `config/controllers.yaml`
-lists them and can be edited.
+Controllers (MoveIt executor): with `--moveit-config`, those of the configuration
+(`moveit_config.py`: FollowJointTrajectory or GripperCommand); else one FollowJointTrajectory
+controller per SRDF group without subgroups, named `<group>_controller`. A group made of
+subgroups (the YuMi's `both_arms`) is executed by splitting its trajectory over the
+controllers of its joints. `config/controllers.yaml` lists them and can be edited.
 """
 
 from __future__ import annotations
