@@ -78,7 +78,8 @@ class CppBackend:
               options: BuildOptions) -> RunResult | None:
         """Write the ROS 2 package (`options.executor`: "moveit" or "trace")."""
         _refuse_part_b(program, "build")
-        build_cpp(program, model, out_dir, executor=options.executor, force=options.force)
+        build_cpp(program, model, out_dir, executor=options.executor, force=options.force,
+                  moveit_config=options.moveit_config)
         return None
 
     def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
