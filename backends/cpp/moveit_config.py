@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 import attrs
-import yaml  # type: ignore[import-untyped]  # PyYAML ships no stubs
+import yaml
 
 from rdsl.backends.registry import BuildRefused
 from rdsl.ir import program as ir
