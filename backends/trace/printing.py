@@ -4,8 +4,9 @@ The line is the arguments concatenated with no separator: strings as they are, i
 floats as C's `%g`, bools `true`/`false`, components by name, CVectors `[x, y, z, roll,
 pitch, yaw]` and JVectors `<a, b, ...>` in the program's units (metres, degrees) with every
 angle of a CVector normalised into (-180, 180] (within 1e-9 degrees of -180 counts as 180),
-and -0 printed as 0. JVector elements are printed as they are (a joint may turn beyond
-180 degrees). The clock prefix is `[12.000 s] `.
+and -0 printed as 0; an angle that `%g` rounds to -180 (-179.9999996) prints as 180, so a
+printed angle is always in (-180, 180] as written. JVector elements are printed as they are
+(a joint may turn beyond 180 degrees). The clock prefix is `[12.000 s] `.
 """
 
 from __future__ import annotations
@@ -38,6 +39,13 @@ def normalise_angle(degrees: float) -> float:
     return wrapped
 
 
+def format_angle(degrees: float) -> str:
+    """A CVector angle: normalised, then `%g`; a text of -180 (rounded up from just above
+    -180) is 180, the same direction, so the printed text stays in (-180, 180]."""
+    text = format_float(normalise_angle(degrees))
+    return "180" if text == "-180" else text
+
+
 def format_value(value: object) -> str:
     """One `print` argument as B7 writes it."""
     if isinstance(value, str):
@@ -50,7 +58,7 @@ def format_value(value: object) -> str:
         return format_float(value)
     if isinstance(value, CVectorValue):
         position = [format_float(v) for v in value.values[:3]]
-        angles = [format_float(normalise_angle(v)) for v in value.values[3:]]
+        angles = [format_angle(v) for v in value.values[3:]]
         return "[" + ", ".join(position + angles) + "]"
     if isinstance(value, JVectorValue):
         return "<" + ", ".join(format_float(v) for v in value.values) + ">"

@@ -90,6 +90,10 @@ def test_angles_near_minus_180_print_as_180() -> None:
     assert normalise_angle(-180.0 + 1e-10) == 180.0
     assert normalise_angle(-180.0 + 1e-6) != 180.0
     assert format_value(CVectorValue((0, 0, 0, -180, 540, -0.0))) == "[0, 0, 0, 180, 180, 0]"
+    # %g rounds -179.9999996 to -180: printed as 180, the same direction, so the printed
+    # text stays in (-180, 180] too
+    assert format_value(CVectorValue((0, 0, 0, -179.9999996, 0, 0))) == "[0, 0, 0, 180, 0, 0]"
+    assert format_value(CVectorValue((0, 0, 0, -179.99, 0, 0))) == "[0, 0, 0, -179.99, 0, 0]"
     assert format_value(JVectorValue((1.5,))) == "<1.5>"
     assert format_value(ComponentValue("right_gripper")) == "right_gripper"
 
