@@ -26,7 +26,7 @@ from rdsl.aspects.errors import (
     WeaveProblem,
 )
 from rdsl.aspects.evaluation import flush
-from rdsl.aspects.incremental import Recorder, recording
+from rdsl.aspects.incremental import Recorder, recording, resumed
 from rdsl.aspects.profiling import Event, Profile, ProfileRow, dump, format_table, profiling
 from rdsl.aspects.weave import Language, weave
 
@@ -52,6 +52,7 @@ __all__ = [
     "format_table",
     "profiling",
     "recording",
+    "resumed",
     "set_iteration_limit",
     "weave",
 ]

@@ -303,6 +303,23 @@ def recording() -> Iterator[Recorder]:
         _uninstall_token_readers()
 
 
+@contextmanager
+def resumed(recorder: Recorder) -> Iterator[Recorder]:
+    """Open a `recording()` block's recorder again, so that evaluations inside record into
+    it as they did in its first block (a long-lived tree evaluated over many requests, as
+    the editor server does: what a later request demands must be recorded too, or a later
+    `invalidate` would not flush it)."""
+    _install_token_readers()
+    token = _ACTIVE.set(recorder)  # type: ignore[arg-type]
+    log_token = _TOKEN_LOG.set(recorder._put)
+    try:
+        yield recorder
+    finally:
+        _TOKEN_LOG.reset(log_token)
+        _ACTIVE.reset(token)
+        _uninstall_token_readers()
+
+
 # ---------------------------------------------------------------- token reads
 
 

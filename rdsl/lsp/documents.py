@@ -2,7 +2,8 @@
 
 `analyse_document` is a pure function of the text, the settings and the file name: it
 checks the text exactly as `rdsl check` does (`rdsl.api.check_source`) against the robot
-`settings.choose` picks. The server keeps the latest `Analysis` of every open document and,
+`settings.choose` picks (under dependency recording, and incrementally after an edit the
+previous tree can take: `incremental`). The server keeps the latest `Analysis` of every open document and,
 for features that need a tree while the text does not parse (completion after `left_arm.`),
 the last tree that did (`Analysis.tree`).
 """
@@ -13,9 +14,12 @@ from urllib.parse import unquote, urlparse
 
 import attrs
 
-from rdsl.api import MAX_SOURCE_BYTES, check_source
+from rdsl.api import MAX_SOURCE_BYTES
+from rdsl.aspects import Recorder, recording
+from rdsl.ast_spec.gc_pause import collector_paused
 from rdsl.ast_spec.rdsl_nodes import Compilation
-from rdsl.ast_spec.source import Diagnostic, Span, error
+from rdsl.ast_spec.source import Diagnostic, Span, error, sort_diagnostics
+from rdsl.lsp import incremental
 from rdsl.lsp import settings as settings_
 from rdsl.robots.model import RobotModel
 
@@ -35,6 +39,11 @@ class Analysis:
     root: Compilation | None
     last_root: Compilation | None = None
     robot_problem: settings_.RobotProblem | None = None
+    recorder: Recorder | None = attrs.field(default=None, eq=False)
+    """The dependencies recorded while `root` was evaluated, when its text parsed without a
+    diagnostic: an edit can then be re-analysed incrementally (`incremental.reanalyse`).
+    Every evaluation on `root` must run inside `resumed(recorder)` (the server's handlers
+    do), or a later edit would not flush what it computed."""
 
     @property
     def tree(self) -> Compilation | None:
@@ -87,7 +96,29 @@ def analyse_document(uri: str, text: str, version: int | None,
         return Analysis(uri, filename, version, text,
                         tuple(_robot_problem_here(loaded, filename, text)), None, None,
                         last_root, loaded)
-    result = check_source(text, loaded, filename)
-    root = result.compilation
-    return Analysis(uri, filename, version, text, tuple(result.diagnostics), loaded, root,
-                    root if root is not None else last_root)
+    if previous is not None and previous.recorder is not None and previous.root is not None \
+            and previous.model is loaded and previous.filename == filename:
+        found = incremental.reanalyse(previous.root, previous.recorder, previous.text, text)
+        if found is not None:
+            return Analysis(uri, filename, version, text, tuple(found), loaded, previous.root,
+                            previous.root, recorder=previous.recorder)
+    return _checked(uri, filename, version, text, loaded, last_root)
+
+
+def _checked(uri: str, filename: str, version: int | None, text: str, model: RobotModel,
+             last_root: Compilation | None) -> Analysis:
+    """A full check, as `rdsl.api.check_source` does it (the collector paused, the same
+    diagnostics in the same order), with the dependencies recorded."""
+    from rdsl.analysis.language import analyse, diagnostics
+    from rdsl.syntax.parse import parse_program
+
+    with collector_paused(tenure_after=True):
+        parsed = parse_program(text, filename)
+        if parsed.program is None:
+            return Analysis(uri, filename, version, text,
+                            tuple(sort_diagnostics(parsed.diagnostics)), model, None, last_root)
+        with recording() as recorder:
+            root = analyse(parsed.program, model, filename)
+            found = sort_diagnostics([*parsed.diagnostics, *diagnostics(root)])
+    return Analysis(uri, filename, version, text, tuple(found), model, root, root,
+                    recorder=None if parsed.diagnostics else recorder)

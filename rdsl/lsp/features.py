@@ -38,7 +38,7 @@ def register(server: RdslServer, guarded: Guard) -> None:
 
 def _republish_all(server: RdslServer) -> None:
     for uri in list(server.workspace.text_documents):
-        server.publish(server.workspace.get_text_document(uri))
+        server.publish(server.workspace.get_text_document(uri), fresh=True)
 
 
 def _register_lifecycle(server: RdslServer, guarded: Guard) -> None:

@@ -9,6 +9,7 @@ messages are pygls's concern (it answers them with JSON-RPC errors).
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import traceback
 from collections.abc import Callable
@@ -22,6 +23,7 @@ from pygls.protocol.json_rpc import JsonRPCRequestMessage
 from pygls.workspace import TextDocument
 
 from rdsl import __version__
+from rdsl.aspects import resumed
 from rdsl.lsp import settings as settings_
 from rdsl.lsp.diagnostics import publishable
 from rdsl.lsp.documents import Analysis, analyse_document
@@ -86,8 +88,12 @@ class RdslServer(LanguageServer):
                 d.message for d in found.robot_problem.diagnostics), types.MessageType.Error)
         return found
 
-    def publish(self, document: TextDocument) -> None:
-        found = self.refresh(document)
+    def publish(self, document: TextDocument, fresh: bool = False) -> None:
+        """Publish the diagnostics of the document's current text (checked again only if it
+        changed, or from scratch when `fresh`: the settings changed)."""
+        if fresh:
+            self.analyses.pop(document.uri, None)
+        found = self.analysis(document.uri) or self.refresh(document)
         self.text_document_publish_diagnostics(types.PublishDiagnosticsParams(
             uri=document.uri, version=document.version,
             diagnostics=publishable(found.diagnostics, document.uri, found.lines,
@@ -101,7 +107,8 @@ def guarded(server: RdslServer, default: Any = None) -> Callable[[F], F]:
         @functools.wraps(handler)
         def run(*args: Any) -> Any:
             try:
-                return handler(*args)
+                with _recording_for(server, args):
+                    return handler(*args)
             except JsonRpcException:
                 raise  # an answer for the client (an invalid rename), not a failure
             except Exception as exc:  # a feature's bug must not stop the server
@@ -111,6 +118,17 @@ def guarded(server: RdslServer, default: Any = None) -> Callable[[F], F]:
         return run  # type: ignore[return-value]
 
     return wrap
+
+
+def _recording_for(server: RdslServer, args: tuple[Any, ...]) -> Any:
+    """The dependency recording of the document a request names, resumed for the request
+    (its document brought up to date first), so that whatever the handler evaluates on the
+    tree is recorded and flushed by later edits; no context for other messages."""
+    uri = getattr(getattr(args[0], "text_document", None), "uri", None) if args else None
+    found = server.analysis(uri) if isinstance(uri, str) else None
+    if found is None or found.recorder is None:
+        return contextlib.nullcontext()
+    return resumed(found.recorder)
 
 
 def build_server() -> RdslServer:

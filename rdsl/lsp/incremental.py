@@ -1,0 +1,114 @@
+"""Incremental re-analysis of an edited document: re-parse the changed statement only, and
+re-evaluate only what read the tokens that changed.
+
+A full check of the document (`documents.analyse_document`) evaluates under the
+framework's dependency recording (`rdsl.aspects.recording`). After an edit, `reanalyse`
+finds the lines that changed (the common prefix and suffix of the old and the new lines);
+when they lie inside one top-level statement and the line count is unchanged, only that
+statement's lines are parsed (padded with blank lines, so its spans are those of the whole
+document). If the new statement has the shape of the old one (the same node types, children
+and spans: a number, a name or a string changed in place, with the same length), the changed
+tokens are assigned on the old tree and `Recorder.invalidate()` flushes exactly what read
+them; the diagnostics are then demanded again and only the flushed attributes re-evaluate.
+
+Any other edit (a new line, a statement added or removed, a length change that moves spans,
+a syntax error, a new robot comment) returns None and the caller checks the whole document
+afresh. Flushing through the host rule after splicing a whole statement would be sound too,
+but it flushes everything hosted on the root (the collection surveys, the global analyses:
+about as much as a full check costs), so the token path is the one that pays.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from rdsl.aspects import resumed
+from rdsl.ast_spec.gc_pause import collector_paused
+from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.rdsl_nodes import Compilation
+from rdsl.ast_spec.source import Diagnostic, sort_diagnostics
+from rdsl.syntax.parse import parse_program
+
+
+def changed_lines(old: Sequence[str], new: Sequence[str]) -> tuple[int, int] | None:
+    """(first, last) 1-based lines that differ between two texts of the same line count, or
+    None when the line counts differ or nothing changed."""
+    if len(old) != len(new):
+        return None
+    first = 0
+    while first < len(old) and old[first] == new[first]:
+        first += 1
+    if first == len(old):
+        return None
+    last = len(old) - 1
+    while last > first and old[last] == new[last]:
+        last -= 1
+    return first + 1, last + 1
+
+
+def _statement_at(root: Compilation, first: int, last: int) -> int | None:
+    """The index of the top-level statement whose lines hold `first`..`last` alone (no other
+    statement shares its first or last line), or None."""
+    stmts = root.program.stmt_list
+    for index, stmt in enumerate(stmts):
+        span = stmt.span
+        if span is None or not (span.line <= first and last <= span.end_line):
+            continue
+        before = stmts[index - 1].span if index > 0 else None
+        after = stmts[index + 1].span if index + 1 < len(stmts) else None
+        if (before is not None and before.end_line >= span.line) or \
+                (after is not None and after.line <= span.end_line):
+            return None
+        return index
+    return None
+
+
+def _token_edits(old: Node, new: Node) -> list[tuple[Node, str, object]] | None:
+    """The (node of `old`, token, new value) assignments that turn `old` into `new`, when
+    both have the same shape and spans; None otherwise."""
+    edits: list[tuple[Node, str, object]] = []
+    olds, news = list(old.walk()), list(new.walk())
+    if len(olds) != len(news):
+        return None
+    for a, b in zip(olds, news, strict=True):
+        if type(a) is not type(b) or a.span != b.span or len(a.children()) != len(b.children()):
+            return None
+        for name in type(a)._token_attrs:
+            value = getattr(b, name)
+            if getattr(a, name) != value:
+                edits.append((a, name, value))
+    return edits
+
+
+def reanalyse(root: Compilation, recorder: object, old_text: str,
+              new_text: str) -> list[Diagnostic] | None:
+    """The diagnostics of `new_text` after editing `root` (the analysed tree of `old_text`,
+    evaluated under `recorder`) in place, or None when the edit needs a full check (the tree
+    is then untouched)."""
+    from rdsl.analysis.language import diagnostics
+    from rdsl.aspects import Recorder
+
+    assert isinstance(recorder, Recorder)
+    old_lines, new_lines = old_text.split("\n"), new_text.split("\n")
+    changed = changed_lines(old_lines, new_lines)
+    if changed is None or changed[0] == 1:  # the first line may name the robot
+        return None
+    index = _statement_at(root, *changed)
+    if index is None:
+        return None
+    old_stmt = root.program.stmt_list[index]
+    span = old_stmt.span
+    assert span is not None
+    fragment = "\n" * (span.line - 1) + "\n".join(new_lines[span.line - 1:span.end_line])
+    with collector_paused(tenure_after=True):
+        parsed = parse_program(fragment, root.file)
+        if parsed.program is None or parsed.diagnostics or len(parsed.program.stmt_list) != 1:
+            return None
+        edits = _token_edits(old_stmt, parsed.program.stmt_list[0])
+        if edits is None:
+            return None
+        with resumed(recorder):
+            for node, name, value in edits:
+                setattr(node, name, value)
+            recorder.invalidate()
+            return sort_diagnostics(diagnostics(root))
