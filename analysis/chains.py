@@ -20,7 +20,7 @@ elsewhere is still checked correctly, by the engine's deep evaluation.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 
 from rdsl.analysis import types as types_
 from rdsl.analysis import units as units_
@@ -40,11 +40,14 @@ LONG_CHAIN = 256
 """Shorter spines recurse shallowly enough to be left to the equations."""
 
 
-def evaluate_long_chains(root: Compilation) -> int:
+def evaluate_long_chains(root: Compilation, statements: Sequence[Stmt] | None = None) -> int:
     """Demand `typing` and `unit_kind` bottom-up on every long left spine of a statement's
-    expression (see the module docstring); the number of spine nodes so evaluated."""
+    expression (see the module docstring); the number of spine nodes so evaluated. Only in
+    `statements` (top-level ones) when given: after an edit of those, the editor server's
+    re-analysis (`rdsl.lsp.incremental`) need not walk the whole program again."""
     done = 0
-    for expr in _statement_expressions(root):
+    for expr in _statement_expressions(root.program.stmt_list if statements is None
+                                       else statements):
         spine = _left_spine(expr)
         if len(spine) < LONG_CHAIN:
             continue
@@ -65,10 +68,10 @@ def _left_spine(expr: Expr) -> list[Binary]:
     return spine
 
 
-def _statement_expressions(root: Compilation) -> Iterator[Expr]:
-    """The expressions that are direct parts of the program's statements, nested blocks
-    included (one pass over the statements, not over the expressions)."""
-    pending: list[Stmt] = list(reversed(root.program.stmt_list))
+def _statement_expressions(statements: Sequence[Stmt]) -> Iterator[Expr]:
+    """The expressions that are direct parts of the statements, nested blocks included (one
+    pass over the statements, not over the expressions)."""
+    pending: list[Stmt] = list(reversed(statements))
     while pending:
         stmt = pending.pop()
         parts = stmt.call.arg_list if isinstance(stmt, CallStmt) else stmt.children()

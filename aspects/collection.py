@@ -13,6 +13,13 @@ table, flushed with it): so it takes part in cycle detection, circles and depend
 recording like any other value, and demanding the collection on another target of the same
 tree costs one lookup.
 
+A non-circular survey memoises its *parts*: the contributions (target, contribution, value,
+in survey order) made in the subtree of each element of a long list (`PART_MIN` elements or
+more: the statements of a program, of a long function body), on that element
+(`#survey NAME part`); the survey replays them in order, so the values are the same. Under
+dependency recording (`incremental`) an edit then re-surveys only the parts that read what
+it flushed, and the survey itself only replays the others (the editor server relies on it).
+
 NTAs are not part of the survey (they are not parsed children) unless the collection says
 so: `coll.through_nta(Host, nta_accessor)` makes the survey evaluate that NTA on every `Host`
 node and survey its subtree too (JastAdd's `Host contributes nta nta() to Target.coll()`).
@@ -34,6 +41,7 @@ from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, run, where
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS
+from rdsl.ast_spec.node import List
 
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute, Contribution
@@ -80,6 +88,24 @@ def survey_attribute(attribute: Attribute) -> Attribute:
                      bottom=dict)
 
 
+PART_MIN = 64
+"""An element of a list of at least this many elements is a *part* of a survey (below)."""
+
+
+def _is_part(node: Any) -> bool:
+    parent = node.parent
+    return parent is not None and parent.__class__ is List and len(parent._kids) >= PART_MIN
+
+
+def part_attribute(attribute: Attribute) -> Attribute:
+    """The record of a survey's part: the contributions in the subtree of one element of a
+    long list (an attribute of that element)."""
+    from rdsl.aspects.aspect import Attribute  # noqa: PLC0415 - aspect imports evaluation
+
+    return Attribute(f"#survey {attribute.name} part", "survey", object, attribute.module,
+                     (attribute.file, attribute.line), 0, bottom=list)
+
+
 def coll_evaluator(attribute: Attribute, contributors: Contributors,
                    through: ThroughNtas | None = None) -> Evaluator:
     """The miss path of a collection attribute (circular or not)."""
@@ -93,11 +119,19 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
     entering = through if through is not None and through.declared else None
     assert initial is not None and add is not None
 
-    def survey(root: Any) -> Survey:
-        collected: Survey = {}
-        stack = [root]
+    part_attr = part_attribute(attribute)
+    part_key = part_attr.name
+
+    def contributions_in(start: Any, root: Any) -> list[tuple[Any, Contribution, Any]]:
+        """(target, contribution, value) of every contribution in the subtree of `start`,
+        in survey order; the subtrees of parts below `start` come from their memo."""
+        made: list[tuple[Any, Contribution, Any]] = []
+        stack = [start]
         while stack:
             node = stack.pop()
+            if not circular and node is not start and _is_part(node):
+                made.extend(part_of(node, root))
+                continue
             if entering is not None:
                 for nta in entering[node.__class__]:
                     value = nta(node)
@@ -113,14 +147,32 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 target = root if contribution.to is None else contribution.to(node)
                 if not isinstance(target, target_type):
                     raise _bad_target(attribute, contribution, node, target)
-                value = contribution.fn(node)
-                slot = collected.get(id(target))
-                accumulated = initial() if slot is None else slot[1]
-                for item in (value if contribution.each else (value,)):
-                    result = add(accumulated, item)
-                    if result is not None:
-                        accumulated = result
-                collected[id(target)] = (target, accumulated)
+                made.append((target, contribution, contribution.fn(node)))
+        return made
+
+    def part_of(node: Any, root: Any) -> list[tuple[Any, Contribution, Any]]:
+        cache = node._cache
+        if cache is None:
+            cache = node._cache = {}
+        found = cache.get(part_key, MISS)
+        if found is not MISS:
+            profiler = active_profile()
+            if profiler is not None:
+                profiler.hit(part_attr, node, part_key)
+            return found  # type: ignore[no-any-return]
+        return run(part_attr, cache, part_key, node, (), contributions_in,  # type: ignore[no-any-return]
+                   (node, root))
+
+    def survey(root: Any) -> Survey:
+        collected: Survey = {}
+        for target, contribution, value in contributions_in(root, root):
+            slot = collected.get(id(target))
+            accumulated = initial() if slot is None else slot[1]
+            for item in (value if contribution.each else (value,)):
+                result = add(accumulated, item)
+                if result is not None:
+                    accumulated = result
+            collected[id(target)] = (target, accumulated)
         return collected
 
     def survey_of(root: Any) -> Survey:

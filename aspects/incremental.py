@@ -131,6 +131,12 @@ class Recorder:
         if self.inner is not None:
             self.inner.fixpoint(attribute, iterations)
 
+    def index(self) -> None:
+        """Fold what was recorded so far into the indexes now (at an idle moment: after the
+        editor server published a document's diagnostics), so that the next `invalidate`
+        has only what was recorded since to fold."""
+        self._index()
+
     def _index(self) -> None:
         """Fold the log into the indexes and empty it."""
         readers, token_readers = self.readers, self.token_readers

@@ -28,7 +28,8 @@ from pathlib import Path
 from lsprotocol import types
 from pygls.lsp.client import LanguageClient
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+ROOT = Path(__file__).resolve().parent.parent
+sys.path[:0] = [str(ROOT / "bench"), str(ROOT)]  # this checkout's rdsl, as the server's
 from check_bench import generate  # noqa: E402
 
 from rdsl.api import check_source, resolve_robot  # noqa: E402
@@ -60,7 +61,7 @@ async def time_edits(text: str, repeat: int) -> tuple[float, list[float]]:
     def _log(params: types.LogMessageParams) -> None:
         return None
 
-    await client.start_io(sys.executable, "-m", "rdsl", "lsp")
+    await client.start_io(sys.executable, "-m", "rdsl", "lsp", cwd=str(ROOT))
     await client.initialize_async(types.InitializeParams(capabilities=types.ClientCapabilities()))
     client.initialized(types.InitializedParams())
     start = time.perf_counter()

@@ -8,8 +8,8 @@ when they lie inside one top-level statement and the line count is unchanged, on
 statement's lines are parsed (padded with blank lines, so its spans are those of the whole
 document). If the new statement has the shape of the old one (the same node types, children
 and spans: a number, a name or a string changed in place, with the same length), the changed
-tokens are assigned on the old tree and `Recorder.invalidate()` flushes exactly what read
-them; the diagnostics are then demanded again and only the flushed attributes re-evaluate.
+tokens are assigned on the old tree and `Recorder.invalidate(node, token=...)` flushes
+exactly what read them; the diagnostics are then demanded again and only the flushed attributes re-evaluate.
 
 Any other edit (a new line, a statement added or removed, a length change that moves spans,
 a syntax error, a new robot comment) returns None and the caller checks the whole document
@@ -26,7 +26,7 @@ from rdsl.aspects import resumed
 from rdsl.ast_spec.gc_pause import collector_paused
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import Compilation
-from rdsl.ast_spec.source import Diagnostic, sort_diagnostics
+from rdsl.ast_spec.source import Diagnostic
 from rdsl.syntax.parse import parse_program
 
 
@@ -85,7 +85,8 @@ def reanalyse(root: Compilation, recorder: object, old_text: str,
     """The diagnostics of `new_text` after editing `root` (the analysed tree of `old_text`,
     evaluated under `recorder`) in place, or None when the edit needs a full check (the tree
     is then untouched)."""
-    from rdsl.analysis.language import diagnostics
+    from rdsl.analysis import chains
+    from rdsl.analysis.diagnostics import diagnostics
     from rdsl.aspects import Recorder
 
     assert isinstance(recorder, Recorder)
@@ -110,5 +111,10 @@ def reanalyse(root: Compilation, recorder: object, old_text: str,
         with resumed(recorder):
             for node, name, value in edits:
                 setattr(node, name, value)
-            recorder.invalidate()
-            return sort_diagnostics(diagnostics(root))
+            # Each assigned token by name: `invalidate()` alone would also take the token
+            # assignments evaluation made (nodes that attributes build, such as the
+            # predefined functions) for edits, and flush whatever read those.
+            for name in dict.fromkeys(name for _, name, _ in edits):
+                recorder.invalidate(*(node for node, n, _ in edits if n == name), token=name)
+            chains.evaluate_long_chains(root, [old_stmt])  # as `language.diagnostics` does
+            return diagnostics(root)

@@ -98,6 +98,8 @@ class RdslServer(LanguageServer):
             uri=document.uri, version=document.version,
             diagnostics=publishable(found.diagnostics, document.uri, found.lines,
                                     document.position_codec, MAX_PUBLISHED)))
+        if found.recorder is not None:
+            found.recorder.index()  # now, not on the next edit: the client has its answer
 
 
 def guarded(server: RdslServer, default: Any = None) -> Callable[[F], F]:
