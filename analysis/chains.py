@@ -46,8 +46,9 @@ def evaluate_long_chains(root: Compilation, statements: Sequence[Stmt] | None = 
     `statements` (top-level ones) when given: after an edit of those, the editor server's
     re-analysis (`rdsl.lsp.incremental`) need not walk the whole program again."""
     done = 0
-    for expr in _statement_expressions(root.program.stmt_list if statements is None
-                                       else statements):
+    chosen: Sequence[Stmt] = list(root.program.stmt_list) if statements is None \
+        else statements
+    for expr in _statement_expressions(chosen):
         spine = _left_spine(expr)
         if len(spine) < LONG_CHAIN:
             continue

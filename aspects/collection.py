@@ -159,8 +159,8 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
             profiler = active_profile()
             if profiler is not None:
                 profiler.hit(part_attr, node, part_key)
-            return found  # type: ignore[no-any-return]
-        return run(part_attr, cache, part_key, node, (), contributions_in,  # type: ignore[no-any-return]
+            return found
+        return run(part_attr, cache, part_key, node, (), contributions_in,
                    (node, root))
 
     def survey(root: Any) -> Survey:

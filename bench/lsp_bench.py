@@ -7,9 +7,10 @@ program, then `--repeat` times changes one number on one line in the middle (an 
 same run it times a full `rdsl.api.check_source` of the same text in this process. It prints
 both medians and their ratio; the goal is a ratio of at most 0.25 (exit status 1 otherwise).
 
-The server re-checks the whole document on every change today (incremental re-analysis is
-not yet built), so the ratio is about 1 plus the protocol's overhead: the figure is the
-baseline for that work.
+The server re-analyses an in-place edit incrementally (`rdsl.lsp.incremental`); a full
+re-check of every change had a ratio of about 1. Both halves run this checkout's `rdsl` (the
+in-process check once imported whatever `rdsl` was installed, the server the working
+directory's: two different programs when run from a worktree).
 
 Run: `python bench/lsp_bench.py [--lines 5000] [--repeat 5] [--seed 1]`.
 """

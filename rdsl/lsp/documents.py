@@ -3,9 +3,9 @@
 `analyse_document` is a pure function of the text, the settings and the file name: it
 checks the text exactly as `rdsl check` does (`rdsl.api.check_source`) against the robot
 `settings.choose` picks (under dependency recording, and incrementally after an edit the
-previous tree can take: `incremental`). The server keeps the latest `Analysis` of every open document and,
-for features that need a tree while the text does not parse (completion after `left_arm.`),
-the last tree that did (`Analysis.tree`).
+previous tree can take: `incremental`). The server keeps the latest `Analysis` of every open
+document and, for features that need a tree while the text does not parse (completion after
+`left_arm.`), the last tree that did (`Analysis.tree`).
 """
 
 from __future__ import annotations

@@ -9,7 +9,8 @@ statement's lines are parsed (padded with blank lines, so its spans are those of
 document). If the new statement has the shape of the old one (the same node types, children
 and spans: a number, a name or a string changed in place, with the same length), the changed
 tokens are assigned on the old tree and `Recorder.invalidate(node, token=...)` flushes
-exactly what read them; the diagnostics are then demanded again and only the flushed attributes re-evaluate.
+exactly what read them; the diagnostics are then demanded again and only the flushed
+attributes re-evaluate.
 
 Any other edit (a new line, a statement added or removed, a length change that moves spans,
 a syntax error, a new robot comment) returns None and the caller checks the whole document
