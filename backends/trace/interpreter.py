@@ -93,14 +93,20 @@ _Stmts: TypeAlias = Generator[Event, object, _Returned | None]
 class _Frame:
     """The variables of one call (or of the top level), with the globals behind them."""
 
-    def __init__(self, globals_: dict[VarId, Value] | None, global_ids: frozenset[VarId]):
+    def __init__(self, globals_: dict[VarId, Value] | None, global_ids: frozenset[VarId],
+                 declared: set[VarId] | None = None):
         self.values: dict[VarId, Value] = {}
         self.globals = self.values if globals_ is None else globals_
         self.global_ids = global_ids
+        self.declared: set[VarId] = set() if declared is None else declared
+        """The globals whose declaration has run (shared by every frame of a run): A8 makes
+        a function's read of a global before that is an error, even if a call assigned it."""
 
     def read(self, var: VarId) -> Value | None:
         if var in self.values:
             return self.values[var]
+        if var in self.global_ids and var not in self.declared:
+            return None
         return self.globals.get(var)
 
     def write(self, var: VarId, value: Value) -> None:
@@ -108,6 +114,8 @@ class _Frame:
         target[var] = value
 
     def declare(self, var: VarId, value: Value | None) -> None:
+        if var in self.global_ids and self.globals is self.values:
+            self.declared.add(var)
         if value is None:
             self.values.pop(var, None)  # a fresh scope: no value until assigned
         else:
@@ -387,7 +395,7 @@ class Interpreter:
         A run-time error inside the body (also one a consumer throws in at an event the
         body issued) leaves with a note naming this call, so the chain of calls reads
         innermost first."""
-        frame = _Frame(env.frame.globals, self.global_ids)
+        frame = _Frame(env.frame.globals, self.global_ids, env.frame.declared)
         for param, value in zip(function.params, arguments, strict=True):
             frame.declare(param.var, widen(value, param.type))
         inner = attrs.evolve(env, frame=frame, depth=env.depth + 1,

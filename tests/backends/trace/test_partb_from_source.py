@@ -1,6 +1,8 @@
-"""From source to trace, Part B: a gripper grasps only where its chain's TCP is *when the
-closing motion ends* (B5). A chain still on its way (no `sync` before the close) is not yet
-at the object, so nothing is grasped; with the sync the same program grasps and carries."""
+"""From source to trace, Part B rules found wanting by tests. A gripper grasps only where
+its chain's TCP is *when the closing motion ends* (B5): a chain still on its way (no `sync`
+before the close) is not yet at the object, so nothing is grasped; with the sync the same
+program grasps and carries. And A8: a global is read before it has a value when its
+declaration has not run, even after a call assigned it."""
 
 from __future__ import annotations
 
@@ -50,3 +52,31 @@ def test_the_same_pick_with_a_sync_grasps_and_carries(tmp_path: Path, yumi: Robo
     assert (grasp.component, grasp.object) == ("left_gripper", "brick")
     (brick,) = trace.objects
     assert abs(brick.final_pose[2] - brick.initial_pose[2] - 0.10) < 1e-3  # lifted 10 cm
+
+
+def test_a_global_read_before_its_declaration_runs_is_an_error_even_if_assigned(
+        tmp_path: Path, yumi: RobotModel) -> None:
+    """A8: a global read by a function called before the global's declaration runs is an
+    error; an earlier call that assigned it does not give it a value (the static check
+    reports the same program at the call)."""
+    from rdsl.backends.errors import RunError  # noqa: PLC0415
+    from rdsl.backends.trace.runner import run_trace as run  # noqa: PLC0415
+
+    source = "float g = 1\nvoid put()\n    g = 3\nvoid get()\n    float r = g\n"
+    for order in ("put()\nget()\n", "get()\n"):
+        path = tmp_path / "prog.rdsl"
+        path.write_text(order + source, encoding="utf-8")
+        check, _ = compile_program(path, yumi)
+        assert "read-before-assignment" in {d.code for d in check.diagnostics}
+    from rdsl.analysis.lowering import lower  # noqa: PLC0415
+    from rdsl.api import check_source  # noqa: PLC0415
+
+    checked = check_source("put()\nrepeat (1)\n    get()\n" + source, yumi)
+    assert checked.compilation is not None and not checked.diagnostics
+    try:
+        run(lower(checked.compilation), model_planner_for(yumi), robot=yumi)
+    except RunError as err:
+        assert err.diagnostic.code == "read-before-assignment"
+        assert "'g'" in err.diagnostic.message
+    else:
+        raise AssertionError("the read of g before its declaration ran was not an error")
