@@ -33,7 +33,7 @@ union, max, ...) and the values must compare with `==` meaningfully.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.circular import run_circular
@@ -122,9 +122,11 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
     part_attr = part_attribute(attribute)
     part_key = part_attr.name
 
-    def contributions_in(start: Any, root: Any) -> list[tuple[Any, Contribution, Any]]:
+    def contributions_in(start: Any, root: Any) -> Sequence[tuple[Any, Contribution, Any]]:
         """(target, contribution, value) of every contribution in the subtree of `start`,
-        in survey order; the subtrees of parts below `start` come from their memo."""
+        in survey order; the subtrees of parts below `start` come from their memo. (A part
+        without contributions, most statements of a clean program, memoises one shared
+        empty tuple: no list per statement.)"""
         made: list[tuple[Any, Contribution, Any]] = []
         stack = [start]
         while stack:
@@ -148,9 +150,9 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 if not isinstance(target, target_type):
                     raise _bad_target(attribute, contribution, node, target)
                 made.append((target, contribution, contribution.fn(node)))
-        return made
+        return made or ()
 
-    def part_of(node: Any, root: Any) -> list[tuple[Any, Contribution, Any]]:
+    def part_of(node: Any, root: Any) -> Sequence[tuple[Any, Contribution, Any]]:
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
