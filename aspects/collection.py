@@ -13,8 +13,8 @@ table, flushed with it): so it takes part in cycle detection, circles and depend
 recording like any other value, and demanding the collection on another target of the same
 tree costs one lookup.
 
-A non-circular survey memoises its *parts*: the contributions (target, contribution, value,
-in survey order) made in the subtree of each element of a long list (`PART_MIN` elements or
+A non-circular survey memoises its *parts*: the contributions (target and items, in survey
+order) made in the subtree of each element of a long list (`PART_MIN` elements or
 more: the statements of a program, of a long function body), on that element
 (`#survey NAME part`); the survey replays them in order, so the values are the same. Under
 dependency recording (`incremental`) an edit then re-surveys only the parts that read what
@@ -122,12 +122,14 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
     part_attr = part_attribute(attribute)
     part_key = part_attr.name
 
-    def contributions_in(start: Any, root: Any) -> Sequence[tuple[Any, Contribution, Any]]:
-        """(target, contribution, value) of every contribution in the subtree of `start`,
-        in survey order; the subtrees of parts below `start` come from their memo. (A part
-        without contributions, most statements of a clean program, memoises one shared
-        empty tuple: no list per statement.)"""
-        made: list[tuple[Any, Contribution, Any]] = []
+    def contributions_in(start: Any, root: Any) -> Sequence[tuple[Any, Sequence[Any]]]:
+        """(target, items) of every contribution in the subtree of `start`, in survey order;
+        the subtrees of parts below `start` come from their memo. Only contributions with
+        items are kept, and one empty entry per target (it makes the target's slot, as an
+        empty `each` contribution does); a part without any, most statements of a clean
+        program, memoises one shared empty tuple."""
+        made: list[tuple[Any, Sequence[Any]]] = []
+        seen: set[int] = set()
         stack = [start]
         while stack:
             node = stack.pop()
@@ -149,10 +151,20 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 target = root if contribution.to is None else contribution.to(node)
                 if not isinstance(target, target_type):
                     raise _bad_target(attribute, contribution, node, target)
-                made.append((target, contribution, contribution.fn(node)))
+                value = contribution.fn(node)
+                if not contribution.each:
+                    made.append((target, (value,)))
+                    continue
+                # materialised now (a generator would run at replay, and only once)
+                items = value if isinstance(value, list | tuple) else tuple(value)
+                if items:
+                    made.append((target, items))
+                elif id(target) not in seen:
+                    made.append((target, ()))
+                seen.add(id(target))
         return made or ()
 
-    def part_of(node: Any, root: Any) -> Sequence[tuple[Any, Contribution, Any]]:
+    def part_of(node: Any, root: Any) -> Sequence[tuple[Any, Sequence[Any]]]:
         cache = node._cache
         if cache is None:
             cache = node._cache = {}
@@ -167,10 +179,10 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
 
     def survey(root: Any) -> Survey:
         collected: Survey = {}
-        for target, contribution, value in contributions_in(root, root):
+        for target, items in contributions_in(root, root):
             slot = collected.get(id(target))
             accumulated = initial() if slot is None else slot[1]
-            for item in (value if contribution.each else (value,)):
+            for item in items:
                 result = add(accumulated, item)
                 if result is not None:
                     accumulated = result
