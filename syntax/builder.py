@@ -45,6 +45,8 @@ PRECEDENCE: Final[dict[str, tuple[int, type[ast.Binary]]]] = {
 }
 #: The precedence level of the non-associative comparisons.
 COMPARISON: Final = 3
+#: The token types of the comparisons.
+_COMPARISONS: Final = frozenset(t for t, (level, _) in PRECEDENCE.items() if level == COMPARISON)
 
 _ROTATIONS: Final[dict[str, type[ast.RotateLit]]] = {
     "RotateX": ast.RotateXLit, "RotateY": ast.RotateYLit, "RotateZ": ast.RotateZLit}
@@ -325,14 +327,22 @@ class Builder:
 
     # ------------------------------------------------------------------ expressions
 
+    # A chain keeps an operator's token type (an interned string) rather than the token:
+    # the tokens of a million-term sum would take some 200 MB until the expression ends.
+    # Only comparisons keep their token, for the position of `chained-comparison`.
+
     @staticmethod
     def p_chain_first(s: Values) -> list[Any]:  # operand op operand
+        op: Token = s[1]
+        if op.type not in _COMPARISONS:
+            s[1] = op.type
         return s
 
     @staticmethod
     def p_chain_more(s: Values) -> list[Any]:  # chain op operand
         chain: list[Any] = s[0]
-        chain.append(s[1])
+        op: Token = s[1]
+        chain.append(op if op.type in _COMPARISONS else op.type)
         chain.append(s[2])
         return chain
 
@@ -343,11 +353,12 @@ class Builder:
         operators: list[tuple[int, type[ast.Binary]]] = []
         previous_comparison: Token | None = None  # the last comparison at this level
         for k in range(1, len(chain), 2):
-            op: Token = chain[k]
-            entry = PRECEDENCE[op.type]
+            op: Token | str = chain[k]
+            entry = PRECEDENCE[op if isinstance(op, str) else op.type]
             if entry[0] < COMPARISON:
                 previous_comparison = None
             elif entry[0] == COMPARISON:
+                assert isinstance(op, Token)
                 if previous_comparison is not None:
                     self._chained(previous_comparison, op)
                 previous_comparison = op
