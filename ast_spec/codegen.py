@@ -272,6 +272,10 @@ class _Writer:
                 helper = "_make_list" if c.kind == "list" else "_make_opt"
                 self.used.add(helper)
                 items.append(f'{helper}(self, {c.accessor}, {c.type_name}, "{c.name}", {i})')
+        if not items:  # a leaf: the one shared empty child list (`node.NO_KIDS`)
+            self.used.add("_NO_KIDS")
+            self.emit(f"{ind}self._kids = _NO_KIDS")
+            return
         line = f"{ind}self._kids = [{', '.join(items)}]"
         if len(line) <= 100:
             self.emit(line)
@@ -351,6 +355,8 @@ def generate_source(grammar: Grammar, module_doc: str | None = None) -> str:
                         if n in w.used]
     helpers = ["_bad_child", "_bind_node_classes", "_make_list", "_make_opt"]
     w.used.add("_bind_node_classes")
+    if "_NO_KIDS" in w.used:  # (isort order: the constant's line first)
+        out.append("from rdsl.ast_spec.node import NO_KIDS as _NO_KIDS")
     out.append(f"from rdsl.ast_spec.node import {', '.join(names)}")
     out.extend(f"from rdsl.ast_spec.node import {n[1:]} as {n}" for n in helpers
                if n in w.used)

@@ -19,7 +19,7 @@ parsed children only.
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
-from typing import TYPE_CHECKING, Any, ClassVar, Generic, Literal, TypeVar
+from typing import TYPE_CHECKING, Any, ClassVar, Final, Generic, Literal, TypeVar, cast
 
 import attrs
 
@@ -30,6 +30,12 @@ T = TypeVar("T", bound="Node")
 
 #: Depth beyond which `Node.pretty` stops indenting further (see there).
 PRETTY_MAX_INDENT = 32
+
+#: The children of every node that has none (a leaf, an empty `Opt`): one shared empty
+#: tuple, typed as the list it stands for, instead of an empty list per node (72 bytes each,
+#: an eighth of a large tree). A tuple, so that a mutation fails loudly: nothing mutates the
+#: children of a leaf, and `Opt.set` and `List` replace or own theirs.
+NO_KIDS: Final = cast("list[Node]", ())
 
 ChildKind = Literal["one", "list", "opt", "nta"]
 Shape = Literal["one", "list", "opt"]
@@ -348,7 +354,7 @@ class Opt(Node, Generic[T]):
         self._index = 0
         self._cache = None
         if value is None:
-            self._kids = []
+            self._kids = NO_KIDS
         else:
             _check_node(value)
             _check_free(value)
@@ -376,7 +382,7 @@ class Opt(Node, Generic[T]):
         for old in self._kids:
             _detach(old)
         if value is None:
-            self._kids = []
+            self._kids = NO_KIDS
         else:
             _adopt(self, value, self._slot, 0)
             self._kids = [value]
@@ -429,7 +435,9 @@ def _shallow_copy(node: T) -> T:
     new._slot = node._slot
     new._index = node._index
     new._cache = None
-    new._kids = []
+    # `copy` gives the new node a list of its own if the old one has children; an empty
+    # `List` needs its own anyway (it may be appended to).
+    new._kids = [] if isinstance(new, List) else NO_KIDS
     for name in cls._token_attrs:
         setattr(new, name, getattr(node, name))
     return new
@@ -480,7 +488,7 @@ def make_opt(owner: Node, value: Node | None, elem: type, slot: str, index: int)
     opt.span = None
     opt._cache = None
     if value is None:
-        opt._kids = []
+        opt._kids = NO_KIDS
     else:
         if not isinstance(value, elem) or value.parent is not None:
             raise bad_child(type(owner).__name__, slot, value, elem)

@@ -40,6 +40,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING, ClassVar
 
 from rdsl.ast_spec.grammar import Grammar, parse_grammar
+from rdsl.ast_spec.node import NO_KIDS as _NO_KIDS
 from rdsl.ast_spec.node import ChildSpec, List, Node, TokenSpec
 from rdsl.ast_spec.node import bad_child as _bad_child
 from rdsl.ast_spec.node import bind_node_classes as _bind_node_classes
@@ -746,7 +747,7 @@ class SyncAll(Stmt):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class Repeat(Stmt):
@@ -1348,7 +1349,7 @@ class TypeUse(Node):
         self._index = 0
         self._cache = None
         self.name = name
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class ComponentTypeUse(TypeUse):
@@ -1458,7 +1459,7 @@ class CompUse(Node):
         self._index = 0
         self._cache = None
         self.name = name
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class Expr(Node):
@@ -1498,7 +1499,7 @@ class VarUse(Expr):
         self._index = 0
         self._cache = None
         self.name = name
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class Call(Expr):
@@ -1648,7 +1649,7 @@ class NumLit(Expr):
         self.text = text
         self.is_int = is_int
         self.unit = unit
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class CVectorLit(Expr):
@@ -1730,7 +1731,7 @@ class BoolLit(Expr):
         self._index = 0
         self._cache = None
         self.value = value
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class StringLit(Expr):
@@ -1759,7 +1760,7 @@ class StringLit(Expr):
         self._index = 0
         self._cache = None
         self.value = value
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class Binary(Expr):
@@ -2549,7 +2550,7 @@ class MirrorXLit(MirrorLit):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class MirrorYLit(MirrorLit):
@@ -2568,7 +2569,7 @@ class MirrorYLit(MirrorLit):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class MirrorZLit(MirrorLit):
@@ -2587,7 +2588,7 @@ class MirrorZLit(MirrorLit):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class PoseLit(TransformLit):

@@ -13,6 +13,7 @@ from collections.abc import Iterable
 from typing import ClassVar
 
 from rdsl.ast_spec.grammar import Grammar, parse_grammar
+from rdsl.ast_spec.node import NO_KIDS as _NO_KIDS
 from rdsl.ast_spec.node import ChildSpec, List, Node, TokenSpec
 from rdsl.ast_spec.node import bad_child as _bad_child
 from rdsl.ast_spec.node import bind_node_classes as _bind_node_classes
@@ -249,7 +250,7 @@ class PrimitiveDecl(TypeDecl):
         self._index = 0
         self._cache = None
         self.name = name
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class VarDecl(Decl):
@@ -452,7 +453,7 @@ class Use(IdUse):
         self._index = 0
         self._cache = None
         self.name = name
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class Dot(Access):
@@ -532,7 +533,7 @@ class BooleanLiteral(Exp):
         self._index = 0
         self._cache = None
         self.value = value
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 NODE_CLASSES: dict[str, type[Node]] = {

@@ -12,6 +12,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING, ClassVar
 
 from rdsl.ast_spec.grammar import Grammar, parse_grammar
+from rdsl.ast_spec.node import NO_KIDS as _NO_KIDS
 from rdsl.ast_spec.node import ChildSpec, List, Node, TokenSpec
 from rdsl.ast_spec.node import bad_child as _bad_child
 from rdsl.ast_spec.node import bind_node_classes as _bind_node_classes
@@ -291,7 +292,7 @@ class Label(Node):
         self._index = 0
         self._cache = None
         self.name = name
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class Assign(Stmt):
@@ -406,7 +407,7 @@ class IntLit(Expr):
         self._index = 0
         self._cache = None
         self.value = value
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class FloatLit(Expr):
@@ -430,7 +431,7 @@ class FloatLit(Expr):
         self._index = 0
         self._cache = None
         self.value = value
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class BoolLit(Expr):
@@ -454,7 +455,7 @@ class BoolLit(Expr):
         self._index = 0
         self._cache = None
         self.value = value
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class FracLit(Expr):
@@ -478,7 +479,7 @@ class FracLit(Expr):
         self._index = 0
         self._cache = None
         self.value = value
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class VarUse(Expr):
@@ -502,7 +503,7 @@ class VarUse(Expr):
         self._index = 0
         self._cache = None
         self.id = id
-        self._kids = []
+        self._kids = _NO_KIDS
 
 
 class Binary(Expr):
