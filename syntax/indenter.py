@@ -33,7 +33,8 @@ open brackets:
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections import deque
+from collections.abc import Iterable, Iterator, Sequence
 from typing import Final
 
 import attrs
@@ -79,129 +80,209 @@ class Layout:
         return any(start <= index <= end for start, end in self.quiet)
 
 
-def layout(raw: Sequence[Token], text: str, filename: str) -> Layout:
+def layout(raw: Iterable[Token], text: str, filename: str) -> Layout:
     """Apply the off-side rule, bracket rules and element separation to raw tokens."""
-    out: list[Token] = []
-    emit = out.append
-    diagnostics: list[Diagnostic] = []
-    quiet: list[tuple[int, int]] = []
-    levels: list[int] = [0]  # indentation columns of the open blocks
-    aliases: list[set[int]] = [set()]  # columns that mean the same level after a bad dedent
-    brackets: list[Token] = []  # open brackets, innermost last
-    opened_at: list[int] = []  # index in `out` of each open bracket
-    line_open = False  # a statement line has started and not yet ended
-    prev: Token | None = None  # previous significant token emitted on this logical line
-    tabbed_lines: list[int] = []
-    first_tab: Span | None = None
-    n = len(raw)
+    layout_pass = LayoutPass(raw, text, filename)
+    out = list(layout_pass.tokens())
+    # An unclosed bracket swallows from the first token on a later line than the bracket's
+    # (but not beyond where it was found to be unclosed) up to the `_NL` that ends it.
+    quiet = tuple((min(_next_line(out, opened), cut), last)
+                  for opened, cut, last in layout_pass.swallowed)
+    return Layout(out, layout_pass.diagnostics, quiet, frozenset(layout_pass.tab_lines))
 
-    for i in range(n):
-        tok = raw[i]
-        kind = tok.type
-        if kind == "NEWLINE":
-            if line_open and not brackets:
-                emit(tok.retyped("_NL", tok.value))
+
+class _Ahead:
+    """The raw tokens, read lazily: the current one, the one before it, and a few after it
+    (the layout rules look at most four tokens ahead), so that a stream of tokens need
+    never be a list."""
+
+    __slots__ = ("_next", "_buffer", "prev")
+
+    def __init__(self, raw: Iterable[Token]) -> None:
+        self._next = iter(raw).__next__
+        self._buffer: deque[Token] = deque()
+        self.prev: Token | None = None  # the raw token before the current one
+
+    def peek(self, k: int) -> Token | None:
+        """The `k`-th raw token after the current one (k >= 1), None past the end."""
+        buffer = self._buffer
+        while len(buffer) < k:
+            try:
+                buffer.append(self._next())
+            except StopIteration:
+                return None
+        return buffer[k - 1]
+
+    def take(self) -> Token | None:
+        """The next raw token (None at the end)."""
+        if self._buffer:
+            return self._buffer.popleft()
+        try:
+            return self._next()
+        except StopIteration:
+            return None
+
+
+class LayoutPass:
+    """One layout pass over raw tokens: `tokens()` yields the parser's tokens as the raw
+    ones are read; once it is exhausted, `diagnostics`, `tab_lines` and `swallowed` (per
+    unclosed bracket: the index of the bracket in the output, the output length when it was
+    found unclosed, and the index of the `_NL` that ends it) are complete. The parser's fast
+    path builds while this runs, so the tokens of a large file never all exist at once."""
+
+    def __init__(self, raw: Iterable[Token], text: str, filename: str) -> None:
+        self._raw = raw
+        self._text = text
+        self._filename = filename
+        self.diagnostics: list[Diagnostic] = []
+        self.tab_lines: list[int] = []
+        self.swallowed: list[tuple[int, int, int]] = []
+
+    def tokens(self) -> Iterator[Token]:  # noqa: C901 - one pass, its rules in order
+        text, filename = self._text, self._filename
+        diagnostics = self.diagnostics
+        swallowed = self.swallowed
+        levels: list[int] = [0]  # indentation columns of the open blocks
+        aliases: list[set[int]] = [set()]  # columns meaning the same level after a bad dedent
+        brackets: list[Token] = []  # open brackets, innermost last
+        opened_at: list[int] = []  # output index of each open bracket
+        line_open = False  # a statement line has started and not yet ended
+        prev: Token | None = None  # previous significant token emitted on this logical line
+        last: Token | None = None  # the last token emitted
+        count = 0  # tokens emitted
+        tabbed_lines = self.tab_lines
+        first_tab: Span | None = None
+        ahead = _Ahead(self._raw)
+        take = ahead.take
+
+        while True:
+            raw_tok = take()
+            if raw_tok is None:
+                break
+            tok = raw_tok
+            kind = tok.type
+            if kind == "NEWLINE":
+                if line_open and not brackets:
+                    last = tok.retyped("_NL", tok.value)
+                    count += 1
+                    yield last
+                    line_open = False
+                    prev = None
+                ahead.prev = raw_tok
+                continue
+
+            if line_open and brackets and _starts_statement(ahead, tok):
+                opener = brackets[0]
+                diagnostics.append(error(
+                    _span(opener, filename), "unclosed-bracket",
+                    f"'{_SHOW[opener.type]}' is never closed (expected "
+                    f"'{_show_closer(brackets[-1])}' before the statement on line {tok.line})"))
+                swallowed.append((opened_at[0], count, count))
+                brackets.clear()
+                opened_at.clear()
+                assert last is not None
+                last = last.point_after("_NL")
+                count += 1
+                yield last
                 line_open = False
                 prev = None
-            continue
 
-        if line_open and brackets and _starts_statement(raw, i):
+            if not line_open:
+                # The first token of a logical line. Its indentation is the white space that
+                # starts the line, before any comment (so `/* note */ x = 1` is not indented,
+                # nor is code after a multi-line comment).
+                start_of_line = ahead.prev.end_pos if ahead.prev is not None else 0
+                leading = text[start_of_line:tok.start_pos]
+                width = len(leading) - len(leading.lstrip(" \t"))
+                tabbed = "\t" in leading[:width]
+                column = _tab_width(leading[:width]) if tabbed else width
+                if tabbed:
+                    if first_tab is None:
+                        first_tab = Span(filename, tok.line, 1, tok.line, max(2, tok.column))
+                    tabbed_lines.append(tok.line)
+                if column != levels[-1]:
+                    for layout_tok in _indent(column, tok, levels, aliases, diagnostics,
+                                              filename, tabbed):
+                        last = layout_tok
+                        count += 1
+                        yield last
+                line_open = True
+
+            if kind == "LT":
+                if (prev is None or prev.type not in OPERAND_END
+                        or (brackets and brackets[-1].type in ("LSQB", "JV_OPEN")
+                            and _starts_element(ahead, tok, prev))):
+                    tok = tok.retyped("JV_OPEN", tok.value)
+                    kind = "JV_OPEN"
+            elif kind == "GT":
+                if brackets and brackets[-1].type == "JV_OPEN":
+                    tok = tok.retyped("JV_CLOSE", tok.value)
+                    kind = "JV_CLOSE"
+
+            if (brackets and brackets[-1].type in ("LSQB", "JV_OPEN") and prev is not None
+                    and prev.type in OPERAND_END and prev.end_pos < tok.start_pos
+                    and (kind in OPERAND_START
+                         or (kind == "MINUS" and _starts_element(ahead, tok, prev)))):
+                last = tok.retyped("COMMA", "")
+                count += 1
+                yield last
+
+            if kind in _CLOSER:
+                brackets.append(tok)
+                opened_at.append(count)
+            elif kind in ("RPAR", "RSQB", "JV_CLOSE") and brackets:
+                # A closer closes its opener and all inside it; one that matches no open
+                # bracket closes the innermost (the parser reports the mismatch, once).
+                k = _matching(brackets, kind)
+                del brackets[k:]
+                del opened_at[k:]
+            last = tok
+            count += 1
+            yield tok
+            prev = tok
+            ahead.prev = raw_tok
+
+        if brackets:
             opener = brackets[0]
             diagnostics.append(error(
                 _span(opener, filename), "unclosed-bracket",
-                f"'{_SHOW[opener.type]}' is never closed (expected "
-                f"'{_show_closer(brackets[-1])}' before the statement on line {tok.line})"))
-            quiet.append((_next_line(out, opened_at[0]), len(out)))
-            brackets.clear()
-            opened_at.clear()
-            emit(out[-1].point_after("_NL"))
+                f"'{_SHOW[opener.type]}' is never closed "
+                f"(expected '{_show_closer(brackets[-1])}' before the end of the file)"))
+            swallowed.append((opened_at[0], count, count))
+            assert last is not None
+            last = last.point_after("_NL")
+            count += 1
+            yield last
             line_open = False
-            prev = None
-
-        if not line_open:
-            # The first token of a logical line. Its indentation is the white space that
-            # starts the line, before any comment (so `/* note */ x = 1` is not indented,
-            # nor is code after a multi-line comment).
-            start_of_line = raw[i - 1].end_pos if i > 0 else 0
-            leading = text[start_of_line:tok.start_pos]
-            width = len(leading) - len(leading.lstrip(" \t"))
-            tabbed = "\t" in leading[:width]
-            column = _tab_width(leading[:width]) if tabbed else width
-            if tabbed:
-                if first_tab is None:
-                    first_tab = Span(filename, tok.line, 1, tok.line, max(2, tok.column))
-                tabbed_lines.append(tok.line)
-            _indent(column, tok, levels, aliases, emit, diagnostics, filename, tabbed)
-            line_open = True
-
-        if kind == "LT":
-            if (prev is None or prev.type not in OPERAND_END
-                    or (brackets and brackets[-1].type in ("LSQB", "JV_OPEN")
-                        and _starts_element(raw, i, prev))):
-                tok = tok.retyped("JV_OPEN", tok.value)
-                kind = "JV_OPEN"
-        elif kind == "GT":
-            if brackets and brackets[-1].type == "JV_OPEN":
-                tok = tok.retyped("JV_CLOSE", tok.value)
-                kind = "JV_CLOSE"
-
-        if (brackets and brackets[-1].type in ("LSQB", "JV_OPEN") and prev is not None
-                and prev.type in OPERAND_END and prev.end_pos < tok.start_pos
-                and (kind in OPERAND_START
-                     or (kind == "MINUS" and _starts_element(raw, i, prev)))):
-            emit(tok.retyped("COMMA", ""))
-
-        if kind in _CLOSER:
-            brackets.append(tok)
-            opened_at.append(len(out))
-        elif kind in ("RPAR", "RSQB", "JV_CLOSE") and brackets:
-            # A closer closes its opener and all inside it; one that matches no open bracket
-            # closes the innermost (the parser reports the mismatch, once).
-            k = _matching(brackets, kind)
-            del brackets[k:]
-            del opened_at[k:]
-        emit(tok)
-        prev = tok
-
-    if brackets:
-        opener = brackets[0]
-        diagnostics.append(error(
-            _span(opener, filename), "unclosed-bracket",
-            f"'{_SHOW[opener.type]}' is never closed "
-            f"(expected '{_show_closer(brackets[-1])}' before the end of the file)"))
-        quiet.append((_next_line(out, opened_at[0]), len(out)))
-        emit(out[-1].point_after("_NL"))
-        line_open = False
-    end = out[-1].point_after("_POS") if out else Token("_POS", "", 0, 1, 1, 1, 1, 0)
-    if line_open:
-        emit(end.retyped("_NL"))
-    for _ in range(len(levels) - 1):
-        emit(end.retyped("_DEDENT"))
-    if first_tab is not None:
-        more = len(tabbed_lines) - 1
-        notes = (f"{more} more line{'s are' if more > 1 else ' is'} indented with tabs",) \
-            if more else ()
-        diagnostics.append(error(first_tab, "tab-indent",
-                                 "a tab in the indentation: use spaces", *notes))
-    return Layout(out, diagnostics, tuple(quiet), frozenset(tabbed_lines))
+        end = last.point_after("_POS") if last is not None else \
+            Token("_POS", "", 0, 1, 1, 1, 1, 0)
+        if line_open:
+            yield end.retyped("_NL")
+        for _ in range(len(levels) - 1):
+            yield end.retyped("_DEDENT")
+        if first_tab is not None:
+            more = len(tabbed_lines) - 1
+            notes = (f"{more} more line{'s are' if more > 1 else ' is'} indented with tabs",) \
+                if more else ()
+            diagnostics.append(error(first_tab, "tab-indent",
+                                     "a tab in the indentation: use spaces", *notes))
 
 
 def _indent(column: int, tok: Token, levels: list[int], aliases: list[set[int]],
-            emit: Callable[[Token], None], diagnostics: list[Diagnostic],
-            filename: str, tabbed: bool) -> None:
-    """Emit `_INDENT`/`_DEDENT` for a line whose first token is at `column` (0-based); a
-    line indented with tabs is already reported and gets no `bad-dedent`."""
+            diagnostics: list[Diagnostic], filename: str, tabbed: bool) -> list[Token]:
+    """The `_INDENT`/`_DEDENT` tokens for a line whose first token is at `column` (0-based);
+    a line indented with tabs is already reported and gets no `bad-dedent`."""
     top = levels[-1]
     if column == top or column in aliases[-1]:
-        return
+        return []
     if column > top:
         levels.append(column)
         aliases.append(set())
-        emit(tok.retyped("_INDENT", ""))
-        return
+        return [tok.retyped("_INDENT", "")]
     # Close the blocks deeper than `column`. A column between two levels is a misaligned
     # line of the inner block: it stays in that block, whose column it becomes (the old
     # one stays valid too), so the lines after it, aligned either way, need no diagnostic.
+    out: list[Token] = []
     while len(levels) > 1 and column not in aliases[-1] and column < levels[-1]:
         if column > levels[-2]:
             if not tabbed:
@@ -212,10 +293,11 @@ def _indent(column: int, tok: Token, levels: list[int], aliases: list[set[int]],
                     f"enclosing block (those start at column {enclosing})"))
             aliases[-1].add(levels[-1])
             levels[-1] = column
-            return
+            return out
         levels.pop()
         aliases.pop()
-        emit(tok.retyped("_DEDENT", ""))
+        out.append(tok.retyped("_DEDENT", ""))
+    return out
 
 
 def _tab_width(indentation: str) -> int:
@@ -237,12 +319,14 @@ def _next_line(out: Sequence[Token], index: int) -> int:
     return k
 
 
-def _starts_element(raw: Sequence[Token], i: int, prev: Token) -> bool:
-    """Whether `-` or `<` at `i`, after the operand `prev` inside a vector, starts a new
-    element: white space before it and none after it (`[1 -2]`, `[a <1 2>]`)."""
-    tok = raw[i]
-    return (prev.end_pos < tok.start_pos and i + 1 < len(raw)
-            and raw[i + 1].start_pos == tok.end_pos and raw[i + 1].type != "NEWLINE")
+def _starts_element(ahead: _Ahead, tok: Token, prev: Token) -> bool:
+    """Whether `-` or `<` (`tok`, the current raw token), after the operand `prev` inside a
+    vector, starts a new element: white space before it and none after it (`[1 -2]`,
+    `[a <1 2>]`)."""
+    if prev.end_pos >= tok.start_pos:
+        return False
+    after = ahead.peek(1)
+    return after is not None and after.start_pos == tok.end_pos and after.type != "NEWLINE"
 
 
 def _matching(brackets: Sequence[Token], closer: str) -> int:
@@ -253,27 +337,35 @@ def _matching(brackets: Sequence[Token], closer: str) -> int:
     return len(brackets) - 1
 
 
-def _starts_statement(raw: Sequence[Token], i: int) -> bool:
-    """Whether token `i`, inside brackets, begins a line the way only a statement does: a
-    statement keyword, a type followed by a name and `=`, `(`, `.` or the line's end (a
-    parameter `T name` is followed by `,` or `)`), `Component name =`, or `S follows`."""
-    if i > 0 and raw[i - 1].type != "NEWLINE":
+def _starts_statement(ahead: _Ahead, tok: Token) -> bool:
+    """Whether `tok` (the current raw token), inside brackets, begins a line the way only a
+    statement does: a statement keyword, a type followed by a name and `=`, `(`, `.` or the
+    line's end (a parameter `T name` is followed by `,` or `)`), `Component name =`, or
+    `S follows`."""
+    if ahead.prev is not None and ahead.prev.type != "NEWLINE":
         return False
-    kind = raw[i].type
+    kind = tok.type
     if kind in STATEMENT_ONLY:
         return True
+    peek = ahead.peek
     if kind == "NAME":  # `Arm other = ...` (B2) or `S follows M` (B4)
-        after = [t.type for t in raw[i + 1:i + 3]]
+        after = [t.type for t in (peek(1), peek(2)) if t is not None]
         return after[:1] == ["FOLLOWS"] or after == ["NAME", "EQUAL"]
-    if kind == "JVECTOR" and raw[i + 1:i + 2] and raw[i + 1].type == "LT":
-        i += 3  # `JVector<C> name`: look at what follows `>` as after a type
-        if i >= len(raw) or raw[i].type != "GT":
+    k = 0  # the type's last token, counted after `tok`
+    if kind == "JVECTOR" and _type_of(peek(1)) == "LT":
+        k = 3  # `JVector<C> name`: look at what follows `>` as after a type
+        if _type_of(peek(k)) != "GT":
             return False
     elif kind not in ("TYPE", "JVECTOR"):
         return False
-    if i + 1 >= len(raw) or raw[i + 1].type != "NAME":
+    if _type_of(peek(k + 1)) != "NAME":
         return False
-    return i + 2 >= len(raw) or raw[i + 2].type in ("EQUAL", "LPAR", "DOT", "NEWLINE")
+    following = peek(k + 2)
+    return following is None or following.type in ("EQUAL", "LPAR", "DOT", "NEWLINE")
+
+
+def _type_of(tok: Token | None) -> str | None:
+    return None if tok is None else tok.type
 
 
 def _show_closer(opener: Token) -> str:

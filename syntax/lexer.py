@@ -19,6 +19,7 @@ variables may still be called `m` or `deg`.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
 from typing import Final
 
 from rdsl.ast_spec.source import Diagnostic, Span, error
@@ -174,9 +175,15 @@ def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
     """Split `text` into raw tokens (`NEWLINE` included, no white space or comments) and the
     lexical diagnostics. Never raises: every character is either part of a token, skipped
     white space or a comment, or reported."""
-    tokens: list[Token] = []
     diagnostics: list[Diagnostic] = []
-    append = tokens.append
+    return list(iter_tokens(text, filename, diagnostics)), diagnostics
+
+
+def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iterator[Token]:
+    """The raw tokens of `text` one by one, as `tokenize` lists them; the lexical
+    diagnostics are appended to `diagnostics` as they are found (all of them once the
+    iterator is exhausted). The parser's fast path reads tokens this way, so that the
+    tokens of a large file never all exist at once (180 bytes each: as much as its tree)."""
     line = 1
     line_start = 0
     bad_start = -1  # start of a run of bad characters not yet reported
@@ -210,24 +217,23 @@ def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
             tok_type = KEYWORDS.get(value, "NAME")
             if last_number_line == line and value in UNITS:
                 tok_type = "UNIT"
-            append(Token(tok_type, value, start, line, col, line, col + len(value), end))
+            yield Token(tok_type, value, start, line, col, line, col + len(value), end)
             last_number_line = -1
         elif kind == "OP":
-            append(Token(OPERATORS[value], value, start, line, col, line, col + len(value),
-                         end))
+            yield Token(OPERATORS[value], value, start, line, col, line, col + len(value), end)
             last_number_line = -1
         elif kind == "NUMBER":
             last_number_line = line
-            append(Token("NUMBER", value, start, line, col, line, col + len(value), end))
+            yield Token("NUMBER", value, start, line, col, line, col + len(value), end)
         elif kind == "NUMBER_SUFFIX":  # a unit glued on (`25mm`), or junk
             last_number_line = line
-            _number(value, filename, start, line, col, tokens, diagnostics)
+            yield from _number(value, filename, start, line, col, diagnostics)
         elif kind in ("STRING", "OPEN_STRING"):
             last_number_line = -1
-            append(_string(value, kind == "STRING", filename, start, line, col, end,
-                           diagnostics))
+            yield _string(value, kind == "STRING", filename, start, line, col, end,
+                          diagnostics)
         elif kind == "NEWLINE":
-            append(Token("NEWLINE", value, start, line, col, line, col + 1, end))
+            yield Token("NEWLINE", value, start, line, col, line, col + 1, end)
             line += 1
             line_start = end
             last_number_line = -1
@@ -244,11 +250,10 @@ def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
                 line_start = start + breaks[-1].end()
                 last_number_line = -1
     flush_bad(len(text))
-    return tokens, diagnostics
 
 
 def _number(value: str, filename: str, start: int, line: int, col: int,
-            tokens: list[Token], diagnostics: list[Diagnostic]) -> None:
+            diagnostics: list[Diagnostic]) -> tuple[Token, ...]:
     """A number, possibly glued to its unit (`25mm`); junk after the digits is `bad-number`
     (the token is still produced so that parsing goes on undisturbed)."""
     end = start + len(value)
@@ -259,14 +264,14 @@ def _number(value: str, filename: str, start: int, line: int, col: int,
             f"'{value}' is not a number: write digits as in 42, 1.5, .5 or 1e-3, "
             f"optionally followed by a unit ({_UNIT_WORDS})"))
         digits = m.group("digits") if m is not None else "0"
-        tokens.append(Token("NUMBER", digits, start, line, col, line, col + len(value), end))
-        return
+        return (Token("NUMBER", digits, start, line, col, line, col + len(value), end),)
     digits, unit = m.group("digits"), m.group("unit")
     split = start + len(digits)
     dcol = col + len(digits)
-    tokens.append(Token("NUMBER", digits, start, line, col, line, dcol, split))
+    number = Token("NUMBER", digits, start, line, col, line, dcol, split)
     if unit:
-        tokens.append(Token("UNIT", unit, split, line, dcol, line, dcol + len(unit), end))
+        return number, Token("UNIT", unit, split, line, dcol, line, dcol + len(unit), end)
+    return (number,)
 
 
 def _string(value: str, closed: bool, filename: str, start: int, line: int, col: int,

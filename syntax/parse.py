@@ -7,8 +7,11 @@ and so, as a last resort, is an internal failure (code `internal-error`).
 
 The driver loop over lark's tables is ours, for speed: on the fast path it calls the
 `builder.py` method of each production as it reduces, so the AST is built while parsing,
-with no parse tree, and one-symbol productions cost no call. When a syntax error stops it,
-the file is parsed again, without building, with error recovery, to report every syntax
+with no parse tree, and one-symbol productions cost no call. On that path the lexer, the
+layout pass and the parser are one stream (`lexer.iter_tokens`, `indenter.LayoutPass`): the
+tokens of a large file never all exist at once (they would take as much memory as its
+tree). When a lexical or layout error turns up, or a syntax error stops the parser,
+the file is read again, as token lists, without building, without building, with error recovery, to report every syntax
 error, not only the first: the state is saved at the start of every statement; at an error
 the parser
 goes back to the start of the statement that failed, that statement (with its block, if it
@@ -23,7 +26,7 @@ is lark's `InteractiveParser.accepts()` on the state stack there.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any, Final
 
 import attrs
@@ -32,9 +35,9 @@ from rdsl.ast_spec import rdsl_nodes as ast
 from rdsl.ast_spec.gc_pause import collector_paused, tenure
 from rdsl.ast_spec.source import Diagnostic, Span, error, has_errors, sort_diagnostics
 from rdsl.syntax.builder import Builder
-from rdsl.syntax.indenter import Layout, layout
+from rdsl.syntax.indenter import Layout, LayoutPass, layout
 from rdsl.syntax.lark_tables import Tables, tables
-from rdsl.syntax.lexer import PART_B_KEYWORDS, Token, tokenize
+from rdsl.syntax.lexer import PART_B_KEYWORDS, Token, iter_tokens, tokenize
 
 
 @attrs.frozen
@@ -76,50 +79,49 @@ def parse_bytes(data: bytes, filename: str) -> ParseResult:
 def _parse(text: str, filename: str) -> ParseResult:
     if text.startswith("\ufeff"):
         text = text[1:]
+    lalr = tables()
+    # The fast path: lexer, layout pass and parser run as one stream, building the tree;
+    # whether the text has lexical or layout errors is known once it is read. A program
+    # with any error is read again below, as lists, for the error recovery.
+    lexical: list[Diagnostic] = []
+    layout_pass = LayoutPass(iter_tokens(text, filename, lexical), text, filename)
+    builder = Builder(filename, text)
+    program = _build(lalr, layout_pass.tokens(), builder)
+    if program is not None:
+        diagnostics = _front_diagnostics(lexical, layout_pass.diagnostics)
+        if not has_errors(diagnostics):
+            if builder.diagnostics:  # a chained comparison, ...
+                return ParseResult(None, sort_diagnostics(diagnostics + builder.diagnostics))
+            return ParseResult(program, sort_diagnostics(diagnostics))
+    del program, builder, layout_pass
     raw, lexical = tokenize(text, filename)
     lay = layout(raw, text, filename)
-    del raw  # the same tokens are in `lay.tokens`: let the build free them (`_draining`)
-    lalr = tables()
-    # A string left open swallows the rest of its line, brackets included: an unclosed
-    # bracket on that line is a consequence, not a second error.
+    del raw
+    diagnostics = _front_diagnostics(lexical, lay.diagnostics)
+    lexical_lines = frozenset(d.span.line for d in lexical) | lay.tab_lines
+    syntax, skipped = _recover(lalr, lay, filename, lexical_lines)
+    # A dedent that matches no level inside text skipped after a syntax error is most
+    # likely a consequence of that error (the error broke the block structure).
+    diagnostics = [d for d in diagnostics
+                   if not (d.code == "bad-dedent" and d.span.line in skipped)]
+    diagnostics += syntax
+    if not has_errors(diagnostics):  # cannot happen: the two parsers agree
+        diagnostics.append(error(Span.point(filename, 1, 1), "internal-error",
+                                 "the program was rejected without a diagnostic"))
+    return ParseResult(None, sort_diagnostics(diagnostics))
+
+
+def _front_diagnostics(lexical: list[Diagnostic],
+                       layout_diagnostics: list[Diagnostic]) -> list[Diagnostic]:
+    """The lexer's and the layout pass's diagnostics. A string left open swallows the rest
+    of its line, brackets included: an unclosed bracket on that line is a consequence, not
+    a second error."""
     open_strings = {d.span.line for d in lexical if d.code == "unterminated-string"}
-    diagnostics = lexical + [d for d in lay.diagnostics
-                             if not (d.code == "unclosed-bracket" and d.span.line in open_strings)]
-    program: ast.Program | None = None
-    if not has_errors(diagnostics):
-        builder = Builder(filename, text)
-        program = _build(lalr, _draining(lay.tokens), builder)
-        if program is not None and builder.diagnostics:  # a chained comparison, ...
-            return ParseResult(None, sort_diagnostics(diagnostics + builder.diagnostics))
-        if program is None:  # the build used the tokens up: again for the error recovery
-            lay = layout(tokenize(text, filename)[0], text, filename)
-    if program is None:
-        lexical_lines = frozenset(d.span.line for d in lexical) | lay.tab_lines
-        syntax, skipped = _recover(lalr, lay, filename, lexical_lines)
-        # A dedent that matches no level inside text skipped after a syntax error is most
-        # likely a consequence of that error (the error broke the block structure).
-        diagnostics = [d for d in diagnostics
-                       if not (d.code == "bad-dedent" and d.span.line in skipped)]
-        diagnostics += syntax
-        if not has_errors(diagnostics):  # cannot happen: the two parsers agree
-            diagnostics.append(error(Span.point(filename, 1, 1), "internal-error",
-                                     "the program was rejected without a diagnostic"))
-        return ParseResult(None, sort_diagnostics(diagnostics))
-    return ParseResult(program, sort_diagnostics(diagnostics))
+    return lexical + [d for d in layout_diagnostics
+                      if not (d.code == "unclosed-bracket" and d.span.line in open_strings)]
 
 
 # ---------------------------------------------------------------------- building parse
-
-
-def _draining(tokens: list[Token]) -> Iterator[Token]:
-    """The tokens in order, each removed from the list as it is handed out: the tokens of
-    a large file take as much memory as its tree (180 bytes each, 2.3 million for 110,000
-    motions), and so are freed while the tree is built instead of after. The list is empty
-    afterwards."""
-    tokens.reverse()
-    pop = tokens.pop
-    while tokens:
-        yield pop()
 
 
 def _build(tables: Tables, tokens: Iterable[Token], builder: Builder) -> ast.Program | None:
