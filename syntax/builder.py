@@ -381,7 +381,10 @@ class Builder:
     def _reduce(self, operands: list[ast.Expr], cls: type[ast.Binary]) -> None:
         right = operands.pop()
         left = operands.pop()
-        node: ast.Binary = cls(left, right, span=self.span_of(left, right))
+        first, last = left.span, right.span
+        assert first is not None and last is not None
+        node: ast.Binary = cls(left, right, span=Span(self.filename, first.line, first.col,
+                                                      last.end_line, last.end_col))
         operands.append(node)
 
     def p_neg(self, s: Values) -> ast.Neg:  # MINUS operand
@@ -418,7 +421,10 @@ class Builder:
 
     def p_number(self, s: Values) -> ast.NumLit:
         tok: Token = s[0]
-        return ast.NumLit(tok.value, is_int_text(tok.value), "", span=self.tok_span(tok))
+        value = tok.value
+        return ast.NumLit(value, is_int_text(value), "",
+                          span=Span(self.filename, tok.line, tok.column, tok.end_line,
+                                    tok.end_column))
 
     def p_number_unit(self, s: Values) -> ast.NumLit:
         tok, unit = s

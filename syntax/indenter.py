@@ -33,8 +33,9 @@ open brackets:
 
 from __future__ import annotations
 
+import functools
 from collections import deque
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Final
 
 import attrs
@@ -96,31 +97,24 @@ class _Ahead:
     (the layout rules look at most four tokens ahead), so that a stream of tokens need
     never be a list."""
 
-    __slots__ = ("_next", "_buffer", "prev")
+    __slots__ = ("next_raw", "buffer", "prev")
 
     def __init__(self, raw: Iterable[Token]) -> None:
-        self._next = iter(raw).__next__
-        self._buffer: deque[Token] = deque()
+        #: The next token from the source, None at its end (the look-ahead bypassed).
+        self.next_raw: Callable[[], Token | None] = functools.partial(next, iter(raw), None)
+        #: The tokens read ahead, not yet taken.
+        self.buffer: deque[Token] = deque()
         self.prev: Token | None = None  # the raw token before the current one
 
     def peek(self, k: int) -> Token | None:
         """The `k`-th raw token after the current one (k >= 1), None past the end."""
-        buffer = self._buffer
+        buffer = self.buffer
         while len(buffer) < k:
-            try:
-                buffer.append(self._next())
-            except StopIteration:
+            tok = self.next_raw()
+            if tok is None:
                 return None
+            buffer.append(tok)
         return buffer[k - 1]
-
-    def take(self) -> Token | None:
-        """The next raw token (None at the end)."""
-        if self._buffer:
-            return self._buffer.popleft()
-        try:
-            return self._next()
-        except StopIteration:
-            return None
 
 
 class LayoutPass:
@@ -153,10 +147,11 @@ class LayoutPass:
         tabbed_lines = self.tab_lines
         first_tab: Span | None = None
         ahead = _Ahead(self._raw)
-        take = ahead.take
+        buffer, next_raw = ahead.buffer, ahead.next_raw
 
         while True:
-            raw_tok = take()
+            # The next raw token: a peeked one first (None at the end).
+            raw_tok = buffer.popleft() if buffer else next_raw()
             if raw_tok is None:
                 break
             tok = raw_tok

@@ -162,13 +162,12 @@ _TOKEN_RE: Final = re.compile(
 _NUMBER_RE: Final = re.compile(
     r"(?P<digits>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][+-]?[0-9]+)?)(?P<unit>[A-Za-z]*)"
 )
-_INT_RE: Final = re.compile(r"[0-9]+")
 _UNIT_WORDS: Final = " ".join(UNITS)
 
 
 def is_int_text(text: str) -> bool:
     """Whether a number's digits are an int literal (`42`), not a float (`1.5`, `1e3`)."""
-    return _INT_RE.fullmatch(text) is not None
+    return text.isdigit() and text.isascii()  # (`isdigit` alone admits other scripts' digits)
 
 
 def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
@@ -210,9 +209,9 @@ def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iter
             if bad_start < 0:
                 bad_start, bad_line, bad_col = start, line, start - line_start + 1
             continue
-        end = m.end()
+        end = m.end()  # (a token's group ends its match)
         col = start - line_start + 1
-        value = m.group(kind)
+        value = text[start:end]
         if kind == "NAME":
             tok_type = KEYWORDS.get(value, "NAME")
             if last_number_line == line and value in UNITS:

@@ -10,16 +10,16 @@ The driver loop over lark's tables is ours, for speed: on the fast path it calls
 with no parse tree, and one-symbol productions cost no call. On that path the lexer, the
 layout pass and the parser are one stream (`lexer.iter_tokens`, `indenter.LayoutPass`): the
 tokens of a large file never all exist at once (they would take as much memory as its
-tree). When a lexical or layout error turns up, or a syntax error stops the parser,
-the file is read again, as token lists, without building, without building, with error recovery, to report every syntax
-error, not only the first: the state is saved at the start of every statement; at an error
-the parser
-goes back to the start of the statement that failed, that statement (with its block, if it
-opens one) is skipped, and parsing resumes at the next line of the same indentation, or at
-the end of the enclosing block. A statement with a syntax error thus costs one diagnostic.
-Syntax errors on a line that already has a lexical error, and at the end of a line with an
-unclosed bracket (already reported), are not reported again. What was expected at an error
-is lark's `InteractiveParser.accepts()` on the state stack there.
+tree). When a lexical or layout error turns up, or a syntax error stops the parser, the
+file is read again, as token lists, without building, with error recovery, to report every
+syntax error, not only the first: the state is saved at the start of every statement; at an
+error the parser goes back to the start of the statement that failed, that statement
+(with its block, if it opens one) is skipped, and parsing resumes at the next line of the
+same indentation, or at the end of the enclosing block. A statement with a syntax error
+thus costs one diagnostic. Syntax errors on a line that already has a lexical error, and
+at the end of a line with an unclosed bracket (already reported), are not reported again.
+What was expected at an error is lark's `InteractiveParser.accepts()` on the state stack
+there.
 
 `program` is None whenever there is an error: analysis never sees a partial tree.
 """
