@@ -188,6 +188,10 @@ def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iter
     bad_start = -1  # start of a run of bad characters not yet reported
     bad_line = bad_col = 0
     last_number_line = -1  # line of the previous token if it was a NUMBER, else -1
+    # One string object per distinct name or number text: the tree keeps these texts (a
+    # file of 110,000 motions repeats a handful), and equal names are then also identical.
+    texts: dict[str, str] = {}
+    shared = texts.setdefault
 
     def flush_bad(end: int) -> None:
         nonlocal bad_start
@@ -202,17 +206,17 @@ def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iter
             if bad_start >= 0:
                 flush_bad(m.start())
             continue
-        start = m.start(kind)
+        start, end = m.span(kind)  # (a token's group ends its match)
         if bad_start >= 0 and (kind != "BAD" or m.start() < start):
             flush_bad(m.start())  # the run ends at the white space or token after it
         if kind == "BAD":
             if bad_start < 0:
                 bad_start, bad_line, bad_col = start, line, start - line_start + 1
             continue
-        end = m.end()  # (a token's group ends its match)
         col = start - line_start + 1
         value = text[start:end]
         if kind == "NAME":
+            value = shared(value, value)
             tok_type = KEYWORDS.get(value, "NAME")
             if last_number_line == line and value in UNITS:
                 tok_type = "UNIT"
@@ -223,6 +227,7 @@ def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iter
             last_number_line = -1
         elif kind == "NUMBER":
             last_number_line = line
+            value = shared(value, value)
             yield Token("NUMBER", value, start, line, col, line, col + len(value), end)
         elif kind == "NUMBER_SUFFIX":  # a unit glued on (`25mm`), or junk
             last_number_line = line
