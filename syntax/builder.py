@@ -117,8 +117,8 @@ class Builder:
     @staticmethod
     def set_opt_span(node: Node, index: int, where: Span) -> None:
         """Give the `Opt` child `index` of `node` the span of its value, or `where`."""
-        opt = node.children()[index]
-        value = opt.children()
+        opt = node._kids[index]  # (not `children()`: that copies the list, twice a call)
+        value = opt._kids
         opt.span = value[0].span if value else where
 
     # ------------------------------------------------------------------ lists
@@ -441,8 +441,9 @@ class Builder:
         name, lpar, args, rpar = s
         node = ast.Call(None, name.value, args, None, span=self.span_of(name, rpar))
         node.arg_list.span = self.items_span(args, self.point_after(lpar))
-        self.set_opt_span(node, 0, self.point_at(name))
-        self.set_opt_span(node, 2, self.point_at(name))
+        at = self.point_at(name)  # (spans are immutable values: one serves both)
+        self.set_opt_span(node, 0, at)
+        self.set_opt_span(node, 2, at)
         return node
 
     def p_method_call(self, s: Values) -> ast.Call:  # NAME . NAME ( args )
