@@ -33,7 +33,6 @@ open brackets:
 
 from __future__ import annotations
 
-import functools
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Final
@@ -93,27 +92,25 @@ def layout(raw: Iterable[Token], text: str, filename: str) -> Layout:
 
 
 class _Ahead:
-    """The raw tokens, read lazily: the current one, the one before it, and a few after it
-    (the layout rules look at most four tokens ahead), so that a stream of tokens need
-    never be a list."""
+    """The raw tokens, read lazily, and a few after the current one (the layout rules look
+    at most four tokens ahead), so that a stream of tokens need never be a list."""
 
-    __slots__ = ("next_raw", "buffer", "prev")
+    __slots__ = ("next_raw", "buffer")
 
     def __init__(self, raw: Iterable[Token]) -> None:
-        #: The next token from the source, None at its end (the look-ahead bypassed).
-        self.next_raw: Callable[[], Token | None] = functools.partial(next, iter(raw), None)
+        #: The next token from the source (the look-ahead bypassed); StopIteration at its end.
+        self.next_raw: Callable[[], Token] = iter(raw).__next__
         #: The tokens read ahead, not yet taken.
         self.buffer: deque[Token] = deque()
-        self.prev: Token | None = None  # the raw token before the current one
 
     def peek(self, k: int) -> Token | None:
         """The `k`-th raw token after the current one (k >= 1), None past the end."""
         buffer = self.buffer
-        while len(buffer) < k:
-            tok = self.next_raw()
-            if tok is None:
-                return None
-            buffer.append(tok)
+        try:
+            while len(buffer) < k:
+                buffer.append(self.next_raw())
+        except StopIteration:
+            return None
         return buffer[k - 1]
 
 
@@ -149,10 +146,11 @@ class LayoutPass:
         ahead = _Ahead(self._raw)
         buffer, next_raw = ahead.buffer, ahead.next_raw
 
+        prev_raw: Token | None = None  # the raw token before `raw_tok`
         while True:
-            # The next raw token: a peeked one first (None at the end).
-            raw_tok = buffer.popleft() if buffer else next_raw()
-            if raw_tok is None:
+            try:  # the next raw token: a peeked one first
+                raw_tok = buffer.popleft() if buffer else next_raw()
+            except StopIteration:
                 break
             tok = raw_tok
             kind = tok.type
@@ -163,10 +161,11 @@ class LayoutPass:
                     yield last
                     line_open = False
                     prev = None
-                ahead.prev = raw_tok
+                prev_raw = raw_tok
                 continue
 
-            if line_open and brackets and _starts_statement(ahead, tok):
+            if (line_open and brackets and (prev_raw is None or prev_raw.type == "NEWLINE")
+                    and _starts_statement(ahead, tok)):
                 opener = brackets[0]
                 diagnostics.append(error(
                     _span(opener, filename), "unclosed-bracket",
@@ -186,7 +185,7 @@ class LayoutPass:
                 # The first token of a logical line. Its indentation is the white space that
                 # starts the line, before any comment (so `/* note */ x = 1` is not indented,
                 # nor is code after a multi-line comment).
-                start_of_line = ahead.prev.end_pos if ahead.prev is not None else 0
+                start_of_line = prev_raw.end_pos if prev_raw is not None else 0
                 leading = text[start_of_line:tok.start_pos]
                 width = len(leading) - len(leading.lstrip(" \t"))
                 tabbed = "\t" in leading[:width]
@@ -235,7 +234,7 @@ class LayoutPass:
             count += 1
             yield tok
             prev = tok
-            ahead.prev = raw_tok
+            prev_raw = raw_tok
 
         if brackets:
             opener = brackets[0]
@@ -333,12 +332,10 @@ def _matching(brackets: Sequence[Token], closer: str) -> int:
 
 
 def _starts_statement(ahead: _Ahead, tok: Token) -> bool:
-    """Whether `tok` (the current raw token), inside brackets, begins a line the way only a
-    statement does: a statement keyword, a type followed by a name and `=`, `(`, `.` or the
-    line's end (a parameter `T name` is followed by `,` or `)`), `Component name =`, or
-    `S follows`."""
-    if ahead.prev is not None and ahead.prev.type != "NEWLINE":
-        return False
+    """Whether `tok` (the current raw token, the first of its line), inside brackets, begins
+    a line the way only a statement does: a statement keyword, a type followed by a name and
+    `=`, `(`, `.` or the line's end (a parameter `T name` is followed by `,` or `)`),
+    `Component name =`, or `S follows`."""
     kind = tok.type
     if kind in STATEMENT_ONLY:
         return True

@@ -18,6 +18,7 @@ variables may still be called `m` or `deg`.
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections.abc import Iterator
 from typing import Final
@@ -178,11 +179,25 @@ def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
     return list(iter_tokens(text, filename, diagnostics)), diagnostics
 
 
+#: Tokens per batch of `token_batches`: enough that the batches cost nothing per token,
+#: few enough that the tokens of a batch take no memory to speak of (some 200 KB).
+BATCH: Final = 1024
+
+
 def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iterator[Token]:
     """The raw tokens of `text` one by one, as `tokenize` lists them; the lexical
     diagnostics are appended to `diagnostics` as they are found (all of them once the
     iterator is exhausted). The parser's fast path reads tokens this way, so that the
     tokens of a large file never all exist at once (180 bytes each: as much as its tree)."""
+    return itertools.chain.from_iterable(token_batches(text, filename, diagnostics))
+
+
+def token_batches(text: str, filename: str, diagnostics: list[Diagnostic],
+                  size: int = BATCH) -> Iterator[list[Token]]:
+    """The raw tokens of `text` in lists of about `size` (`iter_tokens`): a generator
+    resumed once a batch rather than once a token (a tenth of the lexer's time)."""
+    tokens: list[Token] = []
+    append = tokens.append
     line = 1
     line_start = 0
     bad_start = -1  # start of a run of bad characters not yet reported
@@ -201,6 +216,10 @@ def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iter
             bad_start = -1
 
     for m in _TOKEN_RE.finditer(text):
+        if len(tokens) >= size:
+            yield tokens
+            tokens = []
+            append = tokens.append
         kind = m.lastgroup
         if kind is None:  # white space at the very end
             if bad_start >= 0:
@@ -220,24 +239,24 @@ def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iter
             tok_type = KEYWORDS.get(value, "NAME")
             if last_number_line == line and value in UNITS:
                 tok_type = "UNIT"
-            yield Token(tok_type, value, start, line, col, line, col + len(value), end)
+            append(Token(tok_type, value, start, line, col, line, col + len(value), end))
             last_number_line = -1
         elif kind == "OP":
-            yield Token(OPERATORS[value], value, start, line, col, line, col + len(value), end)
+            append(Token(OPERATORS[value], value, start, line, col, line, col + len(value), end))
             last_number_line = -1
         elif kind == "NUMBER":
             last_number_line = line
             value = shared(value, value)
-            yield Token("NUMBER", value, start, line, col, line, col + len(value), end)
+            append(Token("NUMBER", value, start, line, col, line, col + len(value), end))
         elif kind == "NUMBER_SUFFIX":  # a unit glued on (`25mm`), or junk
             last_number_line = line
-            yield from _number(value, filename, start, line, col, diagnostics)
+            tokens.extend(_number(value, filename, start, line, col, diagnostics))
         elif kind in ("STRING", "OPEN_STRING"):
             last_number_line = -1
-            yield _string(value, kind == "STRING", filename, start, line, col, end,
-                          diagnostics)
+            append(_string(value, kind == "STRING", filename, start, line, col, end,
+                           diagnostics))
         elif kind == "NEWLINE":
-            yield Token("NEWLINE", value, start, line, col, line, col + 1, end)
+            append(Token("NEWLINE", value, start, line, col, line, col + 1, end))
             line += 1
             line_start = end
             last_number_line = -1
@@ -254,6 +273,8 @@ def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iter
                 line_start = start + breaks[-1].end()
                 last_number_line = -1
     flush_bad(len(text))
+    if tokens:
+        yield tokens
 
 
 def _number(value: str, filename: str, start: int, line: int, col: int,
