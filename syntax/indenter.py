@@ -33,6 +33,7 @@ open brackets:
 
 from __future__ import annotations
 
+import itertools
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Final
@@ -40,7 +41,7 @@ from typing import Final
 import attrs
 
 from rdsl.ast_spec.source import Diagnostic, Span, error
-from rdsl.syntax.lexer import Token
+from rdsl.syntax.lexer import BATCH, Token
 
 #: Token types after which an operand has ended (so `<` is a comparison and white space
 #: before another operand separates vector elements).
@@ -129,7 +130,15 @@ class LayoutPass:
         self.tab_lines: list[int] = []
         self.swallowed: list[tuple[int, int, int]] = []
 
-    def tokens(self) -> Iterator[Token]:  # noqa: C901 - one pass, its rules in order
+    def tokens(self) -> Iterator[Token]:
+        """The parser's tokens, one by one."""
+        return itertools.chain.from_iterable(self.batches())
+
+    def batches(self) -> Iterator[list[Token]]:  # noqa: C901 - one pass, its rules in order
+        """The parser's tokens in lists of about `lexer.BATCH` (a generator resumed once a
+        batch, not once a token)."""
+        out: list[Token] = []
+        emit = out.append
         text, filename = self._text, self._filename
         diagnostics = self.diagnostics
         swallowed = self.swallowed
@@ -148,6 +157,10 @@ class LayoutPass:
 
         prev_raw: Token | None = None  # the raw token before `raw_tok`
         while True:
+            if len(out) >= BATCH:
+                yield out
+                out = []
+                emit = out.append
             try:  # the next raw token: a peeked one first
                 raw_tok = buffer.popleft() if buffer else next_raw()
             except StopIteration:
@@ -158,7 +171,7 @@ class LayoutPass:
                 if line_open and not brackets:
                     last = tok.retyped("_NL", tok.value)
                     count += 1
-                    yield last
+                    emit(last)
                     line_open = False
                     prev = None
                 prev_raw = raw_tok
@@ -177,7 +190,7 @@ class LayoutPass:
                 assert last is not None
                 last = last.point_after("_NL")
                 count += 1
-                yield last
+                emit(last)
                 line_open = False
                 prev = None
 
@@ -199,7 +212,7 @@ class LayoutPass:
                                               filename, tabbed):
                         last = layout_tok
                         count += 1
-                        yield last
+                        emit(last)
                 line_open = True
 
             if kind == "LT":
@@ -219,7 +232,7 @@ class LayoutPass:
                          or (kind == "MINUS" and _starts_element(ahead, tok, prev)))):
                 last = tok.retyped("COMMA", "")
                 count += 1
-                yield last
+                emit(last)
 
             if kind in _CLOSER:
                 brackets.append(tok)
@@ -232,7 +245,7 @@ class LayoutPass:
                 del opened_at[k:]
             last = tok
             count += 1
-            yield tok
+            emit(tok)
             prev = tok
             prev_raw = raw_tok
 
@@ -246,20 +259,21 @@ class LayoutPass:
             assert last is not None
             last = last.point_after("_NL")
             count += 1
-            yield last
+            emit(last)
             line_open = False
         end = last.point_after("_POS") if last is not None else \
             Token("_POS", "", 0, 1, 1, 1, 1, 0)
         if line_open:
-            yield end.retyped("_NL")
+            emit(end.retyped("_NL"))
         for _ in range(len(levels) - 1):
-            yield end.retyped("_DEDENT")
+            emit(end.retyped("_DEDENT"))
         if first_tab is not None:
             more = len(tabbed_lines) - 1
             notes = (f"{more} more line{'s are' if more > 1 else ' is'} indented with tabs",) \
                 if more else ()
             diagnostics.append(error(first_tab, "tab-indent",
                                      "a tab in the indentation: use spaces", *notes))
+        yield out
 
 
 def _indent(column: int, tok: Token, levels: list[int], aliases: list[set[int]],
