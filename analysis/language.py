@@ -19,17 +19,27 @@ from rdsl.robots.model import RobotModel
 def language() -> Language:
     """The woven rdsl language (idempotent: the weave happens on the first call)."""
     from rdsl.analysis import (
+        abstract_functions,
         components,
+        conditions,
         constants,
+        coordination,
         definite_assignment,
         diagnostics,
         function_lookup,
+        global_effects,
         joint_targets,
+        motions,
         name_binding,
+        objects,
         placement,
         predefined,
         reach,
+        receivers,
         robot,
+        settings,
+        strings,
+        typed_jvectors,
         types,
         units,
     )
@@ -43,12 +53,23 @@ def language() -> Language:
         components,
         predefined,
         function_lookup,
+        receivers,
+        abstract_functions,
         types,
+        conditions,
+        typed_jvectors,
+        strings,
         units,
         constants,
         joint_targets,
         reach,
         definite_assignment,
+        # Part B checks that are not types (issue 11)
+        motions,
+        global_effects,
+        coordination,
+        objects,
+        settings,
     )
 
 

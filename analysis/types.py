@@ -26,6 +26,20 @@ a name there that is no component, a variable included, is components.py's
 (function_lookup: `no-matching-overload`), not here. A mismatch names both types
 (`type-mismatch`). A variable or parameter cannot be `void` (`void-variable`).
 
+Part B (B2):
+- bools, comparisons, `&& || !` and the conditions of `if`/`while` are conditions.py's
+  equations of these attributes; a condition that is no bool is `non-bool-condition`;
+- a component name in an expression is a component value of that component's type (an
+  abstract one only inside a function declared on it, where it means the running component);
+  a variable of a component type has it; contexts accept a subtype (component_types.py);
+- `JVector<C>`: a JVector literal or untyped JVector converts to it where its length fits C's
+  joints (`jvector-length`), a `JVector<A>` given to `C.moveTo` must be one C may take
+  (`jvector-component-mismatch`, naming both);
+- `p.x` ... `p.yaw` are floats of a CVector (`field-not-cvector` on anything else,
+  `unknown-field` for another name); `Pose p` takes a CVector and is a Transformation;
+- a string literal is a `string`, allowed only as an argument of `print`
+  (`string-outside-print`); the prelude directions are CVectors.
+
 Units (A4) are `units.py`'s concern. `Translate v` with non-zero angles in a statically
 known `v` is a warning (`translate-angles`).
 """
@@ -37,10 +51,14 @@ from types import MappingProxyType
 
 import attrs
 
+from rdsl.analysis import component_types as component_types_
+from rdsl.analysis import components as components_
 from rdsl.analysis import constants as constants_
+from rdsl.analysis import diagnostics as diagnostics_
 from rdsl.analysis import function_lookup as function_lookup_
 from rdsl.analysis import name_binding as name_binding_
 from rdsl.analysis import placement as placement_
+from rdsl.analysis import predefined as predefined_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import List, Node
@@ -55,17 +73,20 @@ from rdsl.ast_spec.rdsl_nodes import (
     CVectorLit,
     Div,
     Expr,
+    Field,
     JVectorLit,
     MirrorLit,
     Mul,
     Neg,
     NumLit,
     Param,
+    PoseLit,
     Program,
     Repeat,
     Return,
     RotateLit,
     ScaleLit,
+    StringLit,
     Sub,
     TransformBlock,
     TranslateLit,
@@ -89,8 +110,17 @@ CVECTOR_SLOTS = ("x", "y", "z", "roll", "pitch", "yaw")
 
 def accepts(expected: tuple[str, ...], actual: str) -> bool:
     """Whether a value of type `actual` fits a context expecting one of `expected`:
-    the same type, `int` where a `float` is expected, or an already reported `error`."""
+    the same type, `int` where a `float` is expected, or an already reported `error`
+    (the Part A rule; `accepts_at` adds the component and JVector<C> conversions)."""
     return actual == ERROR or actual in expected or (actual == "int" and "float" in expected)
+
+
+def accepts_at(node: Node, expected: tuple[str, ...], actual: str) -> bool:
+    """`accepts`, with the conversions of B2 (component_types.conversion)."""
+    if accepts(expected, actual):
+        return True
+    root = components_.compilation_of(node)
+    return any(component_types_.converts(root, t, actual) for t in expected)
 
 
 def _describe(expected: tuple[str, ...]) -> str:
@@ -113,7 +143,7 @@ class Typing:
 
 _PLAIN: Mapping[str, Typing] = MappingProxyType({
     t: Typing(t) for t in ("int", "float", "CVector", "JVector", "Transformation", "void",
-                           ERROR)})
+                           "bool", "Object", "string", ERROR)})
 """The problem-free `Typing` of each type, shared: most expressions have one, and a frozen
 value needs no copy per expression (fewer objects to build, and for the collector to scan)."""
 
@@ -124,7 +154,9 @@ def plain(type_name: str) -> Typing:
     return found if found is not None else Typing(type_name)
 
 
-def _operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
+def operator_mismatch(e: Binary | Unary, symbol: str, *operands: str) -> Typing:
+    if "string" in operands:
+        return plain(ERROR)  # string-outside-print says what is wrong (strings.py)
     shown = " and ".join(operands)
     return Typing(ERROR, error(span_of(e), "type-mismatch",
                                f"operator '{symbol}' cannot be applied to {shown}"))
@@ -150,15 +182,72 @@ def _number(e: NumLit) -> Typing:
 def _variable(e: VarUse) -> Typing:
     declaration = name_binding_.decl(e)
     if declaration is None:
+        if name_binding_.names_component(e):
+            return _component_value(e)
+        if name_binding_.names_prelude(e):
+            return plain("CVector")
         return plain(ERROR)  # unknown-variable, reported by name binding
     declared = name_binding_.declared_type(declaration)
-    return plain(ERROR if declared == "void" else declared)  # void-variable: reported
+    if declared == "void" or not component_types_.is_known(components_.compilation_of(e),
+                                                           declared):
+        return plain(ERROR)  # void-variable, unknown-component: reported
+    return plain(declared)
+
+
+def _component_value(e: VarUse) -> Typing:
+    """A component name as a value (B2); an abstract one means the running component, so
+    only inside a function declared on it."""
+    root = components_.compilation_of(e)
+    component = components_.components(root)[e.name]
+    if component.is_concrete:
+        return plain(e.name)
+    func = placement_.enclosing_function(e)
+    if func is not None and func.receiver is not None and func.receiver.name == e.name:
+        return plain(e.name)
+    members = components_.concrete_members(root, e.name)
+    example = f" (its members: {', '.join(members)})" if members else ""
+    return Typing(ERROR, error(span_of(e), "abstract-receiver",
+                               f"'{e.name}' is an abstract component; it can be used as a "
+                               f"value only inside a function declared on {e.name}",
+                               f"name a concrete component instead{example}"))
 
 
 @typing.equation(Call)
 def _call(e: Call) -> Typing:
     func = function_lookup_.resolve(e)
-    return plain(ERROR if func is None else func.return_type.name)
+    if func is None:
+        return plain(ERROR)
+    returned = function_lookup_.call_return_type(e, func)
+    if not component_types_.is_known(components_.compilation_of(e), returned):
+        return plain(ERROR)
+    return plain(returned)
+
+
+@typing.equation(StringLit)
+def _string(e: StringLit) -> Typing:
+    return plain("string")  # outside print: string-outside-print
+
+
+@typing.equation(Field)
+def _field(e: Field) -> Typing:
+    target = type_of(e.target)
+    if target == ERROR:
+        return plain(ERROR)
+    if target != "CVector":
+        return Typing(ERROR, error(span_of(e), "field-not-cvector",
+                                   f"field '{e.name}' of a {target}: only a CVector has "
+                                   "fields", "the fields are x y z roll pitch yaw"))
+    if e.name not in CVECTOR_SLOTS:
+        return Typing(ERROR, error(span_of(e), "unknown-field",
+                                   f"a CVector has no field '{e.name}'"
+                                   f"{diagnostics_.suggestion(e.name, CVECTOR_SLOTS)}",
+                                   "the fields are x y z roll pitch yaw"))
+    return plain("float")
+
+
+@typing.equation(PoseLit)
+def _pose(e: PoseLit) -> Typing:
+    return plain("Transformation")  # the frame is a context
 
 
 @typing.equation(CVectorLit)
@@ -184,7 +273,7 @@ def _additive(e: Add | Sub, symbol: str) -> Typing:
                                        f"operator '{symbol}' needs JVectors of one length, "
                                        f"found {sizes[0]} and {sizes[1]} elements"))
         return plain(left)
-    return _operator_mismatch(e, symbol, left, right)
+    return operator_mismatch(e, symbol, left, right)
 
 
 @typing.equation(Add)
@@ -208,7 +297,7 @@ def _mul(e: Mul) -> Typing:
         return plain(right)
     if left in VECTORS and right in NUMBERS:
         return plain(left)
-    return _operator_mismatch(e, "*", left, right)
+    return operator_mismatch(e, "*", left, right)
 
 
 @typing.equation(Div)
@@ -220,7 +309,7 @@ def _div(e: Div) -> Typing:
         return plain("float")  # A3: int / int is a float
     if left in VECTORS and right in NUMBERS:
         return plain(left)
-    return _operator_mismatch(e, "/", left, right)
+    return operator_mismatch(e, "/", left, right)
 
 
 @typing.equation(Compose)
@@ -230,7 +319,7 @@ def _compose(e: Compose) -> Typing:
         return plain(ERROR)
     if left == right == "Transformation":
         return plain("Transformation")
-    return _operator_mismatch(e, "<<", left, right)
+    return operator_mismatch(e, "<<", left, right)
 
 
 @typing.equation(Neg)
@@ -238,7 +327,7 @@ def _neg(e: Neg) -> Typing:
     operand = type_of(e.operand)
     if operand == ERROR or operand in NUMBERS or operand in VECTORS:
         return plain(operand)
-    return _operator_mismatch(e, "-", operand)
+    return operator_mismatch(e, "-", operand)
 
 
 @typing.equation(ScaleLit)
@@ -276,6 +365,9 @@ def _literal_length(e: JVectorLit) -> int | None:
 @jvector_length.equation(VarUse)
 def _variable_length(e: VarUse) -> int | None:
     declaration = name_binding_.decl(e)
+    typed = _typed_length(e, type_of(e))
+    if typed is not None:
+        return typed
     if (isinstance(declaration, VarDecl) and declaration.type.name == "JVector"
             and declaration.init is not None and not name_binding_.is_assigned(declaration)):
         return jvector_length(declaration.init)
@@ -312,10 +404,32 @@ def _neg_length(e: Neg) -> int | None:
     return jvector_length(e.operand)
 
 
+@jvector_length.equation(Call)
+def _call_length(e: Call) -> int | None:
+    return _typed_length(e, type_of(e))
+
+
+def _typed_length(node: Node, type_name: str) -> int | None:
+    """The length of a `JVector<C>`: C's joint count (for an abstract C, its members'
+    when they agree), or None."""
+    component = component_types_.jvector_component(type_name)
+    return None if component is None else joint_count(node, component)
+
+
+def joint_count(node: Node, component: str) -> int | None:
+    """How many joints a JVector for `component` has: a concrete one's, or the one count
+    every concrete member of an abstract one has (None when they differ or there are none)."""
+    root = components_.compilation_of(node)
+    counts = {len(root.model.groups[m].joints)
+              for m in components_.concrete_members(root, component)}
+    return counts.pop() if len(counts) == 1 else None
+
+
 def type_of(e: Expr) -> str:
     """The type of expression `e`: "int", "float", "CVector", "JVector",
-    "Transformation", "void", or "error" (a problem already reported). A number literal's
-    is read off its tokens, as its equation does, without a memo entry (see `literal`)."""
+    "Transformation", "void", "bool", "Object", "string", a component type (a component's
+    name), "JVector<C>", or "error" (a problem already reported). A number literal's is
+    read off its tokens, as its equation does, without a memo entry (see `literal`)."""
     if isinstance(e, NumLit):
         return _number_type(e)
     return typing(e).type
@@ -333,6 +447,7 @@ class Expectation:
     types: tuple[str, ...]
     context: str
     checked: bool = True
+    code: str = "type-mismatch"
 
 
 # The expectations that do not depend on names, built once and shared (frozen values).
@@ -340,6 +455,7 @@ _REPEAT_COUNT = Expectation(("int",), "the count of repeat")
 _TRANSFORMED_BLOCK = Expectation(("Transformation",), "a transformed block")
 _SCALE_FACTOR = Expectation(NUMBERS, "Scale")
 _TRANSLATE_OFFSET = Expectation(("CVector",), "Translate")
+_POSE_FRAME = Expectation(("CVector",), "Pose")
 _ROTATE_ANGLES: Mapping[str, Expectation] = MappingProxyType({
     name: Expectation(NUMBERS, name) for name in ("RotateX", "RotateY", "RotateZ")})
 _SHARED_ELEMENTS = 16
@@ -396,9 +512,20 @@ def _call_statement(stmt: CallStmt, child: Node) -> Expectation | None:
 
 @expectation.equation(VarDecl)
 def _initialiser(d: VarDecl, child: Node) -> Expectation | None:
-    if d.type.name == "void":
+    declared = name_binding_.declared_type(d)
+    if declared == "void":
         return None  # void-variable, reported on the declaration
-    return Expectation((d.type.name,), f"the initialiser of {d.type.name} variable '{d.name}'")
+    return Expectation((declared,), f"the initialiser of {declared} variable '{d.name}'")
+
+
+@expectation.equation(PoseLit)
+def _pose_frame(t: PoseLit, child: Node) -> Expectation | None:
+    return _POSE_FRAME
+
+
+@expectation.equation(Field)
+def _field_target(e: Field, child: Node) -> Expectation | None:
+    return None  # the field's own typing names what is wrong
 
 
 @expectation.equation(Assign)
@@ -417,7 +544,7 @@ def _returned_value(r: Return, child: Node) -> Expectation | None:
     func = placement_.enclosing_function(r)
     if func is None or placement_.is_void(func):
         return None  # misplaced-return / return-in-void: placement's concern
-    returned = func.return_type.name
+    returned = function_lookup_.return_type(func)
     return Expectation((returned,), f"the return value of {returned} function '{func.name}'")
 
 
@@ -460,12 +587,27 @@ def _translate_offset(t: TranslateLit, child: Node) -> Expectation | None:
 
 @expectation.equation(Call)
 def _argument(call: Call, child: Node) -> Expectation | None:
+    if child is call.receiver_expr:
+        return None  # a receiver: receivers.py checks it is a component
     func = function_lookup_.resolve(call)
-    if func is None or child.child_index >= len(func.param_list):
+    if func is None:
+        return None
+    if predefined_.variadic_minimum(func) is not None:
+        return None if func.name == "print" else Expectation(
+            ("CVector",), f"argument {child.child_index + 1} of '{func.name}'", checked=False)
+    if child.child_index >= len(func.param_list):
         return None
     param = func.param_list[child.child_index]
-    return Expectation((param.type.name,),
+    return Expectation((name_binding_.declared_type(param),),
                        f"argument {child.child_index + 1} of '{func.name}'", checked=False)
+
+
+def _known_expectation(node: Node, expected: Expectation) -> Expectation | None:
+    """The expectation, or None when its type names an unknown component (reported where
+    the type is written)."""
+    root = components_.compilation_of(node)
+    return expected if all(component_types_.is_known(root, t) for t in expected.types) \
+        else None
 
 
 def _context_mismatch(e: Expr) -> bool:
@@ -475,15 +617,43 @@ def _context_mismatch(e: Expr) -> bool:
     if isinstance(holder, CVectorLit | JVectorLit):
         # An element expects a number (`_element_expectation`): decided without demanding
         # the inherited attribute, a third of the demands of a file of motions.
-        return not accepts(NUMBERS, type_of(e))
+        element = type_of(e)
+        return element != "string" and not accepts(NUMBERS, element)
     found: Expectation | None = expectation(e)
-    return found is not None and found.checked and not accepts(found.types, type_of(e))
+    if found is not None and len(found.types) == 1 and found.types[0] not in _PLAIN:
+        found = _known_expectation(e, found)
+    actual = type_of(e)
+    if actual == "string":
+        return False  # string-outside-print (strings.py)
+    return found is not None and found.checked and not accepts_at(e, found.types, actual)
 
 
 def _context_problem(e: Expr) -> Diagnostic:
     found: Expectation = expectation(e)
-    return error(span_of(e), "type-mismatch",
-                 f"{found.context} expects {_describe(found.types)}, found {type_of(e)}")
+    actual = type_of(e)
+    if found.code == "non-bool-condition":
+        return error(span_of(e), "non-bool-condition",
+                     f"{found.context} must be a bool, found {actual}",
+                     "nothing converts to bool: compare, e.g. `x > 0`")
+    notes = _why_not(e, found.types, actual)
+    return error(span_of(e), found.code,
+                 f"{found.context} expects {_describe(found.types)}, found {actual}", *notes)
+
+
+def _why_not(node: Node, expected: tuple[str, ...], actual: str) -> tuple[str, ...]:
+    """A note when a component value or `JVector<C>` does not fit a component type."""
+    if len(expected) != 1:
+        return ()
+    (wanted,) = expected
+    if component_types_.is_component_type(wanted) \
+            and component_types_.is_component_type(actual):
+        return (f"{actual} is not {wanted} and does not inherit from it",)
+    of_wanted = component_types_.jvector_component(wanted)
+    of_actual = component_types_.jvector_component(actual)
+    if of_wanted is not None and of_actual is not None:
+        return (f"a JVector for {of_actual} is one for {of_wanted} only when {of_wanted} "
+                f"is or inherits from {of_actual}",)
+    return ()
 
 
 @aspect.contribute("problems", on=Expr, each=True)

@@ -162,6 +162,44 @@ JVECTOR_LENGTH_MISMATCH = _code(
 NEGATIVE_REPEAT_COUNT = _code(
     "negative-repeat-count", "`repeat (n)` with n < 0", "static")
 
+# coordinated motion, world objects and settings (Part B, issue 11)
+FOLLOWER_MOVED = _code(
+    "follower-moved", "a motion of the follower (or of a component sharing its joints) "
+    "inside its `follows` block", "static")
+FOLLOWS_ITSELF = _code("follows-itself", "`S follows S`: a component follows itself", "static")
+FOLLOWS_NOT_CHAIN = _code(
+    "follows-not-chain", "a member of `follows` is not a chain (it has no TCP)", "static")
+FOLLOWS_SHARED_JOINTS = _code(
+    "follows-shared-joints", "the follower and the master of `follows` share joints", "static")
+TOGETHER_MOTION_COUNT = _code(
+    "together-motion-count", "the listed components of `together` issue statically different "
+    "numbers of motions in the block", "static")
+TOGETHER_SHARED_JOINTS = _code(
+    "together-shared-joints", "two components listed in `together` share joints", "static")
+GETTER_IN_TOGETHER = _code(
+    "getter-in-together", "a getter or `locate` inside a `together` block", "static")
+DUPLICATE_MEMBER = _code(
+    "duplicate-member", "a component listed twice in `together` (error) or `sync` (warning)",
+    "static")
+OBJECT_NOT_TOP_LEVEL = _code(
+    "object-not-top-level", "an Object variable declared inside a block", "static")
+OBJECT_NOT_CONSTRUCTED = _code(
+    "object-not-constructed", "an Object variable without an object constructor as its "
+    "initialiser", "static")
+OBJECT_ARGUMENT_NOT_CONSTANT = _code(
+    "object-argument-not-constant", "an object constructor argument that is not a constant",
+    "static")
+OBJECT_SIZE_NOT_POSITIVE = _code(
+    "object-size-not-positive", "an object size (extent, radius, height) <= 0", "static")
+OBJECT_ASSIGNED = _code("object-assigned", "an assignment to an Object variable", "static")
+OBJECT_CONSTRUCTOR_MISPLACED = _code(
+    "object-constructor-misplaced", "an object constructor that is not the initialiser of an "
+    "Object variable", "static")
+SPEED_OUT_OF_RANGE = _code(
+    "speed-out-of-range", "`setSpeed(f)` with a constant f outside 0 < f <= 1", "static")
+FORCE_NOT_POSITIVE = _code(
+    "force-not-positive", "`setMaxForce` or a `contactMove` force <= 0 (constant)", "static")
+
 # syntax
 SYNTAX_ERROR = _code("syntax-error", "the text does not follow the grammar", "static")
 TAB_INDENT = _code("tab-indent", "a tab in the indentation of a line", "static")
@@ -183,10 +221,37 @@ CHAINED_COMPARISON = _code(
     "chained-comparison", "comparisons chained without `&&` (`a < b < c`)", "static")
 PART_B_KEYWORD = _code(
     "part-b-keyword", "a Part B keyword used as a name in a Part A program", "static")
-# TEMPORARY (issue 11): removed when the Part B analyses exist (analysis/part_b_pending.py).
-PART_B_NOT_YET = _code(
-    "part-b-not-yet", "a Part B construct that analysis does not check yet (temporary)",
+# Part B types and calls (docs/language.md B2-B7; analysis/types.py, receivers.py, ...).
+NON_BOOL_CONDITION = _code(
+    "non-bool-condition", "the condition of `if` or `while` is not a bool", "static")
+RECEIVER_NOT_COMPONENT = _code(
+    "receiver-not-component", "a call receiver or coordination member is a value that is not "
+    "a component", "static")
+FIELD_NOT_CVECTOR = _code(
+    "field-not-cvector", "a field (`.x` ... `.yaw`) of something that is not a CVector",
     "static")
+UNKNOWN_FIELD = _code(
+    "unknown-field", "a CVector field other than x y z roll pitch yaw", "static")
+STRING_OUTSIDE_PRINT = _code(
+    "string-outside-print", "a string literal that is not an argument of `print`", "static")
+JVECTOR_COMPONENT_MISMATCH = _code(
+    "jvector-component-mismatch", "a `JVector<A>` given to the `moveTo` of a component that "
+    "is not A and does not inherit from it", "static")
+JVECTOR_MIXED_JOINTS = _code(
+    "jvector-mixed-joints", "`JVector<C>` of an abstract C whose concrete members have "
+    "different joints", "static")
+MISSING_IMPLEMENTATION = _code(
+    "missing-implementation", "a concrete member lacks an implementation of an abstract "
+    "function declaration", "static")
+ABSTRACT_CONCRETE = _code(
+    "abstract-concrete", "`abstract` of a concrete component (an SRDF group)", "static")
+NEEDS_CHAIN = _code(
+    "needs-chain", "a function that needs a tool centre point called on a component that is "
+    "not a chain", "static")
+LOCATE_NOT_OBJECT = _code(
+    "locate-not-object", "`locate` of something that is not an Object", "static")
+NEEDS_GRIPPER = _code(
+    "needs-gripper", "`holding` called on a component that is not a gripper", "static")
 
 # --- static: the input and the command line -----------------------------------------------
 
@@ -309,6 +374,17 @@ VOID_VALUE = _code(
 ARITY = _code(
     "arity", "a call with another number of arguments than parameters (a bug in lowering)",
     "run-time")
+TOGETHER_COUNT = _code(  # static where both counts are known (the statics' own code)
+    "together-count", "the components of a together block issued different numbers of "
+    "motions (found at run time)", "run-time")
+# `getter-in-together` and `follower-moved` are also found at run time (the trace back end):
+# registered once, above, as static codes (merge of wt-checks with wt-interp).
+SETTER_RANGE = _code(
+    "setter-range", "setSpeed outside (0, 1], or a contact force / setMaxForce not > 0 "
+    "(found at run time)", "run-time")
+BACKEND_UNSUPPORTED = _code(
+    "backend-unsupported", "the back end does not run this construct yet (Part B on the "
+    "PyBullet and C++ back ends)", "run-time")
 PATH_INFEASIBLE = _code(
     "path-infeasible", "inverse kinematics cannot follow a straight or arc path within 1 mm "
     "and 1 degree everywhere, or a joint jumps on it", "run-time")
