@@ -19,12 +19,17 @@ parsed children only.
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
-from typing import TYPE_CHECKING, Any, ClassVar, Final, Generic, Literal, TypeVar, cast
+from typing import Any, ClassVar, Final, Generic, Literal, TypeVar, cast
 
 import attrs
 
-if TYPE_CHECKING:
-    from rdsl.ast_spec.source import Span
+from rdsl.ast_spec.source import Span
+
+#: The width of a position field of a packed span (`Node.span`).
+_MASK: Final = (1 << 32) - 1
+#: The start (line, col) and the end (end_line, end_col) fields of a packed span.
+_LOW: Final = (1 << 64) - 1
+_HIGH: Final = ~_LOW
 
 T = TypeVar("T", bound="Node")
 
@@ -75,10 +80,13 @@ class Node:
     node); structural comparison is `tree_equal`.
     """
 
-    __slots__ = ("parent", "span", "_slot", "_index", "_cache", "_kids")
+    __slots__ = ("parent", "_span", "_file", "_slot", "_index", "_cache", "_kids")
 
     parent: Node | None
-    span: Span | None
+    #: The span, stored compactly (see `span`): None, its four positions packed into one int
+    #: (`_pack`), or a `Span` whose positions do not fit the packing; `_file` its file.
+    _span: int | Span | None
+    _file: str | None
     _slot: str | None
     _index: int
     _cache: dict[Any, Any] | None
@@ -105,6 +113,30 @@ class Node:
 
     def __init__(self, *args: object, **kwargs: object) -> None:
         raise TypeError(f"{type(self).__name__} is abstract and cannot be instantiated")
+
+    @property
+    def span(self) -> Span | None:
+        """The region of source this node was parsed from (None if built without one).
+
+        Kept as one int and the file name rather than a `Span` per node: a large tree's
+        spans were a quarter of its memory (issue 10); the `Span` is built on demand."""
+        packed = self._span
+        if packed.__class__ is int:
+            return Span(self._file, packed >> 96,  # type: ignore[arg-type]
+                        (packed >> 64) & _MASK, (packed >> 32) & _MASK, packed & _MASK)
+        return packed  # type: ignore[return-value]
+
+    @span.setter
+    def span(self, span: Span | None) -> None:
+        if span is None:
+            self._span = self._file = None
+            return
+        line, col, end_line, end_col = span.line, span.col, span.end_line, span.end_col
+        if 0 <= col <= _MASK and 0 <= end_line <= _MASK and 0 <= end_col <= _MASK and line >= 0:
+            self._span = (line << 96) | (col << 64) | (end_line << 32) | end_col
+        else:
+            self._span = span
+        self._file = span.file
 
     # ------------------------------------------------------------------ navigation
 
@@ -427,11 +459,35 @@ def _detach(node: Node) -> None:
     node._index = 0
 
 
+def place(node: Node, file: str, line: int, col: int, end_line: int, end_col: int) -> None:
+    """Give `node` the span (`file`, `line`, `col`, `end_line`, `end_col`) without building a
+    `Span`: the parser's hot path (`node.span = Span(...)` is the same, and slower)."""
+    if 0 <= line and 0 <= col <= _MASK and 0 <= end_line <= _MASK and 0 <= end_col <= _MASK:
+        node._span = (line << 96) | (col << 64) | (end_line << 32) | end_col
+        node._file = file
+    else:
+        node.span = Span(file, line, col, end_line, end_col)
+
+
+def place_over(node: Node, first: Node, last: Node) -> None:
+    """Give `node` the span from the start of `first`'s to the end of `last`'s (both have
+    spans, in one file), without building a `Span`."""
+    start, end = first._span, last._span
+    if start.__class__ is int and end.__class__ is int:
+        node._span = (start & _HIGH) | (end & _LOW)
+        node._file = first._file
+    else:
+        a, b = first.span, last.span
+        assert a is not None and b is not None
+        node.span = Span(a.file, a.line, a.col, b.end_line, b.end_col)
+
+
 def _shallow_copy(node: T) -> T:
     cls = type(node)
     new = cls.__new__(cls)
     new.parent = None
-    new.span = node.span
+    new._span = node._span
+    new._file = node._file
     new._slot = node._slot
     new._index = node._index
     new._cache = None

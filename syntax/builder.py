@@ -21,7 +21,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, Final
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.node import Node, place, place_over
 from rdsl.ast_spec.source import Diagnostic, Span, error
 from rdsl.syntax.lexer import Token, is_int_text
 
@@ -381,10 +381,8 @@ class Builder:
     def _reduce(self, operands: list[ast.Expr], cls: type[ast.Binary]) -> None:
         right = operands.pop()
         left = operands.pop()
-        first, last = left.span, right.span
-        assert first is not None and last is not None
-        node: ast.Binary = cls(left, right, span=Span(self.filename, first.line, first.col,
-                                                      last.end_line, last.end_col))
+        node: ast.Binary = cls(left, right)
+        place_over(node, left, right)
         operands.append(node)
 
     def p_neg(self, s: Values) -> ast.Neg:  # MINUS operand
@@ -422,9 +420,9 @@ class Builder:
     def p_number(self, s: Values) -> ast.NumLit:
         tok: Token = s[0]
         value = tok.value
-        return ast.NumLit(value, is_int_text(value), "",
-                          span=Span(self.filename, tok.line, tok.column, tok.end_line,
-                                    tok.end_column))
+        node = ast.NumLit(value, is_int_text(value), "")
+        place(node, self.filename, tok.line, tok.column, tok.end_line, tok.end_column)
+        return node
 
     def p_number_unit(self, s: Values) -> ast.NumLit:
         tok, unit = s
