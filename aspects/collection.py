@@ -95,9 +95,16 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
 
     def survey(root: Any) -> Survey:
         collected: Survey = {}
+        # The root's own collection (the target of every contribution without `to`, most of
+        # them) accumulates in a local rather than through `collected` at each contribution;
+        # its entry is reserved where it was first contributed to, so the order is the same.
+        root_key = id(root)
+        root_fits = isinstance(root, target_type)
+        root_acc: Any = MISS
         stack = [root]
+        pop, extend = stack.pop, stack.extend
         while stack:
-            node = stack.pop()
+            node = pop()
             if entering is not None:
                 for nta in entering[node.__class__]:
                     value = nta(node)
@@ -105,22 +112,41 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                         stack.append(value)
             kids = node._kids
             if kids:
-                stack.extend(reversed(kids))
+                extend(reversed(kids))
             for contribution in contributors[node.__class__]:
                 when = contribution.when
                 if when is not None and not when(node):
                     continue
-                target = root if contribution.to is None else contribution.to(node)
-                if not isinstance(target, target_type):
-                    raise _bad_target(attribute, contribution, node, target)
-                value = contribution.fn(node)
-                slot = collected.get(id(target))
-                accumulated = initial() if slot is None else slot[1]
+                to = contribution.to
+                if to is None:
+                    if not root_fits:
+                        raise _bad_target(attribute, contribution, node, root)
+                    value = contribution.fn(node)
+                    if root_acc is MISS:
+                        slot = collected.get(root_key)
+                        root_acc = initial() if slot is None else slot[1]
+                        collected[root_key] = (root, root_acc)  # (reserves the position)
+                    accumulated = root_acc
+                else:
+                    target = to(node)
+                    if not isinstance(target, target_type):
+                        raise _bad_target(attribute, contribution, node, target)
+                    value = contribution.fn(node)
+                    if target is root and root_acc is not MISS:
+                        accumulated = root_acc
+                    else:
+                        slot = collected.get(id(target))
+                        accumulated = initial() if slot is None else slot[1]
                 for item in (value if contribution.each else (value,)):
                     result = add(accumulated, item)
                     if result is not None:
                         accumulated = result
-                collected[id(target)] = (target, accumulated)
+                if to is None or (target is root and root_acc is not MISS):
+                    root_acc = accumulated
+                else:
+                    collected[id(target)] = (target, accumulated)
+        if root_acc is not MISS:
+            collected[root_key] = (root, root_acc)
         return collected
 
     def survey_of(root: Any) -> Survey:
