@@ -19,17 +19,28 @@ parsed children only.
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
-from typing import TYPE_CHECKING, Any, ClassVar, Generic, Literal, TypeVar
+from typing import Any, ClassVar, Final, Generic, Literal, TypeVar, cast
 
 import attrs
 
-if TYPE_CHECKING:
-    from rdsl.ast_spec.source import Span
+from rdsl.ast_spec.source import Span
+
+#: The width of a position field of a packed span (`Node.span`).
+_MASK: Final = (1 << 32) - 1
+#: The start (line, col) and the end (end_line, end_col) fields of a packed span.
+_LOW: Final = (1 << 64) - 1
+_HIGH: Final = ~_LOW
 
 T = TypeVar("T", bound="Node")
 
 #: Depth beyond which `Node.pretty` stops indenting further (see there).
 PRETTY_MAX_INDENT = 32
+
+#: The children of every node that has none (a leaf, an empty `Opt`): one shared empty
+#: tuple, typed as the list it stands for, instead of an empty list per node (72 bytes each,
+#: an eighth of a large tree). A tuple, so that a mutation fails loudly: nothing mutates the
+#: children of a leaf, and `Opt.set` and `List` replace or own theirs.
+NO_KIDS: Final = cast("list[Node]", ())
 
 ChildKind = Literal["one", "list", "opt", "nta"]
 Shape = Literal["one", "list", "opt"]
@@ -69,10 +80,13 @@ class Node:
     node); structural comparison is `tree_equal`.
     """
 
-    __slots__ = ("parent", "span", "_slot", "_index", "_cache", "_kids")
+    __slots__ = ("parent", "_span", "_file", "_slot", "_index", "_cache", "_kids")
 
     parent: Node | None
-    span: Span | None
+    #: The span, stored compactly (see `span`): None, its four positions packed into one int
+    #: (`_pack`), or a `Span` whose positions do not fit the packing; `_file` its file.
+    _span: int | Span | None
+    _file: str | None
     _slot: str | None
     _index: int
     _cache: dict[Any, Any] | None
@@ -99,6 +113,30 @@ class Node:
 
     def __init__(self, *args: object, **kwargs: object) -> None:
         raise TypeError(f"{type(self).__name__} is abstract and cannot be instantiated")
+
+    @property
+    def span(self) -> Span | None:
+        """The region of source this node was parsed from (None if built without one).
+
+        Kept as one int and the file name rather than a `Span` per node: a large tree's
+        spans were a quarter of its memory (issue 10); the `Span` is built on demand."""
+        packed = self._span
+        if packed.__class__ is int:
+            return Span(self._file, packed >> 96,  # type: ignore[arg-type]
+                        (packed >> 64) & _MASK, (packed >> 32) & _MASK, packed & _MASK)
+        return packed  # type: ignore[return-value]
+
+    @span.setter
+    def span(self, span: Span | None) -> None:
+        if span is None:
+            self._span = self._file = None
+            return
+        line, col, end_line, end_col = span.line, span.col, span.end_line, span.end_col
+        if 0 <= col <= _MASK and 0 <= end_line <= _MASK and 0 <= end_col <= _MASK and line >= 0:
+            self._span = (line << 96) | (col << 64) | (end_line << 32) | end_col
+        else:
+            self._span = span
+        self._file = span.file
 
     # ------------------------------------------------------------------ navigation
 
@@ -348,7 +386,7 @@ class Opt(Node, Generic[T]):
         self._index = 0
         self._cache = None
         if value is None:
-            self._kids = []
+            self._kids = NO_KIDS
         else:
             _check_node(value)
             _check_free(value)
@@ -376,7 +414,7 @@ class Opt(Node, Generic[T]):
         for old in self._kids:
             _detach(old)
         if value is None:
-            self._kids = []
+            self._kids = NO_KIDS
         else:
             _adopt(self, value, self._slot, 0)
             self._kids = [value]
@@ -421,15 +459,41 @@ def _detach(node: Node) -> None:
     node._index = 0
 
 
+def place(node: Node, file: str, line: int, col: int, end_line: int, end_col: int) -> None:
+    """Give `node` the span (`file`, `line`, `col`, `end_line`, `end_col`) without building a
+    `Span`: the parser's hot path (`node.span = Span(...)` is the same, and slower)."""
+    if 0 <= line and 0 <= col <= _MASK and 0 <= end_line <= _MASK and 0 <= end_col <= _MASK:
+        node._span = (line << 96) | (col << 64) | (end_line << 32) | end_col
+        node._file = file
+    else:
+        node.span = Span(file, line, col, end_line, end_col)
+
+
+def place_over(node: Node, first: Node, last: Node) -> None:
+    """Give `node` the span from the start of `first`'s to the end of `last`'s (both have
+    spans, in one file), without building a `Span`."""
+    start, end = first._span, last._span
+    if start.__class__ is int and end.__class__ is int:
+        node._span = (start & _HIGH) | (end & _LOW)
+        node._file = first._file
+    else:
+        a, b = first.span, last.span
+        assert a is not None and b is not None
+        node.span = Span(a.file, a.line, a.col, b.end_line, b.end_col)
+
+
 def _shallow_copy(node: T) -> T:
     cls = type(node)
     new = cls.__new__(cls)
     new.parent = None
-    new.span = node.span
+    new._span = node._span
+    new._file = node._file
     new._slot = node._slot
     new._index = node._index
     new._cache = None
-    new._kids = []
+    # `copy` gives the new node a list of its own if the old one has children; an empty
+    # `List` needs its own anyway (it may be appended to).
+    new._kids = [] if isinstance(new, List) else NO_KIDS
     for name in cls._token_attrs:
         setattr(new, name, getattr(node, name))
     return new
@@ -480,7 +544,7 @@ def make_opt(owner: Node, value: Node | None, elem: type, slot: str, index: int)
     opt.span = None
     opt._cache = None
     if value is None:
-        opt._kids = []
+        opt._kids = NO_KIDS
     else:
         if not isinstance(value, elem) or value.parent is not None:
             raise bad_child(type(owner).__name__, slot, value, elem)

@@ -18,7 +18,9 @@ variables may still be called `m` or `deg`.
 
 from __future__ import annotations
 
+import itertools
 import re
+from collections.abc import Iterator
 from typing import Final
 
 from rdsl.ast_spec.source import Diagnostic, Span, error
@@ -161,27 +163,50 @@ _TOKEN_RE: Final = re.compile(
 _NUMBER_RE: Final = re.compile(
     r"(?P<digits>(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][+-]?[0-9]+)?)(?P<unit>[A-Za-z]*)"
 )
-_INT_RE: Final = re.compile(r"[0-9]+")
 _UNIT_WORDS: Final = " ".join(UNITS)
 
 
 def is_int_text(text: str) -> bool:
     """Whether a number's digits are an int literal (`42`), not a float (`1.5`, `1e3`)."""
-    return _INT_RE.fullmatch(text) is not None
+    return text.isdigit() and text.isascii()  # (`isdigit` alone admits other scripts' digits)
 
 
 def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
     """Split `text` into raw tokens (`NEWLINE` included, no white space or comments) and the
     lexical diagnostics. Never raises: every character is either part of a token, skipped
     white space or a comment, or reported."""
-    tokens: list[Token] = []
     diagnostics: list[Diagnostic] = []
+    return list(iter_tokens(text, filename, diagnostics)), diagnostics
+
+
+#: Tokens per batch of `token_batches`: enough that the batches cost nothing per token,
+#: few enough that the tokens of a batch take no memory to speak of (some 200 KB).
+BATCH: Final = 1024
+
+
+def iter_tokens(text: str, filename: str, diagnostics: list[Diagnostic]) -> Iterator[Token]:
+    """The raw tokens of `text` one by one, as `tokenize` lists them; the lexical
+    diagnostics are appended to `diagnostics` as they are found (all of them once the
+    iterator is exhausted). The parser's fast path reads tokens this way, so that the
+    tokens of a large file never all exist at once (180 bytes each: as much as its tree)."""
+    return itertools.chain.from_iterable(token_batches(text, filename, diagnostics))
+
+
+def token_batches(text: str, filename: str, diagnostics: list[Diagnostic],
+                  size: int = BATCH) -> Iterator[list[Token]]:
+    """The raw tokens of `text` in lists of about `size` (`iter_tokens`): a generator
+    resumed once a batch rather than once a token (a tenth of the lexer's time)."""
+    tokens: list[Token] = []
     append = tokens.append
     line = 1
     line_start = 0
     bad_start = -1  # start of a run of bad characters not yet reported
     bad_line = bad_col = 0
     last_number_line = -1  # line of the previous token if it was a NUMBER, else -1
+    # One string object per distinct name or number text: the tree keeps these texts (a
+    # file of 110,000 motions repeats a handful), and equal names are then also identical.
+    texts: dict[str, str] = {}
+    shared = texts.setdefault
 
     def flush_bad(end: int) -> None:
         nonlocal bad_start
@@ -191,37 +216,41 @@ def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
             bad_start = -1
 
     for m in _TOKEN_RE.finditer(text):
+        if len(tokens) >= size:
+            yield tokens
+            tokens = []
+            append = tokens.append
         kind = m.lastgroup
         if kind is None:  # white space at the very end
             if bad_start >= 0:
                 flush_bad(m.start())
             continue
-        start = m.start(kind)
+        start, end = m.span(kind)  # (a token's group ends its match)
         if bad_start >= 0 and (kind != "BAD" or m.start() < start):
             flush_bad(m.start())  # the run ends at the white space or token after it
         if kind == "BAD":
             if bad_start < 0:
                 bad_start, bad_line, bad_col = start, line, start - line_start + 1
             continue
-        end = m.end()
         col = start - line_start + 1
-        value = m.group(kind)
+        value = text[start:end]
         if kind == "NAME":
+            value = shared(value, value)
             tok_type = KEYWORDS.get(value, "NAME")
             if last_number_line == line and value in UNITS:
                 tok_type = "UNIT"
             append(Token(tok_type, value, start, line, col, line, col + len(value), end))
             last_number_line = -1
         elif kind == "OP":
-            append(Token(OPERATORS[value], value, start, line, col, line, col + len(value),
-                         end))
+            append(Token(OPERATORS[value], value, start, line, col, line, col + len(value), end))
             last_number_line = -1
         elif kind == "NUMBER":
             last_number_line = line
+            value = shared(value, value)
             append(Token("NUMBER", value, start, line, col, line, col + len(value), end))
         elif kind == "NUMBER_SUFFIX":  # a unit glued on (`25mm`), or junk
             last_number_line = line
-            _number(value, filename, start, line, col, tokens, diagnostics)
+            tokens.extend(_number(value, filename, start, line, col, diagnostics))
         elif kind in ("STRING", "OPEN_STRING"):
             last_number_line = -1
             append(_string(value, kind == "STRING", filename, start, line, col, end,
@@ -244,11 +273,12 @@ def tokenize(text: str, filename: str) -> tuple[list[Token], list[Diagnostic]]:
                 line_start = start + breaks[-1].end()
                 last_number_line = -1
     flush_bad(len(text))
-    return tokens, diagnostics
+    if tokens:
+        yield tokens
 
 
 def _number(value: str, filename: str, start: int, line: int, col: int,
-            tokens: list[Token], diagnostics: list[Diagnostic]) -> None:
+            diagnostics: list[Diagnostic]) -> tuple[Token, ...]:
     """A number, possibly glued to its unit (`25mm`); junk after the digits is `bad-number`
     (the token is still produced so that parsing goes on undisturbed)."""
     end = start + len(value)
@@ -259,14 +289,14 @@ def _number(value: str, filename: str, start: int, line: int, col: int,
             f"'{value}' is not a number: write digits as in 42, 1.5, .5 or 1e-3, "
             f"optionally followed by a unit ({_UNIT_WORDS})"))
         digits = m.group("digits") if m is not None else "0"
-        tokens.append(Token("NUMBER", digits, start, line, col, line, col + len(value), end))
-        return
+        return (Token("NUMBER", digits, start, line, col, line, col + len(value), end),)
     digits, unit = m.group("digits"), m.group("unit")
     split = start + len(digits)
     dcol = col + len(digits)
-    tokens.append(Token("NUMBER", digits, start, line, col, line, dcol, split))
+    number = Token("NUMBER", digits, start, line, col, line, dcol, split)
     if unit:
-        tokens.append(Token("UNIT", unit, split, line, dcol, line, dcol + len(unit), end))
+        return number, Token("UNIT", unit, split, line, dcol, line, dcol + len(unit), end)
+    return (number,)
 
 
 def _string(value: str, closed: bool, filename: str, start: int, line: int, col: int,
