@@ -179,14 +179,17 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
 
     def survey(root: Any) -> Survey:
         collected: Survey = {}
+        get = collected.get
         for target, items in contributions_in(root, root):
-            slot = collected.get(id(target))
+            key = id(target)
+            slot = get(key)
             accumulated = initial() if slot is None else slot[1]
             for item in items:
                 result = add(accumulated, item)
                 if result is not None:
                     accumulated = result
-            collected[id(target)] = (target, accumulated)
+            if slot is None or accumulated is not slot[1]:
+                collected[key] = (target, accumulated)
         return collected
 
     def survey_of(root: Any) -> Survey:

@@ -21,7 +21,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, Final
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.node import Node, place, place_over
 from rdsl.ast_spec.source import Diagnostic, Span, error
 from rdsl.syntax.lexer import Token, is_int_text
 
@@ -45,6 +45,8 @@ PRECEDENCE: Final[dict[str, tuple[int, type[ast.Binary]]]] = {
 }
 #: The precedence level of the non-associative comparisons.
 COMPARISON: Final = 3
+#: The token types of the comparisons.
+_COMPARISONS: Final = frozenset(t for t, (level, _) in PRECEDENCE.items() if level == COMPARISON)
 
 _ROTATIONS: Final[dict[str, type[ast.RotateLit]]] = {
     "RotateX": ast.RotateXLit, "RotateY": ast.RotateYLit, "RotateZ": ast.RotateZLit}
@@ -115,8 +117,8 @@ class Builder:
     @staticmethod
     def set_opt_span(node: Node, index: int, where: Span) -> None:
         """Give the `Opt` child `index` of `node` the span of its value, or `where`."""
-        opt = node.children()[index]
-        value = opt.children()
+        opt = node._kids[index]  # (not `children()`: that copies the list, twice a call)
+        value = opt._kids
         opt.span = value[0].span if value else where
 
     # ------------------------------------------------------------------ lists
@@ -325,14 +327,22 @@ class Builder:
 
     # ------------------------------------------------------------------ expressions
 
+    # A chain keeps an operator's token type (an interned string) rather than the token:
+    # the tokens of a million-term sum would take some 200 MB until the expression ends.
+    # Only comparisons keep their token, for the position of `chained-comparison`.
+
     @staticmethod
     def p_chain_first(s: Values) -> list[Any]:  # operand op operand
+        op: Token = s[1]
+        if op.type not in _COMPARISONS:
+            s[1] = op.type
         return s
 
     @staticmethod
     def p_chain_more(s: Values) -> list[Any]:  # chain op operand
         chain: list[Any] = s[0]
-        chain.append(s[1])
+        op: Token = s[1]
+        chain.append(op if op.type in _COMPARISONS else op.type)
         chain.append(s[2])
         return chain
 
@@ -343,11 +353,12 @@ class Builder:
         operators: list[tuple[int, type[ast.Binary]]] = []
         previous_comparison: Token | None = None  # the last comparison at this level
         for k in range(1, len(chain), 2):
-            op: Token = chain[k]
-            entry = PRECEDENCE[op.type]
+            op: Token | str = chain[k]
+            entry = PRECEDENCE[op if isinstance(op, str) else op.type]
             if entry[0] < COMPARISON:
                 previous_comparison = None
             elif entry[0] == COMPARISON:
+                assert isinstance(op, Token)
                 if previous_comparison is not None:
                     self._chained(previous_comparison, op)
                 previous_comparison = op
@@ -370,7 +381,8 @@ class Builder:
     def _reduce(self, operands: list[ast.Expr], cls: type[ast.Binary]) -> None:
         right = operands.pop()
         left = operands.pop()
-        node: ast.Binary = cls(left, right, span=self.span_of(left, right))
+        node: ast.Binary = cls(left, right)
+        place_over(node, left, right)
         operands.append(node)
 
     def p_neg(self, s: Values) -> ast.Neg:  # MINUS operand
@@ -407,7 +419,10 @@ class Builder:
 
     def p_number(self, s: Values) -> ast.NumLit:
         tok: Token = s[0]
-        return ast.NumLit(tok.value, is_int_text(tok.value), "", span=self.tok_span(tok))
+        value = tok.value
+        node = ast.NumLit(value, is_int_text(value), "")
+        place(node, self.filename, tok.line, tok.column, tok.end_line, tok.end_column)
+        return node
 
     def p_number_unit(self, s: Values) -> ast.NumLit:
         tok, unit = s
@@ -424,8 +439,9 @@ class Builder:
         name, lpar, args, rpar = s
         node = ast.Call(None, name.value, args, None, span=self.span_of(name, rpar))
         node.arg_list.span = self.items_span(args, self.point_after(lpar))
-        self.set_opt_span(node, 0, self.point_at(name))
-        self.set_opt_span(node, 2, self.point_at(name))
+        at = self.point_at(name)  # (spans are immutable values: one serves both)
+        self.set_opt_span(node, 0, at)
+        self.set_opt_span(node, 2, at)
         return node
 
     def p_method_call(self, s: Values) -> ast.Call:  # NAME . NAME ( args )
