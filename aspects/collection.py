@@ -92,11 +92,6 @@ PART_MIN = 64
 """An element of a list of at least this many elements is a *part* of a survey (below)."""
 
 
-def _is_part(node: Any) -> bool:
-    parent = node.parent
-    return parent is not None and parent.__class__ is List and len(parent._kids) >= PART_MIN
-
-
 def part_attribute(attribute: Attribute) -> Attribute:
     """The record of a survey's part: the contributions in the subtree of one element of a
     long list (an attribute of that element)."""
@@ -131,19 +126,21 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
         made: list[tuple[Any, Sequence[Any]]] = []
         seen: set[int] = set()
         stack = [start]
+        pop, extend = stack.pop, stack.extend
         while stack:
-            node = stack.pop()
-            if not circular and node is not start and _is_part(node):
-                made.extend(part_of(node, root))
-                continue
+            node = pop()
             if entering is not None:
                 for nta in entering[node.__class__]:
                     value = nta(node)
                     if value is not None:
                         stack.append(value)
             kids = node._kids
+            parts = None
             if kids:
-                stack.extend(reversed(kids))
+                if node.__class__ is List and len(kids) >= PART_MIN and not circular:
+                    parts = kids  # surveyed below, right after the list's own contributions
+                else:
+                    extend(reversed(kids))
             for contribution in contributors[node.__class__]:
                 when = contribution.when
                 if when is not None and not when(node):
@@ -162,6 +159,9 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 elif id(target) not in seen:
                     made.append((target, ()))
                 seen.add(id(target))
+            if parts is not None:
+                for kid in parts:
+                    made.extend(part_of(kid, root))
         return made or ()
 
     def part_of(node: Any, root: Any) -> Sequence[tuple[Any, Sequence[Any]]]:
