@@ -92,6 +92,9 @@ def refuse_part_b(program: Program, backend: str, verb: str = "run") -> RunError
     if found is None:
         return None
     what, loc = found
+    # a construct as written in backticks; a description ("a bool parameter", "objects
+    # (`box`, ...)") as it is
+    shown = what if what.startswith("a ") or "`" in what else f"`{what}`"
     return run_error(program.file, loc, "backend-unsupported",
-                     f"the {backend} back end does not {verb} Part B yet: `{what}` at line "
+                     f"the {backend} back end does not {verb} Part B yet: {shown} at line "
                      f"{loc.line}")

@@ -207,8 +207,7 @@ def timeline_svg(trace: Trace, components: Sequence[str] | None = None,
     if failure is not None:
         fy = row_y(failure.component)
         tip = (f"failed: {failure.component} line {failure.line}"
-               + (f" (called at lines {', '.join(map(str, failure.calls))})"
-                  if failure.calls else "")
+               + _called(failure.calls)
                + f" at {failure.time:.3f} s [{failure.code}]: {failure.message}")
         out.append(
             f'<g class="failed" data-line="{failure.line}"><title>{escape(tip)}</title>'
@@ -326,7 +325,7 @@ def _motion_bar(m: TraceMotion, left: float, top: float, width: float, color: st
     chain = call_chain(m.line, m.calls)
     if m.master is not None:
         chain = f"{chain} follows #{m.master}"
-    called = f" (called at lines {', '.join(map(str, m.calls))})" if m.calls else ""
+    called = _called(m.calls)
     tip = (f"#{m.id} {m.component} {m.kind} line {m.line}{called}: {m.start:.3f}-"
            f"{m.end:.3f} s ({duration:.3f} s), after {list(m.after)}"
            + (" — stopped here by the error" if failed else ""))
@@ -347,3 +346,11 @@ def _motion_bar(m: TraceMotion, left: float, top: float, width: float, color: st
 def write_timeline(trace: Trace, path: str | Path,
                    components: Sequence[str] | None = None) -> None:
     Path(path).write_text(timeline_svg(trace, components), encoding="utf-8")
+
+
+def _called(calls: tuple[int, ...] | list[int]) -> str:
+    """` (called at line 29)`, ` (called at lines 29, 12)`, or "" outside any call."""
+    if not calls:
+        return ""
+    word = "line" if len(calls) == 1 else "lines"
+    return f" (called at {word} {', '.join(map(str, calls))})"

@@ -89,3 +89,12 @@ def test_build_refuses_part_b_as_unsupported(backend: str, yumi: RobotModel,
     assert str(info.value) == (f"test.rdsl:12:1: the {backend} back end does not build Part B "
                                "yet: `moveLinear` at line 12")
     assert not (tmp_path / "out").exists()
+
+
+def test_a_described_construct_is_not_put_in_backticks(yumi: RobotModel) -> None:
+    prog = R.program(move("left_arm", ARM, 3), objects=(box("lego", (0, 0, 0, 0, 0, 0),
+                                                            (1, 1, 1), line=2),))
+    with pytest.raises(RunError) as info:
+        get_backend("cpp").run(prog, yumi, RunOptions())
+    assert info.value.diagnostic.message == (
+        "the cpp back end does not run Part B yet: objects (`box`, `cylinder`, ...) at line 2")

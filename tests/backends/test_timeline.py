@@ -250,3 +250,11 @@ def test_other_events_are_not_drawn_as_collisions() -> None:
     trace = Trace("yumi", "unit", 1.0, events=(TraceEvent(0.5, "time-limit", 3),))
     (line,) = svg(trace).findall(f".//{SVG}line[@data-kind='time-limit']")
     assert line.get("class") == "event" and line.get("stroke-dasharray") == "1 2"
+
+
+def test_a_tooltip_names_one_calling_line_in_the_singular() -> None:
+    from rdsl.backends.timeline import _called  # noqa: PLC0415
+
+    assert _called(()) == ""
+    assert _called((29,)) == " (called at line 29)"
+    assert _called((29, 12)) == " (called at lines 29, 12)"
