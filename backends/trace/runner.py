@@ -48,8 +48,6 @@ from rdsl.ir.program import Loc, Program
 from rdsl.ir.walk import has_unbounded_loop
 from rdsl.robots.model import RobotModel
 
-_Recorder = Recorder
-"""The recorder's old name here (tests hook `_Recorder.motion` to see the run progress)."""
 DEFAULT_FOREVER_LIMIT = 60.0
 """Seconds after which a `repeat` forever (or a `while`) is cut when no `max_time` is given."""
 MAX_IDLE_ITERATIONS = 10_000

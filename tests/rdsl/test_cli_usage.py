@@ -186,13 +186,13 @@ class CtrlC:
 
 
 def test_ctrl_c_keeps_the_trace_and_timeline_so_far(tmp_path, capsys, monkeypatch):
-    from rdsl.backends.trace import backend, runner
+    from rdsl.backends.trace import backend, recorder
 
     trace, timeline = tmp_path / "t.json", tmp_path / "t.svg"
     # A finite --max-time (some 10 s of work unloaded) ends the run if every press were lost.
     argv = ["run", program(tmp_path, FOREVER), "--backend", "trace", "--time-model", "unit",
             "--max-time", "200000", "--trace", str(trace), "--timeline", str(timeline)]
-    ctrl_c = CtrlC(monkeypatch, progress=(runner._Recorder, "motion"),
+    ctrl_c = CtrlC(monkeypatch, progress=(recorder.Recorder, "motion"),
                    run=(backend, "run_trace"), after=20)
     code = ctrl_c.main(argv)
     err = capsys.readouterr().err
