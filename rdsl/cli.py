@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from rdsl.api import InputError, check_file, resolve_robot
+from rdsl.api import InputError, check_file, read_source, resolve_robot
 from rdsl.ast_spec.source import Diagnostic, Span, error, render_all_text, render_json
 from rdsl.backends.pybullet.views import VIEWS
 from rdsl.ir import errorcodes
@@ -104,6 +104,34 @@ def build_parser() -> argparse.ArgumentParser:
                        help="overwrite generated files you edited, and write into DIR even "
                        "if rdsl did not create it (no other file is touched)")
     add_run_arguments(build)
+
+    live = commands.add_parser("live", help="a live 3D page: runs FILE on every save, jogs "
+                               "the robot, copies poses (docs/live.md)",
+                               description="Serve a local 3D page of the robot that checks and "
+                               "runs FILE on every save and plays its trace; jog the arms and "
+                               "copy their poses as literals. An HTTP API for editors is on "
+                               "the next port (docs/live.md). Ctrl-C stops it.")
+    live.add_argument("file", type=Path, metavar="FILE")
+    add_robot_arguments(live)
+    live.add_argument("--backend", choices=("trace", "pybullet"), default="trace",
+                      help="what plays the program: the trace model (default) or the "
+                      "simulator (where it accepts the program; else the trace model)")
+    live.add_argument("--host", default="127.0.0.1",
+                      help="the address to serve on (default: 127.0.0.1, this machine only)")
+    live.add_argument("--port", type=int, default=8080, metavar="PORT",
+                      help="the page's port (default: 8080; 0: any free port)")
+    live.add_argument("--api-port", type=int, metavar="PORT",
+                      help="the API's port (default: the page's port + 1; any free port "
+                      "with --port 0)")
+    live.add_argument("--no-browser", action="store_true",
+                      help="do not open the page in the browser (headless use)")
+    live.add_argument("--time-model", choices=("unit", "model"),
+                      help="trace model: every motion 1 s (unit) or its planned duration "
+                      "(model, default)")
+    live.add_argument("--start-state", metavar="NAME",
+                      help="the SRDF state the robot starts in (default: its home state)")
+    live.add_argument("--max-time", type=float, metavar="SECONDS",
+                      help="stop each run after this much program time")
 
     commands.add_parser("lsp", help="the language server, on stdin/stdout",
                         description="Serve the Language Server Protocol on stdin/stdout "
@@ -288,13 +316,47 @@ def run_build(args: argparse.Namespace) -> int:
     return EXIT_PROGRAM_ERRORS if outcome.failed else EXIT_OK
 
 
+def run_live(args: argparse.Namespace) -> int:
+    from rdsl.backends.registry import RunOptions
+    from rdsl.live.command import LiveOptions, LiveStartError, serve
+
+    problems = option_problems(Given(command="live", backend=args.backend, robot=args.robot,
+                                     urdf=args.urdf, srdf=args.srdf, max_time=args.max_time,
+                                     time_model=args.time_model))
+    for flag, port in (("--port", args.port), ("--api-port", args.api_port)):
+        if port is not None and not 0 <= port <= 65535:
+            problems.append(f"{flag} {port}: a port is a number from 0 to 65535")
+    if problems:
+        raise UsageError("\n".join(problems))
+    try:
+        model = load_model(args)
+        problem = start_state_problem(model, args.start_state)
+        if problem is not None:
+            raise InputError([problem])
+        read_source(args.file)  # a missing or unreadable FILE: refused before serving
+    except InputError as exc:
+        report(exc.diagnostics, input_sources(exc.diagnostics), "text")
+        return EXIT_USAGE
+    options = LiveOptions(
+        file=args.file, host=args.host, port=args.port, api_port=args.api_port,
+        backend=args.backend, open_browser=not args.no_browser,
+        run=RunOptions(time_model=args.time_model or "model", start_state=args.start_state,
+                       max_time=args.max_time))
+    try:
+        return serve(options, model)
+    except LiveStartError as exc:
+        print(f"rdsl live: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+
+
 def run_lsp(args: argparse.Namespace) -> int:
     from rdsl.lsp.server import main as serve
 
     return serve()
 
 
-COMMANDS = {"check": run_check, "run": run_run, "build": run_build, "lsp": run_lsp}
+COMMANDS = {"check": run_check, "run": run_run, "build": run_build, "live": run_live,
+            "lsp": run_lsp}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

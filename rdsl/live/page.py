@@ -1,0 +1,343 @@
+"""The live page, built with viser: the robot, the program's objects, the TCP frames and
+their jog gizmos, and a panel with the file's status and diagnostics, the timeline of the
+last run, joint sliders per component, "Copy pose" and "Record path".
+
+The robot shows one of two configurations: the jogged one (what the gizmos, the sliders and
+`POST /api/jog` move, what `GET /api/pose` reads), or the last run's trace at the time of the
+timeline slider. Moving the timeline shows the trace; jogging, or "Jog from here" (which
+starts jogging at the trace's configuration), shows the jogged robot again.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from typing import Any
+
+import numpy as np
+import viser
+from viser.extras import ViserUrdf
+
+from rdsl.ast_spec.source import Severity
+from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
+from rdsl.live.jogging import JogRefused
+from rdsl.live.literals import move_via_text
+from rdsl.live.playback import Playback
+from rdsl.live.scene import camera_view, load_visual_urdf, urdf_configuration, wxyz
+from rdsl.live.session import LiveSession
+from rdsl.live.snapshot import Snapshot
+
+FRAME_RATE = 30.0
+"""Playback steps per second of the timeline's Play."""
+MAX_DIAGNOSTICS_SHOWN = 40
+MOVABLE_COLOUR = (230, 140, 50)
+FIXED_COLOUR = (150, 155, 165)
+
+
+def joint_slider_range(lower: float, upper: float, prismatic: bool) -> tuple[float, float]:
+    """A slider's range in program units (deg or m); a continuous joint gets a turn each way."""
+    if not (math.isfinite(lower) and math.isfinite(upper)):
+        return (-360.0, 360.0) if not prismatic else (-1.0, 1.0)
+    if prismatic:
+        return lower, upper
+    return math.degrees(lower), math.degrees(upper)
+
+
+class LivePage:
+    """The page of one session on a viser server; it follows the session's changes."""
+
+    def __init__(self, server: viser.ViserServer, session: LiveSession) -> None:
+        self.server = server
+        self.session = session
+        self.robot = session.robot
+        self.urdf = load_visual_urdf(session.model)
+        self._showing_trace = False
+        self._time = 0.0
+        self._recorded: list[tuple[float, ...]] = []
+        self._ik_busy = threading.Lock()
+        self._stop = threading.Event()
+        self._object_nodes: list[Any] = []
+        self._build_scene()
+        self._build_panel()
+        self.robot.on_change(lambda _: self._jog_changed())
+        session.on_reload(self._reloaded)
+        self._player = threading.Thread(target=self._play_loop, name="rdsl-live-play",
+                                        daemon=True)
+        self._player.start()
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._player.join(timeout=2.0)
+
+    # --- scene ------------------------------------------------------------------------
+
+    def _build_scene(self) -> None:
+        scene = self.server.scene
+        scene.set_up_direction("+z")
+        eye, centre = camera_view(self.urdf)
+        self.server.initial_camera.position = eye
+        self.server.initial_camera.look_at = centre
+        scene.add_grid("/grid", width=2.0, height=2.0, cell_size=0.1, plane="xy",
+                       position=(0.0, 0.0, 0.0))
+        scene.add_frame("/robot", show_axes=False)
+        self.viser_urdf = ViserUrdf(self.server, self.urdf, root_node_name="/robot")
+        self.tcp_frames: dict[str, Any] = {}
+        self.gizmos: dict[str, Any] = {}
+        for chain in self.robot.chains:
+            self.tcp_frames[chain] = scene.add_frame(f"/tcp/{chain}", axes_length=0.06,
+                                                     axes_radius=0.003)
+            gizmo = scene.add_transform_controls(f"/jog/{chain}", scale=0.15,
+                                                 depth_test=False, opacity=0.8)
+            gizmo.on_update(self._gizmo_handler(chain))
+            self.gizmos[chain] = gizmo
+        self._show_configuration(self.robot.configuration(), gizmos=True)
+
+    def _show_configuration(self, joints: dict[str, float], gizmos: bool) -> None:
+        self.viser_urdf.update_cfg(urdf_configuration(self.urdf, joints))
+        for chain, frame in self.tcp_frames.items():
+            tcp = self.robot.tcp_matrix(chain, joints)
+            if tcp is None:
+                continue
+            frame.position, frame.wxyz = tuple(tcp[:3, 3]), wxyz(tcp)
+            gizmo = self.gizmos[chain]
+            gizmo.visible = gizmos
+            if gizmos:
+                gizmo.position, gizmo.wxyz = tuple(tcp[:3, 3]), wxyz(tcp)
+
+    def _show_objects(self, poses: dict[str, Matrix]) -> None:
+        for node in self._object_nodes:
+            name = node.name.rsplit("/", 1)[-1]
+            if name in poses:
+                node.position, node.wxyz = tuple(poses[name][:3, 3]), wxyz(poses[name])
+
+    def _rebuild_objects(self, snapshot: Snapshot) -> None:
+        for node in self._object_nodes:
+            node.remove()
+        self._object_nodes = []
+        for obj in snapshot.objects:
+            pose = cvector_to_matrix(obj.pose)
+            colour = FIXED_COLOUR if obj.fixed else MOVABLE_COLOUR
+            where = {"position": tuple(pose[:3, 3]), "wxyz": wxyz(pose)}
+            if obj.shape == "box":
+                sx, sy, sz = obj.size
+                node = self.server.scene.add_box(f"/objects/{obj.name}", color=colour,
+                                                 dimensions=(sx, sy, sz), **where)
+            else:
+                radius, height = obj.size
+                node = self.server.scene.add_cylinder(f"/objects/{obj.name}", radius=radius,
+                                                      height=height, color=colour, **where)
+            self._object_nodes.append(node)
+
+    # --- panel ------------------------------------------------------------------------
+
+    def _build_panel(self) -> None:
+        gui = self.server.gui
+        gui.configure_theme(control_width="large", show_share_button=False)
+        self.status = gui.add_markdown("starting ...")
+        with gui.add_folder("Diagnostics"):
+            self.diagnostics = gui.add_markdown("(none)")
+        with gui.add_folder("Timeline"):
+            self.timeline = gui.add_slider("time (s)", min=0.0, max=1.0, step=0.01,
+                                           initial_value=0.0)
+            self.playing = gui.add_checkbox("Play", initial_value=False)
+            self.jog_here = gui.add_button("Jog from here")
+        self.timeline.on_update(self._timeline_moved)
+        self.playing.on_update(self._play_toggled)
+        self.jog_here.on_click(lambda _: self._jog_from_here())
+        components = list(self.robot.chains) or list(self.robot.components)
+        with gui.add_folder("Pose"):
+            self.component = gui.add_dropdown("component", options=components,
+                                              initial_value=components[0])
+            self.copy = gui.add_button("Copy pose")
+            self.cvector_text = gui.add_text("CVector", "", hint="the TCP pose (m, deg)")
+            self.jvector_text = gui.add_text("JVector", "", hint="the joints (deg, m)")
+        self.copy.on_click(lambda _: self._copy_pose())
+        with gui.add_folder("Record path", expand_by_default=False):
+            self.recording = gui.add_checkbox("Record", initial_value=False,
+                                              hint="add the pose at the end of every jog")
+            self.add_pose = gui.add_button("Add pose")
+            self.clear_path = gui.add_button("Clear")
+            self.path_text = gui.add_text("moveVia", "", multiline=True)
+        self.add_pose.on_click(lambda _: self._record(force=True))
+        self.clear_path.on_click(lambda _: self._clear_path())
+        self.sliders: dict[str, list[Any]] = {}
+        with gui.add_folder("Joints"):
+            for component in self.robot.components:
+                joints = self.session.model.groups[component].joints
+                if not joints:
+                    continue
+                with gui.add_folder(component, expand_by_default=not self.sliders):
+                    self.sliders[component] = self._joint_sliders(component, joints)
+        self._copy_pose()
+
+    def _joint_sliders(self, component: str, joints: tuple[str, ...]) -> list[Any]:
+        sliders = []
+        values = self.robot.pose(component).jvector
+        for name, value, prismatic in zip(joints, values, self.robot.is_prismatic(component),
+                                          strict=True):
+            joint = self.session.model.joints[name]
+            low, high = joint_slider_range(joint.lower, joint.upper, prismatic)
+            slider = self.server.gui.add_slider(
+                f"{name} ({'m' if prismatic else 'deg'})", min=low, max=high,
+                step=0.0005 if prismatic else 0.1, initial_value=min(max(value, low), high))
+            slider.on_update(self._slider_handler(component))
+            sliders.append(slider)
+        return sliders
+
+    # --- handlers (viser's threads) -----------------------------------------------------
+
+    def _slider_handler(self, component: str) -> Any:
+        def moved(event: viser.GuiEvent) -> None:
+            if event.client is None:  # set by the page itself, not by the user
+                return
+            values = [float(s.value) for s in self.sliders[component]]
+            try:
+                self.robot.jog_joints(component, values)
+            except JogRefused as exc:
+                event.client.add_notification("Cannot jog", str(exc), auto_close_seconds=4.0)
+        return moved
+
+    def _gizmo_handler(self, chain: str) -> Any:
+        def dragged(event: viser.TransformControlsEvent) -> None:
+            gizmo = self.gizmos[chain]
+            w, x, y, z = (float(v) for v in gizmo.wxyz)
+            target = np.eye(4)
+            target[:3, :3] = viser.transforms.SO3(np.array([w, x, y, z])).as_matrix()
+            target[:3, 3] = np.asarray(gizmo.position, dtype=float)
+            final = getattr(event, "phase", "update") == "end"
+            # While dragging, a jog still solving makes later updates wait for the next
+            # one; the end of a drag always solves (and snaps the gizmo to the TCP).
+            if not self._ik_busy.acquire(blocking=final):
+                return
+            try:
+                self.robot.jog_pose(chain, matrix_to_cvector(target))
+            except JogRefused as exc:
+                if final and event.client is not None:
+                    event.client.add_notification("Unreachable", str(exc),
+                                                  auto_close_seconds=4.0)
+            finally:
+                self._ik_busy.release()
+            if final:
+                self._show_configuration(self.robot.configuration(), gizmos=True)
+                self.component.value = chain
+                self._record()
+        return dragged
+
+    def _timeline_moved(self, event: viser.GuiEvent) -> None:
+        if event.client is None:
+            return
+        self._time = float(self.timeline.value)
+        self._show_trace()
+
+    def _play_toggled(self, event: viser.GuiEvent) -> None:
+        if self.playing.value and self._time >= float(self.timeline.max) - 1e-9:
+            self._time = 0.0  # Play at the end starts again
+
+    def _play_loop(self) -> None:
+        last = time.monotonic()
+        while not self._stop.wait(1.0 / FRAME_RATE):
+            now = time.monotonic()
+            step, last = now - last, now
+            if not self.playing.value or self.session.playback is None:
+                continue
+            end = self.session.playback.makespan
+            self._time = min(self._time + step, end)
+            self.timeline.value = round(self._time, 2)
+            self._show_trace()
+            if self._time >= end:
+                self.playing.value = False
+
+    def _show_trace(self) -> None:
+        playback = self.session.playback
+        if playback is None:
+            return
+        self._showing_trace = True
+        joints = playback.joints_at(self._time)
+        self._show_configuration(joints, gizmos=False)
+        self._show_objects(playback.objects_at(self._time, joints))
+
+    def _jog_from_here(self) -> None:
+        playback = self.session.playback
+        self.playing.value = False
+        if playback is not None and self._showing_trace:
+            self.robot.set_configuration(playback.joints_at(self._time))
+        else:
+            self._jog_changed()
+
+    def _jog_changed(self) -> None:
+        """The jogged configuration changed: show it, with its sliders and the pose texts."""
+        joints = self.robot.configuration()
+        if self._showing_trace:
+            self._showing_trace = False
+            self._show_objects({o.name: cvector_to_matrix(o.pose)
+                                for o in self.session.snapshot.objects})
+        self._show_configuration(joints, gizmos=True)
+        for component, sliders in self.sliders.items():
+            for slider, value in zip(sliders, self.robot.pose(component).jvector, strict=True):
+                slider.value = min(max(value, slider.min), slider.max)
+        self._copy_pose()
+
+    def _copy_pose(self) -> None:
+        report = self.robot.pose(self.component.value)
+        self.cvector_text.value = "" if report.cvector is None else report.text
+        self.jvector_text.value = report.joints_text
+
+    def _record(self, force: bool = False) -> None:
+        if not (force or self.recording.value):
+            return
+        report = self.robot.pose(self.component.value)
+        if report.cvector is None:
+            return
+        if self._recorded and not force and np.allclose(self._recorded[-1], report.cvector,
+                                                        atol=1e-4):
+            return
+        self._recorded.append(report.cvector)
+        text = move_via_text(report.component, self._recorded)
+        self.path_text.value = text or f"(1 pose: record one more for a moveVia)"
+
+    def _clear_path(self) -> None:
+        self._recorded.clear()
+        self.path_text.value = ""
+
+    # --- reloads (the watcher's thread) -----------------------------------------------
+
+    def _reloaded(self, snapshot: Snapshot, playback: Playback | None) -> None:
+        self._rebuild_objects(snapshot)
+        end = playback.makespan if playback is not None else 0.0
+        self.timeline.max = max(end, 0.01)
+        self._time = min(self._time, end)
+        self.timeline.value = round(self._time, 2)
+        self.status.content = status_markdown(snapshot)
+        self.diagnostics.content = diagnostics_markdown(snapshot)
+        if self._showing_trace:
+            self._show_trace()
+
+
+def status_markdown(snapshot: Snapshot) -> str:
+    """The panel's first lines: the file, its version, errors, the run."""
+    errors = snapshot.errors
+    warnings = len(snapshot.diagnostics) - errors
+    verdict = "ok" if errors == 0 else f"{errors} error{'s' if errors != 1 else ''}"
+    if warnings:
+        verdict += f", {warnings} warning{'s' if warnings != 1 else ''}"
+    ran = ("not run" if snapshot.trace is None else
+           f"ran on {snapshot.backend}: {snapshot.trace.makespan:.2f} s, "
+           f"{len(snapshot.trace.motions)} motions")
+    return (f"**{snapshot.file}** (version {snapshot.version})  \n{verdict}; {ran} "
+            f"(in {snapshot.seconds:.2f} s)")
+
+
+def diagnostics_markdown(snapshot: Snapshot) -> str:
+    """The diagnostics as a list: `line:col severity: message [code]`."""
+    if not snapshot.diagnostics:
+        return "(none)"
+    lines = []
+    for d in snapshot.diagnostics[:MAX_DIAGNOSTICS_SHOWN]:
+        mark = "**error**" if d.severity is Severity.ERROR else "warning"
+        message = d.message.replace("\n", " ").replace("|", "\\|")
+        lines.append(f"- {d.span.line}:{d.span.col} {mark}: {message} `[{d.code}]`")
+    hidden = len(snapshot.diagnostics) - MAX_DIAGNOSTICS_SHOWN
+    if hidden > 0:
+        lines.append(f"- ... and {hidden} more")
+    return "\n".join(lines)
