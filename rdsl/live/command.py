@@ -10,7 +10,6 @@ script or test waits for, and the browser.
 from __future__ import annotations
 
 import contextlib
-import importlib.util
 import io
 import signal
 import socket
@@ -50,9 +49,11 @@ class LiveOptions:
 
 def require_viser() -> None:
     """LiveStartError naming the install command when viser (the page's library) is missing."""
-    if importlib.util.find_spec("viser") is None:
+    try:
+        import viser  # noqa: F401 - only whether it imports
+    except ImportError:
         raise LiveStartError("the live page needs the viser package, which is not installed: "
-                             "pip install 'rdsl[live]' (or pip install viser)")
+                             "pip install 'rdsl[live]' (or pip install viser)") from None
 
 
 def claim_port(host: str, port: int, what: str) -> int:

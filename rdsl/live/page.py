@@ -112,53 +112,58 @@ class LivePage:
                 node.position, node.wxyz = tuple(poses[name][:3, 3]), wxyz(poses[name])
 
     def _rebuild_objects(self, snapshot: Snapshot) -> None:
-        for node in self._object_nodes:
-            node.remove()
+        node: Any
+        for old in self._object_nodes:
+            old.remove()
         self._object_nodes = []
         for obj in snapshot.objects:
             pose = cvector_to_matrix(obj.pose)
             colour = FIXED_COLOUR if obj.fixed else MOVABLE_COLOUR
-            where = {"position": tuple(pose[:3, 3]), "wxyz": wxyz(pose)}
+            position = (float(pose[0, 3]), float(pose[1, 3]), float(pose[2, 3]))
             if obj.shape == "box":
                 sx, sy, sz = obj.size
                 node = self.server.scene.add_box(f"/objects/{obj.name}", color=colour,
-                                                 dimensions=(sx, sy, sz), **where)
+                                                 dimensions=(sx, sy, sz), position=position,
+                                                 wxyz=wxyz(pose))
             else:
                 radius, height = obj.size
                 node = self.server.scene.add_cylinder(f"/objects/{obj.name}", radius=radius,
-                                                      height=height, color=colour, **where)
+                                                      height=height, color=colour,
+                                                      position=position, wxyz=wxyz(pose))
             self._object_nodes.append(node)
 
     # --- panel ------------------------------------------------------------------------
 
     def _build_panel(self) -> None:
+        # The handles are kept as Any: mypy reads the setter of viser's generic `value`
+        # property as missing (it is there, and the page sets values all the time).
         gui = self.server.gui
         gui.configure_theme(control_width="large", show_share_button=False)
-        self.status = gui.add_markdown("starting ...")
+        self.status: Any = gui.add_markdown("starting ...")
         with gui.add_folder("Diagnostics"):
-            self.diagnostics = gui.add_markdown("(none)")
+            self.diagnostics: Any = gui.add_markdown("(none)")
         with gui.add_folder("Timeline"):
-            self.timeline = gui.add_slider("time (s)", min=0.0, max=1.0, step=0.01,
+            self.timeline: Any = gui.add_slider("time (s)", min=0.0, max=1.0, step=0.01,
                                            initial_value=0.0)
-            self.playing = gui.add_checkbox("Play", initial_value=False)
-            self.jog_here = gui.add_button("Jog from here")
+            self.playing: Any = gui.add_checkbox("Play", initial_value=False)
+            self.jog_here: Any = gui.add_button("Jog from here")
         self.timeline.on_update(self._timeline_moved)
         self.playing.on_update(self._play_toggled)
         self.jog_here.on_click(lambda _: self._jog_from_here())
         components = list(self.robot.chains) or list(self.robot.components)
         with gui.add_folder("Pose"):
-            self.component = gui.add_dropdown("component", options=components,
+            self.component: Any = gui.add_dropdown("component", options=components,
                                               initial_value=components[0])
-            self.copy = gui.add_button("Copy pose")
-            self.cvector_text = gui.add_text("CVector", "", hint="the TCP pose (m, deg)")
-            self.jvector_text = gui.add_text("JVector", "", hint="the joints (deg, m)")
+            self.copy: Any = gui.add_button("Copy pose")
+            self.cvector_text: Any = gui.add_text("CVector", "", hint="the TCP pose (m, deg)")
+            self.jvector_text: Any = gui.add_text("JVector", "", hint="the joints (deg, m)")
         self.copy.on_click(lambda _: self._copy_pose())
         with gui.add_folder("Record path", expand_by_default=False):
-            self.recording = gui.add_checkbox("Record", initial_value=False,
+            self.recording: Any = gui.add_checkbox("Record", initial_value=False,
                                               hint="add the pose at the end of every jog")
-            self.add_pose = gui.add_button("Add pose")
-            self.clear_path = gui.add_button("Clear")
-            self.path_text = gui.add_text("moveVia", "", multiline=True)
+            self.add_pose: Any = gui.add_button("Add pose")
+            self.clear_path: Any = gui.add_button("Clear")
+            self.path_text: Any = gui.add_text("moveVia", "", multiline=True)
         self.add_pose.on_click(lambda _: self._record(force=True))
         self.clear_path.on_click(lambda _: self._clear_path())
         self.sliders: dict[str, list[Any]] = {}
@@ -294,7 +299,7 @@ class LivePage:
             return
         self._recorded.append(report.cvector)
         text = move_via_text(report.component, self._recorded)
-        self.path_text.value = text or f"(1 pose: record one more for a moveVia)"
+        self.path_text.value = text or "(1 pose: record one more for a moveVia)"
 
     def _clear_path(self) -> None:
         self._recorded.clear()
