@@ -39,9 +39,11 @@ def joint_slider_range(lower: float, upper: float, prismatic: bool) -> tuple[flo
     """A slider's range in program units (deg or m); a continuous joint gets a turn each way."""
     if not (math.isfinite(lower) and math.isfinite(upper)):
         return (-360.0, 360.0) if not prismatic else (-1.0, 1.0)
-    if prismatic:
-        return lower, upper
-    return math.degrees(lower), math.degrees(upper)
+    scale, digits = (1.0, 4) if prismatic else (180.0 / math.pi, 2)
+    # rounded inward, so that every value a slider gives is within the joint's limits
+    factor = 10.0 ** digits
+    return (math.ceil(lower * scale * factor) / factor,
+            math.floor(upper * scale * factor) / factor)
 
 
 class LivePage:
