@@ -1,5 +1,5 @@
 """One real `rdsl live` session for the tests of this folder: a subprocess on free ports,
-serving a small program in a temporary folder, stopped (SIGTERM) after the last test."""
+serving a small program in a temporary folder, stopped by SIGINT (Ctrl-C) after the last test."""
 
 from __future__ import annotations
 
@@ -98,8 +98,8 @@ def start_live(tmp: Path, *args: str) -> LiveServer:
 
 
 def stop_live(server: LiveServer) -> str:
-    """SIGTERM, as a supervisor stops it; the exit code must be 0. Its stderr."""
-    server.process.send_signal(signal.SIGTERM)
+    """SIGINT, as Ctrl-C stops it; the exit code must be 0. Its stderr."""
+    server.process.send_signal(signal.SIGINT)
     assert server.process.wait(timeout=30) == 0
     return server.stderr.read_text()
 
