@@ -312,7 +312,7 @@ class LivePage:
     def _reloaded(self, snapshot: Snapshot, playback: Playback | None) -> None:
         self._rebuild_objects(snapshot)
         end = playback.makespan if playback is not None else 0.0
-        self.timeline.max = max(end, 0.01)
+        self.timeline.max = max(math.ceil(end * 100.0) / 100.0, 0.01)
         self._time = min(self._time, end)
         self.timeline.value = round(self._time, 2)
         self.status.content = status_markdown(snapshot)

@@ -51,6 +51,6 @@ def camera_view(urdf: Any) -> tuple[tuple[float, float, float], tuple[float, flo
         bounds = np.array([[-0.5, -0.5, 0.0], [0.5, 0.5, 1.0]])
     centre = bounds.mean(axis=0)
     size = max(float(np.linalg.norm(bounds[1] - bounds[0])), 0.5)
-    eye = centre + np.array([1.6, 0.9, 0.8]) * size
+    eye = centre + np.array([1.05, 0.6, 0.55]) * size
     return ((float(eye[0]), float(eye[1]), float(eye[2])),
             (float(centre[0]), float(centre[1]), float(centre[2])))
