@@ -13,6 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rdsl
+from rdsl.backends.registry import RunOptions
 from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion, TraceObject
 from rdsl.cli import main
 from rdsl.ir.poses import cvector_to_matrix
@@ -127,3 +128,35 @@ def test_without_viser_the_command_says_how_to_install_it(tmp_path):
     assert "needs the viser package" in done.stderr and "pip install 'rdsl[live]'" in (
         done.stderr)
     assert "Traceback" not in done.stderr
+
+
+def test_a_bad_robot_is_a_diagnostic(tmp_path, capsys):
+    program = tmp_path / "p.rdsl"
+    program.write_text("left_arm.home()\n")
+    urdf = tmp_path / "r.urdf"
+    urdf.write_text("<robot name='r'><link name='a'/>\n<joint name='j'>\n</robot>\n")
+    srdf = tmp_path / "r.srdf"
+    srdf.write_text("<robot name='r'/>\n")
+    assert main(["live", str(program), "--urdf", str(urdf), "--srdf", str(srdf),
+                 "--no-browser"]) == 2
+    err = capsys.readouterr().err
+    assert f"{urdf}:" in err and "error:" in err and "Traceback" not in err
+
+
+def test_the_simulator_plays_what_it_accepts_and_the_trace_model_the_rest(tmp_path, yumi):
+    from rdsl.live.snapshot import evaluate
+
+    part_a = tmp_path / "a.rdsl"
+    part_a.write_text("left_arm.moveTo(<10, -120, 130, 30, 0, 40, 0>)\n")
+    simulated = evaluate(part_a, yumi, "pybullet", RunOptions(), 1)
+    assert simulated.backend == "pybullet" and simulated.trace is not None
+    assert simulated.trace.time_model == "physics" and simulated.diagnostics == ()
+    part_b = tmp_path / "b.rdsl"
+    part_b.write_text("Object b = box([0.3, 0.2, 0.0, 0, 0, 0], 0.02, 0.02, 0.02)\n"
+                      "left_arm.moveTo(<10, -120, 130, 30, 0, 40, 0>)\n")
+    played = evaluate(part_b, yumi, "pybullet", RunOptions(), 2)
+    assert played.backend == "trace" and played.trace is not None
+    (refusal,) = played.diagnostics
+    assert refusal.code == "backend-unsupported" and refusal.severity.value == "warning"
+    assert "plays the trace model's run instead" in refusal.message
+    assert [o.name for o in played.objects] == ["b"] and len(played.trace.motions) == 1
