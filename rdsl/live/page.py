@@ -10,7 +10,9 @@ starts jogging at the trace's configuration), shows the jogged robot again.
 
 from __future__ import annotations
 
+import html
 import math
+import re
 import threading
 import time
 from typing import Any
@@ -144,6 +146,8 @@ class LivePage:
         self.status: Any = gui.add_markdown("starting ...")
         with gui.add_folder("Diagnostics"):
             self.diagnostics: Any = gui.add_markdown("(none)")
+        with gui.add_folder("Output", expand_by_default=False):
+            self.output: Any = gui.add_markdown("(nothing printed)")
         with gui.add_folder("Timeline"):
             self.timeline: Any = gui.add_slider("time (s)", min=0.0, max=1.0, step=0.01,
                                            initial_value=0.0)
@@ -317,6 +321,7 @@ class LivePage:
         self.timeline.value = round(self._time, 2)
         self.status.content = status_markdown(snapshot)
         self.diagnostics.content = diagnostics_markdown(snapshot)
+        self.output.content = output_markdown(snapshot)
         if self._showing_trace:
             self._show_trace()
 
@@ -331,7 +336,7 @@ def status_markdown(snapshot: Snapshot) -> str:
     ran = ("not run" if snapshot.trace is None else
            f"ran on {snapshot.backend}: {snapshot.trace.makespan:.2f} s, "
            f"{len(snapshot.trace.motions)} motions")
-    return (f"**{snapshot.file}** (version {snapshot.version})  \n{verdict}; {ran} "
+    return (f"**{_plain(snapshot.file)}** (version {snapshot.version})  \n{verdict}; {ran} "
             f"(in {snapshot.seconds:.2f} s)")
 
 
@@ -342,9 +347,25 @@ def diagnostics_markdown(snapshot: Snapshot) -> str:
     lines = []
     for d in snapshot.diagnostics[:MAX_DIAGNOSTICS_SHOWN]:
         mark = "**error**" if d.severity is Severity.ERROR else "warning"
-        message = d.message.replace("\n", " ").replace("|", "\\|")
+        message = _plain(d.message)
         lines.append(f"- {d.span.line}:{d.span.col} {mark}: {message} `[{d.code}]`")
     hidden = len(snapshot.diagnostics) - MAX_DIAGNOSTICS_SHOWN
     if hidden > 0:
         lines.append(f"- ... and {hidden} more")
     return "\n".join(lines)
+
+
+def output_markdown(snapshot: Snapshot) -> str:
+    """What the run's `print` statements printed (B7), stamped with the program's clock."""
+    if snapshot.trace is None:
+        return "(not run)"
+    lines = [f"- `[{e.time:.3f} s]` {_plain(e.text)}" for e in snapshot.trace.events
+             if e.kind == "print" and e.text is not None]
+    return "\n".join(lines[:MAX_DIAGNOSTICS_SHOWN]) if lines else "(nothing printed)"
+
+
+def _plain(text: str) -> str:
+    """Text shown as itself in the panel's markdown: a JVector's `<...>` is not an HTML tag,
+    `*` and `_` are not emphasis, one line."""
+    escaped = html.escape(text.replace("\n", " "), quote=False)
+    return re.sub(r"([\\`*_\[\]|#])", r"\\\1", escaped)

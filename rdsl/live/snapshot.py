@@ -8,6 +8,7 @@ with the refusal shown as a warning so the page still plays something.
 
 from __future__ import annotations
 
+import io
 import time
 from pathlib import Path
 
@@ -17,6 +18,7 @@ from rdsl.api import InputError
 from rdsl.ast_spec.source import Diagnostic, Severity, Span, error, sort_diagnostics
 from rdsl.backends.errors import RunError, RunInterrupted, refuse_part_b
 from rdsl.backends.registry import RunOptions, get_backend
+from rdsl.backends.result import RunResult
 from rdsl.backends.trace_format import Trace, trace_to_json
 from rdsl.ir.program import ObjectDecl, Program
 from rdsl.robots.model import RobotModel
@@ -92,12 +94,26 @@ def run_program(program: Program, model: RobotModel, backend: str, options: RunO
                 f"{d.message}; the page plays the trace model's run instead")))
             backend = "trace"
     try:
-        ran = get_backend(backend).run(program, model, options)
+        ran = _run(program, model, backend, options)
     except RunError as err:
         return err.trace, backend, [*problems, err.diagnostic]
     except RunInterrupted as stopped:
         return stopped.trace, backend, problems
     return ran.trace, backend, [*problems, *ran.warnings]
+
+
+def _run(program: Program, model: RobotModel, backend: str, options: RunOptions) -> RunResult:
+    """Run on the back end; the trace model's `print` lines go into the trace only (the
+    page shows them), not to the terminal that `rdsl live` prints its addresses on."""
+    if backend != "trace":
+        return get_backend(backend).run(program, model, options)
+    from rdsl.backends.trace.backend import planner_for
+    from rdsl.backends.trace.runner import run_trace
+
+    planner = planner_for(model, options.time_model, options.start_state)
+    start = model.start_configuration(options.start_state)
+    return run_trace(program, planner, options.max_time, start_joints=start, robot=model,
+                     stdout=io.StringIO())
 
 
 def _internal(path: Path, version: int, objects: tuple[ObjectDecl, ...], began: float,
