@@ -112,7 +112,7 @@ def serve(options: LiveOptions, model: RobotModel,
     # viser can tunnel a page to a public share URL on request: never from here.
     server.request_share_url = lambda *_, **__: None  # type: ignore[method-assign]
     page = LivePage(server, session)
-    page._reloaded(first, session.playback)
+    page.reloaded(first, session.playback)
     page_hosts = {options.host, "127.0.0.1", "localhost"}
     try:
         api = ApiServer(session, options.host, api_port,

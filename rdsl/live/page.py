@@ -65,10 +65,15 @@ class LivePage:
         self._build_scene()
         self._build_panel()
         self.robot.on_change(lambda _: self._jog_changed())
-        session.on_reload(self._reloaded)
+        session.on_reload(self.reloaded)
         self._player = threading.Thread(target=self._play_loop, name="rdsl-live-play",
                                         daemon=True)
         self._player.start()
+
+    @property
+    def showing_trace(self) -> bool:
+        """Whether the robot shows the trace at the timeline's time (else the jogged one)."""
+        return self._showing_trace
 
     def stop(self) -> None:
         self._stop.set()
@@ -155,7 +160,7 @@ class LivePage:
             self.jog_here: Any = gui.add_button("Jog from here")
         self.timeline.on_update(self._timeline_moved)
         self.playing.on_update(self._play_toggled)
-        self.jog_here.on_click(lambda _: self._jog_from_here())
+        self.jog_here.on_click(lambda _: self.jog_from_here())
         components = list(self.robot.chains) or list(self.robot.components)
         with gui.add_folder("Pose"):
             self.component: Any = gui.add_dropdown("component", options=components,
@@ -170,8 +175,8 @@ class LivePage:
             self.add_pose: Any = gui.add_button("Add pose")
             self.clear_path: Any = gui.add_button("Clear")
             self.path_text: Any = gui.add_text("moveVia", "", multiline=True)
-        self.add_pose.on_click(lambda _: self._record(force=True))
-        self.clear_path.on_click(lambda _: self._clear_path())
+        self.add_pose.on_click(lambda _: self.record(force=True))
+        self.clear_path.on_click(lambda _: self.clear_path_text())
         self.sliders: dict[str, list[Any]] = {}
         with gui.add_folder("Joints"):
             for component in self.robot.components:
@@ -212,33 +217,43 @@ class LivePage:
     def _gizmo_handler(self, chain: str) -> Any:
         def dragged(event: viser.TransformControlsEvent) -> None:
             gizmo = self.gizmos[chain]
-            w, x, y, z = (float(v) for v in gizmo.wxyz)
             target = np.eye(4)
-            target[:3, :3] = viser.transforms.SO3(np.array([w, x, y, z])).as_matrix()
+            target[:3, :3] = viser.transforms.SO3(np.asarray(gizmo.wxyz, dtype=float)).as_matrix()
             target[:3, 3] = np.asarray(gizmo.position, dtype=float)
-            final = getattr(event, "phase", "update") == "end"
-            # While dragging, a jog still solving makes later updates wait for the next
-            # one; the end of a drag always solves (and snaps the gizmo to the TCP).
-            if not self._ik_busy.acquire(blocking=final):
-                return
-            try:
-                self.robot.jog_pose(chain, matrix_to_cvector(target))
-            except JogRefused as exc:
-                if final and event.client is not None:
-                    event.client.add_notification("Unreachable", str(exc),
-                                                  auto_close_seconds=4.0)
-            finally:
-                self._ik_busy.release()
-            if final:
-                self._show_configuration(self.robot.configuration(), gizmos=True)
-                self.component.value = chain
-                self._record()
+            problem = self.drag_tcp(chain, target, final=event.phase == "end")
+            if problem is not None and event.client is not None:
+                event.client.add_notification("Unreachable", problem, auto_close_seconds=4.0)
         return dragged
 
+    def drag_tcp(self, chain: str, target: Matrix, final: bool) -> str | None:
+        """A gizmo of `chain` dragged to `target` (4x4): jog there by IK. While dragging, an
+        update that arrives as a jog is still solving is dropped (the next one will do); the
+        end of a drag always solves, snaps the gizmo to the TCP and records the pose. The
+        message of an unreachable end pose, else None."""
+        if not self._ik_busy.acquire(blocking=final):
+            return None
+        problem = None
+        try:
+            self.robot.jog_pose(chain, matrix_to_cvector(target))
+        except JogRefused as exc:
+            problem = str(exc)
+        finally:
+            self._ik_busy.release()
+        if not final:
+            return None
+        self._show_configuration(self.robot.configuration(), gizmos=True)
+        self.component.value = chain
+        self._copy_pose()
+        self.record()
+        return problem
+
     def _timeline_moved(self, event: viser.GuiEvent) -> None:
-        if event.client is None:
-            return
-        self._time = float(self.timeline.value)
+        if event.client is not None:  # (the page moves it too, while playing)
+            self.show_time(float(self.timeline.value))
+
+    def show_time(self, seconds: float) -> None:
+        """Show the last run at `seconds` (the timeline moved)."""
+        self._time = seconds
         self._show_trace()
 
     def _play_toggled(self, event: viser.GuiEvent) -> None:
@@ -268,7 +283,9 @@ class LivePage:
         self._show_configuration(joints, gizmos=False)
         self._show_objects(playback.objects_at(self._time, joints))
 
-    def _jog_from_here(self) -> None:
+    def jog_from_here(self) -> None:
+        """Start jogging at the configuration the timeline shows (or just show the jogged
+        robot again if the timeline shows nothing)."""
         playback = self.session.playback
         self.playing.value = False
         if playback is not None and self._showing_trace:
@@ -294,7 +311,9 @@ class LivePage:
         self.cvector_text.value = "" if report.cvector is None else report.text
         self.jvector_text.value = report.joints_text
 
-    def _record(self, force: bool = False) -> None:
+    def record(self, force: bool = False) -> None:
+        """Add the chosen component's pose to the recorded path (if Record is on, or
+        `force`: "Add pose"), and show the moveVia call through the path."""
         if not (force or self.recording.value):
             return
         report = self.robot.pose(self.component.value)
@@ -305,15 +324,16 @@ class LivePage:
             return
         self._recorded.append(report.cvector)
         text = move_via_text(report.component, self._recorded)
-        self.path_text.value = text or "(1 pose: record one more for a moveVia)"
+        self.path_text.value = text or "(1 pose: add one more for a moveVia)"
 
-    def _clear_path(self) -> None:
+    def clear_path_text(self) -> None:
         self._recorded.clear()
         self.path_text.value = ""
 
     # --- reloads (the watcher's thread) -----------------------------------------------
 
-    def _reloaded(self, snapshot: Snapshot, playback: Playback | None) -> None:
+    def reloaded(self, snapshot: Snapshot, playback: Playback | None) -> None:
+        """A new evaluation of the file: its objects, timeline, status and diagnostics."""
         self._rebuild_objects(snapshot)
         end = playback.makespan if playback is not None else 0.0
         self.timeline.max = max(math.ceil(end * 100.0) / 100.0, 0.01)

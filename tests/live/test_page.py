@@ -29,7 +29,7 @@ def browser() -> Browser:
 
 @pytest.fixture(scope="module")
 def page(browser: Browser, live: LiveServer) -> Page:
-    opened = browser.new_page(viewport={"width": 1100, "height": 700})
+    opened = browser.new_page(viewport={"width": 1000, "height": 600})
     opened.goto(live.page)
     opened.locator("label", has_text="yumi_joint_1_l (deg)").first.wait_for(timeout=60_000)
     return opened
@@ -38,8 +38,8 @@ def page(browser: Browser, live: LiveServer) -> Page:
 def test_the_page_renders_the_robot(page: Page):
     """The 3-D view (left of the panel) is not blank: the robot and objects are drawn."""
     time.sleep(2.0)  # the first frames with the meshes
-    shot = Image.open(io.BytesIO(page.screenshot(clip={"x": 0, "y": 150, "width": 650,
-                                                       "height": 500}))).convert("L")
+    shot = Image.open(io.BytesIO(page.screenshot(clip={"x": 0, "y": 100, "width": 480,
+                                                       "height": 420}))).convert("L")
     pixels = np.asarray(shot, dtype=float)
     assert pixels.std() > 8.0, f"the view looks blank (std {pixels.std():.1f})"
     assert (pixels < 200).mean() > 0.01  # something darker than the background and grid
