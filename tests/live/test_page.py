@@ -36,13 +36,18 @@ def page(browser: Browser, live: LiveServer) -> Page:
 
 
 def test_the_page_renders_the_robot(page: Page):
-    """The 3-D view (left of the panel) is not blank: the robot and objects are drawn."""
-    time.sleep(2.0)  # the first frames with the meshes
-    shot = Image.open(io.BytesIO(page.screenshot(clip={"x": 0, "y": 100, "width": 480,
-                                                       "height": 420}))).convert("L")
-    pixels = np.asarray(shot, dtype=float)
-    assert pixels.std() > 8.0, f"the view looks blank (std {pixels.std():.1f})"
-    assert (pixels < 200).mean() > 0.01  # something darker than the background and grid
+    """The 3-D view around the robot (the middle of the page, left of the panel) is not
+    blank: the robot and the objects are drawn on the white background."""
+    for close in page.locator("button.mantine-Notification-closeButton").all():
+        close.click()  # "Software WebGL rendering detected", over the view
+    time.sleep(1.0)
+    shot = page.screenshot(clip={"x": 200, "y": 120, "width": 400, "height": 400})
+    pixels = np.asarray(Image.open(io.BytesIO(shot)).convert("L"), dtype=float)
+    # The grid alone shades a few percent of this square with light grey; the robot and the
+    # table shade about a fifth of it, some of it dark (the grippers, the edges).
+    shaded, dark = (pixels < 235).mean(), (pixels < 200).mean()
+    assert pixels.std() > 15.0 and shaded > 0.10 and dark > 0.01, (
+        f"the view looks blank (std {pixels.std():.1f}, {shaded:.1%} shaded, {dark:.1%} dark)")
 
 
 def test_moving_a_joint_slider_jogs_the_arm(page: Page, live: LiveServer):
