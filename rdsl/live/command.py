@@ -71,6 +71,14 @@ def claim_port(host: str, port: int, what: str) -> int:
         return int(probe.getsockname()[1])
 
 
+def url_host(host: str) -> str:
+    """The host part of a URL to a server bound to `host`: this machine's address for the
+    wildcard addresses, brackets around an IPv6 address."""
+    if host in ("0.0.0.0", "::", ""):
+        return "127.0.0.1"
+    return f"[{host}]" if ":" in host else host
+
+
 def summary_line(snapshot: Snapshot) -> str:
     """One line per evaluation on stderr: `version 3: 2 errors, 1 warning; ran 4.20 s`."""
     errors = snapshot.errors
@@ -113,7 +121,7 @@ def serve(options: LiveOptions, model: RobotModel,
     server.request_share_url = lambda *_, **__: None  # type: ignore[method-assign]
     page = LivePage(server, session)
     page.reloaded(first, session.playback)
-    page_hosts = {options.host, "127.0.0.1", "localhost"}
+    page_hosts = {url_host(options.host), "127.0.0.1", "localhost", "[::1]"}
     try:
         api = ApiServer(session, options.host, api_port,
                         allowed_hosts={options.host} - {"0.0.0.0", "::"},
@@ -128,10 +136,10 @@ def serve(options: LiveOptions, model: RobotModel,
 
     watcher = SaveWatcher(options.file, reloaded)
     watcher.start()
-    shown = "127.0.0.1" if options.host in ("0.0.0.0", "::") else options.host
+    shown = url_host(options.host)
     url = f"http://{shown}:{page_port}/"
     print(f"page: {url}", flush=True)
-    print(f"api: http://127.0.0.1:{api.port}/api", flush=True)
+    print(f"api: http://{shown}:{api.port}/api", flush=True)
     if options.open_browser:
         webbrowser.open(url)
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import json
 import math
+import socket
 import threading
 from collections.abc import Iterable
 from http import HTTPStatus
@@ -49,9 +50,11 @@ class ApiServer(ThreadingHTTPServer):
 
     def __init__(self, session: LiveSession, host: str, port: int,
                  allowed_hosts: Iterable[str] = (), page_origins: Iterable[str] = ()) -> None:
+        if ":" in host:  # an IPv6 address (`--host ::1`)
+            self.address_family = socket.AF_INET6
         super().__init__((host, port), ApiHandler)
         self.session = session
-        names = {*LOCAL_NAMES, *allowed_hosts}
+        names = {*LOCAL_NAMES, *(f"[{h}]" if ":" in h else h for h in allowed_hosts)}
         self.allowed_hosts = {f"{n}:{self.port}" for n in names}
         self.allowed_origins = {f"http://{h}" for h in self.allowed_hosts} | set(page_origins)
         self._thread: threading.Thread | None = None
