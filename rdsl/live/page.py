@@ -169,6 +169,7 @@ class LivePage:
             self.cvector_text: Any = gui.add_text("CVector", "", hint="the TCP pose (m, deg)")
             self.jvector_text: Any = gui.add_text("JVector", "", hint="the joints (deg, m)")
         self.copy.on_click(lambda _: self._copy_pose())
+        self.component.on_update(lambda _: self._copy_pose())
         with gui.add_folder("Record path", expand_by_default=False):
             self.recording: Any = gui.add_checkbox("Record", initial_value=False,
                                               hint="add the pose at the end of every jog")
