@@ -42,6 +42,13 @@ struct Chain {
   double max_step = 1.0;
 };
 
+/// An SRDF end_effector: the gripper `group` and the chain carrying it (`parent_group`, ""
+/// when the SRDF names none). B5: the first end effector naming a gripper gives its chain.
+struct EndEffector {
+  std::string group;
+  std::string parent_group;
+};
+
 /// `rows` rows of `cols` numbers from a flat row-major array (the restart seeds are written
 /// as one static array: data, not code, so the program compiles fast).
 inline std::vector<std::vector<double>> rows_of(const double* data, std::size_t rows,

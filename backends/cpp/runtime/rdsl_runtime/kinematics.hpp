@@ -200,6 +200,12 @@ class ChainSolver {
 
   std::size_t dof() const { return chain_.jvector_to_model.size(); }
 
+  /// The chain this solver computes with (its joints, limits, TCP).
+  const Chain& chain() const { return chain_; }
+
+  /// The name and kind of JVector joint k.
+  const ChainJoint& joint(std::size_t k) const { return chain_.joints[chain_.jvector_to_model[k]]; }
+
   /// The TCP position (metres) and rotation in the base frame for JVector `q` (SI).
   void fk(const std::vector<double>& q, Eigen::Vector3d& position,
           Eigen::Matrix3d& rotation) {

@@ -50,6 +50,7 @@ struct RobotDescription {
   std::map<std::string, std::vector<std::string>> component_joints;  // JVector order
   std::map<std::string, std::string> tcp_links;                   // chains only
   std::map<std::string, Chain> chains;  // chains only: their kinematics (kinematics.hpp)
+  std::vector<EndEffector> end_effectors;  // SRDF order (grippers and their chains, B5)
   std::map<std::string, JointSpec> joints;
   std::map<std::string, std::map<std::string, std::map<std::string, double>>> states;
   std::map<std::string, double> start_joints;  // the default start state, SI
