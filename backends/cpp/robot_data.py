@@ -29,7 +29,7 @@ from rdsl.backends.cpp.moveit_config import FOLLOW_JOINT_TRAJECTORY, MoveItTarge
 from rdsl.backends.planning.cartesian import tcp_path_joints
 from rdsl.backends.planning.planner import joint_specs
 from rdsl.ir import program as ir
-from rdsl.ir.walk import bodies, statements
+from rdsl.ir.walk import bodies, first_part_b, statements
 from rdsl.robots.kinematics import ChainKinematics, KinematicChain
 from rdsl.robots.model import RobotModel
 
@@ -56,8 +56,12 @@ def component_joints(program: ir.Program) -> dict[str, tuple[str, ...]]:
 
 
 def moved_components(program: ir.Program) -> frozenset[str]:
-    """The components a `moveTo` of the program moves: those whose chain the trace executor
-    may need (the chain data is left out for the others, to keep the program small)."""
+    """The components whose chain the trace executor may need: those a `moveTo` of a Part A
+    program moves; every component of a Part B program (its TCP is read by getters,
+    grasping, `follows` and the Part B motions). The chain data is left out for the others,
+    to keep the program small."""
+    if first_part_b(program) is not None:
+        return frozenset(program.components)
     return frozenset(s.component for body in bodies(program) for s in statements(body)
                      if isinstance(s, ir.Motion) and s.kind == "moveTo")
 
@@ -167,6 +171,9 @@ def description_source(program: ir.Program, model: RobotModel, has_forever_repea
                            f"{cpp_string(t.tcp_link)};")
                 out.append(f"  robot.tcp_offsets[{cpp_string(component)}] = "
                            f"{_doubles(t.tcp_offset)};")
+    for e in model.end_effectors:
+        out.append(f"  robot.end_effectors.push_back(rdsl_rt::EndEffector{{{cpp_string(e.group)}, "
+                   f"{cpp_string(e.parent_group or '')}}});")
     moved = moved_components(program)
     for name in model.chain_groups():
         if name in moved:
