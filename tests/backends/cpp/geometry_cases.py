@@ -80,7 +80,8 @@ def num(x: float) -> str:
     return repr(float(x))
 
 
-def nums(values: Sequence[float] | Matrix) -> str:
+def nums(values: object) -> str:
+    """Numbers (any nesting: a matrix row by row) as `repr` words."""
     return " ".join(num(v) for v in np.asarray(values, dtype=float).reshape(-1))
 
 

@@ -240,6 +240,49 @@ std::string answer(const std::string& line, std::unique_ptr<RobotDescription>& r
     const auto name = grasp_target(objects, point);
     out.word(name ? *name : "-");
     for (const WorldObject& o : objects) out.word(contains_point(o, point) ? "1" : "0");
+  } else if (command == "scene") {
+    // objects, then operations until "end"; after each: every object's pose and holders
+    Scene scene(in.objects());
+    for (std::string op = in.word(); op != "end"; op = in.word()) {
+      const std::string gripper = in.word();
+      if (op == "grasp") {
+        const Matrix4 tcp = in.matrix();
+        const auto name = scene.grasp_target(position_of(tcp), gripper);
+        out.word(name ? *name : "-");
+        if (name) scene.grasp(gripper, *name, tcp);
+      } else if (op == "carry") {
+        out.size(scene.carry(gripper, in.matrix()).size());
+      } else if (op == "release") {
+        std::map<std::string, Matrix4> tcps;
+        for (std::size_t k = in.count(); k > 0; --k) {
+          const std::string holder = in.word();
+          tcps[holder] = in.matrix();
+        }
+        for (const auto& [name, now] : scene.release(
+                 gripper, [&tcps](const std::string& h) { return tcps.at(h); })) {
+          out.word(name + "->" + (now.empty() ? "-" : now));
+        }
+      } else if (op == "world") {  // a contactMove's obstacles and held objects
+        const std::optional<Matrix4> tcp = in.maybe_matrix();
+        std::vector<WorldObject> obstacles;
+        std::vector<HeldObject> held;
+        scene.obstacles_and_held(gripper == "-" ? "" : gripper, tcp, obstacles, held);
+        out.size(obstacles.size());
+        for (const WorldObject& o : obstacles) out.word(o.name);
+        out.size(held.size());
+        for (const HeldObject& h : held) {
+          out.word(h.object.name);
+          out.matrix(h.relative);
+        }
+      }
+      out.word("|");
+      for (const SceneObject& o : scene.objects()) {
+        out.matrix(o.object.pose);
+        out.size(o.holders.size());
+        for (const std::string& h : o.holders) out.word(h);
+      }
+      out.word("|");
+    }
   } else {
     return "error internal\tunknown command " + command;
   }

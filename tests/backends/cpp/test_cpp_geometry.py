@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -26,10 +25,12 @@ from rdsl.backends.planning.paths import (
     straight_path,
 )
 from rdsl.backends.planning.planner import PlanningError, PlanRequest
+from rdsl.backends.trace.scene import Scene
 from rdsl.backends.world.contact import ContactHit, first_contact
 from rdsl.backends.world.objects import WorldObject, contains_point, grasp_target
 from rdsl.ir import transformation as tf
-from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector, rpy_to_matrix
+from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
+from rdsl.ir.program import Loc, ObjectDecl
 from rdsl.ir.vectors import CVectorValue
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.model import RobotModel
@@ -57,7 +58,7 @@ def rotation(rng: np.random.Generator, max_degrees: float) -> Matrix:
     return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
 
 
-def pose(rng: np.random.Generator, centre: Sequence[float], spread: float,
+def pose(rng: np.random.Generator, centre: Sequence[float] | Matrix, spread: float,
          max_degrees: float = 180.0) -> Matrix:
     m = np.eye(4)
     m[:3, :3] = rotation(rng, max_degrees)
@@ -80,10 +81,10 @@ def configuration(rng: np.random.Generator, kin: ChainKinematics) -> tuple[float
     return tuple(float(v) for v in rng.uniform(mid - half, mid + half))
 
 
-def box(name: str, m: Matrix, size: Sequence[float], *, fixed: bool = False,
+def box(name: str, m: Matrix, size: Sequence[float] | Matrix, *, fixed: bool = False,
         cylinder: bool = False) -> WorldObject:
     """A box of `size` (full extents), or a cylinder of radius size[0] and height size[1]."""
-    extents = tuple(float(v) for v in (size[:2] if cylinder else size))
+    extents = tuple(float(v) for v in (list(size)[:2] if cylinder else size))
     return WorldObject(name, "cylinder" if cylinder else "box", extents, fixed, m)
 
 
@@ -170,7 +171,8 @@ def random_held(rng: np.random.Generator) -> list[tuple[WorldObject, Matrix]]:
 
 def test_first_contact_agrees(driver: gc.GeometryDriver) -> None:
     rng = rng_of(2)
-    cases = []
+    cases: list[tuple[CartesianPath, Sequence[float] | None, list[WorldObject],
+                      list[tuple[WorldObject, Matrix]], str]] = []
     while len(cases) < 90:
         p, via = random_path(rng)
         if p.kind == "arc" and p.centre is None:
@@ -190,7 +192,7 @@ def test_first_contact_agrees(driver: gc.GeometryDriver) -> None:
 
 def test_grasp_decisions_agree(driver: gc.GeometryDriver) -> None:
     rng = rng_of(3)
-    cases = []
+    cases: list[tuple[list[WorldObject], Matrix]] = []
     for _ in range(200):
         objs = [box(f"b{k}", pose(rng, (0.4, 0.0, 0.1), 0.05), rng.uniform(0.02, 0.1, 3),
                     cylinder=bool(rng.random() < 0.3), fixed=bool(rng.random() < 0.2))
@@ -216,6 +218,7 @@ def test_grasp_decisions_agree(driver: gc.GeometryDriver) -> None:
 
 def start_request(model: RobotModel, component: str, kind: str,
                   start: Sequence[float], **fields: object) -> PlanRequest:
+    fields.setdefault("target", None)
     return PlanRequest(component, kind, model.groups[component].joints,  # type: ignore[arg-type]
                        tuple(start), **fields)  # type: ignore[arg-type]
 
@@ -320,7 +323,7 @@ class ConvergenceRecorder:
                 self.converged = self.converged and bool(result.ok)  # type: ignore[attr-defined]
                 return result
 
-            kin.ik = ik  # type: ignore[method-assign]
+            setattr(kin, "ik", ik)  # noqa: B010 (an instance attribute over the method)
 
 
 def compare_plans(model: RobotModel, driver: gc.GeometryDriver,
@@ -360,3 +363,160 @@ def test_path_motions_agree(robot: str, yumi: RobotModel, panda: RobotModel,
     assert chaotic <= len(cases) // 20, chaotic
     print(f"{robot}: {chaotic} of {len(cases)} plans differ after an IK that did not "  # noqa: T201
           "converge")
+
+
+def test_follower_paths_agree(yumi: RobotModel, driver: gc.GeometryDriver) -> None:
+    """`right_arm follows left_arm` (B4): the follower's path pose(M)·X along the master's
+    samples (1e-9) and its joints (1e-6), or the same follow-infeasible error."""
+    rng = rng_of(6)
+    solver = CartesianSolver(yumi, yumi.start_configuration())
+    cases: list[tuple[PlanRequest, bool]] = []
+    while len(cases) < 30:
+        left = configuration(rng, solver.kinematics("left_arm"))
+        right = configuration(rng, solver.kinematics("right_arm"))
+        here = solver.tcp_pose("left_arm", left)
+        assert here is not None
+        master = python_plan(solver, start_request(
+            yumi, "left_arm", "moveLinear", left, target=_mapped(nudged(rng, here, 0.08, 15.0))))
+        if isinstance(master, tuple):
+            continue
+        tool = tool_of(rng)
+        follower = solver.tcp_pose("right_arm", right, tool)
+        assert follower is not None
+        offset = np.linalg.inv(master.tcp_path[0]) @ follower
+        cases.append((start_request(yumi, "right_arm", "follow", right, tool=tool,
+                                    master_path=master.tcp_path, offset=offset), True))
+    outcomes, chaotic = compare_plans(yumi, driver, cases)
+    assert outcomes["follow"] >= {"ok", "follow-infeasible"}, outcomes
+    assert chaotic <= 1, chaotic
+
+
+def test_joint_motions_and_targets_agree(yumi: RobotModel, panda: RobotModel,
+                                         driver: gc.GeometryDriver) -> None:
+    """moveTo(CVector): the IK target (1e-6) and its sampled joint line with the TCP there;
+    moveTo(JVector) and gripper motions: the joint line (1e-9) and TCP samples; the TCP of
+    forward kinematics with a tool; an unreachable pose's message."""
+    for model, seed in ((yumi, 7), (panda, 8)):
+        rng = rng_of(seed)
+        solver = CartesianSolver(model, model.start_configuration())
+        gripper = model.end_effectors[0].group
+        lines = [f"robot {model.name}"]
+        expected: list[tuple[str, object]] = []
+        for index in range(24):
+            component = ARMS[model.name][index % 2]
+            kin = solver.kinematics(component)
+            start, end = configuration(rng, kin), configuration(rng, kin)
+            tool = tool_of(rng)
+            lines.append(f"fk {component} {gc.values(start)} {gc.cvector(tool)}")
+            expected.append(("fk", solver.tcp_pose(component, start, tool)))
+            target = _mapped(kin.fk(end)) if index % 12 else CVectorValue((0.9, 0.9, 0.9, 0, 0,
+                                                                          0))
+            request = start_request(model, component, "moveTo", start, target=target, tool=tool)
+            lines.append(f"solve {gc.request(request)}")
+            try:
+                q = solver.solve(request, target, tuple(start))
+                expected.append(("solve", (q, motions.joint_motion(solver, request, start, q))))
+            except PlanningError as err:
+                expected.append(("error", (err.code, err.message)))
+            request = start_request(model, component, "moveTo", start, tool=tool)
+            lines.append(f"jointmotion {gc.request(request)} {gc.values(end)}")
+            expected.append(("line", motions.joint_motion(solver, request, start, end)))
+        hand = model.groups[gripper].joints
+        closed = tuple(model.groups[gripper].states["close"][j] for j in hand)
+        opened = (0.0,) * len(hand)
+        request = start_request(model, gripper, "state", opened)
+        lines.append(f"jointmotion {gc.request(request)} {gc.values(closed)}")
+        expected.append(("line", motions.joint_motion(solver, request, opened, closed)))
+        kinds = set()
+        for (kind, py), line in zip(expected, driver.run(lines)[1:], strict=True):
+            t = gc.Tokens(line)
+            if kind == "fk":
+                assert_close(t.matrix(), py, TOL, line)
+                continue
+            if kind == "error":
+                assert gc.error_of(line) == py
+                kinds.add(kind)
+                continue
+            joint_path: object
+            tcp_path: object
+            if kind == "solve":
+                q, (joint_path, tcp_path) = py  # type: ignore[misc]
+                assert_close(t.values(), q, IK_JOINT_TOL, line)
+                tol = IK_JOINT_TOL
+            else:
+                joint_path, tcp_path = py  # type: ignore[misc]
+                tol = TOL
+            assert_close([t.values() for _ in range(t.count())], joint_path, tol, line)
+            if kind == "line":
+                assert t.word() == ("notcp" if tcp_path is None else "tcp")
+            if tcp_path is None:
+                assert t.count() == 0
+            else:
+                assert_close(t.matrices(), tcp_path, IK_JOINT_TOL, line)
+            kinds.add(kind)
+        assert kinds == {"solve", "error", "line"}
+
+
+def test_the_scene_agrees(driver: gc.GeometryDriver) -> None:
+    """Grasp, carry, hand-over and release (B5, trace/scene.py) in random sequences: the same
+    objects grasped, the same holders, the same poses (1e-9) and contactMove worlds."""
+    rng = rng_of(9)
+    grippers = ("left_gripper", "right_gripper")
+    for _ in range(25):
+        decls = [ObjectDecl(f"o{k}", f"o{k}", "cylinder" if k == 2 else "box", k == 3,
+                            matrix_to_cvector(pose(rng, (0.4, 0.0, 0.1), 0.04)),
+                            (0.03, 0.05) if k == 2 else tuple(rng.uniform(0.04, 0.1, 3)),
+                            Loc(k + 1, 1)) for k in range(4)]
+        scene = Scene.of(decls)
+        world = [box(d.name, cvector_to_matrix(d.pose), d.size, fixed=d.fixed,
+                     cylinder=d.shape == "cylinder") for d in decls]
+        ops: list[str] = []
+        expected: list[tuple[str, object]] = []
+        tcp = {g: pose(rng, (0.4, 0.0, 0.1), 0.05) for g in grippers}
+        for _ in range(12):
+            g = grippers[int(rng.integers(2))]
+            choice = rng.random()
+            if choice < 0.4:
+                tcp[g] = pose(rng, scene.objects[f"o{int(rng.integers(4))}"].pose[:3, 3], 0.02)
+                name = scene.grasp_target(tcp[g][:3, 3], g)
+                if name is not None:
+                    scene.grasp(g, name, tcp[g])
+                ops.append(f"grasp {g} {gc.nums(tcp[g])}")
+                expected.append(("grasp", name or "-"))
+            elif choice < 0.7:
+                tcp[g] = nudged(rng, tcp[g], 0.05, 30.0)
+                ops.append(f"carry {g} {gc.nums(tcp[g])}")
+                expected.append(("carry", len(scene.carry(g, tcp[g]))))
+            elif choice < 0.85:
+                other = grippers[1 - grippers.index(g)]
+                ops.append(f"release {g} 1 {other} {gc.nums(tcp[other])}")
+                expected.append(("release", [f"{n}->{h or '-'}" for n, h in
+                                             scene.release(g, {other: tcp[other]})]))
+            else:
+                ops.append(f"world {g} {gc.nums(tcp[g])}")
+                obstacles, held = scene.obstacles_and_held(g, tcp[g])
+                expected.append(("world", (obstacles, held)))
+            expected.append(("state", [(o.pose.copy(), list(o.holders))
+                                       for o in scene.objects.values()]))
+        (line,) = driver.run([f"scene {gc.objects(world)} {' '.join(ops)} end"])
+        t = gc.Tokens(line)
+        for kind, py in expected:
+            if kind == "grasp":
+                assert t.word() == py
+            elif kind == "carry":
+                assert t.count() == py
+            elif kind == "release":
+                assert [t.word() for _ in py] == py  # type: ignore[attr-defined]
+            elif kind == "world":
+                obstacles, held = py  # type: ignore[misc]
+                assert [t.word() for _ in range(t.count())] == [o.name for o in obstacles]
+                assert t.count() == len(held)
+                for o, relative in held:
+                    assert t.word() == o.name
+                    assert_close(t.matrix(), relative, TOL, o.name)
+            else:
+                assert t.word() == "|"
+                for object_pose, holders in py:  # type: ignore[attr-defined]
+                    assert_close(t.matrix(), object_pose, TOL, line[:100])
+                    assert [t.word() for _ in range(t.count())] == holders
+                assert t.word() == "|"
