@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 
+import attrs
 import numpy as np
 import pytest
 
@@ -28,6 +29,7 @@ from rdsl.backends.planning.planner import PlanningError, PlanRequest
 from rdsl.backends.trace.scene import Scene
 from rdsl.backends.world.contact import ContactHit, first_contact
 from rdsl.backends.world.objects import WorldObject, contains_point, grasp_target
+from rdsl.ir import program as ir
 from rdsl.ir import transformation as tf
 from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
 from rdsl.ir.program import Loc, ObjectDecl
@@ -264,7 +266,8 @@ def _mapped(m: Matrix) -> CVectorValue:
 
 TRANSFORMATIONS: tuple[Callable[[], tf.Transformation], ...] = (
     tf.identity, lambda: tf.rotate_z(30), lambda: tf.mirror_y(),
-    lambda: tf.rotate_z(-20) << tf.translate((0.02, 0.0, 0.01)))
+    lambda: tf.rotate_z(-20) << tf.translate((0.02, 0.0, 0.01)),
+    lambda: tf.scale(1.5) << tf.mirror_x() << tf.rotate_y(10))
 
 
 def cartesian_cases(model: RobotModel, rng: np.random.Generator, count: int
@@ -520,3 +523,22 @@ def test_the_scene_agrees(driver: gc.GeometryDriver) -> None:
                     assert_close(t.matrix(), object_pose, TOL, line[:100])
                     assert [t.word() for _ in range(t.count())] == holders
                 assert t.word() == "|"
+
+
+def test_a_part_b_program_carries_every_chain_and_the_end_effectors(yumi: RobotModel) -> None:
+    """The robot data of a Part B program: every chain (its TCP is read by grasping, getters
+    and `follows`, not only by moveTo) and the grippers' chains; a Part A program carries only
+    the chains its moveTos move."""
+    from rdsl.backends.cpp.robot_data import description_source
+    from tests.backends.partb_builders import box as declared_box
+
+    joints = {name: group.joints for name, group in yumi.groups.items()}
+    part_a = ir.Program("t.rdsl", "yumi", tuple(yumi.groups), joints, {}, ())
+    part_b = attrs.evolve(part_a, objects=(declared_box("lego", (0.4, 0, 0.1, 0, 0, 0),
+                                                        (0.02, 0.02, 0.02)),))
+    a, b = ("\n".join(description_source(p, yumi, False)) for p in (part_a, part_b))
+    assert 'robot.chains["left_arm"]' not in a
+    for chain in ("left_arm", "right_arm"):
+        assert f'robot.chains["{chain}"]' in b
+    for gripper, chain in (("left_gripper", "left_arm"), ("right_gripper", "right_arm")):
+        assert f'rdsl_rt::EndEffector{{"{gripper}", "{chain}"}}' in b
