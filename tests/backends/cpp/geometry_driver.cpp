@@ -5,6 +5,7 @@
 // error as `error CODE<TAB>MESSAGE`. `robots.hpp` (written by the test) defines
 // `rdsl_rt::RobotDescription description_of(const std::string& robot)`.
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -26,7 +27,7 @@ struct Reader {
     in >> w;
     return w;
   }
-  double number() { return std::stod(word()); }
+  double number() { return std::strtod(word().c_str(), nullptr); }  // subnormals too
   std::size_t count() { return static_cast<std::size_t>(std::stoul(word())); }
   Matrix4 matrix() {
     Matrix4 m;
@@ -240,6 +241,8 @@ std::string answer(const std::string& line, std::unique_ptr<RobotDescription>& r
     const auto name = grasp_target(objects, point);
     out.word(name ? *name : "-");
     for (const WorldObject& o : objects) out.word(contains_point(o, point) ? "1" : "0");
+  } else if (command == "repr") {
+    for (std::size_t k = in.count(); k > 0; --k) out.word(python_repr(in.number()));
   } else if (command == "scene") {
     // objects, then operations until "end"; after each: every object's pose and holders
     Scene scene(in.objects());

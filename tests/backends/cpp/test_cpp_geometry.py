@@ -542,3 +542,14 @@ def test_a_part_b_program_carries_every_chain_and_the_end_effectors(yumi: RobotM
         assert f'robot.chains["{chain}"]' in b
     for gripper, chain in (("left_gripper", "left_arm"), ("right_gripper", "right_arm")):
         assert f'rdsl_rt::EndEffector{{"{gripper}", "{chain}"}}' in b
+
+
+def test_a_non_finite_pose_is_listed_as_python_writes_it(driver: gc.GeometryDriver) -> None:
+    """The `the pose [...] is not finite` message lists the values as Python's repr does."""
+    rng = rng_of(10)
+    values = [0.0, -0.0, 1.0, 180.0, 0.1, 1e-4, 1e-5, 123456789012345.6, 1e16, 1e22, -2.5e-7,
+              math.inf, -math.inf, math.nan, 5e-324, 1.7976931348623157e308,
+              *(float(v) for v in rng.normal(0, 1, 40)),
+              *(float(v) for v in 10.0 ** rng.uniform(-12, 20, 40) * rng.choice([-1, 1], 40))]
+    (line,) = driver.run([f"repr {gc.values(values)}"])
+    assert line.split() == [repr(v) for v in values]
