@@ -11,6 +11,21 @@
 // message; the caller prefixes `motion.describe() + ": "` (a follower: "S cannot follow
 // M.describe(): " and code follow-infeasible), as the Python recorder does.
 // The unit time model: every motion takes 1 s, so no durations here.
+//
+// How the trace executor uses it (the Python recorder's steps, trace/recorder.py):
+// - per run: `CartesianSolver solver(robot, start_state)` and `Scene scene(objects)` (each
+//   object `object_from_decl(...)` at its declared pose);
+// - moveTo(CVector): q = solver.solve(r, target, solver.start_of(r)); the samples are
+//   solver.joint_motion(r, start, q); moveTo(JVector) and states: joint_motion(r, start, end);
+// - moveLinear, moveArc, moveRelative, contactMove, moveVia, follow: plan = solver.plan_path(r):
+//   target_joints plan.joints, target_pose matrix_to_si(plan.pose), plan.via_poses, plan.contact;
+// - contactMove: scene.obstacles_and_held(gripper_of(robot, chain), tcp or none) fills
+//   r.obstacles and r.held (the TCP only when the gripper holds something);
+// - follows: on entry X = rigid_inverse(tcp(M)) * tcp(S) (solver.tcp); for each motion of M,
+//   a "follow" request with r.master_path = M's tcp_path and r.offset = X;
+// - grasp / release / carry: solver.tcp(chain, joints, tool), scene.grasp_target(position_of
+//   (tcp), gripper), scene.grasp, scene.release, scene.carry; closes(robot, ...) decides;
+// - getPosition, locate: matrix_to_cvector(apply_pose(inverse(E), pose)).
 #pragma once
 
 #include <Eigen/Dense>
