@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import attrs
 import numpy as np
@@ -553,3 +554,75 @@ def test_a_non_finite_pose_is_listed_as_python_writes_it(driver: gc.GeometryDriv
               *(float(v) for v in 10.0 ** rng.uniform(-12, 20, 40) * rng.choice([-1, 1], 40))]
     (line,) = driver.run([f"repr {gc.values(values)}"])
     assert line.split() == [repr(v) for v in values]
+
+
+STENMARK = Path(__file__).resolve().parents[3] / "examples" / "stenmark"
+
+
+def test_the_stenmark_motions_agree(yumi: RobotModel, driver: gc.GeometryDriver,
+                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every motion the Python trace model plans in five examples/stenmark programs (all the
+    Part B motion kinds they use: moveLinear, moveVia, moveRelative, contactMove against
+    their objects and held parts, follows, gripper and moveTo motions), planned again in
+    C++ from the same requests: every IK of these programs converges, so all agree."""
+    from rdsl.backends.registry import RunOptions
+    from rdsl.running import run_file
+
+    recorded: list[tuple[str, PlanRequest, object, object]] = []
+    starts: list[dict[str, float]] = []
+    plan_path, joint_motion, solve = motions.plan_path, motions.joint_motion, \
+        CartesianSolver.solve
+
+    def record_plan(solver: CartesianSolver, request: PlanRequest) -> motions.PathPlan:
+        starts.append(solver.start)
+        result = plan_path(solver, request)
+        recorded.append(("plan", request, None, result))
+        return result
+
+    def record_line(solver: CartesianSolver, request: PlanRequest, start: tuple[float, ...],
+                    end: tuple[float, ...]) -> object:
+        result = joint_motion(solver, request, start, end)
+        recorded.append(("line", request, end, result))
+        return result
+
+    def record_solve(solver: CartesianSolver, request: PlanRequest, target: CVectorValue,
+                     start: tuple[float, ...]) -> tuple[float, ...]:
+        result = solve(solver, request, target, start)
+        recorded.append(("solve", request, target, result))
+        return result
+
+    monkeypatch.setattr(motions, "plan_path", record_plan)
+    monkeypatch.setattr(motions, "joint_motion", record_line)
+    monkeypatch.setattr(CartesianSolver, "solve", record_solve)
+    for name in ("bagge", "exp", "give", "sidefold3", "WorkspaceMajLego"):
+        outcome = run_file(STENMARK / f"{name}.rdsl", yumi, "trace",
+                           RunOptions(time_model="unit"))
+        assert not outcome.failed, name
+    monkeypatch.undo()
+    assert all(s == yumi.start_configuration() for s in starts)  # the driver's start state
+    lines = ["robot yumi"]
+    for kind, request, extra, _ in recorded:
+        if kind == "plan":
+            lines.append(f"plan {gc.request(request)}")
+        elif kind == "line":
+            lines.append(f"jointmotion {gc.request(request)} {gc.values(extra)}")  # type: ignore[arg-type]
+        else:
+            lines.append(f"solve {gc.request(attrs.evolve(request, target=extra))}")
+    kinds = set()
+    for (kind, request, _, result), line in zip(recorded, driver.run(lines)[1:], strict=True):
+        what = (kind, request.component, request.kind)
+        kinds.add(request.kind)
+        if kind == "plan":
+            assert_same_plan(line, result, request.kind != "moveVia", what)  # type: ignore[arg-type]
+            continue
+        t = gc.Tokens(line)
+        if kind == "solve":
+            assert_close(t.values(), result, IK_JOINT_TOL, what)
+            continue
+        joint_path, tcp_path = result  # type: ignore[misc]
+        assert_close([t.values() for _ in range(t.count())], joint_path, TOL, what)
+        assert t.word() == ("notcp" if tcp_path is None else "tcp")
+        if tcp_path is not None:
+            assert_close(t.matrices(), tcp_path, IK_JOINT_TOL, what)
+    assert kinds >= {"moveLinear", "moveVia", "moveRelative", "contactMove", "follow",
+                     "moveTo", "state"}, kinds
