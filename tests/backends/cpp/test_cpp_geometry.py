@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import cast
 
 import attrs
 import numpy as np
@@ -607,6 +608,7 @@ def test_the_stenmark_motions_agree(yumi: RobotModel, driver: gc.GeometryDriver,
         elif kind == "line":
             lines.append(f"jointmotion {gc.request(request)} {gc.values(extra)}")  # type: ignore[arg-type]
         else:
+            assert isinstance(extra, CVectorValue)
             lines.append(f"solve {gc.request(attrs.evolve(request, target=extra))}")
     kinds = set()
     for (kind, request, _, result), line in zip(recorded, driver.run(lines)[1:], strict=True):
@@ -619,10 +621,10 @@ def test_the_stenmark_motions_agree(yumi: RobotModel, driver: gc.GeometryDriver,
         if kind == "solve":
             assert_close(t.values(), result, IK_JOINT_TOL, what)
             continue
-        joint_path, tcp_path = result  # type: ignore[misc]
-        assert_close([t.values() for _ in range(t.count())], joint_path, TOL, what)
-        assert t.word() == ("notcp" if tcp_path is None else "tcp")
-        if tcp_path is not None:
-            assert_close(t.matrices(), tcp_path, IK_JOINT_TOL, what)
+        line_path, line_tcp = cast(tuple[object, object], result)
+        assert_close([t.values() for _ in range(t.count())], line_path, TOL, what)
+        assert t.word() == ("notcp" if line_tcp is None else "tcp")
+        if line_tcp is not None:
+            assert_close(t.matrices(), line_tcp, IK_JOINT_TOL, what)
     assert kinds >= {"moveLinear", "moveVia", "moveRelative", "contactMove", "follow",
                      "moveTo", "state"}, kinds
