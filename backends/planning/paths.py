@@ -28,6 +28,7 @@ from typing import Literal
 
 import attrs
 import numpy as np
+import numpy.typing as npt
 import pinocchio as pin
 
 from rdsl.ir.poses import Matrix, angular_distance
@@ -292,27 +293,26 @@ def via_joint_path(kin: ChainKinematics, via_poses: Sequence[Matrix], end_pose: 
     return PathSolution(tuple(joints), 1.0, True)
 
 
-def path_duration(joint_path: Sequence[Sequence[float]], specs: Sequence[JointLimits],
-                  cartesian_length: float = 0.0, speed_limit: float = math.inf,
-                  speed_scale: float = 1.0) -> float:
-    """Seconds to travel a sampled joint path from rest to rest, time-optimally.
+@attrs.frozen(eq=False)
+class PathBounds:
+    """The bounds of a sampled joint path's time law, per segment (segment k joins samples k
+    and k+1; u, the segment index, is the path parameter): `v_max[k]`, the highest du/dt,
+    and `a_max[k]`, the highest |d2u/dt2| (numpy arrays; inf where nothing bounds them)."""
 
-    Method: the path is the polyline through the samples; let u be the segment index (segment
-    k is u in [k, k+1], travelled linearly in joint space). On segment k the path speed
-    du/dt is at most min over joints j of `speed_scale` v_j / |dq_kj| and, for the TCP,
-    `speed_scale` `speed_limit` / dL (dL = `cartesian_length` / segments: the samples of a
-    Cartesian path are evenly spaced along it); the path acceleration is at most
-    min_j a_j / |dq_kj| (`specs` in the path's joint order: velocity, acceleration limits;
-    setSpeed scales velocities only, as MoveIt's velocity scaling). The time-optimal speed
-    profile under these piecewise-constant bounds, at rest at both ends, is found exactly by
-    the forward-backward pass of time-optimal path parameterisation (each node's speed is the
-    lowest of its two segments' limits, of what acceleration from the start allows and of
-    what deceleration to the end allows), then each segment's time from its entry and exit
-    speeds (accelerate, cruise, decelerate). Jerk limits and the acceleration of turning at a
-    sample are not modelled: ruckig times point-to-point motions, this the sampled paths.
-    """
-    if len(joint_path) < 2:
-        return 0.0
+    v_max: npt.NDArray[np.float64]
+    a_max: npt.NDArray[np.float64]
+
+    def tighter(self, other: PathBounds) -> PathBounds:
+        """The bounds of two paths travelled with one time law (a master and its follower:
+        sample k of one is sample k of the other), the lower of both per segment."""
+        return PathBounds(np.minimum(self.v_max, other.v_max),
+                          np.minimum(self.a_max, other.a_max))
+
+
+def path_bounds(joint_path: Sequence[Sequence[float]], specs: Sequence[JointLimits],
+                cartesian_length: float = 0.0, speed_limit: float = math.inf,
+                speed_scale: float = 1.0) -> PathBounds:
+    """The per-segment bounds of `path_duration` (see there) of a path of two samples or more."""
     q = np.asarray(joint_path, dtype=float)
     delta = np.abs(np.diff(q, axis=0))  # segments x joints
     velocity = np.array([lim.velocity for lim in specs]) * speed_scale
@@ -326,6 +326,14 @@ def path_duration(joint_path: Sequence[Sequence[float]], specs: Sequence[JointLi
     a_max = a_joint.min(axis=1) if delta.shape[1] else np.full(segments, np.inf)
     if step_length > 0 and math.isfinite(speed_limit):
         v_max = np.minimum(v_max, speed_scale * speed_limit / step_length)
+    return PathBounds(v_max, a_max)
+
+
+def node_speeds(bounds: PathBounds) -> npt.NDArray[np.float64]:
+    """The time-optimal path speed du/dt at every sample under `bounds`, at rest at both ends
+    (the forward-backward pass of `path_duration`)."""
+    v_max, a_max = bounds.v_max, bounds.a_max
+    segments = len(v_max)
     node = np.empty(segments + 1)  # squared path speed at each sample
     node[0] = node[-1] = 0.0
     node[1:-1] = np.minimum(v_max[:-1], v_max[1:]) ** 2
@@ -333,20 +341,58 @@ def path_duration(joint_path: Sequence[Sequence[float]], specs: Sequence[JointLi
         node[k + 1] = min(node[k + 1], node[k] + 2.0 * a_max[k])
     for k in range(segments - 1, -1, -1):  # backward: able to stop at the end
         node[k] = min(node[k], node[k + 1] + 2.0 * a_max[k])
-    total = 0.0
-    for k in range(segments):
-        total += _segment_time(math.sqrt(node[k]), math.sqrt(node[k + 1]), float(v_max[k]),
-                               float(a_max[k]))
-    return total
+    speeds: npt.NDArray[np.float64] = np.sqrt(node)
+    return speeds
 
 
-def _segment_time(v0: float, v1: float, v_max: float, a_max: float) -> float:
+def path_duration(joint_path: Sequence[Sequence[float]], specs: Sequence[JointLimits],
+                  cartesian_length: float = 0.0, speed_limit: float = math.inf,
+                  speed_scale: float = 1.0) -> float:
+    """Seconds to travel a sampled joint path from rest to rest, time-optimally.
+
+    Method: the path is the polyline through the samples; let u be the segment index (segment
+    k is u in [k, k+1], travelled linearly in joint space). On segment k the path speed
+    du/dt is at most min over joints j of `speed_scale` v_j / |dq_kj| and, for the TCP,
+    `speed_scale` `speed_limit` / dL (dL = `cartesian_length` / segments: the samples of a
+    Cartesian path are evenly spaced along it); the path acceleration is at most
+    min_j a_j / |dq_kj| (`specs` in the path's joint order: velocity, acceleration limits;
+    setSpeed scales velocities only, as MoveIt's velocity scaling). The time-optimal speed
+    profile under these piecewise-constant bounds (`path_bounds`), at rest at both ends, is
+    found exactly by the forward-backward pass of time-optimal path parameterisation
+    (`node_speeds`: each node's speed is the lowest of its two segments' limits, of what
+    acceleration from the start allows and of what deceleration to the end allows), then
+    each segment's time from its entry and exit speeds (`segment_time`: accelerate, cruise,
+    decelerate). Jerk limits and the acceleration of turning at a sample are not modelled:
+    ruckig times point-to-point motions, this the sampled paths. The PyBullet back end
+    tracks this same time law (rdsl/backends/pybullet/paths.py).
+    """
+    if len(joint_path) < 2:
+        return 0.0
+    return bounded_duration(path_bounds(joint_path, specs, cartesian_length, speed_limit,
+                                        speed_scale))
+
+
+def bounded_duration(bounds: PathBounds) -> float:
+    """Seconds of the time-optimal rest-to-rest time law under `bounds`."""
+    speeds = node_speeds(bounds)
+    return float(sum(segment_time(float(speeds[k]), float(speeds[k + 1]),
+                                  float(bounds.v_max[k]), float(bounds.a_max[k]))
+                     for k in range(len(bounds.v_max))))
+
+
+def segment_peak(v0: float, v1: float, v_max: float, a_max: float) -> float:
+    """The highest path speed on a segment entered at v0 and left at v1 (finite bounds)."""
+    peak = min(v_max, math.sqrt(a_max + 0.5 * (v0 * v0 + v1 * v1)))
+    return max(peak, v0, v1)  # rounding: never below the ends the bounds allow
+
+
+def segment_time(v0: float, v1: float, v_max: float, a_max: float) -> float:
     """Time to travel a unit of path parameter from speed v0 to v1, within v_max and a_max."""
     if not math.isfinite(v_max):
         return 0.0  # nothing moves on this segment
     if not math.isfinite(a_max):
         return 1.0 / v_max
-    peak = min(v_max, math.sqrt(a_max + 0.5 * (v0 * v0 + v1 * v1)))
+    peak = segment_peak(v0, v1, v_max, a_max)
     accelerate = (peak * peak - v0 * v0) / (2.0 * a_max)
     decelerate = (peak * peak - v1 * v1) / (2.0 * a_max)
     cruise = max(0.0, 1.0 - accelerate - decelerate)
