@@ -67,9 +67,10 @@ CARTESIAN_KINDS = frozenset({"moveLinear", "moveArc", "moveRelative", "contactMo
 VIA_MATCH_M = 1e-3
 """A sample of a moveVia's path is its via when its TCP is within 1 mm of the via's position
 (the IK puts it within 0.1 mm)."""
-VIA_RETRIES = 4
-"""How often `ViaTrajectory` halves the via velocities when ruckig finds no trajectory
-before it stops at the vias (velocity zero always has one)."""
+GRID_STEP = 1.0 / 2400.0
+"""Seconds between two tabulated values of a smoothed `SampledPath` (a tenth of a step)."""
+VIA_VELOCITY_SCALES = (1.0, 0.75, 0.5, 0.25)
+"""The factors of the via tangents `ViaTrajectory` tries (the fastest wins)."""
 
 
 class TimedPath(Protocol):
@@ -95,11 +96,13 @@ class MotionLimits:
     """What a motion is timed within: `joints`, each joint's limits (the motion's joint
     order); `speed`, the component's setSpeed factor in (0, 1] (scales the velocity limits
     and the TCP speed, not accelerations); `tcp_speed`, the TCP speed limit before `speed`
-    scales it (m/s; inf: none)."""
+    scales it (m/s; inf: none); `smoothing`, the window (s) over which a `SampledPath`
+    smooths its time law (0: none)."""
 
     joints: tuple[JointLimits, ...]
     speed: float = 1.0
     tcp_speed: float = math.inf
+    smoothing: float = 0.0
 
     def scaled_joints(self) -> tuple[JointLimits, ...]:
         """The joint limits with velocities scaled by `speed` (what ruckig is given)."""
@@ -113,14 +116,16 @@ def motion_limits(model: RobotModel, joints: Sequence[str], kind: str,
     """The limits of a motion of `kind` of the named joints (as the `model` time model
     times it): a contactMove's TCP at the approach speed, the other path motions (every
     kind of `planning.motions.PATH_KINDS`) at the robot's TCP speed limit, joint motions
-    without a TCP limit."""
+    without a TCP limit; the smoothing window is the longest time a joint takes to build
+    up its acceleration limit at its jerk limit (`SampledPath`)."""
     limits = joint_limits(model)
     per_joint = tuple(limits[j] for j in joints)
+    window = max((lim.acceleration / lim.jerk for lim in per_joint), default=0.0)
     if kind == "contactMove":
-        return MotionLimits(per_joint, speed, approach_speed(model))
+        return MotionLimits(per_joint, speed, approach_speed(model), window)
     if kind in CARTESIAN_KINDS or kind in ("moveVia", "follow"):
-        return MotionLimits(per_joint, speed, cartesian_speed_limit(model))
-    return MotionLimits(per_joint, speed)
+        return MotionLimits(per_joint, speed, cartesian_speed_limit(model), window)
+    return MotionLimits(per_joint, speed, smoothing=window)
 
 
 def _bounds(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix] | None,
@@ -131,14 +136,26 @@ def _bounds(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix] | 
 
 class SampledPath:
     """A sampled joint path (n >= 1 samples) travelled with the time-optimal law under
-    `bounds` (module docstring): u(t), the segment index, accelerates, cruises and
-    decelerates on each segment between the speeds `node_speeds` gives at the samples.
+    `bounds` (module docstring), smoothed over `smoothing` seconds.
+
+    The law: u(t), the segment index, accelerates, cruises and decelerates on each segment
+    between the speeds `node_speeds` gives at the samples, in `optimal_duration` seconds.
+    Its acceleration jumps (it is not jerk-limited), and a position-controlled arm stopped
+    by a jump rings. With `smoothing` w > 0 the path follows instead the moving average
+    U(t) = (1/w) of the integral of u over [t - w, t]: U' = (u(t) - u(t - w)) / w is the mean
+    of u' (never above its largest), U'' the mean of u'' (the acceleration bounds hold where
+    they are constant over the window) and the jerk is at most 2 a / w where the law changes
+    between accelerating and braking, a / w at each other corner; it starts and ends at
+    rest and lasts w longer. `motion_limits` picks w = max_j a_j / j_j, the time ruckig
+    gives a joint to build up its acceleration (0.1 s for the YuMi's arms). U is tabulated
+    every `GRID_STEP` (about; a whole number of steps per window) and interpolated.
 
     `parameter(t)` is (u, du/dt, d2u/dt2), u in [0, n - 1]; the joints are
     q(t) = q_k + (u - k)(q_{k+1} - q_k) on segment k, their velocity (q_{k+1} - q_k) du/dt.
     """
 
-    def __init__(self, joint_path: Sequence[Sequence[float]], bounds: PathBounds) -> None:
+    def __init__(self, joint_path: Sequence[Sequence[float]], bounds: PathBounds,
+                 smoothing: float = 0.0) -> None:
         q = np.asarray(joint_path, dtype=float)
         if q.ndim != 2 or len(q) == 0:
             raise ValueError("a sampled path needs at least one sample")
@@ -160,24 +177,61 @@ class SampledPath:
                 self._starts.append(total)
                 self._segments.append(segment)
                 total += segment[6]
-        self.duration = total
+        self.optimal_duration = total
+        self.smoothing = smoothing if smoothing > 0.0 and total > 0.0 else 0.0
+        self.duration = total + self.smoothing
+        self._grid: FloatArray | None = None
+        self._grid_step = 0.0
+        if self.smoothing:
+            self._tabulate()
 
-    def parameter(self, t: float) -> tuple[float, float, float]:
-        """(u, du/dt, d2u/dt2) at `t` seconds: 0 before the start, n - 1 after the end."""
+    def _tabulate(self) -> None:
+        """U, U', U'' every grid step from 0 to `duration` (see the class docstring)."""
+        window = self.smoothing
+        per_window = max(1, round(window / GRID_STEP))
+        h = window / per_window
+        count = math.ceil(self.duration / h - 1e-9) + 1
+        times = -window + h * np.arange(count + per_window)
+        law = np.array([self.optimal(float(t)) for t in times])
+        integral = np.concatenate(([0.0], np.cumsum(0.5 * h * (law[1:, 0] + law[:-1, 0]))))
+        grid = np.empty((count, 3))
+        grid[:, 0] = (integral[per_window:] - integral[:-per_window]) / window
+        grid[:, 1:] = (law[per_window:, :2] - law[:-per_window, :2]) / window
+        grid[-1] = (float(len(self._segments)), 0.0, 0.0)
+        self._grid, self._grid_step = grid, h
+
+    def optimal(self, t: float) -> tuple[float, float, float]:
+        """(u, du/dt, d2u/dt2) of the unsmoothed time-optimal law at `t` seconds."""
         if not self._segments or t <= 0.0:
             return 0.0, 0.0, 0.0
-        if t >= self.duration:
+        if t >= self.optimal_duration:
             return float(len(self._segments)), 0.0, 0.0
         k = max(0, bisect.bisect_right(self._starts, t) - 1)
         u, du, ddu = _advance(self._segments[k], t - self._starts[k])
         return k + u, du, ddu
 
+    def parameter(self, t: float) -> tuple[float, float, float]:
+        """(u, du/dt, d2u/dt2) at `t` seconds: 0 before the start, n - 1 after the end."""
+        grid = self._grid
+        if grid is None:
+            return self.optimal(t)
+        if t <= 0.0:
+            return 0.0, 0.0, 0.0
+        x = t / self._grid_step
+        i = int(x)
+        if i >= len(grid) - 1:
+            return float(len(self._segments)), 0.0, 0.0
+        f = x - i
+        a, b = grid[i], grid[i + 1]
+        return (float(a[0] + f * (b[0] - a[0])), float(a[1] + f * (b[1] - a[1])),
+                float(a[2] + f * (b[2] - a[2])))
+
     def sample(self, t: float) -> tuple[list[float], list[float]]:
         """(positions, velocities) at `t` seconds after the start (TimedPath)."""
         u, du, _ = self.parameter(t)
-        k = min(int(u), len(self._segments) - 1)
-        if k < 0 or du == 0.0 and u >= len(self._segments):
+        if not self._segments:
             return list(self.target), [0.0] * self.dofs
+        k = min(int(u), len(self._segments) - 1)
         step = self.steps[k]
         position = self.samples[k] + (u - k) * step
         return position.tolist(), (du * step).tolist()
@@ -225,7 +279,7 @@ def timed_path(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix]
     planner gave them (`PlannedMotion`); the TCP's travel bounds its speed."""
     if len(joint_path) < 2:
         return SampledPath(joint_path, PathBounds(np.zeros(0), np.zeros(0)))
-    return SampledPath(joint_path, _bounds(joint_path, tcp_path, limits))
+    return SampledPath(joint_path, _bounds(joint_path, tcp_path, limits), limits.smoothing)
 
 
 def timed_follow(master_path: Sequence[Sequence[float]],
@@ -244,7 +298,9 @@ def timed_follow(master_path: Sequence[Sequence[float]],
                 timed_path(follower_path, follower_tcp, follower_limits))
     bounds = _bounds(master_path, master_tcp, master_limits).tighter(
         _bounds(follower_path, follower_tcp, follower_limits))
-    return SampledPath(master_path, bounds), SampledPath(follower_path, bounds)
+    window = max(master_limits.smoothing, follower_limits.smoothing)
+    return (SampledPath(master_path, bounds, window),
+            SampledPath(follower_path, bounds, window))
 
 
 def via_waypoints(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix],
@@ -267,14 +323,15 @@ def via_waypoints(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matr
     return tuple(waypoints)
 
 
-def via_velocities(waypoints: Sequence[Sequence[float]],
-                   limits: Sequence[JointLimits]) -> FloatArray:
-    """The joint velocities a `ViaTrajectory` passes its waypoints with (rows: waypoints).
+def via_velocities(waypoints: Sequence[Sequence[float]], limits: Sequence[JointLimits],
+                   monotone: bool = True) -> FloatArray:
+    """Candidate joint velocities for a `ViaTrajectory` at its waypoints (rows: waypoints).
 
-    Zero at the start and end; at a via, per joint: zero where the joint turns back (or
-    stands) there, else the mean of its average velocities on the two stretches either
-    side, each stretch timed as if the slowest joint crossed it at its velocity limit (a
-    finite-difference tangent, Catmull-Rom in time), at most the joint's velocity limit."""
+    Zero at the start and end; at a via, per joint, the mean of its average velocities on
+    the two stretches either side, each stretch timed as if the slowest joint crossed it at
+    its velocity limit (a finite-difference tangent, Catmull-Rom in time), at most the
+    joint's velocity limit; `monotone`: zero where the joint turns back (or stands) there,
+    so that it does not overshoot the via (Fritsch-Carlson's rule for monotone splines)."""
     q = np.asarray(waypoints, dtype=float)
     velocity = np.zeros_like(q)
     if len(q) < 3:
@@ -284,18 +341,22 @@ def via_velocities(waypoints: Sequence[Sequence[float]],
     times = np.maximum((np.abs(delta) / v_limit).max(axis=1), 1e-9)
     for i in range(1, len(q) - 1):
         before, after = delta[i - 1], delta[i]
-        mean = 0.5 * (before / times[i - 1] + after / times[i])
+        mean = np.clip(0.5 * (before / times[i - 1] + after / times[i]), -v_limit, v_limit)
         same_way = np.sign(before) * np.sign(after) > 0
-        velocity[i] = np.where(same_way, np.clip(mean, -v_limit, v_limit), 0.0)
+        velocity[i] = np.where(same_way, mean, 0.0) if monotone else mean
     return velocity
 
 
 class ViaTrajectory:
     """moveVia in the simulation: ruckig from waypoint to waypoint (module docstring), each
     stretch time-synchronised (every joint reaches the via at the same instant) and
-    jerk-limited, with the via velocities of `via_velocities` (halved up to `VIA_RETRIES`
-    times, then zero, if ruckig finds no trajectory with them). `via_times` are when the
-    vias are passed."""
+    jerk-limited within the velocity (setSpeed-scaled), acceleration and jerk limits.
+
+    The via velocities: the tangents of `via_velocities` (monotone and not) times each
+    factor of `VIA_VELOCITY_SCALES`; the fastest trajectory wins (ruckig is exact and cheap, about
+    0.1 ms a stretch, the tangent heuristic is not: at full length it often overshoots and
+    comes back). The factor 0, stopping at every via, is only the last resort. `via_times`
+    are when the vias are passed, `via_velocity` the velocities there (rows: waypoints)."""
 
     def __init__(self, waypoints: Sequence[Sequence[float]], limits: MotionLimits) -> None:
         if len(waypoints) < 2:
@@ -304,22 +365,28 @@ class ViaTrajectory:
         self.dofs = len(self.waypoints[0])
         self.target = self.waypoints[-1]
         joints = limits.scaled_joints()
-        velocities = via_velocities(self.waypoints, joints)
-        for attempt in range(VIA_RETRIES + 2):
-            scale = 0.0 if attempt > VIA_RETRIES else 0.5 ** attempt
-            stretches = _stretches(self.waypoints, velocities * scale, joints)
-            if stretches is not None:
-                break
-        else:  # pragma: no cover - rest to rest always has a trajectory within the limits
-            raise ValueError("ruckig found no trajectory through the vias")
-        self.via_velocity: FloatArray = velocities * scale
-        self._stretches = stretches
+        candidates = [via_velocities(self.waypoints, joints, monotone) * factor
+                      for monotone in (True, False) for factor in VIA_VELOCITY_SCALES]
+        best: tuple[float, list[Trajectory], FloatArray] | None = None
+        for velocities in candidates:
+            stretches = _stretches(self.waypoints, velocities, joints)
+            if stretches is None:
+                continue
+            duration = sum(float(s.duration) for s in stretches)
+            if best is None or duration < best[0] - 1e-9:
+                best = (duration, stretches, velocities)
+        if best is None:
+            stopping = np.zeros_like(candidates[0])
+            found = _stretches(self.waypoints, stopping, joints)
+            if found is None:
+                raise ValueError("ruckig found no trajectory through the vias")
+            best = (sum(float(s.duration) for s in found), found, stopping)
+        self.duration, self._stretches, self.via_velocity = best
         self._starts: list[float] = []
         total = 0.0
-        for trajectory in stretches:
+        for trajectory in self._stretches:
             self._starts.append(total)
             total += float(trajectory.duration)
-        self.duration = total
         self.via_times = tuple(self._starts[1:])
 
     def sample(self, t: float) -> tuple[list[float], list[float]]:
