@@ -47,6 +47,7 @@ from rdsl.backends.planning.paths import CartesianPath, arc_path, straight_path
 from rdsl.backends.planning.planner import PlannedMotion, PlanningError, PlanRequest
 from rdsl.backends.pybullet.path_checks import (
     Motion,
+    closest_approach,
     distance_from_path,
     finished_step,
     pose_error,
@@ -270,10 +271,10 @@ def vias(bench: Bench, count: int) -> list[str]:
         tracked = track(bench.sim, [Motion(bench.joints(arm), timed)], extra=0.05)
         tcp = np.array([kin.fk(q)[:3, 3] for q in tracked.positions[0]])
         for via in (first, second):
-            worst_sim = max(worst_sim, float(np.linalg.norm(tcp - via[:3, 3], axis=1).min()))
+            worst_sim = max(worst_sim, closest_approach(tcp, via[:3, 3]))
         done += 1
     return [f"  moveVia: vias passed within {worst * 1000:.3f} mm timed, "
-            f"{worst_sim * 1000:.3f} mm simulated (nearest step), over {count} motions of "
+            f"{worst_sim * 1000:.3f} mm simulated (between steps), over {count} motions of "
             f"two vias; lowest fastest-joint speed at a via {slowest:.3f} rad/s "
             f"({stops} stops)"]
 

@@ -7,6 +7,7 @@ a `together` step ending together.
 
 - `distance_from_path`: the distance of a TCP position from a `CartesianPath` (the nearest
   point of the segment or the arc).
+- `closest_approach`: how close a polyline of measured TCP positions comes to a point.
 - `pose_error`: (metres, radians) between two poses.
 - `track`: the simulator stepping timed paths in joint space from one step on (the
   executor's loop without its scheduling), optionally recording the measured joints after
@@ -48,6 +49,20 @@ def distance_from_path(path: CartesianPath, position: Sequence[float] | FloatArr
     length2 = float(d @ d)
     s = 0.0 if length2 == 0.0 else min(1.0, max(0.0, float((p - a) @ d) / length2))
     return float(np.linalg.norm(p - (a + s * d)))
+
+
+def closest_approach(points: FloatArray, target: Sequence[float] | FloatArray) -> float:
+    """How close (m) the polyline through `points` (n x 3, e.g. the TCP after every step)
+    comes to `target`: a via is passed between two steps, not at one."""
+    p = np.asarray(points, dtype=float)
+    x = np.asarray(target, dtype=float).reshape(3)
+    if len(p) == 1:
+        return float(np.linalg.norm(p[0] - x))
+    a, d = p[:-1], np.diff(p, axis=0)
+    length2 = np.einsum("ij,ij->i", d, d)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.clip(np.nan_to_num(np.einsum("ij,ij->i", x - a, d) / length2), 0.0, 1.0)
+    return float(np.linalg.norm(a + s[:, None] * d - x, axis=1).min())
 
 
 def pose_error(actual: Matrix, expected: Matrix) -> tuple[float, float]:
@@ -112,7 +127,7 @@ def track(sim: Simulation, motions: Sequence[Motion], extra: float = 0.0,
                 sink.append([float(s[0]) for s in states])
                 speed.append([float(s[1]) for s in states])
     wall = wallclock.perf_counter() - begin
-    times = np.arange(1, steps + 1) * dt
+    times = np.arange(1, steps + 1, dtype=float) * dt
     def table(rows: list[list[float]], motion: Motion) -> FloatArray:
         return np.asarray(rows, dtype=float).reshape(len(rows), len(motion.joints))
 
@@ -142,5 +157,6 @@ def finished_step(positions: FloatArray, velocities: FloatArray, target: Sequenc
     return int(done[0]) if len(done) else len(positions)
 
 
-__all__ = ["SETTLE_POSITION", "SETTLE_VELOCITY", "Motion", "Tracking", "distance_from_path",
+__all__ = ["SETTLE_POSITION", "SETTLE_VELOCITY", "Motion", "Tracking", "closest_approach",
+           "distance_from_path",
            "finished_step", "pose_error", "track"]

@@ -61,6 +61,8 @@ from rdsl.robots.limits import (
 from rdsl.robots.model import RobotModel
 
 FloatArray = npt.NDArray[np.float64]
+JointPath = Sequence[Sequence[float]] | FloatArray
+"""Joint samples, start to end (rows: samples, SI, the motion's joint order)."""
 
 CARTESIAN_KINDS = frozenset({"moveLinear", "moveArc", "moveRelative", "contactMove"})
 """Motions whose joint path samples a straight or arc TCP path (timed by `SampledPath`)."""
@@ -128,10 +130,11 @@ def motion_limits(model: RobotModel, joints: Sequence[str], kind: str,
     return MotionLimits(per_joint, speed, smoothing=window)
 
 
-def _bounds(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix] | None,
+def _bounds(joint_path: JointPath, tcp_path: Sequence[Matrix] | None,
             limits: MotionLimits) -> PathBounds:
     length = travel(tcp_path) if tcp_path else 0.0
-    return path_bounds(joint_path, limits.joints, length, limits.tcp_speed, limits.speed)
+    return path_bounds(np.asarray(joint_path, dtype=float).tolist(), limits.joints, length,
+                       limits.tcp_speed, limits.speed)
 
 
 class SampledPath:
@@ -146,7 +149,10 @@ class SampledPath:
     of u' (never above its largest), U'' the mean of u'' (the acceleration bounds hold where
     they are constant over the window) and the jerk is at most 2 a / w where the law changes
     between accelerating and braking, a / w at each other corner; it starts and ends at
-    rest and lasts w longer. `motion_limits` picks w = max_j a_j / j_j, the time ruckig
+    rest and lasts w longer. Where the mean over the window exceeds the bounds of the
+    segment it is on (the bounds change along the path), the whole smoothed law is slowed
+    by the `time_scale` that brings it back within them (a few per cent at most on the
+    YuMi's lines). `motion_limits` picks w = max_j a_j / j_j, the time ruckig
     gives a joint to build up its acceleration (0.1 s for the YuMi's arms). U is tabulated
     every `GRID_STEP` (about; a whole number of steps per window) and interpolated.
 
@@ -154,7 +160,7 @@ class SampledPath:
     q(t) = q_k + (u - k)(q_{k+1} - q_k) on segment k, their velocity (q_{k+1} - q_k) du/dt.
     """
 
-    def __init__(self, joint_path: Sequence[Sequence[float]], bounds: PathBounds,
+    def __init__(self, joint_path: JointPath, bounds: PathBounds,
                  smoothing: float = 0.0) -> None:
         q = np.asarray(joint_path, dtype=float)
         if q.ndim != 2 or len(q) == 0:
@@ -182,11 +188,13 @@ class SampledPath:
         self.duration = total + self.smoothing
         self._grid: FloatArray | None = None
         self._grid_step = 0.0
+        self.time_scale = 1.0
         if self.smoothing:
             self._tabulate()
 
     def _tabulate(self) -> None:
-        """U, U', U'' every grid step from 0 to `duration` (see the class docstring)."""
+        """U, U', U'' every grid step from 0 to `duration` (see the class docstring), and
+        the time scale that keeps them within the bounds of the segment they are on."""
         window = self.smoothing
         per_window = max(1, round(window / GRID_STEP))
         h = window / per_window
@@ -198,7 +206,19 @@ class SampledPath:
         grid[:, 0] = (integral[per_window:] - integral[:-per_window]) / window
         grid[:, 1:] = (law[per_window:, :2] - law[:-per_window, :2]) / window
         grid[-1] = (float(len(self._segments)), 0.0, 0.0)
-        self._grid, self._grid_step = grid, h
+        # The mean over the window may exceed the bounds where they change along the
+        # path: slow the whole law down until it does not (velocities scale with 1/k,
+        # accelerations with 1/k^2).
+        on = np.clip(grid[:, 0].astype(int), 0, len(self._segments) - 1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            speed = np.nan_to_num(np.abs(grid[:, 1]) / self.bounds.v_max[on])
+            push = np.nan_to_num(np.abs(grid[:, 2]) / self.bounds.a_max[on])
+        self.time_scale = max(1.0, float(speed.max(initial=0.0)),
+                              math.sqrt(float(push.max(initial=0.0))))
+        grid[:, 1] /= self.time_scale
+        grid[:, 2] /= self.time_scale ** 2
+        self.duration *= self.time_scale
+        self._grid, self._grid_step = grid, h * self.time_scale
 
     def optimal(self, t: float) -> tuple[float, float, float]:
         """(u, du/dt, d2u/dt2) of the unsmoothed time-optimal law at `t` seconds."""
@@ -217,6 +237,8 @@ class SampledPath:
             return self.optimal(t)
         if t <= 0.0:
             return 0.0, 0.0, 0.0
+        if t >= self.duration:
+            return float(len(self._segments)), 0.0, 0.0
         x = t / self._grid_step
         i = int(x)
         if i >= len(grid) - 1:
@@ -229,7 +251,7 @@ class SampledPath:
     def sample(self, t: float) -> tuple[list[float], list[float]]:
         """(positions, velocities) at `t` seconds after the start (TimedPath)."""
         u, du, _ = self.parameter(t)
-        if not self._segments:
+        if u >= len(self._segments):
             return list(self.target), [0.0] * self.dofs
         k = min(int(u), len(self._segments) - 1)
         step = self.steps[k]
@@ -272,7 +294,7 @@ def _advance(segment: tuple[float, float, float, float, float, float, float],
     return min(1.0, d2 + peak * r - 0.5 * a * r * r), peak - a * r, -a
 
 
-def timed_path(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix] | None,
+def timed_path(joint_path: JointPath, tcp_path: Sequence[Matrix] | None,
                limits: MotionLimits) -> SampledPath:
     """The time-optimal `SampledPath` of a planned path motion (moveLinear, moveArc,
     moveRelative, contactMove, or any joint path alone): `joint_path` and `tcp_path` as the
@@ -282,9 +304,9 @@ def timed_path(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix]
     return SampledPath(joint_path, _bounds(joint_path, tcp_path, limits), limits.smoothing)
 
 
-def timed_follow(master_path: Sequence[Sequence[float]],
+def timed_follow(master_path: JointPath,
                  master_tcp: Sequence[Matrix] | None, master_limits: MotionLimits,
-                 follower_path: Sequence[Sequence[float]],
+                 follower_path: JointPath,
                  follower_tcp: Sequence[Matrix] | None,
                  follower_limits: MotionLimits) -> tuple[SampledPath, SampledPath]:
     """A master's motion and its follower's derived motion along one time law (B4): both
@@ -303,7 +325,7 @@ def timed_follow(master_path: Sequence[Sequence[float]],
             SampledPath(follower_path, bounds, window))
 
 
-def via_waypoints(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix],
+def via_waypoints(joint_path: JointPath, tcp_path: Sequence[Matrix],
                   via_poses: Sequence[Pose6]) -> tuple[tuple[float, ...], ...]:
     """The start, the joint solution of every via and the end of a planned moveVia: the
     planner's path runs through each via's IK solution (`planning.paths.via_joint_path`);
@@ -323,7 +345,7 @@ def via_waypoints(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matr
     return tuple(waypoints)
 
 
-def via_velocities(waypoints: Sequence[Sequence[float]], limits: Sequence[JointLimits],
+def via_velocities(waypoints: JointPath, limits: Sequence[JointLimits],
                    monotone: bool = True) -> FloatArray:
     """Candidate joint velocities for a `ViaTrajectory` at its waypoints (rows: waypoints).
 
@@ -358,7 +380,7 @@ class ViaTrajectory:
     comes back). The factor 0, stopping at every via, is only the last resort. `via_times`
     are when the vias are passed, `via_velocity` the velocities there (rows: waypoints)."""
 
-    def __init__(self, waypoints: Sequence[Sequence[float]], limits: MotionLimits) -> None:
+    def __init__(self, waypoints: JointPath, limits: MotionLimits) -> None:
         if len(waypoints) < 2:
             raise ValueError("a via trajectory needs a start and an end")
         self.waypoints = tuple(tuple(float(v) for v in w) for w in waypoints)
@@ -400,7 +422,7 @@ class ViaTrajectory:
         return list(position), list(velocity)
 
 
-def _stretches(waypoints: Sequence[Sequence[float]], velocities: FloatArray,
+def _stretches(waypoints: JointPath, velocities: FloatArray,
                limits: Sequence[JointLimits]) -> list[Trajectory] | None:
     """One ruckig trajectory per stretch, or None if ruckig finds none for one of them."""
     dofs = len(limits)
@@ -424,7 +446,7 @@ def _stretches(waypoints: Sequence[Sequence[float]], velocities: FloatArray,
     return found
 
 
-def timed_via(joint_path: Sequence[Sequence[float]], tcp_path: Sequence[Matrix],
+def timed_via(joint_path: JointPath, tcp_path: Sequence[Matrix],
               via_poses: Sequence[Pose6], limits: MotionLimits) -> ViaTrajectory:
     """The `ViaTrajectory` of a planned moveVia (`PlannedMotion` fields)."""
     return ViaTrajectory(via_waypoints(joint_path, tcp_path, via_poses), limits)
