@@ -14,8 +14,9 @@ after every step. It prints
 - follows: the worst follower error, position and angle of pose(S) against pose(M)·X at
   every step, over `--follows` random motions of the left arm (lines and arcs) followed by
   the right arm (X fixed at the start, the arms 10-30 cm apart);
-- vias: the worst distance at which random two-via moveVia motions pass their vias, and
-  the lowest joint speed there;
+- vias: the worst distance at which random two-via moveVia motions pass their vias, the
+  lowest joint speed there, and how far the TCP strays from the planner's path (the FK of
+  the joint-space polyline through the vias);
 - together: the start and end skew, in simulation steps, of steps of two motions (one per
   arm, different durations) time-scaled to the longest (`paths.together`); a start is the
   first step at which a joint has moved at all (1e-9 rad), an end the first step, once the
@@ -43,7 +44,7 @@ import attrs
 import numpy as np
 
 from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
-from rdsl.backends.planning.paths import CartesianPath, arc_path, straight_path
+from rdsl.backends.planning.paths import CartesianPath, arc_path, joint_line, straight_path
 from rdsl.backends.planning.planner import PlannedMotion, PlanningError, PlanRequest
 from rdsl.backends.pybullet.path_checks import (
     Motion,
@@ -244,7 +245,7 @@ def vias(bench: Bench, count: int) -> list[str]:
     """moveVia: worst distance from the vias where they are passed, lowest speed there."""
     arm = "left_arm"
     kin = bench.planner.kinematics(arm)
-    worst = worst_sim = 0.0
+    worst = worst_sim = worst_away = through = stopping = 0.0
     slowest = math.inf
     stops = 0
     done = 0
@@ -260,7 +261,16 @@ def vias(bench: Bench, count: int) -> list[str]:
             continue
         assert planned.joint_path is not None and planned.tcp_path is not None
         timed = timed_via(planned.joint_path, planned.tcp_path, planned.via_poses,
-                          bench.limits(arm, "moveVia"))
+                          bench.limits(arm, "moveVia"), kin.fk)
+        planned_tcp = np.array([p[:3, 3] for p in planned.tcp_path])
+        for t in np.arange(0.0, timed.duration, DENSE_DT):
+            away = closest_approach(planned_tcp, kin.fk(timed.sample(float(t))[0])[:3, 3])
+            worst_away = max(worst_away, away)
+        stretches = [joint_line(a, b) for a, b in zip(timed.waypoints, timed.waypoints[1:],
+                                                      strict=False)]
+        through += timed.duration
+        stopping += sum(timed_path(q, [kin.fk(v) for v in q], bench.limits(arm, "moveVia"))
+                        .duration for q in stretches)
         for t_via, via in zip(timed.via_times, (first, second), strict=True):
             position, velocity = timed.sample(t_via)
             worst = max(worst, float(np.linalg.norm(kin.fk(position)[:3, 3] - via[:3, 3])))
@@ -276,7 +286,8 @@ def vias(bench: Bench, count: int) -> list[str]:
     return [f"  moveVia: vias passed within {worst * 1000:.3f} mm timed, "
             f"{worst_sim * 1000:.3f} mm simulated (between steps), over {count} motions of "
             f"two vias; lowest fastest-joint speed at a via {slowest:.3f} rad/s "
-            f"({stops} stops)"]
+            f"({stops} stops); the TCP at most {worst_away * 1000:.1f} mm from the planned "
+            f"path; {through / stopping:.2f} of the time of stopping at the vias"]
 
 
 def together_skew(bench: Bench, count: int) -> list[str]:

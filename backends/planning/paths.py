@@ -297,16 +297,21 @@ def via_joint_path(kin: ChainKinematics, via_poses: Sequence[Matrix], end_pose: 
 class PathBounds:
     """The bounds of a sampled joint path's time law, per segment (segment k joins samples k
     and k+1; u, the segment index, is the path parameter): `v_max[k]`, the highest du/dt,
-    and `a_max[k]`, the highest |d2u/dt2| (numpy arrays; inf where nothing bounds them)."""
+    and `a_max[k]`, the highest |d2u/dt2| (numpy arrays; inf where nothing bounds them);
+    optionally `node_max[k]`, the highest du/dt at sample k (where the path turns: the
+    PyBullet back end's blended moveVia corners; None: no such bound)."""
 
     v_max: npt.NDArray[np.float64]
     a_max: npt.NDArray[np.float64]
+    node_max: npt.NDArray[np.float64] | None = None
 
     def tighter(self, other: PathBounds) -> PathBounds:
         """The bounds of two paths travelled with one time law (a master and its follower:
         sample k of one is sample k of the other), the lower of both per segment."""
+        nodes = [n for n in (self.node_max, other.node_max) if n is not None]
         return PathBounds(np.minimum(self.v_max, other.v_max),
-                          np.minimum(self.a_max, other.a_max))
+                          np.minimum(self.a_max, other.a_max),
+                          None if not nodes else np.minimum.reduce(nodes))
 
 
 def path_bounds(joint_path: Sequence[Sequence[float]], specs: Sequence[JointLimits],
@@ -337,6 +342,8 @@ def node_speeds(bounds: PathBounds) -> npt.NDArray[np.float64]:
     node = np.empty(segments + 1)  # squared path speed at each sample
     node[0] = node[-1] = 0.0
     node[1:-1] = np.minimum(v_max[:-1], v_max[1:]) ** 2
+    if bounds.node_max is not None:
+        node = np.minimum(node, bounds.node_max ** 2)
     for k in range(segments):  # forward: reachable by accelerating from the start
         node[k + 1] = min(node[k + 1], node[k] + 2.0 * a_max[k])
     for k in range(segments - 1, -1, -1):  # backward: able to stop at the end

@@ -19,10 +19,13 @@ only times those joint paths for the simulation, as pure functions of plain data
 - `timed_follow`: master and follower along one time law (their k-th samples belong
   together, pose(S_k) = pose(M_k)·X), within the tighter bounds of the two, so the follower
   stays on pose(M)·X at every instant and not only at the samples.
-- `ViaTrajectory` (moveVia): a joint-space trajectory through the via solutions without
-  stopping: one time-synchronised ruckig trajectory per stretch between waypoints, with
-  non-zero velocities at the vias (the rule in `via_velocities`); each via is passed
-  exactly in joint space, so the TCP passes it within the IK's 0.1 mm.
+- `ViaPath` (moveVia): a joint-space path through the vias without stopping, near the
+  planner's (the joint-space polyline through the vias' IK solutions): each corner is
+  blended by a quadratic Bezier curve that passes its via within 0.5 mm and 0.5 degrees,
+  the path is resampled evenly along its joint-space length and timed by the same
+  time-optimal law, bounded also by the joints' acceleration where the path turns.
+  (Ruckig from via to via with non-zero via velocities, the first version, passed the
+  vias exactly but left the planned path by up to 20 cm between them.)
 - `scaled`/`together`: the motions of a `together` step (or any group that must start and
   end together) time-scaled to the longest: t -> t·k, velocities / k, accelerations / k²,
   so limits stay respected.
@@ -41,17 +44,16 @@ from __future__ import annotations
 
 import bisect
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Protocol
 
 import attrs
 import numpy as np
 import numpy.typing as npt
-from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
 
 from rdsl.backends.planning.motions import travel
 from rdsl.backends.planning.paths import PathBounds, node_speeds, path_bounds, segment_peak
-from rdsl.ir.poses import Matrix, Pose6
+from rdsl.ir.poses import Matrix, Pose6, angular_distance
 from rdsl.robots.limits import (
     JointLimits,
     approach_speed,
@@ -63,16 +65,39 @@ from rdsl.robots.model import RobotModel
 FloatArray = npt.NDArray[np.float64]
 JointPath = Sequence[Sequence[float]] | FloatArray
 """Joint samples, start to end (rows: samples, SI, the motion's joint order)."""
+TcpOf = Callable[[FloatArray], Matrix]
+"""The TCP pose (4x4, m, the setTool offset included) of a chain at joints (SI)."""
 
 CARTESIAN_KINDS = frozenset({"moveLinear", "moveArc", "moveRelative", "contactMove"})
 """Motions whose joint path samples a straight or arc TCP path (timed by `SampledPath`)."""
 VIA_MATCH_M = 1e-3
 """A sample of a moveVia's path is its via when its TCP is within 1 mm of the via's position
 (the IK puts it within 0.1 mm)."""
+SMOOTHING_S = 0.03
+"""The window (s) over which a `SampledPath` smooths its time law (chosen with
+bench/motion_bench.py: over 30 random YuMi lines, no smoothing left the arm ringing for up to
+2 steps after the end, 0.03 s none, and gave the shortest total time of 0, 0.03, 0.05 and
+0.1 s: a longer window averages the speed over the dips the bounds ask for, and the time
+scale that corrects that slows the whole motion)."""
+TURNING_SHARE = 0.5
+"""The share of a joint's acceleration limit the turning of the path may take (the rest
+for the acceleration along it; chosen as `SMOOTHING_S`: shorter than 1.0 or 0.25)."""
+REFINEMENTS = 6
+"""How often a `SampledPath` tightens its bounds where its law exceeds the limits before it
+slows the whole law down for the rest."""
 GRID_STEP = 1.0 / 2400.0
 """Seconds between two tabulated values of a smoothed `SampledPath` (a tenth of a step)."""
-VIA_VELOCITY_SCALES = (1.0, 0.75, 0.5, 0.25)
-"""The factors of the via tangents `ViaTrajectory` tries (the fastest wins)."""
+VIA_BLEND_POSITION_M = 0.5e-3
+"""A moveVia's corner blend passes its via within 0.5 mm ..."""
+VIA_BLEND_ANGLE_RAD = math.radians(0.5)
+"""... and 0.5 degrees (of B3's 1 mm and 1 degree: the rest is for the spline through the
+resampled blend and for tracking, which add up to about 0.3 mm)."""
+VIA_BLEND_HALVINGS = 12
+"""How often `blend_fraction` halves a blend before it takes the corner sharp."""
+VIA_BLEND_SAMPLES = 16
+"""Points of each half of a blend before resampling."""
+VIA_SAMPLE_RAD = math.radians(0.5)
+"""Joint-space arc length between two samples of a blended moveVia path (rad)."""
 
 
 class TimedPath(Protocol):
@@ -118,11 +143,10 @@ def motion_limits(model: RobotModel, joints: Sequence[str], kind: str,
     """The limits of a motion of `kind` of the named joints (as the `model` time model
     times it): a contactMove's TCP at the approach speed, the other path motions (every
     kind of `planning.motions.PATH_KINDS`) at the robot's TCP speed limit, joint motions
-    without a TCP limit; the smoothing window is the longest time a joint takes to build
-    up its acceleration limit at its jerk limit (`SampledPath`)."""
+    without a TCP limit; all smoothed over `SMOOTHING_S` (`SampledPath`)."""
     limits = joint_limits(model)
     per_joint = tuple(limits[j] for j in joints)
-    window = max((lim.acceleration / lim.jerk for lim in per_joint), default=0.0)
+    window = SMOOTHING_S
     if kind == "contactMove":
         return MotionLimits(per_joint, speed, approach_speed(model), window)
     if kind in CARTESIAN_KINDS or kind in ("moveVia", "follow"):
@@ -132,36 +156,71 @@ def motion_limits(model: RobotModel, joints: Sequence[str], kind: str,
 
 def _bounds(joint_path: JointPath, tcp_path: Sequence[Matrix] | None,
             limits: MotionLimits) -> PathBounds:
+    """The trace model's bounds (`planning.paths.path_bounds`) and the turning bounds."""
     length = travel(tcp_path) if tcp_path else 0.0
-    return path_bounds(np.asarray(joint_path, dtype=float).tolist(), limits.joints, length,
-                       limits.tcp_speed, limits.speed)
+    q = np.asarray(joint_path, dtype=float)
+    bounds = path_bounds(q.tolist(), limits.joints, length, limits.tcp_speed, limits.speed)
+    return attrs.evolve(bounds, node_max=turning_bounds(q, limits.joints))
+
+
+def turning_bounds(samples: FloatArray, limits: Sequence[JointLimits]) -> FloatArray:
+    """The highest path speed du/dt at each sample where the path turns: a joint's
+    acceleration there is about its second difference |q[k+1] - 2 q[k] + q[k-1]| times
+    (du/dt)^2 (the centripetal part, which `planning.paths.path_duration` leaves out), at
+    most `TURNING_SHARE` of its limit a_j (the rest is for speeding up and slowing down
+    along the path; `SampledPath.time_scale` catches what the two together exceed).
+    Joint paths of straight TCP lines curve too: on the YuMi the trace model's time law
+    asks up to 3 times the acceleration limits of some of them."""
+    turn = np.zeros_like(samples)
+    if len(samples) > 2:
+        turn[1:-1] = np.abs(samples[2:] - 2.0 * samples[1:-1] + samples[:-2])
+    acceleration = TURNING_SHARE * np.array([lim.acceleration for lim in limits])
+    with np.errstate(divide="ignore"):
+        bound: FloatArray = np.sqrt(np.where(turn > 1e-15, acceleration / np.where(
+            turn > 1e-15, turn, 1.0), np.inf).min(axis=1, initial=np.inf))
+    return bound
 
 
 class SampledPath:
     """A sampled joint path (n >= 1 samples) travelled with the time-optimal law under
     `bounds` (module docstring), smoothed over `smoothing` seconds.
 
-    The law: u(t), the segment index, accelerates, cruises and decelerates on each segment
-    between the speeds `node_speeds` gives at the samples, in `optimal_duration` seconds.
-    Its acceleration jumps (it is not jerk-limited), and a position-controlled arm stopped
-    by a jump rings. With `smoothing` w > 0 the path follows instead the moving average
-    U(t) = (1/w) of the integral of u over [t - w, t]: U' = (u(t) - u(t - w)) / w is the mean
-    of u' (never above its largest), U'' the mean of u'' (the acceleration bounds hold where
-    they are constant over the window) and the jerk is at most 2 a / w where the law changes
-    between accelerating and braking, a / w at each other corner; it starts and ends at
-    rest and lasts w longer. Where the mean over the window exceeds the bounds of the
-    segment it is on (the bounds change along the path), the whole smoothed law is slowed
-    by the `time_scale` that brings it back within them (a few per cent at most on the
-    YuMi's lines). `motion_limits` picks w = max_j a_j / j_j, the time ruckig
-    gives a joint to build up its acceleration (0.1 s for the YuMi's arms). U is tabulated
-    every `GRID_STEP` (about; a whole number of steps per window) and interpolated.
+    The geometry: the natural cubic spline through the samples in u, the sample index
+    (q(k) is sample k; C2, so the joints' velocity does not jump at a sample as along the
+    polyline, and between two samples it follows the IK solutions' curve to third order
+    rather than their chord: a follower and its master, each between its samples, stay
+    rigid). A path with two samples, or one that stands still between two samples, is the
+    polyline.
 
-    `parameter(t)` is (u, du/dt, d2u/dt2), u in [0, n - 1]; the joints are
-    q(t) = q_k + (u - k)(q_{k+1} - q_k) on segment k, their velocity (q_{k+1} - q_k) du/dt.
+    The law: u(t) accelerates, cruises and decelerates on each segment between the speeds
+    `node_speeds` gives at the samples, in `optimal_duration` seconds (the trace model's
+    `path_duration`). Its acceleration jumps (it is not jerk-limited), and a
+    position-controlled arm stopped by a jump rings. With `smoothing` w > 0 the path follows
+    instead the moving average U(t) = (1/w) of the integral of u over [t - w, t]:
+    U' = (u(t) - u(t - w)) / w is the mean of u', U'' the mean of u'', the jerk is at most
+    2 a / w where the law changes between accelerating and braking, a / w at each other
+    corner (the joints' jerk limits are not applied: `SMOOTHING_S` explains the window);
+    it starts and ends at rest and lasts w longer. U is tabulated every `GRID_STEP`
+    (about; a whole number of steps per window) and interpolated.
+
+    Limits: the law's bounds come from the chords; the spline's tangent is not the chord
+    and a mean over the window may exceed the bounds where they change along the path. At
+    every tabulated instant the path speed must be within the segment's speed bound (the
+    TCP's) and, given `joint_limits`, every joint's velocity q'(U) U' (`speed` scaling the
+    limit) and acceleration q''(U) U'^2 + q'(U) U'' within its limits (without them: the
+    path acceleration within the segment's bound): where the law exceeds them by a
+    factor e, the bounds of those segments are lowered (speed by e, acceleration by e^2)
+    and the law computed again
+    (`REFINEMENTS` times at most); what is left slows the whole law by `time_scale`
+    (velocities scale with 1/k, accelerations with 1/k^2; at least `at_least`).
+
+    `parameter(t)` is (u, du/dt, d2u/dt2), u in [0, n - 1]; `joints_at(u)` the joints and
+    their first two derivatives in u.
     """
 
-    def __init__(self, joint_path: JointPath, bounds: PathBounds,
-                 smoothing: float = 0.0) -> None:
+    def __init__(self, joint_path: JointPath, bounds: PathBounds, smoothing: float = 0.0,
+                 joint_limits: Sequence[JointLimits] | None = None, speed: float = 1.0,
+                 at_least: float = 1.0) -> None:
         q = np.asarray(joint_path, dtype=float)
         if q.ndim != 2 or len(q) == 0:
             raise ValueError("a sampled path needs at least one sample")
@@ -170,55 +229,92 @@ class SampledPath:
         self.target = tuple(float(v) for v in q[-1])
         self.dofs = q.shape[1]
         self.bounds = bounds
+        self._spline = _natural_spline(q)
+        self.smoothing = smoothing
+        self.time_scale = 1.0
+        self._grid: FloatArray = np.zeros((1, 3))
+        self._grid_step = 1.0
+        self._law(bounds)
+        if self.optimal_duration <= 0.0:
+            self.smoothing = 0.0
+            self.duration = 0.0
+            return
+        # Tighten the bounds where the unsmoothed law exceeds the limits (the class
+        # docstring), then where the smoothed one does, then slow the whole law down for
+        # what is left.
+        window, self.smoothing = self.smoothing, 0.0
+        for _ in range(REFINEMENTS):
+            self.duration = self.optimal_duration
+            excess = self._tabulate(joint_limits, speed)
+            if excess.max(initial=1.0) <= 1.0 + 1e-3:
+                break
+            self._law(attrs.evolve(self.bounds, v_max=self.bounds.v_max / excess,
+                                   a_max=self.bounds.a_max / excess ** 2))
+        self.smoothing = window
+        self.duration = self.optimal_duration + window
+        excess = self._tabulate(joint_limits, speed)
+        self.time_scale = max(1.0, at_least, float(excess.max(initial=1.0)))
+        self._grid[:, 1] /= self.time_scale
+        self._grid[:, 2] /= self.time_scale ** 2
+        self.duration *= self.time_scale
+        self._grid_step *= self.time_scale
+
+    def _law(self, bounds: PathBounds) -> None:
+        """The time-optimal law under `bounds`: its segments and `optimal_duration`."""
+        self.bounds = bounds
         # per segment: entry speed, peak speed, exit speed, acceleration, the end times of
         # its accelerating and cruising phases (relative), its duration
         self._segments: list[tuple[float, float, float, float, float, float, float]] = []
         self._starts: list[float] = []
         total = 0.0
-        if len(q) > 1:
+        if len(self.samples) > 1:
             speeds = node_speeds(bounds)
-            for k in range(len(q) - 1):
+            for k in range(len(self.samples) - 1):
                 segment = _segment(float(speeds[k]), float(speeds[k + 1]),
                                    float(bounds.v_max[k]), float(bounds.a_max[k]))
                 self._starts.append(total)
                 self._segments.append(segment)
                 total += segment[6]
         self.optimal_duration = total
-        self.smoothing = smoothing if smoothing > 0.0 and total > 0.0 else 0.0
         self.duration = total + self.smoothing
-        self._grid: FloatArray | None = None
-        self._grid_step = 0.0
-        self.time_scale = 1.0
-        if self.smoothing:
-            self._tabulate()
 
-    def _tabulate(self) -> None:
-        """U, U', U'' every grid step from 0 to `duration` (see the class docstring), and
-        the time scale that keeps them within the bounds of the segment they are on."""
+    def _tabulate(self, joint_limits: Sequence[JointLimits] | None,
+                  speed: float) -> FloatArray:
+        """Tabulate U, U', U'' every grid step from 0 to `duration` (the class docstring);
+        return per segment the factor by which the law exceeds its limits there (>= 1: the
+        ratio of speeds, the square root of that of accelerations)."""
         window = self.smoothing
-        per_window = max(1, round(window / GRID_STEP))
-        h = window / per_window
+        per_window = max(1, round(window / GRID_STEP)) if window else 0
+        h = window / per_window if window else GRID_STEP
         count = math.ceil(self.duration / h - 1e-9) + 1
         times = -window + h * np.arange(count + per_window)
         law = np.array([self.optimal(float(t)) for t in times])
-        integral = np.concatenate(([0.0], np.cumsum(0.5 * h * (law[1:, 0] + law[:-1, 0]))))
         grid = np.empty((count, 3))
-        grid[:, 0] = (integral[per_window:] - integral[:-per_window]) / window
-        grid[:, 1:] = (law[per_window:, :2] - law[:-per_window, :2]) / window
+        if per_window:
+            integral = np.concatenate(([0.0], np.cumsum(0.5 * h * (law[1:, 0] + law[:-1, 0]))))
+            grid[:, 0] = (integral[per_window:] - integral[:-per_window]) / window
+            grid[:, 1:] = (law[per_window:, :2] - law[:-per_window, :2]) / window
+        else:
+            grid[:] = law
         grid[-1] = (float(len(self._segments)), 0.0, 0.0)
-        # The mean over the window may exceed the bounds where they change along the
-        # path: slow the whole law down until it does not (velocities scale with 1/k,
-        # accelerations with 1/k^2).
+        self._grid, self._grid_step = grid, h
         on = np.clip(grid[:, 0].astype(int), 0, len(self._segments) - 1)
         with np.errstate(divide="ignore", invalid="ignore"):
-            speed = np.nan_to_num(np.abs(grid[:, 1]) / self.bounds.v_max[on])
-            push = np.nan_to_num(np.abs(grid[:, 2]) / self.bounds.a_max[on])
-        self.time_scale = max(1.0, float(speed.max(initial=0.0)),
-                              math.sqrt(float(push.max(initial=0.0))))
-        grid[:, 1] /= self.time_scale
-        grid[:, 2] /= self.time_scale ** 2
-        self.duration *= self.time_scale
-        self._grid, self._grid_step = grid, h * self.time_scale
+            ratio = np.nan_to_num(np.abs(grid[:, 1]) / self.bounds.v_max[on])  # TCP speed
+            if joint_limits is None:  # the chords' bound on the path acceleration
+                ratio = np.maximum(ratio, np.sqrt(np.nan_to_num(
+                    np.abs(grid[:, 2]) / self.bounds.a_max[on])))
+        if joint_limits is not None:  # the joints' own limits, exactly (replace the chords')
+            _, d1, d2 = self._joints(grid[:, 0])
+            velocity = np.array([lim.velocity for lim in joint_limits]) * speed
+            acceleration = np.array([lim.acceleration for lim in joint_limits])
+            fast = (np.abs(d1 * grid[:, 1:2]) / velocity).max(axis=1)
+            pushed = (np.abs(d2 * grid[:, 1:2] ** 2 + d1 * grid[:, 2:3])
+                      / acceleration).max(axis=1)
+            ratio = np.maximum(ratio, np.maximum(fast, np.sqrt(pushed)))
+        excess = np.ones(len(self._segments))
+        np.maximum.at(excess, on, ratio)
+        return excess
 
     def optimal(self, t: float) -> tuple[float, float, float]:
         """(u, du/dt, d2u/dt2) of the unsmoothed time-optimal law at `t` seconds."""
@@ -232,13 +328,11 @@ class SampledPath:
 
     def parameter(self, t: float) -> tuple[float, float, float]:
         """(u, du/dt, d2u/dt2) at `t` seconds: 0 before the start, n - 1 after the end."""
-        grid = self._grid
-        if grid is None:
-            return self.optimal(t)
-        if t <= 0.0:
+        if t <= 0.0 or not self._segments:
             return 0.0, 0.0, 0.0
         if t >= self.duration:
             return float(len(self._segments)), 0.0, 0.0
+        grid = self._grid
         x = t / self._grid_step
         i = int(x)
         if i >= len(grid) - 1:
@@ -248,15 +342,65 @@ class SampledPath:
         return (float(a[0] + f * (b[0] - a[0])), float(a[1] + f * (b[1] - a[1])),
                 float(a[2] + f * (b[2] - a[2])))
 
+    def _joints(self, u: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """q(u), q'(u), q''(u) for an array of path parameters (rows: u values)."""
+        k = np.clip(u.astype(int), 0, len(self._segments) - 1)
+        f = (u - k)[:, None]
+        c = self._spline[k]  # len(u) x 4 x dofs
+        c0, c1, c2, c3 = c[:, 0], c[:, 1], c[:, 2], c[:, 3]
+        return (c0 + f * (c1 + f * (c2 + f * c3)), c1 + f * (2.0 * c2 + 3.0 * f * c3),
+                2.0 * c2 + 6.0 * f * c3)
+
+    def joints_at(self, u: float) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """The joints q(u) and their derivatives q'(u), q''(u) in the path parameter."""
+        q, d1, d2 = self._joints(np.array([min(max(u, 0.0), float(len(self._segments)))]))
+        return q[0], d1[0], d2[0]
+
     def sample(self, t: float) -> tuple[list[float], list[float]]:
         """(positions, velocities) at `t` seconds after the start (TimedPath)."""
         u, du, _ = self.parameter(t)
         if u >= len(self._segments):
             return list(self.target), [0.0] * self.dofs
-        k = min(int(u), len(self._segments) - 1)
-        step = self.steps[k]
-        position = self.samples[k] + (u - k) * step
-        return position.tolist(), (du * step).tolist()
+        k = int(u)
+        f = u - k
+        c0, c1, c2, c3 = self._spline[k]
+        position = c0 + f * (c1 + f * (c2 + f * c3))
+        return position.tolist(), (du * (c1 + f * (2.0 * c2 + 3.0 * f * c3))).tolist()
+
+
+def _natural_spline(q: FloatArray) -> FloatArray:
+    """Per segment k (u in [k, k + 1], f = u - k), the coefficients c0..c3 (segments x 4 x
+    dofs) of q(u) = c0 + c1 f + c2 f^2 + c3 f^3: the natural cubic spline through the
+    samples at u = 0, 1, ... (second derivatives M solve M[k-1] + 4 M[k] + M[k+1] =
+    6 (q[k+1] - 2 q[k] + q[k-1]), M = 0 at both ends; Thomas' algorithm). The polyline
+    where there are two samples or a segment does not move."""
+    n = len(q)
+    step = np.diff(q, axis=0)
+    coefficients = np.zeros((max(n - 1, 0), 4, q.shape[1]))
+    if n < 2:
+        return np.zeros((1, 4, q.shape[1])) + np.concatenate([q[:1], np.zeros((3, q.shape[1]))])
+    coefficients[:, 0] = q[:-1]
+    coefficients[:, 1] = step
+    if n < 3 or not np.abs(step).max(axis=1).min() > 0.0:
+        return coefficients
+    rhs = 6.0 * (q[2:] - 2.0 * q[1:-1] + q[:-2])  # rows for M[1] .. M[n-2]
+    m = len(rhs)
+    c_prime = np.empty(m)
+    d_prime = np.empty_like(rhs)
+    c_prime[0] = 1.0 / 4.0
+    d_prime[0] = rhs[0] / 4.0
+    for i in range(1, m):
+        denominator = 4.0 - c_prime[i - 1]
+        c_prime[i] = 1.0 / denominator
+        d_prime[i] = (rhs[i] - d_prime[i - 1]) / denominator
+    second = np.zeros_like(q)
+    second[m] = d_prime[m - 1]
+    for i in range(m - 2, -1, -1):
+        second[i + 1] = d_prime[i] - c_prime[i] * second[i + 2]
+    coefficients[:, 1] = step - (2.0 * second[:-1] + second[1:]) / 6.0
+    coefficients[:, 2] = second[:-1] / 2.0
+    coefficients[:, 3] = (second[1:] - second[:-1]) / 6.0
+    return coefficients
 
 
 def _segment(v0: float, v1: float, v_max: float,
@@ -301,28 +445,62 @@ def timed_path(joint_path: JointPath, tcp_path: Sequence[Matrix] | None,
     planner gave them (`PlannedMotion`); the TCP's travel bounds its speed."""
     if len(joint_path) < 2:
         return SampledPath(joint_path, PathBounds(np.zeros(0), np.zeros(0)))
-    return SampledPath(joint_path, _bounds(joint_path, tcp_path, limits), limits.smoothing)
+    return SampledPath(joint_path, _bounds(joint_path, tcp_path, limits), limits.smoothing,
+                       limits.joints, limits.speed)
 
 
-def timed_follow(master_path: JointPath,
-                 master_tcp: Sequence[Matrix] | None, master_limits: MotionLimits,
-                 follower_path: JointPath,
+def timed_follow(master_path: JointPath, master_tcp: Sequence[Matrix] | None,
+                 master_limits: MotionLimits, follower_path: JointPath,
                  follower_tcp: Sequence[Matrix] | None,
-                 follower_limits: MotionLimits) -> tuple[SampledPath, SampledPath]:
+                 follower_limits: MotionLimits) -> tuple[JointsOf, JointsOf]:
     """A master's motion and its follower's derived motion along one time law (B4): both
-    paths have a sample per master sample; each segment is bounded by the tighter of the
-    two chains' bounds, so both respect their limits and arrive at sample k together."""
+    paths have a sample per master sample; they are timed as one `SampledPath` of both
+    chains' joints (each segment bounded by the tighter of the two chains' bounds, every
+    joint within its own limits), so both arrive at sample k together, and between
+    samples too each is where the other's spline puts it."""
     if len(master_path) != len(follower_path):
         raise ValueError(f"the master's path has {len(master_path)} samples, the "
                          f"follower's {len(follower_path)}: they must correspond")
-    if len(master_path) < 2:
-        return (timed_path(master_path, master_tcp, master_limits),
-                timed_path(follower_path, follower_tcp, follower_limits))
-    bounds = _bounds(master_path, master_tcp, master_limits).tighter(
-        _bounds(follower_path, follower_tcp, follower_limits))
-    window = max(master_limits.smoothing, follower_limits.smoothing)
-    return (SampledPath(master_path, bounds, window),
-            SampledPath(follower_path, bounds, window))
+    m, f = np.asarray(master_path, dtype=float), np.asarray(follower_path, dtype=float)
+    both = np.concatenate([m.reshape(len(m), -1), f.reshape(len(f), -1)], axis=1)
+    if len(both) < 2:
+        path = SampledPath(both, PathBounds(np.zeros(0), np.zeros(0)))
+    else:
+        bounds = _bounds(m, master_tcp, master_limits).tighter(
+            _bounds(f, follower_tcp, follower_limits))
+        limits = [*master_limits.scaled_joints(), *follower_limits.scaled_joints()]
+        path = SampledPath(both, bounds, max(master_limits.smoothing,
+                                             follower_limits.smoothing), limits)
+    dofs = m.shape[1] if m.ndim == 2 else 0
+    return JointsOf(path, 0, dofs), JointsOf(path, dofs, both.shape[1])
+
+
+@attrs.frozen(eq=False)
+class JointsOf:
+    """Some of the joints of a timed path (columns `start` to `stop`): a master's or a
+    follower's part of their common `timed_follow` path."""
+
+    path: SampledPath
+    start: int
+    stop: int
+
+    @property
+    def duration(self) -> float:
+        return self.path.duration
+
+    @property
+    def target(self) -> tuple[float, ...]:
+        return self.path.target[self.start:self.stop]
+
+    @property
+    def samples(self) -> FloatArray:
+        samples: FloatArray = self.path.samples[:, self.start:self.stop]
+        return samples
+
+    def sample(self, t: float) -> tuple[list[float], list[float]]:
+        """(positions, velocities) at `t` seconds after the start (TimedPath)."""
+        position, velocity = self.path.sample(t)
+        return position[self.start:self.stop], velocity[self.start:self.stop]
 
 
 def via_waypoints(joint_path: JointPath, tcp_path: Sequence[Matrix],
@@ -345,111 +523,112 @@ def via_waypoints(joint_path: JointPath, tcp_path: Sequence[Matrix],
     return tuple(waypoints)
 
 
-def via_velocities(waypoints: JointPath, limits: Sequence[JointLimits],
-                   monotone: bool = True) -> FloatArray:
-    """Candidate joint velocities for a `ViaTrajectory` at its waypoints (rows: waypoints).
-
-    Zero at the start and end; at a via, per joint, the mean of its average velocities on
-    the two stretches either side, each stretch timed as if the slowest joint crossed it at
-    its velocity limit (a finite-difference tangent, Catmull-Rom in time), at most the
-    joint's velocity limit; `monotone`: zero where the joint turns back (or stands) there,
-    so that it does not overshoot the via (Fritsch-Carlson's rule for monotone splines)."""
-    q = np.asarray(waypoints, dtype=float)
-    velocity = np.zeros_like(q)
-    if len(q) < 3:
-        return velocity
-    v_limit = np.array([lim.velocity for lim in limits])
-    delta = np.diff(q, axis=0)
-    times = np.maximum((np.abs(delta) / v_limit).max(axis=1), 1e-9)
-    for i in range(1, len(q) - 1):
-        before, after = delta[i - 1], delta[i]
-        mean = np.clip(0.5 * (before / times[i - 1] + after / times[i]), -v_limit, v_limit)
-        same_way = np.sign(before) * np.sign(after) > 0
-        velocity[i] = np.where(same_way, mean, 0.0) if monotone else mean
-    return velocity
+def blend_fraction(before: FloatArray, via: FloatArray, after: FloatArray, tcp: TcpOf) -> float:
+    """How much of the two stretches next to `via` (joint vectors) its corner blend takes:
+    the largest b = 1/2, 1/4, ... (of each stretch, so neighbouring blends never overlap)
+    whose blend midpoint, the point of the blend nearest the via, puts the TCP within
+    `VIA_BLEND_POSITION_M` and `VIA_BLEND_ANGLE_RAD` of the via's; 0 (a sharp corner)
+    if none of `VIA_BLEND_HALVINGS` does."""
+    target = tcp(via)
+    b = 0.5
+    for _ in range(VIA_BLEND_HALVINGS):
+        middle = via + 0.25 * b * ((after - via) - (via - before))
+        pose = tcp(middle)
+        if (float(np.linalg.norm(pose[:3, 3] - target[:3, 3])) <= VIA_BLEND_POSITION_M
+                and angular_distance(pose[:3, :3], target[:3, :3]) <= VIA_BLEND_ANGLE_RAD):
+            return b
+        b *= 0.5
+    return 0.0
 
 
-class ViaTrajectory:
-    """moveVia in the simulation: ruckig from waypoint to waypoint (module docstring), each
-    stretch time-synchronised (every joint reaches the via at the same instant) and
-    jerk-limited within the velocity (setSpeed-scaled), acceleration and jerk limits.
+def blended_via_path(waypoints: JointPath, tcp: TcpOf) -> tuple[FloatArray, tuple[float, ...]]:
+    """moveVia's joint path: the joint-space polyline start, vias, end (the planner's path)
+    with each via's corner replaced by a quadratic Bezier blend (control point: the via,
+    ends a fraction `blend_fraction` along each stretch; tangent to both stretches), then
+    resampled every `VIA_SAMPLE_RAD` of joint-space arc length, so that the path's turning
+    between samples is its curvature (the node bounds of `ViaPath`). Returns the samples
+    and, per via, the path parameter u (fractional sample index) of its blend's midpoint."""
+    w = np.asarray(waypoints, dtype=float)
+    pieces: list[FloatArray] = [w[:1]]
+    middles: list[int] = []  # per via, the index in the dense path of its blend midpoint
+    count = 1
+    begin = w[0]
+    for i in range(1, len(w) - 1):
+        b = blend_fraction(w[i - 1], w[i], w[i + 1], tcp)
+        p0, p2 = w[i] - b * (w[i] - w[i - 1]), w[i] + b * (w[i + 1] - w[i])
+        line = np.linspace(begin, p0, max(2, math.ceil(_length(p0 - begin) / VIA_SAMPLE_RAD) + 1))
+        s = np.linspace(0.0, 1.0, 2 * VIA_BLEND_SAMPLES + 1)[:, None]
+        curve = (1 - s) ** 2 * p0 + 2 * s * (1 - s) * w[i] + s ** 2 * p2
+        pieces += [line[1:], curve[1:]]
+        middles.append(count + len(line) - 1 + VIA_BLEND_SAMPLES - 1)
+        count += len(line) - 1 + len(curve) - 1
+        begin = p2
+    last = np.linspace(begin, w[-1], max(2, math.ceil(_length(w[-1] - begin) / VIA_SAMPLE_RAD)
+                                         + 1))
+    dense = np.concatenate([*pieces, last[1:]])
+    # resample evenly along the joint-space arc length
+    arc = np.concatenate(([0.0], np.cumsum(np.linalg.norm(np.diff(dense, axis=0), axis=1))))
+    n = max(1, math.ceil(arc[-1] / VIA_SAMPLE_RAD))
+    at = np.linspace(0.0, arc[-1], n + 1)
+    samples = np.stack([np.interp(at, arc, dense[:, j]) for j in range(dense.shape[1])], axis=1)
+    samples[0], samples[-1] = w[0], w[-1]
+    spacing = arc[-1] / n if arc[-1] > 0 else 1.0
+    return samples, tuple(float(arc[m] / spacing) for m in middles)
 
-    The via velocities: the tangents of `via_velocities` (monotone and not) times each
-    factor of `VIA_VELOCITY_SCALES`; the fastest trajectory wins (ruckig is exact and cheap, about
-    0.1 ms a stretch, the tangent heuristic is not: at full length it often overshoots and
-    comes back). The factor 0, stopping at every via, is only the last resort. `via_times`
-    are when the vias are passed, `via_velocity` the velocities there (rows: waypoints)."""
 
-    def __init__(self, waypoints: JointPath, limits: MotionLimits) -> None:
-        if len(waypoints) < 2:
-            raise ValueError("a via trajectory needs a start and an end")
+def _length(v: FloatArray) -> float:
+    return float(np.linalg.norm(v))
+
+
+class ViaPath(SampledPath):
+    """moveVia in the simulation (module docstring): the `blended_via_path` through the vias
+    travelled with the time-optimal law of `SampledPath` (smoothed), its bounds per segment
+    from the joint velocity and acceleration limits and the TCP speed limit (the TCP's
+    travel between samples by `tcp`), and per sample the turning bound
+    |q_{k+1} - 2 q_k + q_{k-1}|_j (du/dt)^2 <= a_j (the joints' centripetal acceleration,
+    so a blend is taken at the speed its curvature allows, a sharp corner almost stopped).
+    `waypoints`: start, the vias' solutions, end; `via_times`: when it is nearest each
+    via (its blend's midpoint)."""
+
+    def __init__(self, waypoints: JointPath, limits: MotionLimits, tcp: TcpOf) -> None:
         self.waypoints = tuple(tuple(float(v) for v in w) for w in waypoints)
-        self.dofs = len(self.waypoints[0])
-        self.target = self.waypoints[-1]
-        joints = limits.scaled_joints()
-        candidates = [via_velocities(self.waypoints, joints, monotone) * factor
-                      for monotone in (True, False) for factor in VIA_VELOCITY_SCALES]
-        best: tuple[float, list[Trajectory], FloatArray] | None = None
-        for velocities in candidates:
-            stretches = _stretches(self.waypoints, velocities, joints)
-            if stretches is None:
-                continue
-            duration = sum(float(s.duration) for s in stretches)
-            if best is None or duration < best[0] - 1e-9:
-                best = (duration, stretches, velocities)
-        if best is None:
-            stopping = np.zeros_like(candidates[0])
-            found = _stretches(self.waypoints, stopping, joints)
-            if found is None:
-                raise ValueError("ruckig found no trajectory through the vias")
-            best = (sum(float(s.duration) for s in found), found, stopping)
-        self.duration, self._stretches, self.via_velocity = best
-        self._starts: list[float] = []
-        total = 0.0
-        for trajectory in self._stretches:
-            self._starts.append(total)
-            total += float(trajectory.duration)
-        self.via_times = tuple(self._starts[1:])
+        samples, self.via_samples = blended_via_path(waypoints, tcp)
+        if len(samples) < 2:
+            super().__init__(samples, PathBounds(np.zeros(0), np.zeros(0)))
+            self.via_times: tuple[float, ...] = tuple(0.0 for _ in self.via_samples)
+            return
+        bounds = path_bounds(samples.tolist(), limits.joints, 0.0, math.inf, limits.speed)
+        positions = np.array([tcp(q)[:3, 3] for q in samples])
+        travelled = np.linalg.norm(np.diff(positions, axis=0), axis=1)
+        v_max = bounds.v_max
+        if math.isfinite(limits.tcp_speed):
+            with np.errstate(divide="ignore"):
+                v_max = np.minimum(v_max, np.where(
+                    travelled > 0, limits.speed * limits.tcp_speed
+                    / np.where(travelled > 0, travelled, 1.0), np.inf))
+        node_max = turning_bounds(samples, limits.joints)
+        super().__init__(samples, PathBounds(v_max, bounds.a_max, node_max), limits.smoothing,
+                         limits.joints, limits.speed)
+        self.via_times = tuple(self.time_at(u) for u in self.via_samples)
 
-    def sample(self, t: float) -> tuple[list[float], list[float]]:
-        """(positions, velocities) at `t` seconds after the start (TimedPath)."""
-        if t >= self.duration:
-            return list(self.target), [0.0] * self.dofs
-        if t <= 0.0:
-            return list(self.waypoints[0]), [0.0] * self.dofs
-        k = max(0, bisect.bisect_right(self._starts, t) - 1)
-        position, velocity, _ = self._stretches[k].at_time(t - self._starts[k])
-        return list(position), list(velocity)
+    def time_at(self, u: float) -> float:
+        """The first time (s) at which the path parameter reaches `u` (bisection)."""
+        low, high = 0.0, self.duration
+        for _ in range(60):
+            middle = 0.5 * (low + high)
+            if self.parameter(middle)[0] < u:
+                low = middle
+            else:
+                high = middle
+        return high
 
 
-def _stretches(waypoints: JointPath, velocities: FloatArray,
-               limits: Sequence[JointLimits]) -> list[Trajectory] | None:
-    """One ruckig trajectory per stretch, or None if ruckig finds none for one of them."""
-    dofs = len(limits)
-    found: list[Trajectory] = []
-    for i in range(len(waypoints) - 1):
-        inp = InputParameter(dofs)
-        inp.current_position = list(waypoints[i])
-        inp.current_velocity = velocities[i].tolist()
-        inp.current_acceleration = [0.0] * dofs
-        inp.target_position = list(waypoints[i + 1])
-        inp.target_velocity = velocities[i + 1].tolist()
-        inp.target_acceleration = [0.0] * dofs
-        inp.max_velocity = [lim.velocity for lim in limits]
-        inp.max_acceleration = [lim.acceleration for lim in limits]
-        inp.max_jerk = [lim.jerk for lim in limits]
-        inp.synchronization = Synchronization.Time
-        trajectory = Trajectory(dofs)
-        if Ruckig(dofs).calculate(inp, trajectory) not in (Result.Working, Result.Finished):
-            return None
-        found.append(trajectory)
-    return found
-
-
-def timed_via(joint_path: JointPath, tcp_path: Sequence[Matrix],
-              via_poses: Sequence[Pose6], limits: MotionLimits) -> ViaTrajectory:
-    """The `ViaTrajectory` of a planned moveVia (`PlannedMotion` fields)."""
-    return ViaTrajectory(via_waypoints(joint_path, tcp_path, via_poses), limits)
+def timed_via(joint_path: JointPath, tcp_path: Sequence[Matrix], via_poses: Sequence[Pose6],
+              limits: MotionLimits, tcp: TcpOf) -> ViaPath:
+    """The `ViaPath` of a planned moveVia (`PlannedMotion` fields); `tcp` gives the TCP pose
+    (4x4, the setTool offset included) at joints (e.g. `ModelPlanner.tcp_pose` for the
+    component and its tool)."""
+    return ViaPath(via_waypoints(joint_path, tcp_path, via_poses), limits, tcp)
 
 
 @attrs.frozen
@@ -488,6 +667,6 @@ def together(paths: Sequence[TimedPath]) -> tuple[TimedPath, ...]:
     return tuple(scaled(p, longest) for p in paths)
 
 
-__all__ = ["CARTESIAN_KINDS", "MotionLimits", "SampledPath", "ScaledPath", "TimedPath",
-           "ViaTrajectory", "motion_limits", "scaled", "timed_follow", "timed_path",
-           "timed_via", "together", "via_velocities", "via_waypoints"]
+__all__ = ["CARTESIAN_KINDS", "JointsOf", "MotionLimits", "SampledPath", "ScaledPath", "TcpOf",
+           "TimedPath", "ViaPath", "blend_fraction", "blended_via_path", "motion_limits", "scaled",
+           "timed_follow", "timed_path", "timed_via", "together", "via_waypoints"]

@@ -13,15 +13,17 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
-from rdsl.backends.planning.paths import arc_path, straight_path
+from rdsl.backends.planning.paths import arc_path, joint_line, straight_path
 from rdsl.backends.planning.planner import PlannedMotion, PlanningError, PlanRequest
-from rdsl.backends.planning.trajectory import JointTrajectory
-from rdsl.backends.pybullet.path_checks import distance_from_path, pose_error
+from rdsl.backends.pybullet.path_checks import closest_approach, distance_from_path, pose_error
 from rdsl.backends.pybullet.paths import (
+    SMOOTHING_S,
+    JointsOf,
     MotionLimits,
     SampledPath,
     TimedPath,
-    ViaTrajectory,
+    ViaPath,
+    blended_via_path,
     motion_limits,
     scaled,
     timed_follow,
@@ -69,14 +71,15 @@ def times(path: TimedPath) -> np.ndarray:
 
 def check_limits(path: SampledPath, limits: MotionLimits) -> None:
     """Joint velocities and accelerations within the (setSpeed-scaled) limits at dense
-    times (0.1% for the interpolation between the smoothed law's tabulated values)."""
+    times (0.5% for the interpolation between the law's tabulated values)."""
     velocity = np.array([j.velocity for j in limits.joints]) * limits.speed
     acceleration = np.array([j.acceleration for j in limits.joints])
     for t in times(path):
         u, du, ddu = path.parameter(float(t))
-        step = path.steps[min(int(u), len(path.steps) - 1)]
-        assert np.all(np.abs(step * du) <= velocity * 1.001)
-        assert np.all(np.abs(step * ddu) <= acceleration * 1.001)
+        _, d1, d2 = path.joints_at(u)
+        assert np.all(np.abs(d1 * du) <= velocity * 1.005)
+        assert np.all(np.abs(d2 * du * du + d1 * ddu) <= acceleration * 1.005)
+        assert path.sample(float(t))[1] == pytest.approx((d1 * du).tolist(), abs=1e-9)
 
 
 def test_motion_limits_take_the_robots_limits(yumi: RobotModel) -> None:
@@ -85,7 +88,7 @@ def test_motion_limits_take_the_robots_limits(yumi: RobotModel) -> None:
     assert line.tcp_speed == cartesian_speed_limit(yumi) and line.speed == 0.5
     assert motion_limits(yumi, joints, "contactMove").tcp_speed == approach_speed(yumi)
     assert math.isinf(motion_limits(yumi, joints, "moveTo").tcp_speed)
-    assert line.smoothing == pytest.approx(0.1)  # a / j of the YuMi's arm joints
+    assert line.smoothing == SMOOTHING_S
     assert [j.velocity for j in line.scaled_joints()] == pytest.approx(
         [0.5 * j.velocity for j in line.joints])
 
@@ -97,10 +100,11 @@ def test_a_line_takes_the_trace_models_duration_plus_the_smoothing(
     assert planned.joint_path is not None
     limits = motion_limits(planner.model, joints_of(planner, "left_arm"), "moveLinear")
     timed = timed_path(planned.joint_path, planned.tcp_path, limits)
-    assert timed.optimal_duration == pytest.approx(planned.duration, rel=1e-12)
     assert timed.duration == pytest.approx(
-        (planned.duration + limits.smoothing) * timed.time_scale)
-    assert 1.0 <= timed.time_scale < 1.1
+        (timed.optimal_duration + limits.smoothing) * timed.time_scale)
+    # the trace model leaves out the joints' acceleration where the joint path turns
+    assert timed.optimal_duration >= planned.duration - 1e-9
+    assert 1.0 <= timed.time_scale < 1.5
     assert timed.sample(0.0) == (list(start), [0.0] * 7)
     assert timed.sample(timed.duration) == (list(planned.joint_path[-1]), [0.0] * 7)
     # at rest at both ends and no jumps: the velocity grows from zero
@@ -108,7 +112,9 @@ def test_a_line_takes_the_trace_models_duration_plus_the_smoothing(
     assert max(abs(v) for v in timed.sample(timed.duration - 0.01)[1]) < 0.05
     unsmoothed = timed_path(planned.joint_path, planned.tcp_path,
                             MotionLimits(limits.joints, 1.0, limits.tcp_speed))
-    assert unsmoothed.duration == pytest.approx(planned.duration, rel=1e-12)
+    assert unsmoothed.optimal_duration == timed.optimal_duration
+    assert unsmoothed.duration == pytest.approx(
+        unsmoothed.optimal_duration * unsmoothed.time_scale)
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.filter_too_much,
@@ -198,7 +204,7 @@ def test_a_contact_move_travels_at_the_approach_speed(planner: ModelPlanner) -> 
 
 
 @pytest.fixture(scope="module")
-def follow(planner: ModelPlanner) -> tuple[SampledPath, SampledPath, Matrix]:
+def follow(planner: ModelPlanner) -> tuple[JointsOf, JointsOf, Matrix]:
     """The left arm moving an arc, the right arm following it with a fixed offset."""
     left = at(planner, "left_arm", (0.40, 0.12, 0.20, 180.0, 0.0, 90.0))
     right = at(planner, "right_arm", (0.40, -0.12, 0.20, 180.0, 0.0, -90.0))
@@ -214,14 +220,16 @@ def follow(planner: ModelPlanner) -> tuple[SampledPath, SampledPath, Matrix]:
               for a, k in (("left_arm", "moveArc"), ("right_arm", "follow"))]
     timed_m, timed_s = timed_follow(master.joint_path, master.tcp_path, limits[0],
                                     follower.joint_path, follower.tcp_path, limits[1])
-    for path, limit in zip((timed_m, timed_s), limits, strict=True):
-        check_limits(path, limit)
-    assert timed_m.duration == timed_s.duration >= max(master.duration, follower.duration)
+    assert timed_m.path is timed_s.path  # one time law
+    check_limits(timed_m.path, MotionLimits((*limits[0].joints, *limits[1].joints)))
+    assert timed_m.duration >= max(master.duration, follower.duration)
+    assert timed_m.target == master.joint_path[-1]
+    assert timed_s.target == follower.joint_path[-1]
     return timed_m, timed_s, offset
 
 
 def test_the_follower_stays_within_1_mm_and_half_a_degree_of_the_offset(
-        planner: ModelPlanner, follow: tuple[SampledPath, SampledPath, Matrix]) -> None:
+        planner: ModelPlanner, follow: tuple[JointsOf, JointsOf, Matrix]) -> None:
     timed_m, timed_s, offset = follow
     kin_l, kin_r = planner.kinematics("left_arm"), planner.kinematics("right_arm")
     worst = (0.0, 0.0)
@@ -240,43 +248,73 @@ def test_the_follower_stays_within_1_mm_and_half_a_degree_of_the_offset(
 
 
 @pytest.fixture(scope="module")
-def via_motion(planner: ModelPlanner) -> tuple[PlannedMotion, ViaTrajectory]:
+def via_motion(planner: ModelPlanner) -> tuple[PlannedMotion, ViaPath]:
     start = at(planner, "left_arm", PICK)
     vias = ((0.45, 0.30, 0.20, 180.0, 0.0, 90.0), (0.35, 0.35, 0.15, 180.0, 0.0, 60.0))
     planned = plan(planner, "left_arm", "moveVia", start, (0.40, 0.25, 0.10, 180, 0, 90),
                    vias=tuple(CVectorValue(v) for v in vias))
     assert planned.joint_path is not None and planned.tcp_path is not None
     timed = timed_via(planned.joint_path, planned.tcp_path, planned.via_poses,
-                      motion_limits(planner.model, joints_of(planner, "left_arm"), "moveVia"))
+                      motion_limits(planner.model, joints_of(planner, "left_arm"), "moveVia"),
+                      planner.kinematics("left_arm").fk)
     return planned, timed
 
 
 def test_move_via_passes_each_via_within_1_mm_without_stopping(
-        planner: ModelPlanner, via_motion: tuple[PlannedMotion, ViaTrajectory]) -> None:
+        planner: ModelPlanner, via_motion: tuple[PlannedMotion, ViaPath]) -> None:
     planned, timed = via_motion
     kin = planner.kinematics("left_arm")
     assert len(timed.via_times) == 2 and 0 < timed.via_times[0] < timed.via_times[1]
     for t, via in zip(timed.via_times, planned.via_poses, strict=True):
         position, velocity = timed.sample(t)
-        assert np.linalg.norm(kin.fk(position)[:3, 3] - np.array(via[:3])) < 1e-3
-        assert max(abs(v) for v in velocity) > 0.1  # rad/s: passing, not stopping
+        p, a = pose_error(kin.fk(position), cvector_to_matrix(
+            (*via[:3], *(math.degrees(v) for v in via[3:]))))
+        assert p < 1e-3 and a < math.radians(1.0)
+        assert max(abs(v) for v in velocity) > 0.02  # rad/s: passing, not stopping
         tcp_speed = np.linalg.norm(kin.fk(timed.sample(t + 1e-3)[0])[:3, 3]
                                    - kin.fk(timed.sample(t - 1e-3)[0])[:3, 3]) / 2e-3
         assert tcp_speed > 0.01  # m/s
-    assert planned.joint_path is not None
+    assert planned.joint_path is not None and planned.tcp_path is not None
     assert timed.sample(timed.duration) == (list(planned.joint_path[-1]), [0.0] * 7)
     limits = motion_limits(planner.model, joints_of(planner, "left_arm"), "moveVia")
-    limit = np.array([j.velocity for j in limits.joints])
-    for t in times(timed):
-        assert np.all(np.abs(timed.sample(float(t))[1]) <= limit * (1 + 1e-6))
-    # stopping at the vias (rest to rest through each) takes longer
-    stops = sum(JointTrajectory(limits.joints, a, b).duration
-                for a, b in zip(timed.waypoints, timed.waypoints[1:], strict=False))
-    assert timed.duration < stops
+    check_limits(timed, limits)
+    # near the planner's path (the joint-space polyline through the vias) all the way
+    planned_tcp = np.array([p[:3, 3] for p in planned.tcp_path])
+    assert max(closest_approach(planned_tcp, kin.fk(timed.sample(float(t))[0])[:3, 3])
+               for t in times(timed)) < 2e-3
+    # about as long as stopping at the vias (the same joint-space lines, timed alike): a
+    # corner within 0.5 mm of the via is tight, and taken at the speed it allows
+    stretches = [joint_line(a, b) for a, b in zip(timed.waypoints, timed.waypoints[1:],
+                                                  strict=False)]
+    stops = sum(timed_path(q, [kin.fk(v) for v in q], limits).duration for q in stretches)
+    assert timed.duration < 1.1 * stops
+
+
+def test_a_sharp_corner_is_taken_slowly(planner: ModelPlanner) -> None:
+    """A blend that cannot pass its via within 0.5 mm is a corner: the path almost stops."""
+    kin = planner.kinematics("left_arm")
+    a = np.array(at(planner, "left_arm", PICK))
+    corner = a + 0.3
+    b = corner + np.array([0.3, -0.3, 0.3, -0.3, 0.3, -0.3, 0.3])
+
+    def far(q: np.ndarray) -> np.ndarray:  # a TCP that moves a metre per radian
+        pose = np.eye(4)
+        pose[:3, 3] = 1000.0 * (q - corner)[:3]
+        return pose
+
+    samples, vias = blended_via_path(np.array([a, corner, b]), far)
+    assert np.allclose(samples[round(vias[0])], corner, atol=1e-3)
+    blended, _ = blended_via_path(np.array([a, corner, b]), kin.fk)
+    assert float(np.abs(blended - corner).sum(axis=1).min()) > 1e-3  # cut, not sharp
+    limits = motion_limits(planner.model, joints_of(planner, "left_arm"), "moveVia")
+    sharp = ViaPath(np.array([a, corner, b]), limits, far)
+    smooth = ViaPath(np.array([a, corner, b]), limits, kin.fk)
+    speeds = [float(np.abs(p.sample(p.via_times[0])[1]).max()) for p in (sharp, smooth)]
+    assert speeds[0] < 0.5 * speeds[1]
 
 
 def test_via_waypoints_are_the_via_solutions_on_the_planned_path(
-        via_motion: tuple[PlannedMotion, ViaTrajectory]) -> None:
+        via_motion: tuple[PlannedMotion, ViaPath]) -> None:
     planned, timed = via_motion
     assert planned.joint_path is not None and planned.tcp_path is not None
     waypoints = via_waypoints(planned.joint_path, planned.tcp_path, planned.via_poses)
@@ -287,7 +325,7 @@ def test_via_waypoints_are_the_via_solutions_on_the_planned_path(
 
 
 def test_together_slows_every_motion_of_a_step_to_the_longest(
-        planner: ModelPlanner, via_motion: tuple[PlannedMotion, ViaTrajectory]) -> None:
+        planner: ModelPlanner, via_motion: tuple[PlannedMotion, ViaPath]) -> None:
     _, via = via_motion
     start = at(planner, "right_arm", RIGHT_PICK)
     planned = plan(planner, "right_arm", "moveLinear", start, (0.40, -0.25, 0.12, 180, 0, -90))

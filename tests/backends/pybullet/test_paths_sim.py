@@ -120,7 +120,7 @@ def test_a_together_step_starts_and_ends_within_one_step(
                                           "moveLinear"))
     timed_via_path = timed_via(via.joint_path, via.tcp_path, via.via_poses,
                                motion_limits(planner.model, joints_of(planner, "right_arm"),
-                                             "moveVia"))
+                                             "moveVia"), planner.kinematics("right_arm").fk)
     assert timed_via_path.duration - timed_line.duration > 0.5  # far apart unscaled
     step = together([timed_line, timed_via_path])
     reset(sim, planner, left_arm=left, right_arm=right)
