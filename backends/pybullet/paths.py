@@ -9,16 +9,18 @@ the master's samples (B4), the `setTool` offset is in the TCP poses and the IK t
 `tcp_path` (the TCP poses there, tool included) and a moveVia's `via_poses`. This module
 only times those joint paths for the simulation, as pure functions of plain data:
 
-- `SampledPath` (moveLinear, moveArc, moveRelative, contactMove, and master + follower of
-  `follows`): the joint path is the polyline through the samples, travelled with the
-  time-optimal law of the trace model's `model` time model (`planning.paths.path_bounds`,
-  `node_speeds`, `segment_time`: a TOPP forward-backward pass under per-segment path speed
-  and acceleration bounds from the joint velocity and acceleration limits and the TCP speed
-  limit), so a path takes in the simulation exactly the duration the trace model planned.
-  Jerk is not limited (the position controller absorbs it).
-- `timed_follow`: master and follower along one time law (their k-th samples belong
-  together, pose(S_k) = pose(M_k)·X), within the tighter bounds of the two, so the follower
-  stays on pose(M)·X at every instant and not only at the samples.
+- `SampledPath` (moveLinear, moveArc, moveRelative, contactMove): the natural cubic spline
+  through the samples, travelled with the time-optimal law of the trace model's `model`
+  time model (`planning.paths.path_bounds`, `node_speeds`, `segment_time`: a TOPP
+  forward-backward pass under per-segment path speed and acceleration bounds from the
+  joint velocity and acceleration limits and the TCP speed limit), with what that law
+  leaves out added: the joints' acceleration where the joint path turns, and a check of
+  every joint's velocity and acceleration along the spline (bounds lowered where they are
+  exceeded). The law is smoothed over `SMOOTHING_S` so that the arm does not ring when it
+  stops. A simulated path motion so takes somewhat longer than the trace model planned.
+- `timed_follow`: master and follower as one path of both chains' joints (their k-th
+  samples belong together, pose(S_k) = pose(M_k)·X): one time law, so the follower stays
+  on pose(M)·X at every instant and not only at the samples.
 - `ViaPath` (moveVia): a joint-space path through the vias without stopping, near the
   planner's (the joint-space polyline through the vias' IK solutions): each corner is
   blended by a quadratic Bezier curve that passes its via within 0.5 mm and 0.5 degrees,
@@ -74,14 +76,15 @@ VIA_MATCH_M = 1e-3
 """A sample of a moveVia's path is its via when its TCP is within 1 mm of the via's position
 (the IK puts it within 0.1 mm)."""
 SMOOTHING_S = 0.03
-"""The window (s) over which a `SampledPath` smooths its time law (chosen with
-bench/motion_bench.py: over 30 random YuMi lines, no smoothing left the arm ringing for up to
-2 steps after the end, 0.03 s none, and gave the shortest total time of 0, 0.03, 0.05 and
-0.1 s: a longer window averages the speed over the dips the bounds ask for, and the time
-scale that corrects that slows the whole motion)."""
+"""The window (s) over which a `SampledPath` smooths its time law (chosen by measurement,
+30 random YuMi lines tracked in PyBullet: without smoothing an arm settled up to 4 steps
+after its path's end, with 0.03 s at most 1 step; longer windows, 0.05 and 0.1 s, made the
+motions longer, since a mean over the window fills the dips the bounds ask for)."""
 TURNING_SHARE = 0.5
-"""The share of a joint's acceleration limit the turning of the path may take (the rest
-for the acceleration along it; chosen as `SMOOTHING_S`: shorter than 1.0 or 0.25)."""
+"""The share of a joint's acceleration limit the turning of the path may take, the rest
+being for the acceleration along it (measured as `SMOOTHING_S`: 0.5 gave the shortest
+total time, 21.5 s for the 30 lines against 21.5 s for 0.75 and 22.1 s for 1.0; the trace
+model planned 17.8 s)."""
 REFINEMENTS = 6
 """How often a `SampledPath` tightens its bounds where its law exceeds the limits before it
 slows the whole law down for the rest."""
@@ -132,7 +135,8 @@ class MotionLimits:
     smoothing: float = 0.0
 
     def scaled_joints(self) -> tuple[JointLimits, ...]:
-        """The joint limits with velocities scaled by `speed` (what ruckig is given)."""
+        """The joint limits with velocities scaled by `speed` (what ruckig is given for a
+        joint motion)."""
         if self.speed == 1.0:
             return self.joints
         return tuple(attrs.evolve(j, velocity=j.velocity * self.speed) for j in self.joints)
@@ -194,7 +198,7 @@ class SampledPath:
 
     The law: u(t) accelerates, cruises and decelerates on each segment between the speeds
     `node_speeds` gives at the samples, in `optimal_duration` seconds (the trace model's
-    `path_duration`). Its acceleration jumps (it is not jerk-limited), and a
+    `path_duration` under `bounds`). Its acceleration jumps (it is not jerk-limited), and a
     position-controlled arm stopped by a jump rings. With `smoothing` w > 0 the path follows
     instead the moving average U(t) = (1/w) of the integral of u over [t - w, t]:
     U' = (u(t) - u(t - w)) / w is the mean of u', U'' the mean of u'', the jerk is at most
@@ -243,11 +247,13 @@ class SampledPath:
         # docstring), then where the smoothed one does, then slow the whole law down for
         # what is left.
         window, self.smoothing = self.smoothing, 0.0
+        worst = math.inf
         for _ in range(REFINEMENTS):
             self.duration = self.optimal_duration
             excess = self._tabulate(joint_limits, speed)
-            if excess.max(initial=1.0) <= 1.0 + 1e-3:
-                break
+            if excess.max(initial=1.0) <= 1.0 + 1e-3 or excess.max() > 0.99 * worst:
+                break  # within the limits, or no longer getting closer
+            worst = float(excess.max())
             self._law(attrs.evolve(self.bounds, v_max=self.bounds.v_max / excess,
                                    a_max=self.bounds.a_max / excess ** 2))
         self.smoothing = window
@@ -277,6 +283,8 @@ class SampledPath:
                 total += segment[6]
         self.optimal_duration = total
         self.duration = total + self.smoothing
+        self._table = np.array(self._segments, dtype=float).reshape(-1, 7)
+        self._start_times = np.array(self._starts, dtype=float)
 
     def _tabulate(self, joint_limits: Sequence[JointLimits] | None,
                   speed: float) -> FloatArray:
@@ -288,7 +296,7 @@ class SampledPath:
         h = window / per_window if window else GRID_STEP
         count = math.ceil(self.duration / h - 1e-9) + 1
         times = -window + h * np.arange(count + per_window)
-        law = np.array([self.optimal(float(t)) for t in times])
+        law = self._optimal_at(times)
         grid = np.empty((count, 3))
         if per_window:
             integral = np.concatenate(([0.0], np.cumsum(0.5 * h * (law[1:, 0] + law[:-1, 0]))))
@@ -325,6 +333,30 @@ class SampledPath:
         k = max(0, bisect.bisect_right(self._starts, t) - 1)
         u, du, ddu = _advance(self._segments[k], t - self._starts[k])
         return k + u, du, ddu
+
+    def _optimal_at(self, times: FloatArray) -> FloatArray:
+        """`optimal` at an array of times (rows: u, du/dt, d2u/dt2), vectorised."""
+        table, starts = self._table, self._start_times
+        t = np.clip(times, 0.0, self.optimal_duration)
+        k = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
+        v0, peak, v1, a, t1, t2, t3 = (table[k, i] for i in range(7))
+        tau = t - starts[k]
+        a = np.where(np.isfinite(a), a, 0.0)
+        d1 = v0 * t1 + 0.5 * a * t1 * t1
+        d2 = d1 + peak * (t2 - t1)
+        r = tau - t2
+        accelerating, cruising, done = tau < t1, tau < t2, tau >= t3
+        u = np.where(accelerating, v0 * tau + 0.5 * a * tau * tau,
+                     np.where(cruising, d1 + peak * (tau - t1),
+                              np.minimum(1.0, d2 + peak * r - 0.5 * a * r * r)))
+        du = np.where(accelerating, v0 + a * tau, np.where(cruising, peak, peak - a * r))
+        ddu = np.where(accelerating, a, np.where(cruising, 0.0, -a))
+        u, du, ddu = (np.where(done, 1.0, u), np.where(done, v1, du),
+                      np.where(done, 0.0, ddu))
+        law = np.stack([k + u, du, ddu], axis=1)
+        law[times <= 0.0] = 0.0
+        law[times >= self.optimal_duration] = (float(len(self._segments)), 0.0, 0.0)
+        return law
 
     def parameter(self, t: float) -> tuple[float, float, float]:
         """(u, du/dt, d2u/dt2) at `t` seconds: 0 before the start, n - 1 after the end."""
@@ -363,9 +395,10 @@ class SampledPath:
             return list(self.target), [0.0] * self.dofs
         k = int(u)
         f = u - k
-        c0, c1, c2, c3 = self._spline[k]
-        position = c0 + f * (c1 + f * (c2 + f * c3))
-        return position.tolist(), (du * (c1 + f * (2.0 * c2 + 3.0 * f * c3))).tolist()
+        ff = f * f
+        rows = (np.array(((1.0, f, ff, ff * f), (0.0, du, 2.0 * f * du, 3.0 * ff * du)))
+                @ self._spline[k]).tolist()
+        return rows[0], rows[1]
 
 
 def _natural_spline(q: FloatArray) -> FloatArray:
