@@ -295,7 +295,7 @@ class SampledPath:
         per_window = max(1, round(window / GRID_STEP)) if window else 0
         h = window / per_window if window else GRID_STEP
         count = math.ceil(self.duration / h - 1e-9) + 1
-        times = -window + h * np.arange(count + per_window)
+        times = -window + h * np.arange(count + per_window, dtype=float)
         law = self._optimal_at(times)
         grid = np.empty((count, 3))
         if per_window:
