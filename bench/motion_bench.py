@@ -1,10 +1,11 @@
 """Motion benchmark: Part B motions tracked in PyBullet in joint space (issue 12).
 
 The motions are planned by the trace model's `model` planner (IK at the samples of the TCP
-path, B3/B4) and timed by `rdsl.backends.pybullet.paths`; a real PyBullet simulation of the
-YuMi (`simulator.Simulation`, the back end's position controller at 1/240 s) tracks the
-timed joint path, and the TCP is measured by forward kinematics of the simulated joints
-after every step. It prints
+path, B3/B4), refined where a joint moves more than 2 degrees between two samples
+(`rdsl.backends.pybullet.refine`) and timed by `rdsl.backends.pybullet.paths`; a real
+PyBullet simulation of the YuMi (`simulator.Simulation`, the back end's position controller
+at 1/240 s) tracks the timed joint path, and the TCP is measured by forward kinematics of
+the simulated joints after every step. It prints
 
 - paths: the worst deviation from the ideal straight path over `--lines` random feasible
   moveLinear motions per arm, and from the ideal circle arc over as many random feasible
@@ -62,6 +63,7 @@ from rdsl.backends.pybullet.paths import (
     timed_via,
     together,
 )
+from rdsl.backends.pybullet.refine import refine_follow, refine_path
 from rdsl.backends.pybullet.simulator import Simulation, pybullet
 from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
 from rdsl.ir.vectors import CVectorValue
@@ -175,9 +177,9 @@ def paths(bench: Bench, count: int) -> list[str]:
             durations = []
             for _ in range(count):
                 planned, start, ideal = bench.feasible(arm, kind)
-                assert planned.joint_path is not None
-                timed = timed_path(planned.joint_path, planned.tcp_path,
-                                   bench.limits(arm, kind))
+                assert planned.joint_path is not None and planned.tcp_path is not None
+                joint_path, tcp_path = refine_path(kin, planned.joint_path, planned.tcp_path)
+                timed = timed_path(joint_path, tcp_path, bench.limits(arm, kind))
                 durations.append(timed.duration)
                 for t in np.arange(0.0, timed.duration + DENSE_DT, DENSE_DT):
                     worst_timed = max(worst_timed, distance_from_path(
@@ -196,7 +198,7 @@ def follows(bench: Bench, count: int) -> list[str]:
     """Worst follower error against pose(M)·X at every step (left master, right follower)."""
     master, follower = ARMS
     kin_m, kin_s = (bench.planner.kinematics(a) for a in ARMS)
-    worst_p = worst_a = timed_p = timed_a = 0.0
+    worst_p = worst_a = timed_p = timed_a = sampled_p = 0.0
     done = 0
     while done < count:
         start_m, pose_m = bench.random_start(master)
@@ -222,9 +224,14 @@ def follows(bench: Bench, count: int) -> list[str]:
         except PlanningError:
             continue
         assert planned_m.joint_path is not None and planned_s.joint_path is not None
-        timed_m, timed_s = timed_follow(
-            planned_m.joint_path, planned_m.tcp_path, bench.limits(master, kind),
-            planned_s.joint_path, planned_s.tcp_path, bench.limits(follower, "follow"))
+        assert planned_m.tcp_path is not None
+        path_m, tcp_m, path_s, tcp_s = refine_follow(kin_m, planned_m.joint_path,
+                                                     planned_m.tcp_path, kin_s,
+                                                     planned_s.joint_path, offset)
+        timed_m, timed_s = timed_follow(path_m, tcp_m, bench.limits(master, kind),
+                                        path_s, tcp_s, bench.limits(follower, "follow"))
+        for qm, qs in zip(planned_m.joint_path, planned_s.joint_path, strict=True):
+            sampled_p = max(sampled_p, pose_error(kin_s.fk(qs), kin_m.fk(qm) @ offset)[0])
         for t in np.arange(0.0, timed_m.duration + DENSE_DT, DENSE_DT):
             p, a = pose_error(kin_s.fk(timed_s.sample(float(t))[0]),
                               kin_m.fk(timed_m.sample(float(t))[0]) @ offset)
@@ -238,7 +245,8 @@ def follows(bench: Bench, count: int) -> list[str]:
         done += 1
     return [f"  follows: worst follower error {timed_p * 1000:.3f} mm, "
             f"{math.degrees(timed_a):.3f} deg timed; {worst_p * 1000:.3f} mm, "
-            f"{math.degrees(worst_a):.3f} deg simulated over {count} motions"]
+            f"{math.degrees(worst_a):.3f} deg simulated over {count} motions (at the "
+            f"planner's samples, its IK solutions: up to {sampled_p * 1000:.3f} mm)"]
 
 
 def vias(bench: Bench, count: int) -> list[str]:
@@ -325,32 +333,40 @@ def together_skew(bench: Bench, count: int) -> list[str]:
             f"(unscaled the ends would be up to {unsynchronised} steps apart)"]
 
 
-def speed(bench: Bench, count: int) -> list[str]:
-    """Both arms tracking lines together vs bare stepSimulation of the same bodies."""
-    simulated = wall = 0.0
-    steps = 0
+def speed(bench: Bench, count: int, repeat: int = 3) -> list[str]:
+    """Both arms tracking lines together vs bare stepSimulation of the same bodies: each
+    measured `repeat` times, alternately, the best of each kept (the machine is shared)."""
+    motions = []
     for _ in range(count):
         plans = {arm: bench.feasible(arm, "moveLinear") for arm in ARMS}
         scaled = together([timed_path(p.joint_path or (), p.tcp_path,
                                       bench.limits(arm, "moveLinear"))
                            for arm, (p, _, _) in plans.items()])
-        bench.reset({arm: start for arm, (_, start, _) in plans.items()})
-        tracked = track(bench.sim, [Motion(bench.joints(arm), path)
-                                    for arm, path in zip(ARMS, scaled, strict=True)],
-                        record=False)
-        simulated += tracked.steps * bench.sim.config.time_step
-        wall += tracked.wall
-        steps += tracked.steps
+        motions.append(({arm: start for arm, (_, start, _) in plans.items()},
+                        [Motion(bench.joints(arm), path)
+                         for arm, path in zip(ARMS, scaled, strict=True)]))
     client = bench.sim.client
-    begin = time.perf_counter()
-    for _ in range(steps):
-        pybullet.stepSimulation(physicsClientId=client)
-    bare = time.perf_counter() - begin
-    tracked_rate, bare_rate = simulated / wall, simulated / bare
+    best_tracked = best_bare = math.inf
+    steps = 0
+    for _ in range(repeat):
+        wall, steps = 0.0, 0
+        for start, pair in motions:
+            bench.reset(start)
+            tracked = track(bench.sim, pair, record=False)
+            wall += tracked.wall
+            steps += tracked.steps
+        begin = time.perf_counter()
+        for _ in range(steps):
+            pybullet.stepSimulation(physicsClientId=client)
+        best_bare = min(best_bare, time.perf_counter() - begin)
+        best_tracked = min(best_tracked, wall)
+    simulated = steps * bench.sim.config.time_step
+    tracked_rate, bare_rate = simulated / best_tracked, simulated / best_bare
     return [f"  speed: tracking both arms {tracked_rate:.1f}x real time "
-            f"({wall / steps * 1e6:.1f} us a step), bare stepSimulation of the same bodies "
-            f"{bare_rate:.1f}x ({bare / steps * 1e6:.1f} us a step): "
-            f"{tracked_rate / bare_rate:.2f} of bare stepping ({steps} steps)"]
+            f"({best_tracked / steps * 1e6:.1f} us a step), bare stepSimulation of the same "
+            f"bodies {bare_rate:.1f}x ({best_bare / steps * 1e6:.1f} us a step): "
+            f"{tracked_rate / bare_rate:.2f} of bare stepping ({steps} steps, best of "
+            f"{repeat})"]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -32,6 +32,7 @@ from rdsl.backends.pybullet.paths import (
     together,
     via_waypoints,
 )
+from rdsl.backends.pybullet.refine import MAX_JOINT_STEP_RAD, refine_follow, refine_path
 from rdsl.ir.poses import Matrix, cvector_to_matrix
 from rdsl.ir.vectors import CVectorValue
 from rdsl.robots.limits import approach_speed, cartesian_speed_limit
@@ -345,3 +346,44 @@ def test_together_slows_every_motion_of_a_step_to_the_longest(
     assert slowed.sample(via.duration) == (list(line.target), [0.0] * 7)
     assert scaled(line, line.duration / 2) is line  # never faster
     assert together([]) == ()
+
+
+def test_refining_puts_samples_on_the_path_where_joints_move_fast(
+        planner: ModelPlanner) -> None:
+    start = at(planner, "left_arm", PICK)
+    end = (0.45, 0.30, 0.25, 180.0, 0.0, 150.0)
+    planned = plan(planner, "left_arm", "moveLinear", start, end)
+    assert planned.joint_path is not None and planned.tcp_path is not None
+    kin = planner.kinematics("left_arm")
+    sparse_q, sparse_p = planned.joint_path[::4], planned.tcp_path[::4]  # coarser samples
+    assert np.abs(np.diff(sparse_q, axis=0)).max() > MAX_JOINT_STEP_RAD
+    joints, poses = refine_path(kin, sparse_q, sparse_p)
+    assert len(joints) == len(poses) > len(sparse_q)
+    assert np.abs(np.diff(joints, axis=0)).max() <= MAX_JOINT_STEP_RAD + 1e-9
+    ideal = straight_path(cvector_to_matrix(PICK), cvector_to_matrix(end))
+    for q, pose in zip(joints, poses, strict=True):
+        assert pose_error(kin.fk(q), pose)[0] < 1e-4  # each inserted sample solved there
+        assert distance_from_path(ideal, pose[:3, 3]) < 1e-4
+    assert joints[0] == tuple(sparse_q[0]) and joints[-1] == tuple(sparse_q[-1])
+
+
+def test_refining_a_follow_keeps_the_samples_corresponding(planner: ModelPlanner) -> None:
+    left = at(planner, "left_arm", (0.40, 0.12, 0.20, 180.0, 0.0, 90.0))
+    right = at(planner, "right_arm", (0.40, -0.12, 0.20, 180.0, 0.0, -90.0))
+    kin_l, kin_r = planner.kinematics("left_arm"), planner.kinematics("right_arm")
+    offset = np.linalg.inv(kin_l.fk(left)) @ kin_r.fk(right)
+    master = plan(planner, "left_arm", "moveLinear", left, (0.42, 0.10, 0.30, 180.0, 0, 130))
+    follower = plan(planner, "right_arm", "follow", right, None, master_path=master.tcp_path,
+                    offset=offset, master_duration=master.duration)
+    assert master.joint_path is not None and master.tcp_path is not None
+    assert follower.joint_path is not None
+    qm, pm, qs, ps = refine_follow(kin_l, master.joint_path[::4], master.tcp_path[::4], kin_r,
+                                   follower.joint_path[::4], offset)
+    assert len(qm) == len(pm) == len(qs) == len(ps) > len(master.joint_path[::4])
+    assert max(np.abs(np.diff(qm, axis=0)).max(), np.abs(np.diff(qs, axis=0)).max()) \
+        <= MAX_JOINT_STEP_RAD + 1e-9
+    for a, b in zip(qm, qs, strict=True):
+        p, angle = pose_error(kin_r.fk(b), kin_l.fk(a) @ offset)
+        assert p < 2e-4 and angle < math.radians(0.2)
+    with pytest.raises(ValueError, match="correspond"):
+        refine_follow(kin_l, qm, pm, kin_r, qs[:-1], offset)
