@@ -193,8 +193,7 @@ class SampledPath:
     (q(k) is sample k; C2, so the joints' velocity does not jump at a sample as along the
     polyline, and between two samples it follows the IK solutions' curve to third order
     rather than their chord: a follower and its master, each between its samples, stay
-    rigid). A path with two samples, or one that stands still between two samples, is the
-    polyline.
+    rigid). A path with two samples is the line between them; a repeated sample is dropped.
 
     The law: u(t) accelerates, cruises and decelerates on each segment between the speeds
     `node_speeds` gives at the samples, in `optimal_duration` seconds (the trace model's
@@ -228,6 +227,14 @@ class SampledPath:
         q = np.asarray(joint_path, dtype=float)
         if q.ndim != 2 or len(q) == 0:
             raise ValueError("a sampled path needs at least one sample")
+        moving = np.flatnonzero(np.abs(np.diff(q, axis=0)).max(axis=1, initial=0.0) > 0.0)
+        if len(q) > 1 and len(moving) < len(q) - 1:
+            # a sample repeated (the path stands still there): one of them is enough, and a
+            # segment of no length would make the law jump across it in no time
+            q = q[np.concatenate(([0], moving + 1))]
+            bounds = PathBounds(bounds.v_max[moving], bounds.a_max[moving],
+                                None if bounds.node_max is None
+                                else bounds.node_max[np.concatenate(([0], moving + 1))])
         self.samples: FloatArray = q
         self.steps: FloatArray = np.diff(q, axis=0)
         self.target = tuple(float(v) for v in q[-1])

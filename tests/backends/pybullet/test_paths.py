@@ -35,7 +35,7 @@ from rdsl.backends.pybullet.paths import (
 from rdsl.backends.pybullet.refine import MAX_JOINT_STEP_RAD, refine_follow, refine_path
 from rdsl.ir.poses import Matrix, cvector_to_matrix
 from rdsl.ir.vectors import CVectorValue
-from rdsl.robots.limits import approach_speed, cartesian_speed_limit
+from rdsl.robots.limits import JointLimits, approach_speed, cartesian_speed_limit
 from rdsl.robots.model import RobotModel
 
 PICK = (0.40, 0.20, 0.10, 180.0, 0.0, 90.0)
@@ -387,3 +387,19 @@ def test_refining_a_follow_keeps_the_samples_corresponding(planner: ModelPlanner
         assert p < 2e-4 and angle < math.radians(0.2)
     with pytest.raises(ValueError, match="correspond"):
         refine_follow(kin_l, qm, pm, kin_r, qs[:-1], offset)
+
+
+def test_short_and_standing_paths() -> None:
+    limits = MotionLimits((JointLimits(1.0, 2.0, 20.0),) * 2, smoothing=SMOOTHING_S)
+    still = timed_path([(0.1, 0.2)], None, limits)
+    assert still.duration == 0.0 and still.sample(0.5) == ([0.1, 0.2], [0.0, 0.0])
+    assert timed_path([(0.1, 0.2), (0.1, 0.2)], None, limits).duration == 0.0
+    line = timed_path([(0.0, 0.0), (0.5, -0.2)], None, limits)
+    position, velocity = line.sample(line.duration / 2)  # the line, symmetric in time
+    assert position == pytest.approx([0.25, -0.1]) and velocity[0] == pytest.approx(
+        -2.5 * velocity[1])
+    # a repeated sample changes nothing (the law does not jump across it)
+    repeated = timed_path([(0.0, 0.0), (0.1, 0.1), (0.1, 0.1), (0.3, 0.2)], None, limits)
+    once = timed_path([(0.0, 0.0), (0.1, 0.1), (0.3, 0.2)], None, limits)
+    assert repeated.duration == pytest.approx(once.duration, rel=0.05)
+    assert repeated.sample(repeated.duration) == ([0.3, 0.2], [0.0, 0.0])
