@@ -88,8 +88,8 @@ model planned 17.8 s)."""
 REFINEMENTS = 6
 """How often a `SampledPath` tightens its bounds where its law exceeds the limits before it
 slows the whole law down for the rest."""
-GRID_STEP = 1.0 / 2400.0
-"""Seconds between two tabulated values of a smoothed `SampledPath` (a tenth of a step)."""
+GRID_STEP = 1.0 / 1200.0
+"""Seconds between two tabulated values of a `SampledPath`'s law (a fifth of a step)."""
 VIA_BLEND_POSITION_M = 0.5e-3
 """A moveVia's corner blend passes its via within 0.5 mm ..."""
 VIA_BLEND_ANGLE_RAD = math.radians(0.5)
