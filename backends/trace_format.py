@@ -5,7 +5,7 @@
   "motions": [{ "id", "component", "kind", "line", "col", "joints", "target_joints",
                 "target_pose", "reached_pose", "start", "end", "after",
                 "planned_start", "planned_end", "calls"?, "master"?, "step"?,
-                "via_poses"? }],
+                "via_poses"?, "samples"? }],
   "syncs":   [{ "line", "components", "time", "after"? }],
   "objects"?: [{ "name", "shape": "box|cylinder", "size", "fixed", "initial_pose",
                  "final_pose" }],
@@ -19,7 +19,9 @@ them stay valid): a motion's `calls` are the source lines of the calls it was is
 innermost first (absent: issued at the top level); `failure` is the motion a run-time error
 stopped the run at (absent: the run did not fail at a motion). Part B (docs/language.md B7)
 adds, each only where it applies, so a Part A trace is unchanged: a follow motion's `master`,
-a `together` motion's `step` (from 1), a `moveVia`'s `via_poses`, a one-way sync's `after`,
+a `together` motion's `step` (from 1), a `moveVia`'s `via_poses`, a chain motion's
+measured `samples` (`physics` only: `[t, x, y, z, roll, pitch, yaw]` rows, at least every
+50 ms from its start to its end), a one-way sync's `after`,
 the world's `objects` (absent: the program declares none) and the event fields above.
 `parse_trace` checks every field and reports the first problem with its JSON path.
 """
@@ -61,6 +63,8 @@ class TraceMotion:
     master: int | None = None  # a `follows` derived motion (kind "follow"): its master's id
     step: int | None = None  # a `together` motion: its step, from 1
     via_poses: tuple[tuple[float, ...], ...] | None = None  # `moveVia`: the mapped vias, SI
+    # `physics`: the measured TCP pose of a chain's motion, (t, x, y, z, roll, pitch, yaw) rows
+    samples: tuple[tuple[float, ...], ...] | None = None
 
 
 @attrs.frozen
@@ -156,6 +160,7 @@ def trace_to_json(trace: Trace) -> dict[str, Any]:
                 **({} if m.master is None else {"master": m.master}),
                 **({} if m.step is None else {"step": m.step}),
                 **({} if m.via_poses is None else {"via_poses": [list(p) for p in m.via_poses]}),
+                **({} if m.samples is None else {"samples": [list(p) for p in m.samples]}),
             }
             for m in trace.motions
         ],
@@ -265,7 +270,7 @@ def _ints(data: object, path: str) -> tuple[int, ...]:
 
 
 def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
-    d = _obj(data, path, _MOTION_KEYS, ("calls", "master", "step", "via_poses"))
+    d = _obj(data, path, _MOTION_KEYS, ("calls", "master", "step", "via_poses", "samples"))
     joints = tuple(_str(j, f"{path}.joints[{i}]") for i, j in enumerate(_list(d["joints"],
                                                                               f"{path}.joints")))
     m = TraceMotion(
@@ -286,6 +291,9 @@ def _motion(data: object, path: str, earlier: set[int]) -> TraceMotion:
         via_poses=None if d.get("via_poses") is None else tuple(
             _nums(v, f"{path}.via_poses[{i}]", 6) or ()
             for i, v in enumerate(_list(d["via_poses"], f"{path}.via_poses"))),
+        samples=None if d.get("samples") is None else tuple(
+            _nums(v, f"{path}.samples[{i}]", 7) or ()
+            for i, v in enumerate(_list(d["samples"], f"{path}.samples"))),
     )
     if m.id in earlier:
         raise TraceFormatError(f"{path}.id: motion id {m.id} appears twice")

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rdsl.backends.errors import refuse_part_b
 from rdsl.backends.pybullet.executor import execute
-from rdsl.backends.registry import BuildOptions, BuildUnsupported, RunOptions
+from rdsl.backends.registry import BuildOptions, RunOptions
 from rdsl.backends.result import RunResult
 from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
@@ -26,18 +25,11 @@ class PyBulletBackend:
     def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
         """Run the program in simulation; RunError (with the trace so far) on a run-time
         error or, under "stop" (the default), a collision."""
-        refused = refuse_part_b(program, self.name)
-        if refused is not None:  # Part B is its own issue: refuse it cleanly
-            raise refused
         return execute(program, model, options)
 
     def build(self, program: Program, model: RobotModel, out_dir: Path,
               options: BuildOptions) -> RunResult | None:
         """Simulate and write trace.json, timeline.svg and final.png into `out_dir`."""
-        refused = refuse_part_b(program, self.name, "build")
-        if refused is not None:
-            d = refused.diagnostic
-            raise BuildUnsupported(f"{d.span.file}:{d.span.line}:{d.span.col}: {d.message}")
         from rdsl.backends.pybullet.build import build_pybullet
 
         return build_pybullet(program, model, out_dir, options.run, force=options.force)

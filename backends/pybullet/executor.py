@@ -74,6 +74,7 @@ from rdsl.backends.trace.runner import run_trace
 from rdsl.backends.trace_format import Trace, TraceEvent, TraceFailure, TraceMotion, TraceSync
 from rdsl.ir.poses import matrix_to_si, rpy_to_matrix
 from rdsl.ir.program import Loc, Program
+from rdsl.ir.walk import first_part_b
 from rdsl.robots.model import RobotModel
 
 FrameSink = Callable[[Picture], None]
@@ -377,9 +378,11 @@ class Pictures:
 
     @classmethod
     def framed(cls, sim: Simulation, plan: Trace, start: Mapping[str, float], view: str,
-               size: tuple[int, int]) -> Pictures:
-        """Frame the camera (see the class docstring). Moves the simulated joints: call it
-        before the simulation is reset to its start."""
+               size: tuple[int, int], extra: npt.NDArray[np.float64] | None = None
+               ) -> Pictures:
+        """Frame the camera (see the class docstring); `extra` points (n x 3, m: the
+        objects' centres) are framed too. Moves the simulated joints: call it before the
+        simulation is reset to its start."""
         configurations = _configurations(plan, start, cls.SAMPLES_PER_MOTION,
                                          cls.MAX_CONFIGURATIONS)
         moving = {j for m in plan.motions for j in m.joints}
@@ -388,7 +391,8 @@ class Pictures:
         targets = _targets(plan)
         moved = sim.link_points(configurations, links)
         positions = np.array([t[:3] for t in targets]).reshape(-1, 3)
-        everything = np.concatenate([moved, base_box, positions])
+        everything = np.concatenate([moved, base_box, positions,
+                                     np.zeros((0, 3)) if extra is None else extra])
         size_m = max(float(np.ptp(everything, axis=0).max()), 0.2)
         axis_length = float(np.clip(0.2 * size_m, 0.1, 0.3))
         target_length = float(np.clip(0.05 * size_m, 0.025, 0.06))
@@ -559,6 +563,10 @@ def execute(program: Program, model: RobotModel, options: RunOptions,
     Raises RunError for a run-time error of the plan (an unreachable pose, ...: the motions
     planned before it are simulated and their trace attached) or a collision under "stop".
     """
+    if first_part_b(program) is not None:  # objects, getters, ...: online (online.py)
+        from rdsl.backends.pybullet.online import execute_online
+
+        return execute_online(program, model, options, settings, final_image)
     try:
         start = model.start_configuration(options.start_state)
     except KeyError as err:

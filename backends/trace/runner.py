@@ -22,7 +22,7 @@ is limited to `DEFAULT_FOREVER_LIMIT` seconds.
 from __future__ import annotations
 
 import sys
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import TextIO
 
 import attrs
@@ -94,6 +94,7 @@ def run_trace(
     start_joints: Mapping[str, float] | None = None,
     robot: RobotModel | None = None,
     stdout: TextIO | None = None,
+    recorder: Callable[..., Recorder] = Recorder,
 ) -> RunResult:
     """Run `program` under `planner`'s time model; raise RunError (with the trace so far).
 
@@ -101,11 +102,15 @@ def run_trace(
     not listed start unknown (None in the planner's requests). `robot` gives the kinematics
     and grippers that getters, `follows`, tools and grasping need (B4-B6); without it those
     are run-time errors. `print` writes its lines to `stdout` (default: `sys.stdout`).
+
+    `recorder` makes the run's state (called as `Recorder` is): an executor that answers
+    the requests itself passes a subclass (the PyBullet back end's `online.SimRecorder`
+    answers getters and `locate` from the simulation, README.md "The online protocol").
     """
     limit = max_time
     if limit is None and has_unbounded_loop(program):
         limit = DEFAULT_FOREVER_LIMIT
-    rec = Recorder(program, planner, RobotState(robot, planner), limit, dict(start_joints or {}),
+    rec = recorder(program, planner, RobotState(robot, planner), limit, dict(start_joints or {}),
                    sys.stdout if stdout is None else stdout)
     events = program_events(program)
     loops: dict[Loc, _LoopWatch] = {}

@@ -1,0 +1,672 @@
+"""Part B in the simulator: the program runs online against the simulation (B7).
+
+Design (docs/decisions.md, "PyBullet: Part B"): the reference interpreter and the trace
+model's `Recorder` still plan every motion when it is issued (targets by IK, sampled joint
+paths, A9/B4 placement: `after` lists, `together` steps, a master with its follower), but
+the values the program *reads* come from the simulation. `SimRecorder` is the trace
+recorder with its requests answered by `OnlineExecution`:
+- a motion the recorder places is handed to the simulation at once (`add`) and starts
+  there when the motions of its `after` list have finished in simulation (the members of
+  one `together` step or a master with its follower start at the same step, with the same
+  duration, so they end together);
+- a getter (`getPosition`, `getJoints`, `contact`, `holding`) or `locate` steps the
+  simulation until what it waits for (B6, B5) has finished there, sets the program's clock
+  to that simulated time and reads the simulated state: the measured joints, the body's
+  pose, the contact and grasp outcomes of the simulation; a component's planned joints are
+  then reset to the measured ones, so the next motion (a `moveRelative`, B3) starts there;
+- `print` stamps its line with that clock;
+- the world is the simulation's (world.py): grasps by the B5 rule at the measured TCP and
+  body poses, releases, contacts by measured force. The trace model's own world decisions
+  still steer its planning (the obstacles of a contactMove), and they are not written.
+
+After the program has issued everything, the remaining motions are simulated, then the
+simulation runs on (at most `SETTLE_S`) until every free object is at rest, so that final
+poses are where objects settle.
+
+contactMove: the simulated motion follows the straight path toward its written target
+(planned without obstacles, so past the trace model's contact point) at the approach speed
+(`rdsl.robots.limits.APPROACH_SPEED`, 5 cm/s, scaled by setSpeed: 0.2 mm per 1/240 s step),
+and stops at the first step at which the summed normal force between the links beyond the
+chain's last arm joint (and the objects it holds) and any other body reaches the motion's
+force (its argument, else setMaxForce, else `DEFAULT_CONTACT_FORCE_N`): a `contact` event
+with the measured force, the contact point with the largest force and the object touched;
+else `no-contact` at its end. Bodies it touches at its start do not count (B5).
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import time as wallclock
+from collections.abc import Callable
+from functools import partial
+from pathlib import Path
+from typing import Any, cast
+
+import attrs
+import numpy as np
+
+from rdsl.ast_spec.source import Span, error, warning
+from rdsl.backends.errors import RunError, RunInterrupted
+from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
+from rdsl.backends.planning.motions import PATH_KINDS
+from rdsl.backends.planning.planner import PlannedMotion, PlanningError, PlanRequest
+from rdsl.backends.planning.trajectory import trajectory_for
+from rdsl.backends.pybullet.executor import (
+    ExecutorSettings,
+    FrameSink,
+    Pictures,
+    _Execution,
+    _joints_above,
+    _measured_sync,
+    _progress,
+    _Running,
+    _stopped_at,
+    _write_images,
+)
+from rdsl.backends.pybullet.recording import GifFrames, Picture
+from rdsl.backends.pybullet.simulator import (
+    CollisionChecker,
+    PyBulletError,
+    Simulation,
+)
+from rdsl.backends.pybullet.tracking import HoldTrajectory, PathTrajectory
+from rdsl.backends.pybullet.world import SimWorld
+from rdsl.backends.registry import RunOptions
+from rdsl.backends.result import RunResult
+from rdsl.backends.trace.events import GetterRequest, LocateRequest, MotionEvent, PrintEvent
+from rdsl.backends.trace.printing import clock_prefix
+from rdsl.backends.trace.recorder import Pending, Recorder
+from rdsl.backends.trace.runner import run_trace
+from rdsl.backends.trace_format import Trace, TraceEvent, TraceMotion
+from rdsl.ir import transformation as tf
+from rdsl.ir.poses import Matrix, matrix_to_cvector, matrix_to_si
+from rdsl.ir.program import Program
+from rdsl.ir.vectors import CVectorValue, JVectorValue
+from rdsl.robots.collision_matrix import CONTACT_DEPTH
+from rdsl.robots.model import RobotModel
+
+DEFAULT_CONTACT_FORCE_N = 5.0
+"""A contactMove's force when neither its argument nor setMaxForce gives one (B3)."""
+SAMPLE_INTERVAL_S = 0.05
+"""A chain motion's measured TCP pose is recorded at least this often (trace `samples`)."""
+SETTLE_S = 1.0
+"""After the last motion: at most this long for free objects to come to rest."""
+HELD_TOLERANCE_M = 1e-3
+"""A held object penetrating an object deeper than this is a collision (B5): a held object
+set down onto a surface touches it as the motion ends, within the path tolerance of B3."""
+CONTACT_RAMP_S = 0.05
+"""A contactMove accelerates to its approach speed in this time (and decelerates at its end)."""
+WORLD_KINDS = frozenset({"grasp", "release", "contact", "no-contact", "locate"})
+"""The trace model's events the simulation decides itself (not copied from the plan)."""
+
+
+@attrs.frozen(eq=False)
+class MotionInfo:
+    """What the simulation needs of a placed motion beyond its trace record."""
+
+    pending: Pending
+    group: tuple[int, ...]  # the ids that start together (a together step, master+follower)
+    tool: Matrix | None  # the chain's tool offset when it was issued
+    closes: bool | None  # a gripper motion: closes (True), opens (False)
+    force: float | None  # a contactMove's force threshold, N
+    full: PlannedMotion | None  # a contactMove: its whole straight path, no obstacles
+
+
+@attrs.define
+class _Contact:
+    """A running contactMove's force watch: the links it touches with, the bodies touched
+    at its start (ignored), its threshold."""
+
+    links: list[int]
+    ignored: set[int]
+    force: float
+
+
+class SimRecorder(Recorder):
+    """The trace recorder whose requests the simulation answers (module docstring)."""
+
+    online: OnlineExecution
+    requests: dict[int, PlanRequest]
+
+    def __init__(self, *args: Any, online: OnlineExecution, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        object.__setattr__(self, "online", online)
+        object.__setattr__(self, "requests", {})
+
+    def _pending(self, event: MotionEvent, kind: str, request: PlanRequest,
+                 planned: PlannedMotion, master: int | None = None) -> Pending:
+        pending = super()._pending(event, kind, request, planned, master)
+        self.requests[pending.id] = request
+        return pending
+
+    def place(self, group: list[Pending], step: int | None = None) -> None:
+        before = len(self.motions)
+        super().place(group, step)
+        members = {m.id: m for p in group for m in (p, *p.companions)}
+        placed = self.motions[before:]
+        ids = tuple(m.id for m in placed)
+        for motion in placed:
+            self.online.add(self, motion, members[motion.id], ids)
+
+    def getter(self, request: GetterRequest) -> object:
+        model_value = super().getter(request)
+        return self.online.getter(self, request, model_value)
+
+    def locate(self, request: LocateRequest) -> object:
+        super().locate(request)
+        return self.online.locate(self, request)
+
+    def print(self, event: PrintEvent) -> None:
+        clock = self.online.clock
+        self.stdout.write(clock_prefix(clock) + event.text + "\n")
+        self.events.append(TraceEvent(clock, "print", event.loc.line, text=event.text))
+
+
+@attrs.define
+class OnlineExecution(_Execution):
+    """The simulated run of a Part B program (module docstring); the Part A machinery of
+    `executor._Execution` (scheduling, brakes, settling, robot collisions) plus the world."""
+
+    world: SimWorld | None = None
+    recorder: SimRecorder | None = None
+    info: dict[int, MotionInfo] = attrs.field(factory=dict)
+    clock: float = 0.0
+    contacts: dict[int, _Contact] = attrs.field(factory=dict)
+    contact_result: dict[str, bool] = attrs.field(factory=dict)
+    samples: dict[int, list[tuple[float, ...]]] = attrs.field(factory=dict)
+    object_touching: set[tuple[str, str]] = attrs.field(factory=set)
+    resting: dict[str, set[int]] = attrs.field(factory=dict)  # held object -> bodies at start
+    stopped: RunError | None = None
+    wall_start: float = 0.0
+    progress: Callable[[float], None] = lambda _t: None
+
+    # --- from the recorder ----------------------------------------------------------------
+
+    def add(self, rec: SimRecorder, motion: TraceMotion, pending: Pending,
+            group: tuple[int, ...]) -> None:
+        """A motion the recorder placed: it joins the pending ones."""
+        c = motion.component
+        closes = None
+        if c in rec.robot.grippers:
+            closes = rec.robot.closes(c, pending.event.joints, pending.start_joints,
+                                      pending.planned.target_joints)
+        force = full = None
+        if motion.kind == "contactMove":
+            force = pending.event.force or rec.max_force.get(c, DEFAULT_CONTACT_FORCE_N)
+            request = rec.requests[motion.id]
+            try:
+                full = self.planner.plan(attrs.evolve(request, obstacles=(), held=()))
+            except PlanningError:  # the whole path leaves the workspace: up to the contact
+                full = pending.planned
+        self.info[motion.id] = MotionInfo(pending, group, rec.tool(c), closes, force, full)
+        self.pending.append(motion)
+        self.changed = True
+
+    def getter(self, rec: SimRecorder, request: GetterRequest, model_value: object) -> object:
+        """Wait in simulation for the component's motions, set the clock, read (B6)."""
+        c, kind = request.component, request.kind
+        joints = set(self.program.component_joints.get(c, ()))
+        self.advance(lambda: not any(set(m.joints) & joints for m in self._unfinished()))
+        self.clock = max(self.clock, self.sim.time)
+        positions, _ = self.sim.joint_state()
+        for j in joints:  # later motions start where the simulation is (B3's moveRelative)
+            if j in positions:
+                rec.joints_now[j] = positions[j]
+        try:
+            if kind == "getPosition":
+                pose = tf.apply_pose(request.transformation.inverse(), self.tcp(rec, c))
+                return CVectorValue(cast(Any, tuple(matrix_to_cvector(pose))))
+            if kind == "getJoints":
+                order = self.program.component_joints.get(c, ())
+                return JVectorValue(rec.robot.user_joints(order, dict(positions)))
+        except PlanningError as err:
+            raise rec._error(request.loc, err.code, f"{c}.{kind}(): {err.message}") from None
+        if kind == "contact":
+            return self.contact_result.get(c, False)
+        assert self.world is not None
+        return bool(self.world.held_by(c)) if isinstance(model_value, bool) else model_value
+
+    def locate(self, rec: SimRecorder, request: LocateRequest) -> object:
+        """Wait for every motion in simulation, set the clock, read the body's pose (B5)."""
+        assert self.world is not None
+        self.advance(lambda: not self._unfinished())
+        self.clock = max(self.clock, self.sim.time)
+        self.events.append(TraceEvent(self.clock, "locate", request.loc.line,
+                                      object=request.object))
+        pose = self.world.pose(request.object)
+        values = matrix_to_cvector(tf.apply_pose(request.transformation.inverse(), pose))
+        return CVectorValue(cast(Any, tuple(values)))
+
+    def _unfinished(self) -> list[TraceMotion]:
+        return [*self.pending, *(r.plan for r in self.running.values())]
+
+    def tcp(self, rec: Recorder, chain: str, tool: Matrix | None = None,
+            positions: dict[str, float] | None = None) -> Matrix:
+        """The chain's TCP (4x4) at the measured joints, its tool offset (default: its
+        current one) included."""
+        if positions is None:
+            positions, _ = self.sim.joint_state()
+        kin = self.planner.kinematics(chain)
+        pose: Matrix = kin.fk(kin.joint_vector(positions))
+        tool = rec.tool(chain) if tool is None else tool
+        return pose if tool is None else pose @ tool
+
+    # --- stepping -------------------------------------------------------------------------
+
+    def advance(self, done: Callable[[], bool]) -> None:
+        """Step the simulation until `done()` (checked after each step) or nothing runs."""
+        s, sim = self.settings, self.sim
+        self.start_ready()
+        while not done() and (self.pending or self.running):
+            self.command()
+            assert self.world is not None
+            self.world.apply_gravity()
+            sim.step()
+            self.watch_contacts()
+            self.finish_arrived()
+            self.start_ready()
+            if self.hold_pending:
+                self.hold_pending = False
+                self.hold_idle()
+            if sim.steps % s.collision_every == 0:
+                self.check_collisions()
+            if sim.steps % self.sample_every == 0:
+                self.sample()
+            if self.frame_sink is not None:
+                self.frame()
+            if sim.steps % 24 == 0:
+                self.progress(sim.time)
+            if self.options.gui:
+                ahead = sim.time - (wallclock.perf_counter() - self.wall_start)
+                if ahead > 0:
+                    wallclock.sleep(ahead)
+            if not self.running and self.pending:
+                raise RuntimeError("motions wait for motions that never run: "
+                                   f"{[m.id for m in self.pending]}")
+
+    def settle(self) -> None:
+        """Step on (at most SETTLE_S) until no free object moves."""
+        assert self.world is not None
+        end = self.sim.time + SETTLE_S
+        while self.world.moving() and self.sim.time < end:
+            self.command()
+            self.world.apply_gravity()
+            self.sim.step()
+            if self.frame_sink is not None:
+                self.frame()
+
+    @property
+    def sample_every(self) -> int:
+        return max(1, math.floor(SAMPLE_INTERVAL_S / self.sim.config.time_step + 1e-9))
+
+    # --- motions --------------------------------------------------------------------------
+
+    def start_ready(self) -> None:
+        """Start the pending motions whose `after` motions have finished, a group (a
+        together step, a master with its follower) only all at once."""
+        if not self.changed:
+            return
+        self.changed = False
+        self.hold_pending = True
+        ready = {m.id for m in self.pending if all(a in self.finished for a in m.after)}
+        starting = [m for m in self.pending if m.id in ready
+                    and all(g in ready for g in self.info[m.id].group)]
+        if not starting:
+            return
+        positions, velocities = self.sim.joint_state()
+        for plan in starting:
+            self.pending.remove(plan)
+            start = [positions[j] for j in plan.joints]
+            trajectory = self._trajectory(plan, start, [velocities[j] for j in plan.joints])
+            slots = self.sim.slots(plan.joints)
+            self.sim.release(self.sim.branches(slots))
+            self.running[plan.id] = _Running(plan, trajectory, self.sim.time, slots,
+                                             self.sim.drives_mimics(slots))
+            self._started(plan, positions)
+        self.next_due = min(r.start + r.trajectory.duration for r in self.running.values())
+
+    def _trajectory(self, plan: TraceMotion, start: list[float],
+                    velocity: list[float]) -> Any:
+        info = self.info[plan.id]
+        planned = info.pending.planned
+        if info.full is not None and info.full.joint_path:  # a contactMove: the whole line
+            return PathTrajectory(info.full.joint_path, info.full.duration + CONTACT_RAMP_S,
+                                  start, ramp=CONTACT_RAMP_S)
+        grouped = len(info.group) > 1
+        if planned.joint_path and (plan.kind in PATH_KINDS or grouped):
+            return PathTrajectory(planned.joint_path, plan.planned_end - plan.planned_start,
+                                  start)
+        target = start if plan.target_joints is None else list(plan.target_joints)
+        return trajectory_for(self.planner.limits, plan.joints, start, target, velocity)
+
+    def _started(self, plan: TraceMotion, positions: dict[str, float]) -> None:
+        """What the world does when a motion starts: a gripper opening lets go, a closing
+        one stops pushing what is near; a contactMove starts watching forces; a chain
+        holding objects notes what they rest on; the first sample."""
+        assert self.world is not None and self.recorder is not None
+        info, c, rec = self.info[plan.id], plan.component, self.recorder
+        if info.closes is False:
+            links_of = {g: self.sim.joint_index[self.last_joint(ch)]
+                        for g, ch in rec.robot.grippers.items()}
+            for name, new in self.world.release(c, links_of):
+                self.events.append(TraceEvent(
+                    self.sim.time, "release", plan.line, component=c, object=name,
+                    message=None if new is None else f"now held by {new}"))
+        elif info.closes:
+            links = self.hand_links(rec.robot.grippers[c])
+            for name in self.world.near(links):
+                self.world.ignore(links, name)
+        gripper = rec.robot.gripper_of(c)
+        if gripper is not None:
+            for name in self.world.held_by(gripper):
+                body = self.world.bodies[name].body
+                self.resting[name] = {o for o, _, _ in self.world.touching(body)}
+        if plan.kind == "contactMove":
+            links = self.hand_links(c)
+            held = [] if gripper is None else self.world.held_by(gripper)
+            bodies = {o for link in links for o, _, _ in
+                      self.world.touching(self.sim.body, link)}
+            bodies |= {o for n in held for o, _, _ in
+                       self.world.touching(self.world.bodies[n].body)}
+            self.contacts[plan.id] = _Contact(links, bodies, info.force or
+                                              DEFAULT_CONTACT_FORCE_N)
+        if rec.robot.has_tcp(c):
+            self.samples[plan.id] = [self._sample(plan, positions)]
+
+    def last_joint(self, chain: str) -> str:
+        """The chain's joint nearest its TCP."""
+        group = self.model.groups[chain]
+        assert group.tcp_link is not None
+        return next(j for j in _joints_above(self.model, group.tcp_link) if j in group.joints)
+
+    def hand_links(self, chain: str) -> list[int]:
+        """The simulation's link indices beyond the chain's last arm joint."""
+        return self.sim.links_moved_by([self.last_joint(chain)])
+
+    def _sample(self, plan: TraceMotion, positions: dict[str, float]) -> tuple[float, ...]:
+        assert self.recorder is not None
+        pose = self.tcp(self.recorder, plan.component, self.info[plan.id].tool, positions)
+        return (self.sim.time, *matrix_to_si(pose))
+
+    def sample(self) -> None:
+        if not self.samples:
+            return
+        positions, _ = self.sim.joint_state()
+        for run in self.running.values():
+            found = self.samples.get(run.plan.id)
+            if found is not None:
+                found.append(self._sample(run.plan, positions))
+
+    def finish_arrived(self) -> None:
+        before = set(self.finished)
+        super().finish_arrived()
+        for motion_id in sorted(set(self.finished) - before):
+            self._ended(self.finished[motion_id])
+
+    def _ended(self, plan: TraceMotion) -> None:
+        """What the world does when a motion ends: a closing gripper grasps (B5), a
+        contactMove that touched nothing says so; the last sample."""
+        assert self.world is not None and self.recorder is not None
+        info, c, rec = self.info[plan.id], plan.component, self.recorder
+        positions, _ = self.sim.joint_state()
+        if info.closes:
+            chain = rec.robot.grippers[c]
+            try:
+                tcp = self.tcp(rec, chain, None, positions)
+            except PlanningError:
+                tcp = None
+            name = None if tcp is None else self.world.grasp_target(c, tcp)
+            if name is not None:
+                self.world.ignore(self.hand_links(chain), name)
+                self.world.grasp(c, name, self.sim.joint_index[self.last_joint(chain)])
+                self.events.append(TraceEvent(self.sim.time, "grasp", plan.line,
+                                              component=c, object=name))
+        watch = self.contacts.pop(plan.id, None)
+        if watch is not None and plan.kind == "contactMove" and \
+                self.contact_result.get(c) is not True:
+            self.contact_result[c] = False
+            self.events.append(TraceEvent(self.sim.time, "no-contact", plan.line,
+                                          component=c, message=f"the contactMove of {c} "
+                                          "touched nothing"))
+
+    def watch_contacts(self) -> None:
+        """Stop every running contactMove whose contact force reached its threshold."""
+        if not self.contacts:
+            return
+        assert self.world is not None and self.recorder is not None
+        for motion_id, watch in list(self.contacts.items()):
+            run = self.running.get(motion_id)
+            if run is None:
+                continue
+            c = run.plan.component
+            gripper = self.recorder.robot.gripper_of(c)
+            points = [p for link in watch.links for p in self.world.touching(self.sim.body, link)]
+            for name in [] if gripper is None else self.world.held_by(gripper):
+                points += self.world.touching(self.world.bodies[name].body)
+            points = [p for p in points if p[0] not in watch.ignored]
+            total = sum(f for _, f, _ in points)
+            if total < watch.force or not points:
+                continue
+            body, _, point = max(points, key=lambda p: p[1])
+            name = self.world.by_body.get(body, "?")
+            positions, _ = self.sim.joint_state()
+            run.trajectory = HoldTrajectory([positions[j] for j in run.plan.joints])
+            run.start = self.sim.time
+            self.next_due = self.sim.time
+            del self.contacts[motion_id]
+            self.contact_result[c] = True
+            self.events.append(TraceEvent(
+                self.sim.time, "contact", run.plan.line, component=c, object=name,
+                point=tuple(float(v) for v in point), force=float(total),
+                message=f"the contactMove of {c} touched {name} with {total:.1f} N"))
+
+    # --- collisions -----------------------------------------------------------------------
+
+    def check_collisions(self) -> None:
+        super().check_collisions()
+        assert self.world is not None and self.recorder is not None
+        self.world.restore_clear()
+        now: dict[tuple[str, str], tuple[int | None, str]] = {}
+        in_contact_move = {link for w in self.contacts.values() for link in w.links}
+        for p in _contact_points(self.sim.body, self.sim.client):
+            body, link, distance = int(p[2]), int(p[3]), float(p[8])
+            name = self.world.by_body.get(body)
+            if name is None or distance >= -CONTACT_DEPTH or link in in_contact_move \
+                    or self.world.ignored(link, body):
+                continue
+            now[(self.sim.link_names[link], name)] = (link, name)
+            import os
+            if os.environ.get("PYBW_DEBUG"):
+                print("DEBUG contact", self.sim.time, self.sim.link_names[link], name, p[5], p[6], distance, p[9])
+        watched = {n for w_id, w in self.contacts.items() if w_id in self.running
+                   for n in self._held_by_chain(self.running[w_id].plan.component)}
+        for name, b in self.world.bodies.items():
+            if not b.holders or name in watched:
+                continue
+            for p in _contact_points(b.body, self.sim.client):
+                other = self.world.by_body.get(int(p[2]))
+                if other is None or float(p[8]) >= -HELD_TOLERANCE_M or \
+                        int(p[2]) in self.resting.get(name, set()):
+                    continue
+                now[(f"the held {name}", other)] = (None, other)
+        for pair in sorted(set(now) - self.object_touching):
+            self.object_collision(pair, now[pair][0])
+        self.object_touching = set(now)
+
+    def _held_by_chain(self, chain: str) -> list[str]:
+        assert self.world is not None and self.recorder is not None
+        gripper = self.recorder.robot.gripper_of(chain)
+        return [] if gripper is None else self.world.held_by(gripper)
+
+    def object_collision(self, pair: tuple[str, str], link: int | None) -> None:
+        """A robot link or a held object touching an object (B5): event, warning or error."""
+        what, obstacle = pair
+        side = self.involved(what) if link is not None else None
+        primary = side.running.plan if side is not None and side.running is not None else None
+        if primary is None and self.running:
+            primary = min(self.running.values(), key=lambda r: r.plan.id).plan
+        line, col = (primary.line, primary.col) if primary is not None else (1, 1)
+        who = side.describe() if side is not None else what
+        message = f"collision at t = {self.sim.time:.3f} s between {who} and the object " \
+                  f"{obstacle}"
+        self.events.append(TraceEvent(self.sim.time, "collision", line, (what, obstacle),
+                                      message, object=obstacle))
+        diagnostic = Span.point(self.program.file, line, col)
+        if self.options.on_collision == "stop":
+            self.stopped = RunError(error(diagnostic, "collision", message), None)
+            raise self.stopped
+        self.warnings.append(warning(diagnostic, "collision", message))
+
+    # --- output ---------------------------------------------------------------------------
+
+    def reached_pose(self, plan: TraceMotion, positions: dict[str, float]
+                     ) -> tuple[float, ...] | None:
+        if self.recorder is None or not self.recorder.robot.has_tcp(plan.component):
+            return None
+        try:
+            return matrix_to_si(self.tcp(self.recorder, plan.component,
+                                         self.info[plan.id].tool, positions))
+        except PlanningError:
+            return None
+
+    def measured(self, run: _Running, end: float, positions: dict[str, float]) -> TraceMotion:
+        motion = super().measured(run, end, positions)
+        found = self.samples.get(run.plan.id)
+        if found is None:
+            return motion
+        if found[-1][0] < end - 1e-12:  # the end, measured
+            found.append(self._sample(run.plan, positions))
+        return attrs.evolve(motion, samples=tuple(found))
+
+    def trace(self) -> Trace:
+        """The physics trace so far (running motions cut at the current time)."""
+        rec = self.recorder
+        assert rec is not None and self.world is not None
+        positions, _ = self.sim.joint_state()
+        motions = dict(self.finished)
+        for run in self.running.values():
+            motions[run.plan.id] = self.measured(run, self.sim.time, positions)
+        ordered = tuple(motions[i] for i in sorted(motions))
+        syncs = tuple(_measured_sync(s, ordered) for s in rec.syncs)
+        planned = [e for e in rec.events if e.kind not in WORLD_KINDS]
+        events = sorted([*planned, *self.events], key=lambda e: e.time)
+        return Trace(self.program.robot, "physics", max((m.end for m in ordered), default=0.0),
+                     ordered, syncs, tuple(events), None, self.world.trace_objects())
+
+
+def _contact_points(body: int, client: int) -> list[Any]:
+    from rdsl.backends.pybullet.simulator import pybullet
+
+    return list(pybullet.getContactPoints(bodyA=body, physicsClientId=client))
+
+
+def _dry_plan(program: Program, planner: ModelPlanner, options: RunOptions,
+              start: dict[str, float], model: RobotModel) -> Trace:
+    """The trace model's plan of the program (for framing the pictures), printing nothing."""
+    try:
+        return run_trace(program, planner, options.max_time, start_joints=start, robot=model,
+                         stdout=io.StringIO()).trace
+    except (RunError, RunInterrupted) as err:
+        return err.trace or Trace(program.robot, "model", 0.0)
+
+
+def _object_points(program: Program) -> np.ndarray:
+    """The centres of the program's objects (for framing the pictures)."""
+    return np.array([d.pose[:3] for d in program.objects], dtype=float).reshape(-1, 3)
+
+
+def execute_online(program: Program, model: RobotModel, options: RunOptions,
+                   settings: ExecutorSettings | None = None,
+                   final_image: Path | None = None) -> RunResult:
+    """Run a Part B program online against the simulation (module docstring); write the
+    GIF and the final image as `executor.execute` does."""
+    try:
+        start = model.start_configuration(options.start_state)
+    except KeyError as err:
+        raise RunError(error(Span.point(program.file, 1, 1), "usage", str(err.args[0]))
+                       ) from None
+    settings = settings or ExecutorSettings()
+    planner = model_planner_for(model, options.start_state)
+    frames = GifFrames()
+    finals: list[Picture] = []
+    sink: FrameSink | None = frames.add if options.record is not None else None
+    final: FrameSink | None = finals.append if final_image is not None else None
+    result_trace: Trace | None = None
+    try:
+        with Simulation(model, gui=options.gui, config=settings.simulation) as sim, \
+                CollisionChecker(model) as checker:
+            pictures = None
+            if sink is not None or final is not None:
+                plan = _dry_plan(program, model_planner_for(model, options.start_state),
+                                 options, dict(start), model)
+                pictures = Pictures.framed(sim, plan, planner.start, options.view,
+                                           options.record_size, _object_points(program))
+            sim.reset(planner.start)
+            world = SimWorld(sim, program.objects)
+            run = OnlineExecution(program, model, planner, sim, checker, options, settings,
+                                  Trace(program.robot, "physics", 0.0), [], sink, pictures,
+                                  world=world, wall_start=wallclock.perf_counter())
+            try:
+                result_trace, warnings = _run(program, model, options, planner, start, run)
+            finally:
+                if final is not None and pictures is not None:
+                    final(pictures.take(sim))
+                if result_trace is None and run.recorder is not None:
+                    result_trace = run.trace()
+    except PyBulletError as err:
+        raise RunError(error(Span.point(program.file, 1, 1), "simulator", str(err))) from None
+    finally:
+        _write_images(program.file, result_trace, options.record, frames,
+                      settings.frame_interval, final_image, finals)
+    return RunResult(result_trace, warnings)
+
+
+def _run(program: Program, model: RobotModel, options: RunOptions, planner: ModelPlanner,
+         start: dict[str, float], run: OnlineExecution) -> tuple[Trace, tuple[Any, ...]]:
+    """Drive the interpreter with the simulation answering; (trace, warnings)."""
+    def recorder(*args: Any, **kwargs: Any) -> SimRecorder:
+        made = SimRecorder(*args, online=run, **kwargs)
+        run.recorder = made
+        return made
+
+    with _progress(options.progress, 0.0) as progress:
+        run.progress = progress
+        try:
+            planned = run_trace(program, planner, options.max_time, start_joints=start,
+                                robot=model, recorder=recorder)
+        except RunError as err:
+            if run.stopped is not None:  # a collision under "stop", raised in a getter
+                raise RunError(err.diagnostic, _stopped_at(RunError(err.diagnostic,
+                                                                    run.trace()), run)
+                               ) from None
+            _finish(run)  # a planning error: what was issued before it runs to its end
+            trace = run.trace()
+            failure = err.trace.failure if err.trace is not None else None
+            if failure is not None:
+                ends = {m.id: m.end for m in trace.motions}
+                time = max((ends[a] for a in failure.after if a in ends), default=0.0)
+                trace = attrs.evolve(trace, failure=attrs.evolve(failure, time=time))
+            raise RunError(err.diagnostic, trace) from None
+        except RunInterrupted:
+            raise RunInterrupted(run.trace()) from None
+        try:
+            _finish(run)
+        except RunError as err:
+            raise RunError(err.diagnostic, _stopped_at(RunError(err.diagnostic, run.trace()),
+                                                       run)) from None
+        except KeyboardInterrupt:
+            raise RunInterrupted(run.trace()) from None
+    return run.trace(), (*planned.warnings, *run.warnings)
+
+
+def _finish(run: OnlineExecution) -> None:
+    """Simulate what is left, let the objects settle, check collisions a last time."""
+    run.advance(lambda: False)
+    run.check_collisions()
+    run.settle()
+    if run.frame_sink is not None:
+        run.frame(force=True)
+
+
+__all__ = ["DEFAULT_CONTACT_FORCE_N", "OnlineExecution", "SimRecorder", "execute_online"]

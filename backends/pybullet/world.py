@@ -1,0 +1,259 @@
+"""The program's objects as PyBullet bodies (docs/language.md B5), in the robot's client.
+
+`SimWorld(sim, objects)` creates one body per declared object before the program starts:
+a box (full extents) or a cylinder (radius, height, its axis z) at the declared pose, at
+rest. Fixed objects have mass 0 (PyBullet never moves them); movable ones get
+`DEFAULT_MASS_KG` and every object `DEFAULT_FRICTION` (lateral friction; the robot links
+keep PyBullet's default). The simulation runs without gravity for the position-controlled
+robot (simulator.py); gravity acts on the movable objects alone: `apply_gravity` adds m·g
+to each one before every step.
+
+Grasping (B5, the same decision as the trace model, `rdsl.backends.world.grasp_target` at
+the measured TCP and the bodies' poses): a grasp makes a fixed constraint between the link
+of the gripper's chain that carries the TCP and the object, keeping their relative pose at
+that instant; a release removes it (the object is then attached to its remaining holder,
+as in `trace.scene`, or falls and settles). Links beyond the chain's last arm joint do not
+push the object they close on or hold: their collisions with it are off from the start of
+the closing motion (for the movable objects their boxes, grown by `NEAR_M`, overlap) until
+the fingers are clear of it again after the release (or the close grasped nothing).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+import attrs
+import numpy as np
+
+from rdsl.backends.pybullet.simulator import Simulation, pybullet
+from rdsl.backends.trace_format import TraceObject
+from rdsl.backends.world.objects import WorldObject, grasp_target, object_from_decl
+from rdsl.ir.poses import Matrix, matrix_to_si
+from rdsl.ir.program import ObjectDecl
+
+DEFAULT_MASS_KG = 0.1
+"""The mass of a movable object (a Lego brick is 2-10 g, a parcel flap some 20 g: light
+enough that a gripper's constraint carries it without sagging, heavy enough to settle)."""
+DEFAULT_FRICTION = 0.8
+"""Lateral (Coulomb) friction of every object (card and plastic on wood: 0.3-0.6; a bit
+more so that a released object does not slide off what it is put on)."""
+GRAVITY = 9.81
+NEAR_M = 0.01
+"""Objects whose box is within this of a closing gripper's links are not pushed by them."""
+FIXED_COLOUR = (0.62, 0.60, 0.56, 1.0)
+MOVABLE_COLOUR = (0.90, 0.55, 0.20, 1.0)
+
+
+def _quaternion(rotation: Matrix) -> tuple[float, float, float, float]:
+    """(x, y, z, w) of a rotation matrix (PyBullet's order)."""
+    m = np.asarray(rotation, dtype=float)
+    w = np.sqrt(max(0.0, 1.0 + m[0, 0] + m[1, 1] + m[2, 2])) / 2.0
+    x = np.sqrt(max(0.0, 1.0 + m[0, 0] - m[1, 1] - m[2, 2])) / 2.0
+    y = np.sqrt(max(0.0, 1.0 - m[0, 0] + m[1, 1] - m[2, 2])) / 2.0
+    z = np.sqrt(max(0.0, 1.0 - m[0, 0] - m[1, 1] + m[2, 2])) / 2.0
+    x = float(np.copysign(x, m[2, 1] - m[1, 2]))
+    y = float(np.copysign(y, m[0, 2] - m[2, 0]))
+    z = float(np.copysign(z, m[1, 0] - m[0, 1]))
+    return (x, y, z, float(w))
+
+
+def _matrix(position: Sequence[float], orientation: Sequence[float]) -> Matrix:
+    pose = np.eye(4)
+    pose[:3, :3] = np.array(pybullet.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+    pose[:3, 3] = position
+    return pose
+
+
+@attrs.define
+class Body:
+    """One object in the simulation: its declaration, PyBullet body, initial pose (4x4),
+    the grippers holding it (the attached one first) and its constraint (-1: none)."""
+
+    decl: ObjectDecl
+    body: int
+    initial: Matrix
+    holders: list[str] = attrs.field(factory=list)
+    constraint: int = -1
+
+
+class SimWorld:
+    """The objects of one run in `sim`'s client (module docstring)."""
+
+    def __init__(self, sim: Simulation, objects: Iterable[ObjectDecl]) -> None:
+        self.sim = sim
+        self.client = sim.client
+        self.bodies: dict[str, Body] = {}
+        for decl in objects:
+            self.bodies[decl.name] = self._create(decl)
+        self.by_body = {b.body: name for name, b in self.bodies.items()}
+        self._movable = [b.body for b in self.bodies.values() if not b.decl.fixed]
+        self._weight = [0.0, 0.0, -DEFAULT_MASS_KG * GRAVITY]
+        self.unfiltered: dict[tuple[int, int], None] = {}  # (link, body) pairs filtered off
+
+    def _create(self, decl: ObjectDecl) -> Body:
+        c = self.client
+        obj = object_from_decl(decl)
+        if decl.shape == "cylinder":
+            radius, height = (float(v) for v in decl.size)
+            shape = pybullet.createCollisionShape(pybullet.GEOM_CYLINDER, radius=radius,
+                                                  height=height, physicsClientId=c)
+            visual = pybullet.createVisualShape(pybullet.GEOM_CYLINDER, radius=radius,
+                                                length=height, rgbaColor=self._colour(decl),
+                                                physicsClientId=c)
+        else:
+            half = [0.5 * float(v) for v in decl.size]
+            shape = pybullet.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half,
+                                                  physicsClientId=c)
+            visual = pybullet.createVisualShape(pybullet.GEOM_BOX, halfExtents=half,
+                                                rgbaColor=self._colour(decl),
+                                                physicsClientId=c)
+        mass = 0.0 if decl.fixed else DEFAULT_MASS_KG
+        body = pybullet.createMultiBody(mass, shape, visual, obj.pose[:3, 3].tolist(),
+                                        _quaternion(obj.pose[:3, :3]), physicsClientId=c)
+        pybullet.changeDynamics(body, -1, lateralFriction=DEFAULT_FRICTION,
+                                physicsClientId=c)
+        return Body(decl, int(body), obj.pose.copy())
+
+    @staticmethod
+    def _colour(decl: ObjectDecl) -> tuple[float, float, float, float]:
+        return FIXED_COLOUR if decl.fixed else MOVABLE_COLOUR
+
+    # --- state ---------------------------------------------------------------------------
+
+    def pose(self, name: str) -> Matrix:
+        """The object's pose now (4x4, base frame = PyBullet's world frame)."""
+        position, orientation = pybullet.getBasePositionAndOrientation(
+            self.bodies[name].body, physicsClientId=self.client)
+        return _matrix(position, orientation)
+
+    def world_object(self, name: str) -> WorldObject:
+        return object_from_decl(self.bodies[name].decl).moved_to(self.pose(name))
+
+    def apply_gravity(self) -> None:
+        """m·g on every movable object for the coming step (PyBullet clears it after)."""
+        c = self.client
+        for body in self._movable:  # in the world frame, at the centre of mass
+            centre = pybullet.getBasePositionAndOrientation(body, physicsClientId=c)[0]
+            pybullet.applyExternalForce(body, -1, self._weight, centre, pybullet.WORLD_FRAME,
+                                        physicsClientId=c)
+
+    def trace_objects(self) -> tuple[TraceObject, ...]:
+        return tuple(TraceObject(n, b.decl.shape, tuple(b.decl.size), b.decl.fixed,
+                                 matrix_to_si(b.initial), matrix_to_si(self.pose(n)))
+                     for n, b in self.bodies.items())
+
+    def moving(self, speed: float = 1e-3) -> bool:
+        """Whether a free movable object moves faster than `speed` (m/s or rad/s)."""
+        for b in self.bodies.values():
+            if b.decl.fixed or b.holders:
+                continue
+            linear, angular = pybullet.getBaseVelocity(b.body, physicsClientId=self.client)
+            if max(float(np.linalg.norm(linear)), float(np.linalg.norm(angular))) > speed:
+                return True
+        return False
+
+    # --- grasping ------------------------------------------------------------------------
+
+    def held_by(self, gripper: str) -> list[str]:
+        return [n for n, b in self.bodies.items() if gripper in b.holders]
+
+    def holder_of(self, name: str) -> str | None:
+        holders = self.bodies[name].holders
+        return holders[0] if holders else None
+
+    def grasp_target(self, gripper: str, tcp: Matrix) -> str | None:
+        """The object a closing `gripper` with its TCP at `tcp` grasps (B5), among those it
+        does not hold yet."""
+        candidates = [self.world_object(n) for n, b in self.bodies.items()
+                      if gripper not in b.holders]
+        return grasp_target(candidates, tcp[:3, 3])
+
+    def near(self, links: Sequence[int]) -> list[str]:
+        """The movable objects whose box is within NEAR_M of one of the robot's `links`."""
+        c, found = self.client, []
+        boxes = [pybullet.getAABB(self.sim.body, link, physicsClientId=c) for link in links]
+        for name, b in self.bodies.items():
+            if b.decl.fixed:
+                continue
+            low, high = (np.asarray(v) for v in pybullet.getAABB(b.body, physicsClientId=c))
+            for box_low, box_high in boxes:
+                if np.all(np.asarray(box_low) <= high + NEAR_M) and \
+                        np.all(low - NEAR_M <= np.asarray(box_high)):
+                    found.append(name)
+                    break
+        return found
+
+    def ignore(self, links: Sequence[int], name: str) -> None:
+        """The links stop pushing the object (and touching it)."""
+        body = self.bodies[name].body
+        for link in links:
+            pybullet.setCollisionFilterPair(self.sim.body, body, link, -1, 0,
+                                            physicsClientId=self.client)
+            self.unfiltered[(link, body)] = None
+
+    def restore_clear(self) -> None:
+        """Let links collide again with the objects they were kept from, where they are apart
+        now and the object is not held."""
+        held = {b.body for b in self.bodies.values() if b.holders}
+        for link, body in list(self.unfiltered):
+            if body in held:
+                continue
+            close = pybullet.getClosestPoints(self.sim.body, body, 0.0, linkIndexA=link,
+                                              linkIndexB=-1, physicsClientId=self.client)
+            if not close:
+                pybullet.setCollisionFilterPair(self.sim.body, body, link, -1, 1,
+                                                physicsClientId=self.client)
+                del self.unfiltered[(link, body)]
+
+    def ignored(self, link: int, body: int) -> bool:
+        return (link, body) in self.unfiltered
+
+    def grasp(self, gripper: str, name: str, link: int) -> None:
+        """`gripper` holds the object; the first holder attaches it to `link` (the link of
+        its chain carrying the TCP) with a fixed constraint at their current relative pose."""
+        b = self.bodies[name]
+        b.holders.append(gripper)
+        if len(b.holders) == 1:
+            self._attach(b, link)
+
+    def _attach(self, b: Body, link: int) -> None:
+        c = self.client
+        state = pybullet.getLinkState(self.sim.body, link, computeForwardKinematics=True,
+                                      physicsClientId=c)
+        inertial = _matrix(state[0], state[1])  # constraint frames are in the link's CoM frame
+        relative = np.linalg.inv(inertial) @ self.pose(self.by_body[b.body])
+        b.constraint = int(pybullet.createConstraint(
+            self.sim.body, link, b.body, -1, pybullet.JOINT_FIXED, [0.0, 0.0, 0.0],
+            relative[:3, 3].tolist(), [0.0, 0.0, 0.0], _quaternion(relative[:3, :3]),
+            [0.0, 0.0, 0.0, 1.0], physicsClientId=c))
+
+    def release(self, gripper: str, link_of: dict[str, int]) -> list[tuple[str, str | None]]:
+        """`gripper` lets go of all it holds: (object, the holder it is attached to now or
+        None). `link_of` gives the TCP link of each gripper's chain."""
+        released = []
+        for name in self.held_by(gripper):
+            b = self.bodies[name]
+            was_attached = b.holders[0] == gripper
+            b.holders.remove(gripper)
+            if was_attached:
+                if b.constraint >= 0:
+                    pybullet.removeConstraint(b.constraint, physicsClientId=self.client)
+                    b.constraint = -1
+                if b.holders:
+                    self._attach(b, link_of[b.holders[0]])
+            released.append((name, b.holders[0] if b.holders else None))
+        return released
+
+    # --- contact -------------------------------------------------------------------------
+
+    def touching(self, body: int, link: int | None = None
+                 ) -> list[tuple[int, float, tuple[float, float, float]]]:
+        """The contact points of a body (a robot link when `link` is given) with other
+        bodies than the robot: (other body, normal force N, point on the other body)."""
+        c = self.client
+        if link is None:
+            points = pybullet.getContactPoints(bodyA=body, physicsClientId=c)
+        else:
+            points = pybullet.getContactPoints(bodyA=body, linkIndexA=link, physicsClientId=c)
+        return [(int(p[2]), float(p[9]), tuple(p[6])) for p in points
+                if p[2] != self.sim.body and p[2] != body]
