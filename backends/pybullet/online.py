@@ -39,7 +39,6 @@ import io
 import math
 import time as wallclock
 from collections.abc import Callable
-from functools import partial
 from pathlib import Path
 from typing import Any, cast
 
@@ -51,7 +50,7 @@ from rdsl.backends.errors import RunError, RunInterrupted
 from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
 from rdsl.backends.planning.motions import PATH_KINDS
 from rdsl.backends.planning.planner import PlannedMotion, PlanningError, PlanRequest
-from rdsl.backends.planning.trajectory import trajectory_for
+from rdsl.backends.planning.trajectory import JointTrajectory
 from rdsl.backends.pybullet.executor import (
     ExecutorSettings,
     FrameSink,
@@ -64,13 +63,21 @@ from rdsl.backends.pybullet.executor import (
     _stopped_at,
     _write_images,
 )
+from rdsl.backends.pybullet.paths import (
+    MotionLimits,
+    TimedPath,
+    motion_limits,
+    timed_follow,
+    timed_path,
+    together,
+)
 from rdsl.backends.pybullet.recording import GifFrames, Picture
 from rdsl.backends.pybullet.simulator import (
     CollisionChecker,
     PyBulletError,
     Simulation,
 )
-from rdsl.backends.pybullet.tracking import HoldTrajectory, PathTrajectory
+from rdsl.backends.pybullet.tracking import HoldTrajectory, StartBlend
 from rdsl.backends.pybullet.world import SimWorld
 from rdsl.backends.registry import RunOptions
 from rdsl.backends.result import RunResult
@@ -95,8 +102,6 @@ SETTLE_S = 1.0
 HELD_TOLERANCE_M = 1e-3
 """A held object penetrating an object deeper than this is a collision (B5): a held object
 set down onto a surface touches it as the motion ends, within the path tolerance of B3."""
-CONTACT_RAMP_S = 0.05
-"""A contactMove accelerates to its approach speed in this time (and decelerates at its end)."""
 WORLD_KINDS = frozenset({"grasp", "release", "contact", "no-contact", "locate"})
 """The trace model's events the simulation decides itself (not copied from the plan)."""
 
@@ -111,6 +116,7 @@ class MotionInfo:
     closes: bool | None  # a gripper motion: closes (True), opens (False)
     force: float | None  # a contactMove's force threshold, N
     full: PlannedMotion | None  # a contactMove: its whole straight path, no obstacles
+    speed: float = 1.0  # the component's setSpeed factor when it was issued
 
 
 @attrs.define
@@ -199,7 +205,9 @@ class OnlineExecution(_Execution):
                 full = self.planner.plan(attrs.evolve(request, obstacles=(), held=()))
             except PlanningError:  # the whole path leaves the workspace: up to the contact
                 full = pending.planned
-        self.info[motion.id] = MotionInfo(pending, group, rec.tool(c), closes, force, full)
+        speed = rec.requests[motion.id].speed if motion.id in rec.requests else 1.0
+        self.info[motion.id] = MotionInfo(pending, group, rec.tool(c), closes, force, full,
+                                          speed)
         self.pending.append(motion)
         self.changed = True
 
@@ -277,6 +285,9 @@ class OnlineExecution(_Execution):
                 self.frame()
             if sim.steps % 24 == 0:
                 self.progress(sim.time)
+                import os
+                if os.environ.get("PYBW_DEBUG") and sim.steps % 48 == 0:
+                    print("DEBUG", round(sim.time, 2), {n: np.round(self.world.pose(n)[:3, 3] * 1000).tolist() for n in self.world.bodies if not self.world.bodies[n].decl.fixed}, [r.plan.line for r in self.running.values()], np.round(self.tcp(self.recorder, "right_arm")[:3, 3] * 1000).tolist(), [type(r.trajectory).__name__ for r in self.running.values()])
             if self.options.gui:
                 ahead = sim.time - (wallclock.perf_counter() - self.wall_start)
                 if ahead > 0:
@@ -314,31 +325,68 @@ class OnlineExecution(_Execution):
                     and all(g in ready for g in self.info[m.id].group)]
         if not starting:
             return
-        positions, velocities = self.sim.joint_state()
+        positions, _ = self.sim.joint_state()
+        timed = self._timed(starting)
         for plan in starting:
             self.pending.remove(plan)
             start = [positions[j] for j in plan.joints]
-            trajectory = self._trajectory(plan, start, [velocities[j] for j in plan.joints])
+            trajectory: TimedPath = timed[plan.id]
+            if plan.joints and not isinstance(trajectory, JointTrajectory) and max(
+                    abs(a - b) for a, b in zip(start, trajectory.sample(0.0)[0],
+                                               strict=True)) > 1e-9:
+                trajectory = StartBlend(trajectory, start)
             slots = self.sim.slots(plan.joints)
             self.sim.release(self.sim.branches(slots))
-            self.running[plan.id] = _Running(plan, trajectory, self.sim.time, slots,
-                                             self.sim.drives_mimics(slots))
+            self.running[plan.id] = _Running(plan, cast(Any, trajectory), self.sim.time,
+                                             slots, self.sim.drives_mimics(slots))
             self._started(plan, positions)
         self.next_due = min(r.start + r.trajectory.duration for r in self.running.values())
 
-    def _trajectory(self, plan: TraceMotion, start: list[float],
-                    velocity: list[float]) -> Any:
+    def _limits(self, plan: TraceMotion) -> MotionLimits:
+        return motion_limits(self.model, plan.joints, plan.kind, self.info[plan.id].speed)
+
+    def _timed(self, starting: list[TraceMotion]) -> dict[int, TimedPath]:
+        """The trajectories of motions starting now: a master with its follower along one
+        time law, the members of a group (a together step) slowed to the longest."""
+        positions, velocities = self.sim.joint_state()
+        timed: dict[int, TimedPath] = {}
+        by_id = {m.id: m for m in starting}
+        for plan in starting:
+            if plan.kind != "follow" or plan.master not in by_id:
+                continue
+            master = by_id[plan.master]
+            mp, fp = self.info[master.id].pending.planned, self.info[plan.id].pending.planned
+            if mp.joint_path and fp.joint_path and len(mp.joint_path) == len(fp.joint_path):
+                timed[master.id], timed[plan.id] = timed_follow(
+                    mp.joint_path, mp.tcp_path, self._limits(master),
+                    fp.joint_path, fp.tcp_path, self._limits(plan))
+        for plan in starting:
+            if plan.id not in timed:
+                timed[plan.id] = self._single(plan, positions, velocities)
+        for group in {self.info[m.id].group for m in starting}:
+            members = [g for g in group if g in timed]
+            if len(members) > 1:
+                for g, path in zip(members, together([timed[g] for g in members]),
+                                   strict=True):
+                    timed[g] = path
+        return timed
+
+    def _single(self, plan: TraceMotion, positions: dict[str, float],
+                velocities: dict[str, float]) -> TimedPath:
+        """One motion's trajectory: its timed planned path (a contactMove's whole straight
+        line), a moveVia through its vias, ruckig for a joint motion."""
         info = self.info[plan.id]
-        planned = info.pending.planned
-        if info.full is not None and info.full.joint_path:  # a contactMove: the whole line
-            return PathTrajectory(info.full.joint_path, info.full.duration + CONTACT_RAMP_S,
-                                  start, ramp=CONTACT_RAMP_S)
-        grouped = len(info.group) > 1
-        if planned.joint_path and (plan.kind in PATH_KINDS or grouped):
-            return PathTrajectory(planned.joint_path, plan.planned_end - plan.planned_start,
-                                  start)
+        planned = info.full if info.full is not None else info.pending.planned
+        limits = self._limits(plan)
+        # moveVia too: its planned joint path runs through the vias' IK solutions, and the
+        # time-optimal law along it does not stop there (paths.ViaTrajectory's ruckig
+        # stretches left that path by up to 20 cm in the Stenmark programs: not used yet)
+        if planned.joint_path and plan.kind in PATH_KINDS:
+            return timed_path(planned.joint_path, planned.tcp_path, limits)
+        start = [positions[j] for j in plan.joints]
         target = start if plan.target_joints is None else list(plan.target_joints)
-        return trajectory_for(self.planner.limits, plan.joints, start, target, velocity)
+        return JointTrajectory(list(limits.scaled_joints()), start, target,
+                               [velocities[j] for j in plan.joints])
 
     def _started(self, plan: TraceMotion, positions: dict[str, float]) -> None:
         """What the world does when a motion starts: a gripper opening lets go, a closing
@@ -357,6 +405,7 @@ class OnlineExecution(_Execution):
             links = self.hand_links(rec.robot.grippers[c])
             for name in self.world.near(links):
                 self.world.ignore(links, name)
+                self.world.keep.setdefault(self.world.bodies[name].body, set()).add(c)
         gripper = rec.robot.gripper_of(c)
         if gripper is not None:
             for name in self.world.held_by(gripper):
@@ -371,6 +420,7 @@ class OnlineExecution(_Execution):
                        self.world.touching(self.world.bodies[n].body)}
             self.contacts[plan.id] = _Contact(links, bodies, info.force or
                                               DEFAULT_CONTACT_FORCE_N)
+            self.world.push_fixed(links, True)
         if rec.robot.has_tcp(c):
             self.samples[plan.id] = [self._sample(plan, positions)]
 
@@ -411,6 +461,8 @@ class OnlineExecution(_Execution):
         info, c, rec = self.info[plan.id], plan.component, self.recorder
         positions, _ = self.sim.joint_state()
         if info.closes:
+            for grippers in self.world.keep.values():
+                grippers.discard(c)
             chain = rec.robot.grippers[c]
             try:
                 tcp = self.tcp(rec, chain, None, positions)
@@ -423,8 +475,9 @@ class OnlineExecution(_Execution):
                 self.events.append(TraceEvent(self.sim.time, "grasp", plan.line,
                                               component=c, object=name))
         watch = self.contacts.pop(plan.id, None)
-        if watch is not None and plan.kind == "contactMove" and \
-                self.contact_result.get(c) is not True:
+        if plan.kind == "contactMove":
+            self.world.push_fixed(self.hand_links(c), False)
+        if watch is not None:
             self.contact_result[c] = False
             self.events.append(TraceEvent(self.sim.time, "no-contact", plan.line,
                                           component=c, message=f"the contactMove of {c} "
@@ -455,6 +508,7 @@ class OnlineExecution(_Execution):
             run.start = self.sim.time
             self.next_due = self.sim.time
             del self.contacts[motion_id]
+            self.world.push_fixed(watch.links, False)
             self.contact_result[c] = True
             self.events.append(TraceEvent(
                 self.sim.time, "contact", run.plan.line, component=c, object=name,
@@ -464,35 +518,36 @@ class OnlineExecution(_Execution):
     # --- collisions -----------------------------------------------------------------------
 
     def check_collisions(self) -> None:
+        """Robot links (the executor's checker) and, by B5, a robot link or a held object
+        penetrating an object: a pair that starts touching is a collision, unless it is an
+        intended contact (the links beyond a chain's last arm joint and what it holds during
+        its contactMove; a gripper's links and the object it closes on or holds; a held
+        object and what it rested on when its chain's motion started)."""
         super().check_collisions()
         assert self.world is not None and self.recorder is not None
-        self.world.restore_clear()
-        now: dict[tuple[str, str], tuple[int | None, str]] = {}
+        world = self.world
+        world.restore_clear()
+        touching: set[tuple[str, str]] = set()
+        reported: dict[tuple[str, str], int | None] = {}
         in_contact_move = {link for w in self.contacts.values() for link in w.links}
-        for p in _contact_points(self.sim.body, self.sim.client):
-            body, link, distance = int(p[2]), int(p[3]), float(p[8])
-            name = self.world.by_body.get(body)
-            if name is None or distance >= -CONTACT_DEPTH or link in in_contact_move \
-                    or self.world.ignored(link, body):
+        for link, body, _ in world.overlaps(CONTACT_DEPTH):
+            pair = (self.sim.link_names[link], world.by_body[body])
+            touching.add(pair)
+            if link not in in_contact_move and not world.ignored(link, body):
+                reported[pair] = link
+        pressing = {n for w_id in self.contacts if w_id in self.running
+                    for n in self._held_by_chain(self.running[w_id].plan.component)}
+        for name, b in world.bodies.items():
+            if not b.holders:
                 continue
-            now[(self.sim.link_names[link], name)] = (link, name)
-            import os
-            if os.environ.get("PYBW_DEBUG"):
-                print("DEBUG contact", self.sim.time, self.sim.link_names[link], name, p[5], p[6], distance, p[9])
-        watched = {n for w_id, w in self.contacts.items() if w_id in self.running
-                   for n in self._held_by_chain(self.running[w_id].plan.component)}
-        for name, b in self.world.bodies.items():
-            if not b.holders or name in watched:
-                continue
-            for p in _contact_points(b.body, self.sim.client):
-                other = self.world.by_body.get(int(p[2]))
-                if other is None or float(p[8]) >= -HELD_TOLERANCE_M or \
-                        int(p[2]) in self.resting.get(name, set()):
-                    continue
-                now[(f"the held {name}", other)] = (None, other)
-        for pair in sorted(set(now) - self.object_touching):
-            self.object_collision(pair, now[pair][0])
-        self.object_touching = set(now)
+            for other in world.object_overlaps(name, HELD_TOLERANCE_M):
+                pair = (f"the held {name}", world.by_body[other])
+                touching.add(pair)
+                if name not in pressing and other not in self.resting.get(name, set()):
+                    reported[pair] = None
+        for pair in sorted(set(reported) - self.object_touching):
+            self.object_collision(pair, reported[pair])
+        self.object_touching = touching
 
     def _held_by_chain(self, chain: str) -> list[str]:
         assert self.world is not None and self.recorder is not None
@@ -553,12 +608,6 @@ class OnlineExecution(_Execution):
         events = sorted([*planned, *self.events], key=lambda e: e.time)
         return Trace(self.program.robot, "physics", max((m.end for m in ordered), default=0.0),
                      ordered, syncs, tuple(events), None, self.world.trace_objects())
-
-
-def _contact_points(body: int, client: int) -> list[Any]:
-    from rdsl.backends.pybullet.simulator import pybullet
-
-    return list(pybullet.getContactPoints(bodyA=body, physicsClientId=client))
 
 
 def _dry_plan(program: Program, planner: ModelPlanner, options: RunOptions,

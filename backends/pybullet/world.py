@@ -16,6 +16,13 @@ as in `trace.scene`, or falls and settles). Links beyond the chain's last arm jo
 push the object they close on or hold: their collisions with it are off from the start of
 the closing motion (for the movable objects their boxes, grown by `NEAR_M`, overlap) until
 the fingers are clear of it again after the release (or the close grasped nothing).
+
+Fixed objects (a table) are the scene, not things to push: the robot's links pass through
+them, as its links pass through each other (simulator.py), so a "warn" run goes on along
+its plan while the executor reports every such contact as a collision (found by PyBullet's
+closest points, which ignore the collision filters). Only the links beyond a chain's last
+arm joint are stopped by fixed objects, during that chain's contactMove (`push_fixed`), so
+that its contact force is measured. Movable objects and the robot push each other.
 """
 
 from __future__ import annotations
@@ -89,6 +96,10 @@ class SimWorld:
         self._movable = [b.body for b in self.bodies.values() if not b.decl.fixed]
         self._weight = [0.0, 0.0, -DEFAULT_MASS_KG * GRAVITY]
         self.unfiltered: dict[tuple[int, int], None] = {}  # (link, body) pairs filtered off
+        self.keep: dict[int, set[str]] = {}  # body -> the closing grippers near it
+        self._robot_links = sorted(sim.link_names)
+        self._fixed = [b.body for b in self.bodies.values() if b.decl.fixed]
+        self.push_fixed(self._robot_links, False)  # the robot passes through the fixed scene
 
     def _create(self, decl: ObjectDecl) -> Body:
         c = self.client
@@ -196,7 +207,7 @@ class SimWorld:
         now and the object is not held."""
         held = {b.body for b in self.bodies.values() if b.holders}
         for link, body in list(self.unfiltered):
-            if body in held:
+            if body in held or self.keep.get(body):
                 continue
             close = pybullet.getClosestPoints(self.sim.body, body, 0.0, linkIndexA=link,
                                               linkIndexB=-1, physicsClientId=self.client)
@@ -204,6 +215,43 @@ class SimWorld:
                 pybullet.setCollisionFilterPair(self.sim.body, body, link, -1, 1,
                                                 physicsClientId=self.client)
                 del self.unfiltered[(link, body)]
+
+    def push_fixed(self, links: Sequence[int], on: bool) -> None:
+        """Whether these robot links are stopped by (and push against) the fixed objects:
+        only the links beyond a chain's last arm joint, during its contactMove."""
+        for body in self._fixed:
+            for link in links:
+                pybullet.setCollisionFilterPair(self.sim.body, body, link, -1, int(on),
+                                                physicsClientId=self.client)
+
+    def overlaps(self, depth: float) -> list[tuple[int, int, float]]:
+        """(robot link, object body, distance) of every robot link penetrating an object
+        deeper than `depth` (m), whether their collisions are on or not (broad phase by
+        bounding boxes, then PyBullet's closest points)."""
+        c, robot, found = self.client, self.sim.body, []
+        for body in self.by_body:
+            low, high = pybullet.getAABB(body, physicsClientId=c)
+            near = pybullet.getOverlappingObjects(low, high, physicsClientId=c) or ()
+            for link in sorted({int(li) for b, li in near if b == robot}):
+                for p in pybullet.getClosestPoints(robot, body, 0.0, linkIndexA=link,
+                                                   linkIndexB=-1, physicsClientId=c):
+                    if p[8] < -depth:
+                        found.append((link, body, float(p[8])))
+                        break
+        return found
+
+    def object_overlaps(self, name: str, depth: float) -> list[int]:
+        """The object bodies the object `name` penetrates deeper than `depth` (m)."""
+        c, body = self.client, self.bodies[name].body
+        low, high = pybullet.getAABB(body, physicsClientId=c)
+        near = {int(b) for b, _ in pybullet.getOverlappingObjects(low, high,
+                                                                  physicsClientId=c) or ()}
+        found = []
+        for other in sorted(near & set(self.by_body) - {body}):
+            points = pybullet.getClosestPoints(body, other, 0.0, physicsClientId=c)
+            if any(p[8] < -depth for p in points):
+                found.append(other)
+        return found
 
     def ignored(self, link: int, body: int) -> bool:
         return (link, body) in self.unfiltered
