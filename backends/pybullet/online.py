@@ -184,6 +184,8 @@ class OnlineExecution(_Execution):
     object_touching: set[tuple[str, str]] = attrs.field(factory=set)
     resting: dict[str, set[int]] = attrs.field(factory=dict)  # held object -> bodies at start
     stopped: RunError | None = None
+    closed: list[TraceMotion] = attrs.field(factory=list)  # closes waiting to grasp together
+    started: dict[int, float] = attrs.field(factory=dict)  # motion id -> measured start
     wall_start: float = 0.0
     progress: Callable[[float], None] = lambda _t: None
 
@@ -339,6 +341,7 @@ class OnlineExecution(_Execution):
             self.sim.release(self.sim.branches(slots))
             self.running[plan.id] = _Running(plan, cast(Any, trajectory), self.sim.time,
                                              slots, self.sim.drives_mimics(slots))
+            self.started[plan.id] = self.sim.time
             self._started(plan, positions)
         self.next_due = min(r.start + r.trajectory.duration for r in self.running.values())
 
@@ -461,19 +464,15 @@ class OnlineExecution(_Execution):
         info, c, rec = self.info[plan.id], plan.component, self.recorder
         positions, _ = self.sim.joint_state()
         if info.closes:
-            for grippers in self.world.keep.values():
-                grippers.discard(c)
-            chain = rec.robot.grippers[c]
-            try:
-                tcp = self.tcp(rec, chain, None, positions)
-            except PlanningError:
-                tcp = None
-            name = None if tcp is None else self.world.grasp_target(c, tcp)
-            if name is not None:
-                self.world.ignore(self.hand_links(chain), name)
-                self.world.grasp(c, name, self.sim.joint_index[self.last_joint(chain)])
-                self.events.append(TraceEvent(self.sim.time, "grasp", plan.line,
-                                              component=c, object=name))
+            self.closed.append(plan)
+            # grippers that closed at the same time grasp in program order (B5): the closes
+            # that started at one step are decided together once all of them have ended
+            if not any(self.info[r.plan.id].closes and abs(r.start - self.started[plan.id])
+                       < 1e-9 for r in self.running.values() if r.plan.id != plan.id):
+                batch = sorted(self.closed, key=lambda m: m.id)
+                self.closed = []
+                for closing in batch:
+                    self._grasp(closing, positions)
         watch = self.contacts.pop(plan.id, None)
         if plan.kind == "contactMove":
             self.world.push_fixed(self.hand_links(c), False)
@@ -482,6 +481,25 @@ class OnlineExecution(_Execution):
             self.events.append(TraceEvent(self.sim.time, "no-contact", plan.line,
                                           component=c, message=f"the contactMove of {c} "
                                           "touched nothing"))
+
+    def _grasp(self, plan: TraceMotion, positions: dict[str, float]) -> None:
+        """A closing motion of a gripper ended: it grasps the object its chain's TCP lies in
+        (B5), which its links then keep out of."""
+        assert self.world is not None and self.recorder is not None
+        c, rec = plan.component, self.recorder
+        for grippers in self.world.keep.values():
+            grippers.discard(c)
+        chain = rec.robot.grippers[c]
+        try:
+            tcp = self.tcp(rec, chain, None, positions)
+        except PlanningError:
+            return  # no kinematics: nothing to grasp with
+        name = self.world.grasp_target(c, tcp)
+        if name is not None:
+            self.world.ignore(self.hand_links(chain), name)
+            self.world.grasp(c, name, self.sim.joint_index[self.last_joint(chain)])
+            self.events.append(TraceEvent(self.sim.time, "grasp", plan.line, component=c,
+                                          object=name))
 
     def watch_contacts(self) -> None:
         """Stop every running contactMove whose contact force reached its threshold."""
