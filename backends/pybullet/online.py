@@ -99,9 +99,12 @@ SAMPLE_INTERVAL_S = 0.05
 """A chain motion's measured TCP pose is recorded at least this often (trace `samples`)."""
 SETTLE_S = 1.0
 """After the last motion: at most this long for free objects to come to rest."""
-HELD_TOLERANCE_M = 1e-3
+HELD_TOLERANCE_M = 2e-3
 """A held object penetrating an object deeper than this is a collision (B5): a held object
-set down onto a surface touches it as the motion ends, within the path tolerance of B3."""
+set down onto a surface touches it as the motion ends, and the path's tracking error (B3
+allows 1 mm), the grasp constraint and gravity put it up to about 1 mm into it."""
+RELEASE_M = 1e-3
+"""Two bodies that touched are apart again once this far apart (no flicker of contacts)."""
 WORLD_KINDS = frozenset({"grasp", "release", "contact", "no-contact", "locate"})
 """The trace model's events the simulation decides itself (not copied from the plan)."""
 
@@ -127,6 +130,7 @@ class _Contact:
     links: list[int]
     ignored: set[int]
     force: float
+    first: Matrix | None = None  # the TCP's position at the first touch
 
 
 class SimRecorder(Recorder):
@@ -181,7 +185,7 @@ class OnlineExecution(_Execution):
     contacts: dict[int, _Contact] = attrs.field(factory=dict)
     contact_result: dict[str, bool] = attrs.field(factory=dict)
     samples: dict[int, list[tuple[float, ...]]] = attrs.field(factory=dict)
-    object_touching: set[tuple[str, str]] = attrs.field(factory=set)
+    object_touching: dict[tuple[str, str], tuple[int, int, int]] = attrs.field(factory=dict)
     resting: dict[str, set[int]] = attrs.field(factory=dict)  # held object -> bodies at start
     stopped: RunError | None = None
     closed: list[TraceMotion] = attrs.field(factory=list)  # closes waiting to grasp together
@@ -287,9 +291,6 @@ class OnlineExecution(_Execution):
                 self.frame()
             if sim.steps % 24 == 0:
                 self.progress(sim.time)
-                import os
-                if os.environ.get("PYBW_DEBUG") and sim.steps % 48 == 0:
-                    print("DEBUG", round(sim.time, 2), {n: np.round(self.world.pose(n)[:3, 3] * 1000).tolist() for n in self.world.bodies if not self.world.bodies[n].decl.fixed}, [r.plan.line for r in self.running.values()], np.round(self.tcp(self.recorder, "right_arm")[:3, 3] * 1000).tolist(), [type(r.trajectory).__name__ for r in self.running.values()])
             if self.options.gui:
                 ahead = sim.time - (wallclock.perf_counter() - self.wall_start)
                 if ahead > 0:
@@ -412,8 +413,7 @@ class OnlineExecution(_Execution):
         gripper = rec.robot.gripper_of(c)
         if gripper is not None:
             for name in self.world.held_by(gripper):
-                body = self.world.bodies[name].body
-                self.resting[name] = {o for o, _, _ in self.world.touching(body)}
+                self.resting[name] = self.world.nearby(name, RELEASE_M)
         if plan.kind == "contactMove":
             links = self.hand_links(c)
             held = [] if gripper is None else self.world.held_by(gripper)
@@ -475,7 +475,13 @@ class OnlineExecution(_Execution):
                     self._grasp(closing, positions)
         watch = self.contacts.pop(plan.id, None)
         if plan.kind == "contactMove":
-            self.world.push_fixed(self.hand_links(c), False)
+            links = self.hand_links(c)
+            self.world.push_fixed(links, False)
+            # what the hand touched on purpose stays touching (check_collisions) until apart
+            for link, body, _ in self.world.overlaps(-RELEASE_M):
+                if link in links:
+                    pair = (self.sim.link_names[link], self.world.by_body[body])
+                    self.object_touching.setdefault(pair, (self.sim.body, link, body))
         if watch is not None:
             self.contact_result[c] = False
             self.events.append(TraceEvent(self.sim.time, "no-contact", plan.line,
@@ -516,9 +522,14 @@ class OnlineExecution(_Execution):
             for name in [] if gripper is None else self.world.held_by(gripper):
                 points += self.world.touching(self.world.bodies[name].body)
             points = [p for p in points if p[0] not in watch.ignored]
+            if points and watch.first is None:
+                watch.first = self.tcp(self.recorder, c, self.info[motion_id].tool)[:3, 3]
             total = sum(f for _, f, _ in points)
             if total < watch.force or not points:
                 continue
+            assert watch.first is not None
+            past = float(np.linalg.norm(self.tcp(self.recorder, c, self.info[motion_id].tool)
+                                        [:3, 3] - watch.first))
             body, _, point = max(points, key=lambda p: p[1])
             name = self.world.by_body.get(body, "?")
             positions, _ = self.sim.joint_state()
@@ -531,7 +542,8 @@ class OnlineExecution(_Execution):
             self.events.append(TraceEvent(
                 self.sim.time, "contact", run.plan.line, component=c, object=name,
                 point=tuple(float(v) for v in point), force=float(total),
-                message=f"the contactMove of {c} touched {name} with {total:.1f} N"))
+                message=f"the contactMove of {c} touched {name} with {total:.1f} N, "
+                        f"{past * 1000:.2f} mm past the first touch"))
 
     # --- collisions -----------------------------------------------------------------------
 
@@ -540,17 +552,21 @@ class OnlineExecution(_Execution):
         penetrating an object: a pair that starts touching is a collision, unless it is an
         intended contact (the links beyond a chain's last arm joint and what it holds during
         its contactMove; a gripper's links and the object it closes on or holds; a held
-        object and what it rested on when its chain's motion started)."""
+        object and what it rested on when its chain's motion started). A pair touches from
+        when it penetrates (deeper than CONTACT_DEPTH, a held object HELD_TOLERANCE_M)
+        until it is RELEASE_M apart, so a contact that stays (a hand that pressed a parcel
+        down and holds it there) is reported once, or never if it began as intended."""
         super().check_collisions()
         assert self.world is not None and self.recorder is not None
         world = self.world
         world.restore_clear()
-        touching: set[tuple[str, str]] = set()
+        world.wake_touched()
+        touching: dict[tuple[str, str], tuple[int, int, int]] = {}
         reported: dict[tuple[str, str], int | None] = {}
         in_contact_move = {link for w in self.contacts.values() for link in w.links}
         for link, body, _ in world.overlaps(CONTACT_DEPTH):
             pair = (self.sim.link_names[link], world.by_body[body])
-            touching.add(pair)
+            touching[pair] = (self.sim.body, link, body)
             if link not in in_contact_move and not world.ignored(link, body):
                 reported[pair] = link
         pressing = {n for w_id in self.contacts if w_id in self.running
@@ -560,10 +576,13 @@ class OnlineExecution(_Execution):
                 continue
             for other in world.object_overlaps(name, HELD_TOLERANCE_M):
                 pair = (f"the held {name}", world.by_body[other])
-                touching.add(pair)
+                touching[pair] = (b.body, -1, other)
                 if name not in pressing and other not in self.resting.get(name, set()):
                     reported[pair] = None
-        for pair in sorted(set(reported) - self.object_touching):
+        for pair, (body_a, link, body_b) in self.object_touching.items():
+            if pair not in touching and world.within(body_a, link, body_b, RELEASE_M):
+                touching[pair] = (body_a, link, body_b)
+        for pair in sorted(set(reported) - set(self.object_touching)):
             self.object_collision(pair, reported[pair])
         self.object_touching = touching
 

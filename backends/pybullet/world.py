@@ -8,6 +8,12 @@ keep PyBullet's default). The simulation runs without gravity for the position-c
 robot (simulator.py); gravity acts on the movable objects alone: `apply_gravity` adds m·g
 to each one before every step.
 
+Objects start at rest exactly where declared (B5) and stay there, held by a constraint
+("asleep"), until the robot, an object it holds or an object moving faster than
+`WAKE_SPEED` touches them, or a gripper grasps them: a card standing on its edge (the
+Stenmark parcels' flaps) would otherwise topple under gravity before anything touched it,
+and a stack would settle by a millimetre or so. Gravity acts only on awake objects.
+
 Grasping (B5, the same decision as the trace model, `rdsl.backends.world.grasp_target` at
 the measured TCP and the bodies' poses): a grasp makes a fixed constraint between the link
 of the gripper's chain that carries the TCP and the object, keeping their relative pose at
@@ -45,8 +51,10 @@ DEFAULT_FRICTION = 0.8
 """Lateral (Coulomb) friction of every object (card and plastic on wood: 0.3-0.6; a bit
 more so that a released object does not slide off what it is put on)."""
 GRAVITY = 9.81
+WAKE_SPEED = 0.01
+"""m/s: a free object moving faster than this wakes a sleeping object it touches."""
 NEAR_M = 0.01
-"""Objects whose box is within this of a closing gripper's links are not pushed by them."""
+"""Objects whose box is within this of a closing hand's box are not pushed by its links."""
 FIXED_COLOUR = (0.62, 0.60, 0.56, 1.0)
 MOVABLE_COLOUR = (0.90, 0.55, 0.20, 1.0)
 
@@ -81,6 +89,7 @@ class Body:
     initial: Matrix
     holders: list[str] = attrs.field(factory=list)
     constraint: int = -1
+    asleep: int = -1  # the constraint holding a movable object where declared (-1: awake)
 
 
 class SimWorld:
@@ -93,7 +102,7 @@ class SimWorld:
         for decl in objects:
             self.bodies[decl.name] = self._create(decl)
         self.by_body = {b.body: name for name, b in self.bodies.items()}
-        self._movable = [b.body for b in self.bodies.values() if not b.decl.fixed]
+        self._movable = [(n, b.body) for n, b in self.bodies.items() if not b.decl.fixed]
         self._weight = [0.0, 0.0, -DEFAULT_MASS_KG * GRAVITY]
         self.unfiltered: dict[tuple[int, int], None] = {}  # (link, body) pairs filtered off
         self.keep: dict[int, set[str]] = {}  # body -> the closing grippers near it
@@ -123,7 +132,39 @@ class SimWorld:
                                         _quaternion(obj.pose[:3, :3]), physicsClientId=c)
         pybullet.changeDynamics(body, -1, lateralFriction=DEFAULT_FRICTION,
                                 physicsClientId=c)
-        return Body(decl, int(body), obj.pose.copy())
+        found = Body(decl, int(body), obj.pose.copy())
+        if not decl.fixed:  # at rest where declared until something touches it
+            found.asleep = int(pybullet.createConstraint(
+                body, -1, -1, -1, pybullet.JOINT_FIXED, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0],
+                obj.pose[:3, 3].tolist(), [0.0, 0.0, 0.0, 1.0],
+                _quaternion(obj.pose[:3, :3]), physicsClientId=c))
+        return found
+
+    def wake(self, name: str) -> None:
+        """The object is free to move (and falls) from now on."""
+        b = self.bodies[name]
+        if b.asleep >= 0:
+            pybullet.removeConstraint(b.asleep, physicsClientId=self.client)
+            b.asleep = -1
+
+    def wake_touched(self) -> list[str]:
+        """Wake every sleeping object the robot, a held object or a moving object touches;
+        the names woken."""
+        c, woken = self.client, []
+        movers = {self.sim.body} | {b.body for b in self.bodies.values() if b.holders}
+        for b in self.bodies.values():
+            if b.asleep < 0 and not b.holders:
+                linear, _ = pybullet.getBaseVelocity(b.body, physicsClientId=c)
+                if float(np.linalg.norm(linear)) > WAKE_SPEED:
+                    movers.add(b.body)
+        for name, b in self.bodies.items():
+            if b.asleep < 0:
+                continue
+            points = pybullet.getContactPoints(bodyA=b.body, physicsClientId=c)
+            if any(int(p[2]) in movers for p in points):
+                self.wake(name)
+                woken.append(name)
+        return woken
 
     @staticmethod
     def _colour(decl: ObjectDecl) -> tuple[float, float, float, float]:
@@ -143,7 +184,9 @@ class SimWorld:
     def apply_gravity(self) -> None:
         """m·g on every movable object for the coming step (PyBullet clears it after)."""
         c = self.client
-        for body in self._movable:  # in the world frame, at the centre of mass
+        for name, body in self._movable:  # in the world frame, at the centre of mass
+            if self.bodies[name].asleep >= 0:
+                continue
             centre = pybullet.getBasePositionAndOrientation(body, physicsClientId=c)[0]
             pybullet.applyExternalForce(body, -1, self._weight, centre, pybullet.WORLD_FRAME,
                                         physicsClientId=c)
@@ -180,18 +223,20 @@ class SimWorld:
         return grasp_target(candidates, tcp[:3, 3])
 
     def near(self, links: Sequence[int]) -> list[str]:
-        """The movable objects whose box is within NEAR_M of one of the robot's `links`."""
+        """The movable objects whose box is within NEAR_M of the box around all of the
+        robot's `links` (a hand: what lies between its fingers is near it)."""
         c, found = self.client, []
-        boxes = [pybullet.getAABB(self.sim.body, link, physicsClientId=c) for link in links]
+        corners = np.array([pybullet.getAABB(self.sim.body, link, physicsClientId=c)
+                            for link in links], dtype=float).reshape(-1, 3)
+        if not len(corners):
+            return found
+        hand_low, hand_high = corners.min(axis=0) - NEAR_M, corners.max(axis=0) + NEAR_M
         for name, b in self.bodies.items():
             if b.decl.fixed:
                 continue
             low, high = (np.asarray(v) for v in pybullet.getAABB(b.body, physicsClientId=c))
-            for box_low, box_high in boxes:
-                if np.all(np.asarray(box_low) <= high + NEAR_M) and \
-                        np.all(low - NEAR_M <= np.asarray(box_high)):
-                    found.append(name)
-                    break
+            if np.all(hand_low <= high) and np.all(low <= hand_high):
+                found.append(name)
         return found
 
     def ignore(self, links: Sequence[int], name: str) -> None:
@@ -226,19 +271,37 @@ class SimWorld:
 
     def overlaps(self, depth: float) -> list[tuple[int, int, float]]:
         """(robot link, object body, distance) of every robot link penetrating an object
-        deeper than `depth` (m), whether their collisions are on or not (broad phase by
-        bounding boxes, then PyBullet's closest points)."""
+        deeper than `depth` (m; a negative depth: nearer than -depth), whether their
+        collisions are on or not (broad phase by bounding boxes, then PyBullet's closest
+        points)."""
         c, robot, found = self.client, self.sim.body, []
         for body in self.by_body:
             low, high = pybullet.getAABB(body, physicsClientId=c)
             near = pybullet.getOverlappingObjects(low, high, physicsClientId=c) or ()
             for link in sorted({int(li) for b, li in near if b == robot}):
-                for p in pybullet.getClosestPoints(robot, body, 0.0, linkIndexA=link,
-                                                   linkIndexB=-1, physicsClientId=c):
+                for p in pybullet.getClosestPoints(robot, body, max(0.0, -depth),
+                                                   linkIndexA=link, linkIndexB=-1,
+                                                   physicsClientId=c):
                     if p[8] < -depth:
                         found.append((link, body, float(p[8])))
                         break
         return found
+
+    def within(self, body_a: int, link: int, body_b: int, distance: float) -> bool:
+        """Whether body A (its link `link`; -1: the base) is within `distance` (m) of B."""
+        return bool(pybullet.getClosestPoints(body_a, body_b, distance, linkIndexA=link,
+                                              linkIndexB=-1, physicsClientId=self.client))
+
+    def nearby(self, name: str, distance: float) -> set[int]:
+        """The object bodies within `distance` (m) of the object `name`."""
+        c, body = self.client, self.bodies[name].body
+        low, high = pybullet.getAABB(body, physicsClientId=c)
+        low = [v - distance for v in low]
+        high = [v + distance for v in high]
+        near = {int(b) for b, _ in pybullet.getOverlappingObjects(low, high,
+                                                                  physicsClientId=c) or ()}
+        return {other for other in near & set(self.by_body) - {body}
+                if pybullet.getClosestPoints(body, other, distance, physicsClientId=c)}
 
     def object_overlaps(self, name: str, depth: float) -> list[int]:
         """The object bodies the object `name` penetrates deeper than `depth` (m)."""
@@ -260,6 +323,7 @@ class SimWorld:
         """`gripper` holds the object; the first holder attaches it to `link` (the link of
         its chain carrying the TCP) with a fixed constraint at their current relative pose."""
         b = self.bodies[name]
+        self.wake(name)
         b.holders.append(gripper)
         if len(b.holders) == 1:
             self._attach(b, link)
