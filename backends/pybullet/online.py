@@ -188,6 +188,7 @@ class OnlineExecution(_Execution):
     object_touching: dict[tuple[str, str], tuple[int, int, int]] = attrs.field(factory=dict)
     resting: dict[str, set[int]] = attrs.field(factory=dict)  # held object -> bodies at start
     stopped: RunError | None = None
+    unsettled: set[int] = attrs.field(factory=set)  # motions reported not settled
     closed: list[TraceMotion] = attrs.field(factory=list)  # closes waiting to grasp together
     started: dict[int, float] = attrs.field(factory=dict)  # motion id -> measured start
     wall_start: float = 0.0
@@ -452,10 +453,42 @@ class OnlineExecution(_Execution):
                 found.append(self._sample(run.plan, positions))
 
     def finish_arrived(self) -> None:
-        before = set(self.finished)
-        super().finish_arrived()
-        for motion_id in sorted(set(self.finished) - before):
+        """Finish the running motions whose trajectory ended and whose joints settled (as
+        `_Execution.finish_arrived`), the members of a group (a together step, a master with
+        its follower) at the same step, once all of them have."""
+        now, s = self.sim.time, self.settings
+        if now < self.next_due - 1e-12:
+            return
+        due = [r for r in self.running.values() if now - r.start >= r.trajectory.duration]
+        if not due:
+            return
+        positions, velocities = self.sim.joint_state()
+        arrived: dict[int, _Running] = {}
+        for run in due:
+            settled = all(
+                abs(positions[j] - q) <= s.settle_position and abs(velocities[j])
+                <= s.settle_velocity for j, q in zip(run.plan.joints, run.trajectory.target,
+                                                     strict=True))
+            late = now - run.start > run.trajectory.duration + s.settle_timeout
+            if late and not settled and run.plan.id not in self.unsettled:
+                self.unsettled.add(run.plan.id)
+                self.events.append(TraceEvent(
+                    now, "not-settled", run.plan.line,
+                    message=f"{run.plan.component} did not settle at its target within "
+                            f"{s.settle_timeout:g} s"))
+            if settled or late:
+                arrived[run.plan.id] = run
+        for motion_id in sorted(arrived):
+            group = [g for g in self.info[motion_id].group if g in self.running]
+            if any(g not in arrived for g in group):
+                continue  # the rest of its group is still on its way
+            run = arrived[motion_id]
+            self.finished[motion_id] = self.measured(run, now, positions)
+            del self.running[motion_id]
+            self.changed = True
             self._ended(self.finished[motion_id])
+        self.next_due = min((r.start + r.trajectory.duration for r in self.running.values()),
+                            default=now)
 
     def _ended(self, plan: TraceMotion) -> None:
         """What the world does when a motion ends: a closing gripper grasps (B5), a

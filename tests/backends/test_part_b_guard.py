@@ -1,4 +1,4 @@
-"""The PyBullet and C++ back ends refuse Part B cleanly (until their own issues build it):
+"""The C++ back end refuses Part B cleanly (until its own issue builds it; PyBullet runs it):
 `first_part_b` finds the first Part B construct; `run` reports it as a diagnostic, `build` as
 the CLI's unsupported-build error."""
 
@@ -71,7 +71,7 @@ PART_B = R.program(move("left_arm", ARM, 1),
                    R.move("left_arm", cv(0.3, 0, 0.3, 0, 0, 0), 12, kind="moveLinear"))
 
 
-@pytest.mark.parametrize("backend", ["pybullet", "cpp"])
+@pytest.mark.parametrize("backend", ["cpp"])
 def test_run_refuses_part_b_with_a_diagnostic(backend: str, yumi: RobotModel) -> None:
     with pytest.raises(RunError) as info:
         get_backend(backend).run(PART_B, yumi, RunOptions())
@@ -81,7 +81,7 @@ def test_run_refuses_part_b_with_a_diagnostic(backend: str, yumi: RobotModel) ->
                          "line 12")
 
 
-@pytest.mark.parametrize("backend", ["pybullet", "cpp"])
+@pytest.mark.parametrize("backend", ["cpp"])
 def test_build_refuses_part_b_as_unsupported(backend: str, yumi: RobotModel,
                                              tmp_path: Path) -> None:
     with pytest.raises(BuildUnsupported) as info:

@@ -1,0 +1,217 @@
+"""Part B in PyBullet (docs/language.md B3-B7), on short programs run through the front end:
+objects as bodies with gravity, grasp and release by the B5 rule, contact by measured force,
+the simulated state read back by getters and `locate`, collisions with objects, `together`,
+the measured `samples` of the trace, and the objects in the pictures (real PyBullet, DIRECT).
+
+The programs start in the YuMi's `ready` state: from `home` the first joint-space move of an
+arm sweeps its fingers through a table at z = 0 (a collision, B5)."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from rdsl.backends.registry import BuildOptions, RunOptions, get_backend
+from rdsl.backends.trace_format import Trace, TraceEvent, dumps, loads
+from rdsl.running import RunOutcome, compile_program, run_file
+from rdsl.robots.model import RobotModel
+
+READY = RunOptions(start_state="ready")
+TABLE = "Object table = fixedBox([0.40, 0, -0.02, 0, 0, 0], 0.60, 0.90, 0.04)\n"
+
+PICK = """left_arm is Arm
+""" + TABLE + """Object cube = box([0.40, 0.15, 0.015, 0, 0, 0], 0.03, 0.03, 0.03)
+
+left_gripper.open()
+left_arm.moveTo([0.40, 0.15, 0.10, 180, 0, 0])
+left_arm.moveLinear([0.40, 0.15, 0.015, 180, 0, 0])
+sync [left_arm left_gripper]
+left_gripper.close()
+sync [left_arm left_gripper]
+print("holding: ", left_gripper.holding())
+left_arm.moveLinear([0.40, 0.15, 0.10, 180, 0, 0])
+left_arm.moveLinear([0.40, 0.25, 0.045, 180, 0, 0])
+sync [left_arm left_gripper]
+left_gripper.open()
+sync [left_arm left_gripper]
+print("holding: ", left_gripper.holding())
+left_arm.moveLinear([0.40, 0.25, 0.12, 180, 0, 0])
+print("cube at ", locate(cube))
+"""
+
+PRESS = """left_arm is Arm
+""" + TABLE + """Object block = fixedBox([0.40, 0.15, 0.03, 0, 0, 0], 0.06, 0.06, 0.06)
+
+left_gripper.close()
+left_arm.moveTo([0.40, 0.15, 0.12, 180, 0, 0])
+left_arm.contactMove([0.40, 0.15, 0.02, 180, 0, 0], 5)
+print("pressed: ", left_arm.contact())
+left_arm.moveLinear([0.40, 0.15, 0.15, 180, 0, 0])
+left_arm.contactMove([0.40, 0.15, 0.20, 180, 0, 0])
+print("above: ", left_arm.contact())
+"""
+
+WALL = """left_arm is Arm
+Object wall = fixedBox([0.40, 0.20, 0.15, 0, 0, 0], 0.20, 0.01, 0.20)
+
+left_arm.moveTo([0.40, 0.30, 0.15, 180, 0, 0])
+left_arm.moveLinear([0.40, 0.10, 0.15, 180, 0, 0])
+"""
+
+TOGETHER = """left_arm is Arm
+right_arm is Arm
+
+left_arm.moveTo([0.40, 0.20, 0.15, 180, 0, 0])
+right_arm.moveTo([0.40, -0.20, 0.15, 180, 0, 0])
+together [left_arm right_arm]
+    left_arm.moveLinear([0.40, 0.20, 0.30, 180, 0, 0])
+    right_arm.moveLinear([0.40, -0.20, 0.18, 180, 0, 0])
+"""
+
+
+def write(folder: Path, name: str, text: str) -> Path:
+    path = folder / f"{name}.rdsl"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def folder(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("partb")
+
+
+def run(folder: Path, yumi: RobotModel, name: str, text: str, backend: str = "pybullet",
+        options: RunOptions = READY) -> RunOutcome:
+    outcome = run_file(write(folder, name, text), yumi, backend, options)
+    assert outcome.trace is not None
+    return outcome
+
+
+def events(trace: Trace, *kinds: str) -> list[TraceEvent]:
+    return [e for e in trace.events if e.kind in kinds]
+
+
+@pytest.fixture(scope="module")
+def pick(folder: Path, yumi: RobotModel) -> tuple[Trace, Trace]:
+    """The pick-and-drop program in the trace model and in the simulator."""
+    model = run(folder, yumi, "pick", PICK, "trace", RunOptions(time_model="model",
+                                                                  start_state="ready"))
+    simulated = run(folder, yumi, "pick", PICK)
+    assert not model.failed and not simulated.failed, simulated.diagnostics
+    assert model.trace is not None and simulated.trace is not None
+    return model.trace, simulated.trace
+
+
+def test_grasp_and_release_happen_when_the_gripper_motions_end_and_start(
+        pick: tuple[Trace, Trace]) -> None:
+    _, trace = pick
+    grasp, release = events(trace, "grasp"), events(trace, "release")
+    assert [(e.component, e.object) for e in grasp + release] == [
+        ("left_gripper", "cube"), ("left_gripper", "cube")]
+    grippers = [m for m in trace.motions if m.component == "left_gripper"]
+    closing, opening = grippers[1], grippers[2]
+    assert grasp[0].time == pytest.approx(closing.end, abs=1e-9)
+    assert release[0].time == pytest.approx(opening.start, abs=1e-9)
+    texts = [e.text for e in events(trace, "print")]
+    assert texts[:2] == ["holding: true", "holding: false"]
+
+
+def test_a_released_cube_falls_and_locate_reads_where_it_lies(
+        pick: tuple[Trace, Trace]) -> None:
+    model, trace = pick
+    # let go 3 cm above the table: the trace model (no gravity) keeps it there, the
+    # simulation drops it onto the table (centre 1.5 cm up)
+    assert model.objects[1].final_pose[2] == pytest.approx(0.045, abs=1e-3)
+    cube = trace.objects[1]
+    assert cube.name == "cube" and not cube.fixed
+    assert cube.final_pose[2] == pytest.approx(0.015, abs=2e-3)
+    assert np.hypot(cube.final_pose[0] - 0.40, cube.final_pose[1] - 0.25) < 0.01
+    printed = events(trace, "print")[-1].text
+    assert printed is not None
+    located = re.search(r"\[(.*)\]", printed)
+    assert located is not None
+    z = float(located.group(1).split(", ")[2])
+    assert z == pytest.approx(0.015, abs=2e-3)
+    # the clock of the print is when locate's wait ended in simulation
+    assert events(trace, "print")[-1].time == pytest.approx(trace.motions[-1].end, abs=1e-9)
+
+
+def test_every_chain_motion_carries_its_measured_tcp_samples(
+        pick: tuple[Trace, Trace], yumi: RobotModel) -> None:
+    _, trace = pick
+    for m in trace.motions:
+        if m.component != "left_arm":
+            assert m.samples is None
+            continue
+        assert m.samples is not None and len(m.samples) >= 2
+        times = [s[0] for s in m.samples]
+        assert times[0] == pytest.approx(m.start) and times[-1] == pytest.approx(m.end)
+        assert max(np.diff(times)) <= 0.05 + 1e-9
+        assert m.reached_pose is not None
+        assert np.allclose(m.samples[-1][1:4], m.reached_pose[:3], atol=1e-9)
+    line = next(m for m in trace.motions if m.kind == "moveLinear")
+    assert line.samples is not None
+    # the straight path down: x and y stay, measured
+    xy = np.array([s[1:3] for s in line.samples])
+    assert np.abs(xy - [0.40, 0.15]).max() < 1e-3
+    assert loads(dumps(trace)) == trace  # samples survive the JSON
+
+
+def test_contact_move_stops_on_the_measured_force(folder: Path, yumi: RobotModel) -> None:
+    outcome = run(folder, yumi, "press", PRESS)
+    assert not outcome.failed, outcome.diagnostics
+    trace = outcome.trace
+    assert trace is not None
+    (contact,) = events(trace, "contact")
+    (missed,) = events(trace, "no-contact")
+    assert (contact.component, contact.object) == ("left_arm", "block")
+    assert contact.force is not None and contact.force >= 5.0
+    assert contact.point is not None and contact.point[2] == pytest.approx(0.06, abs=2e-3)
+    assert contact.message is not None
+    past = re.search(r"([\d.]+) mm past the first touch", contact.message)
+    assert past is not None and float(past.group(1)) < 2.0
+    press = next(m for m in trace.motions if m.kind == "contactMove")
+    assert press.end - contact.time < 0.1  # it stopped there, not at its target
+    assert missed.component == "left_arm"
+    assert [e.text for e in events(trace, "print")] == ["pressed: true", "above: false"]
+
+
+def test_an_arm_through_a_fixed_object_is_a_collision(folder: Path, yumi: RobotModel) -> None:
+    stopped = run(folder, yumi, "wall", WALL)
+    assert stopped.failed
+    error = stopped.diagnostics[-1]
+    assert error.code == "collision" and error.span.line == 5
+    assert "the object wall" in error.message
+    warned = run(folder, yumi, "wall", WALL, options=RunOptions(start_state="ready",
+                                                                on_collision="warn"))
+    assert not warned.failed
+    assert warned.trace is not None and len(warned.trace.motions) == 2
+    assert any(e.kind == "collision" and e.object == "wall" for e in warned.trace.events)
+    assert any(d.code == "collision" for d in warned.diagnostics)
+
+
+def test_together_motions_start_and_end_within_one_step(folder: Path,
+                                                         yumi: RobotModel) -> None:
+    outcome = run(folder, yumi, "together", TOGETHER)
+    assert not outcome.failed, outcome.diagnostics
+    assert outcome.trace is not None
+    left, right = (m for m in outcome.trace.motions if m.step == 1)
+    assert left.start == right.start
+    assert abs(left.end - right.end) <= 1 / 240 + 1e-9
+    assert left.end - left.start > 0.2  # the longer path sets the pace
+
+
+def test_the_final_picture_shows_the_objects(folder: Path, yumi: RobotModel,
+                                             tmp_path: Path) -> None:
+    _, program = compile_program(write(folder, "pick", PICK), yumi)
+    assert program is not None
+    get_backend("pybullet").build(program, yumi, tmp_path / "out",
+                                  BuildOptions(run=READY))
+    image = np.asarray(Image.open(tmp_path / "out" / "final.png").convert("RGB"), dtype=int)
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    orange = (r > 120) & (r - b > 80) & (g > 0.4 * r) & (g < 0.8 * r)  # the movable cube
+    assert orange.sum() > 20
