@@ -50,8 +50,9 @@ from rdsl.ast_spec.source import Diagnostic, Span, error, warning
 from rdsl.backends.errors import RunError, RunInterrupted
 from rdsl.backends.planning.model_planner import ModelPlanner, model_planner_for
 from rdsl.backends.planning.planner import PlanningError
-from rdsl.backends.planning.trajectory import JointTrajectory, trajectory_for
+from rdsl.backends.planning.trajectory import trajectory_for
 from rdsl.backends.pybullet.camera import Camera, frame_camera
+from rdsl.backends.pybullet.paths import TimedPath
 from rdsl.backends.pybullet.recording import (
     GRID_SPACING,
     GifFrames,
@@ -97,7 +98,7 @@ class _Running:
     """A motion being simulated: its plan, its trajectory and its measured start."""
 
     plan: TraceMotion
-    trajectory: JointTrajectory
+    trajectory: TimedPath  # a JointTrajectory for a Part A motion
     start: float
     slots: npt.NDArray[np.intp]  # the motion's joints in the simulation's command vectors
     mimicked: bool  # some of its joints have mimic joints (a gripper)

@@ -341,8 +341,8 @@ class OnlineExecution(_Execution):
                 trajectory = StartBlend(trajectory, start)
             slots = self.sim.slots(plan.joints)
             self.sim.release(self.sim.branches(slots))
-            self.running[plan.id] = _Running(plan, cast(Any, trajectory), self.sim.time,
-                                             slots, self.sim.drives_mimics(slots))
+            self.running[plan.id] = _Running(plan, trajectory, self.sim.time, slots,
+                                             self.sim.drives_mimics(slots))
             self.started[plan.id] = self.sim.time
             self._started(plan, positions)
         self.next_due = min(r.start + r.trajectory.duration for r in self.running.values())
@@ -494,7 +494,7 @@ class OnlineExecution(_Execution):
         """What the world does when a motion ends: a closing gripper grasps (B5), a
         contactMove that touched nothing says so; the last sample."""
         assert self.world is not None and self.recorder is not None
-        info, c, rec = self.info[plan.id], plan.component, self.recorder
+        info, c = self.info[plan.id], plan.component
         positions, _ = self.sim.joint_state()
         if info.closes:
             self.closed.append(plan)

@@ -225,7 +225,7 @@ class SimWorld:
     def near(self, links: Sequence[int]) -> list[str]:
         """The movable objects whose box is within NEAR_M of the box around all of the
         robot's `links` (a hand: what lies between its fingers is near it)."""
-        c, found = self.client, []
+        c, found = self.client, list[str]()
         corners = np.array([pybullet.getAABB(self.sim.body, link, physicsClientId=c)
                             for link in links], dtype=float).reshape(-1, 3)
         if not len(corners):

@@ -17,8 +17,8 @@ from PIL import Image
 
 from rdsl.backends.registry import BuildOptions, RunOptions, get_backend
 from rdsl.backends.trace_format import Trace, TraceEvent, dumps, loads
-from rdsl.running import RunOutcome, compile_program, run_file
 from rdsl.robots.model import RobotModel
+from rdsl.running import RunOutcome, compile_program, run_file
 
 READY = RunOptions(start_state="ready")
 TABLE = "Object table = fixedBox([0.40, 0, -0.02, 0, 0, 0], 0.60, 0.90, 0.04)\n"
