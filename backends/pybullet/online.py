@@ -188,6 +188,7 @@ class OnlineExecution(_Execution):
     object_touching: dict[tuple[str, str], tuple[int, int, int]] = attrs.field(factory=dict)
     resting: dict[str, set[int]] = attrs.field(factory=dict)  # held object -> bodies at start
     stopped: RunError | None = None
+    moved_links: dict[str, frozenset[int]] = attrs.field(factory=dict)
     unsettled: set[int] = attrs.field(factory=set)  # motions reported not settled
     closed: list[TraceMotion] = attrs.field(factory=list)  # closes waiting to grasp together
     started: dict[int, float] = attrs.field(factory=dict)  # motion id -> measured start
@@ -428,6 +429,16 @@ class OnlineExecution(_Execution):
         if rec.robot.has_tcp(c):
             self.samples[plan.id] = [self._sample(plan, positions)]
 
+    def links_moved_by(self, joints: tuple[str, ...]) -> set[int]:
+        """The simulation's links these joints move (cached per joint)."""
+        found: set[int] = set()
+        for joint in joints:
+            links = self.moved_links.get(joint)
+            if links is None:
+                links = self.moved_links[joint] = frozenset(self.sim.links_moved_by([joint]))
+            found |= links
+        return found
+
     def last_joint(self, chain: str) -> str:
         """The chain's joint nearest its TCP."""
         group = self.model.groups[chain]
@@ -597,7 +608,10 @@ class OnlineExecution(_Execution):
         touching: dict[tuple[str, str], tuple[int, int, int]] = {}
         reported: dict[tuple[str, str], int | None] = {}
         in_contact_move = {link for w in self.contacts.values() for link in w.links}
-        for link, body, _ in world.overlaps(CONTACT_DEPTH):
+        moving: set[int] = set()
+        for run in self.running.values():
+            moving |= self.links_moved_by(run.plan.joints)
+        for link, body, _ in world.overlaps(CONTACT_DEPTH, moving):
             pair = (self.sim.link_names[link], world.by_body[body])
             touching[pair] = (self.sim.body, link, body)
             if link not in in_contact_move and not world.ignored(link, body):

@@ -108,6 +108,8 @@ class SimWorld:
         self.keep: dict[int, set[str]] = {}  # body -> the closing grippers near it
         self._robot_links = sorted(sim.link_names)
         self._fixed = [b.body for b in self.bodies.values() if b.decl.fixed]
+        moved = set(sim.links_moved_by(sim.driven))
+        self._static_links = {link for link in sim.link_names if link not in moved}
         self.push_fixed(self._robot_links, False)  # the robot passes through the fixed scene
 
     def _create(self, decl: ObjectDecl) -> Body:
@@ -160,8 +162,8 @@ class SimWorld:
         for name, b in self.bodies.items():
             if b.asleep < 0:
                 continue
-            points = pybullet.getContactPoints(bodyA=b.body, physicsClientId=c)
-            if any(int(p[2]) in movers for p in points):
+            if any(pybullet.getContactPoints(bodyA=b.body, bodyB=mover, physicsClientId=c)
+                   for mover in movers):
                 self.wake(name)
                 woken.append(name)
         return woken
@@ -269,16 +271,21 @@ class SimWorld:
                 pybullet.setCollisionFilterPair(self.sim.body, body, link, -1, int(on),
                                                 physicsClientId=self.client)
 
-    def overlaps(self, depth: float) -> list[tuple[int, int, float]]:
+    def overlaps(self, depth: float, moving: set[int] | None = None
+                 ) -> list[tuple[int, int, float]]:
         """(robot link, object body, distance) of every robot link penetrating an object
         deeper than `depth` (m; a negative depth: nearer than -depth), whether their
         collisions are on or not (broad phase by bounding boxes, then PyBullet's closest
-        points)."""
+        points). `moving`: the robot links that move now (None: any may); the others cannot
+        start touching a fixed object and are not looked at for them."""
         c, robot, found = self.client, self.sim.body, []
         for body in self.by_body:
             low, high = pybullet.getAABB(body, physicsClientId=c)
             near = pybullet.getOverlappingObjects(low, high, physicsClientId=c) or ()
-            for link in sorted({int(li) for b, li in near if b == robot}):
+            links = {int(li) for b, li in near if b == robot}
+            if body in self._fixed:  # a link at rest cannot start touching the scene
+                links = links - self._static_links if moving is None else links & moving
+            for link in sorted(links):
                 for p in pybullet.getClosestPoints(robot, body, max(0.0, -depth),
                                                    linkIndexA=link, linkIndexB=-1,
                                                    physicsClientId=c):
