@@ -1,5 +1,12 @@
 """The PyBullet executor: plan with the reference interpreter, then simulate (`physics`).
 
+This is how a Part A program runs. A program that uses Part B (objects, getters, `locate`,
+conditions on them, contactMove, ...) needs values only the simulation has while it runs, so
+it runs online instead (`online.py`, docs/decisions.md "PyBullet: Part B"): the same
+interpreter and trace-model recorder plan each motion when it is issued, and the simulation,
+stepped on demand, answers every getter and `locate` and decides grasps and contacts.
+`execute` sends a Part B program there; the steps below are those of Part A.
+
 1. Plan: `run_trace(program, model_planner, max_time, start_joints=...)` gives every motion
    in program order with its joint targets, its planned start and end under the `model`
    time model and its `after` list (the motions it waits for by A9: the previous motion on

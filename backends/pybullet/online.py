@@ -600,7 +600,11 @@ class OnlineExecution(_Execution):
         when it penetrates (deeper than CONTACT_DEPTH, a held object HELD_TOLERANCE_M)
         until it is RELEASE_M apart, so a contact that stays (a hand that pressed a parcel
         down and holds it there) is reported once, or never if it began as intended."""
-        super().check_collisions()
+        try:
+            super().check_collisions()
+        except RunError as err:  # robot links under "stop": the run ends here
+            self.stopped = err
+            raise
         assert self.world is not None and self.recorder is not None
         world = self.world
         world.restore_clear()
@@ -729,10 +733,11 @@ def execute_online(program: Program, model: RobotModel, options: RunOptions,
     try:
         with Simulation(model, gui=options.gui, config=settings.simulation) as sim, \
                 CollisionChecker(model) as checker:
-            pictures = None
-            if sink is not None or final is not None:
+            pictures, plan = None, None
+            if sink is not None or final is not None or options.progress:
                 plan = _dry_plan(program, model_planner_for(model, options.start_state),
                                  options, dict(start), model)
+            if plan is not None and (sink is not None or final is not None):
                 pictures = Pictures.framed(sim, plan, planner.start, options.view,
                                            options.record_size, _object_points(program))
             sim.reset(planner.start)
@@ -741,7 +746,8 @@ def execute_online(program: Program, model: RobotModel, options: RunOptions,
                                   Trace(program.robot, "physics", 0.0), [], sink, pictures,
                                   world=world, wall_start=wallclock.perf_counter())
             try:
-                result_trace, warnings = _run(program, model, options, planner, start, run)
+                result_trace, warnings = _run(program, model, options, planner, start, run,
+                                              0.0 if plan is None else plan.makespan)
             finally:
                 if final is not None and pictures is not None:
                     final(pictures.take(sim))
@@ -756,14 +762,15 @@ def execute_online(program: Program, model: RobotModel, options: RunOptions,
 
 
 def _run(program: Program, model: RobotModel, options: RunOptions, planner: ModelPlanner,
-         start: dict[str, float], run: OnlineExecution) -> tuple[Trace, tuple[Any, ...]]:
+         start: dict[str, float], run: OnlineExecution,
+         expected: float) -> tuple[Trace, tuple[Any, ...]]:
     """Drive the interpreter with the simulation answering; (trace, warnings)."""
     def recorder(*args: Any, **kwargs: Any) -> SimRecorder:
         made = SimRecorder(*args, online=run, **kwargs)
         run.recorder = made
         return made
 
-    with _progress(options.progress, 0.0) as progress:
+    with _progress(options.progress, expected) as progress:
         run.progress = progress
         try:
             planned = run_trace(program, planner, options.max_time, start_joints=start,

@@ -60,6 +60,7 @@ Object wall = fixedBox([0.40, 0.20, 0.15, 0, 0, 0], 0.20, 0.01, 0.20)
 
 left_arm.moveTo([0.40, 0.30, 0.15, 180, 0, 0])
 left_arm.moveLinear([0.40, 0.10, 0.15, 180, 0, 0])
+print("through at ", left_arm.getPosition())
 """
 
 TOGETHER = """left_arm is Arm
@@ -186,12 +187,20 @@ def test_an_arm_through_a_fixed_object_is_a_collision(folder: Path, yumi: RobotM
     error = stopped.diagnostics[-1]
     assert error.code == "collision" and error.span.line == 5
     assert "the object wall" in error.message
+    # the collision happened while the getter waited: the run ends there, nothing printed
+    assert stopped.trace is not None and not events(stopped.trace, "print")
+    assert stopped.trace.failure is not None and stopped.trace.failure.line == 5
     warned = run(folder, yumi, "wall", WALL, options=RunOptions(start_state="ready",
                                                                 on_collision="warn"))
     assert not warned.failed
     assert warned.trace is not None and len(warned.trace.motions) == 2
     assert any(e.kind == "collision" and e.object == "wall" for e in warned.trace.events)
     assert any(d.code == "collision" for d in warned.diagnostics)
+    (line,) = [e.text or "" for e in events(warned.trace, "print")]
+    measured = re.search(r"\[(.*)\]", line)  # the measured TCP, not the target exactly
+    assert line.startswith("through at ") and measured is not None
+    assert np.allclose([float(v) for v in measured.group(1).split(", ")[:3]],
+                       [0.40, 0.10, 0.15], atol=1e-3)
 
 
 def test_together_motions_start_and_end_within_one_step(folder: Path,
