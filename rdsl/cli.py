@@ -123,8 +123,9 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--record", type=Path, metavar="OUT.gif",
                         help="pybullet: record the run as an animated GIF")
     parser.add_argument("--on-collision", choices=("warn", "stop"),
-                        help="pybullet: what a collision between robot links does: stop "
-                        "(default) ends the run with an error, warn reports it and goes on")
+                        help="pybullet: what a collision (of robot links, or with an object) "
+                        "does: stop (default) ends the run with an error, warn reports it and "
+                        "goes on")
     parser.add_argument("--view", choices=tuple(VIEWS),
                         help="pybullet pictures (the --record GIF, build's final.png): where "
                         "the camera looks from (default: iso; top and front show mirroring)")
