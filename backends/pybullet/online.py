@@ -69,6 +69,7 @@ from rdsl.backends.pybullet.paths import (
     motion_limits,
     timed_follow,
     timed_path,
+    timed_via,
     together,
 )
 from rdsl.backends.pybullet.recording import GifFrames, Picture
@@ -384,9 +385,13 @@ class OnlineExecution(_Execution):
         info = self.info[plan.id]
         planned = info.full if info.full is not None else info.pending.planned
         limits = self._limits(plan)
-        # moveVia too: its planned joint path runs through the vias' IK solutions, and the
-        # time-optimal law along it does not stop there (paths.ViaTrajectory's ruckig
-        # stretches left that path by up to 20 cm in the Stenmark programs: not used yet)
+        if planned.joint_path and plan.kind == "moveVia" and planned.tcp_path and \
+                planned.via_poses:  # ruckig through the vias' IK solutions, not stopping
+            try:
+                return timed_via(planned.joint_path, planned.tcp_path, planned.via_poses,
+                                 limits)
+            except ValueError:  # no via found on the planned path: along the path
+                pass
         if planned.joint_path and plan.kind in PATH_KINDS:
             return timed_path(planned.joint_path, planned.tcp_path, limits)
         start = [positions[j] for j in plan.joints]
