@@ -224,3 +224,46 @@ def test_the_final_picture_shows_the_objects(folder: Path, yumi: RobotModel,
     r, g, b = image[..., 0], image[..., 1], image[..., 2]
     orange = (r > 120) & (r - b > 80) & (g > 0.4 * r) & (g < 0.8 * r)  # the movable cube
     assert orange.sum() > 20
+
+
+FOLLOW = """left_arm is Arm
+right_arm is Arm
+
+left_arm.moveTo([0.40, 0.10, 0.20, 180, 0, 0])
+right_arm.moveTo([0.40, -0.10, 0.20, 180, 0, 0])
+right_arm follows left_arm
+    left_arm.moveLinear([0.45, 0.10, 0.25, 180, 0, 0])
+    left_arm.moveArc([0.40, 0.15, 0.28, 180, 0, 0], [0.35, 0.10, 0.25, 180, 0, 0])
+"""
+
+
+def test_a_follower_stays_rigid_with_its_master_at_every_sample(folder: Path,
+                                                                 yumi: RobotModel) -> None:
+    """The follower's and the master's measured TCP samples (taken at the same steps) keep
+    their relative pose X within 1 mm and 0.5 degree (B4), along a line and an arc."""
+    from rdsl.ir.poses import angular_distance, rpy_to_matrix
+
+    outcome = run(folder, yumi, "follow", FOLLOW)
+    assert outcome.trace is not None and not outcome.failed, outcome.diagnostics
+    motions = {m.id: m for m in outcome.trace.motions}
+    pairs = [(motions[m.master], m) for m in outcome.trace.motions
+             if m.kind == "follow" and m.master is not None]
+    assert [m.kind for m, _ in pairs] == ["moveLinear", "moveArc"]
+
+    def pose(row: tuple[float, ...]) -> np.ndarray:
+        matrix = np.eye(4)
+        matrix[:3, :3] = rpy_to_matrix(*row[4:7])
+        matrix[:3, 3] = row[1:4]
+        return matrix
+
+    for master, follower in pairs:
+        assert master.samples is not None and follower.samples is not None
+        assert (master.start, master.end) == (follower.start, follower.end)
+        assert [s[0] for s in master.samples] == [s[0] for s in follower.samples]
+        relative = [np.linalg.inv(pose(a)) @ pose(b)
+                    for a, b in zip(master.samples, follower.samples, strict=True)]
+        x = relative[0]
+        assert np.linalg.norm(x[:3, 3]) == pytest.approx(0.20, abs=1e-3)
+        for r in relative:
+            assert np.linalg.norm(r[:3, 3] - x[:3, 3]) < 1e-3
+            assert np.degrees(angular_distance(r[:3, :3], x[:3, :3])) < 0.5
