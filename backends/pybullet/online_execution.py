@@ -254,9 +254,11 @@ class OnlineExecution(_Execution):
             self.pending.remove(plan)
             start = [positions[j] for j in plan.joints]
             trajectory: TimedPath = timed[plan.id]
+            # a path starts where it was planned; blend from the measured joints when they
+            # are further from there than a settled joint can be
             if plan.joints and not isinstance(trajectory, JointTrajectory) and max(
                     abs(a - b) for a, b in zip(start, trajectory.sample(0.0)[0],
-                                               strict=True)) > 1e-9:
+                                               strict=True)) > 2 * self.settings.settle_position:
                 trajectory = StartBlend(trajectory, start)
             slots = self.sim.slots(plan.joints)
             self.sim.release(self.sim.branches(slots))
@@ -522,11 +524,19 @@ class OnlineExecution(_Execution):
         when it penetrates (deeper than CONTACT_DEPTH, a held object HELD_TOLERANCE_M)
         until it is RELEASE_M apart, so a contact that stays (a hand that pressed a parcel
         down and holds it there) is reported once, or never if it began as intended."""
+        self.check_robot()
+        self.check_objects()
+
+    def check_robot(self) -> None:
+        """The robot's links (`_Execution.check_collisions`)."""
         try:
             super().check_collisions()
         except RunError as err:  # robot links under "stop": the run ends here
             self.stopped = err
             raise
+
+    def check_objects(self) -> None:
+        """The objects (B5, see `check_collisions`); sleeping objects touched wake up."""
         assert self.world is not None and self.recorder is not None
         world = self.world
         world.restore_clear()
