@@ -267,3 +267,38 @@ def test_a_follower_stays_rigid_with_its_master_at_every_sample(folder: Path,
         for r in relative:
             assert np.linalg.norm(r[:3, 3] - x[:3, 3]) < 1e-3
             assert np.degrees(angular_distance(r[:3, :3], x[:3, :3])) < 0.5
+
+
+TOOL = """left_arm is Arm
+
+left_arm.moveTo([0.40, 0.15, 0.20, 180, 0, 0])
+left_arm.moveLinear([0.40, 0.15, 0.30, 180, 0, 0])
+left_arm.setSpeed(0.25)
+left_arm.setTool([0, 0, 0.05, 0, 0, 0])
+left_arm.moveLinear([0.40, 0.15, 0.15, 180, 0, 0])
+print(left_arm.getPosition())
+"""
+
+
+def test_set_tool_moves_the_tcp_and_set_speed_slows_the_motion(folder: Path,
+                                                               yumi: RobotModel) -> None:
+    outcome = run(folder, yumi, "tool", TOOL)
+    assert outcome.trace is not None and not outcome.failed, outcome.diagnostics
+    up, down = (m for m in outcome.trace.motions if m.kind == "moveLinear")
+    # the same 10 cm (the TCP is 5 cm further along the tool's z, down, from 0.25 m to
+    # 0.15 m), at a quarter of the velocity limits (accelerations are not scaled, B6, as
+    # MoveIt's velocity scaling: a short line is slowed by a quarter, as in the trace model)
+    assert down.end - down.start > 1.2 * (up.end - up.start)
+    assert down.planned_end - down.planned_start > 1.2 * (up.planned_end - up.planned_start)
+    assert down.samples is not None
+    assert down.samples[0][3] == pytest.approx(0.25, abs=1e-3)
+    # getPosition, the samples and reached_pose are the tool's TCP
+    (line,) = [e.text or "" for e in events(outcome.trace, "print")]
+    values = re.search(r"\[(.*)\]", line)
+    assert values is not None
+    assert np.allclose([float(v) for v in values.group(1).split(", ")[:3]],
+                       [0.40, 0.15, 0.15], atol=1e-3)
+    assert down.reached_pose is not None
+    assert np.allclose(down.reached_pose[:3], [0.40, 0.15, 0.15], atol=1e-3)
+    xy = np.array([s[1:3] for s in down.samples])
+    assert np.abs(xy - [0.40, 0.15]).max() < 1e-3
