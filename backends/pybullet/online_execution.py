@@ -452,9 +452,9 @@ class OnlineExecution(_Execution):
                     self.object_touching.setdefault(pair, (self.sim.body, link, body))
         if watch is not None:
             self.contact_result[c] = False
+            what = info.pending.event.describe()
             self.events.append(TraceEvent(self.sim.time, "no-contact", plan.line,
-                                          component=c, message=f"the contactMove of {c} "
-                                          "touched nothing"))
+                                          component=c, message=f"{what} touched nothing"))
 
     def _grasp(self, plan: TraceMotion, positions: dict[str, float]) -> None:
         """A closing motion of a gripper ended: it grasps the object its chain's TCP lies in
@@ -510,8 +510,8 @@ class OnlineExecution(_Execution):
             self.events.append(TraceEvent(
                 self.sim.time, "contact", run.plan.line, component=c, object=name,
                 point=tuple(float(v) for v in point), force=float(total),
-                message=f"the contactMove of {c} touched {name} with {total:.1f} N, "
-                        f"{past * 1000:.2f} mm past the first touch"))
+                message=f"{self.info[motion_id].pending.event.describe()} touched {name} "
+                        f"with {total:.1f} N, {past * 1000:.2f} mm past the first touch"))
 
     # --- collisions -----------------------------------------------------------------------
 
