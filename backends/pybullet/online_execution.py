@@ -107,6 +107,7 @@ class OnlineExecution(_Execution):
     resting: dict[str, set[int]] = attrs.field(factory=dict)  # held object -> bodies at start
     stopped: RunError | None = None
     moved_links: dict[str, frozenset[int]] = attrs.field(factory=dict)
+    touched: dict[int, tuple[int, Matrix]] = attrs.field(factory=dict)  # contact events
     unsettled: set[int] = attrs.field(factory=set)  # motions reported not settled
     closed: list[TraceMotion] = attrs.field(factory=list)  # closes waiting to grasp together
     started: dict[int, float] = attrs.field(factory=dict)  # motion id -> measured start
@@ -450,6 +451,14 @@ class OnlineExecution(_Execution):
                 if link in links:
                     pair = (self.sim.link_names[link], self.world.by_body[body])
                     self.object_touching.setdefault(pair, (self.sim.body, link, body))
+        touched = self.touched.pop(plan.id, None)
+        if touched is not None:  # where the arm came to rest, past the first touch
+            index, first = touched
+            past = float(np.linalg.norm(self.tcp(self.recorder, c, info.tool, positions)
+                                        [:3, 3] - first))
+            event = self.events[index]
+            self.events[index] = attrs.evolve(event, message=f"{event.message}, stopped "
+                                              f"{past * 1000:.2f} mm past the first touch")
         if watch is not None:
             self.contact_result[c] = False
             what = info.pending.event.describe()
@@ -496,8 +505,6 @@ class OnlineExecution(_Execution):
             if total < watch.force or not points:
                 continue
             assert watch.first is not None
-            past = float(np.linalg.norm(self.tcp(self.recorder, c, self.info[motion_id].tool)
-                                        [:3, 3] - watch.first))
             body, _, point = max(points, key=lambda p: p[1])
             name = self.world.by_body.get(body, "?")
             positions, _ = self.sim.joint_state()
@@ -507,11 +514,12 @@ class OnlineExecution(_Execution):
             del self.contacts[motion_id]
             self.world.push_fixed(watch.links, False)
             self.contact_result[c] = True
+            self.touched[motion_id] = (len(self.events), watch.first)
             self.events.append(TraceEvent(
                 self.sim.time, "contact", run.plan.line, component=c, object=name,
                 point=tuple(float(v) for v in point), force=float(total),
                 message=f"{self.info[motion_id].pending.event.describe()} touched {name} "
-                        f"with {total:.1f} N, {past * 1000:.2f} mm past the first touch"))
+                        f"with {total:.1f} N"))
 
     # --- collisions -----------------------------------------------------------------------
 
