@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, example, given, settings
+from hypothesis import strategies as st
 from PIL import Image
 
 from rdsl.backends.registry import BuildOptions, RunOptions, get_backend
@@ -302,3 +304,36 @@ def test_set_tool_moves_the_tcp_and_set_speed_slows_the_motion(folder: Path,
     assert np.allclose(down.reached_pose[:3], [0.40, 0.15, 0.15], atol=1e-3)
     xy = np.array([s[1:3] for s in down.samples])
     assert np.abs(xy - [0.40, 0.15]).max() < 1e-3
+
+
+def grasp_program(dx: float, dy: float, dz: float) -> str:
+    """The left hand closes at [0.40, 0.15, 0.15] (tool down) by a 2 cm cube offset by
+    (dx, dy, dz) metres, then says whether it holds it."""
+    return f"""left_arm is Arm
+Object cube = box([{0.40 + dx:.4f}, {0.15 + dy:.4f}, {0.15 + dz:.4f}, 0, 0, 30],
+                  0.02, 0.02, 0.02)
+
+left_gripper.open()
+left_arm.moveTo([0.40, 0.15, 0.15, 180, 0, 0])
+sync [left_arm left_gripper]
+left_gripper.close()
+print(left_gripper.holding())
+"""
+
+
+@settings(max_examples=6, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(offset=st.tuples(*[st.floats(-0.016, 0.016) for _ in range(3)]))
+@example(offset=(0.0, 0.0, 0.005))  # inside: grasped
+@example(offset=(0.0, 0.0, 0.012))  # 2 mm beyond the cube's top face: not
+def test_the_simulator_grasps_exactly_when_the_trace_model_does(
+        offset: tuple[float, float, float], folder: Path, yumi: RobotModel) -> None:
+    """B5's rule is one decision in every back end: the TCP inside the (turned) cube."""
+    text = grasp_program(*offset)
+    model = run(folder, yumi, "grasp", text, "trace", RunOptions(time_model="model",
+                                                                   start_state="ready"))
+    simulated = run(folder, yumi, "grasp", text)
+    assert model.trace is not None and simulated.trace is not None
+    said = [[e.text for e in events(t, "print")] for t in (model.trace, simulated.trace)]
+    assert said[0] == said[1]
+    assert len(events(simulated.trace, "grasp")) == (said[1] == ["true"])
