@@ -306,16 +306,25 @@ def test_set_tool_moves_the_tcp_and_set_speed_slows_the_motion(folder: Path,
     assert np.abs(xy - [0.40, 0.15]).max() < 1e-3
 
 
-def grasp_program(dx: float, dy: float, dz: float) -> str:
-    """The left hand closes at [0.40, 0.15, 0.15] (tool down) by a 2 cm cube offset by
-    (dx, dy, dz) metres, then says whether it holds it."""
-    return f"""left_arm is Arm
-Object cube = box([{0.40 + dx:.4f}, {0.15 + dy:.4f}, {0.15 + dz:.4f}, 0, 0, 30],
-                  0.02, 0.02, 0.02)
+def ready_tcp(yumi: RobotModel) -> np.ndarray:
+    """The left arm's TCP (4x4) in the `ready` start state."""
+    from rdsl.backends.planning.model_planner import model_planner_for
 
-left_gripper.open()
-left_arm.moveTo([0.40, 0.15, 0.15, 180, 0, 0])
-sync [left_arm left_gripper]
+    planner = model_planner_for(yumi, "ready")
+    joints = yumi.groups["left_arm"].joints
+    start = yumi.start_configuration("ready")
+    pose = planner.tcp_pose("left_arm", tuple(start[j] for j in joints))
+    assert pose is not None
+    return pose
+
+
+def grasp_program(tcp: np.ndarray, offset: tuple[float, float, float]) -> str:
+    """A 2 cm cube, turned 30 degrees, at the ready left hand's TCP + `offset` (metres, in
+    the TCP's frame); the hand (which does not move) closes and says whether it holds it."""
+    x, y, z = (tcp[:3, 3] + tcp[:3, :3] @ np.asarray(offset)).tolist()
+    return f"""left_arm is Arm
+Object cube = box([{x:.5f}, {y:.5f}, {z:.5f}, 0, 0, 30], 0.02, 0.02, 0.02)
+
 left_gripper.close()
 print(left_gripper.holding())
 """
@@ -323,17 +332,23 @@ print(left_gripper.holding())
 
 @settings(max_examples=6, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(offset=st.tuples(*[st.floats(-0.016, 0.016) for _ in range(3)]))
-@example(offset=(0.0, 0.0, 0.005))  # inside: grasped
-@example(offset=(0.0, 0.0, 0.012))  # 2 mm beyond the cube's top face: not
+@given(offset=st.tuples(st.floats(-0.016, 0.016), st.floats(-0.016, 0.016),
+                        st.floats(-0.004, 0.016)))
+@example(offset=(0.0, 0.0, 0.0))  # the TCP at the centre: grasped
+@example(offset=(0.018, 0.018, 0.0))  # 25 mm away, beyond every corner (17 mm): not
 def test_the_simulator_grasps_exactly_when_the_trace_model_does(
         offset: tuple[float, float, float], folder: Path, yumi: RobotModel) -> None:
     """B5's rule is one decision in every back end: the TCP inside the (turned) cube."""
-    text = grasp_program(*offset)
+    text = grasp_program(ready_tcp(yumi), offset)
     model = run(folder, yumi, "grasp", text, "trace", RunOptions(time_model="model",
                                                                    start_state="ready"))
-    simulated = run(folder, yumi, "grasp", text)
+    simulated = run(folder, yumi, "grasp", text,
+                    options=RunOptions(start_state="ready", on_collision="warn"))
     assert model.trace is not None and simulated.trace is not None
     said = [[e.text for e in events(t, "print")] for t in (model.trace, simulated.trace)]
-    assert said[0] == said[1]
+    assert said[0] == said[1] and said[0] in (["true"], ["false"])
     assert len(events(simulated.trace, "grasp")) == (said[1] == ["true"])
+    if offset == (0.0, 0.0, 0.0):
+        assert said[1] == ["true"]
+    if offset == (0.018, 0.018, 0.0):
+        assert said[1] == ["false"]
