@@ -306,10 +306,16 @@ class OnlineExecution(_Execution):
         planned = info.full if info.full is not None else info.pending.planned
         limits = self._limits(plan)
         if planned.joint_path and plan.kind == "moveVia" and planned.tcp_path and \
-                planned.via_poses:  # ruckig through the vias' IK solutions, not stopping
+                planned.via_poses:  # through the vias' IK solutions, not stopping there
+            kin, tool = self.planner.kinematics(plan.component), info.tool
+
+            def tcp(q: Any) -> Matrix:
+                pose: Matrix = kin.fk(q)
+                return pose if tool is None else pose @ tool
+
             try:
                 return timed_via(planned.joint_path, planned.tcp_path, planned.via_poses,
-                                 limits)
+                                 limits, tcp)
             except ValueError:  # no via found on the planned path: along the path
                 pass
         if planned.joint_path and plan.kind in PATH_KINDS:
