@@ -352,3 +352,20 @@ def test_the_simulator_grasps_exactly_when_the_trace_model_does(
         assert said[1] == ["true"]
     if offset == (0.018, 0.018, 0.0):
         assert said[1] == ["false"]
+
+
+def test_rdsl_run_prints_at_the_simulated_clock(folder: Path, capsys: pytest.CaptureFixture[str],
+                                                tmp_path: Path) -> None:
+    from rdsl.cli import main
+
+    path = write(folder, "press_cli", PRESS)
+    code = main(["run", str(path), "--start-state", "ready", "--trace",
+                 str(tmp_path / "trace.json")])
+    out = capsys.readouterr().out
+    assert code == 0
+    printed = re.findall(r"^\[(\d+\.\d{3}) s\] (.*)$", out, re.MULTILINE)
+    assert [text for _, text in printed] == ["pressed: true", "above: false"]
+    trace = loads((tmp_path / "trace.json").read_text(encoding="utf-8"))
+    assert trace.time_model == "physics" and trace.objects[1].name == "block"
+    stamps = [float(t) for t, _ in printed]
+    assert stamps == [pytest.approx(round(e.time, 3), abs=1e-3) for e in events(trace, "print")]
