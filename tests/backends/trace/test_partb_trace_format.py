@@ -81,3 +81,14 @@ def test_bad_part_b_fields_are_named(edit: object, message: str) -> None:
     edit(data)  # type: ignore[operator]
     with pytest.raises(TraceFormatError, match=message.replace("[", r"\[").replace("]", r"\]")):
         loads(json.dumps(data))
+
+
+def test_physics_samples_are_written_read_back_and_checked() -> None:
+    rows = ((0.0, 0.3, 0.0, 0.2, 3.14, 0.0, 0.0), (0.05, 0.31, 0.0, 0.2, 3.14, 0.0, 0.0))
+    trace = Trace("yumi", "physics", 1.0, (motion(0, kind="moveLinear", samples=rows),))
+    data = trace_to_json(trace)
+    assert list(data["motions"][0]) == [*PART_A_MOTION_KEYS, "samples"]
+    assert loads(dumps(trace)) == trace
+    data["motions"][0]["samples"][1] = [0.05, 0.31, 0.0]
+    with pytest.raises(TraceFormatError, match=r"motions\[0\]\.samples\[1\]: expected 7"):
+        loads(json.dumps(data))
