@@ -81,15 +81,15 @@ def bare_step_seconds(model: RobotModel, program: Program, steps: int) -> float:
 def speed(model: RobotModel, name: str, path: Path, repeat: int) -> str:
     program = compiled(path, model)
     options = RunOptions(on_collision="warn")
-    best = float("inf")
+    best = bare = float("inf")
     trace = None
-    for _ in range(repeat):
+    for _ in range(repeat):  # run and bare stepping in turn, the best of each (a busy machine)
         start = time.perf_counter()
         trace = get_backend("pybullet").run(program, model, options).trace
         best = min(best, time.perf_counter() - start)
+        steps = round(trace.makespan * 240)
+        bare = min(bare, bare_step_seconds(model, program, max(steps, 240)))
     assert trace is not None
-    steps = round(trace.makespan * 240)
-    bare = bare_step_seconds(model, program, max(steps, 240))
     return (f"{name}: {trace.makespan:.1f} s simulated in {best:.2f} s: "
             f"{trace.makespan / best:.1f}x real time; bare stepping {1 / (240 * bare):.1f}x; "
             f"fraction {steps * bare / best:.2f}")
@@ -98,7 +98,7 @@ def speed(model: RobotModel, name: str, path: Path, repeat: int) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--programs", default="bagge,WorkspaceMajLego,give")
-    parser.add_argument("--repeat", type=int, default=2)
+    parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args(argv)
     model = load_robot("yumi")
     for line in contact(model):

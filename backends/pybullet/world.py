@@ -152,20 +152,23 @@ class SimWorld:
     def wake_touched(self) -> list[str]:
         """Wake every sleeping object the robot, a held object or a moving object touches;
         the names woken."""
-        c, woken = self.client, []
-        movers = {self.sim.body} | {b.body for b in self.bodies.values() if b.holders}
+        c = self.client
+        asleep = {b.body: name for name, b in self.bodies.items() if b.asleep >= 0}
+        if not asleep:
+            return []
+        touched: set[int] = set()
+        movers = [self.sim.body] + [b.body for b in self.bodies.values() if b.holders]
         for b in self.bodies.values():
-            if b.asleep < 0 and not b.holders:
+            if b.asleep < 0 and not b.holders and b.body not in movers:
                 linear, _ = pybullet.getBaseVelocity(b.body, physicsClientId=c)
                 if float(np.linalg.norm(linear)) > WAKE_SPEED:
-                    movers.add(b.body)
-        for name, b in self.bodies.items():
-            if b.asleep < 0:
-                continue
-            if any(pybullet.getContactPoints(bodyA=b.body, bodyB=mover, physicsClientId=c)
-                   for mover in movers):
-                self.wake(name)
-                woken.append(name)
+                    movers.append(b.body)
+        for mover in movers:  # one query per mover: what it touches
+            touched |= {int(p[2]) for p in pybullet.getContactPoints(bodyA=mover,
+                                                                    physicsClientId=c)}
+        woken = [asleep[body] for body in sorted(touched & set(asleep))]
+        for name in woken:
+            self.wake(name)
         return woken
 
     @staticmethod
