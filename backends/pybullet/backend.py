@@ -12,7 +12,8 @@ from rdsl.robots.model import RobotModel
 
 
 class PyBulletBackend:
-    """Plans with the `model` time model, then simulates in PyBullet (time model `physics`).
+    """Plans with the `model` time model, then simulates in PyBullet (time model `physics`);
+    a Part B program runs online against the simulation (`online.py`).
 
     `options.gui` opens a window, `options.record` writes an animated GIF,
     `options.on_collision` is "stop" (the default: a collision ends the run) or "warn",
