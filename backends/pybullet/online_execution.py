@@ -30,6 +30,7 @@ from rdsl.backends.pybullet.executor import (
     _Running,
 )
 from rdsl.backends.pybullet.paths import (
+    CARTESIAN_KINDS,
     MotionLimits,
     TimedPath,
     motion_limits,
@@ -38,6 +39,7 @@ from rdsl.backends.pybullet.paths import (
     timed_via,
     together,
 )
+from rdsl.backends.pybullet.refine import refine_follow, refine_path
 from rdsl.backends.pybullet.tracking import HoldTrajectory, StartBlend
 from rdsl.backends.pybullet.world import SimWorld
 from rdsl.backends.trace.events import GetterRequest, LocateRequest
@@ -284,9 +286,18 @@ class OnlineExecution(_Execution):
             master = by_id[plan.master]
             mp, fp = self.info[master.id].pending.planned, self.info[plan.id].pending.planned
             if mp.joint_path and fp.joint_path and len(mp.joint_path) == len(fp.joint_path):
+                master_path, master_tcp = mp.joint_path, mp.tcp_path
+                follower_path, follower_tcp = fp.joint_path, fp.tcp_path
+                if master_tcp and follower_tcp and master.kind in CARTESIAN_KINDS:
+                    # denser samples where a joint moves fast (paths stay rigid between)
+                    offset = np.linalg.inv(master_tcp[0]) @ follower_tcp[0]
+                    master_path, master_tcp, follower_path, follower_tcp = refine_follow(
+                        self.planner.kinematics(master.component), master_path, master_tcp,
+                        self.planner.kinematics(plan.component), follower_path, offset,
+                        self.info[master.id].tool, self.info[plan.id].tool)
                 timed[master.id], timed[plan.id] = timed_follow(
-                    mp.joint_path, mp.tcp_path, self._limits(master),
-                    fp.joint_path, fp.tcp_path, self._limits(plan))
+                    master_path, master_tcp, self._limits(master),
+                    follower_path, follower_tcp, self._limits(plan))
         for plan in starting:
             if plan.id not in timed:
                 timed[plan.id] = self._single(plan, positions, velocities)
@@ -319,7 +330,11 @@ class OnlineExecution(_Execution):
             except ValueError:  # no via found on the planned path: along the path
                 pass
         if planned.joint_path and plan.kind in PATH_KINDS:
-            return timed_path(planned.joint_path, planned.tcp_path, limits)
+            joint_path, tcp_path = planned.joint_path, planned.tcp_path
+            if tcp_path and plan.kind in CARTESIAN_KINDS:  # denser where a joint moves fast
+                joint_path, tcp_path = refine_path(self.planner.kinematics(plan.component),
+                                                   joint_path, tcp_path, info.tool)
+            return timed_path(joint_path, tcp_path, limits)
         start = [positions[j] for j in plan.joints]
         target = start if plan.target_joints is None else list(plan.target_joints)
         return JointTrajectory(list(limits.scaled_joints()), start, target,
