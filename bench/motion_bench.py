@@ -27,8 +27,9 @@ the simulated joints after every step. It prints
   as simulated seconds per wall-clock second, and as a fraction of bare
   `stepSimulation` of the same bodies (motors on, same step) timed in the same run.
 
-Contact overshoot and the speed of a Stenmark program need the executor's integration
-(contact forces, objects): not measured here.
+- world (`--world`, on by default): contact overshoot at three approach speeds and the speed
+  of the handover and of Stenmark programs with objects, end to end, as `bench/world_bench.py`
+  (the executor's bench, wt-pybworld) measures them: its functions, run from here.
 
 Run: `python bench/motion_bench.py [--lines 200] [--follows 100] [--vias 50] [--seed 1]`.
 """
@@ -40,6 +41,7 @@ import math
 import sys
 import time
 from collections.abc import Sequence
+from pathlib import Path
 
 import attrs
 import numpy as np
@@ -376,6 +378,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--vias", type=int, default=50)
     parser.add_argument("--together", type=int, default=50)
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--world", default="bagge,WorkspaceMajLego,give",
+                        help="Stenmark programs for the world figures ('' for none)")
     args = parser.parse_args(argv)
     model = load_robot("yumi")
     planner = model_planner_for(model)
@@ -388,7 +392,22 @@ def main(argv: Sequence[str] | None = None) -> int:
         for part, count in parts:
             if count > 0:
                 print("\n".join(part(bench, count)), flush=True)
+    if args.world:
+        print("\n".join("  " + line for line in world(model, args.world.split(","))))
     return 0
+
+
+def world(model: RobotModel, programs: Sequence[str]) -> list[str]:
+    """The executor's figures (bench/world_bench.py, next to this file)."""
+    import world_bench  # the bench folder is the script's (sys.path[0])
+
+    root = Path(__file__).resolve().parent.parent
+    lines = ["contact " + line for line in world_bench.contact(model)]
+    lines.append(world_bench.speed(model, "handover", root / "examples" / "handover.rdsl", 2))
+    for name in programs:
+        lines.append(world_bench.speed(model, name, root / "examples" / "stenmark"
+                                       / f"{name}.rdsl", 2))
+    return lines
 
 
 if __name__ == "__main__":
