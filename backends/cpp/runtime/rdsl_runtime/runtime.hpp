@@ -41,6 +41,16 @@ struct ControllerSpec {
   std::string kind = "follow_joint_trajectory";
 };
 
+/// A world object (B5): `pose` places its centre and axes in the base frame (metres,
+/// degrees); `size` is sx sy sz (box) or radius height (cylinder), metres.
+struct ObjectSpec {
+  std::string name;
+  std::string shape;  // "box" | "cylinder"
+  bool fixed = false;
+  CVector pose;
+  std::vector<double> size;
+};
+
 /// The robot model the program was generated for (from its URDF and SRDF).
 struct RobotDescription {
   std::string file;   // the rdsl source, for diagnostics
@@ -62,6 +72,10 @@ struct RobotDescription {
   std::map<std::string, std::vector<double>> tcp_offsets;
   std::map<std::string, std::set<std::string>> joint_value_states;  // states the config lacks
   bool has_forever_repeat = false;
+  // Part B (B5): the program's world objects, and the chain carrying each gripper (the SRDF
+  // end_effector's parent_group; a gripper closes toward states[gripper]["close"]).
+  std::vector<ObjectSpec> objects;
+  std::map<std::string, std::string> gripper_chains;
 
   /// The MoveIt planning group of `component` (its own name unless mapped).
   const std::string& planning_group(const std::string& component) const {
@@ -81,21 +95,32 @@ struct RobotDescription {
 struct MotionEvent {
   Loc loc;
   std::string component;
-  std::string kind;  // "moveTo" | "state"
+  // "moveTo" | "state" | "moveLinear" | "moveVia" | "moveArc" | "moveRelative" | "contactMove"
+  std::string kind;
   std::vector<std::string> joints;
-  std::optional<CVector> cartesian;  // mapped target of moveTo(CVector)
+  std::optional<CVector> cartesian;  // mapped target of moveTo(CVector) and the Part B kinds
   std::optional<CVector> written_cartesian;
   std::optional<JVector> joint_target;  // moveTo(JVector), unchanged by transformations
   std::string state;                    // kind "state"
+  // Part B (B3). moveVia: v1..vn, moveArc: the via point; mapped like `cartesian`.
+  std::vector<CVector> vias;
+  // moveRelative: `cartesian` is unset; `displacement` is d as written (tool frame) and
+  // `transformation` the current E, so the executor computes E(E^-1(T) * d) from the TCP
+  // pose T where the component's previous motion ended (which only it knows).
+  std::optional<CVector> displacement;
+  std::optional<Transformation> transformation;
+  std::optional<double> force;  // contactMove(p, force); unset: the setMaxForce value
 
   /// The motion as the program wrote it, for messages: `left_arm.moveTo([0.4 ...])`.
   std::string describe() const {
     if (kind == "state") return component + "." + state + "()";
     if (joint_target) return component + ".moveTo(" + rdsl_rt::describe(*joint_target) + ")";
-    if (written_cartesian) {
-      return component + ".moveTo(" + rdsl_rt::describe(*written_cartesian) + ")";
-    }
-    return component + ".moveTo(?)";
+    if (displacement) return component + "." + kind + "(" + rdsl_rt::describe(*displacement) + ")";
+    std::string args;
+    for (const auto& v : vias) args += rdsl_rt::describe(v) + ", ";
+    if (written_cartesian) args += rdsl_rt::describe(*written_cartesian);
+    if (force && kind == "contactMove") args += ", " + format_g(*force);
+    return component + "." + kind + "(" + (args.empty() ? "?" : args) + ")";
   }
 };
 
@@ -113,7 +138,23 @@ struct Warning {
 /// Thrown by an executor to end the run early (a time limit reached): not an error.
 struct StopRun {};
 
+/// A setter (B6), queued in order like a motion: "setSpeed" (`number`, 0 < f <= 1),
+/// "setMaxForce" (`number`, newtons), "setTool" (`tool`, the CVector as written, user units).
+struct SetterEvent {
+  Loc loc;
+  std::string component;
+  std::string kind;
+  double number = 0.0;
+  std::optional<CVector> tool;
+};
+
 /// Where motions go: the trace executor or the MoveIt executor.
+///
+/// Part B entry points (the MoveIt executor implements them in moveit_executor.hpp; the
+/// defaults refuse, so an executor without them fails at run time with a clear message).
+/// The Runtime does what the language defines around them: the syncs on entry and exit of
+/// `follows` and `together`, the mapping of getPosition/locate by E^-1 (the executor answers
+/// in the base frame), print's formatting of its arguments.
 class Executor {
  public:
   virtual ~Executor() = default;
@@ -121,6 +162,44 @@ class Executor {
   virtual void sync(Loc loc, const std::vector<std::string>& components) = 0;
   /// Iteration `index` of the `repeat` at `loc` begins; `count` < 0: a repeat forever.
   virtual void iteration(Loc loc, Int count, Int index) = 0;
+
+  /// `sync [components] after [after]` (B4 one-way sync); `sync [A B]` is after == components.
+  virtual void sync_after(Loc loc, const std::vector<std::string>& components,
+                          const std::vector<std::string>& after) {
+    if (components != after) unsupported(loc, "a one-way sync");
+    sync(loc, components);
+  }
+  virtual void setter(const SetterEvent& s) { unsupported(s.loc, s.kind); }
+  /// `follower follows master` + block: between begin and end every motion of `master`
+  /// also moves `follower` (B4). The Runtime syncs both before begin and after end.
+  virtual void follow_begin(Loc loc, const std::string& /*follower*/, const std::string& /*master*/) {
+    unsupported(loc, "follows");
+  }
+  virtual void follow_end(Loc loc) { unsupported(loc, "follows"); }
+  /// `together [components]` + block: the k-th motions of the components form step k.
+  virtual void together_begin(Loc loc, const std::vector<std::string>& /*components*/) {
+    unsupported(loc, "together");
+  }
+  virtual void together_end(Loc loc) { unsupported(loc, "together"); }
+  /// Getters (B6): each waits for the component's queued motions, then reads.
+  virtual std::vector<double> get_joints(Loc loc, const std::string& /*component*/) {
+    unsupported(loc, "getJoints");
+  }
+  /// The TCP pose (setTool included) in the base frame; the Runtime maps it by E^-1.
+  virtual CVector get_position(Loc loc, const std::string& /*component*/) {
+    unsupported(loc, "getPosition");
+  }
+  virtual bool contact(Loc loc, const std::string& /*component*/) { unsupported(loc, "contact"); }
+  virtual bool holding(Loc loc, const std::string& /*gripper*/) { unsupported(loc, "holding"); }
+  /// `locate(o)` (B5): waits for every queued motion; o's pose in the base frame.
+  virtual CVector locate(Loc loc, const std::string& /*object*/) { unsupported(loc, "locate"); }
+  /// `print(...)` (B7): `text` is the formatted line; the executor adds its clock.
+  virtual void print(Loc loc, const std::string& /*text*/) { unsupported(loc, "print"); }
+
+ protected:
+  [[noreturn]] static void unsupported(Loc loc, const std::string& what) {
+    fail(loc, "backend-unsupported", what + " is not supported by this executor");
+  }
 };
 
 class Runtime {
