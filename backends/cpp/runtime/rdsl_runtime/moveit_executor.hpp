@@ -56,125 +56,14 @@
 #include <trajectory_msgs/msg/joint_trajectory.hpp>
 
 #include "rdsl_runtime/joints.hpp"
+#include "rdsl_runtime/kinematics.hpp"
+#include "rdsl_runtime/moveit_controllers.hpp"
+#include "rdsl_runtime/moveit_paths.hpp"
+#include "rdsl_runtime/moveit_world.hpp"
 #include "rdsl_runtime/runtime.hpp"
 #include "rdsl_runtime/schedule.hpp"
 
 namespace rdsl_rt {
-
-using FollowJointTrajectory = control_msgs::action::FollowJointTrajectory;
-using TrajectoryClient = rclcpp_action::Client<FollowJointTrajectory>;
-using GripperCommand = control_msgs::action::GripperCommand;
-using GripperClient = rclcpp_action::Client<GripperCommand>;
-using moveit::planning_interface::MoveGroupInterface;
-
-/// At most this many motions are queued and not finished; issuing more waits (a `repeat`
-/// forever must not queue without bound). Issuing order and the A9 rules are unchanged.
-constexpr long kMaxQueued = 64;
-
-/// A ROS parameter of the node, declared with `fallback` unless given (params file).
-inline std::string string_parameter(rclcpp::Node& node, const std::string& name,
-                                    const std::string& fallback) {
-  if (!node.has_parameter(name)) node.declare_parameter(name, rclcpp::ParameterValue(fallback));
-  std::string value = fallback;
-  node.get_parameter(name, value);
-  return value;
-}
-
-inline std::vector<std::string> strings_parameter(rclcpp::Node& node, const std::string& name,
-                                                  const std::vector<std::string>& fallback) {
-  if (!node.has_parameter(name)) node.declare_parameter(name, rclcpp::ParameterValue(fallback));
-  std::vector<std::string> value = fallback;
-  node.get_parameter(name, value);
-  return value;
-}
-
-/// The controllers of `config/controllers.yaml` (ROS parameters), the generated ones by default.
-inline std::vector<ControllerSpec> controllers_from_parameters(rclcpp::Node& node,
-                                                               const RobotDescription& robot) {
-  std::vector<std::string> defaults;
-  for (const auto& c : robot.controllers) defaults.push_back(c.name);
-  std::vector<ControllerSpec> result;
-  for (const auto& name : strings_parameter(node, "controller_names", defaults)) {
-    ControllerSpec spec{name, name + "/follow_joint_trajectory", {}, "follow_joint_trajectory"};
-    for (const auto& c : robot.controllers) {
-      if (c.name == name) spec = c;
-    }
-    spec.action = string_parameter(node, name + ".action", spec.action);
-    spec.kind = string_parameter(node, name + ".kind", spec.kind);
-    spec.joints = strings_parameter(node, name + ".joints", spec.joints);
-    result.push_back(spec);
-  }
-  return result;
-}
-
-/// The columns of `whole` for `joints` (the part of a trajectory one controller executes).
-inline trajectory_msgs::msg::JointTrajectory part_of(
-    const trajectory_msgs::msg::JointTrajectory& whole, const std::vector<std::string>& joints) {
-  std::vector<std::size_t> columns;
-  trajectory_msgs::msg::JointTrajectory part;
-  part.header = whole.header;
-  for (std::size_t i = 0; i < whole.joint_names.size(); ++i) {
-    for (const auto& joint : joints) {
-      if (whole.joint_names[i] == joint) {
-        columns.push_back(i);
-        part.joint_names.push_back(joint);
-      }
-    }
-  }
-  if (columns.empty()) return part;
-  for (const auto& point : whole.points) {
-    trajectory_msgs::msg::JointTrajectoryPoint p;
-    p.time_from_start = point.time_from_start;
-    for (std::size_t c : columns) {
-      if (c < point.positions.size()) p.positions.push_back(point.positions[c]);
-      if (c < point.velocities.size()) p.velocities.push_back(point.velocities[c]);
-      if (c < point.accelerations.size()) p.accelerations.push_back(point.accelerations[c]);
-      if (c < point.effort.size()) p.effort.push_back(point.effort[c]);
-    }
-    part.points.push_back(p);
-  }
-  return part;
-}
-
-/// Set by SIGINT / SIGTERM (the executor installs no rclcpp signal handler, so the ROS
-/// context stays valid long enough to cancel the active goals).
-inline std::atomic<bool>& interrupted() {
-  static std::atomic<bool> flag{false};
-  return flag;
-}
-
-extern "C" inline void rdsl_on_signal(int) { interrupted().store(true); }
-
-/// The program must stop: Ctrl-C, or the ROS context shut down.
-inline bool stopping() { return interrupted().load() || !rclcpp::ok(); }
-
-/// A CVector target (metres, degrees; already transformed) as a geometry_msgs Pose of the link
-/// the MoveIt configuration sets pose targets on: `offset` (x y z roll pitch yaw, rdsl's TCP in
-/// that link's frame; empty: the link is the TCP) is taken off, link = tcp * offset^-1.
-inline geometry_msgs::msg::Pose to_pose(const CVector& target,
-                                        const std::vector<double>& offset = {}) {
-  Pose p = cvector_to_pose(target);
-  if (offset.size() == 6) {
-    const Eigen::Matrix3d r = (Eigen::AngleAxisd(offset[5], Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(offset[4], Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(offset[3], Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix();
-    const Eigen::Vector3d t(offset[0], offset[1], offset[2]);
-    const Eigen::Matrix3d rotation = p.rotation * r.transpose();
-    p.position = p.position - rotation * t;
-    p.rotation = rotation;
-  }
-  const Eigen::Quaterniond q(p.rotation);
-  geometry_msgs::msg::Pose pose;
-  pose.position.x = p.position(0);
-  pose.position.y = p.position(1);
-  pose.position.z = p.position(2);
-  pose.orientation.x = q.x();
-  pose.orientation.y = q.y();
-  pose.orientation.z = q.z();
-  pose.orientation.w = q.w();
-  return pose;
-}
 
 class MoveItExecutor : public Executor {
  public:
@@ -192,6 +81,9 @@ class MoveItExecutor : public Executor {
     start_lead_ = double_parameter(*node_, "start_lead", 0.3);
     velocity_scaling_ = double_parameter(*node_, "velocity_scaling", 1.0);
     acceleration_scaling_ = double_parameter(*node_, "acceleration_scaling", 1.0);
+    eef_step_ = double_parameter(*node_, "eef_step", kPathMaxStepM);
+    world_ = std::make_unique<MoveItWorld>(node_, robot_, double_parameter(*node_, "locate_timeout", 2.0));
+    started_at_ = std::chrono::steady_clock::now();
   }
 
   ~MoveItExecutor() override { close(); }
@@ -205,8 +97,32 @@ class MoveItExecutor : public Executor {
       motion_error(m, "unreachable-pose", "the pose " + pose_list(*m.cartesian) + " is not finite");
     }
     refuse_uncovered(m);
+    if (m.kind == "moveArc" && m.vias.size() != 1) motion_error(m, "internal", "moveArc needs one via point");
+    if (m.kind == "moveVia" && m.vias.empty()) motion_error(m, "internal", "moveVia needs a via point");
+    if (!robot_.objects.empty()) world_->start(m.loc);
+    if (m.kind == "contactMove" && !monitors_.count(m.component)) {
+      const std::string topic = string_parameter(*node_, m.component + ".wrench_topic", m.component + "/wrench");
+      auto monitor = std::make_unique<ContactMonitor>(node_, topic, *world_);
+      std::lock_guard<std::mutex> lock(mutex_);
+      monitors_[m.component] = std::move(monitor);
+    }
+    Job job{0, m, {}, 0, settings_[m.component], "", false};
+    std::vector<std::string> joints = m.joints;
+    if (follow_ && m.component == follow_->second) {
+      job.follower = follow_->first;  // every motion of the master also moves the follower
+      const auto& more = robot_.joints_of(job.follower);
+      joints.insert(joints.end(), more.begin(), more.end());
+    } else if (follow_ && m.component == follow_->first) {
+      motion_error(m, "follower-moved", m.component + " follows " + follow_->second +
+                                            ": it cannot move on its own inside the block");
+    }
+    job.together = together_.count(m.component) > 0;
     const long id = issued_++;
-    const Placement placement = schedule_.place_motion(id, m.component, m.joints, 0.0);
+    job.id = id;
+    last_issued_[m.component] = id;
+    if (!job.follower.empty()) last_issued_[job.follower] = id;
+    const Placement placement = schedule_.place_motion(id, m.component, joints, 0.0);
+    job.after = placement.after;
     const std::string key = start_key(placement.after);
     std::unique_lock<std::mutex> lock(mutex_);
     if (open_group_ < 0 || key != open_key_) {
@@ -222,7 +138,9 @@ class MoveItExecutor : public Executor {
     });
     if (failure_) throw *failure_;
     if (stopping()) throw StopRun{};
-    queues_[m.component].push_back(Job{id, m, placement.after, group});
+    job.start_group = group;
+    if (job.together) starts_[group].together = true;
+    queues_[m.component].push_back(job);
     if (!workers_.count(m.component)) {
       workers_[m.component] = std::thread([this, component = m.component] { work(component); });
     }
@@ -235,6 +153,69 @@ class MoveItExecutor : public Executor {
 
   void iteration(Loc, Int, Int) override {
     if (stopping()) throw StopRun{};
+  }
+
+  void setter(const SetterEvent& s) override {
+    std::lock_guard<std::mutex> lock(mutex_);  // workers read settings_ (settings_at_issue)
+    Settings& settings = settings_[s.component];
+    if (s.kind == "setSpeed") {
+      if (!(s.number > 0.0 && s.number <= 1.0)) {
+        fail(s.loc, "setter-range", "the speed factor of " + s.component + " is " + format_g(s.number) + ", not in (0, 1]");
+      }
+      settings.speed = s.number;
+    } else if (s.kind == "setMaxForce") {
+      if (!(s.number > 0.0)) fail(s.loc, "setter-range", "the contact force of " + s.component + " must be > 0 newtons");
+      settings.max_force = s.number;
+    } else if (s.kind == "setTool" && s.tool) {
+      settings.tool = cvector_to_pose(*s.tool);
+    } else {
+      unsupported(s.loc, s.kind);
+    }
+  }
+
+  void follow_begin(Loc, const std::string& follower, const std::string& master) override {
+    follow_ = std::make_pair(follower, master);
+  }
+  void follow_end(Loc) override { follow_.reset(); }
+  void together_begin(Loc, const std::vector<std::string>& components) override {
+    together_ = std::set<std::string>(components.begin(), components.end());
+  }
+  void together_end(Loc) override { together_.clear(); }
+
+  std::vector<double> get_joints(Loc loc, const std::string& component) override {
+    wait_for_component(loc, component);
+    std::vector<double> out;
+    const auto known = current_joints(component);
+    for (const auto& joint : robot_.joints_of(component)) out.push_back(known.at(joint));
+    return out;
+  }
+
+  CVector get_position(Loc loc, const std::string& component) override {
+    wait_for_component(loc, component);
+    return pose_to_cvector(tcp_pose(loc, component, current_joints(component)));
+  }
+
+  bool contact(Loc loc, const std::string& component) override {
+    wait_for_component(loc, component);
+    std::lock_guard<std::mutex> lock(mutex_);
+    return contacts_[component];
+  }
+
+  bool holding(Loc loc, const std::string& gripper) override {
+    wait_for_component(loc, gripper);
+    return world_->holding(gripper);
+  }
+
+  CVector locate(Loc loc, const std::string& object) override {
+    wait_for_all(loc);
+    return world_->locate(loc, object);
+  }
+
+  void print(Loc, const std::string& text) override {
+    const double clock = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_).count();
+    char prefix[48];
+    std::snprintf(prefix, sizeof prefix, "[%.3f s] ", clock);
+    std::cout << prefix << text << std::endl;
   }
 
   /// Wait until every queued motion has finished; rethrow the first failure.
@@ -282,11 +263,21 @@ class MoveItExecutor : public Executor {
   }
 
  private:
+  /// What the setters of a component set for its later motions (B6).
+  struct Settings {
+    double speed = 1.0;
+    double max_force = 5.0;
+    Pose tool;  // setTool: the TCP in the chain's TCP frame
+  };
+
   struct Job {
     long id;
     MotionEvent motion;
     std::vector<long> after;
     long start_group;  // the motions that start together with this one (starts_)
+    Settings settings;
+    std::string follower;  // inside `follower follows master`: the derived motion's component
+    bool together = false;  // a step of a together block: all end at the same time
   };
 
   /// Motions that start together: consecutive issued motions of different components with the
@@ -299,6 +290,8 @@ class MoveItExecutor : public Executor {
     std::size_t taken = 0;
     bool closed = false;
     std::optional<rclcpp::Time> stamp;
+    bool together = false;  // a together step: every trajectory is stretched to the longest
+    double longest = 0.0;
   };
 
   static double double_parameter(rclcpp::Node& node, const std::string& name, double fallback) {
@@ -407,17 +400,28 @@ class MoveItExecutor : public Executor {
           queue.pop_front();
         }
       }
+      std::optional<std::map<std::string, double>> measured;  // a contactMove stopped early
       try {
+        const std::map<std::string, double> before = current_joints(component);
         if (!plan) plan = plan_motion(job, false);
-        const rclcpp::Time stamp = common_start(component, job.start_group);
-        std::vector<Sent> sent = send_trajectory(job.motion, plan->trajectory.joint_trajectory, stamp);
+        auto& trajectory = plan->trajectory.joint_trajectory;
+        const bool closing = gripper_closes(component, before, trajectory);
+        if (robot_.gripper_chains.count(component) && !closing) open_gripper(job, component);
+        const auto [stamp, longest] = common_start(component, job.start_group, duration_of(trajectory));
+        if (longest > duration_of(trajectory)) stretch(trajectory, longest);  // a together step
+        std::unique_ptr<ContactGuard> guard;
+        if (job.motion.kind == "contactMove") guard = arm_contact(job, trajectory);
+        std::vector<Sent> sent = send_trajectory(job.motion, trajectory, stamp);
         std::optional<Job> follower;
-        {
+        if (job.motion.kind != "contactMove" && job.follower.empty() && !closing) {
           std::lock_guard<std::mutex> lock(mutex_);
           follower = take_follower(component, job.id);
         }
         if (follower) pipelined.emplace(*follower, plan_motion(*follower, true));
-        wait_results(job.motion, sent, duration_of(plan->trajectory.joint_trajectory));
+        const bool touched = wait_results(job.motion, sent, duration_of(trajectory),
+                                          guard ? guard->monitor : nullptr);
+        if (guard) measured = finish_contact(job, touched);
+        if (closing) close_gripper(job, component, trajectory);
       } catch (const StopRun&) {  // Ctrl-C or another worker's failure: nothing more to start
       } catch (const RunError& err) {
         fail_with(err);
@@ -428,29 +432,415 @@ class MoveItExecutor : public Executor {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         done_.insert(job.id);
-        for (const auto& joint : job.motion.joints) {
+        std::vector<std::string> joints = job.motion.joints;
+        const auto& more = robot_.joints_of(job.follower);
+        joints.insert(joints.end(), more.begin(), more.end());
+        for (const auto& joint : joints) {
           auto found = planned_end_.find(joint);
-          if (found != planned_end_.end() && found->second.second == job.id) planned_end_.erase(found);
+          if (found != planned_end_.end() && found->second.second == job.id) {
+            known_[joint] = found->second.first;  // where the motion ended
+            planned_end_.erase(found);
+          }
+          if (measured && measured->count(joint)) known_[joint] = measured->at(joint);
         }
       }
       changed_.notify_all();
     }
   }
 
-  MoveGroupInterface& group(const MotionEvent& m) {
+  MoveGroupInterface& group(const std::string& component) {
     std::lock_guard<std::mutex> lock(groups_mutex_);
-    auto found = groups_.find(m.component);
+    auto found = groups_.find(component);
     if (found == groups_.end()) {
       // throws std::runtime_error for a group the SRDF lacks (caught by the worker)
       auto made = std::make_unique<MoveGroupInterface>(
-          node_, robot_.planning_group(m.component), std::shared_ptr<tf2_ros::Buffer>(),
+          node_, robot_.planning_group(component), std::shared_ptr<tf2_ros::Buffer>(),
           rclcpp::Duration::from_seconds(server_timeout_));
-      // explicit scaling: MoveIt's default (0.1, without planning limits) is not rdsl's speed
-      made->setMaxVelocityScalingFactor(velocity_scaling_);
-      made->setMaxAccelerationScalingFactor(acceleration_scaling_);
-      found = groups_.emplace(m.component, std::move(made)).first;
+      found = groups_.emplace(component, std::move(made)).first;
     }
     return *found->second;
+  }
+
+  /// The joint values of `component` where its queued motions leave it: the last finished
+  /// motion's end, or (before any) the robot's current state as MoveIt reports it.
+  std::map<std::string, double> current_joints(const std::string& component) {
+    std::map<std::string, double> out;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& joint : robot_.joints_of(component)) {
+        auto found = known_.find(joint);
+        if (found != known_.end()) out[joint] = found->second;
+      }
+    }
+    if (out.size() == robot_.joints_of(component).size()) return out;
+    MoveGroupInterface& planner = group(component);
+    const std::vector<double> values = planner.getCurrentJointValues();
+    const std::vector<std::string>& names = planner.getActiveJoints();
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
+      if (!known_.count(names[i])) known_[names[i]] = values[i];
+    }
+    for (const auto& joint : robot_.joints_of(component)) {
+      if (!known_.count(joint)) {
+        auto start = robot_.start_joints.find(joint);
+        known_[joint] = start == robot_.start_joints.end() ? 0.0 : start->second;
+      }
+      out[joint] = known_.at(joint);
+    }
+    return out;
+  }
+
+  /// The joints a motion starts from: `current_joints`, with planned, unfinished ends over
+  /// them (the component's own only when pipelined).
+  std::map<std::string, double> start_joints(const Job& job, bool pipelined) {
+    std::map<std::string, double> out = current_joints(job.motion.component);
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& [joint, value] : out) {
+      auto found = planned_end_.find(joint);
+      if (found != planned_end_.end() && (pipelined || found->second.second != job.id)) value = found->second.first;
+    }
+    return out;
+  }
+
+  /// rdsl's TCP (setTool `tool` included) of chain `component` at `joints`, base frame.
+  Pose tcp_pose(Loc loc, const std::string& component, const std::map<std::string, double>& joints,
+                const std::optional<Pose>& tool = std::nullopt) {
+    auto chain = robot_.chains.find(component);
+    if (chain == robot_.chains.end()) {
+      fail(loc, "planning-failed", component + " has no kinematics in this package (not a moved chain)");
+    }
+    std::vector<double> q;
+    for (const auto& joint : robot_.joints_of(component)) q.push_back(joints.at(joint));
+    Pose p;
+    ChainSolver(chain->second).fk(q, p.position, p.rotation);
+    return compose(p, tool ? *tool : settings_[component].tool);
+  }
+
+  /// The link MoveIt sets pose targets on for `component`, and rdsl's TCP in its frame.
+  std::pair<std::string, Pose> target_link(const MotionEvent& m, const Pose& tool) const {
+    auto tcp = robot_.tcp_links.find(m.component);
+    auto mapped = robot_.moveit_tcp_links.find(m.component);
+    if (tcp == robot_.tcp_links.end() && mapped == robot_.moveit_tcp_links.end()) {
+      motion_error(m, "planning-failed", m.component + " has no tool centre point");
+    }
+    auto offset = robot_.tcp_offsets.find(m.component);
+    const Pose in_link = offset == robot_.tcp_offsets.end() ? Pose() : pose_from_xyzrpy(offset->second);
+    return {mapped != robot_.moveit_tcp_links.end() ? mapped->second : tcp->second, compose(in_link, tool)};
+  }
+
+  static moveit_msgs::msg::RobotState state_of(const std::map<std::string, double>& joints) {
+    moveit_msgs::msg::RobotState state;
+    state.is_diff = true;
+    for (const auto& [joint, value] : joints) {
+      state.joint_state.name.push_back(joint);
+      state.joint_state.position.push_back(value);
+    }
+    return state;
+  }
+
+  /// Plan one motion under the planning mutex; its end state is recorded for later plans.
+  MoveGroupInterface::Plan plan_motion(const Job& job, bool pipelined) {
+    const MotionEvent& m = job.motion;
+    MoveGroupInterface& planner = group(m.component);
+    const std::map<std::string, double> from = start_joints(job, pipelined);
+    std::lock_guard<std::mutex> planning(plan_mutex_);  // move_group is not thread-safe
+    if (stopping()) throw StopRun{};
+    const moveit_msgs::msg::RobotState start = start_state(m, pipelined);
+    if (start.joint_state.name.empty()) {
+      planner.setStartStateToCurrentState();
+    } else {
+      planner.setStartState(start);
+    }
+    // explicit scaling: MoveIt's default (0.1, without planning limits) is not rdsl's speed;
+    // setSpeed scales the velocity limits (B6), as in the Python `model` planner
+    planner.setMaxVelocityScalingFactor(velocity_scaling_ * job.settings.speed);
+    planner.setMaxAccelerationScalingFactor(acceleration_scaling_);
+    MoveGroupInterface::Plan plan;
+    if (m.kind == "moveTo" || m.kind == "state") {
+      plan = joint_space(job, planner, [&] { return set_target(job, planner); });
+    } else if (m.kind == "moveVia") {
+      plan = via_path(job, planner, from);
+    } else {
+      plan = cartesian_motion(job, planner, from);
+    }
+    if (!job.follower.empty()) derive_follower(job, plan);
+    const auto& trajectory = plan.trajectory.joint_trajectory;
+    if (!trajectory.points.empty()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto& last = trajectory.points.back();
+      for (std::size_t i = 0; i < trajectory.joint_names.size() && i < last.positions.size(); ++i) {
+        planned_end_[trajectory.joint_names[i]] = {last.positions[i], job.id};
+      }
+    }
+    return plan;
+  }
+
+  bool set_target(const Job& job, MoveGroupInterface& planner) {
+    const MotionEvent& m = job.motion;
+    if (m.joint_target) {
+      const std::vector<double> si = jvector_to_si(robot_, m, *m.joint_target);
+      std::map<std::string, double> target;
+      for (std::size_t i = 0; i < m.joints.size(); ++i) target[m.joints[i]] = si[i];
+      return planner.setJointValueTarget(target);
+    }
+    if (m.cartesian) return set_pose_target(job, planner, cvector_to_pose(*m.cartesian));
+    if (robot_.joint_value_states.count(m.component) &&
+        robot_.joint_value_states.at(m.component).count(m.state)) {
+      // the configuration's group lacks this state: rdsl's SRDF values as a joint target
+      return planner.setJointValueTarget(robot_.states.at(m.component).at(m.state));
+    }
+    return planner.setNamedTarget(m.state);
+  }
+
+  bool set_pose_target(const Job& job, MoveGroupInterface& planner, const Pose& tcp) {
+    const auto [link, in_link] = target_link(job.motion, job.settings.tool);
+    planner.setPoseReferenceFrame(robot_.base_link);
+    return planner.setPoseTarget(pose_msg(link_pose(tcp, in_link)), link);
+  }
+
+  template <typename SetTarget>
+  MoveGroupInterface::Plan joint_space(const Job& job, MoveGroupInterface& planner, SetTarget set) {
+    if (!set()) motion_error(job.motion, "planning-failed", "MoveIt refused the target");
+    MoveGroupInterface::Plan plan;
+    const moveit::core::MoveItErrorCode code = planner.plan(plan);
+    if (!code) {
+      motion_error(job.motion, "planning-failed",
+                   "MoveIt found no plan (error code " + std::to_string(code.val) + ")");
+    }
+    return plan;
+  }
+
+  /// moveVia: one joint-space plan per via and one to the end, each from the previous one's
+  /// end, joined into one trajectory (it stops at each via: see docs/cpp_backend.md).
+  MoveGroupInterface::Plan via_path(const Job& job, MoveGroupInterface& planner,
+                                    std::map<std::string, double> from) {
+    std::vector<CVector> targets = job.motion.vias;
+    targets.push_back(*job.motion.cartesian);
+    MoveGroupInterface::Plan whole;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      if (i > 0) planner.setStartState(state_of(from));
+      MoveGroupInterface::Plan part = joint_space(job, planner, [&] {
+        return set_pose_target(job, planner, cvector_to_pose(targets[i]));
+      });
+      append(whole.trajectory.joint_trajectory, part.trajectory.joint_trajectory);
+      const auto& t = part.trajectory.joint_trajectory;
+      if (!t.points.empty()) {
+        for (std::size_t j = 0; j < t.joint_names.size() && j < t.points.back().positions.size(); ++j) {
+          from[t.joint_names[j]] = t.points.back().positions[j];
+        }
+      }
+    }
+    return whole;
+  }
+
+  /// moveLinear, moveArc, moveRelative, contactMove: MoveIt's computeCartesianPath through
+  /// rdsl's waypoints; a fraction below 1 is the B3 run-time error with the fraction.
+  MoveGroupInterface::Plan cartesian_motion(const Job& job, MoveGroupInterface& planner,
+                                            const std::map<std::string, double>& from) {
+    const MotionEvent& m = job.motion;
+    const Pose start = tcp_pose(m.loc, m.component, from, job.settings.tool);
+    std::vector<Pose> waypoints;
+    std::string path = "straight path";
+    std::string code = "path-infeasible";
+    if (m.kind == "moveRelative") {
+      waypoints.push_back(relative_target(m.loc, start, m.transformation ? *m.transformation : identity(),
+                                          *m.displacement));
+      code = "outside-workspace";
+    } else if (m.kind == "moveArc") {
+      waypoints = arc_waypoints(m.loc, m.describe(), start, cvector_to_pose(m.vias.front()).position,
+                                cvector_to_pose(*m.cartesian));
+      path = "arc";
+    } else {
+      waypoints.push_back(cvector_to_pose(*m.cartesian));
+      if (m.kind == "contactMove") code = "outside-workspace";
+    }
+    // a contactMove is meant to touch: MoveIt's collision check would stop it short
+    return cartesian_path(job, planner, waypoints, eef_step_, m.kind != "contactMove", code, path);
+  }
+
+  MoveGroupInterface::Plan cartesian_path(const Job& job, MoveGroupInterface& planner,
+                                          const std::vector<Pose>& tcp_waypoints, double eef_step,
+                                          bool avoid_collisions, const std::string& code,
+                                          const std::string& path) {
+    const auto [link, in_link] = target_link(job.motion, job.settings.tool);
+    std::vector<geometry_msgs::msg::Pose> waypoints;
+    for (const auto& p : tcp_waypoints) waypoints.push_back(pose_msg(link_pose(p, in_link)));
+    planner.setPoseReferenceFrame(robot_.base_link);
+    planner.setEndEffectorLink(link);
+    MoveGroupInterface::Plan plan;
+    moveit_msgs::msg::MoveItErrorCodes error;
+    const double fraction =
+        planner.computeCartesianPath(waypoints, eef_step, plan.trajectory, avoid_collisions, &error);
+    if (fraction < 0.0) {
+      motion_error(job.motion, "planning-failed",
+                   "MoveIt could not compute the " + path + " (error code " + std::to_string(error.val) + ")");
+    }
+    if (fraction < 1.0) {
+      motion_error(job.motion, code,
+                   "MoveIt's computeCartesianPath follows only " + percent(fraction) + " of the " + path +
+                       " (fraction " + format_g(fraction) + ")");
+    }
+    return plan;
+  }
+
+  /// `follower follows master` (B4): the follower's TCP is carried along the master's by
+  /// the relative pose X fixed at the start; its waypoints are X applied to the master's TCP
+  /// at every point of the master's trajectory (forward kinematics), one point per waypoint,
+  /// and the two trajectories are joined point by point at the later of their two times.
+  void derive_follower(const Job& job, MoveGroupInterface::Plan& plan) {
+    const MotionEvent& m = job.motion;
+    auto& master = plan.trajectory.joint_trajectory;
+    std::map<std::string, double> master_joints = start_joints(job, true);
+    Job derived = job;
+    derived.motion.component = job.follower;
+    derived.motion.joints = robot_.joints_of(job.follower);
+    derived.follower.clear();
+    derived.settings = settings_at_issue(job.follower);
+    std::map<std::string, double> follower_joints = start_joints(derived, true);
+    const Pose x = compose(inverse(tcp_pose(m.loc, m.component, master_joints, job.settings.tool)),
+                           tcp_pose(m.loc, job.follower, follower_joints, derived.settings.tool));
+    std::vector<Pose> waypoints;
+    for (std::size_t i = 1; i < master.points.size(); ++i) {
+      for (std::size_t j = 0; j < master.joint_names.size(); ++j) {
+        if (master_joints.count(master.joint_names[j])) {
+          master_joints[master.joint_names[j]] = master.points[i].positions[j];
+        }
+      }
+      waypoints.push_back(compose(tcp_pose(m.loc, m.component, master_joints, job.settings.tool), x));
+    }
+    if (waypoints.empty()) return;
+    MoveGroupInterface& planner = group(job.follower);
+    planner.setStartState(state_of(follower_joints));
+    planner.setMaxVelocityScalingFactor(velocity_scaling_ * derived.settings.speed);
+    MoveGroupInterface::Plan follower;
+    try {
+      follower = cartesian_path(derived, planner, waypoints, 1e6, true, "follow-infeasible", "master's path");
+    } catch (const RunError& err) {
+      fail(m.loc, "follow-infeasible", m.describe() + ": " + job.follower + " cannot follow: " + err.what());
+    }
+    const auto& f = follower.trajectory.joint_trajectory;
+    if (f.points.size() != master.points.size()) {
+      motion_error(m, "follow-infeasible",
+                   "MoveIt gave " + std::to_string(f.points.size()) + " points of " + job.follower +
+                       " for the master's " + std::to_string(master.points.size()));
+    }
+    for (std::size_t i = 0; i < master.points.size(); ++i) {
+      auto& p = master.points[i];
+      if (seconds_of(f.points[i].time_from_start) > seconds_of(p.time_from_start)) {
+        p.time_from_start = f.points[i].time_from_start;
+      }
+      p.positions.insert(p.positions.end(), f.points[i].positions.begin(), f.points[i].positions.end());
+    }
+    master.joint_names.insert(master.joint_names.end(), f.joint_names.begin(), f.joint_names.end());
+    differentiate(master);
+  }
+
+  Settings settings_at_issue(const std::string& component) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return settings_[component];
+  }
+
+  /// B5: a gripper motion closes when it moves every joint toward (or keeps it at) the
+  /// value of the gripper's `close` state.
+  bool gripper_closes(const std::string& gripper, const std::map<std::string, double>& before,
+                      const trajectory_msgs::msg::JointTrajectory& t) const {
+    if (!robot_.gripper_chains.count(gripper) || t.points.empty()) return false;
+    auto states = robot_.states.find(gripper);
+    if (states == robot_.states.end() || !states->second.count("close")) return false;
+    const auto& close = states->second.at("close");
+    for (std::size_t i = 0; i < t.joint_names.size() && i < t.points.back().positions.size(); ++i) {
+      auto value = close.find(t.joint_names[i]);
+      auto start = before.find(t.joint_names[i]);
+      if (value == close.end() || start == before.end()) continue;
+      if (std::abs(t.points.back().positions[i] - value->second) > std::abs(start->second - value->second) + 1e-9) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  std::pair<std::string, Pose> holder_tcp(Loc loc, const std::string& gripper) {
+    const std::string& chain = robot_.gripper_chains.at(gripper);
+    MotionEvent m;
+    m.loc = loc;
+    m.component = chain;
+    const Settings settings = settings_at_issue(chain);
+    return {target_link(m, settings.tool).first, tcp_pose(loc, chain, current_joints(chain), settings.tool)};
+  }
+
+  void open_gripper(const Job& job, const std::string& gripper) {
+    const auto [link, tcp] = holder_tcp(job.motion.loc, gripper);
+    (void)link;
+    world_->opening(gripper, tcp, [&](const std::string& other) { return holder_tcp(job.motion.loc, other); });
+  }
+
+  void close_gripper(const Job& job, const std::string& gripper,
+                     const trajectory_msgs::msg::JointTrajectory&) {
+    const auto [link, tcp] = holder_tcp(job.motion.loc, gripper);
+    world_->closed(gripper, link, tcp);
+  }
+
+  /// A contactMove's force monitor, armed for the motion's direction and threshold.
+  struct ContactGuard {
+    ContactMonitor* monitor;
+    ~ContactGuard() { monitor->disarm(); }
+  };
+
+  std::unique_ptr<ContactGuard> arm_contact(const Job& job, const trajectory_msgs::msg::JointTrajectory&) {
+    const MotionEvent& m = job.motion;
+    ContactMonitor* monitor = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      monitor = monitors_.at(m.component).get();
+    }
+    const Pose start = tcp_pose(m.loc, m.component, start_joints(job, false), job.settings.tool);
+    const double threshold = m.force ? *m.force : job.settings.max_force;
+    monitor->arm(cvector_to_pose(*m.cartesian).position - start.position, threshold);
+    return std::make_unique<ContactGuard>(ContactGuard{monitor});
+  }
+
+  /// After a contactMove: the joints where it stopped (measured) if it touched, else
+  /// nullopt (it reached its target: a no-contact warning).
+  std::optional<std::map<std::string, double>> finish_contact(const Job& job, bool touched) {
+    const MotionEvent& m = job.motion;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      contacts_[m.component] = touched;
+    }
+    if (!touched) {
+      std::cerr << robot_.file << ":" << m.loc.line << ":" << m.loc.col << ": warning: " << m.describe()
+                << ": no contact: the force along the motion stayed below "
+                << format_g(m.force ? *m.force : job.settings.max_force) << " N up to the target\n";
+      return std::nullopt;
+    }
+    MoveGroupInterface& planner = group(m.component);
+    const std::vector<double> values = planner.getCurrentJointValues();
+    const std::vector<std::string>& names = planner.getActiveJoints();
+    std::map<std::string, double> measured;
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) measured[names[i]] = values[i];
+    return measured;
+  }
+
+  /// Wait until every motion `component` has issued has finished (a getter, B6).
+  void wait_for_component(Loc, const std::string& component) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    close_open_group();
+    auto last = last_issued_.find(component);
+    if (last != last_issued_.end()) {
+      const long id = last->second;
+      wait(lock, [&] { return failure_ || stopping() || done_.count(id) > 0; });
+    }
+    if (failure_) throw *failure_;
+    if (stopping()) throw StopRun{};
+  }
+
+  /// Wait until every queued motion has finished (locate, B5).
+  void wait_for_all(Loc) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    close_open_group();
+    wait(lock, [this] { return failure_ || stopping() || static_cast<long>(done_.size()) == issued_; });
+    if (failure_) throw *failure_;
+    if (stopping()) throw StopRun{};
   }
 
   /// The start state: the current one, with the joints of planned, unfinished motions at their
@@ -469,66 +859,13 @@ class MoveItExecutor : public Executor {
     return state;
   }
 
-  /// Plan one motion under the planning mutex; its end state is recorded for later plans.
-  MoveGroupInterface::Plan plan_motion(const Job& job, bool pipelined) {
-    const MotionEvent& m = job.motion;
-    MoveGroupInterface& planner = group(m);
-    MoveGroupInterface::Plan plan;
-    std::lock_guard<std::mutex> planning(plan_mutex_);  // move_group is not thread-safe
-    if (stopping()) throw StopRun{};
-    const moveit_msgs::msg::RobotState start = start_state(m, pipelined);
-    if (start.joint_state.name.empty()) {
-      planner.setStartStateToCurrentState();
-    } else {
-      planner.setStartState(start);
-    }
-    bool accepted = false;
-    if (m.joint_target) {
-      const std::vector<double> si = jvector_to_si(robot_, m, *m.joint_target);
-      std::map<std::string, double> target;
-      for (std::size_t i = 0; i < m.joints.size(); ++i) target[m.joints[i]] = si[i];
-      accepted = planner.setJointValueTarget(target);
-    } else if (m.cartesian) {
-      auto tcp = robot_.tcp_links.find(m.component);
-      auto mapped = robot_.moveit_tcp_links.find(m.component);
-      if (tcp == robot_.tcp_links.end() && mapped == robot_.moveit_tcp_links.end()) {
-        motion_error(m, "planning-failed", m.component + " has no tool centre point");
-      }
-      const std::string link = mapped != robot_.moveit_tcp_links.end() ? mapped->second : tcp->second;
-      auto offset = robot_.tcp_offsets.find(m.component);
-      planner.setPoseReferenceFrame(robot_.base_link);
-      accepted = planner.setPoseTarget(
-          to_pose(*m.cartesian, offset == robot_.tcp_offsets.end() ? std::vector<double>{} : offset->second),
-          link);
-    } else if (robot_.joint_value_states.count(m.component) &&
-               robot_.joint_value_states.at(m.component).count(m.state)) {
-      // the configuration's group lacks this state: rdsl's SRDF values as a joint target
-      accepted = planner.setJointValueTarget(robot_.states.at(m.component).at(m.state));
-    } else {
-      accepted = planner.setNamedTarget(m.state);
-    }
-    if (!accepted) motion_error(m, "planning-failed", "MoveIt refused the target");
-    const moveit::core::MoveItErrorCode code = planner.plan(plan);
-    if (!code) {
-      motion_error(m, "planning-failed",
-                   "MoveIt found no plan (error code " + std::to_string(code.val) + ")");
-    }
-    const auto& trajectory = plan.trajectory.joint_trajectory;
-    if (!trajectory.points.empty()) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      const auto& last = trajectory.points.back();
-      for (std::size_t i = 0; i < trajectory.joint_names.size() && i < last.positions.size(); ++i) {
-        planned_end_[trajectory.joint_names[i]] = {last.positions[i], job.id};
-      }
-    }
-    return plan;
-  }
-
   /// The stamp shared by the motions that start together: set when the last of them is
-  /// planned (now + start_lead); each waits for it (or for a failure, or Ctrl-C).
-  rclcpp::Time common_start(const std::string& component, long group) {
+  /// planned (now + start_lead); each waits for it (or for a failure, or Ctrl-C). The second
+  /// value is the longest of their durations in a together step (else this one's).
+  std::pair<rclcpp::Time, double> common_start(const std::string& component, long group, double duration) {
     std::unique_lock<std::mutex> lock(mutex_);
     starts_[group].planned.insert(component);
+    starts_[group].longest = std::max(starts_[group].longest, duration);
     set_stamp_if_complete(starts_[group]);
     changed_.notify_all();
     const auto deadline = std::chrono::steady_clock::now() +
@@ -542,8 +879,67 @@ class MoveItExecutor : public Executor {
     Start& start = starts_[group];
     if (!start.stamp) start.stamp = node_->now() + rclcpp::Duration::from_seconds(start_lead_);
     const rclcpp::Time stamp = *start.stamp;
+    const double longest = start.together ? start.longest : duration;
     if (++start.taken >= start.expected.size()) starts_.erase(group);
-    return stamp;
+    return {stamp, longest};
+  }
+
+  static double seconds_of(const builtin_interfaces::msg::Duration& t) {
+    return static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec);
+  }
+
+  static builtin_interfaces::msg::Duration duration_msg(double seconds) {
+    builtin_interfaces::msg::Duration d;
+    d.sec = static_cast<int32_t>(std::floor(seconds));
+    d.nanosec = static_cast<uint32_t>(std::llround((seconds - std::floor(seconds)) * 1e9) % 1000000000);
+    return d;
+  }
+
+  /// Slow `t` down to last `seconds` (a together step ends with its slowest motion, B4):
+  /// times scaled by k, velocities by 1/k, accelerations by 1/k^2 (the same path).
+  static void stretch(trajectory_msgs::msg::JointTrajectory& t, double seconds) {
+    const double own = duration_of(t);
+    if (own <= 0.0) return;
+    const double k = seconds / own;
+    for (auto& p : t.points) {
+      p.time_from_start = duration_msg(seconds_of(p.time_from_start) * k);
+      for (auto& v : p.velocities) v /= k;
+      for (auto& a : p.accelerations) a /= k * k;
+    }
+  }
+
+  /// `part` after `whole` (same joints), its times shifted by whole's duration.
+  static void append(trajectory_msgs::msg::JointTrajectory& whole,
+                     const trajectory_msgs::msg::JointTrajectory& part) {
+    if (whole.joint_names.empty()) {
+      whole = part;
+      return;
+    }
+    const double offset = duration_of(whole);
+    for (std::size_t i = 1; i < part.points.size(); ++i) {  // its first point is whole's last
+      auto p = part.points[i];
+      p.time_from_start = duration_msg(offset + seconds_of(p.time_from_start));
+      whole.points.push_back(p);
+    }
+  }
+
+  /// Velocities by finite differences (a trajectory joined point by point: a follower's),
+  /// zero at both ends; accelerations left to the controller's interpolation.
+  static void differentiate(trajectory_msgs::msg::JointTrajectory& t) {
+    const std::size_t n = t.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      auto& p = t.points[i];
+      p.velocities.assign(p.positions.size(), 0.0);
+      p.accelerations.clear();
+      if (i == 0 || i + 1 == n) continue;
+      const auto& a = t.points[i - 1];
+      const auto& b = t.points[i + 1];
+      const double dt = seconds_of(b.time_from_start) - seconds_of(a.time_from_start);
+      if (dt <= 0.0) continue;
+      for (std::size_t j = 0; j < p.positions.size() && j < a.positions.size() && j < b.positions.size(); ++j) {
+        p.velocities[j] = (b.positions[j] - a.positions[j]) / dt;
+      }
+    }
   }
 
   /// Wait for `future` in 100 ms slices until `seconds`, Ctrl-C or another worker's failure.
@@ -586,7 +982,28 @@ class MoveItExecutor : public Executor {
     std::string name;
     long goal;
     std::function<bool(double)> wait_result;  // true: the controller completed the motion
+    std::function<bool()> finished;           // its result has arrived
   };
+
+  template <typename Future>
+  static std::function<bool()> arrived(const Future& future) {
+    return [future] { return future.wait_for(std::chrono::seconds(0)) == std::future_status::ready; };
+  }
+
+  /// Cancel the goals of one motion (a contactMove that touched), not the others'.
+  void cancel_goals(const std::vector<Sent>& sent) {
+    std::vector<std::function<void()>> cancels;
+    {
+      std::lock_guard<std::mutex> lock(active_mutex_);
+      for (const auto& s : sent) {
+        auto found = active_.find(s.goal);
+        if (found == active_.end()) continue;
+        cancels.push_back(found->second);
+        active_.erase(found);
+      }
+    }
+    for (auto& cancel : cancels) cancel();
+  }
 
   static double duration_of(const trajectory_msgs::msg::JointTrajectory& whole) {
     if (whole.points.empty()) return 0.0;
@@ -609,9 +1026,9 @@ class MoveItExecutor : public Executor {
       part.header.stamp = stamp;
       const long goal = next_goal_++;
       if (c.kind == "gripper_command") {
-        sent.push_back(Sent{c.name, goal, send_gripper(m, c, part, stamp, goal)});
+        sent.push_back(send_gripper(m, c, part, stamp, goal));
       } else {
-        sent.push_back(Sent{c.name, goal, send_joint_trajectory(m, c, part, goal)});
+        sent.push_back(send_joint_trajectory(m, c, part, goal));
       }
     }
     if (!uncovered.empty()) {
@@ -625,18 +1042,32 @@ class MoveItExecutor : public Executor {
 
   /// Wait for every controller's result: at most the trajectory's duration + start_lead +
   /// result_timeout_margin; on a failure or a timeout every active goal is cancelled.
-  void wait_results(const MotionEvent& m, const std::vector<Sent>& sent, double duration) {
+  /// Wait for every controller's result: at most the trajectory's duration + start_lead +
+  /// result_timeout_margin; on a failure or a timeout every active goal is cancelled. With a
+  /// contact `monitor` (a contactMove): when the force reaches its threshold, this motion's
+  /// goals are cancelled and the result is true (it touched); false: it reached its end.
+  bool wait_results(const MotionEvent& m, const std::vector<Sent>& sent, double duration,
+                    ContactMonitor* monitor = nullptr) {
     const double until = duration + start_lead_ + result_margin_;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(until);
     for (const auto& s : sent) {
-      if (!s.wait_result(until)) {
+      for (;;) {
+        const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+        if (monitor && monitor->reached()) {
+          cancel_goals(sent);  // stop where it touched
+          return true;
+        }
+        if (s.wait_result(monitor ? std::min(0.02, std::max(left, 0.0)) : std::max(left, 0.0))) break;
+        if (monitor && left > 0.0 && !stopping() && !has_failed() && !s.finished()) continue;
         cancel_active();  // this motion's goals and every other component's
         stop_or_fail(m, "the controller '" + s.name + "' did not complete the motion");
       }
       forget(s.goal);
     }
+    return monitor && monitor->reached();
   }
 
-  std::function<bool(double)> send_joint_trajectory(const MotionEvent& m, const ControllerSpec& c,
+  Sent send_joint_trajectory(const MotionEvent& m, const ControllerSpec& c,
                                                     const trajectory_msgs::msg::JointTrajectory& part,
                                                     long goal_id) {
     auto client = clients_.at(c.name);
@@ -652,7 +1083,7 @@ class MoveItExecutor : public Executor {
     auto handle = accepted.get();
     remember<FollowJointTrajectory>(goal_id, client, handle);
     auto result = client->async_get_result(handle);
-    return [this, result, c](double seconds) {
+    return Sent{c.name, goal_id, [this, result, c](double seconds) {
       if (!wait_for(result, seconds)) return false;
       const TrajectoryClient::WrappedResult r = result.get();
       if (r.code != rclcpp_action::ResultCode::SUCCEEDED || !r.result ||
@@ -662,11 +1093,11 @@ class MoveItExecutor : public Executor {
         return false;
       }
       return true;
-    };
+    }, arrived(result)};
   }
 
   /// A GripperActionController takes one position: the trajectory's last, sent at `stamp`.
-  std::function<bool(double)> send_gripper(const MotionEvent& m, const ControllerSpec& c,
+  Sent send_gripper(const MotionEvent& m, const ControllerSpec& c,
                                            const trajectory_msgs::msg::JointTrajectory& part,
                                            const rclcpp::Time& stamp, long goal_id) {
     auto client = grippers_.at(c.name);
@@ -687,13 +1118,13 @@ class MoveItExecutor : public Executor {
     auto handle = accepted.get();
     remember<GripperCommand>(goal_id, client, handle);
     auto result = client->async_get_result(handle);
-    return [this, result](double seconds) {
+    return Sent{c.name, goal_id, [this, result](double seconds) {
       if (!wait_for(result, seconds)) return false;
       const GripperClient::WrappedResult r = result.get();
       // a gripper that closes on an object stalls short of its goal: that is a success
       return r.code == rclcpp_action::ResultCode::SUCCEEDED && r.result &&
              (r.result->reached_goal || r.result->stalled);
-    };
+    }, arrived(result)};
   }
 
   rclcpp::Node::SharedPtr node_;
@@ -706,12 +1137,19 @@ class MoveItExecutor : public Executor {
   double start_lead_ = 0.3;
   double velocity_scaling_ = 1.0;
   double acceleration_scaling_ = 1.0;
+  double eef_step_ = kPathMaxStepM;
+  std::chrono::steady_clock::time_point started_at_;
+  std::unique_ptr<MoveItWorld> world_;
   std::mutex groups_mutex_;
   std::map<std::string, std::unique_ptr<MoveGroupInterface>> groups_;
   std::mutex plan_mutex_;  // one plan() at a time
 
   ScheduleState schedule_;  // the program thread only
   long issued_ = 0;
+  std::map<std::string, Settings> settings_;  // the program thread writes, under mutex_
+  std::optional<std::pair<std::string, std::string>> follow_;  // follower, master
+  std::set<std::string> together_;
+  std::map<std::string, long> last_issued_;  // under mutex_
 
   std::mutex active_mutex_;  // guards active_ and next_goal_
   std::map<long, std::function<void()>> active_;
@@ -729,6 +1167,9 @@ class MoveItExecutor : public Executor {
   long next_group_ = 0;
   std::optional<RunError> failure_;
   bool closing_ = false;
+  std::map<std::string, double> known_;  // joint -> where the finished motions left it
+  std::map<std::string, bool> contacts_;  // C.contact(): did its last contactMove touch
+  std::map<std::string, std::unique_ptr<ContactMonitor>> monitors_;
   std::map<std::string, std::thread> workers_;
 };
 

@@ -76,6 +76,7 @@ struct RobotDescription {
   // end_effector's parent_group; a gripper closes toward states[gripper]["close"]).
   std::vector<ObjectSpec> objects;
   std::map<std::string, std::string> gripper_chains;
+  std::map<std::string, std::vector<std::string>> gripper_links;  // may touch what it holds
 
   /// The MoveIt planning group of `component` (its own name unless mapped).
   const std::string& planning_group(const std::string& component) const {
@@ -208,6 +209,7 @@ class Runtime {
       : robot_(robot), executor_(executor) {}
 
   const RobotDescription& robot() const { return robot_; }
+  Executor& executor() const { return executor_; }
   const std::set<Warning>& warnings() const { return warnings_; }
 
   void move_to(Loc loc, const std::string& component, const CVector& target) {
