@@ -397,5 +397,8 @@ FOLLOW_INFEASIBLE = _code(
 OUTSIDE_WORKSPACE = _code(
     "outside-workspace", "a moveRelative or contactMove path leaves the chain's workspace",
     "run-time")
+LOCATE_FAILED = _code(
+    "locate-failed", "the MoveIt package's `locate` found no TF frame named after the object "
+    "within its timeout", "run-time")
 INTERNAL = _code(
     "internal", "a lowered construct the back end does not know (a bug)", "run-time")

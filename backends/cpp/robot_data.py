@@ -26,6 +26,7 @@ import attrs
 
 from rdsl.backends.cpp.literals import cpp_double, cpp_string
 from rdsl.backends.cpp.moveit_config import FOLLOW_JOINT_TRAJECTORY, MoveItTarget
+from rdsl.backends.cpp.world_data import chains_of_moved_grippers, world_source
 from rdsl.backends.planning.cartesian import tcp_path_joints
 from rdsl.backends.planning.planner import joint_specs
 from rdsl.ir import program as ir
@@ -167,7 +168,7 @@ def description_source(program: ir.Program, model: RobotModel, has_forever_repea
                            f"{cpp_string(t.tcp_link)};")
                 out.append(f"  robot.tcp_offsets[{cpp_string(component)}] = "
                            f"{_doubles(t.tcp_offset)};")
-    moved = moved_components(program)
+    moved = moved_components(program) | chains_of_moved_grippers(program, model)
     for name in model.chain_groups():
         if name in moved:
             out += chain_source(model, ChainKinematics(model, name).chain_description())
@@ -187,6 +188,7 @@ def description_source(program: ir.Program, model: RobotModel, has_forever_repea
     for c in program_controllers(model, program, target):
         out.append(f"  robot.controllers.push_back(rdsl_rt::ControllerSpec{{{cpp_string(c.name)}, "
                    f"{cpp_string(c.action)}, {_strings(c.joints)}, {cpp_string(c.kind)}}});")
+    out += world_source(program, model)
     out.append(f"  robot.has_forever_repeat = {'true' if has_forever_repeat else 'false'};")
     out += ["  return robot;", "}", ""]
     return out

@@ -782,8 +782,10 @@ class MoveItExecutor : public Executor {
 
   /// A contactMove's force monitor, armed for the motion's direction and threshold.
   struct ContactGuard {
-    ContactMonitor* monitor;
-    ~ContactGuard() { monitor->disarm(); }
+    ContactMonitor* monitor = nullptr;
+    ~ContactGuard() {
+      if (monitor) monitor->disarm();
+    }
   };
 
   std::unique_ptr<ContactGuard> arm_contact(const Job& job, const trajectory_msgs::msg::JointTrajectory&) {
@@ -796,7 +798,9 @@ class MoveItExecutor : public Executor {
     const Pose start = tcp_pose(m.loc, m.component, start_joints(job, false), job.settings.tool);
     const double threshold = m.force ? *m.force : job.settings.max_force;
     monitor->arm(cvector_to_pose(*m.cartesian).position - start.position, threshold);
-    return std::make_unique<ContactGuard>(ContactGuard{monitor});
+    auto guard = std::make_unique<ContactGuard>();
+    guard->monitor = monitor;
+    return guard;
   }
 
   /// After a contactMove: the joints where it stopped (measured) if it touched, else

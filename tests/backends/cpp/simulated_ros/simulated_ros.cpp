@@ -10,6 +10,14 @@
 //   RDSL_SIM_RESULT_DELAY   seconds a controller takes to return its result ("result C")
 //   RDSL_SIM_<parameter>    a double or comma-separated string-array ROS parameter of the node
 //                           (RDSL_SIM_result_timeout_margin=0.5, RDSL_SIM_controller_names=a,b)
+//   RDSL_SIM_GROUP_JOINTS   "group:j1,j2;group2:..." the active joints of each planning group
+//   RDSL_SIM_FRACTION       the fraction computeCartesianPath reaches (default 1)
+//   RDSL_SIM_TF             "frame=x,y,z,qx,qy,qz,qw;..." frames TF knows in the base frame;
+//                           a lookup of another frame waits for its timeout and throws
+//                           tf2::LookupException, as upstream's Buffer does
+//   RDSL_SIM_WRENCH         "topic=fx,fy,fz@t": from t seconds after the subscription, the
+//                           WrenchStamped publisher of `topic` sends this force (before: 0),
+//                           every 20 ms, in the base frame (header.frame_id empty)
 // Nothing of it is shipped: it only lets the tests run the executor's own logic (threads,
 // waits, timeouts, cancelling, the planning mutex, the common start stamp).
 #include <atomic>
@@ -21,7 +29,15 @@
 #include <stdexcept>
 #include <thread>
 
+#include <functional>
+#include <map>
+#include <sstream>
+
 #include "control_msgs/action/follow_joint_trajectory.hpp"
+#include "geometry_msgs/msg/wrench_stamped.hpp"
+#include "moveit/planning_scene_interface/planning_scene_interface.hpp"
+#include "tf2_ros/buffer.h"
+#include "tf2_ros/transform_listener.h"
 #include "control_msgs/action/gripper_command.hpp"
 #include "moveit/move_group_interface/move_group_interface.hpp"
 #include "rclcpp/rclcpp.hpp"
@@ -42,6 +58,31 @@ std::string env(const std::string& name) {
 std::atomic<bool> context_ok{false};
 std::atomic<int> planning{0};
 std::atomic<int> max_planning{0};
+std::vector<std::string> split(const std::string& text, char by) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, by);) out.push_back(part);
+  return out;
+}
+std::vector<double> numbers(const std::string& text) {
+  std::vector<double> out;
+  for (const auto& part : split(text, ',')) out.push_back(std::stod(part));
+  return out;
+}
+/// "key=value;key2=value2" (or ':' instead of '=') as a map.
+std::map<std::string, std::string> entries(const std::string& text, char equals) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : split(text, ';')) {
+    const auto at = entry.find(equals);
+    if (at != std::string::npos) out[entry.substr(0, at)] = entry.substr(at + 1);
+  }
+  return out;
+}
+std::string fixed(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
 int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -81,6 +122,53 @@ Time Time::operator+(const Duration& d) const {
 }
 bool Time::operator<(const Time& o) const { return ns_ < o.ns_; }
 double Time::seconds() const { return ns_ * 1e-9; }
+QoS::QoS(size_t) {}
+template <typename MessageT, typename AllocatorT>
+Subscription<MessageT, AllocatorT>::~Subscription() {}
+template class Subscription<geometry_msgs::msg::WrenchStamped>;
+
+namespace {
+/// A fake force-torque sensor: publishes to `callback` every 20 ms until the process ends.
+struct WrenchPublisher : Subscription<geometry_msgs::msg::WrenchStamped> {
+  std::shared_ptr<std::atomic<bool>> alive = std::make_shared<std::atomic<bool>>(true);
+  ~WrenchPublisher() override { alive->store(false); }
+};
+}  // namespace
+
+using WrenchCallback = std::function<void(std::shared_ptr<const geometry_msgs::msg::WrenchStamped>)>;
+template <>
+std::shared_ptr<Subscription<geometry_msgs::msg::WrenchStamped>>
+Node::create_subscription<geometry_msgs::msg::WrenchStamped, WrenchCallback&>(
+    const std::string& topic, const QoS&, WrenchCallback& callback) {
+  log("subscribe " + topic);
+  auto publisher = std::make_shared<WrenchPublisher>();
+  const auto spec = entries(env("RDSL_SIM_WRENCH"), '=');
+  auto found = spec.find(topic);
+  if (found == spec.end()) return publisher;  // nobody publishes on this topic
+  const auto parts = split(found->second, '@');
+  const std::vector<double> force = numbers(parts[0]);
+  const double after = parts.size() > 1 ? std::stod(parts[1]) : 0.0;
+  WrenchCallback deliver = callback;
+  auto alive = publisher->alive;
+  std::thread([deliver, force, after, alive, topic] {
+    const auto start = std::chrono::steady_clock::now();
+    bool told = false;
+    while (alive->load()) {
+      auto msg = std::make_shared<geometry_msgs::msg::WrenchStamped>();
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= after) {
+        msg->wrench.force.x = force[0];
+        msg->wrench.force.y = force[1];
+        msg->wrench.force.z = force[2];
+        if (!told) log("wrench " + topic);
+        told = true;
+      }
+      deliver(msg);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }).detach();
+  return publisher;
+}
+
 Time Clock::now() const {
   Time t(0, 0);
   return t + Duration::from_seconds(now_ns() * 1e-9);
@@ -176,6 +264,10 @@ std::shared_future<typename ClientGoalHandle<ActionT>::SharedPtr> Client<ActionT
     const std::string ns = std::to_string(goal.trajectory.header.stamp.nanosec);
     stamp = std::to_string(goal.trajectory.header.stamp.sec) + "." +
             std::string(9 - ns.size(), '0') + ns;
+    if (!goal.trajectory.points.empty()) {
+      const auto& t = goal.trajectory.points.back().time_from_start;
+      stamp += " duration " + fixed(t.sec + 1e-9 * t.nanosec);
+    }
   } else {
     stamp = "gripper " + std::to_string(goal.command.position);
   }
@@ -277,6 +369,78 @@ void MoveGroupInterface::setMaxAccelerationScalingFactor(double f) {
   log("acceleration-scaling " + names[this] + " " + std::to_string(f));
 }
 void MoveGroupInterface::setPoseReferenceFrame(const std::string&) {}
+bool MoveGroupInterface::setEndEffectorLink(const std::string& link) {
+  log("end-effector " + names[this] + " " + link);
+  return true;
+}
+const std::string& MoveGroupInterface::getPlanningFrame() const {
+  static const std::string frame = "world";
+  return frame;
+}
+const std::vector<std::string>& MoveGroupInterface::getActiveJoints() const {
+  static std::mutex m;
+  static std::map<std::string, std::vector<std::string>> joints;
+  std::lock_guard<std::mutex> lock(m);
+  std::string group;
+  {
+    std::lock_guard<std::mutex> names_lock(targets_mutex);
+    group = names[this];
+  }
+  if (!joints.count(group)) {
+    const auto spec = entries(env("RDSL_SIM_GROUP_JOINTS"), ':');
+    auto found = spec.find(group);
+    joints[group] = found == spec.end() ? std::vector<std::string>{} : split(found->second, ',');
+  }
+  return joints[group];
+}
+std::vector<double> MoveGroupInterface::getCurrentJointValues() const {
+  return std::vector<double>(getActiveJoints().size(), 0.0);  // the robot at rest, all zero
+}
+double MoveGroupInterface::computeCartesianPath(const std::vector<geometry_msgs::msg::Pose>& waypoints,
+                                                double eef_step, moveit_msgs::msg::RobotTrajectory& trajectory,
+                                                bool avoid_collisions, moveit_msgs::msg::MoveItErrorCodes* error_code) {
+  const std::string& group = names[this];
+  std::string last;
+  if (!waypoints.empty()) {
+    const auto& p = waypoints.back().position;
+    last = " " + fixed(p.x) + "," + fixed(p.y) + "," + fixed(p.z);
+  }
+  log("cartesian " + group + " " + std::to_string(waypoints.size()) + " " + fixed(eef_step) + " " +
+      (avoid_collisions ? "avoid" : "touch") + last);
+  // one point at the start and one per waypoint, 50 ms apart, every joint at 0
+  auto& t = trajectory.joint_trajectory;
+  t.joint_names = getActiveJoints();
+  for (std::size_t i = 0; i <= waypoints.size(); ++i) {
+    trajectory_msgs::msg::JointTrajectoryPoint point;
+    point.positions.assign(t.joint_names.size(), 0.0);
+    point.time_from_start.sec = static_cast<int32_t>(i / 20);
+    point.time_from_start.nanosec = static_cast<uint32_t>(50000000 * (i % 20));
+    t.points.push_back(point);
+  }
+  if (error_code) error_code->val = moveit_msgs::msg::MoveItErrorCodes::SUCCESS;
+  const std::string fraction = env("RDSL_SIM_FRACTION");
+  return fraction.empty() ? 1.0 : std::stod(fraction);
+}
+
+PlanningSceneInterface::PlanningSceneInterface(const std::string&, bool) {}
+PlanningSceneInterface::~PlanningSceneInterface() {}
+bool PlanningSceneInterface::applyCollisionObjects(const std::vector<moveit_msgs::msg::CollisionObject>& objects,
+                                                   const std::vector<moveit_msgs::msg::ObjectColor>&) {
+  for (const auto& o : objects) {
+    std::string dims;
+    for (double d : o.primitives.front().dimensions) dims += " " + fixed(d);
+    log("scene-add " + o.id + " " + o.header.frame_id + " type " +
+        std::to_string(static_cast<int>(o.primitives.front().type)) + dims);
+  }
+  return true;
+}
+bool PlanningSceneInterface::applyAttachedCollisionObject(const moveit_msgs::msg::AttachedCollisionObject& a) {
+  std::string touch;
+  for (const auto& link : a.touch_links) touch += " " + link;
+  log(std::string(a.object.operation == moveit_msgs::msg::CollisionObject::REMOVE ? "detach " : "attach ") +
+      a.object.id + " " + a.link_name + touch);
+  return true;
+}
 bool MoveGroupInterface::setJointValueTarget(const std::map<std::string, double>& values) {
   std::lock_guard<std::mutex> lock(targets_mutex);
   targets[this] = values;
@@ -307,3 +471,45 @@ moveit::core::MoveItErrorCode MoveGroupInterface::plan(Plan& plan) {
   return moveit::core::MoveItErrorCode(moveit_msgs::msg::MoveItErrorCodes::SUCCESS);
 }
 }  // namespace moveit::planning_interface
+
+namespace tf2 {
+Duration durationFromSec(double t_sec) {
+  return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(t_sec));
+}
+BufferCore::BufferCore(tf2::Duration) {}
+BufferCore::~BufferCore() {}
+}  // namespace tf2
+
+namespace tf2_ros {
+template <>
+Buffer::Buffer<rclcpp::Node::SharedPtr>(rclcpp::Clock::SharedPtr, tf2::Duration cache_time,
+                                        rclcpp::Node::SharedPtr&&)
+    : tf2::BufferCore(cache_time) {}
+geometry_msgs::msg::TransformStamped Buffer::lookupTransform(const std::string& target,
+                                                             const std::string& source,
+                                                             const tf2::TimePoint&,
+                                                             const tf2::Duration timeout) const {
+  const auto frames = entries(env("RDSL_SIM_TF"), '=');
+  auto found = frames.find(source);
+  if (found == frames.end()) {
+    log("tf-wait " + source + " " + fixed(std::chrono::duration<double>(timeout).count()));
+    std::this_thread::sleep_for(timeout);
+    // upstream's wording (tf2 BufferCore::lookupTransform)
+    throw tf2::LookupException("\"" + source + "\" passed to lookupTransform argument source_frame does not exist. ");
+  }
+  const std::vector<double> v = numbers(found->second);
+  geometry_msgs::msg::TransformStamped t;
+  t.header.frame_id = target;
+  t.child_frame_id = source;
+  t.transform.translation.x = v[0];
+  t.transform.translation.y = v[1];
+  t.transform.translation.z = v[2];
+  t.transform.rotation.x = v[3];
+  t.transform.rotation.y = v[4];
+  t.transform.rotation.z = v[5];
+  t.transform.rotation.w = v[6];
+  return t;
+}
+TransformListener::TransformListener(tf2::BufferCore&, bool) {}
+TransformListener::~TransformListener() {}
+}  // namespace tf2_ros
