@@ -25,7 +25,9 @@ EXECUTORS = ("moveit", "trace")
 EXECUTABLE = "rdsl_program"
 """The executable and ROS node name: `DIR/build/rdsl_program`, `ros2 run PKG rdsl_program`."""
 ROS_DEPENDENCIES = ("rclcpp", "rclcpp_action", "control_msgs", "trajectory_msgs",
-                    "geometry_msgs", "moveit_msgs", "moveit_ros_planning_interface")
+                    "geometry_msgs", "moveit_msgs", "moveit_ros_planning_interface",
+                    "shape_msgs", "tf2", "tf2_ros")
+"""What the MoveIt executor's headers include (`test_cpp_moveit_partb.py` checks the list)."""
 LAUNCH_DEPENDENCIES = ("launch", "launch_ros", "ament_index_python", "moveit_configs_utils",
                        "moveit_ros_move_group", "moveit_kinematics", "moveit_planners_ompl",
                        "moveit_simple_controller_manager", "robot_state_publisher",
@@ -102,8 +104,9 @@ def cmakelists(package: str, source: str, executor: str) -> str:
         *(f"find_package({d} REQUIRED)" for d in ROS_DEPENDENCIES),
         "find_package(Threads REQUIRED)",
         "",
-        "# The MoveIt executor: plans with MoveGroupInterface, executes every component's",
-        "# trajectory on its own FollowJointTrajectory controller (config/controllers.yaml).",
+        "# The MoveIt executor: plans with MoveGroupInterface (Cartesian paths with",
+        "# computeCartesianPath), executes every component's trajectory on its controllers",
+        "# (config/controllers.yaml); objects in the planning scene, locate through tf2.",
         f"add_executable({EXECUTABLE} src/{source} src/main.cpp)",
         f"target_include_directories({EXECUTABLE} PRIVATE include)",
         f"target_link_libraries({EXECUTABLE} Eigen3::Eigen Threads::Threads)",

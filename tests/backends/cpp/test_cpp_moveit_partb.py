@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import subprocess
 from pathlib import Path
 
@@ -22,6 +23,7 @@ import numpy as np
 import pytest
 
 from rdsl.backends.cpp import build_cpp
+from rdsl.backends.cpp.package import ROS_DEPENDENCIES, runtime_headers
 from rdsl.backends.planning.paths import arc_path, sample_fractions
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.model import RobotModel
@@ -225,3 +227,17 @@ def test_a_together_step_ends_together(driver: Path, tmp_path: Path, yumi: Robot
     assert left[2] == right[2]  # one start stamp
     # the short joint motion (the double: 0.05 s) is stretched to the long arc's duration
     assert float(right[4]) > 1.0 and left[4] == right[4], (left, right)
+
+
+def test_every_ros_package_the_executor_includes_is_a_dependency() -> None:
+    """The headers of the MoveIt executor include only what package.xml and CMake declare."""
+    provider = {"moveit": "moveit_ros_planning_interface"}  # the headers' directory -> package
+    included: set[str] = set()
+    for path, text in runtime_headers().items():
+        if Path(path).name.startswith("moveit_"):
+            included |= {provider.get(m, m) for m in
+                         re.findall(r"^#include <(\w+)/", text, flags=re.MULTILINE)}
+    included -= {"Eigen"}  # found by find_package(Eigen3), not a ROS package
+    assert included == set(ROS_DEPENDENCIES), included ^ set(ROS_DEPENDENCIES)
+    for header in included - {"moveit_ros_planning_interface"}:
+        assert (ROS_API / header).is_dir(), header  # the fixture declares what is included
