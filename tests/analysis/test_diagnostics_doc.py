@@ -48,7 +48,7 @@ PROGRAM, INPUT, GRAMMAR, ROBOT, RUN = PARTS
 #: only by the PyBullet or MoveIt back ends, or only for a broken lowering (a bug).
 RUN_TIME_WITHOUT_EXAMPLE = {
     "nesting-too-deep", "planning-failed", "unknown-joint", "collision", "simulator",
-    "cannot-write", "missing-target", "void-value", "arity", "internal",
+    "cannot-write", "missing-target", "void-value", "arity", "internal", "locate-failed",
     # Part B run-time codes: examples once the front end checks Part B programs
     "getter-in-together", "follower-moved", "backend-unsupported",
 }
