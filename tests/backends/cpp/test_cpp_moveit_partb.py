@@ -222,11 +222,28 @@ def test_a_follower_is_carried_along_the_master_path(driver: Path, tmp_path: Pat
 def test_a_together_step_ends_together(driver: Path, tmp_path: Path, yumi: RobotModel) -> None:
     status, _, stderr, log = run(driver, tmp_path, yumi, "together")
     assert status == 0, stderr
-    goals = {g[1]: g for g in (line.split() for line in log if line.startswith("goal "))}
-    left, right = goals["left_arm_controller"], goals["right_arm_controller"]
-    assert left[2] == right[2]  # one start stamp
-    # the short joint motion (the double: 0.05 s) is stretched to the long arc's duration
-    assert float(right[4]) > 1.0 and left[4] == right[4], (left, right)
+    goals = [line.split() for line in log if line.startswith("goal ")]
+    left = [g for g in goals if g[1] == "left_arm_controller"]
+    right = [g for g in goals if g[1] == "right_arm_controller"]
+    assert len(left) == len(right) == 2
+    # step 1: one start stamp; the short joint motion (the double: 0.05 s) is stretched to
+    # the long arc's duration
+    assert left[0][2] == right[0][2]
+    assert float(right[0][4]) > 1.0 and left[0][4] == right[0][4], (left, right)
+    # step 2 (issued left, right after both of step 1): its own common stamp, later
+    assert left[1][2] == right[1][2] and float(left[1][2]) > float(left[0][2])
+    assert left[1][4] == right[1][4] == "0.05"
+
+
+def test_a_one_way_sync_holds_only_its_own_components(driver: Path, tmp_path: Path,
+                                                      yumi: RobotModel) -> None:
+    status, _, stderr, log = run(driver, tmp_path, yumi, "oneway", RESULT_DELAY="0.3")
+    assert status == 0, stderr
+    events = [" ".join(line.split()[:2]) for line in log if line.startswith(("goal ", "result "))]
+    # right_arm waits for left_arm's first motion; left_arm's second waits for nothing of right
+    assert events.index("goal right_arm_controller") > events.index("result left_arm_controller")
+    second_left = [i for i, e in enumerate(events) if e == "goal left_arm_controller"][1]
+    assert second_left < events.index("result right_arm_controller"), events
 
 
 def test_every_ros_package_the_executor_includes_is_a_dependency() -> None:

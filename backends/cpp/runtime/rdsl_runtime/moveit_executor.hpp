@@ -123,14 +123,32 @@ class MoveItExecutor : public Executor {
     if (!job.follower.empty()) last_issued_[job.follower] = id;
     const Placement placement = schedule_.place_motion(id, m.component, joints, 0.0);
     job.after = placement.after;
-    const std::string key = start_key(placement.after);
-    std::unique_lock<std::mutex> lock(mutex_);
-    if (open_group_ < 0 || key != open_key_) {
-      close_open_group();
-      open_group_ = next_group_++;
-      open_key_ = key;
+    auto one_way = one_way_after_.find(m.component);  // `sync [..] after [..]` before it
+    if (one_way != one_way_after_.end()) {
+      job.after.insert(job.after.end(), one_way->second.begin(), one_way->second.end());
+      one_way_after_.erase(one_way);
     }
-    const long group = open_group_;
+    std::unique_lock<std::mutex> lock(mutex_);
+    long group = 0;
+    if (job.together) {
+      // step k of a together block: the k-th motions of its components start together
+      const std::string step = std::to_string(together_block_) + ":" +
+                               std::to_string(together_steps_[m.component]++);
+      auto found = together_groups_.find(step);
+      if (found == together_groups_.end()) {
+        found = together_groups_.emplace(step, next_group_++).first;
+        starts_[found->second].together = true;
+      }
+      group = found->second;
+    } else {
+      const std::string key = start_key(job.after);
+      if (open_group_ < 0 || key != open_key_) {
+        close_open_group();
+        open_group_ = next_group_++;
+        open_key_ = key;
+      }
+      group = open_group_;
+    }
     starts_[group].expected.insert(m.component);
     if (issued_ - 1 - static_cast<long>(done_.size()) >= kMaxQueued) close_open_group();
     wait(lock, [this] {
@@ -139,7 +157,6 @@ class MoveItExecutor : public Executor {
     if (failure_) throw *failure_;
     if (stopping()) throw StopRun{};
     job.start_group = group;
-    if (job.together) starts_[group].together = true;
     queues_[m.component].push_back(job);
     if (!workers_.count(m.component)) {
       workers_[m.component] = std::thread([this, component = m.component] { work(component); });
@@ -179,8 +196,31 @@ class MoveItExecutor : public Executor {
   void follow_end(Loc) override { follow_.reset(); }
   void together_begin(Loc, const std::vector<std::string>& components) override {
     together_ = std::set<std::string>(components.begin(), components.end());
+    together_steps_.clear();
+    ++together_block_;
   }
-  void together_end(Loc) override { together_.clear(); }
+  void together_end(Loc) override {
+    together_.clear();
+    std::lock_guard<std::mutex> lock(mutex_);
+    close_together_groups();
+    changed_.notify_all();
+  }
+
+  /// `sync [components] after [after]`: later motions of `components` wait for the motions
+  /// of `after` issued before it; `after` is not held (B4).
+  void sync_after(Loc loc, const std::vector<std::string>& components,
+                  const std::vector<std::string>& after) override {
+    if (components == after) {
+      sync(loc, components);
+      return;
+    }
+    for (const auto& c : components) {
+      for (const auto& a : after) {
+        auto last = last_issued_.find(a);
+        if (last != last_issued_.end()) one_way_after_[c].push_back(last->second);
+      }
+    }
+  }
 
   std::vector<double> get_joints(Loc loc, const std::string& component) override {
     wait_for_component(loc, component);
@@ -341,11 +381,21 @@ class MoveItExecutor : public Executor {
 
   /// Under mutex_: no more motions join the open group of motions that start together.
   void close_open_group() {
+    close_together_groups();
     if (open_group_ < 0) return;
     starts_[open_group_].closed = true;
     set_stamp_if_complete(starts_[open_group_]);
     open_group_ = -1;
     changed_.notify_all();
+  }
+
+  /// Under mutex_: the steps of the together block issued so far take no more motions.
+  void close_together_groups() {
+    for (const auto& [step, group] : together_groups_) {
+      starts_[group].closed = true;
+      set_stamp_if_complete(starts_[group]);
+    }
+    together_groups_.clear();
   }
 
   void set_stamp_if_complete(Start& start) {
@@ -1153,7 +1203,11 @@ class MoveItExecutor : public Executor {
   std::map<std::string, Settings> settings_;  // the program thread writes, under mutex_
   std::optional<std::pair<std::string, std::string>> follow_;  // follower, master
   std::set<std::string> together_;
-  std::map<std::string, long> last_issued_;  // under mutex_
+  long together_block_ = 0;
+  std::map<std::string, long> together_steps_;  // component -> motions issued in the block
+  std::map<std::string, long> together_groups_;  // "block:step" -> start group, under mutex_
+  std::map<std::string, std::vector<long>> one_way_after_;  // component -> ids to wait for
+  std::map<std::string, long> last_issued_;  // component -> its last motion (program thread)
 
   std::mutex active_mutex_;  // guards active_ and next_goal_
   std::map<long, std::function<void()>> active_;

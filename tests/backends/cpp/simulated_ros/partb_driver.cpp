@@ -100,8 +100,15 @@ void program(rdsl_rt::Runtime& rt) {
     MotionEvent arc = to(rt, 19, "right_arm", "moveArc", CVector{{0.35, -0.2, 0.3, 180, 0, 0}});
     arc.vias.push_back(CVector{{0.45, -0.1, 0.4, 180, 0, 0}});  // a long arc (many waypoints)
     ex.motion(arc);
+    ex.motion(joints(rt, 20, "left_arm", {10, -120, 30, 0, 40, 0, 0}));  // step 2: both short
+    ex.motion(joints(rt, 21, "right_arm", {10, -120, 30, 0, 40, 0, 0}));
     ex.together_end(Loc{20, 1});
     ex.sync(Loc{20, 1}, {"left_arm", "right_arm"});
+  } else if (s == "oneway") {
+    ex.motion(joints(rt, 22, "left_arm", {0, -130, 30, 0, 40, 0, 0}));   // left_arm.moveTo(a)
+    ex.sync_after(Loc{23, 1}, {"right_arm"}, {"left_arm"});              // sync [right_arm] after [left_arm]
+    ex.motion(joints(rt, 24, "right_arm", {0, -130, 30, 0, 40, 0, 0}));  // right_arm.moveTo(a)
+    ex.motion(joints(rt, 25, "left_arm", {10, -120, 30, 0, 40, 0, 0}));  // left_arm.moveTo(b): not held
   }
 }
 
