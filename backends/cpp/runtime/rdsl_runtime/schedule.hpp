@@ -37,9 +37,9 @@ struct Placement {
 /// What later motions wait for; one per run.
 class ScheduleState {
  public:
-  /// Schedule one motion (issued in program order) lasting `duration` seconds.
-  Placement place_motion(long id, const std::string& component,
-                         const std::vector<std::string>& joints, double duration) {
+  /// Every motion a new motion of `component` on `joints` must wait for (its `after`).
+  std::set<Done> waits_for(const std::string& component,
+                           const std::vector<std::string>& joints) const {
     std::set<Done> after;
     for (const auto& joint : joints) {
       auto found = last_on_joint_.find(joint);
@@ -53,8 +53,27 @@ class ScheduleState {
     if (held != barrier_.end()) {
       for (const auto& entry : held->second) after.insert(entry.second);
     }
+    return after;
+  }
+
+  /// When a motion of `component` on `joints` issued now could start at the earliest
+  /// (`not_before`: the program clock when it is issued, B6).
+  double earliest_start(const std::string& component, const std::vector<std::string>& joints,
+                        double not_before = 0.0) const {
+    double start = not_before;
+    for (const auto& done : waits_for(component, joints)) start = std::max(start, done.end);
+    return start;
+  }
+
+  /// Schedule one motion (issued in program order) lasting `duration` seconds, starting no
+  /// earlier than `not_before`.
+  Placement place_motion(long id, const std::string& component,
+                         const std::vector<std::string>& joints, double duration,
+                         double not_before = 0.0) {
+    const std::set<Done> after = waits_for(component, joints);
     Placement placement;
     placement.id = id;
+    placement.start = not_before;
     for (const auto& done : after) {
       placement.start = std::max(placement.start, done.end);
       placement.after.push_back(done.id);
@@ -70,11 +89,36 @@ class ScheduleState {
     return placement;
   }
 
-  /// A `sync` over `components`: its release time (the latest end it covers, 0 if none).
-  double place_sync(const std::vector<std::string>& components) {
+  /// When every motion queued so far on `component` or on its joints has ended (what a
+  /// getter waits for, B6; what a sync makes its next motion wait for does not count).
+  double finished(const std::string& component, const std::vector<std::string>& joints) const {
+    double end = 0.0;
+    for (const auto& joint : joints) {
+      auto found = last_on_joint_.find(joint);
+      if (found != last_on_joint_.end()) end = std::max(end, found->second.end);
+    }
+    auto own = last_of_component_.find(component);
+    if (own != last_of_component_.end()) end = std::max(end, own->second.end);
+    return end;
+  }
+
+  /// When every motion queued so far has ended (what `locate` waits for, B5).
+  double all_finished() const {
+    double end = 0.0;
+    for (const auto& entry : last_of_component_) end = std::max(end, entry.second.end);
+    for (const auto& entry : last_on_joint_) end = std::max(end, entry.second.end);
+    return end;
+  }
+
+  /// A `sync` over `components`: its release time (the latest end it covers, at least
+  /// `not_before`). `after` (B4, `sync [A B] after [C D]`) names the components whose earlier
+  /// motions the later motions of `components` wait for; null: `components` themselves.
+  double place_sync(const std::vector<std::string>& components, double not_before = 0.0,
+                    const std::vector<std::string>* after = nullptr) {
+    const std::vector<std::string>& waited = after ? *after : components;
     std::map<std::string, Done> covered;
-    double release = 0.0;
-    for (const auto& c : components) {
+    double release = not_before;
+    for (const auto& c : waited) {
       auto found = last_of_component_.find(c);
       if (found != last_of_component_.end()) {
         covered[c] = found->second;

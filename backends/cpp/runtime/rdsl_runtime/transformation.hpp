@@ -43,6 +43,17 @@ struct Transformation {
     }
     return r;
   }
+
+  // The constructors of A5 and B5 as generated code writes constant transformations
+  // (`Transformation::mirror_y()`), defined below with the functions they name.
+  static Transformation mirror_x();
+  static Transformation mirror_y();
+  static Transformation mirror_z();
+  static Transformation rotate_x(double degrees);
+  static Transformation rotate_y(double degrees);
+  static Transformation rotate_z(double degrees);
+  static Transformation scaled(double factor);
+  static Transformation translation_by(double x, double y, double z);
 };
 
 inline Transformation identity() { return Transformation{}; }
@@ -228,6 +239,47 @@ inline CVector apply(Loc loc, const Transformation& t, const CVector& v) {
   mapped.rotation = (t.orthogonal * p.rotation) * t.right;
   mapped.position = t.scale * (t.orthogonal * p.position) + t.translation;
   return pose_to_cvector(mapped);
+}
+
+// --- named constructors (constant transformations in generated code) --------------------
+
+inline Transformation Transformation::mirror_x() { return rdsl_rt::mirror(0); }
+inline Transformation Transformation::mirror_y() { return rdsl_rt::mirror(1); }
+inline Transformation Transformation::mirror_z() { return rdsl_rt::mirror(2); }
+inline Transformation Transformation::rotate_x(double degrees) { return rdsl_rt::rotate(Loc{}, 0, degrees); }
+inline Transformation Transformation::rotate_y(double degrees) { return rdsl_rt::rotate(Loc{}, 1, degrees); }
+inline Transformation Transformation::rotate_z(double degrees) { return rdsl_rt::rotate(Loc{}, 2, degrees); }
+inline Transformation Transformation::scaled(double factor) { return rdsl_rt::scale(Loc{}, factor); }
+inline Transformation Transformation::translation_by(double x, double y, double z) {
+  return rdsl_rt::translate(CVector{{x, y, z, 0.0, 0.0, 0.0}});
+}
+
+/// `Pose p` (B5): the rigid map of the base frame onto the frame at p (metres, degrees).
+inline Transformation pose_frame(Loc loc, const CVector& p) {
+  if (!all_finite(p)) fail(loc, "bad-transformation", "Pose needs a finite CVector, got " + describe(p));
+  const Pose frame = cvector_to_pose(p);
+  Transformation r;
+  r.orthogonal = frame.rotation;
+  r.translation = frame.position;
+  return r;
+}
+
+/// The transformation that undoes `t` (`t << inverse(t)` is the identity).
+inline Transformation inverse(const Transformation& t) {
+  Transformation r;
+  r.scale = 1.0 / t.scale;
+  r.orthogonal = t.orthogonal.transpose();
+  r.translation = -(r.orthogonal * t.translation) / t.scale;
+  r.right = t.right.transpose();
+  return r;
+}
+
+/// Map a pose (metres, rotation): position s*Q*p + t, orientation Q*R*F.
+inline Pose apply_pose(const Transformation& t, const Pose& p) {
+  Pose mapped;
+  mapped.rotation = (t.orthogonal * p.rotation) * t.right;
+  mapped.position = t.scale * (t.orthogonal * p.position) + t.translation;
+  return mapped;
 }
 
 }  // namespace rdsl_rt

@@ -42,9 +42,32 @@ class RunError : public std::runtime_error {
   throw RunError(loc, code, message);
 }
 
-/// A Cartesian pose [x y z roll pitch yaw]: metres and degrees (docs/language.md A4).
+/// A Cartesian pose [x y z roll pitch yaw]: metres and degrees (docs/language.md A4). The
+/// fields `p.x` ... `p.yaw` of B2 are `p.x()` ... `p.yaw()`.
 struct CVector {
   std::array<double, 6> values{};
+  double x() const { return values[0]; }
+  double y() const { return values[1]; }
+  double z() const { return values[2]; }
+  double roll() const { return values[3]; }
+  double pitch() const { return values[4]; }
+  double yaw() const { return values[5]; }
+};
+
+/// A component as a value (B2: a variable or parameter of a component type): its concrete
+/// component's name; calls on it dispatch on the name (generated `if` chains).
+struct Component {
+  std::string name;
+  bool is(const char* other) const { return name == other; }
+  bool operator==(const Component& o) const { return name == o.name; }
+  bool operator!=(const Component& o) const { return name != o.name; }
+};
+
+/// A world object as a value (B5): its name (the declaring variable's name).
+struct Object {
+  std::string name;
+  bool operator==(const Object& o) const { return name == o.name; }
+  bool operator!=(const Object& o) const { return name != o.name; }
 };
 
 /// One value per joint: degrees (revolute) or metres (prismatic).
@@ -60,6 +83,9 @@ inline std::string format_g(double x) {
 }
 
 inline std::string describe(Int x) { return std::to_string(x); }
+inline std::string describe(bool x) { return x ? "True" : "False"; }  // Python's repr
+inline std::string describe(const Component& c) { return "ComponentValue(name='" + c.name + "')"; }
+inline std::string describe(const Object& o) { return "ObjectValue(name='" + o.name + "')"; }
 inline std::string describe(double x) { return format_g(x); }
 
 inline std::string describe(const CVector& v) {
@@ -241,19 +267,22 @@ inline Int repeat_count(Loc loc, Int n) {
 }
 
 /// A variable that may not have a value yet (A8: reading it then is a run-time error).
+/// A global (`Global<T>`) is readable only once its declaration has run, even if a function
+/// assigned it before (as the Python trace model: A8).
 template <typename T>
 class Var {
  public:
-  explicit Var(const char* name) : name_(name) {}
-  Var(const char* name, T value) : name_(name), value_(std::move(value)), set_(true) {}
+  explicit Var(const char* name, bool global = false) : name_(name), declared_(!global) {}
 
   const T& get(Loc loc) const {
-    if (!set_) {
+    if (!set_ || !declared_) {
       fail(loc, "read-before-assignment",
            std::string("variable '") + name_ + "' is read before it has a value");
     }
     return value_;
   }
+  /// The value where the generator knows it has one (declared with a value earlier).
+  const T& value() const { return value_; }
   void set(T value) {
     value_ = std::move(value);
     set_ = true;
@@ -262,11 +291,43 @@ class Var {
     value_ = T{};
     set_ = false;
   }
+  /// The declaration ran: with its initial value, or (`declare()`) without one.
+  void declare(T value) {
+    set(std::move(value));
+    declared_ = true;
+  }
+  void declare() {
+    reset();
+    declared_ = true;
+  }
 
  private:
   const char* name_;
   T value_{};
   bool set_ = false;
+  bool declared_;
 };
+
+/// A global variable: readable once its declaration has run (`declare`), A8.
+template <typename T>
+class Global : public Var<T> {
+ public:
+  explicit Global(const char* name) : Var<T>(name, true) {}
+};
+
+// --- operations that cannot fail (no source position) ----------------------------------
+
+inline CVector add(const CVector& a, const CVector& b) { return add(Loc{}, a, b); }
+inline CVector sub(const CVector& a, const CVector& b) { return sub(Loc{}, a, b); }
+template <typename N>
+CVector mul(N a, const CVector& v) { return mul(Loc{}, a, v); }
+template <typename N>
+CVector mul(const CVector& v, N b) { return mul(Loc{}, v, b); }
+template <typename N>
+JVector mul(N a, const JVector& v) { return mul(Loc{}, a, v); }
+template <typename N>
+JVector mul(const JVector& v, N b) { return mul(Loc{}, v, b); }
+inline CVector neg(const CVector& v) { return neg(Loc{}, v); }
+inline JVector neg(const JVector& v) { return neg(Loc{}, v); }
 
 }  // namespace rdsl_rt
