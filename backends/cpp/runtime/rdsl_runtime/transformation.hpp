@@ -264,22 +264,4 @@ inline Transformation pose_frame(Loc loc, const CVector& p) {
   return r;
 }
 
-/// The transformation that undoes `t` (`t << inverse(t)` is the identity).
-inline Transformation inverse(const Transformation& t) {
-  Transformation r;
-  r.scale = 1.0 / t.scale;
-  r.orthogonal = t.orthogonal.transpose();
-  r.translation = -(r.orthogonal * t.translation) / t.scale;
-  r.right = t.right.transpose();
-  return r;
-}
-
-/// Map a pose (metres, rotation): position s*Q*p + t, orientation Q*R*F.
-inline Pose apply_pose(const Transformation& t, const Pose& p) {
-  Pose mapped;
-  mapped.rotation = (t.orthogonal * p.rotation) * t.right;
-  mapped.position = t.scale * (t.orthogonal * p.position) + t.translation;
-  return mapped;
-}
-
 }  // namespace rdsl_rt
