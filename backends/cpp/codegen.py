@@ -859,6 +859,20 @@ def _function_comment(function: ir.Function, source: list[str]) -> str:
     return f"// line {line}: {comment_text(text)}  [{comment_text(function.id)}{where}]"
 
 
+def _objects_source(program: ir.Program) -> list[str]:
+    """The world objects (B5), handed to the executor before the first statement."""
+    if not program.objects:
+        return []
+    out = ["  // the world objects (metres, degrees), before the first statement", "  rt_.objects({"]
+    for o in program.objects:
+        size = ", ".join(cpp_double(v) for v in o.size)
+        out.append(f"      {{{cpp_string(o.name)}, {cpp_string(o.shape)}, "
+                   f"{'true' if o.fixed else 'false'}, rdsl_rt::CVector{{{{{_floats(o.pose)}}}}}, "
+                   f"{{{size}}}, {loc_code(o.loc)}}},")
+    out.append("  });")
+    return out
+
+
 def read_source(program: ir.Program) -> list[str]:
     """The program's source lines, for comments ([] when the file cannot be read)."""
     try:
@@ -912,6 +926,7 @@ def class_source(program: ir.Program, names: Names, source: list[str]) -> list[s
     writer = _FunctionWriter(program, names, source, dict(globals_), None)
     writer.block(program.body, 1)
     out.append("void Program::run() {")
+    out += _objects_source(program)
     out += writer.lines
     out += ["}", ""]
     return out

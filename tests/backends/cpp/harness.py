@@ -12,6 +12,7 @@ targets of Cartesian motions (each side's own inverse kinematics) within 1e-6
 from __future__ import annotations
 
 import hashlib
+import io
 import math
 import re
 import subprocess
@@ -43,6 +44,7 @@ class Outcome:
     trace: Trace | None
     error: tuple[str, int, int, str, str] | None
     warnings: tuple[tuple[str, int, int, str, str], ...] = ()
+    printed: tuple[str, ...] = ()  # the lines `print` wrote, with their clock prefix
 
 
 def eigen() -> Path:
@@ -112,17 +114,21 @@ def run_cpp(exe: Path, max_time: float | None = None) -> tuple[Outcome, int]:
         assert not errors, result.stderr
     else:
         assert result.returncode == 1 and len(errors) == 1, (result.returncode, result.stderr)
-    return Outcome(loads(result.stdout), errors[0] if errors else None, warnings), \
+    printed = tuple(line for line in result.stderr.splitlines() if line.startswith("["))
+    return Outcome(loads(result.stdout), errors[0] if errors else None, warnings, printed), \
         result.returncode
 
 
 def run_python(program: ir.Program, model: RobotModel, max_time: float | None) -> Outcome:
+    out = io.StringIO()
     try:
         result = run_trace(program, unit_planner_for(model), max_time,
-                           start_joints=model.start_configuration())
+                           start_joints=model.start_configuration(), robot=model, stdout=out)
     except RunError as err:
-        return Outcome(err.trace, _diagnostic_tuple(err.diagnostic))
-    return Outcome(result.trace, None, tuple(_diagnostic_tuple(w) for w in result.warnings))
+        return Outcome(err.trace, _diagnostic_tuple(err.diagnostic),
+                       printed=tuple(out.getvalue().splitlines()))
+    return Outcome(result.trace, None, tuple(_diagnostic_tuple(w) for w in result.warnings),
+                   tuple(out.getvalue().splitlines()))
 
 
 def run_both(program: ir.Program, model: RobotModel, workdir: Path, cxx: Compiler,
@@ -150,24 +156,42 @@ def _close(a: tuple[float, ...] | None, b: tuple[float, ...] | None, angles: boo
     return True
 
 
+FROM_KINEMATICS = ("follow", "moveRelative", "contactMove")
+"""Motion kinds whose target pose comes from forward kinematics (the TCP where a follower
+or a relative motion ends, where a contact move stopped), not from the program."""
+
+
 def assert_same_trace(cpp: Trace, py: Trace) -> None:
     assert (cpp.robot, cpp.time_model, cpp.makespan) == (py.robot, py.time_model, py.makespan)
     assert len(cpp.motions) == len(py.motions), (len(cpp.motions), len(py.motions))
     for a, b in zip(cpp.motions, py.motions, strict=True):
-        assert (a.id, a.component, a.kind, a.line, a.col, a.joints) == \
-            (b.id, b.component, b.kind, b.line, b.col, b.joints)
+        assert (a.id, a.component, a.kind, a.line, a.col, a.joints, a.calls, a.master,
+                a.step) == (b.id, b.component, b.kind, b.line, b.col, b.joints, b.calls,
+                            b.master, b.step)
         assert (a.start, a.end, a.after, a.planned_start, a.planned_end) == \
             (b.start, b.end, b.after, b.planned_start, b.planned_end), f"motion {a.id}"
-        solved = b.target_pose is not None  # a Cartesian motion: joints found by IK
+        solved = b.target_pose is not None or b.kind != "moveTo"  # joints found by IK
         assert _close(a.target_joints, b.target_joints, angles=False,
                       tol=IK_JOINT_TOL if solved else TOL), \
             (a.id, a.target_joints, b.target_joints)
-        assert _close(a.target_pose, b.target_pose, angles=True), \
+        pose_tol = IK_JOINT_TOL if b.kind in FROM_KINEMATICS else TOL
+        assert _close(a.target_pose, b.target_pose, angles=True, tol=pose_tol), \
             (a.id, a.target_pose, b.target_pose)
+        assert (a.via_poses is None) == (b.via_poses is None), a.id
+        for va, vb in zip(a.via_poses or (), b.via_poses or (), strict=True):
+            assert _close(va, vb, angles=True), (a.id, va, vb)
         assert a.reached_pose is None
     assert cpp.syncs == py.syncs
-    assert [(e.time, e.kind, e.line, e.message) for e in cpp.events] == \
-        [(e.time, e.kind, e.line, e.message) for e in py.events]
+    assert [(e.time, e.kind, e.line, e.message, e.component, e.object, e.text)
+            for e in cpp.events] == \
+        [(e.time, e.kind, e.line, e.message, e.component, e.object, e.text) for e in py.events]
+    for a, b in zip(cpp.events, py.events, strict=True):
+        assert _close(a.point, b.point, angles=False, tol=IK_JOINT_TOL), (a, b)
+    assert [(o.name, o.shape, o.size, o.fixed) for o in cpp.objects] == \
+        [(o.name, o.shape, o.size, o.fixed) for o in py.objects]
+    for oa, ob in zip(cpp.objects, py.objects, strict=True):
+        assert _close(oa.initial_pose, ob.initial_pose, angles=True), oa.name
+        assert _close(oa.final_pose, ob.final_pose, angles=True, tol=IK_JOINT_TOL), oa.name
 
 
 def assert_same_run(cpp: Outcome, py: Outcome, *, same_messages: bool = True) -> None:
@@ -183,3 +207,4 @@ def assert_same_run(cpp: Outcome, py: Outcome, *, same_messages: bool = True) ->
         return
     assert cpp.error == py.error, (cpp.error, py.error)
     assert sorted(cpp.warnings) == sorted(py.warnings), (cpp.warnings, py.warnings)
+    assert cpp.printed == py.printed

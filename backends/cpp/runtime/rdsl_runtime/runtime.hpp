@@ -134,6 +134,16 @@ struct Warning {
 /// Thrown by an executor to end the run early (a time limit reached): not an error.
 struct StopRun {};
 
+/// A world object (B5) as the program declares it: metres and degrees; `loc` where.
+struct ObjectSpec {
+  std::string name;
+  std::string shape;  // "box" | "cylinder"
+  bool fixed;
+  CVector pose;
+  std::vector<double> size;  // box: sx sy sz; cylinder: radius height
+  Loc loc;
+};
+
 /// The error of an executor that does not implement a construct (B: the MoveIt executor
 /// until it does): `backend-unsupported`, naming the construct.
 [[noreturn]] inline void unsupported(Loc loc, const std::string& construct) {
@@ -187,17 +197,12 @@ class Executor {
   virtual CVector locate(Loc loc, const std::string&, const Transformation&) {
     unsupported(loc, "`locate`");
   }
+  /// The world objects of the program (B5), before its first statement.
+  virtual void objects(const std::vector<ObjectSpec>& declared) {
+    if (!declared.empty()) unsupported(declared.front().loc, "objects (`box`, `cylinder`, ...)");
+  }
   /// The program ended (normally or at the time limit): close what is still open.
   virtual void finish() {}
-};
-
-/// A world object (B5) as the program declares it: metres and degrees.
-struct ObjectSpec {
-  std::string name;
-  std::string shape;  // "box" | "cylinder"
-  bool fixed;
-  CVector pose;
-  std::vector<double> size;  // box: sx sy sz; cylinder: radius height
 };
 
 class Runtime {
@@ -295,6 +300,9 @@ class Runtime {
   }
 
   void print(Loc loc, const std::string& text) { executor_.print(loc, text); }
+
+  /// The program's world objects (B5), before its first statement.
+  void objects(const std::vector<ObjectSpec>& declared) { executor_.objects(declared); }
 
   CVector get_position(Loc loc, const std::string& component) {
     return executor_.get_position(loc, component, current_);
