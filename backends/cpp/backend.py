@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -21,6 +22,7 @@ from rdsl.backends.cpp.package import EXECUTABLE, eigen_include_dir
 from rdsl.backends.errors import RunError, refuse_part_b
 from rdsl.backends.registry import BuildOptions, BuildUnsupported, RunOptions
 from rdsl.backends.result import RunResult
+from rdsl.backends.trace.printing import clock_prefix
 from rdsl.backends.trace_format import TraceFormatError, loads
 from rdsl.ir.program import Program
 from rdsl.robots.model import RobotModel
@@ -63,8 +65,9 @@ def compile_trace_program(package: Path) -> Path:
 
 
 def _refuse_part_b(program: Program, verb: str) -> None:
-    """Part B is not generated yet (its own issue): refuse it cleanly, naming the first
-    construct, as the CLI's other unsupported builds (`BuildUnsupported`, exit code 2)."""
+    """The MoveIt executor does not run Part B yet (the trace executor runs all of it):
+    refuse it cleanly, naming the first construct, as the CLI's other unsupported builds
+    (`BuildUnsupported`, exit code 2)."""
     refused = refuse_part_b(program, "cpp", verb)
     if refused is not None:
         d = refused.diagnostic
@@ -77,16 +80,16 @@ class CppBackend:
     def build(self, program: Program, model: RobotModel, out_dir: Path,
               options: BuildOptions) -> RunResult | None:
         """Write the ROS 2 package (`options.executor`: "moveit" or "trace")."""
-        _refuse_part_b(program, "build")
+        if options.executor == "moveit":
+            _refuse_part_b(program, "build")
         build_cpp(program, model, out_dir, executor=options.executor, force=options.force,
                   moveit_config=options.moveit_config)
         return None
 
     def run(self, program: Program, model: RobotModel, options: RunOptions) -> RunResult:
-        """Generate, compile and run; RunError (with the trace so far) on a run-time error."""
-        refused = refuse_part_b(program, self.name)
-        if refused is not None:
-            raise refused
+        """Generate, compile and run; RunError (with the trace so far) on a run-time error.
+        What the program prints goes to stdout with its clock prefix, as the trace back end
+        writes it (the executable writes those lines to stderr: its stdout is the trace)."""
         with tempfile.TemporaryDirectory(prefix="rdsl-cpp-") as tmp:
             package = Path(tmp) / "package"
             build_cpp(program, model, package, executor="trace")
@@ -104,6 +107,9 @@ class CppBackend:
         except TraceFormatError as err:
             raise CppToolchainError(f"the generated program printed no trace ({err}); "
                                     f"stderr: {ran.stderr[:2000]}") from None
+        for event in trace.events:  # what the program printed, as the trace back end does
+            if event.kind == "print" and event.text is not None:
+                sys.stdout.write(clock_prefix(event.time) + event.text + "\n")
         if ran.returncode == 1 and errors:
             raise RunError(errors[0], trace)
         if ran.returncode != 0:

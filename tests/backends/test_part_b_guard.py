@@ -71,7 +71,7 @@ PART_B = R.program(move("left_arm", ARM, 1),
                    R.move("left_arm", cv(0.3, 0, 0.3, 0, 0, 0), 12, kind="moveLinear"))
 
 
-@pytest.mark.parametrize("backend", ["pybullet", "cpp"])
+@pytest.mark.parametrize("backend", ["pybullet"])
 def test_run_refuses_part_b_with_a_diagnostic(backend: str, yumi: RobotModel) -> None:
     with pytest.raises(RunError) as info:
         get_backend(backend).run(PART_B, yumi, RunOptions())
@@ -95,6 +95,7 @@ def test_a_described_construct_is_not_put_in_backticks(yumi: RobotModel) -> None
     prog = R.program(move("left_arm", ARM, 3), objects=(box("lego", (0, 0, 0, 0, 0, 0),
                                                             (1, 1, 1), line=2),))
     with pytest.raises(RunError) as info:
-        get_backend("cpp").run(prog, yumi, RunOptions())
+        get_backend("pybullet").run(prog, yumi, RunOptions())
     assert info.value.diagnostic.message == (
-        "the cpp back end does not run Part B yet: objects (`box`, `cylinder`, ...) at line 2")
+        "the pybullet back end does not run Part B yet: objects (`box`, `cylinder`, ...) at "
+        "line 2")

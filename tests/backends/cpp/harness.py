@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import io
+import os
 import math
 import re
 import subprocess
@@ -88,6 +89,50 @@ class Compiler:
         return exe
 
 
+    def programs(self, packages: list[Path], workdir: Path) -> Path:
+        """One executable for several packages (built with the same executor and headers):
+        their program sources in one translation unit, each in its own namespace, behind a
+        `robot_description`/`run_program` that choose by $RDSL_TEST_PROGRAM (the index).
+        The headers are parsed once for all of them, which is most of a program's compile
+        time."""
+        parts: list[str] = []
+        for k, package in enumerate(packages):
+            (source,) = sorted(p for p in (package / "src").glob("*.cpp") if p.name != "main.cpp")
+            parts.append(source.read_text().replace("namespace rdsl_generated {",
+                                                    f"namespace rdsl_generated_{k} {{"))
+        robot = "\n".join(f"    case {k}: return rdsl_generated_{k}::robot_description();"
+                          for k in range(len(packages)))
+        run = "\n".join(f"    case {k}: return rdsl_generated_{k}::run_program(rt);"
+                        for k in range(len(packages)))
+        parts.append(f"""
+#include <cstdlib>
+namespace rdsl_generated {{
+static int chosen() {{
+  const char* value = std::getenv("RDSL_TEST_PROGRAM");
+  return value == nullptr ? 0 : std::atoi(value);
+}}
+rdsl_rt::RobotDescription robot_description() {{
+  switch (chosen()) {{
+{robot}
+  }}
+  std::abort();
+}}
+void run_program(rdsl_rt::Runtime& rt) {{
+  switch (chosen()) {{
+{run}
+  }}
+  std::abort();
+}}
+}}  // namespace rdsl_generated
+""")
+        combined = workdir / "programs.cpp"
+        combined.write_text("\n".join(parts))
+        exe = workdir / "rdsl_programs"
+        main = self._object(packages[0] / "src" / "main.cpp", packages[0])
+        self._gxx(packages[0], [str(combined), str(main), "-o", str(exe)])
+        return exe
+
+
 def _diagnostic_tuple(d: Diagnostic) -> tuple[str, int, int, str, str]:
     return (d.span.file, d.span.line, d.span.col, d.code, d.message)
 
@@ -103,9 +148,12 @@ def parse_diagnostics(stderr: str) -> list[tuple[str, str, int, int, str, str]]:
     return found
 
 
-def run_cpp(exe: Path, max_time: float | None = None) -> tuple[Outcome, int]:
+def run_cpp(exe: Path, max_time: float | None = None,
+            index: int | None = None) -> tuple[Outcome, int]:
+    """Run a program (`index`: the one of a `Compiler.programs` executable)."""
     args = [str(exe)] + ([] if max_time is None else ["--max-time", repr(float(max_time))])
-    result = subprocess.run(args, capture_output=True, text=True, timeout=120)
+    env = None if index is None else {**os.environ, "RDSL_TEST_PROGRAM": str(index)}
+    result = subprocess.run(args, capture_output=True, text=True, timeout=120, env=env)
     diagnostics = parse_diagnostics(result.stderr)
     errors = [d[1:] for d in diagnostics if d[0] == "error"]
     warnings = tuple(d[1:] for d in diagnostics if d[0] == "warning")
@@ -139,6 +187,19 @@ def run_both(program: ir.Program, model: RobotModel, workdir: Path, cxx: Compile
     exe = cxx.program(package)
     cpp, _ = run_cpp(exe, max_time)
     return cpp, run_python(program, model, max_time)
+
+
+def run_many(programs: list[tuple[ir.Program, RobotModel]], workdir: Path, cxx: Compiler,
+             max_time: float | None = None) -> list[tuple[Outcome, Outcome]]:
+    """(C++ outcome, Python outcome) of each program, the C++ ones from one executable."""
+    packages = []
+    for k, (program, model) in enumerate(programs):
+        package = workdir / f"package{k}"
+        build_cpp(program, model, package, executor="trace", force=True)
+        packages.append(package)
+    exe = cxx.programs(packages, workdir)
+    return [(run_cpp(exe, max_time, k)[0], run_python(program, model, max_time))
+            for k, (program, model) in enumerate(programs)]
 
 
 def _close(a: tuple[float, ...] | None, b: tuple[float, ...] | None, angles: bool,

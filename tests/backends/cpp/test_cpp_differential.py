@@ -15,9 +15,9 @@ from hypothesis import strategies as st
 from rdsl.ir import program as ir
 from rdsl.ir import transformation as tf
 from rdsl.ir.program import Loc, TypeName
-from rdsl.ir.vectors import CVectorValue, JVectorValue
+from rdsl.ir.vectors import ComponentValue, CVectorValue, JVectorValue
 from rdsl.robots.model import RobotModel
-from tests.backends.cpp.harness import Compiler, assert_same_run, run_both
+from tests.backends.cpp.harness import Compiler, assert_same_run, run_both, run_many
 from tests.backends.trace_builders import COMPONENT_JOINTS, program
 
 AT = Loc(3, 7)
@@ -107,7 +107,7 @@ def statements(draw: st.DrawFn, variables: dict[TypeName, list[str]], line: list
         here = Loc(line[0], 1 + 4 * depth)
         kind = draw(st.sampled_from(["declare", "assign", "move", "move", "jmove", "state",
                                      "sync", "repeat", "transform"]))
-        if kind == "declare" or (kind == "assign" and not any(variables.values())):
+        if kind == "declare" or (kind == "assign" and not any(variables.get(t) for t in TYPES)):
             type_ = draw(st.sampled_from(TYPES))
             var = f"x{line[0]}@{line[0]}:1"
             out.append(ir.Declare(var, var.split("@")[0], type_,
@@ -157,3 +157,172 @@ def test_random_programs_run_the_same_in_cpp_and_python(
     workdir = tmp_path_factory.mktemp("differential")
     cpp, py = run_both(prog, yumi, workdir, cxx)
     assert_same_run(cpp, py)
+
+
+# --- Part B (docs/language.md B1-B7) --------------------------------------------------------
+
+ARMS = ("left_arm", "right_arm")
+
+
+def text_const(value: str) -> ir.Const:
+    return ir.Const(value, "string", AT)
+
+
+def bool_expression(variables: dict[TypeName, list[str]],
+                    depth: int = 2) -> st.SearchStrategy[ir.Expr]:
+    """A random bool: constants, bool variables, comparisons, `&&`/`||`, `!`, components."""
+    leaves: list[st.SearchStrategy[ir.Expr]] = [st.booleans().map(lambda b: const(b, "bool"))]
+    if variables.get("bool"):
+        leaves.append(st.sampled_from(variables["bool"]).map(
+            lambda v: ir.VarRef(v, v.split("@")[0], "bool", AT)))
+    numbers = st.sampled_from(["int", "float"]).flatmap(
+        lambda t: expression(t, variables, 1))
+    compare = st.tuples(st.sampled_from(["==", "!=", "<", "<=", ">", ">="]), numbers,
+                        numbers).map(lambda t: ir.Compare(t[0], t[1], t[2], AT))
+    components = st.tuples(st.sampled_from(["==", "!="]), component_expression(variables),
+                           component_expression(variables)).map(
+        lambda t: ir.Compare(t[0], t[1], t[2], AT))
+    leaf = st.one_of(*leaves, compare, components)
+    if depth == 0:
+        return leaf
+    sub = bool_expression(variables, depth - 1)
+    return st.one_of(
+        leaf,
+        st.tuples(st.sampled_from(["&&", "||"]), sub, sub).map(
+            lambda t: ir.Logic(t[0], t[1], t[2], AT)),
+        sub.map(lambda e: ir.Not(e, AT)))
+
+
+def component_expression(variables: dict[TypeName, list[str]]) -> st.SearchStrategy[ir.Expr]:
+    options: list[st.SearchStrategy[ir.Expr]] = [
+        st.sampled_from(ARMS).map(lambda c: const(ComponentValue(c), "Component"))]
+    if variables.get("Component"):
+        options.append(st.sampled_from(variables["Component"]).map(
+            lambda v: ir.VarRef(v, v.split("@")[0], "Component", AT)))
+    return st.one_of(*options)
+
+
+def print_argument(variables: dict[TypeName, list[str]]) -> st.SearchStrategy[ir.Expr]:
+    getters = st.tuples(st.sampled_from(ARMS), st.sampled_from(["getJoints", "getPosition"])).map(
+        lambda t: ir.Getter(t[0], t[1], AT, "JVector" if t[1] == "getJoints" else "CVector"))
+    return st.one_of(st.text(alphabet="ab =:", max_size=4).map(text_const),
+                     st.sampled_from(["int", "float", "CVector", "JVector"]).flatmap(
+                         lambda t: expression(t, variables, 1)),
+                     bool_expression(variables, 1), component_expression(variables), getters,
+                     st.just(ir.Field(ir.Getter("left_arm", "getPosition", AT, "CVector"),
+                                      "z", AT)))
+
+
+def arm_move(draw: st.DrawFn, arm: str, here: Loc) -> ir.Motion:
+    """A joint or Cartesian motion of `arm` that the IK can mostly reach."""
+    if draw(st.booleans()):
+        target = draw(REACHABLE)
+    else:
+        target = const(JVectorValue(tuple(draw(st.lists(st.floats(-20, 20), min_size=7,
+                                                        max_size=7)))), "JVector")
+    return ir.Motion(arm, "moveTo", target, None, COMPONENT_JOINTS[arm], here)
+
+
+@st.composite
+def statements_b(draw: st.DrawFn, variables: dict[TypeName, list[str]], line: list[int],
+                 depth: int = 0, count: int = 6) -> tuple[ir.Stmt, ...]:
+    """A block of random well-typed statements of Part A and Part B."""
+    out: list[ir.Stmt] = []
+    for _ in range(draw(st.integers(1, count))):
+        line[0] += 1
+        here = Loc(line[0], 1 + 4 * depth)
+        kind = draw(st.sampled_from(["partA", "partA", "bool", "if", "while", "print", "print",
+                                     "nudge", "sync_after", "together", "speed", "dispatch",
+                                     "linear", "follows"]))
+        nested = depth < 2
+        if kind == "partA" or (not nested and kind in ("if", "while", "together", "dispatch",
+                                                       "follows")):
+            out.extend(draw(statements(variables, line, 2, 1)))
+        elif kind == "bool":
+            var = f"b{line[0]}@{line[0]}:1"
+            out.append(ir.Declare(var, var.split("@")[0], "bool",
+                                  draw(bool_expression(variables)), here))
+            variables.setdefault("bool", []).append(var)
+        elif kind == "if":
+            branches = [(draw(bool_expression(variables)),
+                         draw(statements_b(variables, line, depth + 1, 2)))
+                        for _ in range(draw(st.integers(1, 2)))]
+            orelse = draw(st.one_of(st.just(()), statements_b(variables, line, depth + 1, 2)))
+            out.append(ir.If(tuple(branches), orelse, here))
+        elif kind == "while":
+            counter = f"i{line[0]}@{line[0]}:1"
+            ref = ir.VarRef(counter, counter.split("@")[0], "int", AT)
+            out.append(ir.Declare(counter, counter.split("@")[0], "int", const(0, "int"), here))
+            body = draw(statements_b(variables, line, depth + 1, 2))
+            step = ir.Assign(counter, counter.split("@")[0],
+                             ir.Binary("+", ref, const(1, "int"), "int", AT), here)
+            limit = ir.Compare("<", ref, const(draw(st.integers(0, 2)), "int"), AT)
+            out.append(ir.While(limit, (*body, step), here))
+        elif kind == "print":
+            args = draw(st.lists(print_argument(variables), min_size=0, max_size=4))
+            out.append(ir.Print(tuple(args), here))
+        elif kind == "nudge":  # moveTo(getPosition() + a small offset): waits, then IK
+            arm = draw(st.sampled_from(ARMS))
+            offset = const(CVectorValue((0.0, 0.0, draw(st.sampled_from([0.01, -0.02])), 0.0,
+                                         0.0, 0.0)), "CVector")
+            target = ir.Binary("+", ir.Getter(arm, "getPosition", here, "CVector"), offset,
+                               "CVector", AT)
+            out.append(ir.Motion(arm, "moveTo", target, None, COMPONENT_JOINTS[arm], here))
+        elif kind == "sync_after":
+            names = draw(st.lists(st.sampled_from(sorted(COMPONENT_JOINTS)), min_size=1,
+                                  max_size=2, unique=True))
+            after = draw(st.lists(st.sampled_from(sorted(COMPONENT_JOINTS)), min_size=1,
+                                  max_size=2, unique=True))
+            out.append(ir.Sync(tuple(names), here, tuple(after)))
+        elif kind == "together":
+            steps = draw(st.integers(1, 2))
+            body: list[ir.Stmt] = []
+            for arm in ARMS:
+                for _ in range(steps):
+                    line[0] += 1
+                    body.append(arm_move(draw, arm, Loc(line[0], 5 + 4 * depth)))
+            out.append(ir.Together(ARMS, tuple(draw(st.permutations(body))), here))
+        elif kind == "speed":
+            out.append(ir.Setter(draw(st.sampled_from(ARMS)), "setSpeed",
+                                 const(draw(st.sampled_from([0.5, 1.0, 1])),
+                                       "float"), here))
+        elif kind == "dispatch":
+            var = f"c{line[0]}@{line[0]}:1"
+            out.append(ir.Declare(var, var.split("@")[0], "Component",
+                                  draw(component_expression(variables)), here))
+            variables.setdefault("Component", []).append(var)
+            receiver = ir.VarRef(var, var.split("@")[0], "Component", AT)
+            cases = tuple((arm, (arm_move(draw, arm, here),)) for arm in ARMS)
+            out.append(ir.Dispatch(receiver, cases, here))
+        elif kind == "linear":  # short straight paths (B3), mostly feasible
+            arm = draw(st.sampled_from(ARMS))
+            offset = const(CVectorValue((draw(st.sampled_from([0.0, 0.02])), 0.0,
+                                         draw(st.sampled_from([0.01, -0.02])), 0.0, 0.0, 0.0)),
+                           "CVector")
+            motion = draw(st.sampled_from(["moveLinear", "moveRelative"]))
+            target: ir.Expr = offset
+            if motion == "moveLinear":
+                target = ir.Binary("+", ir.Getter(arm, "getPosition", here, "CVector"),
+                                   offset, "CVector", AT)
+            out.append(ir.Motion(arm, motion, target, None, COMPONENT_JOINTS[arm], here))
+        elif kind == "follows" and nested:  # the left arm follows the right one (B4)
+            line[0] += 1
+            master = arm_move(draw, "right_arm", Loc(line[0], 5 + 4 * depth))
+            out.append(ir.Follows("left_arm", "right_arm", (master,), here))
+    return tuple(out)
+
+
+@st.composite
+def programs_b(draw: st.DrawFn) -> ir.Program:
+    return program(*draw(statements_b({}, [0], 0, 12)))
+
+
+@settings(max_examples=2, deadline=None, suppress_health_check=list(HealthCheck))
+@given(progs=st.lists(programs_b(), min_size=5, max_size=5))
+def test_random_part_b_programs_run_the_same_in_cpp_and_python(
+        progs: list[ir.Program], yumi: RobotModel, cxx: Compiler,
+        tmp_path_factory: pytest.TempPathFactory) -> None:
+    """Five random Part B programs in one executable, each compared with the Python model."""
+    workdir = tmp_path_factory.mktemp("differential_b")
+    for cpp, py in run_many([(p, yumi) for p in progs], workdir, cxx):
+        assert_same_run(cpp, py)
