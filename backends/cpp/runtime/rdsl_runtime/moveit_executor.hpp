@@ -99,7 +99,6 @@ class MoveItExecutor : public Executor {
     refuse_uncovered(m);
     if (m.kind == "moveArc" && m.vias.size() != 1) motion_error(m, "internal", "moveArc needs one via point");
     if (m.kind == "moveVia" && m.vias.empty()) motion_error(m, "internal", "moveVia needs a via point");
-    if (!robot_.objects.empty()) world_->start(m.loc);
     if (m.kind == "contactMove" && !monitors_.count(m.component)) {
       const std::string topic = string_parameter(*node_, m.component + ".wrench_topic", m.component + "/wrench");
       auto monitor = std::make_unique<ContactMonitor>(node_, topic, *world_);
@@ -172,38 +171,44 @@ class MoveItExecutor : public Executor {
     if (stopping()) throw StopRun{};
   }
 
-  void setter(const SetterEvent& s) override {
-    std::lock_guard<std::mutex> lock(mutex_);  // workers read settings_ (settings_at_issue)
-    Settings& settings = settings_[s.component];
-    if (s.kind == "setSpeed") {
-      if (!(s.number > 0.0 && s.number <= 1.0)) {
-        fail(s.loc, "setter-range", "the speed factor of " + s.component + " is " + format_g(s.number) + ", not in (0, 1]");
-      }
-      settings.speed = s.number;
-    } else if (s.kind == "setMaxForce") {
-      if (!(s.number > 0.0)) fail(s.loc, "setter-range", "the contact force of " + s.component + " must be > 0 newtons");
-      settings.max_force = s.number;
-    } else if (s.kind == "setTool" && s.tool) {
-      settings.tool = cvector_to_pose(*s.tool);
-    } else {
-      unsupported(s.loc, s.kind);
-    }
+  void while_iteration(Loc, Int) override {
+    if (stopping()) throw StopRun{};
   }
 
-  void follow_begin(Loc, const std::string& follower, const std::string& master) override {
-    follow_ = std::make_pair(follower, master);
+  /// `setSpeed` / `setMaxForce` (checked by the Runtime), applied to later motions (B6).
+  void set_number(Loc, const std::string& component, const std::string& kind, double value) override {
+    std::lock_guard<std::mutex> lock(mutex_);  // workers read settings_ (settings_at_issue)
+    (kind == "setSpeed" ? settings_[component].speed : settings_[component].max_force) = value;
   }
-  void follow_end(Loc) override { follow_.reset(); }
-  void together_begin(Loc, const std::vector<std::string>& components) override {
-    together_ = std::set<std::string>(components.begin(), components.end());
-    together_steps_.clear();
-    ++together_block_;
-  }
-  void together_end(Loc) override {
-    together_.clear();
+
+  void set_tool(Loc, const std::string& component, const CVector& tool) override {
     std::lock_guard<std::mutex> lock(mutex_);
-    close_together_groups();
-    changed_.notify_all();
+    settings_[component].tool = cvector_to_pose(tool);
+  }
+
+  /// Entry and exit of `follows` (components: follower, master) and `together` (B4): a sync
+  /// of the members on both sides.
+  void block(Loc loc, const std::string& kind, const std::vector<std::string>& components,
+             bool entering) override {
+    if (!entering) {
+      if (kind == "follows") {
+        follow_.reset();
+      } else {
+        together_.clear();
+        std::lock_guard<std::mutex> lock(mutex_);
+        close_together_groups();
+        changed_.notify_all();
+      }
+    }
+    sync(loc, components);
+    if (!entering) return;
+    if (kind == "follows") {
+      follow_ = std::make_pair(components.at(0), components.at(1));
+    } else {
+      together_ = std::set<std::string>(components.begin(), components.end());
+      together_steps_.clear();
+      ++together_block_;
+    }
   }
 
   /// `sync [components] after [after]`: later motions of `components` wait for the motions
@@ -222,44 +227,51 @@ class MoveItExecutor : public Executor {
     }
   }
 
-  std::vector<double> get_joints(Loc loc, const std::string& component) override {
+  /// The program's objects (B5): into the planning scene before its first motion.
+  void objects(const std::vector<ObjectSpec>& declared) override {
+    if (declared.empty()) return;
+    world_->declare(declared);
+    world_->start(declared.front().loc);
+  }
+
+  /// getJoints (B6): degrees and metres, where the component's queued motions left it.
+  JVector get_joints(Loc loc, const std::string& component) override {
     wait_for_component(loc, component);
-    std::vector<double> out;
+    JVector out;
     const auto known = current_joints(component);
-    for (const auto& joint : robot_.joints_of(component)) out.push_back(known.at(joint));
+    for (const auto& joint : robot_.joints_of(component)) {
+      auto spec = robot_.joints.find(joint);
+      const bool linear = spec != robot_.joints.end() && spec->second.kind == "prismatic";
+      out.values.push_back(linear ? known.at(joint) : known.at(joint) * kRadToDeg);
+    }
     return out;
   }
 
-  CVector get_position(Loc loc, const std::string& component) override {
+  /// getPosition (B6): E^-1 of the TCP pose, `current` being E.
+  CVector get_position(Loc loc, const std::string& component, const Transformation& current) override {
     wait_for_component(loc, component);
-    return pose_to_cvector(tcp_pose(loc, component, current_joints(component)));
+    return pose_to_cvector(unmapped(current, tcp_pose(loc, component, current_joints(component))));
   }
 
-  bool contact(Loc loc, const std::string& component) override {
+  bool get_flag(Loc loc, const std::string& component, const std::string& kind) override {
     wait_for_component(loc, component);
+    if (kind == "holding") return world_->holding(component);
     std::lock_guard<std::mutex> lock(mutex_);
     return contacts_[component];
   }
 
-  bool holding(Loc loc, const std::string& gripper) override {
-    wait_for_component(loc, gripper);
-    return world_->holding(gripper);
-  }
-
-  CVector locate(Loc loc, const std::string& object) override {
+  CVector locate(Loc loc, const std::string& object, const Transformation& current) override {
     wait_for_all(loc);
-    return world_->locate(loc, object);
+    return pose_to_cvector(unmapped(current, cvector_to_pose(world_->locate(loc, object))));
   }
 
   void print(Loc, const std::string& text) override {
     const double clock = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_).count();
-    char prefix[48];
-    std::snprintf(prefix, sizeof prefix, "[%.3f s] ", clock);
-    std::cout << prefix << text << std::endl;
+    std::cout << clock_prefix(clock) << text << std::endl;
   }
 
   /// Wait until every queued motion has finished; rethrow the first failure.
-  void finish() {
+  void finish() override {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       close_open_group();
@@ -456,7 +468,7 @@ class MoveItExecutor : public Executor {
         if (!plan) plan = plan_motion(job, false);
         auto& trajectory = plan->trajectory.joint_trajectory;
         const bool closing = gripper_closes(component, before, trajectory);
-        if (robot_.gripper_chains.count(component) && !closing) open_gripper(job, component);
+        if (chain_of_gripper(component) && !closing) open_gripper(job, component);
         const auto [stamp, longest] = common_start(component, job.start_group, duration_of(trajectory));
         if (longest > duration_of(trajectory)) stretch(trajectory, longest);  // a together step
         std::unique_ptr<ContactGuard> guard;
@@ -693,8 +705,7 @@ class MoveItExecutor : public Executor {
     std::string path = "straight path";
     std::string code = "path-infeasible";
     if (m.kind == "moveRelative") {
-      waypoints.push_back(relative_target(m.loc, start, m.transformation ? *m.transformation : identity(),
-                                          *m.displacement));
+      waypoints.push_back(relative_target(m.loc, start, m.transformation, *m.cartesian));
       code = "outside-workspace";
     } else if (m.kind == "moveArc") {
       waypoints = arc_waypoints(m.loc, m.describe(), start, cvector_to_pose(m.vias.front()).position,
@@ -790,11 +801,19 @@ class MoveItExecutor : public Executor {
     return settings_[component];
   }
 
+  /// The chain carrying `gripper` (its SRDF end effector's parent group), if it is one.
+  std::optional<std::string> chain_of_gripper(const std::string& gripper) const {
+    for (const auto& e : robot_.end_effectors) {
+      if (e.group == gripper && !e.parent_group.empty()) return e.parent_group;
+    }
+    return std::nullopt;
+  }
+
   /// B5: a gripper motion closes when it moves every joint toward (or keeps it at) the
   /// value of the gripper's `close` state.
   bool gripper_closes(const std::string& gripper, const std::map<std::string, double>& before,
                       const trajectory_msgs::msg::JointTrajectory& t) const {
-    if (!robot_.gripper_chains.count(gripper) || t.points.empty()) return false;
+    if (!chain_of_gripper(gripper) || t.points.empty()) return false;
     auto states = robot_.states.find(gripper);
     if (states == robot_.states.end() || !states->second.count("close")) return false;
     const auto& close = states->second.at("close");
@@ -810,7 +829,7 @@ class MoveItExecutor : public Executor {
   }
 
   std::pair<std::string, Pose> holder_tcp(Loc loc, const std::string& gripper) {
-    const std::string& chain = robot_.gripper_chains.at(gripper);
+    const std::string chain = *chain_of_gripper(gripper);
     MotionEvent m;
     m.loc = loc;
     m.component = chain;

@@ -70,12 +70,16 @@ inline Pose link_pose(const Pose& tcp, const Pose& tcp_in_link) {
 
 /// B3 moveRelative: E(E^-1(T) * d), with T the TCP pose where the previous motion ended and
 /// d the tool-frame displacement as written (metres, degrees).
+/// E^-1 of a pose: position Q^T (x - t) / s, orientation Q^T X F^T (A5's map undone).
+inline Pose unmapped(const Transformation& e, const Pose& p) {
+  Pose out;
+  out.position = e.orthogonal.transpose() * (p.position - e.translation) / e.scale;
+  out.rotation = e.orthogonal.transpose() * p.rotation * e.right.transpose();
+  return out;
+}
+
 inline Pose relative_target(Loc loc, const Pose& t, const Transformation& e, const CVector& d) {
-  // E^-1 of a pose: position Q^T (x - t) / s, orientation Q^T X F^T (A5's map undone)
-  Pose unmapped;
-  unmapped.position = e.orthogonal.transpose() * (t.position - e.translation) / e.scale;
-  unmapped.rotation = e.orthogonal.transpose() * t.rotation * e.right.transpose();
-  const Pose end = compose(unmapped, cvector_to_pose(d));
+  const Pose end = compose(unmapped(e, t), cvector_to_pose(d));
   return cvector_to_pose(apply(loc, e, pose_to_cvector(end)));
 }
 

@@ -102,13 +102,19 @@ class MoveItWorld {
  public:
   MoveItWorld(rclcpp::Node::SharedPtr node, const RobotDescription& robot, double locate_timeout)
       : node_(std::move(node)), robot_(robot), locate_timeout_(locate_timeout) {
-    for (const auto& o : robot_.objects) objects_[o.name] = Tracked{o, cvector_to_pose(o.pose), {}, Pose()};
     tf_ = std::make_shared<tf2_ros::Buffer>(node_->get_clock());
     listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_);
   }
 
-  /// Put every object into the planning scene (the first motion does it, so a program
-  /// without objects needs no planning scene services).
+  /// The program's objects, before its first statement.
+  void declare(const std::vector<ObjectSpec>& declared) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    declared_ = declared;
+    for (const auto& o : declared) objects_[o.name] = Tracked{o, cvector_to_pose(o.pose), {}, Pose()};
+  }
+
+  /// Put every object into the planning scene (a program without objects needs no planning
+  /// scene services).
   void start(Loc loc) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (started_ || objects_.empty()) return;
@@ -125,7 +131,7 @@ class MoveItWorld {
   /// the TCP lies inside (the first declared), now held; nullopt: none.
   std::optional<std::string> closed(const std::string& gripper, const std::string& link, const Pose& tcp) {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& o : robot_.objects) {
+    for (const auto& o : declared_) {
       Tracked& t = objects_.at(o.name);
       if (o.fixed || !inside_box(t.pose, extents_of(o), tcp.position)) continue;
       if (std::find(t.holders.begin(), t.holders.end(), gripper) != t.holders.end()) return std::nullopt;
@@ -231,6 +237,7 @@ class MoveItWorld {
   mutable std::mutex mutex_;
   bool started_ = false;
   std::unique_ptr<moveit::planning_interface::PlanningSceneInterface> scene_;
+  std::vector<ObjectSpec> declared_;  // in declaration order (the first one inside wins)
   std::map<std::string, Tracked> objects_;
   std::map<std::string, std::string> attached_link_;
 };
