@@ -384,7 +384,7 @@ SETTER_RANGE = _code(
     "(found at run time)", "run-time")
 BACKEND_UNSUPPORTED = _code(
     "backend-unsupported", "the back end does not run this construct yet (Part B on the "
-    "PyBullet and C++ back ends)", "run-time")
+    "PyBullet back end)", "run-time")
 PATH_INFEASIBLE = _code(
     "path-infeasible", "inverse kinematics cannot follow a straight or arc path within 1 mm "
     "and 1 degree everywhere, or a joint jumps on it", "run-time")
