@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -29,7 +28,7 @@ from rdsl.backends.planning.planner import PlanningError, PlanRequest
 from rdsl.backends.world.contact import ContactHit, first_contact
 from rdsl.backends.world.objects import WorldObject, contains_point, grasp_target
 from rdsl.ir import transformation as tf
-from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector, rpy_to_matrix
+from rdsl.ir.poses import Matrix, cvector_to_matrix, matrix_to_cvector
 from rdsl.ir.vectors import CVectorValue
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.model import RobotModel

@@ -25,6 +25,7 @@ import pytest
 from rdsl.backends.cpp import build_cpp
 from rdsl.backends.cpp.package import ROS_DEPENDENCIES, runtime_headers
 from rdsl.backends.planning.paths import arc_path, sample_fractions
+from rdsl.backends.registry import BuildOptions, get_backend
 from rdsl.robots.kinematics import ChainKinematics
 from rdsl.robots.model import RobotModel
 from rdsl.running import compile_program
@@ -235,6 +236,15 @@ def test_a_together_step_ends_together(driver: Path, tmp_path: Path, yumi: Robot
     assert left[1][4] == right[1][4] == "0.05"
 
 
+def test_a_together_block_with_uneven_steps_is_a_run_time_error(driver: Path, tmp_path: Path,
+                                                                 yumi: RobotModel) -> None:
+    status, _, stderr, _ = run(driver, tmp_path, yumi, "uneven")
+    assert status == 1
+    assert (f"{PROGRAM}:26:1: error: the components of this together block issued different "
+            "numbers of motions (left_arm 2, right_arm 1); each must issue the same "
+            "[together-count]") in stderr, stderr
+
+
 def test_a_one_way_sync_holds_only_its_own_components(driver: Path, tmp_path: Path,
                                                       yumi: RobotModel) -> None:
     status, _, stderr, log = run(driver, tmp_path, yumi, "oneway", RESULT_DELAY="0.3")
@@ -258,3 +268,20 @@ def test_every_ros_package_the_executor_includes_is_a_dependency() -> None:
     assert included == set(ROS_DEPENDENCIES), included ^ set(ROS_DEPENDENCIES)
     for header in included - {"moveit_ros_planning_interface"}:
         assert (ROS_API / header).is_dir(), header  # the fixture declares what is included
+
+
+def test_a_part_b_program_builds_as_a_moveit_package(tmp_path: Path, yumi: RobotModel) -> None:
+    """`rdsl build --backend cpp` (executor moveit) no longer refuses Part B: the package of a
+    program with objects, locate and contactMove has the executor's Part B headers and the
+    ROS dependencies they include (test_cpp_moveit.py compiles every such example)."""
+    path = HERE.parents[2] / "examples" / "stenmark" / "WorkspaceMajLego.rdsl"
+    _, program = compile_program(path, yumi)
+    assert program is not None and program.objects
+    get_backend("cpp").build(program, yumi, tmp_path / "pkg", BuildOptions(executor="moveit"))
+    include = tmp_path / "pkg" / "include" / "rdsl_runtime"
+    assert {"moveit_paths.hpp", "moveit_world.hpp"} <= {p.name for p in include.iterdir()}
+    (source_file,) = [p for p in (tmp_path / "pkg" / "src").glob("*.cpp") if p.name != "main.cpp"]
+    source = source_file.read_text()
+    assert "robot.gripper_links[\"left_gripper\"]" in source
+    manifest = (tmp_path / "pkg" / "package.xml").read_text()
+    assert all(f"<depend>{d}</depend>" in manifest for d in ("tf2_ros", "shape_msgs"))

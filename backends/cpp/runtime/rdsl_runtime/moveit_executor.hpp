@@ -195,9 +195,12 @@ class MoveItExecutor : public Executor {
         follow_.reset();
       } else {
         together_.clear();
-        std::lock_guard<std::mutex> lock(mutex_);
-        close_together_groups();
-        changed_.notify_all();
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          close_together_groups();
+          changed_.notify_all();
+        }
+        check_together_counts(loc, components);
       }
     }
     sync(loc, components);
@@ -208,6 +211,26 @@ class MoveItExecutor : public Executor {
       together_ = std::set<std::string>(components.begin(), components.end());
       together_steps_.clear();
       ++together_block_;
+    }
+  }
+
+  /// B4: every listed component issues the same number of motions in a together block (the
+  /// trace executor's wording).
+  void check_together_counts(Loc loc, const std::vector<std::string>& components) const {
+    long most = 0;
+    bool differ = false;
+    std::string listed;
+    for (const auto& c : components) {
+      auto found = together_steps_.find(c);
+      const long n = found == together_steps_.end() ? 0 : found->second;
+      if (!listed.empty() && n != most) differ = true;
+      most = std::max(most, n);
+      listed += (listed.empty() ? "" : ", ") + c + " " + std::to_string(n);
+    }
+    if (differ) {
+      fail(loc, "together-count",
+           "the components of this together block issued different numbers of motions (" + listed +
+               "); each must issue the same");
     }
   }
 
@@ -475,7 +498,9 @@ class MoveItExecutor : public Executor {
         if (job.motion.kind == "contactMove") guard = arm_contact(job, trajectory);
         std::vector<Sent> sent = send_trajectory(job.motion, trajectory, stamp);
         std::optional<Job> follower;
-        if (job.motion.kind != "contactMove" && job.follower.empty() && !closing) {
+        // not after a contactMove (it may stop short) or a gripper motion (grasping reads
+        // where it ended), nor for a master (its follower is planned with it)
+        if (job.motion.kind != "contactMove" && job.follower.empty() && !chain_of_gripper(component)) {
           std::lock_guard<std::mutex> lock(mutex_);
           follower = take_follower(component, job.id);
         }

@@ -75,6 +75,11 @@ void program(rdsl_rt::Runtime& rt) {
                 CVector{{0.35, -0.2, 0.3, 180, 0, 0}});                   // a long arc (many waypoints)
     rt.move_to(Loc{20, 1}, "left_arm", jv({10, -120, 30, 0, 40, 0, 0}));  // step 2: both short
     rt.move_to(Loc{21, 1}, "right_arm", jv({10, -120, 30, 0, 40, 0, 0}));
+  } else if (s == "uneven") {
+    rdsl_rt::BlockScope together(rt, Loc{26, 1}, "together", {"left_arm", "right_arm"});  // together [left_arm right_arm] {
+    rt.move_to(Loc{27, 1}, "left_arm", jv({0, -130, 30, 0, 40, 0, 0}));
+    rt.move_to(Loc{28, 1}, "left_arm", jv({10, -120, 30, 0, 40, 0, 0}));
+    rt.move_to(Loc{29, 1}, "right_arm", jv({0, -130, 30, 0, 40, 0, 0}));
   } else if (s == "oneway") {
     rt.move_to(Loc{22, 1}, "left_arm", jv({0, -130, 30, 0, 40, 0, 0}));   // left_arm.moveTo(a)
     rt.sync(Loc{23, 1}, {"right_arm"}, {"left_arm"});                     // sync [right_arm] after [left_arm]
