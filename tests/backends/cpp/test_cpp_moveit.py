@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from rdsl.backends.cpp import build_cpp
-from rdsl.backends.cpp.package import ROS_DEPENDENCIES
+from rdsl.backends.cpp.package import ROS_DEPENDENCIES, program_stem
 from rdsl.running import compile_program
 from tests.backends.cpp.harness import CXXFLAGS, eigen
 from tests.backends.cpp.test_cpp_examples import EXAMPLES, robot_of
@@ -51,7 +51,7 @@ def test_moveit_package_compiles_against_the_ros2_api(path: Path, config: Path |
     package = tmp_path / "pkg"
     build_cpp(program, robot, package, moveit_config=config)  # executor "moveit": the default
     sources = sorted((package / "src").glob("*.cpp"))
-    assert [p.name for p in sources] == sorted([f"{path.stem}.cpp", "main.cpp"])
+    assert [p.name for p in sources] == sorted([f"{program_stem(program)}.cpp", "main.cpp"])
     main = package / "src" / "main.cpp"
     key = main.read_text() + "".join(h.read_text() for h in
                                      sorted((package / "include").rglob("*.hpp")))
@@ -63,7 +63,7 @@ def test_moveit_package_compiles_against_the_ros2_api(path: Path, config: Path |
     checked_mains.add(key)
 
     manifest = ET.parse(package / "package.xml").getroot()
-    assert manifest.findtext("name") == f"rdsl_{path.stem}"
+    assert manifest.findtext("name") == f"rdsl_{program_stem(program)}"
     assert manifest.findtext("export/build_type") == "ament_cmake"
     assert set(ROS_DEPENDENCIES) <= {d.text for d in manifest.findall("depend")}
     cmake = (package / "CMakeLists.txt").read_text()
