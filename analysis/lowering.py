@@ -367,13 +367,14 @@ class _Lowerer:
         is as deep as it is long, deeper than Python's recursion limit."""
         done: dict[int, ir.Expr] = {}
         todo: list[tuple[ast.Expr, bool]] = [(e, False)]
+        variables = _with_variables(e)
         while todo:
             node, operands_done = todo.pop()
             if operands_done:
                 lowered = [done.pop(id(x)) for x in operands(node)]
                 done[id(node)] = self.combine(node, lowered, func, this)
                 continue
-            leaf = self.leaf(node, this)
+            leaf = self.leaf(node, this, id(node) in variables)
             if leaf is not None:
                 done[id(node)] = leaf
                 continue
@@ -381,12 +382,15 @@ class _Lowerer:
             todo.extend((x, False) for x in reversed(operands(node)))
         return done[id(e)]
 
-    def leaf(self, e: ast.Expr, this: str | None) -> ir.Expr | None:
+    def leaf(self, e: ast.Expr, this: str | None, reads_variable: bool = False
+             ) -> ir.Expr | None:
         """The lowered form of `e` if it needs none of its operands: a constant (folded by
-        `constants`), a number or a variable; else None."""
+        `constants`), a number or a variable; else None. An expression that reads a
+        variable (`reads_variable`) is not folded, even where its value is known: the
+        variable stays in the lowered program (generated code reads it, A8 checks it)."""
         type_ = ir_type(types_.type_of(e))
         value = constants_.const_value(e)
-        if value is not None and not isinstance(e, ast.VarUse):
+        if value is not None and not isinstance(e, ast.VarUse) and not reads_variable:
             return ir.Const(value, type_, loc(e))
         match e:
             case ast.NumLit():
@@ -465,6 +469,23 @@ class _Lowerer:
         if isinstance(target, ast.PredefinedFunc):
             return self.predefined_value(call, target, runs_on, args)
         return ir.CallValue(self.function_id(target, runs_on), args, type_, loc(call))
+
+
+def _with_variables(e: ast.Expr) -> set[int]:
+    """The ids of the nodes of `e` whose value reads a declared variable (iterative: any
+    depth; each node once)."""
+    order: list[ast.Expr] = []
+    stack = [e]
+    while stack:
+        node = stack.pop()
+        order.append(node)
+        stack.extend(operands(node))
+    found: set[int] = set()
+    for node in reversed(order):  # operands before the expressions holding them
+        if (isinstance(node, ast.VarUse) and names_.decl(node) is not None) \
+                or any(id(x) in found for x in operands(node)):
+            found.add(id(node))
+    return found
 
 
 def operands(e: ast.Expr) -> list[ast.Expr]:

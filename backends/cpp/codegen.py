@@ -56,8 +56,9 @@ NUMBERS = ("int", "float")
 VECTORS = ("CVector", "JVector")
 _OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
 _AXES = {"X": 0, "Y": 1, "Z": 2}
-_GETTERS = {"getPosition": ("get_position", "CVector"), "getJoints": ("get_joints", "JVector"),
-            "contact": ("contact", "bool"), "holding": ("holding", "bool")}
+_GETTERS: dict[str, tuple[str, TypeName]] = {
+    "getPosition": ("get_position", "CVector"), "getJoints": ("get_joints", "JVector"),
+    "contact": ("contact", "bool"), "holding": ("holding", "bool")}
 _SETTERS = {"setSpeed": "set_speed", "setMaxForce": "set_max_force", "setTool": "set_tool"}
 _PATH_MOTIONS = {"moveLinear": "move_linear", "moveArc": "move_arc", "moveVia": "move_via",
                  "moveRelative": "move_relative", "contactMove": "contact_move"}
@@ -349,9 +350,9 @@ class _Expressions:
                                         f".{name} needs a CVector, got a {type_}")
                 return self._bind(f"{code}.{name}()", "float"), "float"
             case ir.Getter(component=component, kind=kind, loc=loc):
-                method, type_ = _GETTERS[kind]
+                method, result = _GETTERS[kind]
                 return self._bind(f"rt_.{method}({loc_code(loc)}, {cpp_string(component)})",
-                                  type_), type_
+                                  result), result
             case ir.Locate(object=target, loc=loc):
                 code, type_ = self.expr(target)
                 if type_ != "Object":
@@ -863,7 +864,8 @@ def _objects_source(program: ir.Program) -> list[str]:
     """The world objects (B5), handed to the executor before the first statement."""
     if not program.objects:
         return []
-    out = ["  // the world objects (metres, degrees), before the first statement", "  rt_.objects({"]
+    out = ["  // the world objects (metres, degrees), before the first statement",
+           "  rt_.objects({"]
     for o in program.objects:
         size = ", ".join(cpp_double(v) for v in o.size)
         out.append(f"      {{{cpp_string(o.name)}, {cpp_string(o.shape)}, "
@@ -899,7 +901,8 @@ def class_source(program: ir.Program, names: Names, source: list[str]) -> list[s
         out.append("  // global variables")
     for var in names.globals:
         info = names.variables[var]
-        out.append(f"  rdsl_rt::Global<{CPP_TYPES[info.type]}> {info.cpp}{{{cpp_string(info.name)}}};")
+        out.append(f"  rdsl_rt::Global<{CPP_TYPES[info.type]}> {info.cpp}"
+                   f"{{{cpp_string(info.name)}}};")
     if program.functions:
         out.append("  // functions (those on abstract components: one per concrete component)")
     for function in program.functions.values():

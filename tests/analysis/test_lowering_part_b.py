@@ -56,15 +56,22 @@ def test_known_conditions_fold_to_bool_constants() -> None:
     assert declare.init == ir.Const(True, "bool", declare.init.loc)
 
 
-def test_prelude_directions_and_pose_literals_fold() -> None:
+def test_prelude_directions_and_pose_literals_fold_but_variables_stay() -> None:
+    """A known value is folded unless it reads a variable: generated code keeps the
+    variable the source wrote (issue 13, "generated code people can edit")."""
     program = lowered(P + "CVector q = p + 5 cm * down\nTransformation t = Pose p\n"
-                      "CVector down = [0, 0, 2, 0, 0, 0]\nCVector r = down\n")
-    q, t, r = program.body[1], program.body[2], program.body[4]
-    assert isinstance(q, ir.Declare) and isinstance(q.init, ir.Const)
-    assert isinstance(q.init.value, CVectorValue)
-    assert q.init.value.values == pytest.approx((0.4, 0.2, 0.2, 180, 0, 90))
-    assert isinstance(t, ir.Declare) and isinstance(t.init, ir.Const)
-    assert isinstance(t.init.value, Transformation)
+                      "CVector down = [0, 0, 2, 0, 0, 0]\nCVector r = down\n"
+                      "Transformation u = Pose [0.4, 0.2, 0.25, 180, 0, 90]\n")
+    q, t, r, u = program.body[1], program.body[2], program.body[4], program.body[5]
+    assert isinstance(q, ir.Declare) and isinstance(q.init, ir.Binary)
+    assert isinstance(q.init.left, ir.VarRef) and q.init.left.name == "p"
+    offset = q.init.right  # `5 cm * down`: no variable, folded
+    assert isinstance(offset, ir.Const) and isinstance(offset.value, CVectorValue)
+    assert offset.value.values == pytest.approx((0, 0, -0.05, 0, 0, 0))
+    assert isinstance(t, ir.Declare) and isinstance(t.init, ir.MakeTransformation)
+    assert t.init.kind == "Pose" and isinstance(t.init.argument, ir.VarRef)
+    assert isinstance(u, ir.Declare) and isinstance(u.init, ir.Const)
+    assert isinstance(u.init.value, Transformation)
     assert isinstance(r, ir.Declare) and isinstance(r.init, ir.VarRef)  # shadowed by the user
 
 

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import hashlib
 import io
-import os
 import math
+import os
 import re
 import subprocess
 from pathlib import Path
