@@ -436,7 +436,7 @@ class _Expressions:
         n = self.gen.next_temp()
         who, name = f"receiver{n}", f"t{n}"
         self.prelude.append(f"const rdsl_rt::Component {who} = {r};")
-        self.prelude.append(f"{CPP_TYPES[type_]} {name};")
+        self.prelude.append(f"{CPP_TYPES[type_]} {name}{{}};")
         keyword = "if"
         for component, case in cases:
             inner = _Expressions(self.gen, True)
@@ -819,8 +819,8 @@ class _FunctionWriter:
         keyword = "if"
         for component, block in stmt.cases:
             self.emit(depth, f"{keyword} ({who}.is({cpp_string(component)})) {{")
+            self.last_comment_line = stmt.loc.line  # each case is the dispatch's own line
             self.block(block, depth + 1)
-            self.last_comment_line = 0
             keyword = "} else if"
         self.emit(depth, "} else {" if stmt.cases else "{")
         self.emit(depth + 1, f"rdsl_rt::no_case({loc_code(stmt.loc)}, {who});")
