@@ -1,6 +1,6 @@
-"""The PyBullet and C++ back ends refuse Part B cleanly (until their own issues build it):
-`first_part_b` finds the first Part B construct; `run` reports it as a diagnostic, `build` as
-the CLI's unsupported-build error."""
+"""The PyBullet back end refuses Part B cleanly (until its own issue builds it; both C++
+executors run it): `first_part_b` finds the first Part B construct; `run` reports it as a
+diagnostic, `build` as the CLI's unsupported-build error."""
 
 from __future__ import annotations
 
@@ -81,7 +81,7 @@ def test_run_refuses_part_b_with_a_diagnostic(backend: str, yumi: RobotModel) ->
                          "line 12")
 
 
-@pytest.mark.parametrize("backend", ["pybullet", "cpp"])
+@pytest.mark.parametrize("backend", ["pybullet"])
 def test_build_refuses_part_b_as_unsupported(backend: str, yumi: RobotModel,
                                              tmp_path: Path) -> None:
     with pytest.raises(BuildUnsupported) as info:
