@@ -23,6 +23,13 @@
 // components with the same `after` list: after a sync, or at the start) are sent with one
 // common future header.stamp, once all of them are planned. A component's next motion that
 // waits only for its previous one is planned from that one's planned end while it executes.
+//
+// Part B (docs/cpp_backend.md): moveLinear, moveArc, moveRelative, contactMove and a
+// follower's derived motion are planned with computeCartesianPath through rdsl's waypoints
+// (moveit_paths.hpp); a fraction below 1 is a run-time error naming it. Setters apply to
+// later motions (setSpeed: velocity scaling). Objects, grasping, locate and the contact force
+// are in moveit_world.hpp; together steps start with one stamp and are stretched to their
+// slowest motion (moveit_trajectory.hpp); getters wait for their component's motions.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -59,6 +66,7 @@
 #include "rdsl_runtime/kinematics.hpp"
 #include "rdsl_runtime/moveit_controllers.hpp"
 #include "rdsl_runtime/moveit_paths.hpp"
+#include "rdsl_runtime/moveit_trajectory.hpp"
 #include "rdsl_runtime/moveit_world.hpp"
 #include "rdsl_runtime/runtime.hpp"
 #include "rdsl_runtime/schedule.hpp"
@@ -982,64 +990,6 @@ class MoveItExecutor : public Executor {
     return {stamp, longest};
   }
 
-  static double seconds_of(const builtin_interfaces::msg::Duration& t) {
-    return static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec);
-  }
-
-  static builtin_interfaces::msg::Duration duration_msg(double seconds) {
-    builtin_interfaces::msg::Duration d;
-    d.sec = static_cast<int32_t>(std::floor(seconds));
-    d.nanosec = static_cast<uint32_t>(std::llround((seconds - std::floor(seconds)) * 1e9) % 1000000000);
-    return d;
-  }
-
-  /// Slow `t` down to last `seconds` (a together step ends with its slowest motion, B4):
-  /// times scaled by k, velocities by 1/k, accelerations by 1/k^2 (the same path).
-  static void stretch(trajectory_msgs::msg::JointTrajectory& t, double seconds) {
-    const double own = duration_of(t);
-    if (own <= 0.0) return;
-    const double k = seconds / own;
-    for (auto& p : t.points) {
-      p.time_from_start = duration_msg(seconds_of(p.time_from_start) * k);
-      for (auto& v : p.velocities) v /= k;
-      for (auto& a : p.accelerations) a /= k * k;
-    }
-  }
-
-  /// `part` after `whole` (same joints), its times shifted by whole's duration.
-  static void append(trajectory_msgs::msg::JointTrajectory& whole,
-                     const trajectory_msgs::msg::JointTrajectory& part) {
-    if (whole.joint_names.empty()) {
-      whole = part;
-      return;
-    }
-    const double offset = duration_of(whole);
-    for (std::size_t i = 1; i < part.points.size(); ++i) {  // its first point is whole's last
-      auto p = part.points[i];
-      p.time_from_start = duration_msg(offset + seconds_of(p.time_from_start));
-      whole.points.push_back(p);
-    }
-  }
-
-  /// Velocities by finite differences (a trajectory joined point by point: a follower's),
-  /// zero at both ends; accelerations left to the controller's interpolation.
-  static void differentiate(trajectory_msgs::msg::JointTrajectory& t) {
-    const std::size_t n = t.points.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      auto& p = t.points[i];
-      p.velocities.assign(p.positions.size(), 0.0);
-      p.accelerations.clear();
-      if (i == 0 || i + 1 == n) continue;
-      const auto& a = t.points[i - 1];
-      const auto& b = t.points[i + 1];
-      const double dt = seconds_of(b.time_from_start) - seconds_of(a.time_from_start);
-      if (dt <= 0.0) continue;
-      for (std::size_t j = 0; j < p.positions.size() && j < a.positions.size() && j < b.positions.size(); ++j) {
-        p.velocities[j] = (b.positions[j] - a.positions[j]) / dt;
-      }
-    }
-  }
-
   /// Wait for `future` in 100 ms slices until `seconds`, Ctrl-C or another worker's failure.
   template <typename Future>
   bool wait_for(const Future& future, double seconds) {
@@ -1101,12 +1051,6 @@ class MoveItExecutor : public Executor {
       }
     }
     for (auto& cancel : cancels) cancel();
-  }
-
-  static double duration_of(const trajectory_msgs::msg::JointTrajectory& whole) {
-    if (whole.points.empty()) return 0.0;
-    const auto& t = whole.points.back().time_from_start;
-    return static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec);
   }
 
   /// Send each controller its part of the trajectory, starting at `stamp`.
