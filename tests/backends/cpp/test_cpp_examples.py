@@ -16,7 +16,9 @@ from tests.backends.cpp.harness import Compiler, Outcome, assert_same_run, run_m
 from tests.robot_models import model
 
 ROOT = Path(__file__).resolve().parents[3] / "examples"
-EXAMPLES = sorted(ROOT.glob("*.rdsl")) + sorted((ROOT / "stenmark").glob("*.rdsl"))
+EXAMPLES = sorted(ROOT.glob("*.rdsl"))
+STENMARK = sorted((ROOT / "stenmark").glob("*.rdsl"))
+ALL = EXAMPLES + STENMARK
 
 
 def robot_of(path: Path) -> str:
@@ -24,23 +26,23 @@ def robot_of(path: Path) -> str:
 
 
 def test_there_are_examples() -> None:
-    assert len(EXAMPLES) >= 5 + 13
+    assert len(EXAMPLES) >= 5 and len(STENMARK) >= 13
 
 
 @pytest.fixture(scope="module")
 def outcomes(cxx: Compiler, tmp_path_factory: pytest.TempPathFactory
              ) -> dict[str, tuple[Outcome, Outcome]]:
     programs = []
-    for path in EXAMPLES:
+    for path in ALL:
         robot = model(robot_of(path))
         result, program = compile_program(path, robot)
         assert program is not None, result.diagnostics
         programs.append((program, robot))
     ran = run_many(programs, tmp_path_factory.mktemp("examples"), cxx)
-    return {path.stem: outcome for path, outcome in zip(EXAMPLES, ran, strict=True)}
+    return {path.stem: outcome for path, outcome in zip(ALL, ran, strict=True)}
 
 
-@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", ALL, ids=lambda p: p.stem)
 def test_example_trace_matches_python(path: Path, outcomes: dict[str, tuple[Outcome, Outcome]]
                                       ) -> None:
     cpp, py = outcomes[path.stem]
