@@ -37,3 +37,19 @@ def test_cpp_backend_reports_a_run_time_error(yumi: RobotModel) -> None:
     d = caught.value.diagnostic
     assert (d.span.file, d.span.line, d.span.col, d.code) == ("test.rdsl", 2, 1, "joint-limit")
     assert caught.value.trace is not None and len(caught.value.trace.motions) == 1
+
+
+def test_cpp_backend_runs_part_b_and_prints_like_the_trace_backend(
+        yumi: RobotModel, capsys: pytest.CaptureFixture[str]) -> None:
+    """`rdsl run --backend cpp` of a Part B program (objects, locate, getters, print): the
+    trace back end's trace, and its printed lines on stdout with the clock prefix."""
+    path = EXAMPLE.parent / "stenmark" / "WorkspaceMajUseMe.rdsl"
+    _, lowered = compile_program(path, yumi)
+    assert lowered is not None
+    ran = get_backend("cpp").run(lowered, yumi, RunOptions(time_model="unit"))
+    cpp_printed = capsys.readouterr().out
+    expected = get_backend("trace").run(lowered, yumi, RunOptions(time_model="unit"))
+    assert capsys.readouterr().out == cpp_printed
+    assert cpp_printed.startswith("[0.000 s] the large brick is at [0.42, -0.12, 0.0095, ")
+    assert [e.kind for e in ran.trace.events] == ["locate", "print", "locate", "print"]
+    assert_same_trace(ran.trace, expected.trace)
