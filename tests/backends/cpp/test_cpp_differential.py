@@ -17,7 +17,7 @@ from rdsl.ir import transformation as tf
 from rdsl.ir.program import Loc, TypeName
 from rdsl.ir.vectors import ComponentValue, CVectorValue, JVectorValue
 from rdsl.robots.model import RobotModel
-from tests.backends.cpp.harness import Compiler, assert_same_run, run_both, run_many
+from tests.backends.cpp.harness import Compiler, assert_same_run, run_many
 from tests.backends.trace_builders import COMPONENT_JOINTS, program
 
 AT = Loc(3, 7)
@@ -149,14 +149,15 @@ def programs(draw: st.DrawFn) -> ir.Program:
     return program(*draw(statements({}, [0], 0, 25)))
 
 
-@settings(max_examples=5, deadline=None, suppress_health_check=list(HealthCheck))
-@given(prog=programs())
+@settings(max_examples=2, deadline=None, suppress_health_check=list(HealthCheck))
+@given(progs=st.lists(programs(), min_size=3, max_size=3))
 def test_random_programs_run_the_same_in_cpp_and_python(
-        prog: ir.Program, yumi: RobotModel, cxx: Compiler,
+        progs: list[ir.Program], yumi: RobotModel, cxx: Compiler,
         tmp_path_factory: pytest.TempPathFactory) -> None:
+    """Three random Part A programs in one executable, each compared with Python."""
     workdir = tmp_path_factory.mktemp("differential")
-    cpp, py = run_both(prog, yumi, workdir, cxx)
-    assert_same_run(cpp, py)
+    for cpp, py in run_many([(p, yumi) for p in progs], workdir, cxx):
+        assert_same_run(cpp, py)
 
 
 # --- Part B (docs/language.md B1-B7) --------------------------------------------------------

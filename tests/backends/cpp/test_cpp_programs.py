@@ -46,7 +46,7 @@ def test_reserved_identifiers_are_mangled(yumi: RobotModel, tmp_path: Path,
     assert cpp.trace is not None and len(cpp.trace.motions) == 5
     assert_same_run(cpp, py)
     source = (tmp_path / "package" / "src" / "mangling.cpp").read_text()
-    declared = set(re.findall(r"Var<[\w:]+> (\w+)\{", source))
+    declared = set(re.findall(r"(?:Var|Global)<[\w:]+> (\w+)\{", source))
     assert {"v_int64_t", "v_std", "v_main", "vw_9_Foo", "v_errno", "v_NULL", "v_EOF"} <= declared
     code = re.sub(r'"(\\.|[^"\\])*"', '""', re.sub(r"//[^\n]*", "", source))
     identifiers = set(re.findall(r"\b[A-Za-z_]\w*\b", code))
