@@ -13,7 +13,6 @@ from rdsl.ir.program import Loc
 
 if TYPE_CHECKING:
     from rdsl.backends.trace_format import Trace
-    from rdsl.ir.program import Program
 
 
 def span_of(file: str, loc: Loc) -> Span:
@@ -81,20 +80,3 @@ def compress_call_notes(notes: Sequence[str]) -> tuple[str, ...]:
     return tuple(note if count == 1 else f"{note} ({count} nested calls)"
                  for note, count in runs)
 
-
-def refuse_part_b(program: Program, backend: str, verb: str = "run") -> RunError | None:
-    """The error a back end that implements only Part A gives for a program that uses Part B
-    (the first such construct, docs/language.md Part B): `the pybullet back end does not run
-    Part B yet: `moveLinear` at line 12` [backend-unsupported]; None for a Part A program."""
-    from rdsl.ir.walk import first_part_b
-
-    found = first_part_b(program)
-    if found is None:
-        return None
-    what, loc = found
-    # a construct as written in backticks; a description ("a bool parameter", "objects
-    # (`box`, ...)") as it is
-    shown = what if what.startswith("a ") or "`" in what else f"`{what}`"
-    return run_error(program.file, loc, "backend-unsupported",
-                     f"the {backend} back end does not {verb} Part B yet: {shown} at line "
-                     f"{loc.line}")

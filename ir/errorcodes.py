@@ -383,8 +383,8 @@ SETTER_RANGE = _code(
     "setter-range", "setSpeed outside (0, 1], or a contact force / setMaxForce not > 0 "
     "(found at run time)", "run-time")
 BACKEND_UNSUPPORTED = _code(
-    "backend-unsupported", "the back end does not run this construct yet (Part B on the "
-    "PyBullet and C++ back ends)", "run-time")
+    "backend-unsupported", "the executor does not run this construct yet (a C++ executor "
+    "without a Part B entry point)", "run-time")
 PATH_INFEASIBLE = _code(
     "path-infeasible", "inverse kinematics cannot follow a straight or arc path within 1 mm "
     "and 1 degree everywhere, or a joint jumps on it", "run-time")
@@ -397,5 +397,8 @@ FOLLOW_INFEASIBLE = _code(
 OUTSIDE_WORKSPACE = _code(
     "outside-workspace", "a moveRelative or contactMove path leaves the chain's workspace",
     "run-time")
+LOCATE_FAILED = _code(
+    "locate-failed", "the MoveIt package's `locate` found no TF frame named after the object "
+    "within its timeout", "run-time")
 INTERNAL = _code(
     "internal", "a lowered construct the back end does not know (a bug)", "run-time")

@@ -26,6 +26,7 @@ import attrs
 
 from rdsl.backends.cpp.literals import cpp_double, cpp_string
 from rdsl.backends.cpp.moveit_config import FOLLOW_JOINT_TRAJECTORY, MoveItTarget
+from rdsl.backends.cpp.world_data import world_source
 from rdsl.backends.planning.cartesian import tcp_path_joints
 from rdsl.backends.planning.planner import joint_specs
 from rdsl.ir import program as ir
@@ -194,6 +195,7 @@ def description_source(program: ir.Program, model: RobotModel, has_forever_repea
     for c in program_controllers(model, program, target):
         out.append(f"  robot.controllers.push_back(rdsl_rt::ControllerSpec{{{cpp_string(c.name)}, "
                    f"{cpp_string(c.action)}, {_strings(c.joints)}, {cpp_string(c.kind)}}});")
+    out += world_source(model)
     out.append(f"  robot.has_forever_repeat = {'true' if has_forever_repeat else 'false'};")
     out += ["  return robot;", "}", ""]
     return out

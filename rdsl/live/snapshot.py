@@ -16,7 +16,7 @@ import attrs
 
 from rdsl.api import InputError
 from rdsl.ast_spec.source import Diagnostic, Severity, Span, error, sort_diagnostics
-from rdsl.backends.errors import RunError, RunInterrupted, refuse_part_b
+from rdsl.backends.errors import RunError, RunInterrupted
 from rdsl.backends.registry import RunOptions, get_backend
 from rdsl.backends.result import RunResult
 from rdsl.backends.trace_format import Trace, trace_to_json
@@ -85,21 +85,13 @@ def run_program(program: Program, model: RobotModel, backend: str, options: RunO
                 ) -> tuple[Trace | None, str, list[Diagnostic]]:
     """Run a lowered program: its trace (what ran before a run-time error), the back end that
     ran it, and the run's diagnostics."""
-    problems: list[Diagnostic] = []
-    if backend != "trace":
-        refused = refuse_part_b(program, backend)
-        if refused is not None:
-            d = refused.diagnostic
-            problems.append(attrs.evolve(d, severity=Severity.WARNING, message=(
-                f"{d.message}; the page plays the trace model's run instead")))
-            backend = "trace"
     try:
         ran = _run(program, model, backend, options)
     except RunError as err:
-        return err.trace, backend, [*problems, err.diagnostic]
+        return err.trace, backend, [err.diagnostic]
     except RunInterrupted as stopped:
-        return stopped.trace, backend, problems
-    return ran.trace, backend, [*problems, *ran.warnings]
+        return stopped.trace, backend, []
+    return ran.trace, backend, list(ran.warnings)
 
 
 def _run(program: Program, model: RobotModel, backend: str, options: RunOptions) -> RunResult:

@@ -143,7 +143,7 @@ def test_a_bad_robot_is_a_diagnostic(tmp_path, capsys):
     assert f"{urdf}:" in err and "error:" in err and "Traceback" not in err
 
 
-def test_the_simulator_plays_what_it_accepts_and_the_trace_model_the_rest(tmp_path, yumi):
+def test_the_simulator_plays_part_a_and_part_b(tmp_path, yumi):
     from rdsl.live.snapshot import evaluate
 
     part_a = tmp_path / "a.rdsl"
@@ -155,8 +155,6 @@ def test_the_simulator_plays_what_it_accepts_and_the_trace_model_the_rest(tmp_pa
     part_b.write_text("Object b = box([0.3, 0.2, 0.0, 0, 0, 0], 0.02, 0.02, 0.02)\n"
                       "left_arm.moveTo(<10, -120, 130, 30, 0, 40, 0>)\n")
     played = evaluate(part_b, yumi, "pybullet", RunOptions(), 2)
-    assert played.backend == "trace" and played.trace is not None
-    (refusal,) = played.diagnostics
-    assert refusal.code == "backend-unsupported" and refusal.severity.value == "warning"
-    assert "plays the trace model's run instead" in refusal.message
+    assert played.backend == "pybullet" and played.trace is not None
+    assert played.trace.time_model == "physics"
     assert [o.name for o in played.objects] == ["b"] and len(played.trace.motions) == 1

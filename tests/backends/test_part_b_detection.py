@@ -1,18 +1,13 @@
-"""The C++ back end refuses Part B cleanly (until its own issue builds it; PyBullet runs it):
-`first_part_b` finds the first Part B construct; `run` reports it as a diagnostic, `build` as
-the CLI's unsupported-build error."""
+"""`first_part_b` finds a program's first Part B construct: the PyBullet back end runs such a
+program online (`online.py`) and the C++ generator emits every chain and the end effectors
+for it (`robot_data.py`); a Part A program has none."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
-from rdsl.backends.errors import RunError
-from rdsl.backends.registry import BuildOptions, BuildUnsupported, RunOptions, get_backend
 from rdsl.ir import program as ir
 from rdsl.ir.walk import first_part_b, statements
-from rdsl.robots.model import RobotModel
 from tests.backends.partb_builders import (
     Robot,
     box,
@@ -65,36 +60,3 @@ def test_a_part_a_program_has_no_part_b() -> None:
     # a full sync lowers with `after` listing the same components: still Part A
     assert first_part_b(R.program(sync_after(("left_arm", "right_arm"),
                                              ("right_arm", "left_arm")))) is None
-
-
-PART_B = R.program(move("left_arm", ARM, 1),
-                   R.move("left_arm", cv(0.3, 0, 0.3, 0, 0, 0), 12, kind="moveLinear"))
-
-
-@pytest.mark.parametrize("backend", ["cpp"])
-def test_run_refuses_part_b_with_a_diagnostic(backend: str, yumi: RobotModel) -> None:
-    with pytest.raises(RunError) as info:
-        get_backend(backend).run(PART_B, yumi, RunOptions())
-    d = info.value.diagnostic
-    assert (d.code, d.span.line) == ("backend-unsupported", 12)
-    assert d.message == (f"the {backend} back end does not run Part B yet: `moveLinear` at "
-                         "line 12")
-
-
-@pytest.mark.parametrize("backend", ["cpp"])
-def test_build_refuses_part_b_as_unsupported(backend: str, yumi: RobotModel,
-                                             tmp_path: Path) -> None:
-    with pytest.raises(BuildUnsupported) as info:
-        get_backend(backend).build(PART_B, yumi, tmp_path / "out", BuildOptions())
-    assert str(info.value) == (f"test.rdsl:12:1: the {backend} back end does not build Part B "
-                               "yet: `moveLinear` at line 12")
-    assert not (tmp_path / "out").exists()
-
-
-def test_a_described_construct_is_not_put_in_backticks(yumi: RobotModel) -> None:
-    prog = R.program(move("left_arm", ARM, 3), objects=(box("lego", (0, 0, 0, 0, 0, 0),
-                                                            (1, 1, 1), line=2),))
-    with pytest.raises(RunError) as info:
-        get_backend("cpp").run(prog, yumi, RunOptions())
-    assert info.value.diagnostic.message == (
-        "the cpp back end does not run Part B yet: objects (`box`, `cylinder`, ...) at line 2")
