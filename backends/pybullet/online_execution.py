@@ -572,7 +572,12 @@ class OnlineExecution(_Execution):
         world.wake_touched()
         touching: dict[tuple[str, str], tuple[int, int, int]] = {}
         reported: dict[tuple[str, str], int | None] = {}
+        # a contactMove that stopped on contact holds there until its end: still that
+        # contactMove (B5), so its hand touching what it pressed on is intended
+        pressing_runs = [r for r in self.running.values() if r.plan.kind == "contactMove"]
         in_contact_move = {link for w in self.contacts.values() for link in w.links}
+        in_contact_move |= {link for r in pressing_runs
+                            for link in self.hand_links(r.plan.component)}
         moving: set[int] = set()
         for run in self.running.values():
             moving |= self.links_moved_by(run.plan.joints)
@@ -581,8 +586,7 @@ class OnlineExecution(_Execution):
             touching[pair] = (self.sim.body, link, body)
             if link not in in_contact_move and not world.ignored(link, body):
                 reported[pair] = link
-        pressing = {n for w_id in self.contacts if w_id in self.running
-                    for n in self._held_by_chain(self.running[w_id].plan.component)}
+        pressing = {n for r in pressing_runs for n in self._held_by_chain(r.plan.component)}
         for name, b in world.bodies.items():
             if not b.holders:
                 continue
