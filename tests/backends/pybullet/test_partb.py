@@ -183,6 +183,31 @@ def test_contact_move_stops_on_the_measured_force(folder: Path, yumi: RobotModel
     assert [e.text for e in events(trace, "print")] == ["pressed: true", "above: false"]
 
 
+HOLD_DOWN = """left_arm is Arm
+""" + TABLE + """Object parcel = box([0.40, 0.15, 0.04, 0, 0, 0], 0.16, 0.24, 0.08)
+
+left_arm.moveTo([0.40, 0.15, 0.16, 180, 0, 90])
+left_gripper.open()
+left_arm.contactMove([0.40, 0.15, 0.04, 180, 0, 90])
+print("held down: ", left_arm.contact())
+left_arm.moveLinear([0.40, 0.15, 0.16, 180, 0, 90])
+"""
+
+
+def test_a_hand_holding_down_after_its_contact_is_no_collision(folder: Path,
+                                                                yumi: RobotModel) -> None:
+    """A contactMove that stopped on contact holds there until its end, pressing a little
+    deeper into the movable parcel than at the first touch: still that contactMove (B5),
+    so with the default "stop" the run goes on (sidefold1's left hand)."""
+    outcome = run(folder, yumi, "hold_down", HOLD_DOWN)
+    assert not outcome.failed, [d.message for d in outcome.diagnostics]
+    trace = outcome.trace
+    assert trace is not None and not events(trace, "collision")
+    (contact,) = events(trace, "contact")
+    assert (contact.component, contact.object) == ("left_arm", "parcel")
+    assert [e.text for e in events(trace, "print")] == ["held down: true"]
+
+
 def test_an_arm_through_a_fixed_object_is_a_collision(folder: Path, yumi: RobotModel) -> None:
     stopped = run(folder, yumi, "wall", WALL)
     assert stopped.failed
