@@ -3,10 +3,11 @@ examples/stenmark/: the same grasps, releases and contacts in the same order wit
 objects, every object's end position within 1 cm, and the same printed lines (numbers, which
 may print measured values, within 0.02: 2 cm or 0.02 degree).
 
-The runs use `--on-collision warn`: from the YuMi's `home` start state the first joint-space
-move of an arm sweeps its fingers through the table at z = 0, a collision by B5 that the
-trace model, which checks no collisions, does not see (the collisions found are listed in
-the failure message of a disagreement, and counted in docs/decisions.md).
+The nine programs that agree run with the default `--on-collision stop`: they are
+collision-free in the simulator (B5; the trace model checks no collisions), so a collision
+fails the test. The four flap programs run with `warn`: a hinge-less flap let go falls onto
+the open fingers, and a finger pinching a flap folded flat lies in the parcel's top (see
+docs/decisions.md, "Stenmark's programs in the simulator").
 
 Four programs disagree for a physical reason the trace model leaves out, and the test says
 exactly how (it fails once they agree, or disagree otherwise): their parcel flaps are 3 mm
@@ -45,7 +46,8 @@ NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 def traces(name: str) -> tuple[Trace, Trace]:
     path, yumi = FOLDER / f"{name}.rdsl", model("yumi")
     reference = run_file(path, yumi, "trace", RunOptions(time_model="model"))
-    simulated = run_file(path, yumi, "pybullet", RunOptions(on_collision="warn"))
+    options = RunOptions() if name in AGREE else RunOptions(on_collision="warn")
+    simulated = run_file(path, yumi, "pybullet", options)
     assert not reference.failed and not simulated.failed, simulated.diagnostics
     assert reference.trace is not None and simulated.trace is not None
     return reference.trace, simulated.trace
