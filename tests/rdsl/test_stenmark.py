@@ -177,7 +177,7 @@ def test_workspace_maj_use_me_locates_the_brick_and_stands_above_it() -> None:
     last = motions(trace, "right_arm")[-1]
     assert last.target_pose is not None
     tcp = si_matrix(last.target_pose)
-    assert_pose(tcp, initial(trace, "largeLego") @ cv(z=0.12, roll=180), "the right TCP")
+    assert_pose(tcp, initial(trace, "largeLego") @ cv(z=0.15, roll=180), "the right TCP")
     assert np.allclose(tcp[:3, 2], [0, 0, -1], atol=1e-6)  # the tool points down
     assert_unmoved(trace, "largeLego")
 
