@@ -772,9 +772,12 @@ class _FunctionWriter:
             self.block(stmt.body, depth + 2)
             self.emit(depth + 1, "}")
         elif isinstance(stmt, ir.Repeat) and stmt.count is not None:
-            count_loc = loc_code(stmt.count.loc)
-            self.emit(depth + 1, f"const rdsl_rt::Int count{n} = rdsl_rt::repeat_count("
-                                 f"{count_loc}, {self._pending});")
+            count = stmt.count
+            if isinstance(count, ir.Const) and isinstance(count.value, int) and count.value >= 0:
+                checked = self._pending  # a count that cannot be negative: no check
+            else:
+                checked = f"rdsl_rt::repeat_count({loc_code(count.loc)}, {self._pending})"
+            self.emit(depth + 1, f"const rdsl_rt::Int count{n} = {checked};")
             self.emit(depth + 1, f"for (rdsl_rt::Int i{n} = 0; i{n} < count{n}; ++i{n}) {{")
             self.emit(depth + 2, f"rt_.iteration({where}, count{n}, i{n});")
             self.block(stmt.body, depth + 2)
