@@ -8,6 +8,7 @@ conversions of both sides are compared where they are most fragile."""
 
 from __future__ import annotations
 
+import attrs
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -15,7 +16,7 @@ from hypothesis import strategies as st
 from rdsl.ir import program as ir
 from rdsl.ir import transformation as tf
 from rdsl.ir.program import Loc, TypeName
-from rdsl.ir.vectors import ComponentValue, CVectorValue, JVectorValue
+from rdsl.ir.vectors import ComponentValue, CVectorValue, JVectorValue, ObjectValue
 from rdsl.robots.model import RobotModel
 from tests.backends.cpp.harness import Compiler, assert_same_run, run_many
 from tests.backends.trace_builders import COMPONENT_JOINTS, program
@@ -226,15 +227,17 @@ def arm_move(draw: st.DrawFn, arm: str, here: Loc) -> ir.Motion:
 
 @st.composite
 def statements_b(draw: st.DrawFn, variables: dict[TypeName, list[str]], line: list[int],
-                 depth: int = 0, count: int = 6) -> tuple[ir.Stmt, ...]:
-    """A block of random well-typed statements of Part A and Part B."""
+                 depth: int = 0, count: int = 6, world: bool = False) -> tuple[ir.Stmt, ...]:
+    """A block of random well-typed statements of Part A and Part B (`world`: with the
+    statements of B5, for a program with the objects of WORLD)."""
     out: list[ir.Stmt] = []
     for _ in range(draw(st.integers(1, count))):
         line[0] += 1
         here = Loc(line[0], 1 + 4 * depth)
         kind = draw(st.sampled_from(["partA", "partA", "bool", "if", "while", "print", "print",
                                      "nudge", "sync_after", "together", "speed", "dispatch",
-                                     "linear", "follows"]))
+                                     "linear", "follows",
+                                     *(["world"] * 3 if world else [])]))
         nested = depth < 2
         if kind == "partA" or (not nested and kind in ("if", "while", "together", "dispatch",
                                                        "follows")):
@@ -246,15 +249,16 @@ def statements_b(draw: st.DrawFn, variables: dict[TypeName, list[str]], line: li
             variables.setdefault("bool", []).append(var)
         elif kind == "if":
             branches = [(draw(bool_expression(variables)),
-                         draw(statements_b(variables, line, depth + 1, 2)))
+                         draw(statements_b(variables, line, depth + 1, 2, world)))
                         for _ in range(draw(st.integers(1, 2)))]
-            orelse = draw(st.one_of(st.just(()), statements_b(variables, line, depth + 1, 2)))
+            orelse = draw(st.one_of(st.just(()),
+                                    statements_b(variables, line, depth + 1, 2, world)))
             out.append(ir.If(tuple(branches), orelse, here))
         elif kind == "while":
             counter = f"i{line[0]}@{line[0]}:1"
             ref = ir.VarRef(counter, counter.split("@")[0], "int", AT)
             out.append(ir.Declare(counter, counter.split("@")[0], "int", const(0, "int"), here))
-            body = draw(statements_b(variables, line, depth + 1, 2))
+            body = draw(statements_b(variables, line, depth + 1, 2, world))
             step = ir.Assign(counter, counter.split("@")[0],
                              ir.Binary("+", ref, const(1, "int"), "int", AT), here)
             limit = ir.Compare("<", ref, const(draw(st.integers(0, 2)), "int"), AT)
@@ -306,16 +310,68 @@ def statements_b(draw: st.DrawFn, variables: dict[TypeName, list[str]], line: li
                 target = ir.Binary("+", ir.Getter(arm, "getPosition", here, "CVector"),
                                    offset, "CVector", AT)
             out.append(ir.Motion(arm, motion, target, None, COMPONENT_JOINTS[arm], here))
+        elif kind == "world":  # B5: contact with the table, grasping, where the brick is
+            arm = draw(st.sampled_from(ARMS))
+            hand = "left_gripper" if arm == "left_arm" else "right_gripper"
+            what = draw(st.sampled_from(["contact", "grip", "locate", "holding"]))
+            if what == "contact":  # straight down from where the arm is, until it touches
+                down = const(CVectorValue((0.0, 0.0, -0.3, 0.0, 0.0, 0.0)), "CVector")
+                target = ir.Binary("+", ir.Getter(arm, "getPosition", here, "CVector"), down,
+                                   "CVector", AT)
+                out.append(ir.Motion(arm, "contactMove", target, None, COMPONENT_JOINTS[arm],
+                                     here))
+                line[0] += 1
+                out.append(ir.Print((ir.Getter(arm, "contact", Loc(line[0], 1), "bool"),),
+                                    Loc(line[0], 1 + 4 * depth)))
+            elif what == "grip":
+                out.append(ir.Motion(hand, "state", None, draw(st.sampled_from(["open", "close"])),
+                                     COMPONENT_JOINTS[hand], here))
+            elif what == "locate":
+                brick = const(ObjectValue("brick"), "Object")
+                out.append(ir.Print((text_const("brick "), ir.Locate(brick, AT)), here))
+            else:
+                out.append(ir.Print((ir.Getter(hand, "holding", here, "bool"),), here))
         elif kind == "follows" and nested:  # the left arm follows the right one (B4)
             line[0] += 1
-            master = arm_move(draw, "right_arm", Loc(line[0], 5 + 4 * depth))
+            inner = Loc(line[0], 5 + 4 * depth)
+            if draw(st.booleans()):  # a short move: the follower can mostly keep up
+                offset = const(CVectorValue((0.0, draw(st.sampled_from([0.02, -0.03])), 0.0,
+                                             0.0, 0.0, 0.0)), "CVector")
+                target = ir.Binary("+", ir.Getter("right_arm", "getPosition", inner, "CVector"),
+                                   offset, "CVector", AT)
+                master = ir.Motion("right_arm", draw(st.sampled_from(["moveTo", "moveLinear"])),
+                                   target, None, COMPONENT_JOINTS["right_arm"], inner)
+            else:
+                master = arm_move(draw, "right_arm", inner)
             out.append(ir.Follows("left_arm", "right_arm", (master,), here))
     return tuple(out)
 
 
+WORLD = (ir.ObjectDecl("table@0", "table", "box", True, (0.4, 0.0, -0.02, 0.0, 0.0, 0.0),
+                        (0.6, 0.9, 0.04), AT),
+         ir.ObjectDecl("brick@0", "brick", "box", False, (0.4, 0.2, 0.02, 0.0, 0.0, 30.0),
+                       (0.03, 0.05, 0.04), AT))
+"""A table under both arms and a brick on it (B5)."""
+
+
 @st.composite
 def programs_b(draw: st.DrawFn) -> ir.Program:
-    return program(*draw(statements_b({}, [0], 0, 12)))
+    """A random Part B program; half of them in a world (WORLD), whose brick the left arm
+    reaches first (and may grasp, so that the arm's later motions carry it)."""
+    world = draw(st.booleans())
+    body = draw(statements_b({}, [0], 0, 12, world))
+    if not world:
+        return program(*body)
+    reach = (ir.Motion("left_gripper", "state", None, "open", COMPONENT_JOINTS["left_gripper"],
+                       Loc(1, 1)),
+             ir.Motion("left_arm", "moveTo", const(CVectorValue((0.4, 0.2, 0.02, 180.0, 0.0,
+                                                                  30.0)), "CVector"), None,
+                       COMPONENT_JOINTS["left_arm"], Loc(1, 1)),
+             ir.Sync(("left_arm", "left_gripper"), Loc(1, 1)))
+    if draw(st.booleans()):  # and grasps it: later motions of the arm carry it
+        reach += (ir.Motion("left_gripper", "state", None, "close",
+                            COMPONENT_JOINTS["left_gripper"], Loc(1, 1)),)
+    return attrs.evolve(program(*reach, *body), objects=WORLD)
 
 
 @settings(max_examples=2, deadline=None, suppress_health_check=list(HealthCheck))
