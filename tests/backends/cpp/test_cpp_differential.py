@@ -368,9 +368,15 @@ def programs_b(draw: st.DrawFn) -> ir.Program:
                                                                   30.0)), "CVector"), None,
                        COMPONENT_JOINTS["left_arm"], Loc(1, 1)),
              ir.Sync(("left_arm", "left_gripper"), Loc(1, 1)))
-    if draw(st.booleans()):  # and grasps it: later motions of the arm carry it
+    if draw(st.booleans()):  # and grasps it, lifting it off the table: the arm carries it
+        # (not left resting on the table: a contact move from there would start exactly
+        # touching, where rounding decides between "at the start" and "just after it")
+        lifted = CVectorValue((0.4, 0.2, 0.07, 180.0, 0.0, 30.0))
         reach += (ir.Motion("left_gripper", "state", None, "close",
-                            COMPONENT_JOINTS["left_gripper"], Loc(1, 1)),)
+                            COMPONENT_JOINTS["left_gripper"], Loc(1, 1)),
+                  ir.Sync(("left_arm", "left_gripper"), Loc(1, 1)),
+                  ir.Motion("left_arm", "moveTo", const(lifted, "CVector"), None,
+                            COMPONENT_JOINTS["left_arm"], Loc(1, 1)))
     return attrs.evolve(program(*reach, *body), objects=WORLD)
 
 
