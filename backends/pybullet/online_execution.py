@@ -570,6 +570,7 @@ class OnlineExecution(_Execution):
         world = self.world
         world.restore_clear()
         world.wake_touched()
+        self.grasp_supports()
         touching: dict[tuple[str, str], tuple[int, int, int]] = {}
         reported: dict[tuple[str, str], int | None] = {}
         # a contactMove that stopped on contact holds there until its end: still that
@@ -601,6 +602,31 @@ class OnlineExecution(_Execution):
         for pair in sorted(set(reported) - set(self.object_touching)):
             self.object_collision(pair, reported[pair])
         self.object_touching = touching
+
+    def grasp_supports(self) -> None:
+        """B5's grasp contact made precise for a hand holding an object: where the held
+        object touches (within HELD_TOLERANCE_M) another object it rests on or is pressed
+        against, the holding hand's links touching that same object are part of the grasp
+        (a finger pinching a flap laid flat on the parcel is in the parcel's top: real card
+        gives). Those links stop pushing that object (as they do the held one) and their
+        contact is intended; once the links and the object are apart (after the release
+        too), they collide again (`Objects.restore_clear`). A hand touching an object its
+        held object does not touch is still a collision."""
+        assert self.world is not None and self.recorder is not None
+        world, robot = self.world, self.recorder.robot
+        for name, b in world.bodies.items():
+            if not b.holders:
+                continue
+            held = {h.body for h in world.bodies.values() if h.holders}
+            supports = world.nearby(name, HELD_TOLERANCE_M) - held
+            for gripper in b.holders:
+                links = self.hand_links(robot.grippers[gripper])
+                for other in supports:
+                    near = [link for link in links
+                            if not world.ignored(link, other)
+                            and world.within(self.sim.body, link, other, RELEASE_M)]
+                    if near:
+                        world.ignore(near, world.by_body[other])
 
     def _held_by_chain(self, chain: str) -> list[str]:
         assert self.world is not None and self.recorder is not None
