@@ -3,16 +3,11 @@ examples/stenmark/: the same grasps, releases and contacts in the same order wit
 objects, every object's end position within 1 cm, and the same printed lines (numbers, which
 may print measured values, within 0.02: 2 cm or 0.02 degree).
 
-The nine programs that agree run with the default `--on-collision stop`: they are
-collision-free in the simulator (B5; the trace model checks no collisions), so a collision
-fails the test. The four flap programs run with `warn`: a hinge-less flap let go falls onto
-the open fingers, and a finger pinching a flap folded flat lies in the parcel's top (see
-docs/decisions.md, "Stenmark's programs in the simulator").
-
-Four programs disagree for a physical reason the trace model leaves out, and the test says
-exactly how (it fails once they agree, or disagree otherwise): their parcel flaps are 3 mm
-cards with no hinge, which gravity topples once they are let go half-way, and the open hand,
-not a point, touches a standing flap first."""
+All thirteen run with the default `--on-collision stop`: they are collision-free in the
+simulator (B5; the trace model checks no collisions), so a collision fails the test. The
+flap programs (paket1, sidefold1-3) hold a hinge-less 3 mm flap until it lies (nearly) flat,
+and a finger pinching it there, in the parcel's top, is part of the grasp (see
+docs/decisions.md, "Flaps in the simulator")."""
 
 from __future__ import annotations
 
@@ -29,15 +24,8 @@ from rdsl.running import run_file
 from tests.robot_models import model
 
 FOLDER = Path(__file__).resolve().parents[3] / "examples" / "stenmark"
-AGREE = ("bagge", "exp", "flavius", "give", "maxSkill", "paket", "presen", "WorkspaceMajLego",
-         "WorkspaceMajUseMe")
-DISAGREE = {  # why: hinge-less 3 mm flaps, which the trace model (no gravity) keeps standing
-    "paket1": "the flap let go lying on the parcel slides off, and the open hand (not a point) "
-              "brushes the standing flaps",
-    "sidefold1": "the flap let go at 45 degrees falls (no hinge): the next grasp finds nothing",
-    "sidefold2": "the flap let go half-way falls (no hinge); the hand pushes the parcel",
-    "sidefold3": "the flap let go half-way falls (no hinge); the hand pushes the parcel",
-}
+AGREE = ("bagge", "exp", "flavius", "give", "maxSkill", "paket", "paket1", "presen",
+         "sidefold1", "sidefold2", "sidefold3", "WorkspaceMajLego", "WorkspaceMajUseMe")
 WORLD = ("grasp", "release", "contact", "no-contact")
 NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 
@@ -46,8 +34,7 @@ NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 def traces(name: str) -> tuple[Trace, Trace]:
     path, yumi = FOLDER / f"{name}.rdsl", model("yumi")
     reference = run_file(path, yumi, "trace", RunOptions(time_model="model"))
-    options = RunOptions() if name in AGREE else RunOptions(on_collision="warn")
-    simulated = run_file(path, yumi, "pybullet", options)
+    simulated = run_file(path, yumi, "pybullet", RunOptions())  # on_collision="stop"
     assert not reference.failed and not simulated.failed, simulated.diagnostics
     assert reference.trace is not None and simulated.trace is not None
     return reference.trace, simulated.trace
@@ -96,13 +83,6 @@ def test_the_simulator_agrees_with_the_trace_model(name: str) -> None:
     assert disagreement(name) is None, explain(name)
 
 
-@pytest.mark.parametrize("name", sorted(DISAGREE))
-def test_the_flap_programs_disagree_for_a_physical_reason(name: str) -> None:
-    """Not a wish: the simulation does not keep a hinge-less flap where the trace model
-    does (see DISAGREE); which of the three checks fails first depends on how it falls."""
-    assert disagreement(name) in ("world", "positions"), (DISAGREE[name], explain(name))
-
-
 def test_every_program_is_compared() -> None:
     programs = {p.stem for p in FOLDER.glob("*.rdsl")}
-    assert programs == set(AGREE) | set(DISAGREE)
+    assert programs == set(AGREE)
