@@ -610,7 +610,7 @@ class OnlineExecution(_Execution):
         (a finger pinching a flap laid flat on the parcel is in the parcel's top: real card
         gives). Those links stop pushing that object (as they do the held one) and their
         contact is intended; once the links and the object are apart (after the release
-        too), they collide again (`Objects.restore_clear`). A hand touching an object its
+        too), they collide again (`SimWorld.restore_clear`). A hand touching an object its
         held object does not touch is still a collision."""
         assert self.world is not None and self.recorder is not None
         world, robot = self.world, self.recorder.robot
