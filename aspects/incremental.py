@@ -35,8 +35,11 @@ does): it costs nothing when off. Inside a `profiling()` block it counts for it 
 `profiling()` block opened *inside* a recording hides it: values computed there are not
 recorded). Token reads are seen by a property (`TokenSlot`) that replaces each token slot
 of the node classes while any `recording()` block is open (and is removed when the last one
-closes), so outside recording a token read is a plain slot read. `graph()` is the
-dependency graph; `to_json()` and `to_dot()` export it.
+closes), so outside recording a token read is a plain slot read. A node's span is recorded
+as a token too, named `SPAN` (the packed slot `Node._span` that `Node.span` reads): an edit
+that moves nodes without changing them (lines inserted above) assigns their spans and
+`invalidate(*moved, token=SPAN)` flushes what read them (a diagnostic, a message naming a
+line). `graph()` is the dependency graph; `to_json()` and `to_dot()` export it.
 """
 
 from __future__ import annotations
@@ -49,9 +52,10 @@ from contextvars import ContextVar
 from typing import Any
 
 from rdsl.aspects.aspect import Attribute
+from rdsl.aspects.collection import PART_MIN
 from rdsl.aspects.evaluation import memo_key, path_of
 from rdsl.aspects.profiling import _ACTIVE, Profile
-from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.node import List, Node
 
 Entry = tuple[Any, Any]
 """(node, memo key) of one memoised value."""
@@ -95,6 +99,12 @@ class Recorder:
         """node -> the memo keys recorded on it."""
         self.flushed = 0
         """How many entries the last `invalidate` flushed."""
+        self.finished: dict[Entry, int] = {}
+        """entry -> when its last recorded run ended (a counter): a run ends after every
+        entry it read was computed, so this order puts what an entry read before it (a
+        topological order of the graph, which re-evaluation with cut-off walks)."""
+        self.ended = 0
+        """How many recorded runs `finished` has counted (the next run's number)."""
 
     # ------------------------------------------------------------ the profiling hook
 
@@ -141,12 +151,14 @@ class Recorder:
         """Fold the log into the indexes and empty it."""
         readers, token_readers = self.readers, self.token_readers
         hosted, keys, open_runs = self.hosted, self.keys, self._open
+        finished, ended = self.finished, self.ended
         log = self._log
         i, end = 0, len(log)
         while i < end:
             item = log[i]
             if item is True or item is False:  # the end of a run
-                open_runs.pop()
+                finished[open_runs.pop()] = ended
+                ended += 1
                 i += 1
                 continue
             if item.__class__ is TokenRead:  # a token read: its marker, the node
@@ -174,6 +186,7 @@ class Recorder:
             if open_runs:  # a reuse: node, key
                 _add(readers, (item, log[i + 1]), open_runs[-1])
             i += 2
+        self.ended = ended
         log.clear()
 
     # ------------------------------------------------------------ invalidation
@@ -356,7 +369,10 @@ class TokenSlot(property):
     slot: Any
 
     @classmethod
-    def over(cls, slot: Any, name: str) -> TokenSlot:
+    def over(cls, slot: Any, name: str, writes: bool = True) -> TokenSlot:
+        """The property over `slot`; with `writes` False a write is not logged (the tree's
+        structure: evaluation builds NTA subtrees, which `invalidate()` must not take for
+        edits)."""
         read, write = slot.__get__, slot.__set__
         marker = TokenRead(name)
 
@@ -373,10 +389,49 @@ class TokenSlot(property):
             if recorder.__class__ is Recorder:
                 recorder.written.append((node, name))
 
-        made = cls(get, set_, slot.__delete__, f"The token {name} (recorded).")
+        made = cls(get, set_ if writes else write, slot.__delete__,
+                   f"The token {name} (recorded).")
         made.slot = slot
         return made
 
+    @classmethod
+    def over_long_lists(cls, slot: Any, name: str) -> TokenSlot:
+        """The property over the children slot of `List`: a read is logged only for a list
+        of at least `LONG_LIST` elements (walks read every list of the tree; recording
+        them all would double the log, and only a long list's elements are spliced)."""
+        read = slot.__get__
+        marker = TokenRead(name)
+
+        def get(node: Any, _log: Any = _TOKEN_LOG.get) -> Any:
+            kids = read(node)
+            if len(kids) >= LONG_LIST:
+                put = _log()
+                if put is not None:
+                    put(marker)
+                    put(node)
+            return kids
+
+        made = cls(get, slot.__set__, slot.__delete__, f"The token {name} (recorded).")
+        made.slot = slot
+        return made
+
+
+SPAN = "_span"
+"""The token name under which reads of a node's span are recorded (see the module docs)."""
+INDEX = "_index"
+"""... of a node's index among its parent's children (`Node.child_index`)."""
+KIDS = "_kids"
+"""... of the elements of a `List` of at least `LONG_LIST` elements (iterating it, its
+length, an element by index): a caller that splices a list's elements relies on these
+records only while the list stays that long (the LSP's statement splice)."""
+LONG_LIST = PART_MIN
+"""The length from which reads of a list's elements are recorded (as survey parts are
+made: `rdsl.aspects.collection.PART_MIN`)."""
+_STRUCTURE: tuple[tuple[type, str], ...] = ((Node, SPAN), (Node, INDEX), (List, KIDS))
+"""The parts of the tree's structure whose reads are recorded as tokens: what a splice of
+list elements changes besides the elements themselves (their siblings' indexes and spans,
+the list's elements). The `List` property covers only `List` nodes (other nodes' children
+change only when a node is replaced, which a splice records as its removal)."""
 
 _INSTALL_LOCK = threading.Lock()
 _open_recordings = [0]
@@ -406,6 +461,11 @@ def _install_token_readers() -> None:
                 slot = cls.__dict__.get(name)
                 if slot is not None and type(slot).__name__ == "member_descriptor":
                     setattr(cls, name, TokenSlot.over(slot, name))
+        for cls, name in _STRUCTURE:
+            if not isinstance(cls.__dict__.get(name), TokenSlot):
+                setattr(cls, name, TokenSlot.over_long_lists(Node.__dict__[name], name)
+                        if name == KIDS else
+                        TokenSlot.over(Node.__dict__[name], name, writes=False))
 
 
 def _uninstall_token_readers() -> None:
@@ -413,6 +473,11 @@ def _uninstall_token_readers() -> None:
         _open_recordings[0] -= 1
         if _open_recordings[0] > 0:
             return
+        for cls, name in _STRUCTURE:
+            if cls is Node:
+                setattr(cls, name, Node.__dict__[name].slot)
+            else:
+                delattr(cls, name)
         for cls in _token_classes():
             for name, value in list(cls.__dict__.items()):
                 if isinstance(value, TokenSlot):

@@ -28,7 +28,12 @@ from rdsl.ast_spec.gc_pause import collector_paused
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import Compilation
 from rdsl.ast_spec.source import Diagnostic
+from rdsl.aspects import Recorder
+from rdsl.aspects.incremental import INDEX, KIDS, SPAN
+from rdsl.lsp import cutoff, splice
 from rdsl.syntax.parse import parse_program
+
+Entry = tuple[object, object]
 
 
 def changed_lines(old: Sequence[str], new: Sequence[str]) -> tuple[int, int] | None:
@@ -85,13 +90,25 @@ def reanalyse(root: Compilation, recorder: object, old_text: str,
               new_text: str) -> list[Diagnostic] | None:
     """The diagnostics of `new_text` after editing `root` (the analysed tree of `old_text`,
     evaluated under `recorder`) in place, or None when the edit needs a full check (the tree
-    is then untouched)."""
-    from rdsl.analysis import chains
-    from rdsl.analysis.diagnostics import diagnostics
+    is then untouched): tokens assigned in place when they can be, else a splice."""
     from rdsl.aspects import Recorder
 
     assert isinstance(recorder, Recorder)
     old_lines, new_lines = old_text.split("\n"), new_text.split("\n")
+    with collector_paused(tenure_after=True):
+        found = _in_place(root, recorder, old_lines, new_lines)
+        if found is None:
+            found = _spliced(root, recorder, old_lines, new_lines, new_text)
+        return found
+
+
+def _in_place(root: Compilation, recorder: Recorder, old_lines: list[str],
+              new_lines: list[str]) -> list[Diagnostic] | None:
+    """The token path: the changed lines lie in one statement whose new text has the old
+    one's shape; its changed tokens are assigned and `invalidate(token=...)` flushes."""
+    from rdsl.analysis import chains
+    from rdsl.analysis.diagnostics import diagnostics
+
     changed = changed_lines(old_lines, new_lines)
     if changed is None or changed[0] == 1:  # the first line may name the robot
         return None
@@ -102,20 +119,68 @@ def reanalyse(root: Compilation, recorder: object, old_text: str,
     span = old_stmt.span
     assert span is not None
     fragment = "\n" * (span.line - 1) + "\n".join(new_lines[span.line - 1:span.end_line])
-    with collector_paused(tenure_after=True):
-        parsed = parse_program(fragment, root.file)
-        if parsed.program is None or parsed.diagnostics or len(parsed.program.stmt_list) != 1:
-            return None
-        edits = _token_edits(old_stmt, parsed.program.stmt_list[0])
-        if edits is None:
-            return None
-        with resumed(recorder):
-            for node, name, value in edits:
-                setattr(node, name, value)
-            # Each assigned token by name: `invalidate()` alone would also take the token
-            # assignments evaluation made (nodes that attributes build, such as the
-            # predefined functions) for edits, and flush whatever read those.
-            for name in dict.fromkeys(name for _, name, _ in edits):
-                recorder.invalidate(*(node for node, n, _ in edits if n == name), token=name)
-            chains.evaluate_long_chains(root, [old_stmt])  # as `language.diagnostics` does
-            return diagnostics(root)
+    parsed = parse_program(fragment, root.file)
+    if parsed.program is None or parsed.diagnostics or len(parsed.program.stmt_list) != 1:
+        return None
+    edits = _token_edits(old_stmt, parsed.program.stmt_list[0])
+    if edits is None:
+        return None
+    with resumed(recorder):
+        for node, name, value in edits:
+            setattr(node, name, value)
+        # Each assigned token by name: `invalidate()` alone would also take the token
+        # assignments evaluation made (nodes that attributes build, such as the
+        # predefined functions) for edits, and flush whatever read those.
+        for name in dict.fromkeys(name for _, name, _ in edits):
+            recorder.invalidate(*(node for node, n, _ in edits if n == name), token=name)
+        chains.evaluate_long_chains(root, [old_stmt])  # as `language.diagnostics` does
+        return diagnostics(root)
+
+
+def _spliced(root: Compilation, recorder: Recorder, old_lines: list[str],
+             new_lines: list[str], new_text: str) -> list[Diagnostic] | None:
+    """The splice path: the statements of the edit's window re-parsed and spliced in
+    (`splice`), then re-evaluation with cut-off (`cutoff`) from what read the edited list,
+    the moved spans and the removed nodes."""
+    from rdsl.analysis import chains
+    from rdsl.analysis.diagnostics import diagnostics
+    from rdsl.analysis.language import language
+
+    edit = splice.plan(root, old_lines, new_lines)
+    if edit is None:
+        return None
+    done = splice.apply(root, edit, new_text)
+    seeds, dead = _suspects(recorder, done)
+    with resumed(recorder):
+        cutoff.reevaluate(recorder, language().attributes, seeds, dead)
+        chains.evaluate_long_chains(root, list(done.inserted))
+        return diagnostics(root)
+
+
+def _suspects(recorder: Recorder, done: splice.Spliced) -> tuple[set[Entry], set[Entry]]:
+    """(seeds, dead) of a splice for `cutoff.reevaluate`. The seeds are the entries that
+    read what the splice changed besides the removed nodes: the elements of the program's
+    list, the index of a statement after the window, a span that moved, a token of a removed
+    node (the recorder records these reads as tokens: `rdsl.aspects.incremental.SPAN`,
+    `INDEX`, `KIDS`); the dead ones are the removed nodes' entries (their records are dropped
+    from the recorder's indexes here)."""
+    recorder.index()
+    token_readers, keys = recorder.token_readers, recorder.keys
+    seeds: set[Entry] = set()
+    seeds.update(token_readers.get((done.ancestors[0], KIDS), ()))
+    for node in done.ancestors:
+        seeds.update(token_readers.get((node, SPAN), ()))
+    for node in done.renumbered:
+        seeds.update(token_readers.get((node, INDEX), ()))
+    for node in done.moved:
+        found = token_readers.get((node, SPAN))
+        if found:
+            seeds.update(found)
+    dead: set[Entry] = set()
+    for stmt in done.removed:
+        for node in stmt.walk():
+            dead.update((node, key) for key in keys.pop(node, ()))
+            recorder.hosted.pop(node, None)
+            for name in (*type(node)._token_attrs, SPAN, INDEX, KIDS):
+                seeds.update(token_readers.pop((node, name), ()))
+    return seeds - dead, dead
