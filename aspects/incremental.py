@@ -100,11 +100,12 @@ class Recorder:
         self.flushed = 0
         """How many entries the last `invalidate` flushed."""
         self.finished: dict[Entry, int] = {}
-        """entry -> when its last recorded run ended (a counter): a run ends after every
-        entry it read was computed, so this order puts what an entry read before it (a
-        topological order of the graph, which re-evaluation with cut-off walks)."""
-        self.ended = 0
-        """How many recorded runs `finished` has counted (the next run's number)."""
+        """entry -> when its last recorded run ended (its end's `position` in the log): a
+        run ends after every entry it read was computed, so this order puts what an entry
+        read before it (a topological order of the graph, which re-evaluation with cut-off
+        walks)."""
+        self._folded = 0
+        """How many items of the log the indexes hold (folded and cleared)."""
 
     # ------------------------------------------------------------ the profiling hook
 
@@ -141,6 +142,12 @@ class Recorder:
         if self.inner is not None:
             self.inner.fixpoint(attribute, iterations)
 
+    @property
+    def position(self) -> int:
+        """How much has been recorded so far (the log's length since the block began): a
+        clock that `finished` is read on."""
+        return self._folded + len(self._log)
+
     def index(self) -> None:
         """Fold what was recorded so far into the indexes now (at an idle moment: after the
         editor server published a document's diagnostics), so that the next `invalidate`
@@ -151,14 +158,13 @@ class Recorder:
         """Fold the log into the indexes and empty it."""
         readers, token_readers = self.readers, self.token_readers
         hosted, keys, open_runs = self.hosted, self.keys, self._open
-        finished, ended = self.finished, self.ended
+        finished, folded = self.finished, self._folded
         log = self._log
         i, end = 0, len(log)
         while i < end:
             item = log[i]
             if item is True or item is False:  # the end of a run
-                finished[open_runs.pop()] = ended
-                ended += 1
+                finished[open_runs.pop()] = folded + i
                 i += 1
                 continue
             if item.__class__ is TokenRead:  # a token read: its marker, the node
@@ -186,7 +192,7 @@ class Recorder:
             if open_runs:  # a reuse: node, key
                 _add(readers, (item, log[i + 1]), open_runs[-1])
             i += 2
-        self.ended = ended
+        self._folded = folded + end
         log.clear()
 
     # ------------------------------------------------------------ invalidation

@@ -3,11 +3,14 @@
 It generates a clean program of `--lines` lines (default 5,000) with `check_bench.generate`,
 starts `rdsl lsp` as a real client would (a subprocess on stdio, pygls's client), opens the
 program, then `--repeat` times changes one number on one line in the middle (an incremental
-`didChange`) and times from sending the change to receiving its `publishDiagnostics`. In the
-same run it times a full `rdsl.api.check_source` of the same text in this process. It prints
-both medians and their ratio; the goal is a ratio of at most 0.25 (exit status 1 otherwise).
+`didChange`) and times from sending the change to receiving its `publishDiagnostics`; then
+`--repeat` times inserts a new line (a declaration) between two top-level statements in the
+middle, timed the same way. In the same run it times a full `rdsl.api.check_source` of the
+same text in this process. It prints the medians and the ratio of each edit to the check;
+the goal is a ratio of at most 0.25 for both (exit status 1 otherwise).
 
-The server re-analyses an in-place edit incrementally (`rdsl.lsp.incremental`); a full
+The server re-analyses both incrementally (`rdsl.lsp.incremental`: a token assigned in
+place; a splice of the re-parsed statements with re-evaluation with cut-off); a full
 re-check of every change had a ratio of about 1. Both halves run this checkout's `rdsl` (the
 in-process check once imported whatever `rdsl` was installed, the server the working
 directory's: two different programs when run from a worktree).
@@ -40,6 +43,18 @@ URI = "file:///bench/generated.rdsl"
 NUMBER = re.compile(r"\b\d+\.\d+\b")
 
 
+def statement_start(lines: list[str]) -> int:
+    """The index of a line near the middle where a top-level statement starts (a new line
+    goes before it: between two statements, as a programmer adds one)."""
+    middle = len(lines) // 2
+    for index in list(range(middle, len(lines))) + list(range(middle)):
+        line = lines[index]
+        if line and not line[0].isspace() and not line.startswith(("//", "/*", "else")) \
+                and index > 0 and not lines[index - 1].rstrip().endswith("*/"):
+            return index
+    raise ValueError("the generated program has no top-level statement")
+
+
 def edit_line(lines: list[str]) -> int:
     """The index of a line near the middle with a decimal number to change."""
     middle = len(lines) // 2
@@ -49,8 +64,9 @@ def edit_line(lines: list[str]) -> int:
     raise ValueError("the generated program has no decimal number")
 
 
-async def time_edits(text: str, repeat: int) -> tuple[float, list[float]]:
-    """(seconds to the first diagnostics after opening, seconds per one-line edit)."""
+async def time_edits(text: str, repeat: int) -> tuple[float, list[float], list[float]]:
+    """(seconds to the first diagnostics after opening, seconds per one-line edit, seconds
+    per inserted line)."""
     client = LanguageClient("lsp-bench", "1")
     published: asyncio.Queue[types.PublishDiagnosticsParams] = asyncio.Queue()
 
@@ -91,10 +107,28 @@ async def time_edits(text: str, repeat: int) -> tuple[float, list[float]]:
         while (await published.get()).version != version:
             pass
         timings.append(time.perf_counter() - start)
+    inserts = []
+    for version in range(repeat + 2, 2 * repeat + 2):
+        index = statement_start(lines)
+        new = f"int bench_line_{version} = {version}"
+        change = types.TextDocumentContentChangePartial(
+            range=types.Range(start=types.Position(line=index, character=0),
+                              end=types.Position(line=index, character=0)),
+            text=new + "\n")
+        lines.insert(index, new)
+        start = time.perf_counter()
+        client.text_document_did_change(types.DidChangeTextDocumentParams(
+            text_document=types.VersionedTextDocumentIdentifier(uri=URI, version=version),
+            content_changes=[change]))
+        while (found := await published.get()).version != version:
+            pass
+        inserts.append(time.perf_counter() - start)
+        if found.diagnostics:
+            raise SystemExit(f"the inserted line made diagnostics: {found.diagnostics[:3]}")
     await client.shutdown_async(None)
     client.exit(None)
     await client.stop()
-    return opened, timings
+    return opened, timings, inserts
 
 
 def time_check(text: str, repeat: int) -> list[float]:
@@ -115,17 +149,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=1)
     args = parser.parse_args(argv)
     text = generate(args.lines, args.seed)
-    opened, edits = asyncio.run(time_edits(text, args.repeat))
+    opened, edits, inserts = asyncio.run(time_edits(text, args.repeat))
     full = statistics.median(time_check(text, args.repeat))
-    edit = statistics.median(edits)
-    ratio = edit / full
+    edit, insert = statistics.median(edits), statistics.median(inserts)
     print(f"program: {args.lines} lines, {len(text):,} characters")
     print(f"open to first diagnostics: {opened:.3f} s")
     print(f"one-line edit to diagnostics (median of {args.repeat}): {edit:.3f} s")
+    print(f"inserted line to diagnostics (median of {args.repeat}): {insert:.3f} s")
     print(f"full rdsl check of the same text (median of {args.repeat}): {full:.3f} s")
-    met = ratio <= GOAL
-    print(f"ratio edit/check: {ratio:.2f} (goal: at most {GOAL}): "
-          f"{'met' if met else 'not met'}")
+    met = True
+    for what, seconds in (("edit", edit), ("insert", insert)):
+        ratio = seconds / full
+        met = met and ratio <= GOAL
+        print(f"ratio {what}/check: {ratio:.2f} (goal: at most {GOAL}): "
+              f"{'met' if ratio <= GOAL else 'not met'}")
     return 0 if met else 1
 
 

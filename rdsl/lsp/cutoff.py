@@ -1,30 +1,37 @@
 """Re-evaluation with cut-off: after an edit, recompute what the edit may have changed and
-keep every memoised value whose inputs came out equal.
+stop wherever a recomputed value comes out equal to the old one.
 
 `Recorder.invalidate` flushes transitively: every value that read a flushed one goes too.
-For a statement spliced into the program's list that is most of the tree, since everything
-hosted on the root (the inherited lookups the program answers, the global tables) may read
-the list and is flushed, and nearly every value reads one of those. Yet most of them come
-out the same: a lookup of `x` still finds the same declaration when a line is inserted
-elsewhere. `reevaluate` therefore works as a change propagation with cut-off (the
-"early cut-off" of build systems and of Salsa):
+After a statement is spliced into the program's list that is most of the tree: nearly every
+value reads, through a few steps, the scope of the globals, and the scope changes with every
+statement added (the positions of the declarations after it). Yet almost nothing else does:
+a lookup of `x` still finds the same declaration. `reevaluate` is a change propagation with
+cut-off (the "early cut-off" of build systems and of Salsa):
 
-1. The *suspects* (the transitive readers of the `seeds` and of the `dead` entries) are
-   taken out of the memo tables, their old values kept aside. Every value still memoised
-   then depends on nothing the edit touched, so whatever is computed from here on is
-   computed from correct inputs only.
-2. The suspects are visited in the order their recorded runs ended (`Recorder.finished`),
-   which puts every entry after the entries it read. A seed is recomputed (demanded again);
-   so is a suspect that read an entry that changed. Any other suspect read only entries
-   that came out equal: its old value is put back. A recomputed entry whose value differs
-   from its old one (`==`; an incomparable value counts as different) makes its readers
-   change candidates. An entry that cannot be demanded by name (a collection's survey or
-   survey part: demanding the collection recomputes them) stays out of the memo table and
-   counts as changed; a dead entry (of a node no longer in the tree) is dropped.
+- The `seeds` (the entries that read what the edit changed directly) are taken out of their
+  memo tables and scheduled; so are the readers of the `dead` entries (of removed nodes).
+- Scheduled entries get their turn in the order their recorded runs ended
+  (`Recorder.finished`: a run ends after everything it read, so an entry comes after the
+  entries it read). At its turn an entry is demanded again; if the value equals the old
+  one (`==`; an incomparable value counts as different; an NTA whose new tree equals the
+  old keeps the old tree, which its readers hold), nothing more happens. Otherwise its
+  recorded readers are taken out and scheduled in turn. An entry that cannot be demanded
+  by name (a collection's survey or survey part) stays out of its memo table and counts as
+  changed: its reader, the collection, demands it again.
+- Values never scheduled stay memoised: they read nothing that changed.
 
-A suspect demanded by a recomputation before its turn (a new dependency) is computed then,
-from correct inputs (step 1), and at its turn only compared. Recomputations record into the
-recorder as any evaluation does (the caller runs this inside `resumed(recorder)`).
+A recomputation can read an entry it did not read before, or have its turn before an entry
+it reads (the order is that of the runs recorded last, and a value recomputed equal keeps
+its readers' places). When that entry is scheduled but
+has not had its turn, it is out of its memo table and is computed afresh; when it is not
+(yet) scheduled, its memoised value is read, and if a later turn finds that entry changed,
+the reader read a stale value. After the pass the recorder's new edges tell: a reader that
+ran after the pass began and before a changed entry was taken out is scheduled again, and
+the pass repeats until there is none (each repeat runs the late reader after the change).
+A recomputation that fails (a stale value led it into a removed subtree) leaves the entry
+out of its memo table, counted as changed: it is computed again when it is next demanded.
+Recomputations record into the recorder as any evaluation does (the caller runs this
+inside `resumed(recorder)`).
 """
 
 from __future__ import annotations
@@ -42,7 +49,6 @@ from rdsl.ast_spec.node import Node
 
 Entry = tuple[Any, Any]
 _ABSENT: Any = object()
-_DEBUG: list[Entry] | None = None
 
 
 @attrs.frozen
@@ -86,14 +92,16 @@ def _demand(attributes: Mapping[str, Attribute], entry: Entry,
     return True, value
 
 
-def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute],
+def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute], root: Node,
                seeds: Iterable[Entry], dead: Iterable[Entry] = ()) -> Outcome:
-    """Bring the memo tables up to date after an edit (module docs): `seeds` are the
-    entries that read the edited part directly and must be recomputed, `dead` the entries
-    of nodes no longer in the tree. Run it inside `resumed(recorder)`."""
+    """Bring the memo tables of the tree `root` up to date after an edit (module docs):
+    `seeds` are the entries that read the edited part directly and must be recomputed,
+    `dead` the entries of nodes no longer in the tree (a scheduled entry of a node that is
+    no longer under `root` counts as dead too: a value that read a stale one may have
+    reached into a removed subtree). Run it inside `resumed(recorder)`."""
     recorder.index()
     readers, finished = recorder.readers, recorder.finished
-    start = recorder.ended
+    start = recorder.position
     old: dict[Entry, Any] = {}
     taken_at: dict[Entry, int] = {}
     pending: set[Entry] = set()
@@ -111,7 +119,7 @@ def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute],
             value = cache.pop(entry[1], _ABSENT)
             if value is not _ABSENT:
                 old.setdefault(entry, value)
-        taken_at[entry] = recorder.ended
+        taken_at[entry] = recorder.position
         heapq.heappush(heap, (finished.get(entry, sys.maxsize), next(ticks), entry))
 
     dead = set(dead)
@@ -137,19 +145,19 @@ def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute],
             cache = node._cache
             if cache is not None and key in cache:  # demanded by a recomputation already
                 value, demanded = cache[key], True
-            elif previous is _ABSENT:  # nothing memoised to recompute
+            elif previous is _ABSENT or node.root() is not root:  # nothing to recompute
                 value, demanded = None, False
             else:
-                demanded, value = _demand(attributes, entry, previous)
+                try:
+                    demanded, value = _demand(attributes, entry, previous)
+                except Exception:  # noqa: BLE001 - it read a stale value (see below)
+                    demanded, value = False, None  # left out: demanded again when needed
                 recomputed += demanded
-                recorder.index()  # its runs numbered now: `taken_at` compares with them
             if demanded and previous is not _ABSENT and _same(value, previous):
                 continue
             if not demanded:
                 finished.pop(entry, None)  # not memoised: a reader's demand computes it
             changed.append(entry)
-            if _DEBUG is not None:
-                _DEBUG.append(entry)
             for reader in readers.get(entry, ()):
                 take(reader)
         # A value computed during the pass may have read an entry that had not had its

@@ -10,6 +10,7 @@ document and, for features that need a tree while the text does not parse (compl
 
 from __future__ import annotations
 
+import traceback
 from urllib.parse import unquote, urlparse
 
 import attrs
@@ -39,6 +40,9 @@ class Analysis:
     root: Compilation | None
     last_root: Compilation | None = None
     robot_problem: settings_.RobotProblem | None = None
+    fault: str | None = None
+    """Why the incremental re-analysis of this version failed, if it did (an internal error:
+    the version was then checked afresh; the server logs it)."""
     recorder: Recorder | None = attrs.field(default=None, eq=False)
     """The dependencies recorded while `root` was evaluated, when its text parsed without a
     diagnostic: an edit can then be re-analysed incrementally (`incremental.reanalyse`).
@@ -98,7 +102,13 @@ def analyse_document(uri: str, text: str, version: int | None,
                         last_root, loaded)
     if previous is not None and previous.recorder is not None and previous.root is not None \
             and previous.model is loaded and previous.filename == filename:
-        found = incremental.reanalyse(previous.root, previous.recorder, previous.text, text)
+        try:
+            found = incremental.reanalyse(previous.root, previous.recorder, previous.text,
+                                          text)
+        except Exception as exc:  # noqa: BLE001 - a fault of the incremental path
+            # checked afresh (the old tree may be half edited: it is dropped)
+            fresh = _checked(uri, filename, version, text, loaded, None)
+            return attrs.evolve(fresh, fault="".join(traceback.format_exception(exc)))
         if found is not None:
             return Analysis(uri, filename, version, text, tuple(found), loaded, previous.root,
                             previous.root, recorder=previous.recorder)

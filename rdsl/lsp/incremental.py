@@ -1,35 +1,37 @@
-"""Incremental re-analysis of an edited document: re-parse the changed statement only, and
-re-evaluate only what read the tokens that changed.
+"""Incremental re-analysis of an edited document: re-parse the changed top-level statements
+only, and re-evaluate only what the edit changed.
 
 A full check of the document (`documents.analyse_document`) evaluates under the
 framework's dependency recording (`rdsl.aspects.recording`). After an edit, `reanalyse`
-finds the lines that changed (the common prefix and suffix of the old and the new lines);
-when they lie inside one top-level statement and the line count is unchanged, only that
-statement's lines are parsed (padded with blank lines, so its spans are those of the whole
-document). If the new statement has the shape of the old one (the same node types, children
-and spans: a number, a name or a string changed in place, with the same length), the changed
-tokens are assigned on the old tree and `Recorder.invalidate(node, token=...)` flushes
-exactly what read them; the diagnostics are then demanded again and only the flushed
-attributes re-evaluate.
+takes one of two paths, else returns None and the caller checks the whole text afresh
+(a syntax error in the changed statements, a changed first line, which may name the
+robot, a program of fewer than `splice.LONG_LIST` statements):
 
-Any other edit (a new line, a statement added or removed, a length change that moves spans,
-a syntax error, a new robot comment) returns None and the caller checks the whole document
-afresh. Flushing through the host rule after splicing a whole statement would be sound too,
-but it flushes everything hosted on the root (the collection surveys, the global analyses:
-about as much as a full check costs), so the token path is the one that pays.
+- *In place*: the changed lines lie in one top-level statement, the line count is the
+  same, and the re-parsed statement has the old one's shape (node types, children, spans:
+  a number, a name or a string changed with the same length). The changed tokens are
+  assigned on the old tree and `Recorder.invalidate(node, token=...)` flushes exactly what
+  read them.
+- *Spliced* (any other edit: lines inserted or deleted, a statement longer or shorter,
+  statements added, removed or merged): `splice` re-parses the window of whole statements
+  around the changed lines, replaces the old statements by the new ones and moves the
+  spans after them; `cutoff.reevaluate` then recomputes what read the changed structure
+  (the list's elements, the moved statements' indexes and spans, the removed nodes' tokens;
+  the recorder records these reads) and, from there, only what came out different.
+
+Either way the diagnostics are then demanded again; everything else is memoised.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
-from rdsl.aspects import resumed
+from rdsl.aspects import Recorder, resumed
+from rdsl.aspects.incremental import INDEX, KIDS, SPAN
 from rdsl.ast_spec.gc_pause import collector_paused
 from rdsl.ast_spec.node import Node
 from rdsl.ast_spec.rdsl_nodes import Compilation
 from rdsl.ast_spec.source import Diagnostic
-from rdsl.aspects import Recorder
-from rdsl.aspects.incremental import INDEX, KIDS, SPAN
 from rdsl.lsp import cutoff, splice
 from rdsl.syntax.parse import parse_program
 
@@ -91,8 +93,6 @@ def reanalyse(root: Compilation, recorder: object, old_text: str,
     """The diagnostics of `new_text` after editing `root` (the analysed tree of `old_text`,
     evaluated under `recorder`) in place, or None when the edit needs a full check (the tree
     is then untouched): tokens assigned in place when they can be, else a splice."""
-    from rdsl.aspects import Recorder
-
     assert isinstance(recorder, Recorder)
     old_lines, new_lines = old_text.split("\n"), new_text.split("\n")
     with collector_paused(tenure_after=True):
@@ -152,7 +152,7 @@ def _spliced(root: Compilation, recorder: Recorder, old_lines: list[str],
     done = splice.apply(root, edit, new_text)
     seeds, dead = _suspects(recorder, done)
     with resumed(recorder):
-        cutoff.reevaluate(recorder, language().attributes, seeds, dead)
+        cutoff.reevaluate(recorder, language().attributes, root, seeds, dead)
         chains.evaluate_long_chains(root, list(done.inserted))
         return diagnostics(root)
 

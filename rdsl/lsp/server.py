@@ -83,6 +83,9 @@ class RdslServer(LanguageServer):
         found = analyse_document(document.uri, document.source, document.version,
                                  self.settings, previous)
         self.analyses[document.uri] = found
+        if found.fault is not None:
+            self.log(f"rdsl: internal error in the incremental re-analysis of {document.uri} "
+                     f"(checked afresh):\n{found.fault}", types.MessageType.Error)
         if found.robot_problem is not None:
             self.log(f"rdsl: {document.uri}: " + "; ".join(
                 d.message for d in found.robot_problem.diagnostics), types.MessageType.Error)

@@ -27,7 +27,7 @@ from collections.abc import Sequence
 import attrs
 
 from rdsl.aspects.incremental import LONG_LIST
-from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.node import List, Node
 from rdsl.ast_spec.rdsl_nodes import Compilation, Stmt
 from rdsl.ast_spec.source import Span
 from rdsl.syntax.parse import parse_program
@@ -108,8 +108,8 @@ def plan(root: Compilation, old_lines: Sequence[str], new_lines: Sequence[str]) 
 
 
 def _moved(packed: int | Span | None, delta: int) -> int | Span | None:
-    if packed.__class__ is int:
-        return packed + (delta << 96) + (delta << 32)  # type: ignore[operator]
+    if isinstance(packed, int):
+        return packed + (delta << 96) + (delta << 32)
     if isinstance(packed, Span):
         return Span(packed.file, packed.line + delta, packed.col, packed.end_line + delta,
                     packed.end_col)
@@ -123,17 +123,21 @@ def apply(root: Compilation, edit: Plan, new_text: str) -> Spliced:
     for stmt in removed:
         stmts.remove(stmt)
     for offset, stmt in enumerate(edit.statements):
-        assert stmt.parent is not None
-        stmt.parent.remove(stmt)  # out of the fragment's list
+        fragment = stmt.parent
+        assert isinstance(fragment, List)
+        fragment.remove(stmt)  # out of the fragment's list
         stmts.insert(edit.first + offset, stmt)
     after = range(edit.first + len(edit.statements), len(stmts))
     renumbered = tuple(stmts[i] for i in after) if len(removed) != len(edit.statements) else ()
     moved: list[Node] = []
     if edit.delta:
         delta = edit.delta
+        step = (delta << 96) + (delta << 32)  # on both lines of a packed span
         for index in after:
             for node in stmts[index].walk():
-                node._span = _moved(node._span, delta)
+                packed = node._span
+                node._span = packed + step if packed.__class__ is int else \
+                    _moved(packed, delta)
                 moved.append(node)
     lines = new_text.splitlines() or [""]
     end = Span(root.file, len(lines), len(lines[-1]) + 1, len(lines), len(lines[-1]) + 1)

@@ -273,3 +273,59 @@ def test_recording_inside_profiling_counts_for_both(lang: SimpleNamespace) -> No
     rows = {name: (evaluations, hits) for name, evaluations, hits, _ in profile.table()}
     assert rows["tests.incremental.output"] == (2, 1)
     assert rows["tests.incremental.value"][0] == 4
+
+
+def test_structure_reads_are_recorded_as_tokens(lang: SimpleNamespace) -> None:
+    """A node's span and child index, and a long list's elements, are recorded like tokens
+    (`SPAN`, `INDEX`, `KIDS`), so that a splice can flush what read them; a short list's
+    elements are not (walks read every list); the slots are plain again after recording."""
+    from rdsl.aspects.incremental import INDEX, KIDS, LONG_LIST, SPAN  # noqa: PLC0415
+    from rdsl.ast_spec.node import List, Node  # noqa: PLC0415
+    from rdsl.ast_spec.source import Span  # noqa: PLC0415
+
+    n = lang.n
+    long_prog = n.Prog([n.Let("a", n.Num(1))] + [n.Print(n.Num(i)) for i in range(LONG_LIST)])
+    short_prog = n.Prog([n.Let("a", n.Num(1)), n.Print(n.Var("a"))])
+    for stmt in long_prog.stmt_list:
+        stmt.span = Span("f", stmt.child_index + 1, 1, stmt.child_index + 1, 9)
+    with lang.language, recording() as deps:
+        assert len(lang.output(long_prog)) == LONG_LIST
+        assert lang.output(short_prog) == [1]
+        var = short_prog.stmt_list[1].expr
+        assert lang.decl(var) is short_prog.stmt_list[0]  # reads child_index
+        first = long_prog.stmt_list[1]
+        assert first.span.line == 2
+    deps.index()
+    assert (long_prog, "output") in deps.token_readers[(long_prog.stmt_list, KIDS)]
+    assert (short_prog.stmt_list, KIDS) not in deps.token_readers
+    # the lookup's equation read the index of the statement holding the use
+    assert [key[0] for _, key in deps.token_readers[(var.parent, INDEX)]] == ["lookup"]
+    assert (first, SPAN) not in deps.token_readers  # read outside any equation
+    assert type(Node.__dict__[SPAN]).__name__ == "member_descriptor"
+    assert type(Node.__dict__[INDEX]).__name__ == "member_descriptor"
+    assert KIDS not in List.__dict__
+    # a run ends after the runs it demanded: `finished` orders what an entry read first
+    assert deps.finished[(var, "decl")] < deps.finished[(short_prog, "output")]
+
+
+def test_a_span_read_by_an_equation_is_flushed_by_a_span_edit(
+        tmp_path_factory: pytest.TempPathFactory) -> None:
+    from rdsl.aspects.incremental import SPAN  # noqa: PLC0415
+    from rdsl.ast_spec.source import Span  # noqa: PLC0415
+
+    n = generate_and_import(GRAMMAR, tmp_path_factory.mktemp("span"), "span_nodes")
+    aspect = Aspect("tests.span")
+
+    @aspect.syn(n.Let)
+    def where(let: Any) -> str:
+        return f"line {let.span.line}"
+
+    language = Language(n, aspect, name="span test language")
+    let = n.Let("a", n.Num(1), span=Span("f", 3, 1, 3, 6))
+    prog = n.Prog([let])
+    with language, recording() as deps:
+        assert where(let) == "line 3"
+        let.span = Span("f", 5, 1, 5, 6)  # the statement moved down two lines
+        assert deps.invalidate(let, token=SPAN) == 1
+        assert where(let) == "line 5"
+    assert prog.stmt_list[0] is let

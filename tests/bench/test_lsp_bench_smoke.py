@@ -1,5 +1,6 @@
 """Smoke test of the editor-server benchmark (`bench/lsp_bench.py`) on a small program: it
-drives a real `rdsl lsp`, times the edits and prints the figures and the verdict line."""
+drives a real `rdsl lsp`, times the edits (a number changed, a line inserted) and prints the
+figures and the verdict lines."""
 
 from __future__ import annotations
 
@@ -20,7 +21,9 @@ def test_the_bench_prints_its_figures() -> None:
     assert "program: 200 lines" in out
     edit = re.search(r"one-line edit to diagnostics \(median of 2\): ([\d.]+) s", out)
     full = re.search(r"full rdsl check of the same text \(median of 2\): ([\d.]+) s", out)
-    ratio = re.search(r"ratio edit/check: ([\d.]+) \(goal: at most 0.25\): (met|not met)", out)
-    assert edit and full and ratio, out
-    assert float(edit.group(1)) > 0 and float(full.group(1)) > 0
-    assert (ratio.group(2) == "met") == (done.returncode == 0)
+    insert = re.search(r"inserted line to diagnostics \(median of 2\): ([\d.]+) s", out)
+    ratios = re.findall(r"ratio (edit|insert)/check: ([\d.]+) \(goal: at most 0.25\): "
+                        r"(met|not met)", out)
+    assert edit and insert and full and [r[0] for r in ratios] == ["edit", "insert"], out
+    assert float(edit.group(1)) > 0 and float(insert.group(1)) > 0 and float(full.group(1)) > 0
+    assert all(r[2] == "met" for r in ratios) == (done.returncode == 0)

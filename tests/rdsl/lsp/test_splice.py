@@ -63,7 +63,9 @@ def fresh(text: str) -> list[object]:
 
 
 def analyse(text: str, previous: Analysis | None = None) -> Analysis:
-    return analyse_document(URI, text, None, settings_.Settings(), previous)
+    found = analyse_document(URI, text, None, settings_.Settings(), previous)
+    assert found.fault is None, found.fault  # the incremental path never fails
+    return found
 
 
 @pytest.fixture(scope="module")
