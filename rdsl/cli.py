@@ -133,9 +133,14 @@ def build_parser() -> argparse.ArgumentParser:
     live.add_argument("--max-time", type=float, metavar="SECONDS",
                       help="stop each run after this much program time")
 
-    commands.add_parser("lsp", help="the language server, on stdin/stdout",
-                        description="Serve the Language Server Protocol on stdin/stdout "
-                        "(diagnostics, hover, definitions, completion, ...; docs/editors.md).")
+    lsp = commands.add_parser("lsp", help="the language server, on stdin/stdout",
+                              description="Serve the Language Server Protocol on stdin/stdout "
+                              "(diagnostics, hover, definitions, completion, ...; "
+                              "docs/editors.md).")
+    lsp.add_argument("--live-api", metavar="URL",
+                     help="the HTTP API of a running `rdsl live` (its `api:` line), for the "
+                     "code actions that insert a component's current pose; the client's "
+                     "rdsl.liveApi setting wins over it")
     return parser
 
 
@@ -352,7 +357,7 @@ def run_live(args: argparse.Namespace) -> int:
 def run_lsp(args: argparse.Namespace) -> int:
     from rdsl.lsp.server import main as serve
 
-    return serve()
+    return serve(live_api=args.live_api)
 
 
 COMMANDS = {"check": run_check, "run": run_run, "build": run_build, "live": run_live,

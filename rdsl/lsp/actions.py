@@ -1,8 +1,14 @@
-"""Code actions: quick fixes for the diagnostics that say "did you mean 'x'?".
+"""Code actions: quick fixes for the diagnostics that say "did you mean 'x'?", and the
+offers to insert a component's current pose from a running `rdsl live`.
 
 The misspelt name is the first quoted name of the message (`unknown variable 'tabel'`,
 `no function 'mvoeTo' on left_arm`, `unknown component 'lft_arm'`); the fix replaces it,
 where it is written inside the diagnostic's span, by the suggestion.
+
+The live offers ("Insert current pose of `left_arm`", "Insert current joints of
+`left_arm`") are for the components named on the cursor's line (`left_arm.moveTo(|)`), else
+for every chain of the session; the server asks the session for the pose when one is chosen
+(`rdsl.lsp.live`).
 """
 
 from __future__ import annotations
@@ -12,6 +18,7 @@ from collections.abc import Iterator, Sequence
 
 import attrs
 
+from rdsl.ast_spec.rdsl_nodes import Compilation, CompUse
 from rdsl.ast_spec.source import Diagnostic, Span
 from rdsl.lsp.positions import WORD
 
@@ -69,3 +76,48 @@ def quick_fixes(diagnostics: Sequence[Diagnostic], lines: Sequence[str],
             fix = quick_fix(d, lines)
             if fix is not None:
                 yield fix
+
+
+# ---------------------------------------------------------------- live poses
+
+
+@attrs.frozen
+class LiveOffer:
+    """A code action that inserts the current `what` ("pose" or "joints") of `component`,
+    asked of a running `rdsl live` session (`rdsl.lsp.live`)."""
+
+    component: str
+    what: str
+
+    @property
+    def title(self) -> str:
+        return f"Insert current {self.what} of `{self.component}`"
+
+
+def components_on_line(root: Compilation | None, line: int) -> list[str]:
+    """The component names written on `line` (call receivers, `sync` members, the sides of
+    `is` and `follows`, ...), in order, each once."""
+    if root is None:
+        return []
+    names: dict[str, None] = {}
+    for stmt in root.program.stmt_list:
+        span = stmt.span
+        if span is None or not span.line <= line <= span.end_line:
+            continue
+        for node in stmt.walk():
+            if isinstance(node, CompUse) and node.span is not None and node.span.line == line:
+                names[node.name] = None
+    return list(names)
+
+
+def live_offers(root: Compilation | None, line: int, components: Sequence[str],
+                chains: Sequence[str]) -> list[LiveOffer]:
+    """What to offer at `line`: for the session's components named on the line (else for
+    each of its chains), the pose of a chain (it has a TCP) and the joints."""
+    named = [c for c in components_on_line(root, line) if c in components]
+    offers = []
+    for component in named or chains:
+        if component in chains:
+            offers.append(LiveOffer(component, "pose"))
+        offers.append(LiveOffer(component, "joints"))
+    return offers

@@ -10,10 +10,11 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
+import attrs
 from lsprotocol import types
 from pygls.exceptions import JsonRpcInvalidParams
 
-from rdsl.lsp import actions, formatting, navigation, symbols, tokens
+from rdsl.lsp import actions, formatting, live, navigation, symbols, tokens
 from rdsl.lsp import completion as completion_
 from rdsl.lsp import hover as hover_
 from rdsl.lsp import settings as settings_
@@ -305,7 +306,8 @@ def _register_editing(server: RdslServer, guarded: Guard) -> None:
         return [types.TextEdit(range=whole, new_text=new)]
 
     @server.feature(types.TEXT_DOCUMENT_CODE_ACTION, types.CodeActionOptions(
-        code_action_kinds=[types.CodeActionKind.QuickFix]))
+        code_action_kinds=[types.CodeActionKind.QuickFix, types.CodeActionKind.RefactorRewrite],
+        resolve_provider=True))
     @guarded(server, [])
     def code_actions(params: types.CodeActionParams) -> list[types.CodeAction]:
         uri = params.text_document.uri
@@ -326,4 +328,100 @@ def _register_editing(server: RdslServer, guarded: Guard) -> None:
                 title=fix.title, kind=types.CodeActionKind.QuickFix, is_preferred=True,
                 diagnostics=[to_lsp(fix.diagnostic, uri, lines, codec)],
                 edit=types.WorkspaceEdit(changes={uri: [edit]})))
+        found.extend(_live_actions(server, analysis, params, start.line))
         return found
+
+    @server.feature(types.CODE_ACTION_RESOLVE)
+    @guarded(server)
+    def resolve_code_action(action: types.CodeAction) -> types.CodeAction:
+        data = action.data
+        if action.edit is not None or not isinstance(data, dict) or "component" not in data:
+            return action
+        edit = _live_edit(server, data)
+        return attrs.evolve(action, edit=edit) if edit is not None else action
+
+
+# ---------------------------------------------------------------- live poses
+
+
+def _live_api(server: RdslServer) -> str | None:
+    """The live API URL (the client's setting, else `--live-api`), or None; a URL that is not
+    http is logged and counts as none."""
+    found = live.checked_api(server.settings.live_api or server.live_api)
+    if isinstance(found, live.LiveProblem):
+        _note_live(server, found)
+        return None
+    return found
+
+
+def _note_live(server: RdslServer, problem: live.LiveProblem | None) -> None:
+    """Log why the live session does not answer, once per change of reason."""
+    message = None if problem is None else problem.message
+    if message != server.live_problem and message is not None:
+        server.log(f"rdsl: the live code actions are off: {message}")
+    server.live_problem = message
+
+
+def _resolves_edits(server: RdslServer) -> bool:
+    """Whether the client fills in a code action's edit by `codeAction/resolve`."""
+    text = server.client_capabilities.text_document
+    action = text.code_action if text is not None else None
+    support = action.resolve_support if action is not None else None
+    return support is not None and "edit" in support.properties
+
+
+def _live_actions(server: RdslServer, analysis: Analysis, params: types.CodeActionParams,
+                  line: int) -> list[types.CodeAction]:
+    """The offers to insert a component's current pose or joints at the cursor (replacing
+    the selection), when a live session answers; the edit itself is asked for when the
+    action is chosen (`codeAction/resolve`), or now for a client that cannot resolve."""
+    api = _live_api(server)
+    if api is None:
+        return []
+    offered = live.session(api)
+    _note_live(server, offered if isinstance(offered, live.LiveProblem) else None)
+    if isinstance(offered, live.LiveProblem):
+        return []
+    where = params.range
+    found = []
+    for offer in actions.live_offers(analysis.tree, line, offered.components, offered.chains):
+        data = {"uri": params.text_document.uri, "component": offer.component,
+                "what": offer.what, "api": api,
+                "range": [where.start.line, where.start.character, where.end.line,
+                          where.end.character]}
+        action = types.CodeAction(title=offer.title, kind=types.CodeActionKind.RefactorRewrite,
+                                  data=data)
+        if not _resolves_edits(server):
+            edit = _live_edit(server, data, tell=False)
+            if edit is None:
+                continue
+            action = attrs.evolve(action, edit=edit)
+        found.append(action)
+    return found
+
+
+def _live_edit(server: RdslServer, data: dict[str, Any],
+               tell: bool = True) -> types.WorkspaceEdit | None:
+    """The edit inserting the literal that `data` (of a live action) asks for, or None (after
+    showing the user why, when `tell`: the action was chosen)."""
+    try:
+        uri, component, what, api = (str(data[k]) for k in ("uri", "component", "what", "api"))
+        numbers = [int(v) for v in data["range"]]
+        where = types.Range(start=types.Position(line=numbers[0], character=numbers[1]),
+                            end=types.Position(line=numbers[2], character=numbers[3]))
+    except (KeyError, TypeError, ValueError, IndexError):
+        return None
+    checked = live.checked_api(api)
+    found = live.pose(checked, component) if isinstance(checked, str) else checked
+    if isinstance(found, live.Pose):
+        text = found.cvector if what == "pose" else found.jvector
+        if text is not None:
+            return types.WorkspaceEdit(changes={uri: [types.TextEdit(range=where,
+                                                                     new_text=text)]})
+        found = live.LiveProblem(f"{component} has no TCP: it has joints, not a pose")
+    assert isinstance(found, live.LiveProblem)
+    if tell:
+        server.window_show_message(types.ShowMessageParams(
+            type=types.MessageType.Error, message=f"rdsl: cannot insert the {what} of "
+            f"{component}: {found.message}"))
+    return None

@@ -63,6 +63,10 @@ class RdslServer(LanguageServer):
         super().__init__("rdsl", __version__, protocol_cls=RdslProtocol)
         self.settings = settings_.Settings()
         self.analyses: dict[str, Analysis] = {}
+        self.live_api: str | None = None
+        """The `--live-api` URL (the client's `rdsl.liveApi` setting wins over it)."""
+        self.live_problem: str | None = None
+        """Why the live session did not answer last time (logged once, when it changes)."""
 
     def log(self, message: str, kind: types.MessageType = types.MessageType.Log) -> None:
         self.window_log_message(types.LogMessageParams(type=kind, message=message))
@@ -136,16 +140,17 @@ def _recording_for(server: RdslServer, args: tuple[Any, ...]) -> Any:
     return resumed(found.recorder)
 
 
-def build_server() -> RdslServer:
-    """A server with every feature registered."""
+def build_server(live_api: str | None = None) -> RdslServer:
+    """A server with every feature registered; `live_api` is the `--live-api` URL."""
     from rdsl.lsp import features
 
     server = RdslServer()
+    server.live_api = live_api
     features.register(server, guarded)
     return server
 
 
-def main() -> int:
-    """`rdsl lsp`: serve on stdin/stdout until the client exits."""
-    build_server().start_io()
+def main(live_api: str | None = None) -> int:
+    """`rdsl lsp [--live-api URL]`: serve on stdin/stdout until the client exits."""
+    build_server(live_api).start_io()
     return 0

@@ -35,6 +35,8 @@ class Settings:
     robot: str | None = None
     urdf: str | None = None
     srdf: str | None = None
+    live_api: str | None = None
+    """`rdsl.liveApi`: the HTTP API of a running `rdsl live` (`rdsl.lsp.live`)."""
 
 
 @attrs.frozen
@@ -67,7 +69,7 @@ def settings_from(value: object) -> Settings:
     if not isinstance(inner, Mapping):
         return Settings()
     return Settings(_text(inner.get("robot")), _text(inner.get("urdf")),
-                    _text(inner.get("srdf")))
+                    _text(inner.get("srdf")), _text(inner.get("liveApi")))
 
 
 def comment_robot(text: str) -> tuple[str, int] | None:
