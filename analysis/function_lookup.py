@@ -458,8 +458,6 @@ def call_problems(call: Call) -> tuple[Diagnostic, ...]:
             return ()
     root = components_.compilation_of(call)
     args = argument_types(call)
-    span = call.span
-    assert span is not None
     component = None
     if receivers_.has_receiver(call):
         component = _static_component(call)
@@ -471,7 +469,7 @@ def call_problems(call: Call) -> tuple[Diagnostic, ...]:
             return (_abstract_receiver(root, call.receiver, "as a receiver"),)
     if isinstance(found, Ambiguity):
         candidates = ", ".join(signature_text(signature(d)) for d in found.candidates)
-        return (error(span, "ambiguous-call",
+        return (error(diagnostics_.span_of(call), "ambiguous-call",
                       f"call '{_call_text(call, args)}' is ambiguous: {found.why}",
                       f"candidates: {candidates}", found.hint),)
     if found is None:
@@ -533,7 +531,6 @@ def _return_type_problems(root: Compilation, call: Call, args: tuple[str, ...],
     component = _static_component(call)
     if component is None or component.is_concrete:
         return []
-    assert call.span is not None
     expected = return_type(found.decl)
     problems = []
     for member in components_.concrete_members(root, component.name):
@@ -541,8 +538,8 @@ def _return_type_problems(root: Compilation, call: Call, args: tuple[str, ...],
         if not isinstance(target, Target) or return_type(target.decl) == expected \
                 or (_joints_of_receiver(found.decl) and _joints_of_receiver(target.decl)):
             continue
-        problems.append(error(
-            call.span, "return-type-differs",
+        problems.append(error(  # the span is read only for a problem (moving it re-reads)
+            diagnostics_.span_of(call), "return-type-differs",
             f"'{_call_text(call, args)}' returns {expected} "
             f"({signature_text(signature(found.decl))}), but on {member} it runs "
             f"{signature_text(signature(target.decl))}, which returns "
@@ -555,7 +552,6 @@ def _return_type_problems(root: Compilation, call: Call, args: tuple[str, ...],
 
 
 def _is_order_warnings(root: Compilation, call: Call, args: tuple[str, ...]) -> list[Diagnostic]:
-    assert call.span is not None
     component = _static_component(call)
     if component is None:
         return []
@@ -570,7 +566,7 @@ def _is_order_warnings(root: Compilation, call: Call, args: tuple[str, ...]) -> 
         other, other_path = found.passed_over[0]
         on = "" if component.is_concrete else f" on {c}"
         problems.append(warning(
-            call.span, "is-order-dispatch",
+            diagnostics_.span_of(call), "is-order-dispatch",
             f"call '{_call_text(call, args)}'{on} runs {chosen}, not "
             f"{signature_text(signature(other))}: the `is` statements of {c} are searched in "
             f"program order, and '{' is '.join(found.path)}' comes first",

@@ -190,10 +190,13 @@ def cannot_move_problems(call: Call) -> tuple[Diagnostic, ...]:
     else:
         moved = components_.concrete_members(components_.compilation_of(call), component.name)
         abstract = component.name
+    stuck = [c for c in moved if c in model.groups and not model.groups[c].can_move]
+    if not stuck:  # the span is read only for a problem (an edit that moves it re-reads it)
+        return ()
     span = call.span
     assert span is not None
     return tuple(error(span, "component-cannot-move", cannot_move_message(model, c, abstract))
-                 for c in moved if c in model.groups and not model.groups[c].can_move)
+                 for c in stuck)
 
 
 @aspect.contribute("problems", on=Call, each=True)
