@@ -195,6 +195,43 @@ class Recorder:
         self._folded = folded + end
         log.clear()
 
+    def reads_since_index(self, targets: set[Entry]) -> list[tuple[Entry, Entry, int]]:
+        """(reader, target, position) for every read of an entry of `targets` (a reuse of
+        its memoised value, or a run of it) inside a run, recorded since the last `index`,
+        with the `position` of the read: what `index` would add to `readers` for them,
+        without folding the whole log (re-evaluation asks this of the few entries that
+        changed, before the log is indexed at an idle moment)."""
+        log, found = self._log, []
+        base = self._folded
+        open_runs: list[Any] = list(self._open)  # entries, or (attribute, node, args)
+        i, end = 0, len(log)
+        while i < end:
+            item = log[i]
+            if item is True or item is False:
+                open_runs.pop()
+                i += 1
+                continue
+            if item.__class__ is TokenRead:
+                i += 2
+                continue
+            if item.__class__ is Attribute:
+                node = log[i + 1]
+                args = log[i + 2] if item.logs_args else None
+                entry_of = (item, node, args)
+                if open_runs:
+                    entry = (node, _run_key(entry_of))
+                    if entry in targets:
+                        found.append((_entry(open_runs[-1]), entry, base + i))
+                i += 4 if item.logs_args else 2
+                open_runs.append(entry_of)
+                continue
+            if open_runs:
+                entry = (item, log[i + 1])
+                if entry in targets:
+                    found.append((_entry(open_runs[-1]), entry, base + i))
+            i += 2
+        return found
+
     # ------------------------------------------------------------ invalidation
 
     def invalidate(self, *changed: Any, token: str | None = None) -> int:
@@ -295,6 +332,21 @@ class Recorder:
 
 
 _ABSENT: Any = object()
+
+
+def _run_key(run: tuple[Attribute, Any, Any]) -> Any:
+    """The memo key of a logged run (attribute, node, arguments or None)."""
+    attribute, _, args = run
+    if args is None or attribute.arity == 0:
+        return attribute.name
+    return memo_key(attribute.name, args)
+
+
+def _entry(run: Any) -> Entry:
+    """The entry of an open run: kept as is (indexed) or as a logged run."""
+    if len(run) == 3:
+        return (run[1], _run_key(run))
+    return run
 
 
 def _add(index: dict[Any, set[Entry]], key: Any, entry: Entry) -> None:

@@ -13,7 +13,10 @@ function activate(context) {
   const clientOptions = {
     documentSelector: [{ language: "rdsl" }],
     initializationOptions: {
-      rdsl: { robot: config.get("robot"), urdf: config.get("urdf"), srdf: config.get("srdf") },
+      rdsl: {
+        robot: config.get("robot"), urdf: config.get("urdf"), srdf: config.get("srdf"),
+        liveApi: config.get("liveApi"),
+      },
     },
     synchronize: { configurationSection: "rdsl" },
   };

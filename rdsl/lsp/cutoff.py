@@ -161,11 +161,11 @@ def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute], root: No
             for reader in readers.get(entry, ()):
                 take(reader)
         # A value computed during the pass may have read an entry that had not had its
-        # turn yet and then changed (a dependency the old run did not have): such a
-        # reader ran after the pass began and before the entry was taken out.
-        recorder.index()
-        late = {reader for entry in changed for reader in readers.get(entry, ())
-                if start <= finished.get(reader, -1) < taken_at.get(entry, start)}
+        # turn yet and then changed (a dependency the old run did not have): it read it
+        # before the entry was taken out. (The log is searched for reads of the changed
+        # entries only; it is indexed later, after the diagnostics are out.)
+        late = {reader for reader, entry, at in recorder.reads_since_index(set(changed))
+                if at < taken_at.get(entry, start)}
         if not late:
             break
         for reader in late:

@@ -329,3 +329,22 @@ def test_a_span_read_by_an_equation_is_flushed_by_a_span_edit(
         assert deps.invalidate(let, token=SPAN) == 1
         assert where(let) == "line 5"
     assert prog.stmt_list[0] is let
+
+
+def test_reads_since_index_are_the_edges_index_adds(lang: SimpleNamespace) -> None:
+    """`reads_since_index` finds, in the log not yet indexed, the readers of the asked entries
+    (a reuse or a nested run), at increasing positions: the edges `index` then adds."""
+    n = lang.n
+    prog = n.Prog([n.Let("a", n.Num(1)), n.Print(n.Var("a")), n.Print(n.Var("a"))])
+    uses = [s.expr for s in prog.stmt_list[1:]]
+    with lang.language, recording() as deps:
+        lang.output(prog)
+        targets = {(use, "decl") for use in uses}
+        found = deps.reads_since_index(targets)
+        deps.index()
+        assert deps.reads_since_index(targets) == []  # nothing new since
+    assert {(reader, entry) for reader, entry, _ in found} == {
+        (reader, entry) for entry in targets for reader in deps.readers[entry]}
+    assert {reader for reader, _, _ in found} == {(use, "value") for use in uses}
+    positions = [at for _, _, at in found]
+    assert positions == sorted(positions) and all(0 <= at < deps.position for at in positions)

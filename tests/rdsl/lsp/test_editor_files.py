@@ -32,8 +32,9 @@ def test_the_extension_wires_its_files() -> None:
                                   ["rdsl.server.command"]["default"])
     custom = {t["id"] for t in package["contributes"]["semanticTokenTypes"]}
     assert custom == {"unit"} and "unit" in TOKEN_TYPES
-    assert {"rdsl.robot", "rdsl.urdf", "rdsl.srdf"} <= set(
+    assert {"rdsl.robot", "rdsl.urdf", "rdsl.srdf", "rdsl.liveApi"} <= set(
         package["contributes"]["configuration"]["properties"])
+    assert 'liveApi: config.get("liveApi")' in (VSCODE / "extension.js").read_text()
 
 
 def test_the_grammar_compiles_and_knows_every_keyword() -> None:
