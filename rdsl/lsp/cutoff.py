@@ -50,6 +50,10 @@ from rdsl.ast_spec.node import Node
 Entry = tuple[Any, Any]
 _ABSENT: Any = object()
 
+MAX_PASSES = 50
+"""Passes after which `reevaluate` gives up (each pass runs late readers again; one or two
+are the rule)."""
+
 
 @attrs.frozen
 class Outcome:
@@ -136,7 +140,7 @@ def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute], root: No
         take(entry)
     changed: list[Entry] = []
     recomputed = 0
-    while True:
+    for _ in range(MAX_PASSES):
         while heap:
             entry = heapq.heappop(heap)[2]
             pending.discard(entry)
@@ -165,11 +169,15 @@ def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute], root: No
         # before the entry was taken out. (The log is searched for reads of the changed
         # entries only; it is indexed later, after the diagnostics are out.)
         late = {reader for reader, entry, at in recorder.reads_since_index(set(changed))
-                if at < taken_at.get(entry, start)}
+                if taken_at.get(reader, start) <= at < taken_at.get(entry, start)}
+        # (a read before the reader itself was last taken out belongs to a run whose value
+        # is gone: the reader was computed again after it)
         if not late:
             break
         for reader in late:
             take(reader)
+    else:  # the caller checks the text afresh (and logs this)
+        raise RuntimeError(f"re-evaluation did not settle in {MAX_PASSES} passes")
     for entry in dead:
         finished.pop(entry, None)
     return Outcome(len(taken_at), recomputed, len(changed))

@@ -125,7 +125,11 @@ def _in_place(root: Compilation, recorder: Recorder, old_lines: list[str],
     edits = _token_edits(old_stmt, parsed.program.stmt_list[0])
     if edits is None:
         return None
+    whole = splice.whole_span(root.file, "\n".join(new_lines))
     with resumed(recorder):
+        if root.program.span != whole:  # the last line's length changed (a comment)
+            root.program.span = root.span = whole
+            recorder.invalidate(root.program, root, token=SPAN)
         for node, name, value in edits:
             setattr(node, name, value)
         # Each assigned token by name: `invalidate()` alone would also take the token

@@ -116,6 +116,13 @@ def _moved(packed: int | Span | None, delta: int) -> int | Span | None:
     return packed
 
 
+def whole_span(file: str, text: str) -> Span:
+    """The span of the whole program of `text`, as the parser gives it (to the end of the
+    last line, which a trailing newline does not count)."""
+    lines = text.splitlines() or [""]
+    return Span(file, 1, 1, len(lines), len(lines[-1]) + 1)
+
+
 def apply(root: Compilation, edit: Plan, new_text: str) -> Spliced:
     """Splice `edit` into `root` (see the module docs)."""
     stmts = root.program.stmt_list
@@ -139,9 +146,8 @@ def apply(root: Compilation, edit: Plan, new_text: str) -> Spliced:
                 node._span = packed + step if packed.__class__ is int else \
                     _moved(packed, delta)
                 moved.append(node)
-    lines = new_text.splitlines() or [""]
-    end = Span(root.file, len(lines), len(lines[-1]) + 1, len(lines), len(lines[-1]) + 1)
-    whole = Span(root.file, 1, 1, end.end_line, end.end_col)
+    whole = whole_span(root.file, new_text)
+    end = Span(root.file, whole.end_line, whole.end_col, whole.end_line, whole.end_col)
     spans = [s.span for s in stmts]
     first_span, last_span = (spans[0], spans[-1]) if spans else (None, None)
     if first_span is not None and last_span is not None:
