@@ -171,7 +171,8 @@ def _suspects(recorder: Recorder, done: splice.Spliced) -> tuple[set[Entry], set
     recorder.index()
     token_readers, keys = recorder.token_readers, recorder.keys
     seeds: set[Entry] = set()
-    seeds.update(token_readers.get((done.ancestors[0], KIDS), ()))
+    if done.removed or done.inserted:  # else the list holds the same statements
+        seeds.update(token_readers.get((done.ancestors[0], KIDS), ()))
     for node in done.ancestors:
         seeds.update(token_readers.get((node, SPAN), ()))
     for node in done.renumbered:
