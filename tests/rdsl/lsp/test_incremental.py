@@ -115,8 +115,13 @@ def test_a_number_edit_is_incremental_and_makes_and_mends_a_diagnostic(base: str
     assert second.recorder is not None and second.recorder.flushed < 200  # not everything
 
 
-def test_a_new_line_takes_a_full_check(base: str) -> None:
+def test_a_new_line_in_a_short_program_takes_a_full_check(base: str) -> None:
+    """Fewer statements than `LONG_LIST`: their list's reads are not recorded, so no splice
+    (tests/rdsl/lsp/test_splice.py splices longer programs)."""
+    from rdsl.aspects.incremental import LONG_LIST  # noqa: PLC0415
+
     first = analyse(base)
+    assert first.root is not None and len(first.root.program.stmt_list) < LONG_LIST
     text = base + "\nleft_arm.moveTo(nowhere)\n"
     second = analyse(text, first)
     assert second.root is not first.root
