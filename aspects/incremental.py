@@ -35,8 +35,11 @@ does): it costs nothing when off. Inside a `profiling()` block it counts for it 
 `profiling()` block opened *inside* a recording hides it: values computed there are not
 recorded). Token reads are seen by a property (`TokenSlot`) that replaces each token slot
 of the node classes while any `recording()` block is open (and is removed when the last one
-closes), so outside recording a token read is a plain slot read. `graph()` is the
-dependency graph; `to_json()` and `to_dot()` export it.
+closes), so outside recording a token read is a plain slot read. A node's span is recorded
+as a token too, named `SPAN` (the packed slot `Node._span` that `Node.span` reads): an edit
+that moves nodes without changing them (lines inserted above) assigns their spans and
+`invalidate(*moved, token=SPAN)` flushes what read them (a diagnostic, a message naming a
+line). `graph()` is the dependency graph; `to_json()` and `to_dot()` export it.
 """
 
 from __future__ import annotations
@@ -49,9 +52,10 @@ from contextvars import ContextVar
 from typing import Any
 
 from rdsl.aspects.aspect import Attribute
+from rdsl.aspects.collection import PART_MIN
 from rdsl.aspects.evaluation import memo_key, path_of
 from rdsl.aspects.profiling import _ACTIVE, Profile
-from rdsl.ast_spec.node import Node
+from rdsl.ast_spec.node import List, Node
 
 Entry = tuple[Any, Any]
 """(node, memo key) of one memoised value."""
@@ -95,6 +99,13 @@ class Recorder:
         """node -> the memo keys recorded on it."""
         self.flushed = 0
         """How many entries the last `invalidate` flushed."""
+        self.finished: dict[Entry, int] = {}
+        """entry -> when its last recorded run ended (its end's `position` in the log): a
+        run ends after every entry it read was computed, so this order puts what an entry
+        read before it (a topological order of the graph, which re-evaluation with cut-off
+        walks)."""
+        self._folded = 0
+        """How many items of the log the indexes hold (folded and cleared)."""
 
     # ------------------------------------------------------------ the profiling hook
 
@@ -131,6 +142,12 @@ class Recorder:
         if self.inner is not None:
             self.inner.fixpoint(attribute, iterations)
 
+    @property
+    def position(self) -> int:
+        """How much has been recorded so far (the log's length since the block began): a
+        clock that `finished` is read on."""
+        return self._folded + len(self._log)
+
     def index(self) -> None:
         """Fold what was recorded so far into the indexes now (at an idle moment: after the
         editor server published a document's diagnostics), so that the next `invalidate`
@@ -141,12 +158,13 @@ class Recorder:
         """Fold the log into the indexes and empty it."""
         readers, token_readers = self.readers, self.token_readers
         hosted, keys, open_runs = self.hosted, self.keys, self._open
+        finished, folded = self.finished, self._folded
         log = self._log
         i, end = 0, len(log)
         while i < end:
             item = log[i]
             if item is True or item is False:  # the end of a run
-                open_runs.pop()
+                finished[open_runs.pop()] = folded + i
                 i += 1
                 continue
             if item.__class__ is TokenRead:  # a token read: its marker, the node
@@ -174,7 +192,45 @@ class Recorder:
             if open_runs:  # a reuse: node, key
                 _add(readers, (item, log[i + 1]), open_runs[-1])
             i += 2
+        self._folded = folded + end
         log.clear()
+
+    def reads_since_index(self, targets: set[Entry]) -> list[tuple[Entry, Entry, int]]:
+        """(reader, target, position) for every read of an entry of `targets` (a reuse of
+        its memoised value, or a run of it) inside a run, recorded since the last `index`,
+        with the `position` of the read: what `index` would add to `readers` for them,
+        without folding the whole log (re-evaluation asks this of the few entries that
+        changed, before the log is indexed at an idle moment)."""
+        log, found = self._log, []
+        base = self._folded
+        open_runs: list[Any] = list(self._open)  # entries, or (attribute, node, args)
+        i, end = 0, len(log)
+        while i < end:
+            item = log[i]
+            if item is True or item is False:
+                open_runs.pop()
+                i += 1
+                continue
+            if item.__class__ is TokenRead:
+                i += 2
+                continue
+            if item.__class__ is Attribute:
+                node = log[i + 1]
+                args = log[i + 2] if item.logs_args else None
+                entry_of = (item, node, args)
+                if open_runs:
+                    entry = (node, _run_key(entry_of))
+                    if entry in targets:
+                        found.append((_entry(open_runs[-1]), entry, base + i))
+                i += 4 if item.logs_args else 2
+                open_runs.append(entry_of)
+                continue
+            if open_runs:
+                entry = (item, log[i + 1])
+                if entry in targets:
+                    found.append((_entry(open_runs[-1]), entry, base + i))
+            i += 2
+        return found
 
     # ------------------------------------------------------------ invalidation
 
@@ -278,6 +334,21 @@ class Recorder:
 _ABSENT: Any = object()
 
 
+def _run_key(run: tuple[Attribute, Any, Any]) -> Any:
+    """The memo key of a logged run (attribute, node, arguments or None)."""
+    attribute, _, args = run
+    if args is None or attribute.arity == 0:
+        return attribute.name
+    return memo_key(attribute.name, args)
+
+
+def _entry(run: Any) -> Entry:
+    """The entry of an open run: kept as is (indexed) or as a logged run."""
+    if len(run) == 3:
+        return (run[1], _run_key(run))
+    return run
+
+
 def _add(index: dict[Any, set[Entry]], key: Any, entry: Entry) -> None:
     found = index.get(key)
     if found is None:
@@ -356,7 +427,10 @@ class TokenSlot(property):
     slot: Any
 
     @classmethod
-    def over(cls, slot: Any, name: str) -> TokenSlot:
+    def over(cls, slot: Any, name: str, writes: bool = True) -> TokenSlot:
+        """The property over `slot`; with `writes` False a write is not logged (the tree's
+        structure: evaluation builds NTA subtrees, which `invalidate()` must not take for
+        edits)."""
         read, write = slot.__get__, slot.__set__
         marker = TokenRead(name)
 
@@ -373,10 +447,49 @@ class TokenSlot(property):
             if recorder.__class__ is Recorder:
                 recorder.written.append((node, name))
 
-        made = cls(get, set_, slot.__delete__, f"The token {name} (recorded).")
+        made = cls(get, set_ if writes else write, slot.__delete__,
+                   f"The token {name} (recorded).")
         made.slot = slot
         return made
 
+    @classmethod
+    def over_long_lists(cls, slot: Any, name: str) -> TokenSlot:
+        """The property over the children slot of `List`: a read is logged only for a list
+        of at least `LONG_LIST` elements (walks read every list of the tree; recording
+        them all would double the log, and only a long list's elements are spliced)."""
+        read = slot.__get__
+        marker = TokenRead(name)
+
+        def get(node: Any, _log: Any = _TOKEN_LOG.get) -> Any:
+            kids = read(node)
+            if len(kids) >= LONG_LIST:
+                put = _log()
+                if put is not None:
+                    put(marker)
+                    put(node)
+            return kids
+
+        made = cls(get, slot.__set__, slot.__delete__, f"The token {name} (recorded).")
+        made.slot = slot
+        return made
+
+
+SPAN = "_span"
+"""The token name under which reads of a node's span are recorded (see the module docs)."""
+INDEX = "_index"
+"""... of a node's index among its parent's children (`Node.child_index`)."""
+KIDS = "_kids"
+"""... of the elements of a `List` of at least `LONG_LIST` elements (iterating it, its
+length, an element by index): a caller that splices a list's elements relies on these
+records only while the list stays that long (the LSP's statement splice)."""
+LONG_LIST = PART_MIN
+"""The length from which reads of a list's elements are recorded (as survey parts are
+made: `rdsl.aspects.collection.PART_MIN`)."""
+_STRUCTURE: tuple[tuple[type, str], ...] = ((Node, SPAN), (Node, INDEX), (List, KIDS))
+"""The parts of the tree's structure whose reads are recorded as tokens: what a splice of
+list elements changes besides the elements themselves (their siblings' indexes and spans,
+the list's elements). The `List` property covers only `List` nodes (other nodes' children
+change only when a node is replaced, which a splice records as its removal)."""
 
 _INSTALL_LOCK = threading.Lock()
 _open_recordings = [0]
@@ -406,6 +519,11 @@ def _install_token_readers() -> None:
                 slot = cls.__dict__.get(name)
                 if slot is not None and type(slot).__name__ == "member_descriptor":
                     setattr(cls, name, TokenSlot.over(slot, name))
+        for cls, name in _STRUCTURE:
+            if not isinstance(cls.__dict__.get(name), TokenSlot):
+                setattr(cls, name, TokenSlot.over_long_lists(Node.__dict__[name], name)
+                        if name == KIDS else
+                        TokenSlot.over(Node.__dict__[name], name, writes=False))
 
 
 def _uninstall_token_readers() -> None:
@@ -413,6 +531,11 @@ def _uninstall_token_readers() -> None:
         _open_recordings[0] -= 1
         if _open_recordings[0] > 0:
             return
+        for cls, name in _STRUCTURE:
+            if cls is Node:
+                setattr(cls, name, Node.__dict__[name].slot)
+            else:
+                delattr(cls, name)
         for cls in _token_classes():
             for name, value in list(cls.__dict__.items()):
                 if isinstance(value, TokenSlot):
