@@ -30,6 +30,7 @@ from collections.abc import Callable
 from typing import Any, ParamSpec, Protocol, TypeVar, cast
 
 from rdsl.aspects.evaluation import make_accessor, positional_arity
+from rdsl.aspects.memo import Slots
 
 P = ParamSpec("P")
 R = TypeVar("R")
@@ -80,7 +81,7 @@ class Attribute:
     __slots__ = ("name", "kind", "on", "module", "file", "line", "arity", "circular", "bottom",
                  "initial", "add", "equations", "contributions", "accessor", "install",
                  "qualified_name", "make_bottom", "max_iterations", "through_ntas",
-                 "logs_args")
+                 "logs_args", "slots", "table_slots")
 
     def __init__(self, name: str, kind: str, on: type, module: str, where: tuple[str, int],
                  arity: int | None, *, circular: bool = False, bottom: Any = None,
@@ -110,6 +111,10 @@ class Attribute:
         """Whether a dependency recorder logs this attribute's arguments and host (a
         parameterless non-inherited attribute's entry is its node and name, its host the
         node: the recorder logs less for it)."""
+        self.slots = Slots(self, False)
+        """Its value slot in the memos of each node class (memo.py)."""
+        self.table_slots = Slots(self, True)
+        """Its table slot (the entries of demands with arguments) in each node class."""
         self.accessor, self.install = make_accessor(self, arity)
 
     def __repr__(self) -> str:

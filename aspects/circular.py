@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import CircularNonConvergence
 from rdsl.aspects.evaluation import cycle_error, where
+from rdsl.aspects.memo import forget, peek
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, Circle, EvalState, current_state
 
@@ -61,12 +62,13 @@ def bottom_of(attribute: Attribute) -> Any:
     return attribute.make_bottom()
 
 
-def run_circular(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
+def run_circular(attribute: Attribute, memo: Any, key: Any, node: Node,
                  args: tuple[Any, ...], equation: Callable[..., Any],
                  call_args: tuple[Any, ...]) -> Any:
-    """Evaluate a circular attribute whose memo entry `memo[key]` is absent (or hidden by a
-    non-circular evaluation running inside its own equation: then it is a cycle error)."""
-    if memo.get(key, None) is MISS:
+    """Evaluate a circular attribute whose memo entry `memo[key]` (`memo.peek`) is absent (or
+    hidden by a non-circular evaluation running inside its own equation: then it is a cycle
+    error)."""
+    if peek(memo, key) is MISS:
         raise cycle_error(node, attribute, args, through_non_circular=True)
     state = current_state()
     if len(state.stack) >= state.check_at:
@@ -90,7 +92,7 @@ def run_circular(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Nod
     return value
 
 
-def _step(state: EvalState, circle: Circle, attribute: Attribute, memo: dict[Any, Any],
+def _step(state: EvalState, circle: Circle, attribute: Attribute, memo: Any,
           key: Any, node: Node, args: tuple[Any, ...], equation: Callable[..., Any],
           call_args: tuple[Any, ...]) -> Any:
     """One run of a circular attribute's equation, on the evaluation stack and profiled."""
@@ -115,7 +117,7 @@ def _step(state: EvalState, circle: Circle, attribute: Attribute, memo: dict[Any
     return value
 
 
-def _drive(state: EvalState, attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
+def _drive(state: EvalState, attribute: Attribute, memo: Any, key: Any, node: Node,
            args: tuple[Any, ...], equation: Callable[..., Any],
            call_args: tuple[Any, ...]) -> Any:
     circle = state.circle = Circle()
@@ -124,7 +126,7 @@ def _drive(state: EvalState, attribute: Attribute, memo: dict[Any, Any], key: An
     try:
         while True:
             for tentative_memo, tentative_key in circle.tentative:
-                tentative_memo.pop(tentative_key, None)
+                forget(tentative_memo, tentative_key)
             circle.tentative.clear()
             circle.changed = False
             circle.changes.clear()
@@ -146,8 +148,8 @@ def _drive(state: EvalState, attribute: Attribute, memo: dict[Any, Any], key: An
         return value
     except BaseException:
         for tentative_memo, tentative_key in circle.tentative:
-            tentative_memo.pop(tentative_key, None)
-        memo.pop(key, None)
+            forget(tentative_memo, tentative_key)
+        forget(memo, key)
         raise
     finally:
         state.circle = None

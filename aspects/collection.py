@@ -40,7 +40,7 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, run, where
 from rdsl.aspects.profiling import active_profile
-from rdsl.aspects.state import MISS
+from rdsl.aspects.memo import ABSENT, MISS, memo_of
 from rdsl.ast_spec.node import List
 
 if TYPE_CHECKING:
@@ -104,7 +104,7 @@ def part_attribute(attribute: Attribute) -> Attribute:
 def coll_evaluator(attribute: Attribute, contributors: Contributors,
                    through: ThroughNtas | None = None) -> Evaluator:
     """The miss path of a collection attribute (circular or not)."""
-    name = attribute.name
+    slots = attribute.slots
     survey_attr = survey_attribute(attribute)
     survey_key = survey_attr.name  # not an identifier: cannot clash with an attribute
     target_type: Any = attribute.on
@@ -164,17 +164,18 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                     made.extend(part_of(kid, root))
         return made or ()
 
+    part_slots = part_attr.slots
+
     def part_of(node: Any, root: Any) -> Sequence[tuple[Any, Sequence[Any]]]:
-        cache = node._cache
-        if cache is None:
-            cache = node._cache = {}
-        found = cache.get(part_key, MISS)
-        if found is not MISS:
+        index = part_slots[node.__class__]
+        cache = memo_of(node, index)
+        found = cache[index]
+        if found is not ABSENT and found is not MISS:
             profiler = active_profile()
             if profiler is not None:
                 profiler.hit(part_attr, node, part_key)
             return found
-        return run(part_attr, cache, part_key, node, (), contributions_in,
+        return run(part_attr, cache, index, node, (), contributions_in,
                    (node, root))
 
     def survey(root: Any) -> Survey:
@@ -192,19 +193,20 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 collected[key] = (target, accumulated)
         return collected
 
+    survey_slots = survey_attr.slots
+
     def survey_of(root: Any) -> Survey:
-        cache = root._cache
-        if cache is None:
-            cache = root._cache = {}
-        found = cache.get(survey_key, MISS)
-        if found is not MISS:
+        index = survey_slots[root.__class__]
+        cache = memo_of(root, index)
+        found = cache[index]
+        if found is not ABSENT and found is not MISS:
             profiler = active_profile()
             if profiler is not None:
                 profiler.hit(survey_attr, root, survey_key)
             return found
         if circular:
-            return run_circular(survey_attr, cache, survey_key, root, (), survey, (root,))
-        return run(survey_attr, cache, survey_key, root, (), survey, (root,))
+            return run_circular(survey_attr, cache, index, root, (), survey, (root,))
+        return run(survey_attr, cache, index, root, (), survey, (root,))
 
     def collect(node: Any) -> Any:
         found = survey_of(node.root()).get(id(node))
@@ -216,12 +218,11 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 f"collection {attribute.qualified_name} is declared on {target_type.__name__} "
                 f"({attribute.file}:{attribute.line}) and was demanded on {where(node)}, "
                 "which is not one of its targets")
-        cache = node._cache
-        if cache is None:
-            cache = node._cache = {}
+        index = slots[node.__class__]
+        cache = memo_of(node, index)
         if circular:
-            return run_circular(attribute, cache, name, node, args, collect, (node,))
-        return run(attribute, cache, name, node, args, collect, (node,))
+            return run_circular(attribute, cache, index, node, args, collect, (node,))
+        return run(attribute, cache, index, node, args, collect, (node,))
 
     return evaluate
 

@@ -1,10 +1,10 @@
 """Memoisation and cycle detection: the hot path of every attribute.
 
-Memo layout: one dict per node, its `_cache` (None until the first value):
-- an attribute declared without parameters: `_cache[name] -> value`;
-- with parameters (or a generic `*args` signature): `_cache[(name, *args)] -> value`.
-One dict per node rather than one per node and attribute: fewer allocations, and fewer
-objects for the cyclic garbage collector to track (it costs more than the lookups).
+Memo layout (memo.py): one list per node, its `_cache` (None until the first value), with a
+slot per attribute of the node's class; an attribute's slot number in a class is
+`attribute.slots[cls]`. A slot holds the value of an attribute without parameters, or, for
+one with parameters (or a generic `*args` signature), a dict `{arg_key(args): value}`.
+`ABSENT` is an empty slot, `MISS` an evaluation in progress.
 
 The *accessor* of an attribute (the callable a declaration returns, also installed as a
 method on the node classes) looks the value up and returns it; only on a miss does it call
@@ -14,10 +14,11 @@ stack, runs the equation and memoises the result. Demanding an entry that is in 
 a cycle: `AttributeCycleError` lists the stack from the first demand of it. Equations run
 inside an iteration of circular attributes (see circular.py) are memoised tentatively.
 
-Hot path on a hit: one dict `get`, one identity test, and one read of the profiling context
-variable. No allocation except the key tuple of a parameterised attribute. The evaluators of
-synthesized and inherited attributes (synthesized.py, inherited.py) inline `run` below for
-speed; collections use it as is.
+Hot path on a hit: a dict lookup keyed by the node's class (the slot number), a list index,
+two identity tests, and one read of the profiling context variable. No allocation except
+the key tuple of a parameterised attribute. The evaluators of synthesized and inherited
+attributes (synthesized.py, inherited.py) inline `run` below for speed; collections use it
+as is.
 
 One tree is evaluated by one thread at a time (an entry in progress in one thread would look
 like a cycle to another); separate trees may be evaluated in separate threads.
@@ -31,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeCycleError, AttributeEvaluationError, CycleStep
+from rdsl.aspects.memo import ABSENT, arg_key, entries, forget, memo_of, peek
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, active_language, current_state
 from rdsl.ast_spec.node import List, Opt
@@ -86,20 +88,15 @@ def bad_arguments(attribute: Attribute, node: Any, args: tuple[Any, ...],
 
 
 def memo_key(name: str, args: tuple[Any, ...]) -> Any:
-    """The memo key of a parameterised attribute: its name, the arguments, then their
-    classes, so `1`, `True` and `1.0` (equal and of equal hash) stay apart."""
+    """The name of a parameterised entry for profiles and the dependency recorder: the
+    attribute's name, then its `memo.arg_key` (the arguments, then their classes, so `1`,
+    `True` and `1.0`, equal and of equal hash, stay apart)."""
     if len(args) == 1:
         arg = args[0]
         return (name, arg, arg.__class__)
+    if not args:  # a demand without arguments has a value slot (memo.py), named by name
+        return name
     return (name, *args, *[a.__class__ for a in args])
-
-
-def user_key(key: Any) -> Any:
-    """A memo key as `memoised` shows it: `name` or `(name, *args)` (classes dropped)."""
-    if isinstance(key, tuple) and len(key) >= 3 and len(key) % 2 == 1:
-        count = (len(key) - 1) // 2
-        return key[:1 + count]
-    return key
 
 
 def path_of(node: Any) -> str:
@@ -153,10 +150,13 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
     there is one, else from the default language (what `weave` installs).
     """
     name = attribute.name
+    slots = attribute.slots
+    table_slots = attribute.table_slots
     evaluate: Evaluator = not_woven(attribute)
     profile = active_profile
     language_of = active_language
     miss = MISS
+    absent = ABSENT
 
     def install(evaluator: Evaluator) -> None:
         nonlocal evaluate
@@ -170,8 +170,11 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
         def accessor0(node: Any) -> Any:
             cache = node._cache
             if cache is not None:
-                value = cache.get(name, miss)
-                if value is not miss:
+                try:
+                    value = cache[slots[node.__class__]]
+                except IndexError:  # a memo made before the class's layout grew
+                    value = absent
+                if value is not absent and value is not miss:
                     profiler = profile()
                     if profiler is not None:
                         put = profiler.log
@@ -194,20 +197,25 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             cache = node._cache
             if cache is not None:
                 try:
-                    value = cache.get((name, arg, arg.__class__), miss)
-                except TypeError:
-                    return unhashable(node, (arg,))
-                if value is not miss:
-                    profiler = profile()
-                    if profiler is not None:
-                        key = (name, arg, arg.__class__)
-                        put = profiler.log
-                        if put is None:
-                            profiler.hit(attribute, node, key)
-                        else:  # a recorder's log: Recorder.hit, inlined
-                            put(node)
-                            put(key)
-                    return value
+                    table = cache[table_slots[node.__class__]]
+                except IndexError:
+                    table = absent
+                if table is not absent:
+                    try:
+                        value = table.get((arg, arg.__class__), miss)
+                    except TypeError:
+                        return unhashable(node, (arg,))
+                    if value is not miss:
+                        profiler = profile()
+                        if profiler is not None:
+                            key = (name, arg, arg.__class__)
+                            put = profiler.log
+                            if put is None:
+                                profiler.hit(attribute, node, key)
+                            else:  # a recorder's log: Recorder.hit, inlined
+                                put(node)
+                                put(key)
+                        return value
             language = language_of()
             if language is not None:
                 return language.miss(attribute, node, (arg,))
@@ -218,25 +226,43 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
     def accessor(node: Any, *args: Any) -> Any:
         cache = node._cache
         if cache is not None:
-            if len(args) == 1:  # memo_key, inlined for the common case
-                arg = args[0]
-                key: Any = (name, arg, arg.__class__)
+            if not args:  # accessor0's path: the value slot
+                try:
+                    value = cache[slots[node.__class__]]
+                except IndexError:
+                    value = absent
+                if value is not absent and value is not miss:
+                    profiler = profile()
+                    if profiler is not None:
+                        put = profiler.log
+                        if put is None:
+                            profiler.hit(attribute, node, name)
+                        else:
+                            put(node)
+                            put(name)
+                    return value
+                table = absent
             else:
-                key = memo_key(name, args)
-            try:
-                value = cache.get(key, miss)
-            except TypeError:
-                return unhashable(node, args)
-            if value is not miss:
-                profiler = profile()
-                if profiler is not None:
-                    put = profiler.log
-                    if put is None:
-                        profiler.hit(attribute, node, key)
-                    else:  # a recorder's log: Recorder.hit, inlined
-                        put(node)
-                        put(key)
-                return value
+                try:
+                    table = cache[table_slots[node.__class__]]
+                except IndexError:
+                    table = absent
+            if table is not absent:
+                key = arg_key(args)
+                try:
+                    value = table.get(key, miss)
+                except TypeError:
+                    return unhashable(node, args)
+                if value is not miss:
+                    profiler = profile()
+                    if profiler is not None:
+                        put = profiler.log
+                        if put is None:
+                            profiler.hit(attribute, node, (name, *key))
+                        else:  # a recorder's log: Recorder.hit, inlined
+                            put(node)
+                            put((name, *key))
+                    return value
         language = language_of()
         if language is not None:
             return language.miss(attribute, node, args)
@@ -255,27 +281,31 @@ def _named(fn: Callable[..., Any], name: str) -> Callable[..., Any]:
     return fn
 
 
-def memo_slot(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> tuple[dict[Any, Any],
-                                                                                Any]:
-    """The dict and key where the value of `attribute` for `args` on `node` lives."""
-    cache = node._cache
-    if cache is None:
-        cache = node._cache = {}
-    if attribute.arity == 0:
-        return cache, attribute.name
+def memo_slot(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> tuple[Any, Any]:
+    """The memo and key (as `memo.peek` takes them) where the value of `attribute` for
+    `args` on `node` lives: the node's memo and the attribute's slot, or the slot's dict
+    and the argument key."""
+    if not args:
+        index = attribute.slots[node.__class__]
+        return memo_of(node, index), index
+    index = attribute.table_slots[node.__class__]
+    cache = memo_of(node, index)
     try:
-        key = memo_key(attribute.name, args)
+        key = arg_key(args)
         hash(key)
     except TypeError:
         raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
-    return cache, key
+    table = cache[index]
+    if table is ABSENT:
+        table = cache[index] = {}
+    return table, key
 
 
-def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
+def run(attribute: Attribute, memo: Any, key: Any, node: Node,
         args: tuple[Any, ...], equation: Callable[..., Any], call_args: tuple[Any, ...]) -> Any:
-    """Evaluate a non-circular attribute whose memo entry `memo[key]` is absent or in progress:
-    run `equation(*call_args)` and memoise the value."""
-    if key in memo:
+    """Evaluate a non-circular attribute whose memo entry `memo[key]` (see `memo_slot`) is
+    absent or in progress: run `equation(*call_args)` and memoise the value."""
+    if peek(memo, key) is not ABSENT:
         raise cycle_error(node, attribute, args)
     state = _state()
     if state is None:
@@ -296,8 +326,8 @@ def run(attribute: Attribute, memo: dict[Any, Any], key: Any, node: Node,
     except BaseException:
         if profiler is not None:
             profiler.leave(False)
-        if memo.get(key) is MISS:
-            del memo[key]
+        if peek(memo, key) is MISS:
+            forget(memo, key)
         raise
     finally:
         stack.pop()
@@ -337,11 +367,10 @@ def flush(node: Node) -> None:
 
 
 def memoised(node: Node) -> dict[Any, Any]:
-    """A copy of what is memoised on `node`, keyed as in the memo layout above (`name`, or
-    `(name, *args)`; NTA values and, on a root, collection surveys included). Empty for a node
-    nothing was demanded of, after `flush` and on a fresh `copy()`; the entries of evaluations
-    in progress are left out. For tests and debugging: evaluation never calls it."""
-    cache = node._cache
-    if cache is None:
-        return {}
-    return {user_key(key): value for key, value in cache.items() if value is not MISS}
+    """A copy of what is memoised on `node`, keyed by `name`, or `(name, *args)` for an
+    attribute with parameters (NTA values and, on a root, collection surveys included).
+    Empty for a node nothing was demanded of, after `flush` and on a fresh `copy()`; the
+    entries of evaluations in progress are left out. For tests and debugging: evaluation
+    never calls it."""
+    return {attribute.name if args is None else (attribute.name, *args): value
+            for attribute, args, value in entries(node) if value is not MISS}

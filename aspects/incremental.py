@@ -50,6 +50,7 @@ from typing import Any
 
 from rdsl.aspects.aspect import Attribute
 from rdsl.aspects.evaluation import memo_key, path_of
+from rdsl.aspects.memo import ABSENT, forget, layout_of, locate
 from rdsl.aspects.profiling import _ACTIVE, Profile
 from rdsl.ast_spec.node import Node
 
@@ -207,10 +208,11 @@ class Recorder:
             if id(node) not in live:
                 work.extend((node, k) for k in node_keys)
         for root in roots.values():  # surveys memoised before recording began, too
-            cache = root._cache
-            if cache is not None:
-                for key in [k for k in cache if isinstance(k, str) and k.startswith("#survey ")]:
-                    del cache[key]
+            memo = root._cache
+            if memo is not None:
+                for index, attribute in enumerate(layout_of(root.__class__).attributes):
+                    if attribute.name.startswith("#survey ") and index < len(memo):
+                        memo[index] = ABSENT
         return self._flush(work)
 
     def _flush(self, work: list[Entry]) -> int:
@@ -223,9 +225,9 @@ class Recorder:
                 continue
             done.add(entry)
             node, key = entry
-            cache = node._cache
-            if cache is not None and cache.pop(key, _ABSENT) is not _ABSENT:
-                flushed += 1
+            for memo, place in locate(node, key):
+                if forget(memo, place):
+                    flushed += 1
             work.extend(self.readers.pop(entry, ()))
             recorded = self.keys.get(node)
             if recorded is not None:
@@ -273,9 +275,6 @@ class Recorder:
         lines.extend(f"  {json.dumps(a)} -> {json.dumps(b)};" for a, b in edges)
         lines.append("}")
         return "\n".join(lines)
-
-
-_ABSENT: Any = object()
 
 
 def _add(index: dict[Any, set[Entry]], key: Any, entry: Entry) -> None:

@@ -18,7 +18,8 @@ from typing import TYPE_CHECKING, Any
 from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
-from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, memo_key, where
+from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, where
+from rdsl.aspects.memo import ABSENT, arg_key, forget, memo_of, peek
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Opt
@@ -76,29 +77,41 @@ def resolve_child(mro: list[Mapping[str, Callable[..., Any]] | None],
 
 def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
     """The miss path of an inherited attribute (circular or not)."""
-    name = attribute.name
     circular = attribute.circular
-    flat = attribute.arity == 0  # the memo layout of evaluation.py
+    slots = attribute.slots
+    table_slots = attribute.table_slots
     transparent = TRANSPARENT
     absent: Any = ALL_CHILDREN  # never a value in an entry
+    empty = ABSENT
     state_of = STATE.get
     profile = active_profile
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
-        cache = node._cache
-        if cache is None:
-            cache = node._cache = {}
-        if flat:
-            key: Any = name
-        elif len(args) == 1:
-            arg = args[0]
-            key = (name, arg, arg.__class__)  # memo_key, inlined
-        else:
-            key = memo_key(name, args)
-        try:
-            in_progress = key in cache
-        except TypeError:
-            raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
+        memo: Any
+        if not args:  # the value slot
+            index = slots[node.__class__]
+            cache = node._cache
+            if cache is None or index >= len(cache):
+                cache = memo_of(node, index)
+            memo, key = cache, index
+            in_progress = cache[index] is not empty
+        else:  # the table slot
+            index = table_slots[node.__class__]
+            cache = node._cache
+            if cache is None or index >= len(cache):
+                cache = memo_of(node, index)
+            memo = cache[index]
+            if memo is empty:
+                memo = cache[index] = {}
+            if len(args) == 1:
+                arg = args[0]
+                key = (arg, arg.__class__)  # arg_key, inlined
+            else:
+                key = arg_key(args)
+            try:
+                in_progress = key in memo
+            except TypeError:
+                raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
         if in_progress:  # in progress (a circular attribute's entry is never absent here)
             raise cycle_error(node, attribute, args)
         # the walk up to the nearest equation for the child we come through
@@ -119,7 +132,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
                     break
             current = child = parent
         if circular:
-            return run_circular(attribute, cache, key, node, args, equation,
+            return run_circular(attribute, memo, key, node, args, equation,
                                 (parent, child, *args))
         # evaluation.run, inlined: this is the hot miss path (see its comments)
         state = state_of()
@@ -128,7 +141,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         stack = state.stack
         if len(stack) >= state.check_at:
             return continue_deep(state, evaluate, (node, args))
-        cache[key] = MISS
+        memo[key] = MISS
         stack.append((node, attribute, args))
         circle = state.circle
         hidden = circle.mask() if circle is not None and circle.active else None
@@ -147,8 +160,8 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         except BaseException:
             if profiler is not None:
                 profiler.leave(False)
-            if cache.get(key) is MISS:
-                del cache[key]
+            if peek(memo, key) is MISS:
+                forget(memo, key)
             raise
         finally:
             stack.pop()
@@ -156,9 +169,9 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
                 circle.unmask(hidden)  # type: ignore[union-attr]
         if profiler is not None:
             profiler.leave(True)
-        cache[key] = value
+        memo[key] = value
         if circle is not None:
-            circle.tentative.append((cache, key))
+            circle.tentative.append((memo, key))
         return value
 
     return evaluate

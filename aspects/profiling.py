@@ -22,6 +22,8 @@ from contextvars import ContextVar
 from time import perf_counter
 from typing import TYPE_CHECKING, Any
 
+from rdsl.aspects.memo import entries
+
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
 
@@ -172,18 +174,16 @@ def dump(node: Any, *attributes: Callable[..., Any]) -> str:
         transparent = isinstance(current, List | Opt)
         for i, kid in enumerate(current._kids):
             kids.append((kid, "" if transparent else current._kid_specs[i].accessor + ": "))
-        cache = current._cache or {}
-        for key, value in cache.items():
+        for attribute, args, value in entries(current):
             if hasattr(value, "_kids") and value.parent is current and \
                     not any(value is k for k in current._kids):
-                kids.append((value, f"/{_label(key)}/: "))
+                kids.append((value, f"/{_label(attribute.name, args)}/: "))
         for kid, kid_label in reversed(kids):
             stack.append((kid, depth + 1, kid_label))
     return "\n".join(lines)
 
 
-def _label(key: Any) -> str:
-    if isinstance(key, tuple):
-        count = (len(key) - 1) // 2
-        return f"{key[0]}({', '.join(repr(a) for a in key[1:1 + count])})"
-    return str(key)
+def _label(name: str, args: tuple[Any, ...] | None) -> str:
+    if args is not None:
+        return f"{name}({', '.join(repr(a) for a in args)})"
+    return name

@@ -19,6 +19,9 @@ MISS: Any = type("Miss", (), {"__repr__": lambda self: "<not yet computed>"})()
 """The marker of an absent memo entry. An entry *holding* MISS is an evaluation in progress:
 the hot path treats it as absent and the evaluator reports the cycle."""
 
+ABSENT: Any = type("Absent", (), {"__repr__": lambda self: "<absent>"})()
+"""The content of a memo slot with nothing memoised (memo.py)."""
+
 FIRST_CHECK = 24
 """Attribute levels a fresh segment evaluates before the engine first measures its frames."""
 
@@ -38,10 +41,11 @@ class Circle:
         self.active: list[list[Any]] = []
         """[memo, key, saved] of each circular attribute whose equation is running; `saved`
         is its approximation while a non-circular evaluation hides it (else MISS)."""
-        self.tentative: list[tuple[dict[Any, Any], Any]] = []
+        self.tentative: list[tuple[Any, Any]] = []
         """Memo entries made in the current iteration; dropped before the next one."""
-        self.values: dict[tuple[int, Any], tuple[dict[Any, Any], Any]] = {}
-        """(id(memo dict), key) -> (memo dict, approximation) of each circular attribute."""
+        self.values: dict[tuple[int, Any], tuple[Any, Any]] = {}
+        """(id(memo), key) -> (memo, approximation) of each circular attribute (a memo and
+        key as `memo.peek` takes them)."""
 
 
     def mask(self) -> list[list[Any]] | None:
@@ -52,7 +56,8 @@ class Circle:
         for entry in self.active:
             if entry[2] is MISS:
                 memo, key = entry[0], entry[1]
-                entry[2] = memo.get(key, MISS)
+                # memo.peek, inlined (memo.py imports this module)
+                entry[2] = memo[key] if memo.__class__ is list else memo.get(key, ABSENT)
                 memo[key] = MISS
                 if hidden is None:
                     hidden = []
@@ -63,7 +68,11 @@ class Circle:
     def unmask(hidden: list[list[Any]]) -> None:
         """Undo `mask`."""
         for entry in hidden:
-            entry[0][entry[1]] = entry[2]
+            memo, key, saved = entry
+            if saved is ABSENT and memo.__class__ is dict:
+                del memo[key]
+            else:
+                memo[key] = saved
             entry[2] = MISS
 
 

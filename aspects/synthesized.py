@@ -17,14 +17,8 @@ from typing import TYPE_CHECKING, Any
 from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
-from rdsl.aspects.evaluation import (
-    Evaluator,
-    bad_arguments,
-    cycle_error,
-    memo_key,
-    memo_slot,
-    where,
-)
+from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, memo_slot, where
+from rdsl.aspects.memo import ABSENT, arg_key, forget, memo_of, peek
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Node, Opt
@@ -68,29 +62,42 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
     """The miss path of a synthesized (circular or not) or NTA attribute."""
     if attribute.circular:
         return _circular_syn_evaluator(attribute, dispatch)
-    name = attribute.name
-    flat = attribute.arity == 0  # the memo layout of evaluation.py
+    slots = attribute.slots
+    table_slots = attribute.table_slots
+    absent = ABSENT
     state_of = STATE.get
     profile = active_profile
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         # evaluation.run, inlined: this is the hot miss path (see its comments)
-        cache = node._cache
-        if cache is None:
-            cache = node._cache = {}
-        if flat:
-            key: Any = name
-        elif len(args) == 1:
-            arg = args[0]
-            key = (name, arg, arg.__class__)  # memo_key, inlined
-        else:
-            key = memo_key(name, args)
-        try:
-            in_progress = key in cache
-        except TypeError:
-            raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
-        if in_progress:
-            raise cycle_error(node, attribute, args)
+        memo: Any
+        if not args:  # the value slot
+            index = slots[node.__class__]
+            cache = node._cache
+            if cache is None or index >= len(cache):
+                cache = memo_of(node, index)
+            memo, key = cache, index
+            if cache[index] is not absent:
+                raise cycle_error(node, attribute, args)
+        else:  # the table slot
+            index = table_slots[node.__class__]
+            cache = node._cache
+            if cache is None or index >= len(cache):
+                cache = memo_of(node, index)
+            memo = cache[index]
+            if memo is absent:
+                memo = cache[index] = {}
+            if len(args) == 1:
+                arg = args[0]
+                key = (arg, arg.__class__)  # arg_key, inlined
+            else:
+                key = arg_key(args)
+            try:
+                in_progress = key in memo
+            except TypeError:
+                raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
+            if in_progress:
+                raise cycle_error(node, attribute, args)
         try:
             equation = dispatch[node.__class__]
         except AttributeEvaluationError as exc:
@@ -101,7 +108,7 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         stack = state.stack
         if len(stack) >= state.check_at:
             return continue_deep(state, evaluate, (node, args))
-        cache[key] = MISS
+        memo[key] = MISS
         stack.append((node, attribute, args))
         circle = state.circle
         hidden = circle.mask() if circle is not None and circle.active else None
@@ -117,15 +124,12 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
                     if attribute.logs_args:
                         put(args)
                         put(node)
-            if flat:
-                value = equation(node)
-            else:
-                value = equation(node, *args)
+            value = equation(node, *args) if args else equation(node)
         except BaseException:
             if profiler is not None:
                 profiler.leave(False)
-            if cache.get(key) is MISS:
-                del cache[key]
+            if peek(memo, key) is MISS:
+                forget(memo, key)
             raise
         finally:
             stack.pop()
@@ -133,9 +137,9 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
                 circle.unmask(hidden)  # type: ignore[union-attr]
         if profiler is not None:
             profiler.leave(True)
-        cache[key] = value
+        memo[key] = value
         if circle is not None:
-            circle.tentative.append((cache, key))
+            circle.tentative.append((memo, key))
         return value
 
     return evaluate

@@ -1,0 +1,187 @@
+"""The memo layout: where each memoised attribute value of a node lives.
+
+A node's memo is one Python list, its `_cache` (None until the first value), with one slot
+per attribute *of its class*: each node class has a `Layout` that numbers the attributes
+memoised on nodes of that class in the order they were first demanded there (an attribute
+has a slot number per class, `Attribute.slots`). A slot holds
+- `ABSENT`: nothing memoised;
+- `MISS` (state.py): the evaluation is in progress;
+- the value, for an attribute without parameters;
+- for one with parameters, in its table slot, a dict `{argument key: value}` (`arg_key`: the arguments, then
+  their classes, so that `1`, `True` and `1.0` stay apart), absent keys being absent values.
+
+An attribute's slot number in a class is `attribute.slots[cls]` for the value of a demand
+without arguments, `attribute.table_slots[cls]` for the table of demands with arguments.
+
+Why a list per node rather than one dict per node (the earlier layout): a dict costs 184
+bytes for up to five entries and about 30 a further entry, a list 56 bytes plus 8 per slot;
+on a 4 MB long sum (a million `Add` nodes, two values each) that was 184 MB of 591. Nodes of
+one class get the same attributes, so the lists are dense: a node's list is made as long as
+its class's layout is then (the first nodes of a class extend theirs while the layout grows).
+Per-attribute tables keyed by node would cost 45 to 90 bytes an entry (a hash table's spare
+room), more than the list's 8. The slot number is found by one dict lookup keyed by the
+node's class (`Attribute.slots`), as cheap as the old lookup keyed by name.
+
+Layouts are process-wide and only grow (a class's layout holds every attribute ever
+memoised on one of its nodes): they describe where values live, like the dispatch tables
+of weaving, and hold no values. Two attributes of the same name (two languages, a second
+`weave`) have different slots: a tree's values never leak from one to the other.
+
+The dependency recorder names entries as before (`name`, or `(name, *arg_key)`):
+`Layout.slots_named` maps names back to slots for its flushes.
+"""
+
+from __future__ import annotations
+
+import threading
+from typing import TYPE_CHECKING, Any
+
+from rdsl.aspects.state import ABSENT, MISS
+
+if TYPE_CHECKING:
+    from rdsl.aspects.aspect import Attribute
+
+__all__ = ["ABSENT", "MISS", "Layout", "Memo", "Slots", "arg_key", "entries", "forget",
+           "layout_of", "locate", "memo_of", "peek"]
+
+Memo = list[Any]
+"""A node's memo (`Node._cache`): one slot per attribute of its class's `Layout`."""
+
+_LOCK = threading.Lock()
+
+
+class Layout:
+    """The slots of the memos of one node class: slot number -> attribute and whether the
+    slot holds a table (a dict of parameterised entries) or a value; name -> slot numbers
+    (for the recorder, which names entries)."""
+
+    __slots__ = ("attributes", "tables", "by_name")
+
+    def __init__(self) -> None:
+        self.attributes: list[Attribute] = []
+        self.tables: list[bool] = []
+        self.by_name: dict[tuple[str, bool], list[int]] = {}
+
+    def slots_named(self, name: str, table: bool) -> list[int]:
+        """The value (or table) slots of the attributes called `name` (usually one)."""
+        return self.by_name.get((name, table), [])
+
+
+LAYOUTS: dict[type, Layout] = {}
+"""Node class -> its layout (made on first use)."""
+
+
+def layout_of(cls: type) -> Layout:
+    """The layout of node class `cls`."""
+    layout = LAYOUTS.get(cls)
+    if layout is None:
+        with _LOCK:
+            layout = LAYOUTS.setdefault(cls, Layout())
+    return layout
+
+
+class Slots(dict[type, int]):
+    """An attribute's slot number in the memos of each node class (assigned on first use:
+    the attribute's place at the end of the class's layout). Each attribute has two: its
+    value slots (demands without arguments) and its table slots (demands with arguments;
+    an attribute declared without a fixed number of parameters may have both)."""
+
+    __slots__ = ("attribute", "table")
+
+    def __init__(self, attribute: Attribute, table: bool) -> None:
+        super().__init__()
+        self.attribute = attribute
+        self.table = table
+
+    def __missing__(self, cls: type) -> int:
+        layout = layout_of(cls)
+        with _LOCK:
+            found = dict.get(self, cls)
+            if found is not None:
+                return found
+            index = len(layout.attributes)
+            layout.attributes.append(self.attribute)
+            layout.tables.append(self.table)
+            layout.by_name.setdefault((self.attribute.name, self.table), []).append(index)
+            self[cls] = index
+            return index
+
+
+def memo_of(node: Any, index: int) -> Memo:
+    """The memo of `node`, made (or extended) so that it has slot `index`."""
+    memo = node._cache
+    if memo is None:
+        width = len(layout_of(node.__class__).attributes)
+        memo = node._cache = [ABSENT] * (width if width > index else index + 1)
+    elif index >= len(memo):
+        width = len(layout_of(node.__class__).attributes)
+        memo.extend([ABSENT] * ((width if width > index else index + 1) - len(memo)))
+    return memo
+
+
+def arg_key(args: tuple[Any, ...]) -> Any:
+    """The key of a parameterised entry in its slot's dict: the arguments, then their
+    classes (`1`, `True` and `1.0` are equal and of equal hash, and must stay apart)."""
+    if len(args) == 1:
+        arg = args[0]
+        return (arg, arg.__class__)
+    return (*args, *[a.__class__ for a in args])
+
+
+def peek(memo: Any, key: Any) -> Any:
+    """What the memo holds at `key`: a value, `MISS` (in progress) or `ABSENT`. `memo` is a
+    node's memo (`key` a slot) or a parameterised slot's dict (`key` an argument key)."""
+    if memo.__class__ is list:
+        return memo[key] if key < len(memo) else ABSENT
+    return memo.get(key, ABSENT)
+
+
+def forget(memo: Any, key: Any) -> bool:
+    """Empty the entry at `key` (as `peek` takes them); whether it held a value."""
+    if memo.__class__ is list:
+        if key >= len(memo):
+            return False
+        held = memo[key]
+        memo[key] = ABSENT
+        return held is not ABSENT and held is not MISS
+    held = memo.pop(key, ABSENT)
+    return held is not ABSENT and held is not MISS
+
+
+def entries(node: Any) -> list[tuple[Attribute, tuple[Any, ...] | None, Any]]:
+    """(attribute, arguments or None, value) of everything memoised on `node` (values in
+    progress included), in layout order. For `memoised`, `dump` and the recorder."""
+    memo = node._cache
+    if not memo:
+        return []
+    layout = layout_of(node.__class__)
+    found: list[tuple[Attribute, tuple[Any, ...] | None, Any]] = []
+    for index, held in enumerate(memo):
+        if held is ABSENT:
+            continue
+        attribute = layout.attributes[index]
+        if not layout.tables[index]:
+            found.append((attribute, None, held))
+        elif held is not MISS:
+            for key, value in held.items():
+                count = len(key) // 2
+                found.append((attribute, tuple(key[:count]), value))
+    return found
+
+
+def locate(node: Any, key: Any) -> list[tuple[Any, Any]]:
+    """The places `(memo, key)` (as `peek` takes them) of the entry the recorder names
+    `key` on `node` (`name`, or `(name, *arg_key)` for a demand with arguments): one per
+    attribute of that name."""
+    memo = node._cache
+    if memo is None:
+        return []
+    layout = layout_of(node.__class__)
+    if key.__class__ is tuple:
+        places: list[tuple[Any, Any]] = []
+        for index in layout.slots_named(key[0], True):
+            held = memo[index] if index < len(memo) else ABSENT
+            if held.__class__ is dict:
+                places.append((held, key[1:]))
+        return places
+    return [(memo, index) for index in layout.slots_named(key, False)]
