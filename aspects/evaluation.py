@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeCycleError, AttributeEvaluationError, CycleStep
-from rdsl.aspects.memo import ABSENT, arg_key, entries, forget, memo_of, peek
+from rdsl.aspects.memo import ABSENT, Table, arg_key, entries, forget, memo_of, peek
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, active_language, current_state
 from rdsl.ast_spec.node import List, Opt
@@ -200,11 +200,16 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                     table = cache[table_slots[node.__class__]]
                 except IndexError:
                     table = absent
-                if table is not absent:
-                    try:
-                        value = table.get((arg, arg.__class__), miss)
-                    except TypeError:
-                        return unhashable(node, (arg,))
+                if table is not absent:  # a memo.Table: its get, inlined
+                    key = (arg, arg.__class__)
+                    if table.key == key:
+                        value = table.value
+                    else:
+                        more = table.more
+                        try:
+                            value = miss if more is None else more.get(key, miss)
+                        except TypeError:
+                            return unhashable(node, (arg,))
                     if value is not miss:
                         profiler = profile()
                         if profiler is not None:
@@ -250,7 +255,7 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if table is not absent:
                 key = arg_key(args)
                 try:
-                    value = table.get(key, miss)
+                    value = table.get(key, miss)  # a memo.Table
                 except TypeError:
                     return unhashable(node, args)
                 if value is not miss:
@@ -297,7 +302,7 @@ def memo_slot(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> tuple[
         raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
     table = cache[index]
     if table is ABSENT:
-        table = cache[index] = {}
+        table = cache[index] = Table()
     return table, key
 
 

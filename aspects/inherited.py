@@ -19,7 +19,7 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, where
-from rdsl.aspects.memo import ABSENT, arg_key, forget, memo_of, peek
+from rdsl.aspects.memo import ABSENT, Table, arg_key, forget, memo_of, peek
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Opt
@@ -102,7 +102,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
                 cache = memo_of(node, index)
             memo = cache[index]
             if memo is empty:
-                memo = cache[index] = {}
+                memo = cache[index] = Table()
             if len(args) == 1:
                 arg = args[0]
                 key = (arg, arg.__class__)  # arg_key, inlined

@@ -7,7 +7,7 @@ has a slot number per class, `Attribute.slots`). A slot holds
 - `ABSENT`: nothing memoised;
 - `MISS` (state.py): the evaluation is in progress;
 - the value, for an attribute without parameters;
-- for one with parameters, in its table slot, a dict `{argument key: value}` (`arg_key`: the arguments, then
+- for one with parameters, in its table slot, a `Table` of `{argument key: value}` (`arg_key`: the arguments, then
   their classes, so that `1`, `True` and `1.0` stay apart), absent keys being absent values.
 
 An attribute's slot number in a class is `attribute.slots[cls]` for the value of a demand
@@ -42,7 +42,7 @@ if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
 
 __all__ = ["ABSENT", "MISS", "Layout", "Memo", "Slots", "arg_key", "entries", "forget",
-           "layout_of", "locate", "memo_of", "peek"]
+           "layout_of", "locate", "memo_of", "peek", "Table"]
 
 Memo = list[Any]
 """A node's memo (`Node._cache`): one slot per attribute of its class's `Layout`."""
@@ -105,6 +105,70 @@ class Slots(dict[type, int]):
             layout.by_name.setdefault((self.attribute.name, self.table), []).append(index)
             self[cls] = index
             return index
+
+
+class Table:
+    """The entries of one attribute with parameters on one node (a table slot): the first
+    entry inline, any further ones in a dict. Most nodes have one entry per such attribute
+    (a name looked up with the node's own name, a call's target for its one receiver):
+    this costs 64 bytes where a dict of one entry costs 224. The dict protocol that the
+    engine uses on memos (`get`, `in`, `[]`, `pop`, `items`); keys are compared as a dict
+    does (identity, then equality) and must be hashable."""
+
+    __slots__ = ("key", "value", "more")
+
+    def __init__(self) -> None:
+        self.key: Any = ABSENT
+        self.value: Any = ABSENT
+        self.more: dict[Any, Any] | None = None
+
+    def get(self, key: Any, default: Any = None) -> Any:
+        first = self.key
+        if first is key or first == key:
+            return self.value
+        more = self.more
+        return default if more is None else more.get(key, default)
+
+    def __contains__(self, key: Any) -> bool:
+        hash(key)
+        return self.get(key, ABSENT) is not ABSENT
+
+    def __getitem__(self, key: Any) -> Any:
+        found = self.get(key, ABSENT)
+        if found is ABSENT:
+            raise KeyError(key)
+        return found
+
+    def __setitem__(self, key: Any, value: Any) -> None:
+        hash(key)
+        first = self.key
+        if first is key or first == key:
+            self.value = value
+        elif first is ABSENT and (self.more is None or key not in self.more):
+            self.key, self.value = key, value
+        else:
+            if self.more is None:
+                self.more = {}
+            self.more[key] = value
+
+    def __delitem__(self, key: Any) -> None:
+        if self.pop(key, ABSENT) is ABSENT:
+            raise KeyError(key)
+
+    def pop(self, key: Any, default: Any = None) -> Any:
+        first = self.key
+        if first is key or first == key:
+            value = self.value
+            self.key = self.value = ABSENT
+            return value
+        more = self.more
+        return default if more is None else more.pop(key, default)
+
+    def items(self) -> list[tuple[Any, Any]]:
+        found = [] if self.key is ABSENT else [(self.key, self.value)]
+        if self.more:
+            found.extend(self.more.items())
+        return found
 
 
 def memo_of(node: Any, index: int) -> Memo:
@@ -181,7 +245,7 @@ def locate(node: Any, key: Any) -> list[tuple[Any, Any]]:
         places: list[tuple[Any, Any]] = []
         for index in layout.slots_named(key[0], True):
             held = memo[index] if index < len(memo) else ABSENT
-            if held.__class__ is dict:
+            if held.__class__ is Table:
                 places.append((held, key[1:]))
         return places
     return [(memo, index) for index in layout.slots_named(key, False)]

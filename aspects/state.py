@@ -69,7 +69,7 @@ class Circle:
         """Undo `mask`."""
         for entry in hidden:
             memo, key, saved = entry
-            if saved is ABSENT and memo.__class__ is dict:
+            if saved is ABSENT and memo.__class__ is not list:
                 del memo[key]
             else:
                 memo[key] = saved
