@@ -276,11 +276,13 @@ class _Writer:
             self.used.add("_NO_KIDS")
             self.emit(f"{ind}self._kids = _NO_KIDS")
             return
-        line = f"{ind}self._kids = [{', '.join(items)}]"
+        # a tuple (the children of a node of a generated class are fixed in number: an
+        # edit replaces the tuple, `set_child`), 32 bytes less than a list per node
+        line = f"{ind}self._kids = ({', '.join(items)},)"
         if len(line) <= 100:
             self.emit(line)
             return
-        self.emit(f"{ind}self._kids = [")
+        self.emit(f"{ind}self._kids = (")
         for i, (c, item) in enumerate(zip(kids, items, strict=True)):
             if len(f"{ind}{_INDENT}{item},") <= 100:
                 self.emit(f"{ind}{_INDENT}{item},")
@@ -288,7 +290,7 @@ class _Writer:
                 helper = item.split("(", 1)[0]
                 self.call(ind + _INDENT, helper,
                           ["self", c.accessor, c.type_name, f'"{c.name}"', str(i)], ",")
-        self.emit(f"{ind}]")
+        self.emit(f"{ind})")
 
     def accessor(self, c: Component, index: int) -> None:
         ann = _annotation(c)

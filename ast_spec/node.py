@@ -1,7 +1,7 @@
 """The base of every AST node: `Node`, the `List` and `Opt` nodes, and the component specs.
 
 Generated node classes (see `codegen`) subclass `Node`. Every node keeps its children in one
-list (`_kids`) in component order, JastAdd style: a list component is one `List` child, an
+sequence (`_kids`: a list for a `List`, else a tuple) in component order, JastAdd style: a list component is one `List` child, an
 optional component one `Opt` child holding zero or one node. Parent links, the component
 name (`_slot`) and the index among the parent's children (`_index`) are set when a node is
 adopted: passed to a constructor, `List.append`/`insert`, `Opt.set` or `set_child`. A node
@@ -39,7 +39,9 @@ PRETTY_MAX_INDENT = 32
 #: The children of every node that has none (a leaf, an empty `Opt`): one shared empty
 #: tuple, typed as the list it stands for, instead of an empty list per node (72 bytes each,
 #: an eighth of a large tree). A tuple, so that a mutation fails loudly: nothing mutates the
-#: children of a leaf, and `Opt.set` and `List` replace or own theirs.
+#: children of a leaf, and `Opt.set` and `List` replace or own theirs. The children of other
+#: nodes are tuples too, except a `List`'s (it grows): their number is fixed by the class,
+#: `set_child` replaces the tuple, and a tuple costs 32 bytes less than a list per node.
 NO_KIDS: Final = cast("list[Node]", ())
 
 ChildKind = Literal["one", "list", "opt", "nta"]
@@ -190,7 +192,10 @@ class Node:
         _check_free(node)
         old = kids[index]
         _adopt(self, node, self._slot_name(index), index)
-        kids[index] = node
+        if kids.__class__ is tuple:  # the fixed children of a generated class's node
+            self._kids = (*kids[:index], node, *kids[index + 1:])  # type: ignore[assignment]
+        else:
+            kids[index] = node
         _detach(old)
 
     def replace_child(self, old: Node, new: Node) -> None:
@@ -228,7 +233,8 @@ class Node:
                 kids.append(fresh)
                 if kid._kids:
                     push((kid, fresh))
-            new._kids = kids
+            # the same container kind: a `List`'s list grows, other nodes' tuples are fixed
+            new._kids = kids if old._kids.__class__ is list else tuple(kids)  # type: ignore
         return new_root
 
     def tree_equal(self, other: object) -> bool:
@@ -392,7 +398,7 @@ class Opt(Node, Generic[T]):
             _check_free(value)
             value.parent = self
             value._index = 0
-            self._kids = [value]
+            self._kids = (value,)  # type: ignore[assignment]
 
     @property
     def value(self) -> T | None:
@@ -417,7 +423,7 @@ class Opt(Node, Generic[T]):
             self._kids = NO_KIDS
         else:
             _adopt(self, value, self._slot, 0)
-            self._kids = [value]
+            self._kids = (value,)  # type: ignore[assignment]
 
     def _slot_name(self, index: int) -> str | None:
         return self._slot
@@ -551,7 +557,7 @@ def make_opt(owner: Node, value: Node | None, elem: type, slot: str, index: int)
         value.parent = opt
         value._slot = slot
         value._index = 0
-        opt._kids = [value]
+        opt._kids = (value,)  # type: ignore[assignment]
     opt.parent = owner
     opt._slot = slot
     opt._index = index

@@ -327,7 +327,7 @@ class Program(Node):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, stmt_list, Stmt, "Stmt", 0)]
+        self._kids = (_make_list(self, stmt_list, Stmt, "Stmt", 0),)
 
     @property
     def stmt_list(self) -> List[Stmt]:
@@ -356,7 +356,7 @@ class Block(Node):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, stmt_list, Stmt, "Stmt", 0)]
+        self._kids = (_make_list(self, stmt_list, Stmt, "Stmt", 0),)
 
     @property
     def stmt_list(self) -> List[Stmt]:
@@ -416,7 +416,7 @@ class VarDecl(Stmt):
         type.parent = self
         type._slot = "Type"
         type._index = 0
-        self._kids = [type, _make_opt(self, init, Expr, "Init", 1)]
+        self._kids = (type, _make_opt(self, init, Expr, "Init", 1),)
 
     @property
     def type(self) -> TypeUse:
@@ -470,7 +470,7 @@ class Assign(Stmt):
         expr.parent = self
         expr._slot = "Expr"
         expr._index = 1
-        self._kids = [target, expr]
+        self._kids = (target, expr,)
 
     @property
     def target(self) -> VarUse:
@@ -541,12 +541,12 @@ class FuncDecl(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 3
-        self._kids = [
+        self._kids = (
             return_type,
             _make_opt(self, receiver, CompUse, "Receiver", 1),
             _make_list(self, param_list, Param, "Param", 2),
             body,
-        ]
+        )
 
     @property
     def return_type(self) -> TypeUse:
@@ -608,7 +608,7 @@ class CallStmt(Stmt):
         call.parent = self
         call._slot = "Call"
         call._index = 0
-        self._kids = [call]
+        self._kids = (call,)
 
     @property
     def call(self) -> Call:
@@ -646,7 +646,7 @@ class Return(Stmt):
         expr.parent = self
         expr._slot = "Expr"
         expr._index = 0
-        self._kids = [expr]
+        self._kids = (expr,)
 
     @property
     def expr(self) -> Expr:
@@ -679,7 +679,7 @@ class Sync(Stmt):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, component_list, CompUse, "Component", 0)]
+        self._kids = (_make_list(self, component_list, CompUse, "Component", 0),)
 
     @property
     def component_list(self) -> List[CompUse]:
@@ -717,10 +717,10 @@ class SyncAfter(Sync):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [
+        self._kids = (
             _make_list(self, component_list, CompUse, "Component", 0),
             _make_list(self, after_list, CompUse, "After", 1),
-        ]
+        )
 
     @property
     def after_list(self) -> List[CompUse]:
@@ -777,7 +777,7 @@ class Repeat(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [_make_opt(self, count, Expr, "Count", 0), body]
+        self._kids = (_make_opt(self, count, Expr, "Count", 0), body,)
 
     @property
     def count(self) -> Expr | None:
@@ -844,7 +844,7 @@ class TransformBlock(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [transform, body]
+        self._kids = (transform, body,)
 
     @property
     def transform(self) -> Expr:
@@ -897,7 +897,7 @@ class IsStmt(Stmt):
         super.parent = self
         super._slot = "Super"
         super._index = 1
-        self._kids = [sub, super]
+        self._kids = (sub, super,)
 
     @property
     def sub(self) -> CompUse:
@@ -960,7 +960,7 @@ class If(Stmt):
         then.parent = self
         then._slot = "Then"
         then._index = 1
-        self._kids = [cond, then, _make_opt(self, else_, Block, "Else", 2)]
+        self._kids = (cond, then, _make_opt(self, else_, Block, "Else", 2),)
 
     @property
     def cond(self) -> Expr:
@@ -1023,7 +1023,7 @@ class While(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [cond, body]
+        self._kids = (cond, body,)
 
     @property
     def cond(self) -> Expr:
@@ -1090,7 +1090,7 @@ class Follows(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 2
-        self._kids = [follower, master, body]
+        self._kids = (follower, master, body,)
 
     @property
     def follower(self) -> CompUse:
@@ -1153,7 +1153,7 @@ class Together(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [_make_list(self, component_list, CompUse, "Component", 0), body]
+        self._kids = (_make_list(self, component_list, CompUse, "Component", 0), body,)
 
     @property
     def component_list(self) -> List[CompUse]:
@@ -1196,7 +1196,7 @@ class AbstractComp(Stmt):
         name.parent = self
         name._slot = "Name"
         name._index = 0
-        self._kids = [name]
+        self._kids = (name,)
 
     @property
     def name(self) -> CompUse:
@@ -1255,7 +1255,7 @@ class AbstractFunc(Stmt):
         receiver.parent = self
         receiver._slot = "Receiver"
         receiver._index = 1
-        self._kids = [return_type, receiver, _make_list(self, param_list, Param, "Param", 2)]
+        self._kids = (return_type, receiver, _make_list(self, param_list, Param, "Param", 2),)
 
     @property
     def return_type(self) -> TypeUse:
@@ -1312,7 +1312,7 @@ class Param(Node):
         type.parent = self
         type._slot = "Type"
         type._index = 0
-        self._kids = [type]
+        self._kids = (type,)
 
     @property
     def type(self) -> TypeUse:
@@ -1382,7 +1382,7 @@ class ComponentTypeUse(TypeUse):
         component.parent = self
         component._slot = "Component"
         component._index = 0
-        self._kids = [component]
+        self._kids = (component,)
 
     @property
     def component(self) -> CompUse:
@@ -1423,7 +1423,7 @@ class JVectorTypeUse(TypeUse):
         of.parent = self
         of._slot = "Of"
         of._index = 0
-        self._kids = [of]
+        self._kids = (of,)
 
     @property
     def of(self) -> CompUse:
@@ -1541,11 +1541,11 @@ class Call(Expr):
         self._index = 0
         self._cache = None
         self.name = name
-        self._kids = [
+        self._kids = (
             _make_opt(self, receiver, CompUse, "Receiver", 0),
             _make_list(self, arg_list, Expr, "Arg", 1),
             _make_opt(self, receiver_expr, Expr, "ReceiverExpr", 2),
-        ]
+        )
 
     @property
     def receiver(self) -> CompUse | None:
@@ -1605,7 +1605,7 @@ class Field(Expr):
         target.parent = self
         target._slot = "Target"
         target._index = 0
-        self._kids = [target]
+        self._kids = (target,)
 
     @property
     def target(self) -> Expr:
@@ -1673,7 +1673,7 @@ class CVectorLit(Expr):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, element_list, Expr, "Element", 0)]
+        self._kids = (_make_list(self, element_list, Expr, "Element", 0),)
 
     @property
     def element_list(self) -> List[Expr]:
@@ -1699,7 +1699,7 @@ class JVectorLit(Expr):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, element_list, Expr, "Element", 0)]
+        self._kids = (_make_list(self, element_list, Expr, "Element", 0),)
 
     @property
     def element_list(self) -> List[Expr]:
@@ -1826,7 +1826,7 @@ class Add(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Sub(Binary):
@@ -1858,7 +1858,7 @@ class Sub(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Mul(Binary):
@@ -1890,7 +1890,7 @@ class Mul(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Div(Binary):
@@ -1922,7 +1922,7 @@ class Div(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Compose(Binary):
@@ -1957,7 +1957,7 @@ class Compose(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Compare(Binary):
@@ -2008,7 +2008,7 @@ class Eq(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Ne(Compare):
@@ -2040,7 +2040,7 @@ class Ne(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Lt(Compare):
@@ -2072,7 +2072,7 @@ class Lt(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Le(Compare):
@@ -2104,7 +2104,7 @@ class Le(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Gt(Compare):
@@ -2136,7 +2136,7 @@ class Gt(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Ge(Compare):
@@ -2168,7 +2168,7 @@ class Ge(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Logic(Binary):
@@ -2219,7 +2219,7 @@ class And(Logic):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Or(Logic):
@@ -2251,7 +2251,7 @@ class Or(Logic):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Unary(Expr):
@@ -2301,7 +2301,7 @@ class Neg(Unary):
         operand.parent = self
         operand._slot = "Operand"
         operand._index = 0
-        self._kids = [operand]
+        self._kids = (operand,)
 
 
 class Not(Unary):
@@ -2330,7 +2330,7 @@ class Not(Unary):
         operand.parent = self
         operand._slot = "Operand"
         operand._index = 0
-        self._kids = [operand]
+        self._kids = (operand,)
 
 
 class TransformLit(Expr):
@@ -2372,7 +2372,7 @@ class ScaleLit(TransformLit):
         factor.parent = self
         factor._slot = "Factor"
         factor._index = 0
-        self._kids = [factor]
+        self._kids = (factor,)
 
     @property
     def factor(self) -> Expr:
@@ -2407,7 +2407,7 @@ class TranslateLit(TransformLit):
         offset.parent = self
         offset._slot = "Offset"
         offset._index = 0
-        self._kids = [offset]
+        self._kids = (offset,)
 
     @property
     def offset(self) -> Expr:
@@ -2466,7 +2466,7 @@ class RotateXLit(RotateLit):
         angle.parent = self
         angle._slot = "Angle"
         angle._index = 0
-        self._kids = [angle]
+        self._kids = (angle,)
 
 
 class RotateYLit(RotateLit):
@@ -2492,7 +2492,7 @@ class RotateYLit(RotateLit):
         angle.parent = self
         angle._slot = "Angle"
         angle._index = 0
-        self._kids = [angle]
+        self._kids = (angle,)
 
 
 class RotateZLit(RotateLit):
@@ -2518,7 +2518,7 @@ class RotateZLit(RotateLit):
         angle.parent = self
         angle._slot = "Angle"
         angle._index = 0
-        self._kids = [angle]
+        self._kids = (angle,)
 
 
 class MirrorLit(TransformLit):
@@ -2617,7 +2617,7 @@ class PoseLit(TransformLit):
         frame.parent = self
         frame._slot = "Frame"
         frame._index = 0
-        self._kids = [frame]
+        self._kids = (frame,)
 
     @property
     def frame(self) -> Expr:
@@ -2683,12 +2683,12 @@ class PredefinedFunc(FuncDecl):
         body.parent = self
         body._slot = "Body"
         body._index = 3
-        self._kids = [
+        self._kids = (
             return_type,
             _make_opt(self, receiver, CompUse, "Receiver", 1),
             _make_list(self, param_list, Param, "Param", 2),
             body,
-        ]
+        )
 
 
 class Compilation(Node):
@@ -2734,7 +2734,7 @@ class Compilation(Node):
         program.parent = self
         program._slot = "Program"
         program._index = 0
-        self._kids = [program]
+        self._kids = (program,)
 
     @property
     def program(self) -> Program:

@@ -79,7 +79,7 @@ class Program(Node):
         block.parent = self
         block._slot = "Block"
         block._index = 0
-        self._kids = [block]
+        self._kids = (block,)
 
     @property
     def block(self) -> Block:
@@ -109,7 +109,7 @@ class Block(Node):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, block_stmt_list, BlockStmt, "BlockStmt", 0)]
+        self._kids = (_make_list(self, block_stmt_list, BlockStmt, "BlockStmt", 0),)
 
     @property
     def block_stmt_list(self) -> List[BlockStmt]:
@@ -209,7 +209,7 @@ class ClassDecl(TypeDecl):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [_make_opt(self, superclass, IdUse, "Superclass", 0), body]
+        self._kids = (_make_opt(self, superclass, IdUse, "Superclass", 0), body,)
 
     @property
     def superclass(self) -> IdUse | None:
@@ -279,7 +279,7 @@ class VarDecl(Decl):
         type_access.parent = self
         type_access._slot = "TypeAccess"
         type_access._index = 0
-        self._kids = [type_access]
+        self._kids = (type_access,)
 
     @property
     def type_access(self) -> Access:
@@ -320,7 +320,7 @@ class AssignStmt(Stmt):
         value.parent = self
         value._slot = "Value"
         value._index = 1
-        self._kids = [variable, value]
+        self._kids = (variable, value,)
 
     @property
     def variable(self) -> Access:
@@ -370,7 +370,7 @@ class WhileStmt(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [condition, body]
+        self._kids = (condition, body,)
 
     @property
     def condition(self) -> Exp:
@@ -491,7 +491,7 @@ class Dot(Access):
         id_use.parent = self
         id_use._slot = "IdUse"
         id_use._index = 1
-        self._kids = [object_reference, id_use]
+        self._kids = (object_reference, id_use,)
 
     @property
     def object_reference(self) -> Access:

@@ -96,7 +96,7 @@ class Program(Node):
         main.parent = self
         main._slot = "Main"
         main._index = 1
-        self._kids = [_make_list(self, decl_list, Decl, "Decl", 0), main]
+        self._kids = (_make_list(self, decl_list, Decl, "Decl", 0), main,)
 
     @property
     def decl_list(self) -> List[Decl]:
@@ -159,7 +159,7 @@ class VarDecl(Decl):
         self._cache = None
         self.name = name
         self.type = type
-        self._kids = [_make_opt(self, init, Expr, "Init", 0)]
+        self._kids = (_make_opt(self, init, Expr, "Init", 0),)
 
     @property
     def init(self) -> Expr | None:
@@ -208,7 +208,7 @@ class FuncDecl(Decl):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [_make_list(self, param_list, VarDecl, "Param", 0), body]
+        self._kids = (_make_list(self, param_list, VarDecl, "Param", 0), body,)
 
     @property
     def param_list(self) -> List[VarDecl]:
@@ -250,10 +250,10 @@ class Block(Stmt):
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [
+        self._kids = (
             _make_list(self, stmt_list, Stmt, "Stmt", 0),
             _make_opt(self, label, Label, "Label", 1),
-        ]
+        )
 
     @property
     def stmt_list(self) -> List[Stmt]:
@@ -323,7 +323,7 @@ class Assign(Stmt):
         value.parent = self
         value._slot = "Value"
         value._index = 0
-        self._kids = [value]
+        self._kids = (value,)
 
     @property
     def value(self) -> Expr:
@@ -358,7 +358,7 @@ class ExprStmt(Stmt):
         expr.parent = self
         expr._slot = "Expr"
         expr._index = 0
-        self._kids = [expr]
+        self._kids = (expr,)
 
     @property
     def expr(self) -> Expr:
@@ -569,7 +569,7 @@ class Add(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Mul(Binary):
@@ -601,7 +601,7 @@ class Mul(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Call(Expr):
@@ -627,7 +627,7 @@ class Call(Expr):
         self._index = 0
         self._cache = None
         self.callee = callee
-        self._kids = [_make_list(self, args_list, Expr, "Args", 0)]
+        self._kids = (_make_list(self, args_list, Expr, "Args", 0),)
 
     @property
     def args_list(self) -> List[Expr]:
@@ -668,10 +668,10 @@ class CheckedCall(Call):
         self._index = 0
         self._cache = None
         self.callee = callee
-        self._kids = [
+        self._kids = (
             _make_list(self, args_list, Expr, "Args", 0),
             _make_opt(self, fallback, Expr, "Fallback", 1),
-        ]
+        )
 
     @property
     def fallback(self) -> Expr | None:
