@@ -25,11 +25,35 @@ import attrs
 
 from rdsl.ast_spec.source import Span
 
-#: The width of a position field of a packed span (`Node.span`).
+#: Packed spans (`Node.span`) come in two formats, told apart by size. *Narrow*, below
+#: `_NARROW` (a 60-bit int, two 30-bit digits: 32 bytes): line (20 bits), col (12), the
+#: number of lines to the end (16), end_col (12): nearly every node of a program. *Wide*,
+#: with bit 128 set (48 bytes): 32 bits for each of line, col, end_line, end_col.
+_NARROW: Final = 1 << 60
+_WIDE: Final = 1 << 128
 _MASK: Final = (1 << 32) - 1
-#: The start (line, col) and the end (end_line, end_col) fields of a packed span.
-_LOW: Final = (1 << 64) - 1
-_HIGH: Final = ~_LOW
+
+
+def _pack(line: int, col: int, end_line: int, end_col: int) -> int | None:
+    """The packed span of these positions, or None when they do not fit (then the node
+    keeps a `Span`)."""
+    lines = end_line - line
+    if 0 <= line < 1 << 20 and 0 <= col < 1 << 12 and 0 <= lines < 1 << 16 \
+            and 0 <= end_col < 1 << 12:
+        return (line << 40) | (col << 28) | (lines << 12) | end_col
+    if 0 <= line <= _MASK and 0 <= col <= _MASK and 0 <= end_line <= _MASK \
+            and 0 <= end_col <= _MASK:
+        return _WIDE | (line << 96) | (col << 64) | (end_line << 32) | end_col
+    return None
+
+
+def _unpack(packed: int) -> tuple[int, int, int, int]:
+    """(line, col, end_line, end_col) of a packed span."""
+    if packed < _NARROW:
+        line = packed >> 40
+        return line, (packed >> 28) & 0xFFF, line + ((packed >> 12) & 0xFFFF), packed & 0xFFF
+    return (packed >> 96) & _MASK, (packed >> 64) & _MASK, (packed >> 32) & _MASK, \
+        packed & _MASK
 
 T = TypeVar("T", bound="Node")
 
@@ -86,7 +110,8 @@ class Node:
 
     parent: Node | None
     #: The span, stored compactly (see `span`): None, its four positions packed into one int
-    #: (`_pack`), or a `Span` whose positions do not fit the packing; `_file` its file.
+    #: (`_pack`: 32 bytes for nearly every node), or a `Span` whose positions do not fit the
+    #: packing; `_file` its file.
     _span: int | Span | None
     _file: str | None
     _slot: str | None
@@ -124,7 +149,11 @@ class Node:
         spans were a quarter of its memory (issue 10); the `Span` is built on demand."""
         packed = self._span
         if packed.__class__ is int:
-            return Span(self._file, packed >> 96,  # type: ignore[arg-type]
+            if packed < _NARROW:  # _unpack, inlined
+                line = packed >> 40  # type: ignore[operator]
+                return Span(self._file, line, (packed >> 28) & 0xFFF,  # type: ignore
+                            line + ((packed >> 12) & 0xFFFF), packed & 0xFFF)  # type: ignore
+            return Span(self._file, (packed >> 96) & _MASK,  # type: ignore
                         (packed >> 64) & _MASK, (packed >> 32) & _MASK, packed & _MASK)
         return packed  # type: ignore[return-value]
 
@@ -133,11 +162,8 @@ class Node:
         if span is None:
             self._span = self._file = None
             return
-        line, col, end_line, end_col = span.line, span.col, span.end_line, span.end_col
-        if 0 <= col <= _MASK and 0 <= end_line <= _MASK and 0 <= end_col <= _MASK and line >= 0:
-            self._span = (line << 96) | (col << 64) | (end_line << 32) | end_col
-        else:
-            self._span = span
+        packed = _pack(span.line, span.col, span.end_line, span.end_col)
+        self._span = span if packed is None else packed
         self._file = span.file
 
     # ------------------------------------------------------------------ navigation
@@ -468,8 +494,9 @@ def _detach(node: Node) -> None:
 def place(node: Node, file: str, line: int, col: int, end_line: int, end_col: int) -> None:
     """Give `node` the span (`file`, `line`, `col`, `end_line`, `end_col`) without building a
     `Span`: the parser's hot path (`node.span = Span(...)` is the same, and slower)."""
-    if 0 <= line and 0 <= col <= _MASK and 0 <= end_line <= _MASK and 0 <= end_col <= _MASK:
-        node._span = (line << 96) | (col << 64) | (end_line << 32) | end_col
+    packed = _pack(line, col, end_line, end_col)
+    if packed is not None:
+        node._span = packed
         node._file = file
     else:
         node.span = Span(file, line, col, end_line, end_col)
@@ -480,8 +507,9 @@ def place_over(node: Node, first: Node, last: Node) -> None:
     spans, in one file), without building a `Span`."""
     start, end = first._span, last._span
     if start.__class__ is int and end.__class__ is int:
-        node._span = (start & _HIGH) | (end & _LOW)
-        node._file = first._file
+        line, col, _, _ = _unpack(start)  # type: ignore[arg-type]
+        _, _, end_line, end_col = _unpack(end)  # type: ignore[arg-type]
+        place(node, first._file, line, col, end_line, end_col)  # type: ignore[arg-type]
     else:
         a, b = first.span, last.span
         assert a is not None and b is not None

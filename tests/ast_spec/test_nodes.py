@@ -14,7 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rdsl.aspects.evaluation import memoised
-from rdsl.ast_spec.node import List, Node, Opt
+from rdsl.ast_spec.node import List, Node, Opt, place_over
 from rdsl.ast_spec.source import Span
 from tests.ast_spec import fixtures_nodes as m
 
@@ -442,3 +442,19 @@ def test_changing_one_token_breaks_equality(tree: m.Program, data: st.DataObject
         target = data.draw(st.sampled_from(ints))
         target.value += 1
     assert not c.tree_equal(tree)
+
+
+@given(st.integers(0, 2**33), st.integers(0, 2**33), st.integers(0, 70_000),
+       st.integers(0, 2**33))
+def test_a_span_reads_back_as_set_in_every_packing(line: int, col: int, lines: int,
+                                                   end_col: int) -> None:
+    """Spans are packed in a narrow (32-byte) or a wide int, or kept as a `Span` when the
+    positions fit neither (node.py): each way, the span reads back as it was set, and so
+    does the span `place_over` makes from the start of one node and the end of another."""
+    span = Span("p.x", line, col, line + lines, end_col)
+    node = m.IntLit(1, span=span)
+    assert node.span == span
+    other = m.IntLit(2, span=Span("p.x", line + lines, end_col, line + lines + 1, 3))
+    joined = m.IntLit(3)
+    place_over(joined, node, other)
+    assert joined.span == Span("p.x", line, col, line + lines + 1, 3)
