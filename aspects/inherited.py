@@ -108,8 +108,10 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
                 key = (arg, arg.__class__)  # arg_key, inlined
             else:
                 key = arg_key(args)
-            try:
-                in_progress = key in memo
+            try:  # `key in memo` (a memo.Table), inlined
+                hash(key)
+                more = memo.more
+                in_progress = memo.key == key or (more is not None and key in more)
             except TypeError:
                 raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
         if in_progress:  # in progress (a circular attribute's entry is never absent here)
@@ -141,7 +143,13 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         stack = state.stack
         if len(stack) >= state.check_at:
             return continue_deep(state, evaluate, (node, args))
-        memo[key] = MISS
+        if memo is cache:
+            cache[index] = MISS
+        elif memo.key is empty:  # the table's inline entry (Table.__setitem__, inlined)
+            memo.key = key
+            memo.value = MISS
+        else:
+            memo[key] = MISS
         stack.append((node, attribute, args))
         circle = state.circle
         hidden = circle.mask() if circle is not None and circle.active else None
@@ -169,7 +177,12 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
                 circle.unmask(hidden)  # type: ignore[union-attr]
         if profiler is not None:
             profiler.leave(True)
-        memo[key] = value
+        if memo is cache:
+            cache[index] = value
+        elif memo.key is key:
+            memo.value = value
+        else:
+            memo[key] = value
         if circle is not None:
             circle.tentative.append((memo, key))
         return value

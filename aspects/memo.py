@@ -189,6 +189,9 @@ def arg_key(args: tuple[Any, ...]) -> Any:
     if len(args) == 1:
         arg = args[0]
         return (arg, arg.__class__)
+    if len(args) == 2:
+        first, second = args
+        return (first, second, first.__class__, second.__class__)
     return (*args, *[a.__class__ for a in args])
 
 

@@ -494,6 +494,11 @@ def _detach(node: Node) -> None:
 def place(node: Node, file: str, line: int, col: int, end_line: int, end_col: int) -> None:
     """Give `node` the span (`file`, `line`, `col`, `end_line`, `end_col`) without building a
     `Span`: the parser's hot path (`node.span = Span(...)` is the same, and slower)."""
+    lines = end_line - line
+    if 0 <= col < 4096 and 0 <= end_col < 4096 and 0 <= lines < 65536 and 0 <= line < 1 << 20:
+        node._span = (line << 40) | (col << 28) | (lines << 12) | end_col  # _pack, inlined
+        node._file = file
+        return
     packed = _pack(line, col, end_line, end_col)
     if packed is not None:
         node._span = packed
@@ -502,18 +507,55 @@ def place(node: Node, file: str, line: int, col: int, end_line: int, end_col: in
         node.span = Span(file, line, col, end_line, end_col)
 
 
+def start_of(node: Node) -> tuple[int, int]:
+    """(line, col) of the start of `node`'s span (which it must have), without a `Span`."""
+    packed = node._span
+    if packed.__class__ is int:
+        if packed < _NARROW:  # type: ignore[operator]
+            return packed >> 40, (packed >> 28) & 0xFFF  # type: ignore[operator]
+        return (packed >> 96) & _MASK, (packed >> 64) & _MASK  # type: ignore[operator]
+    span = node.span
+    assert span is not None
+    return span.line, span.col
+
+
+def end_of(node: Node) -> tuple[int, int]:
+    """(end_line, end_col) of `node`'s span (which it must have), without a `Span`."""
+    packed = node._span
+    if packed.__class__ is int:
+        if packed < _NARROW:  # type: ignore[operator]
+            return (packed >> 40) + ((packed >> 12) & 0xFFFF), packed & 0xFFF  # type: ignore
+        return (packed >> 32) & _MASK, packed & _MASK  # type: ignore[operator]
+    span = node.span
+    assert span is not None
+    return span.end_line, span.end_col
+
+
 def place_over(node: Node, first: Node, last: Node) -> None:
     """Give `node` the span from the start of `first`'s to the end of `last`'s (both have
     spans, in one file), without building a `Span`."""
     start, end = first._span, last._span
     if start.__class__ is int and end.__class__ is int:
-        line, col, _, _ = _unpack(start)  # type: ignore[arg-type]
-        _, _, end_line, end_col = _unpack(end)  # type: ignore[arg-type]
+        if start < _NARROW and end < _NARROW:  # type: ignore[operator]
+            # the start fields of one narrow packing, the end of another (end_line as lines)
+            lines = (end >> 40) + ((end >> 12) & 0xFFFF) - (start >> 40)  # type: ignore
+            if 0 <= lines < 65536:
+                node._span = (start & ~0xFFFFFFF) | (lines << 12) | (end & 0xFFF)  # type: ignore
+                node._file = first._file
+                return
+        line, col = start_of(first)
+        end_line, end_col = end_of(last)
         place(node, first._file, line, col, end_line, end_col)  # type: ignore[arg-type]
     else:
         a, b = first.span, last.span
         assert a is not None and b is not None
         node.span = Span(a.file, a.line, a.col, b.end_line, b.end_col)
+
+
+def copy_span(node: Node, source: Node) -> None:
+    """Give `node` the span of `source` (None if it has none), without building a `Span`."""
+    node._span = source._span
+    node._file = source._file
 
 
 def _shallow_copy(node: T) -> T:

@@ -21,7 +21,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, Final
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.ast_spec.node import Node, place, place_over
+from rdsl.ast_spec.node import Node, copy_span, end_of, place, place_over, start_of
 from rdsl.ast_spec.source import Diagnostic, Span, error
 from rdsl.syntax.lexer import Token, is_int_text
 
@@ -78,25 +78,22 @@ class Builder:
 
     def span_of(self, first: Token | Node, last: Token | Node) -> Span:
         """From the start of `first` to the end of `last`."""
-        if isinstance(first, Token):
-            line, col = first.line, first.column
+        if first.__class__ is Token:
+            line, col = first.line, first.column  # type: ignore[union-attr]
         else:
-            assert first.span is not None
-            line, col = first.span.line, first.span.col
-        if isinstance(last, Token):
-            end_line, end_col = last.end_line, last.end_column
+            line, col = start_of(first)  # type: ignore[arg-type]
+        if last.__class__ is Token:
+            end_line, end_col = last.end_line, last.end_column  # type: ignore[union-attr]
         else:
-            assert last.span is not None
-            end_line, end_col = last.span.end_line, last.span.end_col
+            end_line, end_col = end_of(last)  # type: ignore[arg-type]
         return Span(self.filename, line, col, end_line, end_col)
 
     def point_after(self, tok: Token) -> Span:
         return Span(self.filename, tok.end_line, tok.end_column, tok.end_line, tok.end_column)
 
     def point_after_node(self, node: Node) -> Span:
-        assert node.span is not None
-        return Span(self.filename, node.span.end_line, node.span.end_col, node.span.end_line,
-                    node.span.end_col)
+        end_line, end_col = end_of(node)
+        return Span(self.filename, end_line, end_col, end_line, end_col)
 
     def point_at(self, tok: Token) -> Span:
         return Span(self.filename, tok.line, tok.column, tok.line, tok.column)
@@ -115,11 +112,32 @@ class Builder:
         return Span(self.filename, first.line, first.col, last.end_line, last.end_col)
 
     @staticmethod
+    def place_items(node: Node, items: Sequence[Node], where: Span) -> None:
+        """Give a `List` node the span of its items (from the first to the last), or `where`
+        if it has none: `items_span` without building a `Span`."""
+        if not items:
+            node.span = where
+        elif len(items) == 1:
+            copy_span(node, items[0])
+        else:
+            place_over(node, items[0], items[-1])
+
+    def place_items_after(self, node: Node, items: Sequence[Node], tok: Token) -> None:
+        """`place_items` with, for no items, the point right after `tok`."""
+        if items:
+            self.place_items(node, items, None)  # type: ignore[arg-type]
+        else:
+            node.span = self.point_after(tok)
+
+    @staticmethod
     def set_opt_span(node: Node, index: int, where: Span) -> None:
         """Give the `Opt` child `index` of `node` the span of its value, or `where`."""
         opt = node._kids[index]  # (not `children()`: that copies the list, twice a call)
         value = opt._kids
-        opt.span = value[0].span if value else where
+        if value:
+            copy_span(opt, value[0])
+        else:
+            opt.span = where
 
     # ------------------------------------------------------------------ lists
 
@@ -152,7 +170,7 @@ class Builder:
                    len(lines[-1]) + 1)
         whole = Span(self.filename, 1, 1, end.end_line, end.end_col)
         program = ast.Program(stmts, span=whole)
-        program.stmt_list.span = self.items_span(stmts, end)
+        self.place_items(program.stmt_list, stmts, end)
         return program
 
     def p_block(self, s: Values) -> ast.Block:  # _NL _INDENT stmts _DEDENT
@@ -210,7 +228,7 @@ class Builder:
         names: list[Token] = s[2]
         comps = [ast.CompUse(n.value, span=self.tok_span(n)) for n in names]
         node = ast.Sync(comps, span=self.span_of(s[0], s[3]))
-        node.component_list.span = self.items_span(comps, self.point_after(s[1]))
+        self.place_items_after(node.component_list, comps, s[1])
         return node
 
     def comp_list(self, names: list[Token]) -> list[ast.CompUse]:
@@ -224,8 +242,8 @@ class Builder:
         held = self.comp_list(s[2])
         after = self.comp_list(s[6])
         node = ast.SyncAfter(held, after, span=self.span_of(s[0], s[7]))
-        node.component_list.span = self.items_span(held, self.point_after(s[1]))
-        node.after_list.span = self.items_span(after, self.point_after(s[5]))
+        self.place_items_after(node.component_list, held, s[1])
+        self.place_items_after(node.after_list, after, s[5])
         return node
 
     def p_if_then(self, s: Values) -> ast.If:  # IF expr block
@@ -261,7 +279,7 @@ class Builder:
     def p_together(self, s: Values) -> ast.Together:  # TOGETHER [ names ] block
         comps = self.comp_list(s[2])
         node = ast.Together(comps, s[4], span=self.span_of(s[0], s[4]))
-        node.component_list.span = self.items_span(comps, self.point_after(s[1]))
+        self.place_items_after(node.component_list, comps, s[1])
         return node
 
     def p_abstract_comp(self, s: Values) -> ast.AbstractComp:  # ABSTRACT NAME
@@ -275,7 +293,7 @@ class Builder:
         receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
         node = ast.AbstractFunc(return_type, receiver, name.value, params,
                                 span=self.span_of(keyword, rpar))
-        node.param_list.span = self.items_span(params, self.point_after(lpar))
+        self.place_items_after(node.param_list, params, lpar)
         return node
 
     def p_is_stmt(self, s: Values) -> ast.IsStmt:  # NAME IS NAME
@@ -288,7 +306,7 @@ class Builder:
         return_type, name, lpar, params, _, body = s
         node = ast.FuncDecl(return_type, None, name.value, params, body,
                             span=self.span_of(return_type, body))
-        node.param_list.span = self.items_span(params, self.point_after(lpar))
+        self.place_items_after(node.param_list, params, lpar)
         self.set_opt_span(node, 1, self.point_at(name))
         return node
 
@@ -297,7 +315,7 @@ class Builder:
         receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
         node = ast.FuncDecl(return_type, receiver, name.value, params, body,
                             span=self.span_of(return_type, body))
-        node.param_list.span = self.items_span(params, self.point_after(lpar))
+        self.place_items_after(node.param_list, params, lpar)
         self.set_opt_span(node, 1, self.point_at(recv))
         return node
 
@@ -438,7 +456,7 @@ class Builder:
     def p_call(self, s: Values) -> ast.Call:  # NAME ( args )
         name, lpar, args, rpar = s
         node = ast.Call(None, name.value, args, None, span=self.span_of(name, rpar))
-        node.arg_list.span = self.items_span(args, self.point_after(lpar))
+        self.place_items_after(node.arg_list, args, lpar)
         at = self.point_at(name)  # (spans are immutable values: one serves both)
         self.set_opt_span(node, 0, at)
         self.set_opt_span(node, 2, at)
@@ -448,7 +466,7 @@ class Builder:
         recv, _, name, lpar, args, rpar = s
         receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
         node = ast.Call(receiver, name.value, args, None, span=self.span_of(recv, rpar))
-        node.arg_list.span = self.items_span(args, self.point_after(lpar))
+        self.place_items_after(node.arg_list, args, lpar)
         self.set_opt_span(node, 0, receiver.span or self.point_at(recv))
         self.set_opt_span(node, 2, self.point_at(recv))
         return node
@@ -456,7 +474,7 @@ class Builder:
     def p_receiver_call(self, s: Values) -> ast.Call:  # postfix . NAME ( args )
         target, _, name, lpar, args, rpar = s
         node = ast.Call(None, name.value, args, target, span=self.span_of(target, rpar))
-        node.arg_list.span = self.items_span(args, self.point_after(lpar))
+        self.place_items_after(node.arg_list, args, lpar)
         assert target.span is not None
         start = Span(self.filename, target.span.line, target.span.col, target.span.line,
                      target.span.col)
@@ -466,12 +484,12 @@ class Builder:
 
     def p_cvector(self, s: Values) -> ast.CVectorLit:  # [ elements ]
         node = ast.CVectorLit(s[1], span=self.span_of(s[0], s[2]))
-        node.element_list.span = self.items_span(s[1], self.point_after(s[0]))
+        self.place_items_after(node.element_list, s[1], s[0])
         return node
 
     def p_jvector(self, s: Values) -> ast.JVectorLit:  # < jelements >
         node = ast.JVectorLit(s[1], span=self.span_of(s[0], s[2]))
-        node.element_list.span = self.items_span(s[1], self.point_after(s[0]))
+        self.place_items_after(node.element_list, s[1], s[0])
         return node
 
     def p_scale(self, s: Values) -> ast.ScaleLit:
