@@ -50,8 +50,14 @@ Survey = dict[int, tuple[Any, Any]]
 """id(target) -> (target, collected value), for every target with a contribution."""
 
 
-class Contributors(dict[type, tuple["Contribution", ...]]):
-    """Node class -> the contributions its nodes make (declared on it or a superclass)."""
+Plan = tuple[Any, Any, Any, bool, "Contribution"]
+"""A contribution as the survey runs it: (when, to, fn, each, the contribution), its fields
+unpacked once (the survey runs millions of contributions on a large tree)."""
+
+
+class Contributors(dict[type, tuple[Plan, ...]]):
+    """Node class -> the contributions its nodes make (declared on it or a superclass), as
+    `Plan`s."""
 
     def __init__(self, contributions: Iterable[Contribution], classes: Iterable[type]) -> None:
         super().__init__()
@@ -59,10 +65,11 @@ class Contributors(dict[type, tuple["Contribution", ...]]):
         for cls in classes:
             self[cls] = self._resolve(cls)
 
-    def _resolve(self, cls: type) -> tuple[Contribution, ...]:
-        return tuple(c for c in self.contributions if issubclass(cls, c.on))
+    def _resolve(self, cls: type) -> tuple[Plan, ...]:
+        return tuple((c.when, c.to, c.fn, c.each, c) for c in self.contributions
+                     if issubclass(cls, c.on))
 
-    def __missing__(self, cls: type) -> tuple[Contribution, ...]:
+    def __missing__(self, cls: type) -> tuple[Plan, ...]:
         entry = self[cls] = self._resolve(cls)
         return entry
 
@@ -124,7 +131,10 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
         empty `each` contribution does); a part without any, most statements of a clean
         program, memoises one shared empty tuple."""
         made: list[tuple[Any, Sequence[Any]]] = []
-        seen: set[int] = set()
+        put = made.append
+        seen: set[int] = set()  # the targets with an entry (the root: `root_seen`)
+        root_seen = False
+        root_ok = isinstance(root, target_type)
         stack = [start]
         pop, extend = stack.pop, stack.extend
         while stack:
@@ -141,23 +151,36 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                     parts = kids  # surveyed below, right after the list's own contributions
                 else:
                     extend(reversed(kids))
-            for contribution in contributors[node.__class__]:
-                when = contribution.when
+            for when, to, fn, each, contribution in contributors[node.__class__]:
                 if when is not None and not when(node):
                     continue
-                target = root if contribution.to is None else contribution.to(node)
-                if not isinstance(target, target_type):
-                    raise _bad_target(attribute, contribution, node, target)
-                value = contribution.fn(node)
-                if not contribution.each:
-                    made.append((target, (value,)))
+                if to is None:
+                    target = root
+                    if not root_ok:
+                        raise _bad_target(attribute, contribution, node, target)
+                else:
+                    target = to(node)
+                    if not isinstance(target, target_type):
+                        raise _bad_target(attribute, contribution, node, target)
+                value = fn(node)
+                if not each:
+                    put((target, (value,)))
                     continue
                 # materialised now (a generator would run at replay, and only once)
-                items = value if isinstance(value, list | tuple) else tuple(value)
+                cls = value.__class__
+                items = value if cls is tuple or cls is list or isinstance(value, list | tuple) \
+                    else tuple(value)
+                if to is None:
+                    if items:
+                        put((root, items))
+                    elif not root_seen:
+                        put((root, ()))
+                    root_seen = True
+                    continue
                 if items:
-                    made.append((target, items))
+                    put((target, items))
                 elif id(target) not in seen:
-                    made.append((target, ()))
+                    put((target, ()))
                 seen.add(id(target))
             if parts is not None:
                 for kid in parts:

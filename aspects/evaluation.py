@@ -254,10 +254,14 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                     table = absent
             if table is not absent:
                 key = arg_key(args)
-                try:
-                    value = table.get(key, miss)  # a memo.Table
-                except TypeError:
-                    return unhashable(node, args)
+                if table.key == key:  # a memo.Table: its get, inlined
+                    value = table.value
+                else:
+                    more = table.more
+                    try:
+                        value = miss if more is None else more.get(key, miss)
+                    except TypeError:
+                        return unhashable(node, args)
                 if value is not miss:
                     profiler = profile()
                     if profiler is not None:

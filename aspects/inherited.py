@@ -19,7 +19,7 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, where
-from rdsl.aspects.memo import ABSENT, Table, arg_key, forget, memo_of, peek
+from rdsl.aspects.memo import ABSENT, LAYOUTS, Table, arg_key, forget, memo_of, peek
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Opt
@@ -80,6 +80,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
     circular = attribute.circular
     slots = attribute.slots
     table_slots = attribute.table_slots
+    layouts = LAYOUTS
     transparent = TRANSPARENT
     absent: Any = ALL_CHILDREN  # never a value in an entry
     empty = ABSENT
@@ -91,14 +92,18 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
         if not args:  # the value slot
             index = slots[node.__class__]
             cache = node._cache
-            if cache is None or index >= len(cache):
+            if cache is None:  # memo_of, inlined (the slot made the class's layout)
+                cache = node._cache = [empty] * len(layouts[node.__class__].attributes)
+            elif index >= len(cache):
                 cache = memo_of(node, index)
             memo, key = cache, index
             in_progress = cache[index] is not empty
         else:  # the table slot
             index = table_slots[node.__class__]
             cache = node._cache
-            if cache is None or index >= len(cache):
+            if cache is None:  # memo_of, inlined (the slot made the class's layout)
+                cache = node._cache = [empty] * len(layouts[node.__class__].attributes)
+            elif index >= len(cache):
                 cache = memo_of(node, index)
             memo = cache[index]
             if memo is empty:

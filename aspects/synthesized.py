@@ -18,7 +18,7 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, memo_slot, where
-from rdsl.aspects.memo import ABSENT, Table, arg_key, forget, memo_of, peek
+from rdsl.aspects.memo import ABSENT, LAYOUTS, Table, arg_key, forget, memo_of, peek
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Node, Opt
@@ -64,6 +64,7 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         return _circular_syn_evaluator(attribute, dispatch)
     slots = attribute.slots
     table_slots = attribute.table_slots
+    layouts = LAYOUTS
     absent = ABSENT
     state_of = STATE.get
     profile = active_profile
@@ -74,7 +75,9 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         if not args:  # the value slot
             index = slots[node.__class__]
             cache = node._cache
-            if cache is None or index >= len(cache):
+            if cache is None:  # memo_of, inlined (the slot made the class's layout)
+                cache = node._cache = [absent] * len(layouts[node.__class__].attributes)
+            elif index >= len(cache):
                 cache = memo_of(node, index)
             memo, key = cache, index
             if cache[index] is not absent:
@@ -82,7 +85,9 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         else:  # the table slot
             index = table_slots[node.__class__]
             cache = node._cache
-            if cache is None or index >= len(cache):
+            if cache is None:  # memo_of, inlined (the slot made the class's layout)
+                cache = node._cache = [absent] * len(layouts[node.__class__].attributes)
+            elif index >= len(cache):
                 cache = memo_of(node, index)
             memo = cache[index]
             if memo is absent:
