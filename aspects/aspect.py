@@ -30,7 +30,6 @@ from collections.abc import Callable
 from typing import Any, ParamSpec, Protocol, TypeVar, cast
 
 from rdsl.aspects.evaluation import make_accessor, positional_arity
-from rdsl.aspects.memo import Slots
 
 P = ParamSpec("P")
 R = TypeVar("R")
@@ -111,9 +110,9 @@ class Attribute:
         """Whether a dependency recorder logs this attribute's arguments and host (a
         parameterless non-inherited attribute's entry is its node and name, its host the
         node: the recorder logs less for it)."""
-        self.slots = Slots(self, False)
+        self.slots: dict[type, int] = {}
         """Its value slot in the memos of each node class (memo.py)."""
-        self.table_slots = Slots(self, True)
+        self.table_slots: dict[type, int] = {}
         """Its table slot (the entries of demands with arguments) in each node class."""
         self.accessor, self.install = make_accessor(self, arity)
 

@@ -40,7 +40,7 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, run, where
 from rdsl.aspects.profiling import active_profile
-from rdsl.aspects.memo import ABSENT, MISS, memo_of
+from rdsl.aspects.memo import ABSENT, MISS, memo_of, slot_of
 from rdsl.ast_spec.node import List
 
 if TYPE_CHECKING:
@@ -111,7 +111,6 @@ def part_attribute(attribute: Attribute) -> Attribute:
 def coll_evaluator(attribute: Attribute, contributors: Contributors,
                    through: ThroughNtas | None = None) -> Evaluator:
     """The miss path of a collection attribute (circular or not)."""
-    slots = attribute.slots
     survey_attr = survey_attribute(attribute)
     survey_key = survey_attr.name  # not an identifier: cannot clash with an attribute
     target_type: Any = attribute.on
@@ -190,7 +189,9 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
     part_slots = part_attr.slots
 
     def part_of(node: Any, root: Any) -> Sequence[tuple[Any, Sequence[Any]]]:
-        index = part_slots[node.__class__]
+        index = part_slots.get(node.__class__)
+        if index is None:
+            index = slot_of(part_attr, False, node.__class__)
         cache = memo_of(node, index)
         found = cache[index]
         if found is not ABSENT and found is not MISS:
@@ -219,7 +220,9 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
     survey_slots = survey_attr.slots
 
     def survey_of(root: Any) -> Survey:
-        index = survey_slots[root.__class__]
+        index = survey_slots.get(root.__class__)
+        if index is None:
+            index = slot_of(survey_attr, False, root.__class__)
         cache = memo_of(root, index)
         found = cache[index]
         if found is not ABSENT and found is not MISS:
@@ -241,7 +244,7 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 f"collection {attribute.qualified_name} is declared on {target_type.__name__} "
                 f"({attribute.file}:{attribute.line}) and was demanded on {where(node)}, "
                 "which is not one of its targets")
-        index = slots[node.__class__]
+        index = slot_of(attribute, False, node.__class__)
         cache = memo_of(node, index)
         if circular:
             return run_circular(attribute, cache, index, node, args, collect, (node,))

@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeCycleError, AttributeEvaluationError, CycleStep
-from rdsl.aspects.memo import ABSENT, Table, arg_key, entries, forget, memo_of, peek
+from rdsl.aspects.memo import ABSENT, Table, arg_key, entries, forget, memo_of, peek, slot_of
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, active_language, current_state
 from rdsl.ast_spec.node import List, Opt
@@ -172,8 +172,8 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if cache is not None:
                 try:
                     value = cache[slots[node.__class__]]
-                except IndexError:  # a memo made before the class's layout grew
-                    value = absent
+                except (KeyError, IndexError):  # no slot in the class yet, or a memo made
+                    value = absent              # before the class's layout grew
                 if value is not absent and value is not miss:
                     profiler = profile()
                     if profiler is not None:
@@ -198,16 +198,16 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if cache is not None:
                 try:
                     table = cache[table_slots[node.__class__]]
-                except IndexError:
+                except (KeyError, IndexError):
                     table = absent
                 if table is not absent:  # a memo.Table: its get, inlined
                     key = (arg, arg.__class__)
-                    if table.key == key:
-                        value = table.value
+                    more = table.more
+                    if more is None:
+                        value = table.value if table.key == key else miss
                     else:
-                        more = table.more
                         try:
-                            value = miss if more is None else more.get(key, miss)
+                            value = more.get(key, miss)
                         except TypeError:
                             return unhashable(node, (arg,))
                     if value is not miss:
@@ -234,7 +234,7 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             if not args:  # accessor0's path: the value slot
                 try:
                     value = cache[slots[node.__class__]]
-                except IndexError:
+                except (KeyError, IndexError):
                     value = absent
                 if value is not absent and value is not miss:
                     profiler = profile()
@@ -250,16 +250,16 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
             else:
                 try:
                     table = cache[table_slots[node.__class__]]
-                except IndexError:
+                except (KeyError, IndexError):
                     table = absent
             if table is not absent:
                 key = arg_key(args)
-                if table.key == key:  # a memo.Table: its get, inlined
-                    value = table.value
+                more = table.more  # a memo.Table: its get, inlined
+                if more is None:
+                    value = table.value if table.key == key else miss
                 else:
-                    more = table.more
                     try:
-                        value = miss if more is None else more.get(key, miss)
+                        value = more.get(key, miss)
                     except TypeError:
                         return unhashable(node, args)
                 if value is not miss:
@@ -295,9 +295,9 @@ def memo_slot(node: Node, attribute: Attribute, args: tuple[Any, ...]) -> tuple[
     `args` on `node` lives: the node's memo and the attribute's slot, or the slot's dict
     and the argument key."""
     if not args:
-        index = attribute.slots[node.__class__]
+        index = slot_of(attribute, False, node.__class__)
         return memo_of(node, index), index
-    index = attribute.table_slots[node.__class__]
+    index = slot_of(attribute, True, node.__class__)
     cache = memo_of(node, index)
     try:
         key = arg_key(args)

@@ -19,7 +19,16 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, where
-from rdsl.aspects.memo import ABSENT, LAYOUTS, Table, arg_key, forget, memo_of, peek
+from rdsl.aspects.memo import (
+    ABSENT,
+    LAYOUTS,
+    Table,
+    arg_key,
+    forget,
+    memo_of,
+    new_slot,
+    peek,
+)
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Opt
@@ -90,7 +99,10 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         memo: Any
         if not args:  # the value slot
-            index = slots[node.__class__]
+            try:
+                index = slots[node.__class__]
+            except KeyError:
+                index = new_slot(attribute, False, node.__class__)
             cache = node._cache
             if cache is None:  # memo_of, inlined (the slot made the class's layout)
                 cache = node._cache = [empty] * len(layouts[node.__class__].attributes)
@@ -99,7 +111,10 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
             memo, key = cache, index
             in_progress = cache[index] is not empty
         else:  # the table slot
-            index = table_slots[node.__class__]
+            try:
+                index = table_slots[node.__class__]
+            except KeyError:
+                index = new_slot(attribute, True, node.__class__)
             cache = node._cache
             if cache is None:  # memo_of, inlined (the slot made the class's layout)
                 cache = node._cache = [empty] * len(layouts[node.__class__].attributes)
@@ -116,7 +131,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
             try:  # `key in memo` (a memo.Table), inlined
                 hash(key)
                 more = memo.more
-                in_progress = memo.key == key or (more is not None and key in more)
+                in_progress = key in more if more is not None else memo.key == key
             except TypeError:
                 raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
         if in_progress:  # in progress (a circular attribute's entry is never absent here)
@@ -150,7 +165,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
             return continue_deep(state, evaluate, (node, args))
         if memo is cache:
             cache[index] = MISS
-        elif memo.key is empty:  # the table's inline entry (Table.__setitem__, inlined)
+        elif memo.key is empty and memo.more is None:  # inline (Table.__setitem__, inlined)
             memo.key = key
             memo.value = MISS
         else:

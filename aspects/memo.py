@@ -41,8 +41,8 @@ from rdsl.aspects.state import ABSENT, MISS
 if TYPE_CHECKING:
     from rdsl.aspects.aspect import Attribute
 
-__all__ = ["ABSENT", "MISS", "Layout", "Memo", "Slots", "arg_key", "entries", "forget",
-           "layout_of", "locate", "memo_of", "peek", "Table"]
+__all__ = ["ABSENT", "MISS", "Layout", "Memo", "arg_key", "entries", "forget",
+           "layout_of", "locate", "memo_of", "new_slot", "peek", "slot_of", "Table"]
 
 Memo = list[Any]
 """A node's memo (`Node._cache`): one slot per attribute of its class's `Layout`."""
@@ -80,40 +80,40 @@ def layout_of(cls: type) -> Layout:
     return layout
 
 
-class Slots(dict[type, int]):
-    """An attribute's slot number in the memos of each node class (assigned on first use:
-    the attribute's place at the end of the class's layout). Each attribute has two: its
-    value slots (demands without arguments) and its table slots (demands with arguments;
-    an attribute declared without a fixed number of parameters may have both)."""
+def new_slot(attribute: Attribute, table: bool, cls: type) -> int:
+    """Give `attribute` a value slot (or, with `table`, a table slot) in the memos of node
+    class `cls`: the next one of its layout. Each attribute has both kinds of slot numbers,
+    per class, in plain dicts (`Attribute.slots`, `Attribute.table_slots`: exact dicts, for
+    the interpreter's fast subscript); an attribute declared without a fixed number of
+    parameters may use both."""
+    slots = attribute.table_slots if table else attribute.slots
+    layout = layout_of(cls)
+    with _LOCK:
+        found = slots.get(cls)
+        if found is not None:
+            return found
+        index = len(layout.attributes)
+        layout.attributes.append(attribute)
+        layout.tables.append(table)
+        layout.by_name.setdefault((attribute.name, table), []).append(index)
+        slots[cls] = index
+        return index
 
-    __slots__ = ("attribute", "table")
 
-    def __init__(self, attribute: Attribute, table: bool) -> None:
-        super().__init__()
-        self.attribute = attribute
-        self.table = table
-
-    def __missing__(self, cls: type) -> int:
-        layout = layout_of(cls)
-        with _LOCK:
-            found = dict.get(self, cls)
-            if found is not None:
-                return found
-            index = len(layout.attributes)
-            layout.attributes.append(self.attribute)
-            layout.tables.append(self.table)
-            layout.by_name.setdefault((self.attribute.name, self.table), []).append(index)
-            self[cls] = index
-            return index
+def slot_of(attribute: Attribute, table: bool, cls: type) -> int:
+    """The value (or table) slot of `attribute` in class `cls`, made if need be."""
+    found = (attribute.table_slots if table else attribute.slots).get(cls)
+    return new_slot(attribute, table, cls) if found is None else found
 
 
 class Table:
-    """The entries of one attribute with parameters on one node (a table slot): the first
-    entry inline, any further ones in a dict. Most nodes have one entry per such attribute
-    (a name looked up with the node's own name, a call's target for its one receiver):
-    this costs 64 bytes where a dict of one entry costs 224. The dict protocol that the
-    engine uses on memos (`get`, `in`, `[]`, `pop`, `items`); keys are compared as a dict
-    does (identity, then equality) and must be hashable."""
+    """The entries of one attribute with parameters on one node (a table slot): a single
+    entry inline, or, from the second on, all of them in a dict (`more`). Most nodes have
+    one entry per such attribute (a name looked up with the node's own name, a call's
+    target for its one receiver): this costs 64 bytes where a dict of one entry costs 224.
+    The dict protocol that the engine uses on memos (`get`, `in`, `[]`, `pop`, `items`);
+    keys are compared as a dict does (identity, then equality) and must be hashable. The
+    hot paths inline `get`: `more` first, else the inline entry."""
 
     __slots__ = ("key", "value", "more")
 
@@ -123,11 +123,11 @@ class Table:
         self.more: dict[Any, Any] | None = None
 
     def get(self, key: Any, default: Any = None) -> Any:
-        first = self.key
-        if first is key or first == key:
-            return self.value
         more = self.more
-        return default if more is None else more.get(key, default)
+        if more is not None:
+            return more.get(key, default)
+        first = self.key
+        return self.value if first is key or first == key else default
 
     def __contains__(self, key: Any) -> bool:
         hash(key)
@@ -141,34 +141,36 @@ class Table:
 
     def __setitem__(self, key: Any, value: Any) -> None:
         hash(key)
+        more = self.more
+        if more is not None:
+            more[key] = value
+            return
         first = self.key
-        if first is key or first == key:
-            self.value = value
-        elif first is ABSENT and (self.more is None or key not in self.more):
+        if first is ABSENT or first is key or first == key:
             self.key, self.value = key, value
-        else:
-            if self.more is None:
-                self.more = {}
-            self.more[key] = value
+        else:  # a second entry: both to the dict
+            self.more = {first: self.value, key: value}
+            self.key = self.value = ABSENT
 
     def __delitem__(self, key: Any) -> None:
         if self.pop(key, ABSENT) is ABSENT:
             raise KeyError(key)
 
     def pop(self, key: Any, default: Any = None) -> Any:
+        more = self.more
+        if more is not None:
+            return more.pop(key, default)
         first = self.key
-        if first is key or first == key:
+        if first is not ABSENT and (first is key or first == key):
             value = self.value
             self.key = self.value = ABSENT
             return value
-        more = self.more
-        return default if more is None else more.pop(key, default)
+        return default
 
     def items(self) -> list[tuple[Any, Any]]:
-        found = [] if self.key is ABSENT else [(self.key, self.value)]
-        if self.more:
-            found.extend(self.more.items())
-        return found
+        if self.more is not None:
+            return list(self.more.items())
+        return [] if self.key is ABSENT else [(self.key, self.value)]
 
 
 def memo_of(node: Any, index: int) -> Memo:

@@ -18,7 +18,16 @@ from rdsl.aspects.circular import run_circular
 from rdsl.aspects.deep import continue_deep
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, bad_arguments, cycle_error, memo_slot, where
-from rdsl.aspects.memo import ABSENT, LAYOUTS, Table, arg_key, forget, memo_of, peek
+from rdsl.aspects.memo import (
+    ABSENT,
+    LAYOUTS,
+    Table,
+    arg_key,
+    forget,
+    memo_of,
+    new_slot,
+    peek,
+)
 from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.state import MISS, STATE, current_state
 from rdsl.ast_spec.node import List, Node, Opt
@@ -73,7 +82,10 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
         # evaluation.run, inlined: this is the hot miss path (see its comments)
         memo: Any
         if not args:  # the value slot
-            index = slots[node.__class__]
+            try:
+                index = slots[node.__class__]
+            except KeyError:
+                index = new_slot(attribute, False, node.__class__)
             cache = node._cache
             if cache is None:  # memo_of, inlined (the slot made the class's layout)
                 cache = node._cache = [absent] * len(layouts[node.__class__].attributes)
@@ -83,7 +95,10 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
             if cache[index] is not absent:
                 raise cycle_error(node, attribute, args)
         else:  # the table slot
-            index = table_slots[node.__class__]
+            try:
+                index = table_slots[node.__class__]
+            except KeyError:
+                index = new_slot(attribute, True, node.__class__)
             cache = node._cache
             if cache is None:  # memo_of, inlined (the slot made the class's layout)
                 cache = node._cache = [absent] * len(layouts[node.__class__].attributes)
@@ -100,7 +115,7 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
             try:  # `key in memo` (a memo.Table), inlined
                 hash(key)
                 more = memo.more
-                in_progress = memo.key == key or (more is not None and key in more)
+                in_progress = key in more if more is not None else memo.key == key
             except TypeError:
                 raise bad_arguments(attribute, node, args, "an argument is unhashable") from None
             if in_progress:
@@ -117,7 +132,7 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
             return continue_deep(state, evaluate, (node, args))
         if memo is cache:
             cache[index] = MISS
-        elif memo.key is absent:  # the table's inline entry (Table.__setitem__, inlined)
+        elif memo.key is absent and memo.more is None:  # inline (Table.__setitem__, inlined)
             memo.key = key
             memo.value = MISS
         else:
