@@ -39,8 +39,8 @@ from typing import TYPE_CHECKING, Any
 from rdsl.aspects.circular import run_circular
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, run, where
-from rdsl.aspects.profiling import active_profile
 from rdsl.aspects.memo import ABSENT, MISS, memo_of, slot_of
+from rdsl.aspects.profiling import active_profile
 from rdsl.ast_spec.node import List
 
 if TYPE_CHECKING:

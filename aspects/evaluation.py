@@ -213,13 +213,13 @@ def make_accessor(attribute: Attribute, arity: int | None) -> tuple[Callable[...
                     if value is not miss:
                         profiler = profile()
                         if profiler is not None:
-                            key = (name, arg, arg.__class__)
+                            entry = (name, arg, arg.__class__)
                             put = profiler.log
                             if put is None:
-                                profiler.hit(attribute, node, key)
+                                profiler.hit(attribute, node, entry)
                             else:  # a recorder's log: Recorder.hit, inlined
                                 put(node)
-                                put(key)
+                                put(entry)
                         return value
             language = language_of()
             if language is not None:

@@ -98,6 +98,7 @@ def inh_evaluator(attribute: Attribute, table: InhTable) -> Evaluator:
 
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         memo: Any
+        key: Any
         if not args:  # the value slot
             try:
                 index = slots[node.__class__]

@@ -2,33 +2,34 @@
 
 A node's memo is one Python list, its `_cache` (None until the first value), with one slot
 per attribute *of its class*: each node class has a `Layout` that numbers the attributes
-memoised on nodes of that class in the order they were first demanded there (an attribute
-has a slot number per class, `Attribute.slots`). A slot holds
+memoised on nodes of that class in the order they were first demanded there. An attribute
+has, per class, a *value slot* (`attribute.slots[cls]`: the value of a demand without
+arguments) and a *table slot* (`attribute.table_slots[cls]`: the demands with arguments);
+most attributes use one kind only. A slot holds
 - `ABSENT`: nothing memoised;
 - `MISS` (state.py): the evaluation is in progress;
-- the value, for an attribute without parameters;
-- for one with parameters, in its table slot, a `Table` of `{argument key: value}` (`arg_key`: the arguments, then
-  their classes, so that `1`, `True` and `1.0` stay apart), absent keys being absent values.
-
-An attribute's slot number in a class is `attribute.slots[cls]` for the value of a demand
-without arguments, `attribute.table_slots[cls]` for the table of demands with arguments.
+- in a value slot, the value;
+- in a table slot, a `Table` of `{arg_key(args): value}` (the arguments, then their
+  classes, so that `1`, `True` and `1.0` stay apart); a key absent is a value absent.
 
 Why a list per node rather than one dict per node (the earlier layout): a dict costs 184
-bytes for up to five entries and about 30 a further entry, a list 56 bytes plus 8 per slot;
-on a 4 MB long sum (a million `Add` nodes, two values each) that was 184 MB of 591. Nodes of
-one class get the same attributes, so the lists are dense: a node's list is made as long as
-its class's layout is then (the first nodes of a class extend theirs while the layout grows).
+bytes for up to five entries, a list 56 bytes plus 8 per slot; on a 4 MB long sum (a
+million `Add` nodes, two values each) the dicts were 184 MB of 591. Nodes of one class get
+the same attributes, so the lists are dense: a node's list is made as long as its class's
+layout is then (the first nodes of a class extend theirs while the layout grows).
 Per-attribute tables keyed by node would cost 45 to 90 bytes an entry (a hash table's spare
-room), more than the list's 8. The slot number is found by one dict lookup keyed by the
-node's class (`Attribute.slots`), as cheap as the old lookup keyed by name.
+room), more than the list's 8. The slot number is one lookup in an exact dict keyed by the
+node's class, as cheap as the old lookup keyed by name. A `Table` keeps a single entry
+inline (64 bytes; a dict of one entry is 224), the usual case: a name looked up with the
+node's own name, a call's target for its one receiver.
 
 Layouts are process-wide and only grow (a class's layout holds every attribute ever
-memoised on one of its nodes): they describe where values live, like the dispatch tables
-of weaving, and hold no values. Two attributes of the same name (two languages, a second
-`weave`) have different slots: a tree's values never leak from one to the other.
+memoised on one of its nodes): they say where values live, like the dispatch tables of
+weaving, and hold no values. Two attributes of the same name (two languages, a second
+`weave`) have different slots, so a tree's values never leak from one to the other.
 
-The dependency recorder names entries as before (`name`, or `(name, *arg_key)`):
-`Layout.slots_named` maps names back to slots for its flushes.
+The dependency recorder and profiles name entries as before (`name`, or `(name,
+*arg_key)`); `locate` maps such a name back to its places for the recorder's flushes.
 """
 
 from __future__ import annotations

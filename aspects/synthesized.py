@@ -81,6 +81,7 @@ def syn_evaluator(attribute: Attribute, dispatch: Dispatch) -> Evaluator:
     def evaluate(node: Any, args: tuple[Any, ...]) -> Any:
         # evaluation.run, inlined: this is the hot miss path (see its comments)
         memo: Any
+        key: Any
         if not args:  # the value slot
             try:
                 index = slots[node.__class__]

@@ -1,12 +1,13 @@
 """The base of every AST node: `Node`, the `List` and `Opt` nodes, and the component specs.
 
 Generated node classes (see `codegen`) subclass `Node`. Every node keeps its children in one
-sequence (`_kids`: a list for a `List`, else a tuple) in component order, JastAdd style: a list component is one `List` child, an
-optional component one `Opt` child holding zero or one node. Parent links, the component
-name (`_slot`) and the index among the parent's children (`_index`) are set when a node is
-adopted: passed to a constructor, `List.append`/`insert`, `Opt.set` or `set_child`. A node
-has at most one parent; adopting a node that already has one raises `ValueError` (use
-`copy()`), so a tree never silently becomes a DAG.
+sequence (`_kids`: a list for a `List`, else a tuple) in component order, JastAdd style: a
+list component is one `List` child, an optional component one `Opt` child holding zero or
+one node. Parent links, the component name (`_slot`) and the index among the parent's
+children (`_index`) are set when a node is adopted: passed to a constructor,
+`List.append`/`insert`, `Opt.set` or `set_child`. A node has at most one parent; adopting a
+node that already has one raises `ValueError` (use `copy()`), so a tree never silently
+becomes a DAG.
 
 Tree operations (`walk`, `copy`, `tree_equal`, `pretty`, `root`) use explicit stacks, never
 recursion, so a chain of 100,000 nested nodes is as fine as a flat one.
@@ -18,7 +19,7 @@ parsed children only.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from typing import Any, ClassVar, Final, Generic, Literal, TypeVar, cast
 
 import attrs
@@ -116,8 +117,8 @@ class Node:
     _file: str | None
     _slot: str | None
     _index: int
-    _cache: dict[Any, Any] | None
-    _kids: list[Node]
+    _cache: list[Any] | None
+    _kids: Sequence[Node]  # a list in a `List`, else a tuple
 
     __ast_children__: ClassVar[tuple[ChildSpec, ...]] = ()
     __ast_tokens__: ClassVar[tuple[TokenSpec, ...]] = ()
@@ -150,9 +151,9 @@ class Node:
         packed = self._span
         if packed.__class__ is int:
             if packed < _NARROW:  # _unpack, inlined
-                line = packed >> 40  # type: ignore[operator]
+                line = packed >> 40
                 return Span(self._file, line, (packed >> 28) & 0xFFF,  # type: ignore
-                            line + ((packed >> 12) & 0xFFFF), packed & 0xFFF)  # type: ignore
+                            line + ((packed >> 12) & 0xFFFF), packed & 0xFFF)
             return Span(self._file, (packed >> 96) & _MASK,  # type: ignore
                         (packed >> 64) & _MASK, (packed >> 32) & _MASK, packed & _MASK)
         return packed  # type: ignore[return-value]
@@ -218,10 +219,10 @@ class Node:
         _check_free(node)
         old = kids[index]
         _adopt(self, node, self._slot_name(index), index)
-        if kids.__class__ is tuple:  # the fixed children of a generated class's node
-            self._kids = (*kids[:index], node, *kids[index + 1:])  # type: ignore[assignment]
-        else:
+        if isinstance(kids, list):  # a `List`'s
             kids[index] = node
+        else:  # the fixed children of a generated class's node
+            self._kids = (*kids[:index], node, *kids[index + 1:])
         _detach(old)
 
     def replace_child(self, old: Node, new: Node) -> None:
@@ -260,7 +261,7 @@ class Node:
                 if kid._kids:
                     push((kid, fresh))
             # the same container kind: a `List`'s list grows, other nodes' tuples are fixed
-            new._kids = kids if old._kids.__class__ is list else tuple(kids)  # type: ignore
+            new._kids = kids if old._kids.__class__ is list else tuple(kids)
         return new_root
 
     def tree_equal(self, other: object) -> bool:
@@ -328,6 +329,7 @@ class List(Node, Generic[T]):
     """The node of a list component (`Stmt*`): a sequence of nodes of one type."""
 
     __slots__ = ()
+    _kids: list[Node]
     __ast_abstract__ = False
 
     def __init__(self, items: Iterable[T] = (), *, span: Span | None = None) -> None:
@@ -424,7 +426,7 @@ class Opt(Node, Generic[T]):
             _check_free(value)
             value.parent = self
             value._index = 0
-            self._kids = (value,)  # type: ignore[assignment]
+            self._kids = (value,)
 
     @property
     def value(self) -> T | None:
@@ -449,7 +451,7 @@ class Opt(Node, Generic[T]):
             self._kids = NO_KIDS
         else:
             _adopt(self, value, self._slot, 0)
-            self._kids = (value,)  # type: ignore[assignment]
+            self._kids = (value,)
 
     def _slot_name(self, index: int) -> str | None:
         return self._slot
@@ -511,9 +513,9 @@ def start_of(node: Node) -> tuple[int, int]:
     """(line, col) of the start of `node`'s span (which it must have), without a `Span`."""
     packed = node._span
     if packed.__class__ is int:
-        if packed < _NARROW:  # type: ignore[operator]
-            return packed >> 40, (packed >> 28) & 0xFFF  # type: ignore[operator]
-        return (packed >> 96) & _MASK, (packed >> 64) & _MASK  # type: ignore[operator]
+        if packed < _NARROW:
+            return packed >> 40, (packed >> 28) & 0xFFF
+        return (packed >> 96) & _MASK, (packed >> 64) & _MASK
     span = node.span
     assert span is not None
     return span.line, span.col
@@ -523,9 +525,9 @@ def end_of(node: Node) -> tuple[int, int]:
     """(end_line, end_col) of `node`'s span (which it must have), without a `Span`."""
     packed = node._span
     if packed.__class__ is int:
-        if packed < _NARROW:  # type: ignore[operator]
-            return (packed >> 40) + ((packed >> 12) & 0xFFFF), packed & 0xFFF  # type: ignore
-        return (packed >> 32) & _MASK, packed & _MASK  # type: ignore[operator]
+        if packed < _NARROW:
+            return (packed >> 40) + ((packed >> 12) & 0xFFFF), packed & 0xFFF
+        return (packed >> 32) & _MASK, packed & _MASK
     span = node.span
     assert span is not None
     return span.end_line, span.end_col
@@ -536,11 +538,11 @@ def place_over(node: Node, first: Node, last: Node) -> None:
     spans, in one file), without building a `Span`."""
     start, end = first._span, last._span
     if start.__class__ is int and end.__class__ is int:
-        if start < _NARROW and end < _NARROW:  # type: ignore[operator]
+        if start < _NARROW and end < _NARROW:
             # the start fields of one narrow packing, the end of another (end_line as lines)
-            lines = (end >> 40) + ((end >> 12) & 0xFFFF) - (start >> 40)  # type: ignore
+            lines = (end >> 40) + ((end >> 12) & 0xFFFF) - (start >> 40)
             if 0 <= lines < 65536:
-                node._span = (start & ~0xFFFFFFF) | (lines << 12) | (end & 0xFFF)  # type: ignore
+                node._span = (start & ~0xFFFFFFF) | (lines << 12) | (end & 0xFFF)
                 node._file = first._file
                 return
         line, col = start_of(first)
@@ -627,7 +629,7 @@ def make_opt(owner: Node, value: Node | None, elem: type, slot: str, index: int)
         value.parent = opt
         value._slot = slot
         value._index = 0
-        opt._kids = (value,)  # type: ignore[assignment]
+        opt._kids = (value,)
     opt.parent = owner
     opt._slot = slot
     opt._index = index

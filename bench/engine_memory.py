@@ -6,8 +6,9 @@ The input is the worst case the lead measured (issue 10: a 4 MB file holding one
 3.3 GB to check): `float x = 1.5 + 1.5 + ...`, a left-leaning chain of `--terms` additions
 that the analysis walks as one deep chain of attribute demands. The program is parsed, the
 collector paused (as `rdsl check` does), and the full analysis run; the bench prints
-- the memo layout's cost: how many values are memoised, the bytes of the memo tables that
-  hold them (`sys.getsizeof` of each node's `_cache`) and so the bytes per memoised value;
+- the memo layout's cost: how many values are memoised, the bytes of the memos that hold
+  them (`sys.getsizeof` of each node's `_cache` list and of its `Table`s) and so the bytes
+  per memoised value;
 - the resident set: its growth over the analysis (what stays) and the peak during it (the
   deep chain's frames, the helper threads of deep.py), per node of the tree;
 - the most helper threads alive at once.
@@ -26,6 +27,7 @@ from typing import Any
 
 from rdsl.analysis.language import analyse, diagnostics, language
 from rdsl.aspects import deep
+from rdsl.aspects.memo import Table, entries
 from rdsl.robots.library import load_robot
 from rdsl.syntax.parse import parse_program
 
@@ -42,14 +44,18 @@ def peak_mb() -> float:
 
 
 def memo_bytes(root: Any) -> tuple[int, int, int]:
-    """(nodes, memoised values, bytes of the memo tables) of the tree under `root`."""
+    """(nodes, memoised values, bytes of the memos) of the tree under `root`: each node's
+    memo list and the `Table`s of its attributes with parameters (aspects/memo.py)."""
     nodes = values = size = 0
     for node in root.walk():
         nodes += 1
         cache = node._cache
         if cache:
-            values += len(cache)
+            values += len(entries(node))
             size += sys.getsizeof(cache)
+            for held in cache:
+                if held.__class__ is Table:
+                    size += sys.getsizeof(held) + (sys.getsizeof(held.more) if held.more else 0)
     return nodes, values, size
 
 

@@ -79,11 +79,11 @@ class Builder:
     def span_of(self, first: Token | Node, last: Token | Node) -> Span:
         """From the start of `first` to the end of `last`."""
         if first.__class__ is Token:
-            line, col = first.line, first.column  # type: ignore[union-attr]
+            line, col = first.line, first.column
         else:
             line, col = start_of(first)  # type: ignore[arg-type]
         if last.__class__ is Token:
-            end_line, end_col = last.end_line, last.end_column  # type: ignore[union-attr]
+            end_line, end_col = last.end_line, last.end_column
         else:
             end_line, end_col = end_of(last)  # type: ignore[arg-type]
         return Span(self.filename, line, col, end_line, end_col)
