@@ -240,7 +240,11 @@ class _Writer:
             self.emit(f"{_INDENT}) -> None:")
         ind = _INDENT * 2
         self.emit(f"{ind}self.parent = None")
-        self.emit(f"{ind}self.span = span")
+        # (the parser passes no span and places one without building a `Span`: then the
+        # `span` property's setter, a Python call, is skipped)
+        self.emit(f"{ind}self._span = self._file = None")
+        self.emit(f"{ind}if span is not None:")
+        self.emit(f"{ind}{_INDENT}self.span = span")
         self.emit(f"{ind}self._slot = None")
         self.emit(f"{ind}self._index = 0")
         self.emit(f"{ind}self._cache = None")

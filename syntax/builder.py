@@ -88,6 +88,23 @@ class Builder:
             end_line, end_col = end_of(last)  # type: ignore[arg-type]
         return Span(self.filename, line, col, end_line, end_col)
 
+    def put(self, node: Node, first: Token | Node, last: Token | Node) -> None:
+        """Give `node` the span from the start of `first` to the end of `last` (`span_of`
+        without building a `Span`)."""
+        if first.__class__ is Token:
+            line, col = first.line, first.column
+        else:
+            line, col = start_of(first)  # type: ignore[arg-type]
+        if last.__class__ is Token:
+            end_line, end_col = last.end_line, last.end_column
+        else:
+            end_line, end_col = end_of(last)  # type: ignore[arg-type]
+        place(node, self.filename, line, col, end_line, end_col)
+
+    def put_point(self, node: Node, tok: Token) -> None:
+        """Give `node` the empty span at the start of `tok` (`point_at`, without a `Span`)."""
+        place(node, self.filename, tok.line, tok.column, tok.line, tok.column)
+
     def point_after(self, tok: Token) -> Span:
         return Span(self.filename, tok.end_line, tok.end_column, tok.end_line, tok.end_column)
 
@@ -219,7 +236,9 @@ class Builder:
 
     def p_call_stmt(self, s: Values) -> ast.CallStmt:
         call: ast.Call = s[0]
-        return ast.CallStmt(call, span=call.span)
+        node = ast.CallStmt(call)
+        copy_span(node, call)
+        return node
 
     def p_return_stmt(self, s: Values) -> ast.Return:  # RETURN expr
         return ast.Return(s[1], span=self.span_of(s[0], s[1]))
@@ -404,7 +423,9 @@ class Builder:
         operands.append(node)
 
     def p_neg(self, s: Values) -> ast.Neg:  # MINUS operand
-        return ast.Neg(s[1], span=self.span_of(s[0], s[1]))
+        node = ast.Neg(s[1])
+        self.put(node, s[0], s[1])
+        return node
 
     def p_not(self, s: Values) -> ast.Not:  # BANG operand
         return ast.Not(s[1], span=self.span_of(s[0], s[1]))
@@ -448,27 +469,33 @@ class Builder:
                           span=self.span_of(tok, unit))
 
     def p_neg_number(self, s: Values) -> ast.Neg:  # MINUS NUMBER
-        return ast.Neg(self.p_number(s[1:]), span=self.span_of(s[0], s[1]))
+        node = ast.Neg(self.p_number(s[1:]))
+        self.put(node, s[0], s[1])
+        return node
 
     def p_neg_number_unit(self, s: Values) -> ast.Neg:  # MINUS NUMBER UNIT
         return ast.Neg(self.p_number_unit(s[1:]), span=self.span_of(s[0], s[2]))
 
     def p_call(self, s: Values) -> ast.Call:  # NAME ( args )
         name, lpar, args, rpar = s
-        node = ast.Call(None, name.value, args, None, span=self.span_of(name, rpar))
+        node = ast.Call(None, name.value, args, None)
+        self.put(node, name, rpar)
         self.place_items_after(node.arg_list, args, lpar)
-        at = self.point_at(name)  # (spans are immutable values: one serves both)
-        self.set_opt_span(node, 0, at)
-        self.set_opt_span(node, 2, at)
+        kids = node._kids  # the two empty `Opt`s: the point at the name
+        self.put_point(kids[0], name)
+        self.put_point(kids[2], name)
         return node
 
     def p_method_call(self, s: Values) -> ast.Call:  # NAME . NAME ( args )
         recv, _, name, lpar, args, rpar = s
-        receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
-        node = ast.Call(receiver, name.value, args, None, span=self.span_of(recv, rpar))
+        receiver = ast.CompUse(recv.value)
+        self.put(receiver, recv, recv)
+        node = ast.Call(receiver, name.value, args, None)
+        self.put(node, recv, rpar)
         self.place_items_after(node.arg_list, args, lpar)
-        self.set_opt_span(node, 0, receiver.span or self.point_at(recv))
-        self.set_opt_span(node, 2, self.point_at(recv))
+        kids = node._kids
+        copy_span(kids[0], receiver)  # the `Opt` of the receiver: its span
+        self.put_point(kids[2], recv)  # the empty one: the point at the receiver
         return node
 
     def p_receiver_call(self, s: Values) -> ast.Call:  # postfix . NAME ( args )
@@ -483,12 +510,14 @@ class Builder:
         return node
 
     def p_cvector(self, s: Values) -> ast.CVectorLit:  # [ elements ]
-        node = ast.CVectorLit(s[1], span=self.span_of(s[0], s[2]))
+        node = ast.CVectorLit(s[1])
+        self.put(node, s[0], s[2])
         self.place_items_after(node.element_list, s[1], s[0])
         return node
 
     def p_jvector(self, s: Values) -> ast.JVectorLit:  # < jelements >
-        node = ast.JVectorLit(s[1], span=self.span_of(s[0], s[2]))
+        node = ast.JVectorLit(s[1])
+        self.put(node, s[0], s[2])
         self.place_items_after(node.element_list, s[1], s[0])
         return node
 

@@ -70,7 +70,9 @@ class Program(Node):
 
     def __init__(self, block: Block, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -105,7 +107,9 @@ class Block(Node):
 
     def __init__(self, block_stmt_list: Iterable[BlockStmt], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -199,7 +203,9 @@ class ClassDecl(TypeDecl):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -245,7 +251,9 @@ class PrimitiveDecl(TypeDecl):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -269,7 +277,9 @@ class VarDecl(Decl):
 
     def __init__(self, name: str, type_access: Access, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -306,7 +316,9 @@ class AssignStmt(Stmt):
 
     def __init__(self, variable: Access, value: Exp, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -356,7 +368,9 @@ class WhileStmt(Stmt):
 
     def __init__(self, condition: Exp, body: Stmt, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -448,7 +462,9 @@ class Use(IdUse):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -477,7 +493,9 @@ class Dot(Access):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -528,7 +546,9 @@ class BooleanLiteral(Exp):
 
     def __init__(self, value: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None

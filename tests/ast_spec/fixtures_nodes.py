@@ -87,7 +87,9 @@ class Program(Node):
 
     def __init__(self, decl_list: Iterable[Decl], main: Block, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -153,7 +155,9 @@ class VarDecl(Decl):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -198,7 +202,9 @@ class FuncDecl(Decl):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -246,7 +252,9 @@ class Block(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -287,7 +295,9 @@ class Label(Node):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -313,7 +323,9 @@ class Assign(Stmt):
 
     def __init__(self, target: str, value: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -349,7 +361,9 @@ class ExprStmt(Stmt):
 
     def __init__(self, expr: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -402,7 +416,9 @@ class IntLit(Expr):
 
     def __init__(self, value: int, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -426,7 +442,9 @@ class FloatLit(Expr):
 
     def __init__(self, value: float, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -450,7 +468,9 @@ class BoolLit(Expr):
 
     def __init__(self, value: bool, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -474,7 +494,9 @@ class FracLit(Expr):
 
     def __init__(self, value: fractions.Fraction, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -498,7 +520,9 @@ class VarUse(Expr):
 
     def __init__(self, id: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -555,7 +579,9 @@ class Add(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -587,7 +613,9 @@ class Mul(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -622,7 +650,9 @@ class Call(Expr):
 
     def __init__(self, callee: str, args_list: Iterable[Expr], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -663,7 +693,9 @@ class CheckedCall(Call):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
