@@ -33,6 +33,7 @@ from rdsl.ast_spec.source import Span
 _NARROW: Final = 1 << 60
 _WIDE: Final = 1 << 128
 _MASK: Final = (1 << 32) - 1
+_LOW: Final = (1 << 64) - 1  # the end fields (end_line, end_col) of the wide packing
 
 
 def _pack(line: int, col: int, end_line: int, end_col: int) -> int | None:
@@ -500,10 +501,9 @@ def place(node: Node, file: str, line: int, col: int, end_line: int, end_col: in
     if 0 <= col < 4096 and 0 <= end_col < 4096 and 0 <= lines < 65536 and 0 <= line < 1 << 20:
         node._span = (line << 40) | (col << 28) | (lines << 12) | end_col  # _pack, inlined
         node._file = file
-        return
-    packed = _pack(line, col, end_line, end_col)
-    if packed is not None:
-        node._span = packed
+    elif 0 <= line <= _MASK and 0 <= col <= _MASK and 0 <= end_line <= _MASK \
+            and 0 <= end_col <= _MASK:  # the wide packing
+        node._span = _WIDE | (line << 96) | (col << 64) | (end_line << 32) | end_col
         node._file = file
     else:
         node.span = Span(file, line, col, end_line, end_col)
@@ -545,6 +545,10 @@ def place_over(node: Node, first: Node, last: Node) -> None:
                 node._span = (start & ~0xFFFFFFF) | (lines << 12) | (end & 0xFFF)
                 node._file = first._file
                 return
+        elif start >= _NARROW and end >= _NARROW:  # both wide: start fields, end fields
+            node._span = (start & ~_LOW) | (end & _LOW)
+            node._file = first._file
+            return
         line, col = start_of(first)
         end_line, end_col = end_of(last)
         place(node, first._file, line, col, end_line, end_col)  # type: ignore[arg-type]
