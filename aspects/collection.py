@@ -39,8 +39,8 @@ from typing import TYPE_CHECKING, Any
 from rdsl.aspects.circular import run_circular
 from rdsl.aspects.errors import AttributeEvaluationError
 from rdsl.aspects.evaluation import Evaluator, run, where
+from rdsl.aspects.memo import ABSENT, MISS, memo_of, slot_of
 from rdsl.aspects.profiling import active_profile
-from rdsl.aspects.state import MISS
 from rdsl.ast_spec.node import List
 
 if TYPE_CHECKING:
@@ -50,8 +50,14 @@ Survey = dict[int, tuple[Any, Any]]
 """id(target) -> (target, collected value), for every target with a contribution."""
 
 
-class Contributors(dict[type, tuple["Contribution", ...]]):
-    """Node class -> the contributions its nodes make (declared on it or a superclass)."""
+Plan = tuple[Any, Any, Any, bool, "Contribution"]
+"""A contribution as the survey runs it: (when, to, fn, each, the contribution), its fields
+unpacked once (the survey runs millions of contributions on a large tree)."""
+
+
+class Contributors(dict[type, tuple[Plan, ...]]):
+    """Node class -> the contributions its nodes make (declared on it or a superclass), as
+    `Plan`s."""
 
     def __init__(self, contributions: Iterable[Contribution], classes: Iterable[type]) -> None:
         super().__init__()
@@ -59,10 +65,11 @@ class Contributors(dict[type, tuple["Contribution", ...]]):
         for cls in classes:
             self[cls] = self._resolve(cls)
 
-    def _resolve(self, cls: type) -> tuple[Contribution, ...]:
-        return tuple(c for c in self.contributions if issubclass(cls, c.on))
+    def _resolve(self, cls: type) -> tuple[Plan, ...]:
+        return tuple((c.when, c.to, c.fn, c.each, c) for c in self.contributions
+                     if issubclass(cls, c.on))
 
-    def __missing__(self, cls: type) -> tuple[Contribution, ...]:
+    def __missing__(self, cls: type) -> tuple[Plan, ...]:
         entry = self[cls] = self._resolve(cls)
         return entry
 
@@ -104,7 +111,6 @@ def part_attribute(attribute: Attribute) -> Attribute:
 def coll_evaluator(attribute: Attribute, contributors: Contributors,
                    through: ThroughNtas | None = None) -> Evaluator:
     """The miss path of a collection attribute (circular or not)."""
-    name = attribute.name
     survey_attr = survey_attribute(attribute)
     survey_key = survey_attr.name  # not an identifier: cannot clash with an attribute
     target_type: Any = attribute.on
@@ -124,7 +130,10 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
         empty `each` contribution does); a part without any, most statements of a clean
         program, memoises one shared empty tuple."""
         made: list[tuple[Any, Sequence[Any]]] = []
-        seen: set[int] = set()
+        put = made.append
+        seen: set[int] = set()  # the targets with an entry (the root: `root_seen`)
+        root_seen = False
+        root_ok = isinstance(root, target_type)
         stack = [start]
         pop, extend = stack.pop, stack.extend
         while stack:
@@ -141,40 +150,56 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                     parts = kids  # surveyed below, right after the list's own contributions
                 else:
                     extend(reversed(kids))
-            for contribution in contributors[node.__class__]:
-                when = contribution.when
+            for when, to, fn, each, contribution in contributors[node.__class__]:
                 if when is not None and not when(node):
                     continue
-                target = root if contribution.to is None else contribution.to(node)
-                if not isinstance(target, target_type):
-                    raise _bad_target(attribute, contribution, node, target)
-                value = contribution.fn(node)
-                if not contribution.each:
-                    made.append((target, (value,)))
+                if to is None:
+                    target = root
+                    if not root_ok:
+                        raise _bad_target(attribute, contribution, node, target)
+                else:
+                    target = to(node)
+                    if not isinstance(target, target_type):
+                        raise _bad_target(attribute, contribution, node, target)
+                value = fn(node)
+                if not each:
+                    put((target, (value,)))
                     continue
                 # materialised now (a generator would run at replay, and only once)
-                items = value if isinstance(value, list | tuple) else tuple(value)
+                cls = value.__class__
+                items = value if cls is tuple or cls is list or isinstance(value, list | tuple) \
+                    else tuple(value)
+                if to is None:
+                    if items:
+                        put((root, items))
+                    elif not root_seen:
+                        put((root, ()))
+                    root_seen = True
+                    continue
                 if items:
-                    made.append((target, items))
+                    put((target, items))
                 elif id(target) not in seen:
-                    made.append((target, ()))
+                    put((target, ()))
                 seen.add(id(target))
             if parts is not None:
                 for kid in parts:
                     made.extend(part_of(kid, root))
         return made or ()
 
+    part_slots = part_attr.slots
+
     def part_of(node: Any, root: Any) -> Sequence[tuple[Any, Sequence[Any]]]:
-        cache = node._cache
-        if cache is None:
-            cache = node._cache = {}
-        found = cache.get(part_key, MISS)
-        if found is not MISS:
+        index = part_slots.get(node.__class__)
+        if index is None:
+            index = slot_of(part_attr, False, node.__class__)
+        cache = memo_of(node, index)
+        found = cache[index]
+        if found is not ABSENT and found is not MISS:
             profiler = active_profile()
             if profiler is not None:
                 profiler.hit(part_attr, node, part_key)
             return found
-        return run(part_attr, cache, part_key, node, (), contributions_in,
+        return run(part_attr, cache, index, node, (), contributions_in,
                    (node, root))
 
     def survey(root: Any) -> Survey:
@@ -192,19 +217,22 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 collected[key] = (target, accumulated)
         return collected
 
+    survey_slots = survey_attr.slots
+
     def survey_of(root: Any) -> Survey:
-        cache = root._cache
-        if cache is None:
-            cache = root._cache = {}
-        found = cache.get(survey_key, MISS)
-        if found is not MISS:
+        index = survey_slots.get(root.__class__)
+        if index is None:
+            index = slot_of(survey_attr, False, root.__class__)
+        cache = memo_of(root, index)
+        found = cache[index]
+        if found is not ABSENT and found is not MISS:
             profiler = active_profile()
             if profiler is not None:
                 profiler.hit(survey_attr, root, survey_key)
             return found
         if circular:
-            return run_circular(survey_attr, cache, survey_key, root, (), survey, (root,))
-        return run(survey_attr, cache, survey_key, root, (), survey, (root,))
+            return run_circular(survey_attr, cache, index, root, (), survey, (root,))
+        return run(survey_attr, cache, index, root, (), survey, (root,))
 
     def collect(node: Any) -> Any:
         found = survey_of(node.root()).get(id(node))
@@ -216,12 +244,11 @@ def coll_evaluator(attribute: Attribute, contributors: Contributors,
                 f"collection {attribute.qualified_name} is declared on {target_type.__name__} "
                 f"({attribute.file}:{attribute.line}) and was demanded on {where(node)}, "
                 "which is not one of its targets")
-        cache = node._cache
-        if cache is None:
-            cache = node._cache = {}
+        index = slot_of(attribute, False, node.__class__)
+        cache = memo_of(node, index)
         if circular:
-            return run_circular(attribute, cache, name, node, args, collect, (node,))
-        return run(attribute, cache, name, node, args, collect, (node,))
+            return run_circular(attribute, cache, index, node, args, collect, (node,))
+        return run(attribute, cache, index, node, args, collect, (node,))
 
     return evaluate
 

@@ -240,7 +240,11 @@ class _Writer:
             self.emit(f"{_INDENT}) -> None:")
         ind = _INDENT * 2
         self.emit(f"{ind}self.parent = None")
-        self.emit(f"{ind}self.span = span")
+        # (the parser passes no span and places one without building a `Span`: then the
+        # `span` property's setter, a Python call, is skipped)
+        self.emit(f"{ind}self._span = self._file = None")
+        self.emit(f"{ind}if span is not None:")
+        self.emit(f"{ind}{_INDENT}self.span = span")
         self.emit(f"{ind}self._slot = None")
         self.emit(f"{ind}self._index = 0")
         self.emit(f"{ind}self._cache = None")
@@ -276,11 +280,13 @@ class _Writer:
             self.used.add("_NO_KIDS")
             self.emit(f"{ind}self._kids = _NO_KIDS")
             return
-        line = f"{ind}self._kids = [{', '.join(items)}]"
+        # a tuple (the children of a node of a generated class are fixed in number: an
+        # edit replaces the tuple, `set_child`), 32 bytes less than a list per node
+        line = f"{ind}self._kids = ({', '.join(items)},)"
         if len(line) <= 100:
             self.emit(line)
             return
-        self.emit(f"{ind}self._kids = [")
+        self.emit(f"{ind}self._kids = (")
         for i, (c, item) in enumerate(zip(kids, items, strict=True)):
             if len(f"{ind}{_INDENT}{item},") <= 100:
                 self.emit(f"{ind}{_INDENT}{item},")
@@ -288,7 +294,7 @@ class _Writer:
                 helper = item.split("(", 1)[0]
                 self.call(ind + _INDENT, helper,
                           ["self", c.accessor, c.type_name, f'"{c.name}"', str(i)], ",")
-        self.emit(f"{ind}]")
+        self.emit(f"{ind})")
 
     def accessor(self, c: Component, index: int) -> None:
         ann = _annotation(c)

@@ -1,12 +1,13 @@
 """The base of every AST node: `Node`, the `List` and `Opt` nodes, and the component specs.
 
 Generated node classes (see `codegen`) subclass `Node`. Every node keeps its children in one
-list (`_kids`) in component order, JastAdd style: a list component is one `List` child, an
-optional component one `Opt` child holding zero or one node. Parent links, the component
-name (`_slot`) and the index among the parent's children (`_index`) are set when a node is
-adopted: passed to a constructor, `List.append`/`insert`, `Opt.set` or `set_child`. A node
-has at most one parent; adopting a node that already has one raises `ValueError` (use
-`copy()`), so a tree never silently becomes a DAG.
+sequence (`_kids`: a list for a `List`, else a tuple) in component order, JastAdd style: a
+list component is one `List` child, an optional component one `Opt` child holding zero or
+one node. Parent links, the component name (`_slot`) and the index among the parent's
+children (`_index`) are set when a node is adopted: passed to a constructor,
+`List.append`/`insert`, `Opt.set` or `set_child`. A node has at most one parent; adopting a
+node that already has one raises `ValueError` (use `copy()`), so a tree never silently
+becomes a DAG.
 
 Tree operations (`walk`, `copy`, `tree_equal`, `pretty`, `root`) use explicit stacks, never
 recursion, so a chain of 100,000 nested nodes is as fine as a flat one.
@@ -18,18 +19,43 @@ parsed children only.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from typing import Any, ClassVar, Final, Generic, Literal, TypeVar, cast
 
 import attrs
 
 from rdsl.ast_spec.source import Span
 
-#: The width of a position field of a packed span (`Node.span`).
+#: Packed spans (`Node.span`) come in two formats, told apart by size. *Narrow*, below
+#: `_NARROW` (a 60-bit int, two 30-bit digits: 32 bytes): line (20 bits), col (12), the
+#: number of lines to the end (16), end_col (12): nearly every node of a program. *Wide*,
+#: with bit 128 set (48 bytes): 32 bits for each of line, col, end_line, end_col.
+_NARROW: Final = 1 << 60
+_WIDE: Final = 1 << 128
 _MASK: Final = (1 << 32) - 1
-#: The start (line, col) and the end (end_line, end_col) fields of a packed span.
-_LOW: Final = (1 << 64) - 1
-_HIGH: Final = ~_LOW
+_LOW: Final = (1 << 64) - 1  # the end fields (end_line, end_col) of the wide packing
+
+
+def _pack(line: int, col: int, end_line: int, end_col: int) -> int | None:
+    """The packed span of these positions, or None when they do not fit (then the node
+    keeps a `Span`)."""
+    lines = end_line - line
+    if 0 <= line < 1 << 20 and 0 <= col < 1 << 12 and 0 <= lines < 1 << 16 \
+            and 0 <= end_col < 1 << 12:
+        return (line << 40) | (col << 28) | (lines << 12) | end_col
+    if 0 <= line <= _MASK and 0 <= col <= _MASK and 0 <= end_line <= _MASK \
+            and 0 <= end_col <= _MASK:
+        return _WIDE | (line << 96) | (col << 64) | (end_line << 32) | end_col
+    return None
+
+
+def _unpack(packed: int) -> tuple[int, int, int, int]:
+    """(line, col, end_line, end_col) of a packed span."""
+    if packed < _NARROW:
+        line = packed >> 40
+        return line, (packed >> 28) & 0xFFF, line + ((packed >> 12) & 0xFFFF), packed & 0xFFF
+    return (packed >> 96) & _MASK, (packed >> 64) & _MASK, (packed >> 32) & _MASK, \
+        packed & _MASK
 
 T = TypeVar("T", bound="Node")
 
@@ -39,7 +65,9 @@ PRETTY_MAX_INDENT = 32
 #: The children of every node that has none (a leaf, an empty `Opt`): one shared empty
 #: tuple, typed as the list it stands for, instead of an empty list per node (72 bytes each,
 #: an eighth of a large tree). A tuple, so that a mutation fails loudly: nothing mutates the
-#: children of a leaf, and `Opt.set` and `List` replace or own theirs.
+#: children of a leaf, and `Opt.set` and `List` replace or own theirs. The children of other
+#: nodes are tuples too, except a `List`'s (it grows): their number is fixed by the class,
+#: `set_child` replaces the tuple, and a tuple costs 32 bytes less than a list per node.
 NO_KIDS: Final = cast("list[Node]", ())
 
 ChildKind = Literal["one", "list", "opt", "nta"]
@@ -84,13 +112,14 @@ class Node:
 
     parent: Node | None
     #: The span, stored compactly (see `span`): None, its four positions packed into one int
-    #: (`_pack`), or a `Span` whose positions do not fit the packing; `_file` its file.
+    #: (`_pack`: 32 bytes for nearly every node), or a `Span` whose positions do not fit the
+    #: packing; `_file` its file.
     _span: int | Span | None
     _file: str | None
     _slot: str | None
     _index: int
-    _cache: dict[Any, Any] | None
-    _kids: list[Node]
+    _cache: list[Any] | None
+    _kids: Sequence[Node]  # a list in a `List`, else a tuple
 
     __ast_children__: ClassVar[tuple[ChildSpec, ...]] = ()
     __ast_tokens__: ClassVar[tuple[TokenSpec, ...]] = ()
@@ -122,7 +151,11 @@ class Node:
         spans were a quarter of its memory (issue 10); the `Span` is built on demand."""
         packed = self._span
         if packed.__class__ is int:
-            return Span(self._file, packed >> 96,  # type: ignore[arg-type]
+            if packed < _NARROW:  # _unpack, inlined
+                line = packed >> 40
+                return Span(self._file, line, (packed >> 28) & 0xFFF,  # type: ignore
+                            line + ((packed >> 12) & 0xFFFF), packed & 0xFFF)
+            return Span(self._file, (packed >> 96) & _MASK,  # type: ignore
                         (packed >> 64) & _MASK, (packed >> 32) & _MASK, packed & _MASK)
         return packed  # type: ignore[return-value]
 
@@ -131,11 +164,8 @@ class Node:
         if span is None:
             self._span = self._file = None
             return
-        line, col, end_line, end_col = span.line, span.col, span.end_line, span.end_col
-        if 0 <= col <= _MASK and 0 <= end_line <= _MASK and 0 <= end_col <= _MASK and line >= 0:
-            self._span = (line << 96) | (col << 64) | (end_line << 32) | end_col
-        else:
-            self._span = span
+        packed = _pack(span.line, span.col, span.end_line, span.end_col)
+        self._span = span if packed is None else packed
         self._file = span.file
 
     # ------------------------------------------------------------------ navigation
@@ -190,7 +220,10 @@ class Node:
         _check_free(node)
         old = kids[index]
         _adopt(self, node, self._slot_name(index), index)
-        kids[index] = node
+        if isinstance(kids, list):  # a `List`'s
+            kids[index] = node
+        else:  # the fixed children of a generated class's node
+            self._kids = (*kids[:index], node, *kids[index + 1:])
         _detach(old)
 
     def replace_child(self, old: Node, new: Node) -> None:
@@ -228,7 +261,8 @@ class Node:
                 kids.append(fresh)
                 if kid._kids:
                     push((kid, fresh))
-            new._kids = kids
+            # the same container kind: a `List`'s list grows, other nodes' tuples are fixed
+            new._kids = kids if old._kids.__class__ is list else tuple(kids)
         return new_root
 
     def tree_equal(self, other: object) -> bool:
@@ -296,6 +330,7 @@ class List(Node, Generic[T]):
     """The node of a list component (`Stmt*`): a sequence of nodes of one type."""
 
     __slots__ = ()
+    _kids: list[Node]
     __ast_abstract__ = False
 
     def __init__(self, items: Iterable[T] = (), *, span: Span | None = None) -> None:
@@ -392,7 +427,7 @@ class Opt(Node, Generic[T]):
             _check_free(value)
             value.parent = self
             value._index = 0
-            self._kids = [value]
+            self._kids = (value,)
 
     @property
     def value(self) -> T | None:
@@ -417,7 +452,7 @@ class Opt(Node, Generic[T]):
             self._kids = NO_KIDS
         else:
             _adopt(self, value, self._slot, 0)
-            self._kids = [value]
+            self._kids = (value,)
 
     def _slot_name(self, index: int) -> str | None:
         return self._slot
@@ -462,11 +497,40 @@ def _detach(node: Node) -> None:
 def place(node: Node, file: str, line: int, col: int, end_line: int, end_col: int) -> None:
     """Give `node` the span (`file`, `line`, `col`, `end_line`, `end_col`) without building a
     `Span`: the parser's hot path (`node.span = Span(...)` is the same, and slower)."""
-    if 0 <= line and 0 <= col <= _MASK and 0 <= end_line <= _MASK and 0 <= end_col <= _MASK:
-        node._span = (line << 96) | (col << 64) | (end_line << 32) | end_col
+    lines = end_line - line
+    if 0 <= col < 4096 and 0 <= end_col < 4096 and 0 <= lines < 65536 and 0 <= line < 1 << 20:
+        node._span = (line << 40) | (col << 28) | (lines << 12) | end_col  # _pack, inlined
+        node._file = file
+    elif 0 <= line <= _MASK and 0 <= col <= _MASK and 0 <= end_line <= _MASK \
+            and 0 <= end_col <= _MASK:  # the wide packing
+        node._span = _WIDE | (line << 96) | (col << 64) | (end_line << 32) | end_col
         node._file = file
     else:
         node.span = Span(file, line, col, end_line, end_col)
+
+
+def start_of(node: Node) -> tuple[int, int]:
+    """(line, col) of the start of `node`'s span (which it must have), without a `Span`."""
+    packed = node._span
+    if packed.__class__ is int:
+        if packed < _NARROW:
+            return packed >> 40, (packed >> 28) & 0xFFF
+        return (packed >> 96) & _MASK, (packed >> 64) & _MASK
+    span = node.span
+    assert span is not None
+    return span.line, span.col
+
+
+def end_of(node: Node) -> tuple[int, int]:
+    """(end_line, end_col) of `node`'s span (which it must have), without a `Span`."""
+    packed = node._span
+    if packed.__class__ is int:
+        if packed < _NARROW:
+            return (packed >> 40) + ((packed >> 12) & 0xFFFF), packed & 0xFFF
+        return (packed >> 32) & _MASK, packed & _MASK
+    span = node.span
+    assert span is not None
+    return span.end_line, span.end_col
 
 
 def place_over(node: Node, first: Node, last: Node) -> None:
@@ -474,12 +538,30 @@ def place_over(node: Node, first: Node, last: Node) -> None:
     spans, in one file), without building a `Span`."""
     start, end = first._span, last._span
     if start.__class__ is int and end.__class__ is int:
-        node._span = (start & _HIGH) | (end & _LOW)
-        node._file = first._file
+        if start < _NARROW and end < _NARROW:
+            # the start fields of one narrow packing, the end of another (end_line as lines)
+            lines = (end >> 40) + ((end >> 12) & 0xFFFF) - (start >> 40)
+            if 0 <= lines < 65536:
+                node._span = (start & ~0xFFFFFFF) | (lines << 12) | (end & 0xFFF)
+                node._file = first._file
+                return
+        elif start >= _NARROW and end >= _NARROW:  # both wide: start fields, end fields
+            node._span = (start & ~_LOW) | (end & _LOW)
+            node._file = first._file
+            return
+        line, col = start_of(first)
+        end_line, end_col = end_of(last)
+        place(node, first._file, line, col, end_line, end_col)  # type: ignore[arg-type]
     else:
         a, b = first.span, last.span
         assert a is not None and b is not None
         node.span = Span(a.file, a.line, a.col, b.end_line, b.end_col)
+
+
+def copy_span(node: Node, source: Node) -> None:
+    """Give `node` the span of `source` (None if it has none), without building a `Span`."""
+    node._span = source._span
+    node._file = source._file
 
 
 def _shallow_copy(node: T) -> T:
@@ -551,7 +633,7 @@ def make_opt(owner: Node, value: Node | None, elem: type, slot: str, index: int)
         value.parent = opt
         value._slot = slot
         value._index = 0
-        opt._kids = [value]
+        opt._kids = (value,)
     opt.parent = owner
     opt._slot = slot
     opt._index = index

@@ -323,11 +323,13 @@ class Program(Node):
 
     def __init__(self, stmt_list: Iterable[Stmt], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, stmt_list, Stmt, "Stmt", 0)]
+        self._kids = (_make_list(self, stmt_list, Stmt, "Stmt", 0),)
 
     @property
     def stmt_list(self) -> List[Stmt]:
@@ -352,11 +354,13 @@ class Block(Node):
 
     def __init__(self, stmt_list: Iterable[Stmt], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, stmt_list, Stmt, "Stmt", 0)]
+        self._kids = (_make_list(self, stmt_list, Stmt, "Stmt", 0),)
 
     @property
     def stmt_list(self) -> List[Stmt]:
@@ -406,7 +410,9 @@ class VarDecl(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -416,7 +422,7 @@ class VarDecl(Stmt):
         type.parent = self
         type._slot = "Type"
         type._index = 0
-        self._kids = [type, _make_opt(self, init, Expr, "Init", 1)]
+        self._kids = (type, _make_opt(self, init, Expr, "Init", 1),)
 
     @property
     def type(self) -> TypeUse:
@@ -456,7 +462,9 @@ class Assign(Stmt):
 
     def __init__(self, target: VarUse, expr: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -470,7 +478,7 @@ class Assign(Stmt):
         expr.parent = self
         expr._slot = "Expr"
         expr._index = 1
-        self._kids = [target, expr]
+        self._kids = (target, expr,)
 
     @property
     def target(self) -> VarUse:
@@ -526,7 +534,9 @@ class FuncDecl(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -541,12 +551,12 @@ class FuncDecl(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 3
-        self._kids = [
+        self._kids = (
             return_type,
             _make_opt(self, receiver, CompUse, "Receiver", 1),
             _make_list(self, param_list, Param, "Param", 2),
             body,
-        ]
+        )
 
     @property
     def return_type(self) -> TypeUse:
@@ -599,7 +609,9 @@ class CallStmt(Stmt):
 
     def __init__(self, call: Call, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -608,7 +620,7 @@ class CallStmt(Stmt):
         call.parent = self
         call._slot = "Call"
         call._index = 0
-        self._kids = [call]
+        self._kids = (call,)
 
     @property
     def call(self) -> Call:
@@ -637,7 +649,9 @@ class Return(Stmt):
 
     def __init__(self, expr: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -646,7 +660,7 @@ class Return(Stmt):
         expr.parent = self
         expr._slot = "Expr"
         expr._index = 0
-        self._kids = [expr]
+        self._kids = (expr,)
 
     @property
     def expr(self) -> Expr:
@@ -675,11 +689,13 @@ class Sync(Stmt):
 
     def __init__(self, component_list: Iterable[CompUse], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, component_list, CompUse, "Component", 0)]
+        self._kids = (_make_list(self, component_list, CompUse, "Component", 0),)
 
     @property
     def component_list(self) -> List[CompUse]:
@@ -713,14 +729,16 @@ class SyncAfter(Sync):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [
+        self._kids = (
             _make_list(self, component_list, CompUse, "Component", 0),
             _make_list(self, after_list, CompUse, "After", 1),
-        ]
+        )
 
     @property
     def after_list(self) -> List[CompUse]:
@@ -743,7 +761,9 @@ class SyncAll(Stmt):
 
     def __init__(self, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -768,7 +788,9 @@ class Repeat(Stmt):
 
     def __init__(self, count: Expr | None, body: Block, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -777,7 +799,7 @@ class Repeat(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [_make_opt(self, count, Expr, "Count", 0), body]
+        self._kids = (_make_opt(self, count, Expr, "Count", 0), body,)
 
     @property
     def count(self) -> Expr | None:
@@ -829,7 +851,9 @@ class TransformBlock(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -844,7 +868,7 @@ class TransformBlock(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [transform, body]
+        self._kids = (transform, body,)
 
     @property
     def transform(self) -> Expr:
@@ -883,7 +907,9 @@ class IsStmt(Stmt):
 
     def __init__(self, sub: CompUse, super: CompUse, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -897,7 +923,7 @@ class IsStmt(Stmt):
         super.parent = self
         super._slot = "Super"
         super._index = 1
-        self._kids = [sub, super]
+        self._kids = (sub, super,)
 
     @property
     def sub(self) -> CompUse:
@@ -946,7 +972,9 @@ class If(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -960,7 +988,7 @@ class If(Stmt):
         then.parent = self
         then._slot = "Then"
         then._index = 1
-        self._kids = [cond, then, _make_opt(self, else_, Block, "Else", 2)]
+        self._kids = (cond, then, _make_opt(self, else_, Block, "Else", 2),)
 
     @property
     def cond(self) -> Expr:
@@ -1009,7 +1037,9 @@ class While(Stmt):
 
     def __init__(self, cond: Expr, body: Block, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1023,7 +1053,7 @@ class While(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [cond, body]
+        self._kids = (cond, body,)
 
     @property
     def cond(self) -> Expr:
@@ -1071,7 +1101,9 @@ class Follows(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1090,7 +1122,7 @@ class Follows(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 2
-        self._kids = [follower, master, body]
+        self._kids = (follower, master, body,)
 
     @property
     def follower(self) -> CompUse:
@@ -1144,7 +1176,9 @@ class Together(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1153,7 +1187,7 @@ class Together(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [_make_list(self, component_list, CompUse, "Component", 0), body]
+        self._kids = (_make_list(self, component_list, CompUse, "Component", 0), body,)
 
     @property
     def component_list(self) -> List[CompUse]:
@@ -1187,7 +1221,9 @@ class AbstractComp(Stmt):
 
     def __init__(self, name: CompUse, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1196,7 +1232,7 @@ class AbstractComp(Stmt):
         name.parent = self
         name._slot = "Name"
         name._index = 0
-        self._kids = [name]
+        self._kids = (name,)
 
     @property
     def name(self) -> CompUse:
@@ -1240,7 +1276,9 @@ class AbstractFunc(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1255,7 +1293,7 @@ class AbstractFunc(Stmt):
         receiver.parent = self
         receiver._slot = "Receiver"
         receiver._index = 1
-        self._kids = [return_type, receiver, _make_list(self, param_list, Param, "Param", 2)]
+        self._kids = (return_type, receiver, _make_list(self, param_list, Param, "Param", 2),)
 
     @property
     def return_type(self) -> TypeUse:
@@ -1302,7 +1340,9 @@ class Param(Node):
 
     def __init__(self, type: TypeUse, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1312,7 +1352,7 @@ class Param(Node):
         type.parent = self
         type._slot = "Type"
         type._index = 0
-        self._kids = [type]
+        self._kids = (type,)
 
     @property
     def type(self) -> TypeUse:
@@ -1344,7 +1384,9 @@ class TypeUse(Node):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1372,7 +1414,9 @@ class ComponentTypeUse(TypeUse):
 
     def __init__(self, name: str, component: CompUse, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1382,7 +1426,7 @@ class ComponentTypeUse(TypeUse):
         component.parent = self
         component._slot = "Component"
         component._index = 0
-        self._kids = [component]
+        self._kids = (component,)
 
     @property
     def component(self) -> CompUse:
@@ -1413,7 +1457,9 @@ class JVectorTypeUse(TypeUse):
 
     def __init__(self, name: str, of: CompUse, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1423,7 +1469,7 @@ class JVectorTypeUse(TypeUse):
         of.parent = self
         of._slot = "Of"
         of._index = 0
-        self._kids = [of]
+        self._kids = (of,)
 
     @property
     def of(self) -> CompUse:
@@ -1454,7 +1500,9 @@ class CompUse(Node):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1494,7 +1542,9 @@ class VarUse(Expr):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1536,16 +1586,18 @@ class Call(Expr):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
         self.name = name
-        self._kids = [
+        self._kids = (
             _make_opt(self, receiver, CompUse, "Receiver", 0),
             _make_list(self, arg_list, Expr, "Arg", 1),
             _make_opt(self, receiver_expr, Expr, "ReceiverExpr", 2),
-        ]
+        )
 
     @property
     def receiver(self) -> CompUse | None:
@@ -1595,7 +1647,9 @@ class Field(Expr):
 
     def __init__(self, target: Expr, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1605,7 +1659,7 @@ class Field(Expr):
         target.parent = self
         target._slot = "Target"
         target._index = 0
-        self._kids = [target]
+        self._kids = (target,)
 
     @property
     def target(self) -> Expr:
@@ -1642,7 +1696,9 @@ class NumLit(Expr):
 
     def __init__(self, text: str, is_int: bool, unit: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1669,11 +1725,13 @@ class CVectorLit(Expr):
 
     def __init__(self, element_list: Iterable[Expr], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, element_list, Expr, "Element", 0)]
+        self._kids = (_make_list(self, element_list, Expr, "Element", 0),)
 
     @property
     def element_list(self) -> List[Expr]:
@@ -1695,11 +1753,13 @@ class JVectorLit(Expr):
 
     def __init__(self, element_list: Iterable[Expr], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, element_list, Expr, "Element", 0)]
+        self._kids = (_make_list(self, element_list, Expr, "Element", 0),)
 
     @property
     def element_list(self) -> List[Expr]:
@@ -1726,7 +1786,9 @@ class BoolLit(Expr):
 
     def __init__(self, value: bool, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1755,7 +1817,9 @@ class StringLit(Expr):
 
     def __init__(self, value: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1812,7 +1876,9 @@ class Add(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1826,7 +1892,7 @@ class Add(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Sub(Binary):
@@ -1844,7 +1910,9 @@ class Sub(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1858,7 +1926,7 @@ class Sub(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Mul(Binary):
@@ -1876,7 +1944,9 @@ class Mul(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1890,7 +1960,7 @@ class Mul(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Div(Binary):
@@ -1908,7 +1978,9 @@ class Div(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1922,7 +1994,7 @@ class Div(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Compose(Binary):
@@ -1943,7 +2015,9 @@ class Compose(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -1957,7 +2031,7 @@ class Compose(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Compare(Binary):
@@ -1994,7 +2068,9 @@ class Eq(Compare):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2008,7 +2084,7 @@ class Eq(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Ne(Compare):
@@ -2026,7 +2102,9 @@ class Ne(Compare):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2040,7 +2118,7 @@ class Ne(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Lt(Compare):
@@ -2058,7 +2136,9 @@ class Lt(Compare):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2072,7 +2152,7 @@ class Lt(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Le(Compare):
@@ -2090,7 +2170,9 @@ class Le(Compare):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2104,7 +2186,7 @@ class Le(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Gt(Compare):
@@ -2122,7 +2204,9 @@ class Gt(Compare):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2136,7 +2220,7 @@ class Gt(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Ge(Compare):
@@ -2154,7 +2238,9 @@ class Ge(Compare):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2168,7 +2254,7 @@ class Ge(Compare):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Logic(Binary):
@@ -2205,7 +2291,9 @@ class And(Logic):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2219,7 +2307,7 @@ class And(Logic):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Or(Logic):
@@ -2237,7 +2325,9 @@ class Or(Logic):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2251,7 +2341,7 @@ class Or(Logic):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Unary(Expr):
@@ -2292,7 +2382,9 @@ class Neg(Unary):
 
     def __init__(self, operand: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2301,7 +2393,7 @@ class Neg(Unary):
         operand.parent = self
         operand._slot = "Operand"
         operand._index = 0
-        self._kids = [operand]
+        self._kids = (operand,)
 
 
 class Not(Unary):
@@ -2321,7 +2413,9 @@ class Not(Unary):
 
     def __init__(self, operand: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2330,7 +2424,7 @@ class Not(Unary):
         operand.parent = self
         operand._slot = "Operand"
         operand._index = 0
-        self._kids = [operand]
+        self._kids = (operand,)
 
 
 class TransformLit(Expr):
@@ -2363,7 +2457,9 @@ class ScaleLit(TransformLit):
 
     def __init__(self, factor: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2372,7 +2468,7 @@ class ScaleLit(TransformLit):
         factor.parent = self
         factor._slot = "Factor"
         factor._index = 0
-        self._kids = [factor]
+        self._kids = (factor,)
 
     @property
     def factor(self) -> Expr:
@@ -2398,7 +2494,9 @@ class TranslateLit(TransformLit):
 
     def __init__(self, offset: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2407,7 +2505,7 @@ class TranslateLit(TransformLit):
         offset.parent = self
         offset._slot = "Offset"
         offset._index = 0
-        self._kids = [offset]
+        self._kids = (offset,)
 
     @property
     def offset(self) -> Expr:
@@ -2457,7 +2555,9 @@ class RotateXLit(RotateLit):
 
     def __init__(self, angle: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2466,7 +2566,7 @@ class RotateXLit(RotateLit):
         angle.parent = self
         angle._slot = "Angle"
         angle._index = 0
-        self._kids = [angle]
+        self._kids = (angle,)
 
 
 class RotateYLit(RotateLit):
@@ -2483,7 +2583,9 @@ class RotateYLit(RotateLit):
 
     def __init__(self, angle: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2492,7 +2594,7 @@ class RotateYLit(RotateLit):
         angle.parent = self
         angle._slot = "Angle"
         angle._index = 0
-        self._kids = [angle]
+        self._kids = (angle,)
 
 
 class RotateZLit(RotateLit):
@@ -2509,7 +2611,9 @@ class RotateZLit(RotateLit):
 
     def __init__(self, angle: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2518,7 +2622,7 @@ class RotateZLit(RotateLit):
         angle.parent = self
         angle._slot = "Angle"
         angle._index = 0
-        self._kids = [angle]
+        self._kids = (angle,)
 
 
 class MirrorLit(TransformLit):
@@ -2546,7 +2650,9 @@ class MirrorXLit(MirrorLit):
 
     def __init__(self, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2565,7 +2671,9 @@ class MirrorYLit(MirrorLit):
 
     def __init__(self, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2584,7 +2692,9 @@ class MirrorZLit(MirrorLit):
 
     def __init__(self, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2608,7 +2718,9 @@ class PoseLit(TransformLit):
 
     def __init__(self, frame: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2617,7 +2729,7 @@ class PoseLit(TransformLit):
         frame.parent = self
         frame._slot = "Frame"
         frame._index = 0
-        self._kids = [frame]
+        self._kids = (frame,)
 
     @property
     def frame(self) -> Expr:
@@ -2667,7 +2779,9 @@ class PredefinedFunc(FuncDecl):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2683,12 +2797,12 @@ class PredefinedFunc(FuncDecl):
         body.parent = self
         body._slot = "Body"
         body._index = 3
-        self._kids = [
+        self._kids = (
             return_type,
             _make_opt(self, receiver, CompUse, "Receiver", 1),
             _make_list(self, param_list, Param, "Param", 2),
             body,
-        ]
+        )
 
 
 class Compilation(Node):
@@ -2723,7 +2837,9 @@ class Compilation(Node):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -2734,7 +2850,7 @@ class Compilation(Node):
         program.parent = self
         program._slot = "Program"
         program._index = 0
-        self._kids = [program]
+        self._kids = (program,)
 
     @property
     def program(self) -> Program:

@@ -21,7 +21,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, Final
 
 from rdsl.ast_spec import rdsl_nodes as ast
-from rdsl.ast_spec.node import Node, place, place_over
+from rdsl.ast_spec.node import Node, copy_span, end_of, place, place_over, start_of
 from rdsl.ast_spec.source import Diagnostic, Span, error
 from rdsl.syntax.lexer import Token, is_int_text
 
@@ -78,25 +78,39 @@ class Builder:
 
     def span_of(self, first: Token | Node, last: Token | Node) -> Span:
         """From the start of `first` to the end of `last`."""
-        if isinstance(first, Token):
+        if first.__class__ is Token:
             line, col = first.line, first.column
         else:
-            assert first.span is not None
-            line, col = first.span.line, first.span.col
-        if isinstance(last, Token):
+            line, col = start_of(first)  # type: ignore[arg-type]
+        if last.__class__ is Token:
             end_line, end_col = last.end_line, last.end_column
         else:
-            assert last.span is not None
-            end_line, end_col = last.span.end_line, last.span.end_col
+            end_line, end_col = end_of(last)  # type: ignore[arg-type]
         return Span(self.filename, line, col, end_line, end_col)
+
+    def put(self, node: Node, first: Token | Node, last: Token | Node) -> None:
+        """Give `node` the span from the start of `first` to the end of `last` (`span_of`
+        without building a `Span`)."""
+        if first.__class__ is Token:
+            line, col = first.line, first.column
+        else:
+            line, col = start_of(first)  # type: ignore[arg-type]
+        if last.__class__ is Token:
+            end_line, end_col = last.end_line, last.end_column
+        else:
+            end_line, end_col = end_of(last)  # type: ignore[arg-type]
+        place(node, self.filename, line, col, end_line, end_col)
+
+    def put_point(self, node: Node, tok: Token) -> None:
+        """Give `node` the empty span at the start of `tok` (`point_at`, without a `Span`)."""
+        place(node, self.filename, tok.line, tok.column, tok.line, tok.column)
 
     def point_after(self, tok: Token) -> Span:
         return Span(self.filename, tok.end_line, tok.end_column, tok.end_line, tok.end_column)
 
     def point_after_node(self, node: Node) -> Span:
-        assert node.span is not None
-        return Span(self.filename, node.span.end_line, node.span.end_col, node.span.end_line,
-                    node.span.end_col)
+        end_line, end_col = end_of(node)
+        return Span(self.filename, end_line, end_col, end_line, end_col)
 
     def point_at(self, tok: Token) -> Span:
         return Span(self.filename, tok.line, tok.column, tok.line, tok.column)
@@ -115,11 +129,32 @@ class Builder:
         return Span(self.filename, first.line, first.col, last.end_line, last.end_col)
 
     @staticmethod
+    def place_items(node: Node, items: Sequence[Node], where: Span) -> None:
+        """Give a `List` node the span of its items (from the first to the last), or `where`
+        if it has none: `items_span` without building a `Span`."""
+        if not items:
+            node.span = where
+        elif len(items) == 1:
+            copy_span(node, items[0])
+        else:
+            place_over(node, items[0], items[-1])
+
+    def place_items_after(self, node: Node, items: Sequence[Node], tok: Token) -> None:
+        """`place_items` with, for no items, the point right after `tok`."""
+        if items:
+            self.place_items(node, items, None)  # type: ignore[arg-type]
+        else:
+            node.span = self.point_after(tok)
+
+    @staticmethod
     def set_opt_span(node: Node, index: int, where: Span) -> None:
         """Give the `Opt` child `index` of `node` the span of its value, or `where`."""
         opt = node._kids[index]  # (not `children()`: that copies the list, twice a call)
         value = opt._kids
-        opt.span = value[0].span if value else where
+        if value:
+            copy_span(opt, value[0])
+        else:
+            opt.span = where
 
     # ------------------------------------------------------------------ lists
 
@@ -152,7 +187,7 @@ class Builder:
                    len(lines[-1]) + 1)
         whole = Span(self.filename, 1, 1, end.end_line, end.end_col)
         program = ast.Program(stmts, span=whole)
-        program.stmt_list.span = self.items_span(stmts, end)
+        self.place_items(program.stmt_list, stmts, end)
         return program
 
     def p_block(self, s: Values) -> ast.Block:  # _NL _INDENT stmts _DEDENT
@@ -201,7 +236,9 @@ class Builder:
 
     def p_call_stmt(self, s: Values) -> ast.CallStmt:
         call: ast.Call = s[0]
-        return ast.CallStmt(call, span=call.span)
+        node = ast.CallStmt(call)
+        copy_span(node, call)
+        return node
 
     def p_return_stmt(self, s: Values) -> ast.Return:  # RETURN expr
         return ast.Return(s[1], span=self.span_of(s[0], s[1]))
@@ -210,7 +247,7 @@ class Builder:
         names: list[Token] = s[2]
         comps = [ast.CompUse(n.value, span=self.tok_span(n)) for n in names]
         node = ast.Sync(comps, span=self.span_of(s[0], s[3]))
-        node.component_list.span = self.items_span(comps, self.point_after(s[1]))
+        self.place_items_after(node.component_list, comps, s[1])
         return node
 
     def comp_list(self, names: list[Token]) -> list[ast.CompUse]:
@@ -224,8 +261,8 @@ class Builder:
         held = self.comp_list(s[2])
         after = self.comp_list(s[6])
         node = ast.SyncAfter(held, after, span=self.span_of(s[0], s[7]))
-        node.component_list.span = self.items_span(held, self.point_after(s[1]))
-        node.after_list.span = self.items_span(after, self.point_after(s[5]))
+        self.place_items_after(node.component_list, held, s[1])
+        self.place_items_after(node.after_list, after, s[5])
         return node
 
     def p_if_then(self, s: Values) -> ast.If:  # IF expr block
@@ -261,7 +298,7 @@ class Builder:
     def p_together(self, s: Values) -> ast.Together:  # TOGETHER [ names ] block
         comps = self.comp_list(s[2])
         node = ast.Together(comps, s[4], span=self.span_of(s[0], s[4]))
-        node.component_list.span = self.items_span(comps, self.point_after(s[1]))
+        self.place_items_after(node.component_list, comps, s[1])
         return node
 
     def p_abstract_comp(self, s: Values) -> ast.AbstractComp:  # ABSTRACT NAME
@@ -275,7 +312,7 @@ class Builder:
         receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
         node = ast.AbstractFunc(return_type, receiver, name.value, params,
                                 span=self.span_of(keyword, rpar))
-        node.param_list.span = self.items_span(params, self.point_after(lpar))
+        self.place_items_after(node.param_list, params, lpar)
         return node
 
     def p_is_stmt(self, s: Values) -> ast.IsStmt:  # NAME IS NAME
@@ -288,7 +325,7 @@ class Builder:
         return_type, name, lpar, params, _, body = s
         node = ast.FuncDecl(return_type, None, name.value, params, body,
                             span=self.span_of(return_type, body))
-        node.param_list.span = self.items_span(params, self.point_after(lpar))
+        self.place_items_after(node.param_list, params, lpar)
         self.set_opt_span(node, 1, self.point_at(name))
         return node
 
@@ -297,7 +334,7 @@ class Builder:
         receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
         node = ast.FuncDecl(return_type, receiver, name.value, params, body,
                             span=self.span_of(return_type, body))
-        node.param_list.span = self.items_span(params, self.point_after(lpar))
+        self.place_items_after(node.param_list, params, lpar)
         self.set_opt_span(node, 1, self.point_at(recv))
         return node
 
@@ -386,7 +423,9 @@ class Builder:
         operands.append(node)
 
     def p_neg(self, s: Values) -> ast.Neg:  # MINUS operand
-        return ast.Neg(s[1], span=self.span_of(s[0], s[1]))
+        node = ast.Neg(s[1])
+        self.put(node, s[0], s[1])
+        return node
 
     def p_not(self, s: Values) -> ast.Not:  # BANG operand
         return ast.Not(s[1], span=self.span_of(s[0], s[1]))
@@ -430,33 +469,39 @@ class Builder:
                           span=self.span_of(tok, unit))
 
     def p_neg_number(self, s: Values) -> ast.Neg:  # MINUS NUMBER
-        return ast.Neg(self.p_number(s[1:]), span=self.span_of(s[0], s[1]))
+        node = ast.Neg(self.p_number(s[1:]))
+        self.put(node, s[0], s[1])
+        return node
 
     def p_neg_number_unit(self, s: Values) -> ast.Neg:  # MINUS NUMBER UNIT
         return ast.Neg(self.p_number_unit(s[1:]), span=self.span_of(s[0], s[2]))
 
     def p_call(self, s: Values) -> ast.Call:  # NAME ( args )
         name, lpar, args, rpar = s
-        node = ast.Call(None, name.value, args, None, span=self.span_of(name, rpar))
-        node.arg_list.span = self.items_span(args, self.point_after(lpar))
-        at = self.point_at(name)  # (spans are immutable values: one serves both)
-        self.set_opt_span(node, 0, at)
-        self.set_opt_span(node, 2, at)
+        node = ast.Call(None, name.value, args, None)
+        self.put(node, name, rpar)
+        self.place_items_after(node.arg_list, args, lpar)
+        kids = node._kids  # the two empty `Opt`s: the point at the name
+        self.put_point(kids[0], name)
+        self.put_point(kids[2], name)
         return node
 
     def p_method_call(self, s: Values) -> ast.Call:  # NAME . NAME ( args )
         recv, _, name, lpar, args, rpar = s
-        receiver = ast.CompUse(recv.value, span=self.tok_span(recv))
-        node = ast.Call(receiver, name.value, args, None, span=self.span_of(recv, rpar))
-        node.arg_list.span = self.items_span(args, self.point_after(lpar))
-        self.set_opt_span(node, 0, receiver.span or self.point_at(recv))
-        self.set_opt_span(node, 2, self.point_at(recv))
+        receiver = ast.CompUse(recv.value)
+        self.put(receiver, recv, recv)
+        node = ast.Call(receiver, name.value, args, None)
+        self.put(node, recv, rpar)
+        self.place_items_after(node.arg_list, args, lpar)
+        kids = node._kids
+        copy_span(kids[0], receiver)  # the `Opt` of the receiver: its span
+        self.put_point(kids[2], recv)  # the empty one: the point at the receiver
         return node
 
     def p_receiver_call(self, s: Values) -> ast.Call:  # postfix . NAME ( args )
         target, _, name, lpar, args, rpar = s
         node = ast.Call(None, name.value, args, target, span=self.span_of(target, rpar))
-        node.arg_list.span = self.items_span(args, self.point_after(lpar))
+        self.place_items_after(node.arg_list, args, lpar)
         assert target.span is not None
         start = Span(self.filename, target.span.line, target.span.col, target.span.line,
                      target.span.col)
@@ -465,13 +510,15 @@ class Builder:
         return node
 
     def p_cvector(self, s: Values) -> ast.CVectorLit:  # [ elements ]
-        node = ast.CVectorLit(s[1], span=self.span_of(s[0], s[2]))
-        node.element_list.span = self.items_span(s[1], self.point_after(s[0]))
+        node = ast.CVectorLit(s[1])
+        self.put(node, s[0], s[2])
+        self.place_items_after(node.element_list, s[1], s[0])
         return node
 
     def p_jvector(self, s: Values) -> ast.JVectorLit:  # < jelements >
-        node = ast.JVectorLit(s[1], span=self.span_of(s[0], s[2]))
-        node.element_list.span = self.items_span(s[1], self.point_after(s[0]))
+        node = ast.JVectorLit(s[1])
+        self.put(node, s[0], s[2])
+        self.place_items_after(node.element_list, s[1], s[0])
         return node
 
     def p_scale(self, s: Values) -> ast.ScaleLit:

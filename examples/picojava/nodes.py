@@ -70,7 +70,9 @@ class Program(Node):
 
     def __init__(self, block: Block, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -79,7 +81,7 @@ class Program(Node):
         block.parent = self
         block._slot = "Block"
         block._index = 0
-        self._kids = [block]
+        self._kids = (block,)
 
     @property
     def block(self) -> Block:
@@ -105,11 +107,13 @@ class Block(Node):
 
     def __init__(self, block_stmt_list: Iterable[BlockStmt], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [_make_list(self, block_stmt_list, BlockStmt, "BlockStmt", 0)]
+        self._kids = (_make_list(self, block_stmt_list, BlockStmt, "BlockStmt", 0),)
 
     @property
     def block_stmt_list(self) -> List[BlockStmt]:
@@ -199,7 +203,9 @@ class ClassDecl(TypeDecl):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -209,7 +215,7 @@ class ClassDecl(TypeDecl):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [_make_opt(self, superclass, IdUse, "Superclass", 0), body]
+        self._kids = (_make_opt(self, superclass, IdUse, "Superclass", 0), body,)
 
     @property
     def superclass(self) -> IdUse | None:
@@ -245,7 +251,9 @@ class PrimitiveDecl(TypeDecl):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -269,7 +277,9 @@ class VarDecl(Decl):
 
     def __init__(self, name: str, type_access: Access, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -279,7 +289,7 @@ class VarDecl(Decl):
         type_access.parent = self
         type_access._slot = "TypeAccess"
         type_access._index = 0
-        self._kids = [type_access]
+        self._kids = (type_access,)
 
     @property
     def type_access(self) -> Access:
@@ -306,7 +316,9 @@ class AssignStmt(Stmt):
 
     def __init__(self, variable: Access, value: Exp, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -320,7 +332,7 @@ class AssignStmt(Stmt):
         value.parent = self
         value._slot = "Value"
         value._index = 1
-        self._kids = [variable, value]
+        self._kids = (variable, value,)
 
     @property
     def variable(self) -> Access:
@@ -356,7 +368,9 @@ class WhileStmt(Stmt):
 
     def __init__(self, condition: Exp, body: Stmt, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -370,7 +384,7 @@ class WhileStmt(Stmt):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [condition, body]
+        self._kids = (condition, body,)
 
     @property
     def condition(self) -> Exp:
@@ -448,7 +462,9 @@ class Use(IdUse):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -477,7 +493,9 @@ class Dot(Access):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -491,7 +509,7 @@ class Dot(Access):
         id_use.parent = self
         id_use._slot = "IdUse"
         id_use._index = 1
-        self._kids = [object_reference, id_use]
+        self._kids = (object_reference, id_use,)
 
     @property
     def object_reference(self) -> Access:
@@ -528,7 +546,9 @@ class BooleanLiteral(Exp):
 
     def __init__(self, value: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None

@@ -87,7 +87,9 @@ class Program(Node):
 
     def __init__(self, decl_list: Iterable[Decl], main: Block, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -96,7 +98,7 @@ class Program(Node):
         main.parent = self
         main._slot = "Main"
         main._index = 1
-        self._kids = [_make_list(self, decl_list, Decl, "Decl", 0), main]
+        self._kids = (_make_list(self, decl_list, Decl, "Decl", 0), main,)
 
     @property
     def decl_list(self) -> List[Decl]:
@@ -153,13 +155,15 @@ class VarDecl(Decl):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
         self.name = name
         self.type = type
-        self._kids = [_make_opt(self, init, Expr, "Init", 0)]
+        self._kids = (_make_opt(self, init, Expr, "Init", 0),)
 
     @property
     def init(self) -> Expr | None:
@@ -198,7 +202,9 @@ class FuncDecl(Decl):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -208,7 +214,7 @@ class FuncDecl(Decl):
         body.parent = self
         body._slot = "Body"
         body._index = 1
-        self._kids = [_make_list(self, param_list, VarDecl, "Param", 0), body]
+        self._kids = (_make_list(self, param_list, VarDecl, "Param", 0), body,)
 
     @property
     def param_list(self) -> List[VarDecl]:
@@ -246,14 +252,16 @@ class Block(Stmt):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
-        self._kids = [
+        self._kids = (
             _make_list(self, stmt_list, Stmt, "Stmt", 0),
             _make_opt(self, label, Label, "Label", 1),
-        ]
+        )
 
     @property
     def stmt_list(self) -> List[Stmt]:
@@ -287,7 +295,9 @@ class Label(Node):
 
     def __init__(self, name: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -313,7 +323,9 @@ class Assign(Stmt):
 
     def __init__(self, target: str, value: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -323,7 +335,7 @@ class Assign(Stmt):
         value.parent = self
         value._slot = "Value"
         value._index = 0
-        self._kids = [value]
+        self._kids = (value,)
 
     @property
     def value(self) -> Expr:
@@ -349,7 +361,9 @@ class ExprStmt(Stmt):
 
     def __init__(self, expr: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -358,7 +372,7 @@ class ExprStmt(Stmt):
         expr.parent = self
         expr._slot = "Expr"
         expr._index = 0
-        self._kids = [expr]
+        self._kids = (expr,)
 
     @property
     def expr(self) -> Expr:
@@ -402,7 +416,9 @@ class IntLit(Expr):
 
     def __init__(self, value: int, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -426,7 +442,9 @@ class FloatLit(Expr):
 
     def __init__(self, value: float, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -450,7 +468,9 @@ class BoolLit(Expr):
 
     def __init__(self, value: bool, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -474,7 +494,9 @@ class FracLit(Expr):
 
     def __init__(self, value: fractions.Fraction, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -498,7 +520,9 @@ class VarUse(Expr):
 
     def __init__(self, id: str, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -555,7 +579,9 @@ class Add(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -569,7 +595,7 @@ class Add(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Mul(Binary):
@@ -587,7 +613,9 @@ class Mul(Binary):
 
     def __init__(self, left: Expr, right: Expr, *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
@@ -601,7 +629,7 @@ class Mul(Binary):
         right.parent = self
         right._slot = "Right"
         right._index = 1
-        self._kids = [left, right]
+        self._kids = (left, right,)
 
 
 class Call(Expr):
@@ -622,12 +650,14 @@ class Call(Expr):
 
     def __init__(self, callee: str, args_list: Iterable[Expr], *, span: Span | None = None) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
         self.callee = callee
-        self._kids = [_make_list(self, args_list, Expr, "Args", 0)]
+        self._kids = (_make_list(self, args_list, Expr, "Args", 0),)
 
     @property
     def args_list(self) -> List[Expr]:
@@ -663,15 +693,17 @@ class CheckedCall(Call):
         span: Span | None = None,
     ) -> None:
         self.parent = None
-        self.span = span
+        self._span = self._file = None
+        if span is not None:
+            self.span = span
         self._slot = None
         self._index = 0
         self._cache = None
         self.callee = callee
-        self._kids = [
+        self._kids = (
             _make_list(self, args_list, Expr, "Args", 0),
             _make_opt(self, fallback, Expr, "Fallback", 1),
-        ]
+        )
 
     @property
     def fallback(self) -> Expr | None:
