@@ -57,6 +57,18 @@ def _unpack(packed: int) -> tuple[int, int, int, int]:
     return (packed >> 96) & _MASK, (packed >> 64) & _MASK, (packed >> 32) & _MASK, \
         packed & _MASK
 
+def shift_packed(packed: int, lines: int) -> int | None:
+    """A packed span moved down by `lines` lines (up when negative), in whichever packing
+    fits the result (None when none does): for an edit that inserts or deletes lines above
+    a node (the editor server's splice)."""
+    if packed < _NARROW:  # the line is the top field; the line count stays
+        line = (packed >> 40) + lines
+        if 0 <= line < 1 << 20:
+            return packed + (lines << 40)
+    line, col, end_line, end_col = _unpack(packed)
+    return _pack(line + lines, col, end_line + lines, end_col)
+
+
 T = TypeVar("T", bound="Node")
 
 #: Depth beyond which `Node.pretty` stops indenting further (see there).

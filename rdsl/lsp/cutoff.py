@@ -45,6 +45,7 @@ from typing import Any
 import attrs
 
 from rdsl.aspects import Attribute, Recorder
+from rdsl.aspects.memo import ABSENT, MISS, forget, locate, peek
 from rdsl.ast_spec.node import Node
 
 Entry = tuple[Any, Any]
@@ -92,8 +93,29 @@ def _demand(attributes: Mapping[str, Attribute], entry: Entry,
     value = attribute.accessor(node, *args)
     if attribute.kind == "nta" and isinstance(value, Node) and isinstance(previous, Node) \
             and value is not previous and value.tree_equal(previous):
-        node._cache[key] = value = previous
+        for memo, place in locate(node, key):
+            if peek(memo, place) is value:
+                memo[place] = value = previous
     return True, value
+
+
+def _held(entry: Entry) -> Any:
+    """The value memoised for `entry` (the recorder's name of it), or `_ABSENT`."""
+    for memo, place in locate(*entry):
+        held = peek(memo, place)
+        if held is not ABSENT and held is not MISS:
+            return held
+    return _ABSENT
+
+
+def _take_out(entry: Entry) -> Any:
+    """Empty `entry`'s places in its node's memo; the value it held, or `_ABSENT`."""
+    value = _ABSENT
+    for memo, place in locate(*entry):
+        held = peek(memo, place)
+        if forget(memo, place) and value is _ABSENT:
+            value = held
+    return value
 
 
 def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute], root: Node,
@@ -118,19 +140,15 @@ def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute], root: No
         if entry in pending:
             return
         pending.add(entry)
-        cache = entry[0]._cache
-        if cache is not None:
-            value = cache.pop(entry[1], _ABSENT)
-            if value is not _ABSENT:
-                old.setdefault(entry, value)
+        value = _take_out(entry)
+        if value is not _ABSENT:
+            old.setdefault(entry, value)
         taken_at[entry] = recorder.position
         heapq.heappush(heap, (finished.get(entry, sys.maxsize), next(ticks), entry))
 
     dead = set(dead)
     for entry in dead:
-        cache = entry[0]._cache
-        if cache is not None:
-            cache.pop(entry[1], None)
+        _take_out(entry)
         finished.pop(entry, None)
     for entry in dead:
         for reader in readers.pop(entry, ()):
@@ -146,9 +164,9 @@ def reevaluate(recorder: Recorder, attributes: Mapping[str, Attribute], root: No
             pending.discard(entry)
             node, key = entry
             previous = old.pop(entry, _ABSENT)
-            cache = node._cache
-            if cache is not None and key in cache:  # demanded by a recomputation already
-                value, demanded = cache[key], True
+            held = _held(entry)
+            if held is not _ABSENT:  # demanded by a recomputation already
+                value, demanded = held, True
             elif previous is _ABSENT or node.root() is not root:  # nothing to recompute
                 value, demanded = None, False
             else:

@@ -27,7 +27,7 @@ from collections.abc import Sequence
 import attrs
 
 from rdsl.aspects.incremental import LONG_LIST
-from rdsl.ast_spec.node import List, Node
+from rdsl.ast_spec.node import List, Node, shift_packed
 from rdsl.ast_spec.rdsl_nodes import Compilation, Stmt
 from rdsl.ast_spec.source import Span
 from rdsl.syntax.parse import parse_program
@@ -109,7 +109,10 @@ def plan(root: Compilation, old_lines: Sequence[str], new_lines: Sequence[str]) 
 
 def _moved(packed: int | Span | None, delta: int) -> int | Span | None:
     if isinstance(packed, int):
-        return packed + (delta << 96) + (delta << 32)
+        shifted = shift_packed(packed, delta)
+        if shifted is None:  # beyond 2**32 lines: no program gets here
+            raise ValueError(f"a span cannot move {delta} lines")
+        return shifted
     if isinstance(packed, Span):
         return Span(packed.file, packed.line + delta, packed.col, packed.end_line + delta,
                     packed.end_col)
@@ -139,12 +142,9 @@ def apply(root: Compilation, edit: Plan, new_text: str) -> Spliced:
     moved: list[Node] = []
     if edit.delta:
         delta = edit.delta
-        step = (delta << 96) + (delta << 32)  # on both lines of a packed span
         for index in after:
             for node in stmts[index].walk():
-                packed = node._span
-                node._span = packed + step if packed.__class__ is int else \
-                    _moved(packed, delta)
+                node._span = _moved(node._span, delta)
                 moved.append(node)
     whole = whole_span(root.file, new_text)
     end = Span(root.file, whole.end_line, whole.end_col, whole.end_line, whole.end_col)

@@ -10,11 +10,11 @@ from fractions import Fraction
 from typing import Any
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from rdsl.aspects.evaluation import memoised
-from rdsl.ast_spec.node import List, Node, Opt, place_over
+from rdsl.ast_spec.node import List, Node, Opt, place_over, shift_packed
 from rdsl.ast_spec.source import Span
 from tests.ast_spec import fixtures_nodes as m
 
@@ -458,3 +458,19 @@ def test_a_span_reads_back_as_set_in_every_packing(line: int, col: int, lines: i
     joined = m.IntLit(3)
     place_over(joined, node, other)
     assert joined.span == Span("p.x", line, col, line + lines + 1, 3)
+
+
+@given(st.integers(1, 2**21), st.integers(0, 5000), st.integers(0, 70_000),
+       st.integers(0, 5000), st.integers(-2**21, 2**21))
+def test_a_shifted_span_moves_by_whole_lines_in_either_packing(
+        line: int, col: int, lines: int, end_col: int, delta: int) -> None:
+    """`shift_packed` (the editor server's splice) moves both lines of a packed span by
+    `delta` and keeps the columns, whether the span or its result is narrow or wide."""
+    node = m.IntLit(1, span=Span("p.x", line, col, line + lines, end_col))
+    packed = node._span
+    assume(line + delta >= 0)
+    assert isinstance(packed, int)
+    shifted = shift_packed(packed, delta)
+    assert shifted is not None
+    node._span = shifted
+    assert node.span == Span("p.x", line + delta, col, line + lines + delta, end_col)
