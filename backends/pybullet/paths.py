@@ -88,6 +88,8 @@ model planned 17.8 s)."""
 REFINEMENTS = 6
 """How often a `SampledPath` tightens its bounds where its law exceeds the limits before it
 slows the whole law down for the rest."""
+STANDING_STILL = 1e-12
+"""Samples closer than this (rad or m, every joint) are one (`SampledPath`)."""
 GRID_STEP = 1.0 / 1200.0
 """Seconds between two tabulated values of a `SampledPath`'s law (a fifth of a step)."""
 VIA_BLEND_POSITION_M = 0.5e-3
@@ -193,7 +195,8 @@ class SampledPath:
     (q(k) is sample k; C2, so the joints' velocity does not jump at a sample as along the
     polyline, and between two samples it follows the IK solutions' curve to third order
     rather than their chord: a follower and its master, each between its samples, stay
-    rigid). A path with two samples is the line between them; a repeated sample is dropped.
+    rigid). A path with two samples is the line between them; a repeated sample (within
+    `STANDING_STILL`) is dropped.
 
     The law: u(t) accelerates, cruises and decelerates on each segment between the speeds
     `node_speeds` gives at the samples, in `optimal_duration` seconds (the trace model's
@@ -227,7 +230,8 @@ class SampledPath:
         q = np.asarray(joint_path, dtype=float)
         if q.ndim != 2 or len(q) == 0:
             raise ValueError("a sampled path needs at least one sample")
-        moving = np.flatnonzero(np.abs(np.diff(q, axis=0)).max(axis=1, initial=0.0) > 0.0)
+        moving = np.flatnonzero(np.abs(np.diff(q, axis=0)).max(axis=1, initial=0.0)
+                                > STANDING_STILL)
         if len(q) > 1 and len(moving) < len(q) - 1:
             # a sample repeated (the path stands still there): one of them is enough, and a
             # segment of no length would make the law jump across it in no time

@@ -18,6 +18,7 @@ from rdsl.backends.planning.planner import PlannedMotion, PlanningError, PlanReq
 from rdsl.backends.pybullet.path_checks import closest_approach, distance_from_path, pose_error
 from rdsl.backends.pybullet.paths import (
     SMOOTHING_S,
+    VIA_SAMPLE_RAD,
     JointsOf,
     MotionLimits,
     SampledPath,
@@ -295,8 +296,8 @@ def test_a_sharp_corner_is_taken_slowly(planner: ModelPlanner) -> None:
     """A blend that cannot pass its via within 0.5 mm is a corner: the path almost stops."""
     kin = planner.kinematics("left_arm")
     a = np.array(at(planner, "left_arm", PICK))
-    corner = a + 0.3
-    b = corner + np.array([0.3, -0.3, 0.3, -0.3, 0.3, -0.3, 0.3])
+    corner = a + 0.1
+    b = corner + np.array([0.1, -0.1, 0.1, -0.1, 0.1, -0.1, 0.1])
 
     def far(q: np.ndarray) -> np.ndarray:  # a TCP that moves a metre per radian
         pose = np.eye(4)
@@ -304,7 +305,7 @@ def test_a_sharp_corner_is_taken_slowly(planner: ModelPlanner) -> None:
         return pose
 
     samples, vias = blended_via_path(np.array([a, corner, b]), far)
-    assert np.allclose(samples[round(vias[0])], corner, atol=1e-3)
+    assert np.abs(samples[round(vias[0])] - corner).max() < VIA_SAMPLE_RAD  # the corner
     blended, _ = blended_via_path(np.array([a, corner, b]), kin.fk)
     assert float(np.abs(blended - corner).sum(axis=1).min()) > 1e-3  # cut, not sharp
     limits = motion_limits(planner.model, joints_of(planner, "left_arm"), "moveVia")
@@ -403,3 +404,26 @@ def test_short_and_standing_paths() -> None:
     once = timed_path([(0.0, 0.0), (0.1, 0.1), (0.3, 0.2)], None, limits)
     assert repeated.duration == pytest.approx(once.duration, rel=0.05)
     assert repeated.sample(repeated.duration) == ([0.3, 0.2], [0.0, 0.0])
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.lists(st.tuples(*[st.integers(-10, 10).map(lambda i: i / 20)] * 2), min_size=3,
+                max_size=8),
+       st.floats(0.2, 1.0))
+def test_the_spline_runs_through_every_sample_and_within_the_limits(
+        points: list[tuple[float, float]], speed: float) -> None:
+    limits = MotionLimits((JointLimits(1.0, 2.0, 20.0), JointLimits(2.0, 4.0, 40.0)), speed,
+                          smoothing=SMOOTHING_S)
+    path = timed_path(points, None, limits)
+    moving = [p for i, p in enumerate(points) if i == 0 or p != points[i - 1]]
+    for k, point in enumerate(path.samples):
+        q, _, _ = path.joints_at(float(k))
+        assert q == pytest.approx(point, abs=1e-9)  # through every sample
+    assert [tuple(s) for s in path.samples] == moving
+    for k in range(1, len(path.samples) - 1):  # the tangent is continuous at a sample
+        assert path.joints_at(k - 1e-9)[1] == pytest.approx(path.joints_at(k + 1e-9)[1],
+                                                            abs=1e-6)
+    check_limits(path, limits)
+    assert path.sample(path.duration) == (list(points[-1]), [0.0, 0.0])
+    slow, fast = together([path, scaled(path, 2.0 * path.duration)])[::-1]
+    assert fast.duration == pytest.approx(slow.duration)
