@@ -348,15 +348,17 @@ def speed(bench: Bench, count: int, repeat: int = 3) -> list[str]:
                         [Motion(bench.joints(arm), path)
                          for arm, path in zip(ARMS, scaled, strict=True)]))
     client = bench.sim.client
-    best_tracked = best_bare = math.inf
+    best_tracked = best_bare = best_commanding = math.inf
     steps = 0
     for _ in range(repeat):
-        wall, steps = 0.0, 0
+        wall, commanding, steps = 0.0, 0.0, 0
         for start, pair in motions:
             bench.reset(start)
             tracked = track(bench.sim, pair, record=False)
             wall += tracked.wall
+            commanding += tracked.commanding
             steps += tracked.steps
+        best_commanding = min(best_commanding, commanding)
         begin = time.perf_counter()
         for _ in range(steps):
             pybullet.stepSimulation(physicsClientId=client)
@@ -368,7 +370,8 @@ def speed(bench: Bench, count: int, repeat: int = 3) -> list[str]:
             f"({best_tracked / steps * 1e6:.1f} us a step), bare stepSimulation of the same "
             f"bodies {bare_rate:.1f}x ({best_bare / steps * 1e6:.1f} us a step): "
             f"{tracked_rate / bare_rate:.2f} of bare stepping ({steps} steps, best of "
-            f"{repeat})"]
+            f"{repeat}); of a tracked step, sampling the paths and commanding take "
+            f"{best_commanding / steps * 1e6:.1f} us"]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

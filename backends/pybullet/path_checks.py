@@ -84,13 +84,15 @@ class Tracking:
     """What `track` measured: `times` (s after the start, one per step) and, per motion,
     the measured joints and their velocities after each step (`positions[i]`,
     `velocities[i]`: steps x joints; empty unless recorded); `steps`, the steps taken;
-    `wall`, the wall-clock seconds of the loop."""
+    `wall`, the wall-clock seconds of the loop; `commanding`, the part of them spent
+    sampling the paths and setting the commands (the rest is the simulator's step)."""
 
     times: FloatArray
     positions: tuple[FloatArray, ...]
     velocities: tuple[FloatArray, ...]
     steps: int
     wall: float
+    commanding: float = 0.0
 
 
 def track(sim: Simulation, motions: Sequence[Motion], extra: float = 0.0,
@@ -115,11 +117,14 @@ def track(sim: Simulation, motions: Sequence[Motion], extra: float = 0.0,
     measured: list[list[list[float]]] = [[] for _ in motions]
     speeds: list[list[list[float]]] = [[] for _ in motions]
     begin = wallclock.perf_counter()
+    commanding = 0.0
     for step in range(1, steps + 1):
         t = step * dt
+        before = wallclock.perf_counter()
         for motion, slot, mimic in zip(motions, slots, mimicked, strict=True):
             position, velocity = motion.path.sample(t)
             sim.command_slots(slot, position, velocity, mimic)
+        commanding += wallclock.perf_counter() - before
         sim.step()
         if record:
             for index, sink, speed in zip(indices, measured, speeds, strict=True):
@@ -134,7 +139,7 @@ def track(sim: Simulation, motions: Sequence[Motion], extra: float = 0.0,
     return Tracking(times, tuple(table(m, motion) for m, motion in zip(measured, motions,
                                                                         strict=True)),
                     tuple(table(v, motion) for v, motion in zip(speeds, motions, strict=True)),
-                    steps, wall)
+                    steps, wall, commanding)
 
 
 SETTLE_POSITION = 1e-4
