@@ -240,7 +240,6 @@ class SampledPath:
                                 None if bounds.node_max is None
                                 else bounds.node_max[np.concatenate(([0], moving + 1))])
         self.samples: FloatArray = q
-        self.steps: FloatArray = np.diff(q, axis=0)
         self.target = tuple(float(v) for v in q[-1])
         self.dofs = q.shape[1]
         self.bounds = bounds
