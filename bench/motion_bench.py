@@ -405,7 +405,7 @@ def world(model: RobotModel, programs: Sequence[str]) -> list[str]:
     import world_bench  # the bench folder is the script's (sys.path[0])
 
     root = Path(__file__).resolve().parent.parent
-    lines = ["contact " + line for line in world_bench.contact(model)]
+    lines = world_bench.contact(model)
     lines.append(world_bench.speed(model, "handover", root / "examples" / "handover.rdsl", 2))
     for name in programs:
         lines.append(world_bench.speed(model, name, root / "examples" / "stenmark"
