@@ -215,16 +215,39 @@ def _sure_reads(root: Compilation, func: FuncDecl,
     return reads
 
 
-def sure_top_level_calls(program: Program) -> Iterator[Call]:
-    """The calls of the top level outside every condition and loop: in the top-level
-    statements' own expressions and in their transformed, `follows` and `together` blocks."""
-    pending: list[Stmt] = list(reversed(program.stmt_list))
+def _sure_calls_of(stmt: Stmt) -> Iterator[Call]:
+    """The calls of one top-level statement outside every condition and loop: in its own
+    expressions and in its transformed, `follows` and `together` blocks."""
+    pending: list[Stmt] = [stmt]
     while pending:
         stmt = pending.pop()
         for e in statement_expressions(stmt):
             yield from (c for c in e.walk() if isinstance(c, Call))
         if isinstance(stmt, TransformBlock | Follows | Together):
             pending.extend(reversed(stmt.body.stmt_list))
+
+
+def sure_top_level_calls(program: Program) -> Iterator[Call]:
+    """The calls of the top level outside every condition and loop: in the top-level
+    statements' own expressions and in their transformed, `follows` and `together` blocks."""
+    for stmt in program.stmt_list:
+        yield from _sure_calls_of(stmt)
+
+
+@aspect.syn(Stmt)
+def sure_call_targets(stmt: Stmt) -> tuple[FuncDecl, ...]:
+    """The user functions that the sure calls of one top-level statement run (`_followed`),
+    in source order. Per statement (and memoised) so that after an edit of the program's
+    statement list `rdsl lsp` computes only the new statements' part and a cheap combine
+    (`sure_top_level_starts`), and `global_effects` is cut off when that comes out equal."""
+    return tuple(f for c in _sure_calls_of(stmt) if (f := _followed(c)) is not None)
+
+
+@aspect.syn(Program)
+def sure_top_level_starts(program: Program) -> tuple[FuncDecl, ...]:
+    """The user functions the sure top-level calls (`sure_top_level_calls`) run, each once,
+    in the order of their first call."""
+    return tuple(dict.fromkeys(f for stmt in program.stmt_list for f in sure_call_targets(stmt)))
 
 
 def _followed_calls(f: FuncDecl) -> list[FuncDecl]:
@@ -242,9 +265,8 @@ def global_effects(root: Compilation) -> dict[FuncDecl, GlobalEffects]:
     # iterative): a call back into a function still on the walk (recursion) finds it
     # unknown and contributes no reads.
     started: set[FuncDecl] = set()
-    for call in sure_top_level_calls(root.program):
-        start = _followed(call)
-        if start is None or start in started:
+    for start in sure_top_level_starts(root.program):
+        if start in started:  # a callee of an earlier start
             continue
         started.add(start)
         stack: list[tuple[FuncDecl, Iterator[FuncDecl]]] = [
