@@ -39,7 +39,14 @@ from rdsl.analysis import robot as robot_
 from rdsl.analysis.diagnostics import span_of
 from rdsl.aspects import Aspect
 from rdsl.ast_spec.node import Node
-from rdsl.ast_spec.rdsl_nodes import Call, Compilation, FuncDecl, PredefinedFunc, TransformBlock
+from rdsl.ast_spec.rdsl_nodes import (
+    Call,
+    Compilation,
+    FuncDecl,
+    PredefinedFunc,
+    Stmt,
+    TransformBlock,
+)
 from rdsl.ast_spec.source import Diagnostic, error
 from rdsl.ir import transformation as transformation_
 from rdsl.ir.transformation import Transformation
@@ -107,13 +114,23 @@ Contexts = frozenset[Context] | None
 """The contexts a function runs in; None: not all statically known."""
 
 
+@aspect.syn(Stmt)
+def statement_user_calls(stmt: Stmt) -> tuple[tuple[FuncDecl | None, Call], ...]:
+    """Every call in one top-level statement (preorder), with the function whose body holds
+    it (None: top level). Per statement (and memoised) so that after an edit of the
+    program's statement list `rdsl lsp` walks only the new statements, and `user_calls`,
+    recombined equal, cuts off `function_contexts` (issue 14)."""
+    return tuple((placement_.enclosing_function(node), node) for node in stmt.walk()
+                 if isinstance(node, Call))
+
+
 @aspect.syn(Compilation)
 def user_calls(root: Compilation) -> dict[FuncDecl | None, tuple[Call, ...]]:
     """Every call of the program, by the function whose body holds it (None: top level)."""
     found: dict[FuncDecl | None, list[Call]] = {}
-    for node in root.program.walk():
-        if isinstance(node, Call):
-            found.setdefault(placement_.enclosing_function(node), []).append(node)
+    for stmt in root.program.stmt_list:
+        for func, call in statement_user_calls(stmt):
+            found.setdefault(func, []).append(call)
     return {f: tuple(calls) for f, calls in found.items()}
 
 
