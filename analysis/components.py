@@ -99,19 +99,30 @@ class Declarations:
     abstract_functions: tuple[AbstractFunc, ...] = ()
 
 
-@aspect.syn(Compilation)
-def declarations(root: Compilation) -> Declarations:
-    """One pass over the statements (not the expressions) of the program. Nested ones count
-    too: misplaced declarations are placement errors, reported elsewhere, and must not
-    cascade into unknown components or functions here."""
+@aspect.syn(Stmt)
+def statement_declarations(stmt: Stmt) -> tuple[IsStmt | FuncDecl | AbstractComp | AbstractFunc,
+                                                ...]:
+    """The declarations in one top-level statement (itself or nested), in program order.
+    Per statement (and memoised) so that after an edit of the program's statement list
+    `rdsl lsp` visits only the new statements, and `declarations`, recombined equal, is cut
+    off (issue 14)."""
     found: list[IsStmt | FuncDecl | AbstractComp | AbstractFunc] = []
-    pending: list[Stmt] = list(reversed(root.program.stmt_list))
+    pending: list[Stmt] = [stmt]
     while pending:
         stmt = pending.pop()
         if isinstance(stmt, IsStmt | FuncDecl | AbstractComp | AbstractFunc):
             found.append(stmt)
         for block in reversed(name_binding_.nested_blocks(stmt)):
             pending.extend(reversed(block.stmt_list))
+    return tuple(found)
+
+
+@aspect.syn(Compilation)
+def declarations(root: Compilation) -> Declarations:
+    """One pass over the statements (not the expressions) of the program. Nested ones count
+    too: misplaced declarations are placement errors, reported elsewhere, and must not
+    cascade into unknown components or functions here."""
+    found = [d for stmt in root.program.stmt_list for d in statement_declarations(stmt)]
     return Declarations(tuple(found), tuple(s for s in found if isinstance(s, IsStmt)),
                         tuple(s for s in found if isinstance(s, FuncDecl)),
                         tuple(s for s in found if isinstance(s, AbstractFunc)))

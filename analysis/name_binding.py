@@ -227,21 +227,34 @@ def nested_blocks(stmt: Stmt) -> tuple[Block, ...]:
 
 # ---------------------------------------------------------------- assignments
 
-@aspect.syn(Program)
-def assignments_by_declaration(program: Program) -> dict[VarDecl, list[Assign]]:
-    """Every `Assign` of the program by the variable it writes, in program order: one pass
-    over the statements only (an assignment is a statement), not a survey of every node."""
-    found: dict[VarDecl, list[Assign]] = {}
-    pending: list[Stmt] = list(reversed(program.stmt_list))
+@aspect.syn(Stmt)
+def statement_assignments(stmt: Stmt) -> tuple[tuple[VarDecl, Assign], ...]:
+    """Every `Assign` in one top-level statement (itself or in its blocks), with the
+    variable it writes, in program order. Per statement (and memoised) so that after an
+    edit of the program's statement list `rdsl lsp` visits only the new statements, and
+    `assignments_by_declaration`, recombined equal, is cut off (issue 14)."""
+    found: list[tuple[VarDecl, Assign]] = []
+    pending: list[Stmt] = [stmt]
     while pending:
         stmt = pending.pop()
         if isinstance(stmt, Assign):
             target = decl(stmt.target)
             if isinstance(target, VarDecl):
-                found.setdefault(target, []).append(stmt)
+                found.append((target, stmt))
         else:
             for block in reversed(nested_blocks(stmt)):
                 pending.extend(reversed(block.stmt_list))
+    return tuple(found)
+
+
+@aspect.syn(Program)
+def assignments_by_declaration(program: Program) -> dict[VarDecl, list[Assign]]:
+    """Every `Assign` of the program by the variable it writes, in program order: one pass
+    over the statements only (an assignment is a statement), not a survey of every node."""
+    found: dict[VarDecl, list[Assign]] = {}
+    for stmt in program.stmt_list:
+        for target, assign in statement_assignments(stmt):
+            found.setdefault(target, []).append(assign)
     return found
 
 
