@@ -50,6 +50,7 @@ from rdsl.ast_spec.rdsl_nodes import (
     BoolLit,
     Call,
     CallStmt,
+    Expr,
     Follows,
     FuncDecl,
     If,
@@ -135,7 +136,11 @@ def _walk_unit(statements: Iterable[Stmt],
     def check(expr: Node | None) -> None:
         if not tracked:
             return  # no variable of this unit lacks an initialiser (so far): nothing to find
-        for use in global_effects_.variable_reads(expr):
+        # At the top level memoised (it is walked again after an edit of the list)
+        reads = (global_effects_.expression_reads(expr)
+                 if early is not None and isinstance(expr, Expr)
+                 else global_effects_.variable_reads(expr))
+        for use in reads:
             declaration = name_binding_.decl(use)
             if (isinstance(declaration, VarDecl) and declaration in tracked
                     and declaration not in assigned):
@@ -149,8 +154,7 @@ def _walk_unit(statements: Iterable[Stmt],
     def check_calls(stmt: Stmt, sure: bool) -> None:
         if early is None:
             return
-        calls = [c for e in global_effects_.statement_expressions(stmt) for c in e.walk()
-                 if isinstance(c, Call)]
+        calls = global_effects_.statement_calls(stmt)
         effects = [global_effects_.may_of_call(c) for c in calls]
         if sure:
             for index, call in enumerate(calls):

@@ -80,6 +80,22 @@ def statement_expressions(stmt: Stmt) -> list[Node]:
     return found
 
 
+@aspect.syn(Stmt)
+def statement_calls(stmt: Stmt) -> tuple[Call, ...]:
+    """The calls in a statement's own expressions (`statement_expressions`), in source
+    order. Memoised: the walk of the top level (definite_assignment.py) runs again after
+    every edit of the program's statement list (`rdsl lsp`), and then takes these from the
+    memo tables instead of walking every expression again."""
+    return tuple(c for e in statement_expressions(stmt) for c in e.walk() if isinstance(c, Call))
+
+
+@aspect.syn(Expr)
+def expression_reads(expr: Expr) -> tuple[VarUse, ...]:
+    """`variable_reads(expr)`, memoised (for the walk of the top level, as
+    `statement_calls`)."""
+    return tuple(variable_reads(expr))
+
+
 @attrs.frozen
 class GlobalEffects:
     """What running a function does to the globals: `reads`, the globals it surely reads
@@ -221,8 +237,7 @@ def _sure_calls_of(stmt: Stmt) -> Iterator[Call]:
     pending: list[Stmt] = [stmt]
     while pending:
         stmt = pending.pop()
-        for e in statement_expressions(stmt):
-            yield from (c for c in e.walk() if isinstance(c, Call))
+        yield from statement_calls(stmt)
         if isinstance(stmt, TransformBlock | Follows | Together):
             pending.extend(reversed(stmt.body.stmt_list))
 
