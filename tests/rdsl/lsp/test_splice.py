@@ -147,6 +147,33 @@ def test_an_inserted_line_is_spliced(base: str, before: str, new: str) -> None:
     assert list(back.diagnostics) == list(first.diagnostics) == fresh(base)
 
 
+def test_a_declaration_splice_leaves_the_whole_program_analyses_memoised(base: str) -> None:
+    """The whole-program analyses are combined from memoised per-statement parts (issue 14):
+    after a declaration is spliced in, their combinations come out equal, so what reads
+    them keeps its memoised value (the same object, not a recomputed equal one), while the
+    new statement's own part is computed."""
+    from rdsl.analysis import components, global_effects, reach  # noqa: PLC0415
+    from rdsl.aspects import resumed  # noqa: PLC0415
+
+    first = analyse(base)
+    root = first.root
+    assert root is not None and first.recorder is not None
+    with resumed(first.recorder):
+        effects, contexts = global_effects.global_effects(root), reach.function_contexts(root)
+        functions = components.declarations(root).functions
+    assert effects  # the base program's top level calls functions that read globals
+    text = _insert(base, "left_arm.moveTo(far)", "int extra_a = 3")
+    second = analyse(text, first)
+    assert second.root is root
+    assert list(second.diagnostics) == fresh(text)
+    with resumed(first.recorder):
+        assert global_effects.global_effects(root) is effects
+        assert reach.function_contexts(root) is contexts
+        assert components.declarations(root).functions == functions
+        new = next(s for s in root.program.stmt_list if getattr(s, "name", None) == "extra_a")
+        assert reach.statement_user_calls(new) == ()  # type: ignore[arg-type]
+
+
 def test_a_deleted_declaration_makes_its_uses_unknown(base: str) -> None:
     first = analyse(base)
     text = base.replace("CVector far = [0.9, 0.9, 0.9, 180, 0, 90]\n", "")
