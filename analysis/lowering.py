@@ -387,10 +387,14 @@ class _Lowerer:
         """The lowered form of `e` if it needs none of its operands: a constant (folded by
         `constants`), a number or a variable; else None. An expression that reads a
         variable (`reads_variable`) is not folded, even where its value is known: the
-        variable stays in the lowered program (generated code reads it, A8 checks it)."""
+        variable stays in the lowered program (generated code reads it, A8 checks it). Nor
+        is a composition (`A << B`): its parts stay constructors (`RotateZ 30 << MirrorY`),
+        which generated code prints as such; the value a composition has no unique
+        decomposition into."""
         type_ = ir_type(types_.type_of(e))
         value = constants_.const_value(e)
-        if value is not None and not isinstance(e, ast.VarUse) and not reads_variable:
+        if value is not None and not isinstance(e, ast.VarUse | ast.Compose) \
+                and not reads_variable:
             return ir.Const(value, type_, loc(e))
         match e:
             case ast.NumLit():

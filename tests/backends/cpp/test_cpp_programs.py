@@ -150,3 +150,23 @@ def test_a_very_deep_expression_is_written_flat_and_runs(yumi: RobotModel, tmp_p
     assert status == 0 and outcome.trace is not None
     (motion,) = outcome.trace.motions
     assert motion.target_pose is not None and motion.target_pose[2] == 0.25
+
+
+def test_generated_code_keeps_the_source_s_variables_and_constructors(
+        yumi: RobotModel, tmp_path: Path) -> None:
+    """Issue 13's editable code: a composition of constructors prints as their composition
+    (not folded into `from_parts`), a variable stays a variable where the source reads it."""
+    source = tmp_path / "editable.rdsl"
+    source.write_text("Transformation t = RotateZ 30 << MirrorY\n"
+                      "CVector p = [0.3, 0.2, 0.3, 180, 0, 90]\n"
+                      "transform t\n"
+                      "    right_arm.moveTo(p)\n")
+    result, lowered = compile_program(source, yumi)
+    assert lowered is not None, result.diagnostics
+    build_cpp(lowered, yumi, tmp_path / "package", executor="trace")
+    code = (tmp_path / "package" / "src" / "editable.cpp").read_text()
+    assert ("rdsl_rt::compose(Loc{1, 20}, rdsl_rt::Transformation::rotate_z(30.0), "
+            "rdsl_rt::Transformation::mirror_y())") in code
+    assert "from_parts" not in code
+    moves = [line.strip() for line in code.splitlines() if "move_to(" in line]
+    assert moves == ['rt_.move_to(Loc{4, 5}, "right_arm", v_p.value());']
