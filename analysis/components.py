@@ -260,26 +260,38 @@ def is_walk(root: Compilation, name: str) -> tuple[str, ...]:
     return tuple(seen)
 
 
-def is_path(root: Compilation, sub: str, sup: str) -> tuple[str, ...]:
-    """The chain of components the dispatch walk goes through from `sub` to `sup`
-    (`sub ... sup`), following parents in `is` order; () if `sup` is not reached."""
+@aspect.syn(Compilation)
+def is_tree(root: Compilation, sub: str) -> dict[str, str]:
+    """The dispatch walk's tree from `sub`: each component the walk reaches (but `sub`) ->
+    the component it was reached from (parents in `is` order, each reached once). Memoised
+    per component, so that `is_path` on a deep diamond walks the graph once per `sub`, not
+    once per call and overload (bench/check_inputs.diamond_program)."""
     parents_of = inheritance(root).parents
     parents: dict[str, str] = {}
     seen = {sub}
     stack = [sub]
     while stack:
         current = stack.pop()
-        if current == sup:
-            path = [current]
-            while path[-1] != sub:
-                path.append(parents[path[-1]])
-            return tuple(reversed(path))
         for parent in reversed(parents_of.get(current, ())):
             if parent not in seen:
                 seen.add(parent)
                 parents[parent] = current
                 stack.append(parent)
-    return ()
+    return parents
+
+
+def is_path(root: Compilation, sub: str, sup: str) -> tuple[str, ...]:
+    """The chain of components the dispatch walk goes through from `sub` to `sup`
+    (`sub ... sup`), following parents in `is` order; () if `sup` is not reached."""
+    if sup == sub:
+        return (sub,)
+    parents = is_tree(root, sub)
+    if sup not in parents:
+        return ()
+    path = [sup]
+    while path[-1] != sub:
+        path.append(parents[path[-1]])
+    return tuple(reversed(path))
 
 
 # ---------------------------------------------------------------- problems
