@@ -227,9 +227,13 @@ class _Weaver:
             else:
                 self.check_syn_equations(a)
         self.check_grammar_ntas()
-        for a in self.attributes.values():
-            if a.kind == "inh" and isinstance(a.on, type) and issubclass(a.on, Node):
-                self.check_inh_defined(a)
+        inherited = [a for a in self.attributes.values()
+                     if a.kind == "inh" and isinstance(a.on, type) and issubclass(a.on, Node)]
+        if inherited:  # the parent graph does not depend on the attribute: built once
+            parents = self.possible_parents()
+            roots = {c for c, ps in self.possible_parents(unknown_ntas=False).items() if not ps}
+            for a in inherited:
+                self.check_inh_defined(a, parents, roots)
 
     def collect_declarations(self) -> None:
         for aspect in self.aspects:
@@ -476,7 +480,11 @@ class _Weaver:
             if issubclass(c, child_type):
                 parents[c].append((parent, slot))
 
-    def check_inh_defined(self, a: Attribute) -> None:
+    def check_inh_defined(self, a: Attribute, parents: dict[type, list[tuple[type, str]]],
+                          roots: set[type]) -> None:
+        """Report a root from which `a` can be demanded with no equation on the way down.
+        `parents` and `roots` are `possible_parents()` and the classes without a parent when
+        NTAs of unknown type hold nothing (the caller builds them once for every attribute)."""
         table = self.inh_table(a)
 
         def defines(parent: type, slot: str) -> bool:
@@ -486,8 +494,6 @@ class _Weaver:
             fn = entry.get(slot, entry.get(ALL_CHILDREN))
             return fn is not None
 
-        parents = self.possible_parents()
-        roots = {c for c, ps in self.possible_parents(unknown_ntas=False).items() if not ps}
         demanding = [c for c in self.concrete if issubclass(c, a.on)]
         via: dict[type, tuple[type, str] | None] = {c: None for c in demanding}
         """class -> (a child class that needs the attribute through it, component)"""
