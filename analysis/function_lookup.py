@@ -293,22 +293,14 @@ Lookup = Target | Ambiguity | None
 
 
 @aspect.syn(Compilation)
-def declaring(root: Compilation, component: str,
-              name: str) -> tuple[tuple[str, tuple[FuncDecl, ...]], ...]:
-    """The components of `component`'s dispatch walk (`components.is_walk`, in its order)
-    that declare `name`, each with those declarations. Memoised per (component, name): the
-    walk of a deep diamond is filtered once, not once per argument-type combination."""
-    table = function_table(root)
-    return tuple((k, decls) for k in components_.is_walk(root, component)
-                 if (decls := table.get(k, {}).get(name)))
-
-
-@aspect.syn(Compilation)
 def dispatch_on(root: Compilation, component: str, name: str,
                 args: tuple[str, ...]) -> Lookup:
     """A call `component.name(args)` on a concrete (or, for the walk part, any) component."""
-    hits = [(k, found) for k, decls in declaring(root, component, name)
-            if (found := best_overloads(decls, args, root))]
+    walk = components_.is_walk(root, component)
+    table = function_table(root)
+    hits = [(k, found) for k in walk
+            if (decls := table.get(k, {}).get(name))
+            and (found := best_overloads(decls, args, root))]
     if hits:
         owner, found = hits[0]
         if len(found) > 1 and ERROR_TYPE not in args:
@@ -347,8 +339,10 @@ def lookup_abstract(root: Compilation, component: str, name: str,
                     args: tuple[str, ...]) -> Lookup:
     """A call `X.name(args)` with X abstract, inside a function declared on X: declared on X
     or a super of X, or available on every concrete member of X (A7)."""
-    for k, decls in declaring(root, component, name):
-        found = best_overloads(decls, args, root)
+    walk = components_.is_walk(root, component)
+    table = function_table(root)
+    for k in walk:
+        found = best_overloads(table.get(k, {}).get(name, ()), args, root)
         if found:
             if len(found) > 1 and ERROR_TYPE not in args:
                 return Ambiguity(found, f"the overloads on {k} fit equally well")
