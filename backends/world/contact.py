@@ -13,8 +13,10 @@ held box that turns) the path is tested at samples at most 1 mm and 0.5 degree a
 first touching sample is found by bisection until the bracket is shorter than 1e-6 m of any
 body's travel; a touch shorter than a sample step may be missed there.
 
-A touch that exists at the start of the path (s = 0) does not count (B5): that body and that
-obstacle are ignored for the rest of the motion. For the exact cases this is the same as
+A touch that exists at the start of the path (s = 0, or within `AT_START_M` of travel of it:
+a held box resting exactly on a surface touches at 0 or at 1e-17 by rounding, and must be
+the same case in every implementation) does not count (B5): that body and that obstacle are
+ignored for the rest of the motion. For the exact cases this is the same as
 "until they separate": the fractions at which a translating convex body touches a convex
 obstacle form one interval, so once they part they do not touch again (docs/decisions.md).
 """
@@ -35,6 +37,8 @@ from rdsl.ir.poses import Matrix
 CONTACT_TOLERANCE_M = 1e-5
 """Contact is found to within 0.01 mm along the path (B5)."""
 BISECTION_PRECISION_M = 1e-6
+#: a touch this near the start of a straight path (m of travel) is a touch at its start
+AT_START_M = 1e-9
 """The sampled test bisects until no body moves more than this within the bracket."""
 SAMPLED_STEP_M = 1e-3
 SAMPLED_ANGLE_RAD = math.radians(0.5)
@@ -218,7 +222,8 @@ def first_contact(
             s: float | None
             if exact and method != "sampled":
                 interval = _exact(body, path, obstacle)
-                s = None if interval is None or interval[0] <= 0.0 else interval[0]
+                s = None if interval is None or interval[0] * path.length <= AT_START_M \
+                    else interval[0]
             else:
                 s = _sampled(body, path, obstacle, samples)
             if s is not None and (best is None or s < best[0]):

@@ -368,15 +368,15 @@ def programs_b(draw: st.DrawFn) -> ir.Program:
                                                                   30.0)), "CVector"), None,
                        COMPONENT_JOINTS["left_arm"], Loc(1, 1)),
              ir.Sync(("left_arm", "left_gripper"), Loc(1, 1)))
-    if draw(st.booleans()):  # and grasps it, lifting it off the table: the arm carries it
-        # (not left resting on the table: a contact move from there would start exactly
-        # touching, where rounding decides between "at the start" and "just after it")
-        lifted = CVectorValue((0.4, 0.2, 0.07, 180.0, 0.0, 30.0))
+    if draw(st.booleans()):  # and grasps it: the arm's later motions carry it
         reach += (ir.Motion("left_gripper", "state", None, "close",
                             COMPONENT_JOINTS["left_gripper"], Loc(1, 1)),
-                  ir.Sync(("left_arm", "left_gripper"), Loc(1, 1)),
-                  ir.Motion("left_arm", "moveTo", const(lifted, "CVector"), None,
-                            COMPONENT_JOINTS["left_arm"], Loc(1, 1)))
+                  ir.Sync(("left_arm", "left_gripper"), Loc(1, 1)))
+        if draw(st.booleans()):  # lifting it off the table; else it rests on it, so that a
+            # contact move starts exactly touching (a touch at the start: contact.AT_START_M)
+            lifted = CVectorValue((0.4, 0.2, 0.07, 180.0, 0.0, 30.0))
+            reach += (ir.Motion("left_arm", "moveTo", const(lifted, "CVector"), None,
+                                COMPONENT_JOINTS["left_arm"], Loc(1, 1)),)
     return attrs.evolve(program(*reach, *body), objects=WORLD)
 
 
@@ -389,3 +389,27 @@ def test_random_part_b_programs_run_the_same_in_cpp_and_python(
     workdir = tmp_path_factory.mktemp("differential_b")
     for cpp, py in run_many([(p, yumi) for p in progs], workdir, cxx):
         assert_same_run(cpp, py)
+
+
+def test_a_contact_move_from_a_held_brick_resting_on_the_table(
+        yumi: RobotModel, cxx: Compiler, tmp_path_factory: pytest.TempPathFactory) -> None:
+    """The brick, grasped where it lies, touches the table exactly at the start of the
+    contact move (at 0 or 1e-17 by rounding): both implementations call that a touch at the
+    start (`contact.AT_START_M`) and look for the next one, so their traces agree."""
+    arm, hand, at = "left_arm", "left_gripper", Loc(1, 1)
+    down = const(CVectorValue((0.0, 0.0, -0.3, 0.0, 0.0, 0.0)), "CVector")
+    prog = program(
+        ir.Motion(hand, "state", None, "open", COMPONENT_JOINTS[hand], at),
+        ir.Motion(arm, "moveTo", const(CVectorValue((0.4, 0.2, 0.02, 180.0, 0.0, 30.0)),
+                                       "CVector"), None, COMPONENT_JOINTS[arm], at),
+        ir.Sync((arm, hand), at),
+        ir.Motion(hand, "state", None, "close", COMPONENT_JOINTS[hand], at),
+        ir.Sync((arm, hand), at),
+        ir.Motion(arm, "contactMove", ir.Binary("+", ir.Getter(arm, "getPosition", Loc(2, 1),
+                                                               "CVector"), down, "CVector",
+                                                at), None, COMPONENT_JOINTS[arm], Loc(2, 1)),
+        ir.Print((ir.Getter(arm, "contact", Loc(3, 1), "bool"),), Loc(3, 1)))
+    (cpp, py), = run_many([(attrs.evolve(prog, objects=WORLD), yumi)],
+                          tmp_path_factory.mktemp("resting"), cxx)
+    assert py.trace is not None and any(e.kind == "grasp" for e in py.trace.events)
+    assert_same_run(cpp, py)

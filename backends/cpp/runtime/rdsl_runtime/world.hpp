@@ -26,6 +26,7 @@ namespace rdsl_rt {
 constexpr double kTieM = 1e-9;                  // centres this much equally near: a tie
 constexpr double kContactToleranceM = 1e-5;     // contact found within 0.01 mm (B5)
 constexpr double kBisectionPrecisionM = 1e-6;   // the sampled test bisects to this travel
+constexpr double kAtStartM = 1e-9;              // a touch this near a path's start: at it
 constexpr double kSampledStepM = 1e-3;          // the sampled test's samples: 1 mm ...
 constexpr double kSampledAngleRad = 0.5 * (kPi / 180.0);  // ... and 0.5 degree apart
 constexpr double kParallel = 1e-9;  // a cross axis shorter than this: parallel edges, skipped
@@ -312,7 +313,10 @@ inline std::optional<ContactHit> first_contact(const CartesianPath& path,
       std::optional<double> s;
       if (exact && method != ContactMethod::Sampled) {
         double lo = 0.0, hi = 0.0;
-        if (world_detail::exact_interval(body, path, obstacle, lo, hi) && lo > 0.0) s = lo;
+        if (world_detail::exact_interval(body, path, obstacle, lo, hi) &&
+            lo * path.length() > kAtStartM) {
+          s = lo;
+        }
       } else {
         s = world_detail::sampled(body, path, obstacle, fractions);
       }
