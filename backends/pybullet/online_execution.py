@@ -109,6 +109,7 @@ class OnlineExecution(_Execution):
     resting: dict[str, set[int]] = attrs.field(factory=dict)  # held object -> bodies at start
     stopped: RunError | None = None
     moved_links: dict[str, frozenset[int]] = attrs.field(factory=dict)
+    hand_link_cache: dict[str, list[int]] = attrs.field(factory=dict)
     touched: dict[int, tuple[int, Matrix]] = attrs.field(factory=dict)  # contact events
     unsettled: set[int] = attrs.field(factory=set)  # motions reported not settled
     closed: list[TraceMotion] = attrs.field(factory=list)  # closes waiting to grasp together
@@ -392,8 +393,13 @@ class OnlineExecution(_Execution):
         return next(j for j in _joints_above(self.model, group.tcp_link) if j in group.joints)
 
     def hand_links(self, chain: str) -> list[int]:
-        """The simulation's link indices beyond the chain's last arm joint."""
-        return self.sim.links_moved_by([self.last_joint(chain)])
+        """The simulation's link indices beyond the chain's last arm joint (cached: called
+        several times per collision check)."""
+        found = self.hand_link_cache.get(chain)
+        if found is None:
+            found = self.hand_link_cache[chain] = self.sim.links_moved_by(
+                [self.last_joint(chain)])
+        return list(found)
 
     def _sample(self, plan: TraceMotion, positions: dict[str, float]) -> tuple[float, ...]:
         assert self.recorder is not None

@@ -228,6 +228,11 @@ class Simulation:
                                 dtype=np.intp)
         self._active = np.ones(len(self.driven), dtype=bool)
         self._refresh_active()
+        # the robot's structure does not change: parents and moved links are looked up once
+        # (`links_moved_by` was called several times per collision check, about 7% of a run)
+        self._parent = {i: int(pybullet.getJointInfo(self.body, i, physicsClientId=c)[16])
+                        for i in self.link_names if i >= 0}
+        self._moved_by: dict[frozenset[str], tuple[int, ...]] = {}
         if self.gui:
             pybullet.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0, physicsClientId=c)
 
@@ -394,7 +399,14 @@ class Simulation:
     def links_moved_by(self, joints: Iterable[str]) -> list[int]:
         """The link indices that move when these joints (and their mimics) move: every
         link below one of them (with fixed links merged, a link stands for its merged
-        children too)."""
+        children too). Computed once per set of joints (the structure is fixed)."""
+        key = frozenset(joints)
+        found = self._moved_by.get(key)
+        if found is None:
+            found = self._moved_by[key] = self._links_below(key)
+        return list(found)
+
+    def _links_below(self, joints: frozenset[str]) -> tuple[int, ...]:
         moving = set(joints)
         moving |= {n for n, j in self.model.joints.items() if j.mimic in moving}
         moved_index = {self.joint_index[n] for n in moving if n in self.joint_index}
@@ -402,11 +414,10 @@ class Simulation:
         for index in sorted(i for i in self.link_names if i >= 0):
             current = index
             while current >= 0 and current not in moved_index:
-                current = int(pybullet.getJointInfo(self.body, current,
-                                                    physicsClientId=self.client)[16])
+                current = self._parent[current]
             if current >= 0:
                 found.append(index)
-        return found
+        return tuple(found)
 
     def link_points(self, configurations: Iterable[Mapping[str, float]],
                     links: Sequence[int] | None) -> npt.NDArray[np.float64]:
