@@ -480,6 +480,7 @@ class CollisionChecker:
     def __init__(self, model: RobotModel, tolerance: float = CONTACT_DEPTH) -> None:
         self.model = model
         self.tolerance = tolerance
+        self._last: tuple[dict[str, float], frozenset[tuple[str, str]]] | None = None
         self.client = _connect(False)
         try:
             flags = pybullet.URDF_USE_SELF_COLLISION
@@ -499,6 +500,10 @@ class CollisionChecker:
 
     def set_joints(self, positions: Mapping[str, float]) -> None:
         """Put the joints (name -> SI value; unknown names ignored) at `positions`."""
+        self._last = None  # joints not in a later `contacts` call may have changed
+        self._set_joints(positions)
+
+    def _set_joints(self, positions: Mapping[str, float]) -> None:
         known = [(self.joint_index[n], v) for n, v in positions.items() if n in self.joint_index]
         pybullet.resetJointStatesMultiDof(self.body, [i for i, _ in known],
                                           [[v] for _, v in known], physicsClientId=self.client)
@@ -522,13 +527,18 @@ class CollisionChecker:
     def contacts(self, positions: Mapping[str, float]) -> set[tuple[str, str]]:
         """The link pairs (each sorted by name) that overlap with the joints at `positions`."""
         c = self.client
-        self.set_joints(positions)
+        if self._last is not None and self._last[0] == positions:
+            # the same configuration gives the same pairs (this twin is never stepped): a
+            # check while every branch is held or idle costs a dict comparison
+            return set(self._last[1])
+        self._set_joints(positions)
         pybullet.performCollisionDetection(physicsClientId=c)
         found: set[tuple[str, str]] = set()
         for point in pybullet.getContactPoints(self.body, self.body, physicsClientId=c):
             if point[8] < -self.tolerance and point[3] != point[4]:
                 a, b = sorted((self.link_names[point[3]], self.link_names[point[4]]))
                 found.add((a, b))
+        self._last = (dict(positions), frozenset(found))
         return found
 
     def close(self) -> None:
