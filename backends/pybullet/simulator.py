@@ -368,8 +368,10 @@ class Simulation:
     def joint_state(self) -> tuple[dict[str, float], dict[str, float]]:
         """The measured (positions, velocities) of every driven joint, by name (SI)."""
         states = pybullet.getJointStates(self.body, self._indices, physicsClientId=self.client)
-        positions = {n: float(s[0]) for n, s in zip(self.driven, states, strict=True)}
-        velocities = {n: float(s[1]) for n, s in zip(self.driven, states, strict=True)}
+        # PyBullet's values are Python floats already: dict(zip) is the cheap way (every
+        # collision check and settle test asks)
+        positions = dict(zip(self.driven, [s[0] for s in states], strict=True))
+        velocities = dict(zip(self.driven, [s[1] for s in states], strict=True))
         return positions, velocities
 
     # --- images ------------------------------------------------------------------------

@@ -33,6 +33,7 @@ that its contact force is measured. Movable objects and the robot push each othe
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Sequence
 
 import attrs
@@ -160,8 +161,10 @@ class SimWorld:
         movers = [self.sim.body] + [b.body for b in self.bodies.values() if b.holders]
         for b in self.bodies.values():
             if b.asleep < 0 and not b.holders and b.body not in movers:
-                linear, _ = pybullet.getBaseVelocity(b.body, physicsClientId=c)
-                if float(np.linalg.norm(linear)) > WAKE_SPEED:
+                (vx, vy, vz), _ = pybullet.getBaseVelocity(b.body, physicsClientId=c)
+                if math.sqrt(vx * vx + vy * vy + vz * vz) > WAKE_SPEED:  # not np.linalg.norm:
+                    # every collision check asks, for every free object; numpy's call
+                    # overhead on three numbers was a tenth of the object checks
                     movers.append(b.body)
         for mover in movers:  # one query per mover: what it touches
             touched |= {int(p[2]) for p in pybullet.getContactPoints(bodyA=mover,
