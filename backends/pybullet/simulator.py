@@ -228,6 +228,11 @@ class Simulation:
                                 dtype=np.intp)
         self._active = np.ones(len(self.driven), dtype=bool)
         self._refresh_active()
+        # the robot's structure does not change: parents and moved links are looked up once
+        # (`links_moved_by` was called several times per collision check, about 7% of a run)
+        self._parent = {i: int(pybullet.getJointInfo(self.body, i, physicsClientId=c)[16])
+                        for i in self.link_names if i >= 0}
+        self._moved_by: dict[frozenset[str], tuple[int, ...]] = {}
         if self.gui:
             pybullet.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0, physicsClientId=c)
 
@@ -363,8 +368,10 @@ class Simulation:
     def joint_state(self) -> tuple[dict[str, float], dict[str, float]]:
         """The measured (positions, velocities) of every driven joint, by name (SI)."""
         states = pybullet.getJointStates(self.body, self._indices, physicsClientId=self.client)
-        positions = {n: float(s[0]) for n, s in zip(self.driven, states, strict=True)}
-        velocities = {n: float(s[1]) for n, s in zip(self.driven, states, strict=True)}
+        # PyBullet's values are Python floats already: dict(zip) is the cheap way (every
+        # collision check and settle test asks)
+        positions = dict(zip(self.driven, [s[0] for s in states], strict=True))
+        velocities = dict(zip(self.driven, [s[1] for s in states], strict=True))
         return positions, velocities
 
     # --- images ------------------------------------------------------------------------
@@ -394,7 +401,14 @@ class Simulation:
     def links_moved_by(self, joints: Iterable[str]) -> list[int]:
         """The link indices that move when these joints (and their mimics) move: every
         link below one of them (with fixed links merged, a link stands for its merged
-        children too)."""
+        children too). Computed once per set of joints (the structure is fixed)."""
+        key = frozenset(joints)
+        found = self._moved_by.get(key)
+        if found is None:
+            found = self._moved_by[key] = self._links_below(key)
+        return list(found)
+
+    def _links_below(self, joints: frozenset[str]) -> tuple[int, ...]:
         moving = set(joints)
         moving |= {n for n, j in self.model.joints.items() if j.mimic in moving}
         moved_index = {self.joint_index[n] for n in moving if n in self.joint_index}
@@ -402,11 +416,10 @@ class Simulation:
         for index in sorted(i for i in self.link_names if i >= 0):
             current = index
             while current >= 0 and current not in moved_index:
-                current = int(pybullet.getJointInfo(self.body, current,
-                                                    physicsClientId=self.client)[16])
+                current = self._parent[current]
             if current >= 0:
                 found.append(index)
-        return found
+        return tuple(found)
 
     def link_points(self, configurations: Iterable[Mapping[str, float]],
                     links: Sequence[int] | None) -> npt.NDArray[np.float64]:
@@ -469,6 +482,7 @@ class CollisionChecker:
     def __init__(self, model: RobotModel, tolerance: float = CONTACT_DEPTH) -> None:
         self.model = model
         self.tolerance = tolerance
+        self._last: tuple[dict[str, float], frozenset[tuple[str, str]]] | None = None
         self.client = _connect(False)
         try:
             flags = pybullet.URDF_USE_SELF_COLLISION
@@ -488,6 +502,10 @@ class CollisionChecker:
 
     def set_joints(self, positions: Mapping[str, float]) -> None:
         """Put the joints (name -> SI value; unknown names ignored) at `positions`."""
+        self._last = None  # joints not in a later `contacts` call may have changed
+        self._set_joints(positions)
+
+    def _set_joints(self, positions: Mapping[str, float]) -> None:
         known = [(self.joint_index[n], v) for n, v in positions.items() if n in self.joint_index]
         pybullet.resetJointStatesMultiDof(self.body, [i for i, _ in known],
                                           [[v] for _, v in known], physicsClientId=self.client)
@@ -511,13 +529,18 @@ class CollisionChecker:
     def contacts(self, positions: Mapping[str, float]) -> set[tuple[str, str]]:
         """The link pairs (each sorted by name) that overlap with the joints at `positions`."""
         c = self.client
-        self.set_joints(positions)
+        if self._last is not None and self._last[0] == positions:
+            # the same configuration gives the same pairs (this twin is never stepped): a
+            # check while every branch is held or idle costs a dict comparison
+            return set(self._last[1])
+        self._set_joints(positions)
         pybullet.performCollisionDetection(physicsClientId=c)
         found: set[tuple[str, str]] = set()
         for point in pybullet.getContactPoints(self.body, self.body, physicsClientId=c):
             if point[8] < -self.tolerance and point[3] != point[4]:
                 a, b = sorted((self.link_names[point[3]], self.link_names[point[4]]))
                 found.add((a, b))
+        self._last = (dict(positions), frozenset(found))
         return found
 
     def close(self) -> None:
