@@ -285,3 +285,20 @@ def test_a_part_b_program_builds_as_a_moveit_package(tmp_path: Path, yumi: Robot
     assert "robot.gripper_links[\"left_gripper\"]" in source
     manifest = (tmp_path / "pkg" / "package.xml").read_text()
     assert all(f"<depend>{d}</depend>" in manifest for d in ("tf2_ros", "shape_msgs"))
+
+
+def test_move_via_is_one_trajectory_that_does_not_stop_at_the_vias(driver: Path, tmp_path: Path,
+                                                                   yumi: RobotModel) -> None:
+    status, _, stderr, log = run(driver, tmp_path, yumi, "via")
+    assert status == 0, stderr
+    # the planner's IK of each via and of the target: one plan each
+    assert sum(line == "plan-begin left_arm" for line in log) == 3
+    # their joint waypoints as one RobotTrajectory, timed by TOTG with setSpeed's scaling and
+    # the path tolerance that keeps the TCP within 1 mm of each via
+    totg = [line.split() for line in log if line.startswith("totg ")]
+    assert totg == [["totg", "left_arm", "waypoints", "4", "tolerance", "0.000300",
+                     "scaling", "0.5", "1"]]
+    # executed as one goal: start, two vias, target, moving at both vias
+    trajectories = [line.split() for line in log if line.startswith("trajectory ")]
+    assert len(trajectories) == 1, log
+    assert trajectories[0][2:] == ["points", "4", "stops", "0"]

@@ -57,6 +57,9 @@
 #include <geometry_msgs/msg/pose.hpp>
 #include <control_msgs/action/gripper_command.hpp>
 #include <moveit/move_group_interface/move_group_interface.hpp>
+#include <moveit/robot_state/robot_state.hpp>
+#include <moveit/robot_trajectory/robot_trajectory.hpp>
+#include <moveit/trajectory_processing/time_optimal_trajectory_generation.hpp>
 #include <moveit_msgs/msg/robot_state.hpp>
 #include <rclcpp/rclcpp.hpp>
 #include <rclcpp_action/rclcpp_action.hpp>
@@ -90,6 +93,7 @@ class MoveItExecutor : public Executor {
     velocity_scaling_ = double_parameter(*node_, "velocity_scaling", 1.0);
     acceleration_scaling_ = double_parameter(*node_, "acceleration_scaling", 1.0);
     eef_step_ = double_parameter(*node_, "eef_step", kPathMaxStepM);
+    via_path_tolerance_ = double_parameter(*node_, "via_path_tolerance", kViaPathTolerance);
     world_ = std::make_unique<MoveItWorld>(node_, robot_, double_parameter(*node_, "locate_timeout", 2.0));
     started_at_ = std::chrono::steady_clock::now();
   }
@@ -705,26 +709,41 @@ class MoveItExecutor : public Executor {
     return plan;
   }
 
-  /// moveVia: one joint-space plan per via and one to the end, each from the previous one's
-  /// end, joined into one trajectory (it stops at each via: see docs/cpp_backend.md).
+  /// moveVia (B3): one joint-space plan per via and one to the end, each from the previous
+  /// one's end (the planner's IK of each via, collision-checked); their joint waypoints are
+  /// then one RobotTrajectory, time-parameterised as a whole by TOTG, whose path_tolerance
+  /// blends the corners at the vias, so the arm passes them without stopping
+  /// (docs/cpp_backend.md says how via_path_tolerance keeps the TCP within 1 mm of a via).
   MoveGroupInterface::Plan via_path(const Job& job, MoveGroupInterface& planner,
                                     std::map<std::string, double> from) {
     std::vector<CVector> targets = job.motion.vias;
     targets.push_back(*job.motion.cartesian);
-    MoveGroupInterface::Plan whole;
+    robot_trajectory::RobotTrajectory through(planner.getRobotModel(), robot_.planning_group(job.motion.component));
+    moveit::core::RobotState state(planner.getRobotModel());
+    state.setVariablePositions(from);
+    through.addSuffixWayPoint(state, 0.0);
     for (std::size_t i = 0; i < targets.size(); ++i) {
       if (i > 0) planner.setStartState(state_of(from));
       MoveGroupInterface::Plan part = joint_space(job, planner, [&] {
         return set_pose_target(job, planner, cvector_to_pose(targets[i]));
       });
-      append(whole.trajectory.joint_trajectory, part.trajectory.joint_trajectory);
       const auto& t = part.trajectory.joint_trajectory;
-      if (!t.points.empty()) {
-        for (std::size_t j = 0; j < t.joint_names.size() && j < t.points.back().positions.size(); ++j) {
-          from[t.joint_names[j]] = t.points.back().positions[j];
+      for (std::size_t k = 0; k < t.points.size(); ++k) {
+        if (k == 0 && t.points.size() > 1) continue;  // the previous segment's end
+        for (std::size_t j = 0; j < t.joint_names.size() && j < t.points[k].positions.size(); ++j) {
+          from[t.joint_names[j]] = t.points[k].positions[j];
         }
+        state.setVariablePositions(from);
+        through.addSuffixWayPoint(state, 0.0);  // times come from TOTG below
       }
     }
+    const trajectory_processing::TimeOptimalTrajectoryGeneration totg(via_path_tolerance_);
+    if (!totg.computeTimeStamps(through, velocity_scaling_ * job.settings.speed, acceleration_scaling_)) {
+      motion_error(job.motion, "planning-failed", 
+                   "MoveIt's time-optimal parameterisation of the path through the vias failed");
+    }
+    MoveGroupInterface::Plan whole;
+    through.getRobotTrajectoryMsg(whole.trajectory);
     return whole;
   }
 
@@ -1180,6 +1199,10 @@ class MoveItExecutor : public Executor {
   double velocity_scaling_ = 1.0;
   double acceleration_scaling_ = 1.0;
   double eef_step_ = kPathMaxStepM;
+  // TOTG path_tolerance (rad, joint space) for moveVia: 1 mm / (sqrt(7) joints x 1 m reach)
+  // bounds the TCP off a via by 1 mm for the library robots (docs/cpp_backend.md)
+  static constexpr double kViaPathTolerance = 3e-4;
+  double via_path_tolerance_ = kViaPathTolerance;
   std::chrono::steady_clock::time_point started_at_;
   std::unique_ptr<MoveItWorld> world_;
   std::mutex groups_mutex_;

@@ -53,6 +53,10 @@ void program(rdsl_rt::Runtime& rt) {
     const bool collinear = std::getenv("RDSL_COLLINEAR") != nullptr;
     rt.move_arc(Loc{4, 1}, "left_arm", CVector{{mid(0), mid(1), mid(2) + (collinear ? 0.0 : 0.1), 180, 0, 0}},
                 target);                                         // left_arm.moveArc(via, target)
+  } else if (s == "via") {
+    rt.set_speed(Loc{30, 1}, "left_arm", 0.5);  // left_arm.setSpeed(0.5)
+    rt.move_via(Loc{31, 1}, "left_arm", {CVector{{0.3, 0.1, 0.4, 180, 0, 0}}, CVector{{0.4, 0.1, 0.35, 180, 0, 0}}},
+                target);                       // left_arm.moveVia([[via1] [via2]], target)
   } else if (s == "contact") {
     rt.contact_move(Loc{5, 1}, "left_arm", target, Loc{5, 40}, 3.0);  // left_arm.contactMove(target, 3)
     rt.move_linear(Loc{6, 1}, "left_arm", target);                    // left_arm.moveLinear(target)

@@ -20,7 +20,9 @@
 //                           every 20 ms, in the base frame (header.frame_id empty)
 // Nothing of it is shipped: it only lets the tests run the executor's own logic (threads,
 // waits, timeouts, cancelling, the planning mutex, the common start stamp).
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
@@ -40,6 +42,7 @@
 #include "tf2_ros/transform_listener.h"
 #include "control_msgs/action/gripper_command.hpp"
 #include "moveit/move_group_interface/move_group_interface.hpp"
+#include "moveit/trajectory_processing/time_optimal_trajectory_generation.hpp"
 #include "rclcpp/rclcpp.hpp"
 #include "rclcpp_action/rclcpp_action.hpp"
 
@@ -268,6 +271,15 @@ std::shared_future<typename ClientGoalHandle<ActionT>::SharedPtr> Client<ActionT
       const auto& t = goal.trajectory.points.back().time_from_start;
       stamp += " duration " + fixed(t.sec + 1e-9 * t.nanosec);
     }
+    std::size_t stops = 0;  // interior points at rest (all velocities zero or none)
+    const auto& pts = goal.trajectory.points;
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+      bool moving = false;
+      for (double v : pts[i].velocities) moving = moving || v != 0.0;
+      if (!moving) ++stops;
+    }
+    log("trajectory " + self->controller + " points " + std::to_string(pts.size()) + " stops " +
+        std::to_string(stops));
   } else {
     stamp = "gripper " + std::to_string(goal.command.position);
   }
@@ -339,7 +351,93 @@ MoveItErrorCode::MoveItErrorCode(const int code, const std::string& m, const std
   val = code;
 }
 MoveItErrorCode::operator bool() const { return val == moveit_msgs::msg::MoveItErrorCodes::SUCCESS; }
+RobotState::RobotState(const RobotModelConstPtr&) {}
+RobotState::~RobotState() {}
+RobotState::RobotState(const RobotState& other) : positions_(other.positions_) {}
+void RobotState::setVariablePositions(const std::map<std::string, double>& variable_map) {
+  for (const auto& [name, value] : variable_map) positions_[name] = value;
+}
+struct RobotStateAccess {
+  static const std::map<std::string, double>& positions(const RobotState& s) { return s.positions_; }
+};
 }  // namespace moveit::core
+
+namespace robot_trajectory {
+RobotTrajectory::RobotTrajectory(const moveit::core::RobotModelConstPtr&, const std::string& group)
+    : group_(group) {}
+std::size_t RobotTrajectory::getWayPointCount() const { return waypoints_.size(); }
+RobotTrajectory& RobotTrajectory::addSuffixWayPoint(const moveit::core::RobotStatePtr& state, double dt) {
+  waypoints_.push_back(state);
+  duration_from_previous_.push_back(dt);
+  return *this;
+}
+struct RobotTrajectoryAccess {
+  static RobotTrajectory& of(RobotTrajectory& t) { return t; }
+  static std::vector<double> q(const RobotTrajectory& t, std::size_t i) {
+    std::vector<double> out;
+    for (const auto& [n, v] : moveit::core::RobotStateAccess::positions(*t.waypoints_[i])) out.push_back(v);
+    return out;
+  }
+  static std::deque<double>& dts(RobotTrajectory& t) { return t.duration_from_previous_; }
+  static std::vector<std::vector<double>>& velocities(RobotTrajectory& t) { return t.velocities_; }
+  static const std::string& group(const RobotTrajectory& t) { return t.group_; }
+};
+void RobotTrajectory::getRobotTrajectoryMsg(moveit_msgs::msg::RobotTrajectory& trajectory,
+                                            const std::vector<std::string>&) const {
+  auto& jt = trajectory.joint_trajectory;
+  jt = trajectory_msgs::msg::JointTrajectory();
+  if (waypoints_.empty()) return;
+  for (const auto& [n, v] : moveit::core::RobotStateAccess::positions(*waypoints_[0])) jt.joint_names.push_back(n);
+  double t = 0.0;
+  for (std::size_t i = 0; i < waypoints_.size(); ++i) {
+    t += duration_from_previous_[i];
+    trajectory_msgs::msg::JointTrajectoryPoint p;
+    p.positions = RobotTrajectoryAccess::q(*this, i);
+    if (i < velocities_.size()) p.velocities = velocities_[i];
+    const long long ns = static_cast<long long>(t * 1e9);
+    p.time_from_start.sec = static_cast<int32_t>(ns / 1000000000LL);
+    p.time_from_start.nanosec = static_cast<uint32_t>(ns % 1000000000LL);
+    jt.points.push_back(p);
+  }
+}
+}  // namespace robot_trajectory
+
+namespace trajectory_processing {
+TimeOptimalTrajectoryGeneration::TimeOptimalTrajectoryGeneration(const double path_tolerance,
+                                                                 const double resample_dt,
+                                                                 const double min_angle_change)
+    : path_tolerance_(path_tolerance), resample_dt_(resample_dt), min_angle_change_(min_angle_change) {}
+// not TOTG: each segment at 1 rad/s x velocity scaling along its largest joint step, velocities
+// by central differences (zero at both ends), so a blended corner is a point in motion
+bool TimeOptimalTrajectoryGeneration::computeTimeStamps(robot_trajectory::RobotTrajectory& trajectory,
+                                                        const double max_velocity_scaling_factor,
+                                                        const double max_acceleration_scaling_factor) const {
+  using A = robot_trajectory::RobotTrajectoryAccess;
+  const std::size_t n = trajectory.getWayPointCount();
+  log("totg " + A::group(trajectory) + " waypoints " + std::to_string(n) + " tolerance " +
+      std::to_string(path_tolerance_) + " scaling " + fixed(max_velocity_scaling_factor) + " " +
+      fixed(max_acceleration_scaling_factor));
+  auto& dts = A::dts(trajectory);
+  std::vector<double> times(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) {
+    const auto a = A::q(trajectory, i - 1), b = A::q(trajectory, i);
+    double step = 0.0;
+    for (std::size_t j = 0; j < a.size() && j < b.size(); ++j) step = std::max(step, std::abs(b[j] - a[j]));
+    dts[i] = std::max(step / max_velocity_scaling_factor, 0.01);
+    times[i] = times[i - 1] + dts[i];
+  }
+  auto& vel = A::velocities(trajectory);
+  vel.assign(n, {});
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto q = A::q(trajectory, i);
+    vel[i].assign(q.size(), 0.0);
+    if (i == 0 || i + 1 == n) continue;
+    const auto a = A::q(trajectory, i - 1), b = A::q(trajectory, i + 1);
+    for (std::size_t j = 0; j < q.size(); ++j) vel[i][j] = (b[j] - a[j]) / (times[i + 1] - times[i - 1]);
+  }
+  return n >= 2;
+}
+}  // namespace trajectory_processing
 
 namespace moveit::planning_interface {
 namespace {
@@ -447,7 +545,19 @@ bool MoveGroupInterface::setJointValueTarget(const std::map<std::string, double>
   return true;
 }
 bool MoveGroupInterface::setNamedTarget(const std::string&) { return true; }
-bool MoveGroupInterface::setPoseTarget(const geometry_msgs::msg::Pose&, const std::string&) { return true; }
+// a stand-in IK: every active joint at the target's x + y + z (distinct per via), so a plan
+// after a pose target ends somewhere the test can tell apart
+bool MoveGroupInterface::setPoseTarget(const geometry_msgs::msg::Pose& pose, const std::string&) {
+  const std::vector<std::string> joints = getActiveJoints();
+  std::map<std::string, double> values;
+  for (const auto& j : joints) values[j] = pose.position.x + pose.position.y + pose.position.z;
+  std::lock_guard<std::mutex> lock(targets_mutex);
+  targets[this] = values;
+  return true;
+}
+moveit::core::RobotModelConstPtr MoveGroupInterface::getRobotModel() const {
+  return std::make_shared<const moveit::core::RobotModel>();
+}
 moveit::core::MoveItErrorCode MoveGroupInterface::plan(Plan& plan) {
   const int inside = ++planning;
   int seen = max_planning.load();
