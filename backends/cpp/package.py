@@ -25,7 +25,7 @@ EXECUTORS = ("moveit", "trace")
 EXECUTABLE = "rdsl_program"
 """The executable and ROS node name: `DIR/build/rdsl_program`, `ros2 run PKG rdsl_program`."""
 ROS_DEPENDENCIES = ("rclcpp", "rclcpp_action", "control_msgs", "trajectory_msgs",
-                    "geometry_msgs", "moveit_msgs", "moveit_ros_planning_interface",
+                    "geometry_msgs", "moveit_msgs", "moveit_core", "moveit_ros_planning_interface",
                     "shape_msgs", "tf2", "tf2_ros", "builtin_interfaces")
 """What the MoveIt executor's headers include (`test_cpp_moveit_partb.py` checks the list)."""
 LAUNCH_DEPENDENCIES = ("launch", "launch_ros", "ament_index_python", "moveit_configs_utils",

@@ -258,15 +258,17 @@ def test_a_one_way_sync_holds_only_its_own_components(driver: Path, tmp_path: Pa
 
 def test_every_ros_package_the_executor_includes_is_a_dependency() -> None:
     """The headers of the MoveIt executor include only what package.xml and CMake declare."""
-    provider = {"moveit": "moveit_ros_planning_interface"}  # the headers' directory -> package
+    # moveit/<directory>/ -> the package that installs it
+    provider = {"move_group_interface": "moveit_ros_planning_interface",
+                "planning_scene_interface": "moveit_ros_planning_interface"}
     included: set[str] = set()
     for path, text in runtime_headers().items():
         if Path(path).name.startswith("moveit_"):
-            included |= {provider.get(m, m) for m in
-                         re.findall(r"^#include <(\w+)/", text, flags=re.MULTILINE)}
+            for top, sub in re.findall(r"^#include <(\w+)/(\w+)", text, flags=re.MULTILINE):
+                included.add(provider.get(sub, "moveit_core") if top == "moveit" else top)
     included -= {"Eigen"}  # found by find_package(Eigen3), not a ROS package
     assert included == set(ROS_DEPENDENCIES), included ^ set(ROS_DEPENDENCIES)
-    for header in included - {"moveit_ros_planning_interface"}:
+    for header in included - {"moveit_ros_planning_interface", "moveit_core"}:
         assert (ROS_API / header).is_dir(), header  # the fixture declares what is included
 
 

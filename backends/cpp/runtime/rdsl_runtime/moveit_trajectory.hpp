@@ -1,5 +1,5 @@
 // rdsl runtime: operations on planned joint trajectories (the MoveIt executor): durations,
-// stretching a together step to its slowest motion, joining moveVia segments, velocities of a
+// stretching a together step to its slowest motion, velocities of a
 // trajectory joined point by point (a follower's).
 #pragma once
 
@@ -40,21 +40,6 @@ inline void stretch(trajectory_msgs::msg::JointTrajectory& t, double seconds) {
     p.time_from_start = duration_msg(seconds_of(p.time_from_start) * k);
     for (auto& v : p.velocities) v /= k;
     for (auto& a : p.accelerations) a /= k * k;
-  }
-}
-
-/// `part` after `whole` (same joints), its times shifted by whole's duration.
-inline void append(trajectory_msgs::msg::JointTrajectory& whole,
-                   const trajectory_msgs::msg::JointTrajectory& part) {
-  if (whole.joint_names.empty()) {
-    whole = part;
-    return;
-  }
-  const double offset = duration_of(whole);
-  for (std::size_t i = 1; i < part.points.size(); ++i) {  // its first point is whole's last
-    auto p = part.points[i];
-    p.time_from_start = duration_msg(offset + seconds_of(p.time_from_start));
-    whole.points.push_back(p);
   }
 }
 
