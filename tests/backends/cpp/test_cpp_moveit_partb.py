@@ -258,15 +258,17 @@ def test_a_one_way_sync_holds_only_its_own_components(driver: Path, tmp_path: Pa
 
 def test_every_ros_package_the_executor_includes_is_a_dependency() -> None:
     """The headers of the MoveIt executor include only what package.xml and CMake declare."""
-    provider = {"moveit": "moveit_ros_planning_interface"}  # the headers' directory -> package
+    # moveit/<directory>/ -> the package that installs it
+    provider = {"move_group_interface": "moveit_ros_planning_interface",
+                "planning_scene_interface": "moveit_ros_planning_interface"}
     included: set[str] = set()
     for path, text in runtime_headers().items():
         if Path(path).name.startswith("moveit_"):
-            included |= {provider.get(m, m) for m in
-                         re.findall(r"^#include <(\w+)/", text, flags=re.MULTILINE)}
+            for top, sub in re.findall(r"^#include <(\w+)/(\w+)", text, flags=re.MULTILINE):
+                included.add(provider.get(sub, "moveit_core") if top == "moveit" else top)
     included -= {"Eigen"}  # found by find_package(Eigen3), not a ROS package
     assert included == set(ROS_DEPENDENCIES), included ^ set(ROS_DEPENDENCIES)
-    for header in included - {"moveit_ros_planning_interface"}:
+    for header in included - {"moveit_ros_planning_interface", "moveit_core"}:
         assert (ROS_API / header).is_dir(), header  # the fixture declares what is included
 
 
@@ -285,3 +287,20 @@ def test_a_part_b_program_builds_as_a_moveit_package(tmp_path: Path, yumi: Robot
     assert "robot.gripper_links[\"left_gripper\"]" in source
     manifest = (tmp_path / "pkg" / "package.xml").read_text()
     assert all(f"<depend>{d}</depend>" in manifest for d in ("tf2_ros", "shape_msgs"))
+
+
+def test_move_via_is_one_trajectory_that_does_not_stop_at_the_vias(driver: Path, tmp_path: Path,
+                                                                   yumi: RobotModel) -> None:
+    status, _, stderr, log = run(driver, tmp_path, yumi, "via")
+    assert status == 0, stderr
+    # the planner's IK of each via and of the target: one plan each
+    assert sum(line == "plan-begin left_arm" for line in log) == 3
+    # their joint waypoints as one RobotTrajectory, timed by TOTG with setSpeed's scaling and
+    # the path tolerance that keeps the TCP within 1 mm of each via
+    totg = [line.split() for line in log if line.startswith("totg ")]
+    assert totg == [["totg", "left_arm", "waypoints", "4", "tolerance", "0.000300",
+                     "scaling", "0.5", "1"]]
+    # executed as one goal: start, two vias, target, moving at both vias
+    trajectories = [line.split() for line in log if line.startswith("trajectory ")]
+    assert len(trajectories) == 1, log
+    assert trajectories[0][2:] == ["points", "4", "stops", "0"]
