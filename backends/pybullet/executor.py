@@ -266,6 +266,18 @@ class _Execution:
         last = max(done, key=lambda m: (m.end, m.id)) if done else None
         return _Side(link, owner, None, last)
 
+    def end_step(self, gui: bool, wall_start: float) -> None:
+        """After a step: a GUI window plays in real time (the simulated clock is held to the
+        wall clock since `wall_start`); motions left waiting for motions that never run are
+        an internal error, not a hang."""
+        if gui:
+            ahead = self.sim.time - (wallclock.perf_counter() - wall_start)
+            if ahead > 0:
+                wallclock.sleep(ahead)
+        if not self.running and self.pending:
+            raise RuntimeError("motions wait for motions that never run: "
+                               f"{[m.id for m in self.pending]}")
+
     # --- output --------------------------------------------------------------------------
 
     def frame(self, force: bool = False) -> None:
@@ -551,13 +563,7 @@ def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions
                 run.frame()
             if options.progress and sim.steps % 24 == 0:
                 progress(sim.time)
-            if options.gui:  # a window plays in real time
-                ahead = sim.time - (wallclock.perf_counter() - wall_start)
-                if ahead > 0:
-                    wallclock.sleep(ahead)
-            if not run.running and run.pending:
-                raise RuntimeError("motions wait for motions that never run: "
-                                   f"{[m.id for m in run.pending]}")
+            run.end_step(options.gui, wall_start)
     run.check_collisions()
     if run.frame_sink is not None:
         run.frame(force=True)

@@ -11,7 +11,6 @@ force, collisions with objects, B5), the getters' and `locate`'s answers, and th
 from __future__ import annotations
 
 import math
-import time as wallclock
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, cast
 
@@ -215,13 +214,7 @@ class OnlineExecution(_Execution):
                 self.frame()
             if sim.steps % 24 == 0:
                 self.progress(sim.time)
-            if self.options.gui:
-                ahead = sim.time - (wallclock.perf_counter() - self.wall_start)
-                if ahead > 0:
-                    wallclock.sleep(ahead)
-            if not self.running and self.pending:
-                raise RuntimeError("motions wait for motions that never run: "
-                                   f"{[m.id for m in self.pending]}")
+            self.end_step(self.options.gui, self.wall_start)
 
     def settle(self) -> None:
         """Step on (at most SETTLE_S) until no free object moves."""

@@ -106,6 +106,20 @@ extern "C" inline void rdsl_on_signal(int) { interrupted().store(true); }
 /// The program must stop: Ctrl-C, or the ROS context shut down.
 inline bool stopping() { return interrupted().load() || !rclcpp::ok(); }
 
+/// A pose (metres, rotation matrix) as a geometry_msgs Pose.
+inline geometry_msgs::msg::Pose pose_msg(const Pose& p) {
+  const Eigen::Quaterniond q(p.rotation);
+  geometry_msgs::msg::Pose pose;
+  pose.position.x = p.position(0);
+  pose.position.y = p.position(1);
+  pose.position.z = p.position(2);
+  pose.orientation.x = q.x();
+  pose.orientation.y = q.y();
+  pose.orientation.z = q.z();
+  pose.orientation.w = q.w();
+  return pose;
+}
+
 /// A CVector target (metres, degrees; already transformed) as a geometry_msgs Pose of the link
 /// the MoveIt configuration sets pose targets on: `offset` (x y z roll pitch yaw, rdsl's TCP in
 /// that link's frame; empty: the link is the TCP) is taken off, link = tcp * offset^-1.
@@ -122,16 +136,7 @@ inline geometry_msgs::msg::Pose to_pose(const CVector& target,
     p.position = p.position - rotation * t;
     p.rotation = rotation;
   }
-  const Eigen::Quaterniond q(p.rotation);
-  geometry_msgs::msg::Pose pose;
-  pose.position.x = p.position(0);
-  pose.position.y = p.position(1);
-  pose.position.z = p.position(2);
-  pose.orientation.x = q.x();
-  pose.orientation.y = q.y();
-  pose.orientation.z = q.z();
-  pose.orientation.w = q.w();
-  return pose;
+  return pose_msg(p);
 }
 
 }  // namespace rdsl_rt

@@ -39,23 +39,11 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "rdsl_runtime/moveit_controllers.hpp"
 #include "rdsl_runtime/moveit_paths.hpp"
 #include "rdsl_runtime/runtime.hpp"
 
 namespace rdsl_rt {
-
-inline geometry_msgs::msg::Pose pose_msg(const Pose& p) {
-  const Eigen::Quaterniond q(p.rotation);
-  geometry_msgs::msg::Pose pose;
-  pose.position.x = p.position(0);
-  pose.position.y = p.position(1);
-  pose.position.z = p.position(2);
-  pose.orientation.x = q.x();
-  pose.orientation.y = q.y();
-  pose.orientation.z = q.z();
-  pose.orientation.w = q.w();
-  return pose;
-}
 
 inline Pose pose_of(const geometry_msgs::msg::Vector3& t, const geometry_msgs::msg::Quaternion& r) {
   Pose p;
