@@ -367,16 +367,8 @@ def _key(key: Any) -> str:
 def recording() -> Iterator[Recorder]:
     """Record the dependencies of every evaluation inside the block (an active
     `profiling()` block keeps counting)."""
-    recorder = Recorder(_ACTIVE.get())
-    _install_token_readers()
-    token = _ACTIVE.set(recorder)  # type: ignore[arg-type]
-    log_token = _TOKEN_LOG.set(recorder._put)
-    try:
+    with resumed(Recorder(_ACTIVE.get())) as recorder:
         yield recorder
-    finally:
-        _TOKEN_LOG.reset(log_token)
-        _ACTIVE.reset(token)
-        _uninstall_token_readers()
 
 
 @contextmanager

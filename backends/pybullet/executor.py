@@ -569,6 +569,17 @@ def _run_loop(run: _Execution, sim: Simulation, plan: Trace, options: RunOptions
         run.frame(force=True)
 
 
+def start_configuration(program: Program, model: RobotModel, options: RunOptions
+                        ) -> dict[str, float]:
+    """The joints the run starts from (`--start-state`); an unknown state is a usage error
+    at the program's first line."""
+    try:
+        return model.start_configuration(options.start_state)
+    except KeyError as err:
+        raise RunError(error(Span.point(program.file, 1, 1), "usage", str(err.args[0]))
+                       ) from None
+
+
 def execute(program: Program, model: RobotModel, options: RunOptions,
             settings: ExecutorSettings | None = None,
             final_image: Path | None = None) -> RunResult:
@@ -581,11 +592,7 @@ def execute(program: Program, model: RobotModel, options: RunOptions,
         from rdsl.backends.pybullet.online import execute_online
 
         return execute_online(program, model, options, settings, final_image)
-    try:
-        start = model.start_configuration(options.start_state)
-    except KeyError as err:
-        raise RunError(error(Span.point(program.file, 1, 1), "usage", str(err.args[0]))
-                       ) from None
+    start = start_configuration(program, model, options)
     settings = settings or ExecutorSettings()
     planner = model_planner_for(model, options.start_state)
     frames = GifFrames()

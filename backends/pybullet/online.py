@@ -54,6 +54,7 @@ from rdsl.backends.pybullet.executor import (
     _progress,
     _stopped_at,
     _write_images,
+    start_configuration,
 )
 from rdsl.backends.pybullet.online_execution import OnlineExecution
 from rdsl.backends.pybullet.recording import GifFrames, Picture
@@ -130,11 +131,7 @@ def execute_online(program: Program, model: RobotModel, options: RunOptions,
                    final_image: Path | None = None) -> RunResult:
     """Run a Part B program online against the simulation (module docstring); write the
     GIF and the final image as `executor.execute` does."""
-    try:
-        start = model.start_configuration(options.start_state)
-    except KeyError as err:
-        raise RunError(error(Span.point(program.file, 1, 1), "usage", str(err.args[0]))
-                       ) from None
+    start = start_configuration(program, model, options)
     settings = settings or ExecutorSettings()
     planner = model_planner_for(model, options.start_state)
     frames = GifFrames()
